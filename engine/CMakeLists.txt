@@ -1,0 +1,30 @@
+# fd::engine: CPU-only precompute and evaluation (Eigen, no Vulkan headers).
+add_library(facedrive_engine STATIC
+  atomic_file.cpp
+  cotan_operators.cpp
+  heat_geodesics.cpp
+  mesh.cpp
+  mesh_check.cpp
+  obj_reader.cpp
+  procedural_mesh.cpp
+  sparse_cholesky.cpp
+  text_parse.cpp
+)
+add_library(fd::engine ALIAS facedrive_engine)
+target_include_directories(facedrive_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(facedrive_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
+target_compile_options(facedrive_engine PRIVATE -Wall -Wextra)
+
+if(FACEDRIVE_USE_CHOLMOD)
+  find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)
+  find_library(CHOLMOD_LIBRARY cholmod)
+  find_library(SUITESPARSECONFIG_LIBRARY suitesparseconfig)
+  if(CHOLMOD_INCLUDE_DIR AND CHOLMOD_LIBRARY AND SUITESPARSECONFIG_LIBRARY)
+    message(STATUS "facedrive: sparse factorisation with CHOLMOD (${CHOLMOD_LIBRARY})")
+    target_include_directories(facedrive_engine PRIVATE ${CHOLMOD_INCLUDE_DIR})
+    target_link_libraries(facedrive_engine PRIVATE ${CHOLMOD_LIBRARY} ${SUITESPARSECONFIG_LIBRARY})
+    target_compile_definitions(facedrive_engine PRIVATE FACEDRIVE_HAVE_CHOLMOD=1)
+  else()
+    message(STATUS "facedrive: CHOLMOD not found, using Eigen's SimplicialLDLT")
+  endif()
+endif()

@@ -1,0 +1,71 @@
+#pragma once
+/// \file result.h
+/// Error values returned across facedrive's public API (no exceptions cross it).
+
+#include <cassert>
+#include <optional>
+#include <string>
+#include <utility>
+
+namespace fd {
+
+/// What kind of failure an Error reports.
+enum class ErrorCode {
+    InvalidInput,  ///< malformed or inconsistent input data
+    IoError,       ///< a file could not be opened, read or written
+    Singular,      ///< a linear system cannot be solved (e.g. coincident feature points)
+    Unsupported,   ///< valid input that this version does not handle
+    Device,        ///< a Vulkan call failed
+};
+
+/// A failure: a code and a message naming the input, the place and the problem.
+struct Error {
+    ErrorCode code = ErrorCode::InvalidInput;
+    std::string message;
+};
+
+/// Either a value or an Error, like std::expected.
+template <class T>
+class [[nodiscard]] Result {
+public:
+    Result(T value) : m_value(std::move(value)) {}
+    Result(Error error) : m_error(std::move(error)) {}
+
+    bool ok() const { return m_value.has_value(); }
+    explicit operator bool() const { return ok(); }
+
+    T& value() & { assert(ok()); return *m_value; }
+    const T& value() const& { assert(ok()); return *m_value; }
+    T&& value() && { assert(ok()); return std::move(*m_value); }
+    T* operator->() { return &value(); }
+    const T* operator->() const { return &value(); }
+    T& operator*() & { return value(); }
+    const T& operator*() const& { return value(); }
+
+    const Error& error() const { assert(!ok()); return m_error; }
+
+private:
+    std::optional<T> m_value;
+    Error m_error;
+};
+
+/// Result of an operation that yields nothing but may fail.
+template <>
+class [[nodiscard]] Result<void> {
+public:
+    Result() = default;
+    Result(Error error) : m_failed(true), m_error(std::move(error)) {}
+
+    bool ok() const { return !m_failed; }
+    explicit operator bool() const { return ok(); }
+    const Error& error() const { assert(m_failed); return m_error; }
+
+private:
+    bool m_failed = false;
+    Error m_error;
+};
+
+/// Shorthand for building an Error.
+inline Error makeError(ErrorCode code, std::string message) { return Error{code, std::move(message)}; }
+
+}  // namespace fd

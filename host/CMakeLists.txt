@@ -1,0 +1,9 @@
+# The facedrive command line.
+add_executable(facedrive
+  cli/main.cpp
+  cli/cmd_geodesics.cpp
+  cli/cmd_info.cpp
+)
+target_link_libraries(facedrive PRIVATE fd::engine CLI11::CLI11)
+target_include_directories(facedrive PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_options(facedrive PRIVATE -Wall -Wextra)

@@ -1,0 +1,26 @@
+#pragma once
+/// \file commands.h
+/// The subcommands of the `facedrive` command line, one file each.
+
+#include <functional>
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/result.h"
+
+namespace fd::cli {
+
+/// A registered subcommand and what to run when it was chosen; run returns the exit code.
+struct Command {
+    CLI::App* app = nullptr;
+    std::function<int()> run;
+};
+
+Command addGeodesicsCommand(CLI::App& parent);
+Command addInfoCommand(CLI::App& parent);
+
+/// Prints "facedrive: error: <message>" to stderr and returns exit code 1.
+int reportError(const Error& error);
+
+}  // namespace fd::cli

@@ -1,0 +1,32 @@
+// facedrive: animate a face mesh from sparse motion-capture markers.
+#include <iostream>
+#include <vector>
+
+#include "host/cli/commands.h"
+
+namespace fd::cli {
+
+int reportError(const Error& error) {
+    std::cerr << "facedrive: error: " << error.message << '\n';
+    return 1;
+}
+
+}  // namespace fd::cli
+
+int main(int argc, char** argv) {
+    CLI::App app{"facedrive: drives a 3D face mesh from sparse facial motion-capture markers "
+                 "(Li, Zhang, Zhou, Wei 2013, hybrid PBW + multiquadric RBF)."};
+    app.require_subcommand(1);
+    std::vector<fd::cli::Command> commands = {
+        fd::cli::addGeodesicsCommand(app),
+        fd::cli::addInfoCommand(app),
+    };
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+        return app.exit(e);
+    }
+    for (const auto& command : commands)
+        if (command.app->parsed()) return command.run();
+    return 2;
+}
