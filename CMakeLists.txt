@@ -9,7 +9,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 
 option(FACEDRIVE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(FACEDRIVE_USE_CHOLMOD "Use SuiteSparse CHOLMOD for sparse factorisations when found" ON)
+option(FACEDRIVE_USE_CHOLMOD "Use SuiteSparse CHOLMOD instead of Eigen for sparse factorisations (measured slower here)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
@@ -19,6 +19,7 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(host)
+add_subdirectory(bench)
 
 if(FACEDRIVE_BUILD_TESTS)
   enable_testing()

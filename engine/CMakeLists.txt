@@ -1,5 +1,6 @@
 # fd::engine: CPU-only precompute and evaluation (Eigen, no Vulkan headers).
 add_library(facedrive_engine STATIC
+  allocator_tuning.cpp
   atomic_file.cpp
   cotan_operators.cpp
   heat_geodesics.cpp

@@ -58,7 +58,8 @@ Result<HeatGeodesicSolver> HeatGeodesicSolver::create(const Mesh& mesh, const He
     impl->onBoundary = boundaryVertices(mesh);
 
     const double h = meanEdgeLength(mesh);
-    const double t = options.timeFactor * h * h;
+    const double acrossInEdges = boundingBoxDiagonal(mesh.vertices) / (500.0 * h);
+    const double t = std::max(options.timeFactor, acrossInEdges * acrossInEdges) * h * h;
     const Eigen::SparseMatrix<double> L = cotanLaplacian(mesh);
     Eigen::SparseMatrix<double> M(mesh.vertexCount(), mesh.vertexCount());
     {
@@ -68,33 +69,38 @@ Result<HeatGeodesicSolver> HeatGeodesicSolver::create(const Mesh& mesh, const He
         M.setFromTriplets(diag.begin(), diag.end());
     }
     const Eigen::SparseMatrix<double> heatOperator = M + t * L;
-
-    {
-        // Always needed: by Neumann and Average, and by Dirichlet for sources on the boundary.
-        auto f = SparseCholesky::factorise(heatOperator);
-        if (!f) return makeError(f.error().code, "heat method: " + f.error().message);
-        impl->heatNeumann.emplace(std::move(*f));
-    }
     const bool hasBoundary = std::find(impl->onBoundary.begin(), impl->onBoundary.end(), true) != impl->onBoundary.end();
+    Eigen::SparseMatrix<double> heatInterior;
     if (options.boundary != HeatBoundary::Neumann && hasBoundary) {
         impl->interiorRow.assign(mesh.vertexCount(), -1);
         int rows = 0;
         for (int v = 0; v < mesh.vertexCount(); ++v)
             if (!impl->onBoundary[v]) impl->interiorRow[v] = rows++;
-        if (rows > 0) {
-            auto f = SparseCholesky::factorise(principalSubmatrix(heatOperator, impl->interiorRow));
-            if (!f) return makeError(f.error().code, "heat method (Dirichlet): " + f.error().message);
-            impl->heatDirichlet.emplace(std::move(*f));
-        }
+        if (rows > 0) heatInterior = principalSubmatrix(heatOperator, impl->interiorRow);
     }
     // L is singular (constants); a tiny diagonal shift keeps it SPD without changing the
     // solution beyond an additive constant, which the shift to phi(source) = 0 removes.
     Eigen::SparseMatrix<double> shifted = L;
     const double eps = 1e-10 * L.diagonal().cwiseAbs().maxCoeff();
     for (int v = 0; v < mesh.vertexCount(); ++v) shifted.coeffRef(v, v) += eps;
-    auto f = SparseCholesky::factorise(shifted);
-    if (!f) return makeError(f.error().code, "heat method (Poisson): " + f.error().message);
-    impl->poisson.emplace(std::move(*f));
+
+    // The three factorisations are independent: run them side by side.
+    std::optional<Result<SparseCholesky>> neumann, dirichlet, poisson;
+#pragma omp parallel sections
+    {
+#pragma omp section
+        neumann.emplace(SparseCholesky::factorise(heatOperator));  // also the fallback for boundary sources
+#pragma omp section
+        if (heatInterior.rows() > 0) dirichlet.emplace(SparseCholesky::factorise(heatInterior));
+#pragma omp section
+        poisson.emplace(SparseCholesky::factorise(shifted));
+    }
+    if (!neumann->ok()) return makeError(neumann->error().code, "heat method: " + neumann->error().message);
+    if (dirichlet && !dirichlet->ok()) return makeError(dirichlet->error().code, "heat method (Dirichlet): " + dirichlet->error().message);
+    if (!poisson->ok()) return makeError(poisson->error().code, "heat method (Poisson): " + poisson->error().message);
+    impl->heatNeumann.emplace(std::move(neumann->value()));
+    if (dirichlet) impl->heatDirichlet.emplace(std::move(dirichlet->value()));
+    impl->poisson.emplace(std::move(poisson->value()));
     return HeatGeodesicSolver(std::move(impl));
 }
 

@@ -19,7 +19,11 @@ enum class HeatBoundary { Neumann, Dirichlet, Average };
 
 /// Parameters of the heat method.
 struct HeatGeodesicOptions {
-    double timeFactor = 1.0;  ///< t = timeFactor * h^2, h the mean edge length (paper: m = 1)
+    /// t = timeFactor * h^2, h the mean edge length (paper: m = 1). Raised where needed to
+    /// (D / (500 h))^2, D the bounding-box diagonal: the implicit heat step decays by about
+    /// e^-1 per edge at m = 1, so on meshes more than ~700 edges across the heat would
+    /// underflow to 0 in double and leave far vertices without a gradient.
+    double timeFactor = 1.0;
     HeatBoundary boundary = HeatBoundary::Average;
 };
 

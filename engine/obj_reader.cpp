@@ -75,8 +75,8 @@ Result<ObjFile> parseObj(const std::string& text, const std::string& name) {
             obj.source.triangleLine.push_back(face.line);
         }
     }
-    if (vertexCount == 0) return objError(name, line, "no vertices");
-    if (triangles.empty()) return objError(name, line, "no faces");
+    if (vertexCount == 0) return makeError(ErrorCode::InvalidInput, name + ": no vertices (empty or not an OBJ file)");
+    if (triangles.empty()) return makeError(ErrorCode::InvalidInput, name + ": no faces");
 
     obj.mesh.vertices.resize(vertexCount, 3);
     for (int v = 0; v < vertexCount; ++v) obj.mesh.vertices.row(v) = positions[v];

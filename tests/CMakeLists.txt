@@ -8,3 +8,14 @@ add_executable(facedrive_engine_tests
 )
 target_link_libraries(facedrive_engine_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(facedrive_engine_tests DISCOVERY_TIMEOUT 60)
+
+# Command-line tests run the real binary.
+add_executable(facedrive_cli_tests
+  cli_geodesics_test.cpp
+  cli_runner.cpp
+)
+target_include_directories(facedrive_cli_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>")
+target_link_libraries(facedrive_cli_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
+add_dependencies(facedrive_cli_tests facedrive)
+gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)

@@ -2,6 +2,7 @@
 #include <iostream>
 #include <vector>
 
+#include "engine/allocator_tuning.h"
 #include "host/cli/commands.h"
 
 namespace fd::cli {
@@ -14,6 +15,7 @@ int reportError(const Error& error) {
 }  // namespace fd::cli
 
 int main(int argc, char** argv) {
+    fd::tuneAllocatorForLargeArrays();
     CLI::App app{"facedrive: drives a 3D face mesh from sparse facial motion-capture markers "
                  "(Li, Zhang, Zhou, Wei 2013, hybrid PBW + multiquadric RBF)."};
     app.require_subcommand(1);

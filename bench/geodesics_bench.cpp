@@ -1,0 +1,66 @@
+// Prints heat-method precompute and query times on procedural meshes.
+// Usage: facedrive_geodesics_bench [vertices,...] [sources]
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "engine/allocator_tuning.h"
+#include "engine/heat_geodesics.h"
+#include "engine/procedural_mesh.h"
+#include "engine/sparse_cholesky.h"
+#include "engine/text_parse.h"
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point start) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    fd::tuneAllocatorForLargeArrays();  // as the facedrive CLI does
+    std::vector<int> sizes = {10000, 100000, 1000000};
+    int sourceCount = 60;
+    if (argc > 1) {
+        sizes.clear();
+        for (auto field : fd::splitFields(argv[1], ',')) {
+            int n = 0;
+            if (!fd::parseInt(field, n) || n < 16) { std::fprintf(stderr, "bad size '%s'\n", std::string(field).c_str()); return 2; }
+            sizes.push_back(n);
+        }
+    }
+    if (argc > 2 && (!fd::parseInt(argv[2], sourceCount) || sourceCount < 1)) { std::fprintf(stderr, "bad source count\n"); return 2; }
+    std::printf("heat-method geodesics, %s, %u hardware threads, %d sources\n", fd::SparseCholesky::backendName(),
+                std::thread::hardware_concurrency(), sourceCount);
+    std::printf("%10s %12s %12s %12s\n", "vertices", "factorise_s", "distances_s", "total_s");
+    for (int target : sizes) {
+        const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(target)))) - 1;
+        const fd::Mesh mesh = fd::makeGrid(side, side, 1.0, 1.0);
+        std::vector<int> sources;
+        for (int s = 0; s < sourceCount; ++s) sources.push_back(static_cast<int>((static_cast<long long>(s) * 7919 * 7919) % mesh.vertexCount()));
+        const auto t0 = std::chrono::steady_clock::now();
+        auto solver = fd::HeatGeodesicSolver::create(mesh);
+        if (!solver) { std::fprintf(stderr, "%s\n", solver.error().message.c_str()); return 1; }
+        const double factorise = secondsSince(t0);
+        const auto t1 = std::chrono::steady_clock::now();
+        const Eigen::MatrixXd d = solver->distances(sources);
+        const double query = secondsSince(t1);
+        // On a plane the geodesic is the Euclidean distance: report the accuracy too.
+        double relativeError = 0.0;
+        long count = 0;
+        const double h = 1.0 / side;
+        for (size_t s = 0; s < sources.size(); ++s)
+            for (int v = 0; v < mesh.vertexCount(); ++v) {
+                const double truth = (mesh.vertices.row(v) - mesh.vertices.row(sources[s])).norm();
+                if (truth > 2.0 * h) relativeError += std::abs(d(v, static_cast<Eigen::Index>(s)) - truth) / truth, ++count;
+            }
+        std::printf("%10d %12.3f %12.3f %12.3f   mean relative error vs exact %.2f%%\n", mesh.vertexCount(), factorise, query,
+                    factorise + query, 100.0 * relativeError / static_cast<double>(count));
+    }
+    return 0;
+}

@@ -1,0 +1,83 @@
+// `facedrive geodesics` and `facedrive info` end to end, including bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "engine/obj_reader.h"
+#include "engine/procedural_mesh.h"
+#include "tests/cli_runner.h"
+
+namespace fd::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CliGeodesics : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = makeTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
+        const Mesh grid = makeGrid(10, 10, 1.0, 1.0);
+        writeText(dir + "/grid.obj", formatObj(grid.vertices, grid.triangles));
+        out = dir + "/d.csv";
+    }
+    std::string dir, out;
+};
+
+TEST_F(CliGeodesics, WritesOneRowPerVertexAndOneColumnPerSource) {
+    const auto run = runFacedrive("geodesics --mesh " + dir + "/grid.obj --from 0,60 --out " + out);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const std::string csv = readText(out);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 121);
+    EXPECT_EQ(csv.substr(0, 2), "0,");  // vertex 0 is source 0
+}
+
+TEST_F(CliGeodesics, InfoReportsBoundaryLoops) {
+    const Mesh slit = makeSlitGrid(10, 10, 1.0, 1.0, 4);
+    writeText(dir + "/slit.obj", formatObj(slit.vertices, slit.triangles));
+    const auto run = runFacedrive("info " + dir + "/slit.obj");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("boundary loops:   2"), std::string::npos) << run.output;
+}
+
+struct BadCase {
+    const char* name;
+    const char* obj;   // written to bad.obj unless null
+    const char* args;  // {dir} is replaced
+    const char* message;
+};
+
+class CliGeodesicsRejects : public CliGeodesics, public ::testing::WithParamInterface<BadCase> {};
+
+TEST_P(CliGeodesicsRejects, WithMessageAndNoOutput) {
+    const BadCase& c = GetParam();
+    if (c.obj) writeText(dir + "/bad.obj", c.obj);
+    std::string args = c.args;
+    for (size_t at; (at = args.find("{dir}")) != std::string::npos;) args.replace(at, 5, dir);
+    const auto run = runFacedrive(args + " --out " + out);
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_NE(run.output.find(c.message), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& entry : fs::directory_iterator(dir))
+        EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << "temporary left: " << entry.path();
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    BadInput, CliGeodesicsRejects,
+    ::testing::Values(
+        BadCase{"garbage", "v 0 0 0\nv 1 0 zz\n", "geodesics --mesh {dir}/bad.obj --from 0", "bad.obj:2: invalid vertex coordinate 'zz'"},
+        BadCase{"index", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "geodesics --mesh {dir}/bad.obj --from 0", "bad.obj:4: face index 9 out of range"},
+        BadCase{"empty", "", "geodesics --mesh {dir}/bad.obj --from 0", "bad.obj: no vertices"},
+        BadCase{"directory", nullptr, "geodesics --mesh {dir} --from 0", "is a directory"},
+        BadCase{"missing", nullptr, "geodesics --mesh {dir}/none.obj --from 0", "none.obj: cannot open for reading"},
+        BadCase{"source", nullptr, "geodesics --mesh {dir}/grid.obj --from 3,121", "--from: vertex 121 out of range (mesh has 121 vertices, 0-based)"},
+        BadCase{"source_text", nullptr, "geodesics --mesh {dir}/grid.obj --from 3,x", "--from: 'x' is not a vertex index"}),
+    [](const auto& info) { return std::string(info.param.name); });
+
+TEST_F(CliGeodesics, UnwritableOutputLeavesNothing) {
+    const auto run = runFacedrive("geodesics --mesh " + dir + "/grid.obj --from 0 --out " + dir + "/no/such/dir/d.csv");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("cannot open for writing"), std::string::npos) << run.output;
+}
+
+}  // namespace
+}  // namespace fd::test

@@ -1,0 +1,24 @@
+#pragma once
+// Runs the real `facedrive` binary for command-line tests.
+#include <string>
+
+namespace fd::test {
+
+struct CliRun {
+    int exitCode = -1;
+    std::string output;  // stdout and stderr together
+};
+
+/// Runs `facedrive <args>` (args are passed to /bin/sh as written).
+CliRun runFacedrive(const std::string& args);
+
+/// A fresh empty directory under the system temp directory.
+std::string makeTempDir(const std::string& name);
+
+/// Writes `text` to `path`.
+void writeText(const std::string& path, const std::string& text);
+
+/// Reads the whole file (empty if missing).
+std::string readText(const std::string& path);
+
+}  // namespace fd::test
