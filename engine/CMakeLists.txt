@@ -1,15 +1,31 @@
 # fd::engine: CPU-only precompute and evaluation (Eigen, no Vulkan headers).
 add_library(facedrive_engine STATIC
   allocator_tuning.cpp
+  animation.cpp
   atomic_file.cpp
+  capture_to_features.cpp
   cotan_operators.cpp
+  cpu_evaluator.cpp
+  demo_face.cpp
+  fidelity.cpp
+  frame_params.cpp
   heat_geodesics.cpp
+  marker_set.cpp
   mesh.cpp
   mesh_check.cpp
+  mocap_csv.cpp
   obj_reader.cpp
+  pbw_weights.cpp
+  point_cache.cpp
   procedural_mesh.cpp
+  rbf_kernels.cpp
+  rbf_system.cpp
+  retarget.cpp
+  rig.cpp
+  rig_file.cpp
   sparse_cholesky.cpp
   text_parse.cpp
+  vertex_normals.cpp
 )
 add_library(fd::engine ALIAS facedrive_engine)
 target_include_directories(facedrive_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -1,6 +1,9 @@
 # The facedrive command line.
 add_executable(facedrive
   cli/main.cpp
+  cli/cmd_animate.cpp
+  cli/cmd_demo.cpp
+  cli/cmd_eval.cpp
   cli/cmd_geodesics.cpp
   cli/cmd_info.cpp
 )

@@ -17,6 +17,9 @@ struct Command {
     std::function<int()> run;
 };
 
+Command addAnimateCommand(CLI::App& parent);
+Command addDemoCommand(CLI::App& parent);
+Command addEvalCommand(CLI::App& parent);
 Command addGeodesicsCommand(CLI::App& parent);
 Command addInfoCommand(CLI::App& parent);
 

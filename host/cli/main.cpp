@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
                  "(Li, Zhang, Zhou, Wei 2013, hybrid PBW + multiquadric RBF)."};
     app.require_subcommand(1);
     std::vector<fd::cli::Command> commands = {
+        fd::cli::addDemoCommand(app),
+        fd::cli::addAnimateCommand(app),
+        fd::cli::addEvalCommand(app),
         fd::cli::addGeodesicsCommand(app),
         fd::cli::addInfoCommand(app),
     };

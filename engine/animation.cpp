@@ -1,0 +1,47 @@
+#include "engine/animation.h"
+
+#include <chrono>
+#include <cmath>
+
+#include "engine/frame_params.h"
+#include "engine/point_cache.h"
+
+namespace fd {
+
+Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const std::vector<Eigen::MatrixX3d>& featureFrames,
+                                         DeformationMethod method, double alpha, const FrameSink& sink) {
+    using Clock = std::chrono::steady_clock;
+    AnimationStats stats;
+    std::vector<float> positions(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
+    for (size_t k = 0; k < featureFrames.size(); ++k) {
+        const auto t0 = Clock::now();
+        auto frame = prepareFrame(rig, featureFrames[k], method, alpha);
+        if (!frame) return makeError(frame.error().code, "frame " + std::to_string(k) + ": " + frame.error().message);
+        const auto t1 = Clock::now();
+        if (auto done = evaluator.evaluate(*frame, positions.data(), nullptr); !done)
+            return makeError(done.error().code, "frame " + std::to_string(k) + ": " + done.error().message);
+        const auto t2 = Clock::now();
+        stats.prepareSeconds += std::chrono::duration<double>(t1 - t0).count();
+        stats.evaluateSeconds += std::chrono::duration<double>(t2 - t1).count();
+        for (size_t i = 0; i < positions.size(); i += 3) {
+            const float* rest = &rig.tables.restPositions[i];
+            stats.maxDisplacement = std::max(stats.maxDisplacement, std::hypot(double(positions[i] - rest[0]), double(positions[i + 1] - rest[1]),
+                                                                               double(positions[i + 2] - rest[2])));
+        }
+        sink(positions);
+        ++stats.frames;
+    }
+    return stats;
+}
+
+Result<AnimationStats> writePointCacheAnimation(const Rig& rig, Evaluator& evaluator, const std::vector<Eigen::MatrixX3d>& featureFrames,
+                                                DeformationMethod method, double alpha, const std::string& path) {
+    auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), static_cast<int>(featureFrames.size()));
+    if (!writer) return writer.error();
+    auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); });
+    if (!stats) return stats.error();
+    if (auto done = writer->finish(); !done) return done.error();
+    return stats;
+}
+
+}  // namespace fd

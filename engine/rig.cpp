@@ -1,0 +1,127 @@
+#include "engine/rig.h"
+
+#include <chrono>
+#include <unordered_map>
+
+namespace fd {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+Result<void> validateFeatures(const Mesh& mesh, const std::vector<FeaturePoint>& features) {
+    if (features.size() < 2) return makeError(ErrorCode::InvalidInput, "a rig needs at least 2 feature points, got " + std::to_string(features.size()));
+    std::unordered_map<int, const FeaturePoint*> byVertex;
+    std::unordered_map<std::string, int> byName;
+    for (const FeaturePoint& f : features) {
+        if (f.vertex < 0 || f.vertex >= mesh.vertexCount())
+            return makeError(ErrorCode::InvalidInput, "feature '" + f.name + "': vertex " + std::to_string(f.vertex) +
+                                                          " out of range (mesh has " + std::to_string(mesh.vertexCount()) + " vertices, 0-based)");
+        if (!byName.emplace(f.name, f.vertex).second) return makeError(ErrorCode::InvalidInput, "feature '" + f.name + "' is defined twice");
+        if (auto [it, inserted] = byVertex.emplace(f.vertex, &f); !inserted)
+            return makeError(ErrorCode::InvalidInput, "features '" + it->second->name + "' and '" + f.name + "' are both on vertex " +
+                                                          std::to_string(f.vertex) + " (duplicate feature points)");
+    }
+    const double tolerance = 1e-9 * boundingBoxDiagonal(mesh.vertices);
+    for (size_t i = 0; i < features.size(); ++i)
+        for (size_t j = i + 1; j < features.size(); ++j)
+            if ((mesh.vertices.row(features[i].vertex) - mesh.vertices.row(features[j].vertex)).norm() <= tolerance)
+                return makeError(ErrorCode::InvalidInput, "features '" + features[i].name + "' and '" + features[j].name +
+                                                              "' coincide in space (vertices " + std::to_string(features[i].vertex) + " and " +
+                                                              std::to_string(features[j].vertex) + ")");
+    return {};
+}
+
+template <class T, class Matrix>
+std::vector<T> flatten(const Matrix& m) {
+    std::vector<T> out(static_cast<size_t>(m.rows() * m.cols()));
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+        for (Eigen::Index c = 0; c < m.cols(); ++c) out[static_cast<size_t>(r * m.cols() + c)] = static_cast<T>(m(r, c));
+    return out;
+}
+
+RigTables makeTables(const Rig& rig) {
+    RigTables t;
+    t.vertexCount = rig.mesh.vertexCount();
+    t.featureCount = rig.featureCount();
+    t.triangleCount = rig.mesh.triangleCount();
+    t.restPositions = flatten<float>(rig.mesh.vertices);
+    t.featureRest = flatten<float>(rig.featureRest);
+    t.pbwFeature.resize(static_cast<size_t>(t.vertexCount) * 3);
+    t.pbwWeight.resize(static_cast<size_t>(t.vertexCount) * 3);
+    for (int p = 0; p < t.vertexCount; ++p)
+        for (int k = 0; k < 3; ++k) {
+            t.pbwFeature[3 * p + k] = rig.pbw.feature[p][k];
+            t.pbwWeight[3 * p + k] = static_cast<float>(rig.pbw.weight[p][k]);
+        }
+    for (double r : rig.global->radii()) t.globalRadiusSquared.push_back(static_cast<float>(r * r));
+    if (rig.grbf) {
+        t.grbfDistance = flatten<float>(rig.geodesics);
+        for (double r : rig.grbf->radii()) t.grbfRadiusSquared.push_back(static_cast<float>(r * r));
+        t.grbfKernel = rig.grbf->kernel();
+    }
+    t.triangles = flatten<int>(rig.mesh.triangles);
+    t.vertexFaces = buildVertexFaceTable(rig.mesh.triangles, t.vertexCount);
+    return t;
+}
+
+}  // namespace
+
+int Rig::featureIndex(const std::string& name) const {
+    for (size_t i = 0; i < features.size(); ++i)
+        if (features[i].name == name) return static_cast<int>(i);
+    return -1;
+}
+
+Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options) {
+    if (auto valid = validateFeatures(mesh, features); !valid) return valid.error();
+    Rig rig;
+    rig.mesh = mesh;
+    rig.features = features;
+    rig.options = options;
+    const int n = rig.featureCount();
+    std::vector<int> vertices;
+    rig.featureRest.resize(n, 3);
+    for (int i = 0; i < n; ++i) {
+        vertices.push_back(features[i].vertex);
+        rig.featureRest.row(i) = mesh.vertices.row(features[i].vertex);
+    }
+
+    auto start = Clock::now();
+    auto solver = HeatGeodesicSolver::create(mesh, options.geodesics);
+    if (!solver) return solver.error();
+    rig.timings.geodesicFactorise = secondsSince(start);
+    start = Clock::now();
+    rig.geodesics = solver->distances(vertices);
+    rig.featureGeodesics.resize(n, n);
+    for (int i = 0; i < n; ++i) rig.featureGeodesics.row(i) = rig.geodesics.row(vertices[i]);
+    rig.timings.geodesicSolve = secondsSince(start);
+
+    start = Clock::now();
+    rig.pbw = computePbwWeights(mesh, vertices, rig.geodesics, options.pbw);
+    rig.timings.pbw = secondsSince(start);
+
+    start = Clock::now();
+    const Eigen::MatrixXd euclidean = pairwiseDistances(rig.featureRest);
+    auto global = RbfSystem::create(euclidean, nearestNeighbourRadii(euclidean), RadialKernel::Multiquadric);
+    if (!global) return makeError(global.error().code, "global multiquadric RBF: " + global.error().message);
+    rig.global.emplace(std::move(*global));
+    if (options.buildGrbf) {
+        if (!rig.featureGeodesics.allFinite())
+            return makeError(ErrorCode::InvalidInput, "GRBF: some feature points lie on different connected components of the mesh");
+        // Not symmetrised: the rows must be exactly what the evaluator reads at the
+        // feature vertices, so that GRBF interpolates the features exactly.
+        const Eigen::MatrixXd& g = rig.featureGeodesics;
+        auto grbf = RbfSystem::create(g, nearestNeighbourRadii(g), options.grbfKernel);
+        if (!grbf) return makeError(grbf.error().code, "GRBF: " + grbf.error().message);
+        rig.grbf.emplace(std::move(*grbf));
+    }
+    rig.timings.rbf = secondsSince(start);
+
+    start = Clock::now();
+    rig.tables = makeTables(rig);
+    rig.timings.tables = secondsSince(start);
+    return rig;
+}
+
+}  // namespace fd

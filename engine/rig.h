@@ -1,0 +1,80 @@
+#pragma once
+/// \file rig.h
+/// Everything precomputed once per target face (METHOD.md stage 0, 2a, 2b), and the
+/// flat float tables the evaluators read.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "engine/heat_geodesics.h"
+#include "engine/mesh.h"
+#include "engine/pbw_weights.h"
+#include "engine/rbf_system.h"
+#include "engine/result.h"
+#include "engine/vertex_normals.h"
+
+namespace fd {
+
+/// A named feature point sitting on a mesh vertex (0-based index).
+struct FeaturePoint {
+    std::string name;
+    int vertex = -1;
+};
+
+/// Choices of the precompute; every ambiguous reading of METHOD.md is one of these.
+struct RigOptions {
+    HeatGeodesicOptions geodesics;
+    PbwOptions pbw;
+    RadialKernel grbfKernel = RadialKernel::Multiquadric;  ///< our reading of Rhee et al.'s kernel
+    bool buildGrbf = true;  ///< the dense #V x n geodesic table that only GRBF needs
+};
+
+/// Flat, float, evaluator-ready copy of a rig (what the GPU uploads). Row-major.
+struct RigTables {
+    int vertexCount = 0;
+    int featureCount = 0;
+    int triangleCount = 0;
+    std::vector<float> restPositions;  ///< #V x 3
+    std::vector<float> featureRest;    ///< n x 3, m_i
+    std::vector<int> pbwFeature;       ///< #V x 3, -1 for unused slots
+    std::vector<float> pbwWeight;      ///< #V x 3
+    std::vector<float> globalRadiusSquared;  ///< n, r_j^2 of the multiquadric psi_j
+    std::vector<float> grbfDistance;   ///< #V x n geodesics G(p, j), empty without GRBF
+    std::vector<float> grbfRadiusSquared;    ///< n
+    RadialKernel grbfKernel = RadialKernel::Multiquadric;
+    std::vector<int> triangles;        ///< #F x 3
+    VertexFaceTable vertexFaces;       ///< for normals
+};
+
+/// Seconds spent in each precompute stage.
+struct RigTimings {
+    double geodesicFactorise = 0, geodesicSolve = 0, pbw = 0, rbf = 0, tables = 0;
+};
+
+/// The immutable bundle built once per target face.
+struct Rig {
+    Mesh mesh;
+    std::vector<FeaturePoint> features;
+    RigOptions options;
+    Eigen::MatrixX3d featureRest;        ///< n x 3, m_i (rest positions of feature vertices)
+    Eigen::MatrixXd geodesics;           ///< #V x n, G(p, i)
+    Eigen::MatrixXd featureGeodesics;    ///< n x n, g_ij = G(vertex(m_i), j)
+    PbwTable pbw;
+    std::optional<RbfSystem> global;     ///< Psi_ij = psi_j(|m_i - m_j|), Euclidean
+    std::optional<RbfSystem> grbf;       ///< psi_j(g_ij), geodesic
+    RigTables tables;
+    RigTimings timings;
+
+    int featureCount() const { return static_cast<int>(features.size()); }
+    /// Index of the feature named `name`, or -1.
+    int featureIndex(const std::string& name) const;
+
+    /// Validates the features (at least two, in range, distinct vertices, distinct
+    /// positions) and runs the whole precompute. The mesh must have passed checkMesh.
+    static Result<Rig> build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {});
+};
+
+}  // namespace fd

@@ -1,0 +1,95 @@
+// `facedrive demo`: the whole pipeline on the built-in face and performance.
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include "engine/animation.h"
+#include "engine/atomic_file.h"
+#include "engine/capture_to_features.h"
+#include "engine/cpu_evaluator.h"
+#include "engine/demo_face.h"
+#include "engine/mocap_csv.h"
+#include "engine/obj_reader.h"
+#include "engine/rig_file.h"
+#include "host/cli/commands.h"
+
+namespace fd::cli {
+namespace {
+
+struct DemoArgs {
+    std::string out = "facedrive_demo";
+    std::string backend = "cpu";
+    int frames = 120;
+    bool quiet = false;
+};
+
+int runDemo(const DemoArgs& args) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::create_directories(args.out, ec);
+    if (ec || !fs::is_directory(args.out)) return reportError(makeError(ErrorCode::IoError, args.out + ": cannot create output directory"));
+    const std::string dir = args.out + "/";
+
+    const DemoFace face = makeDemoFace();
+    const MarkerSet capture = makeDemoCapture(face, args.frames);
+    RigFile rigFile;
+    rigFile.path = dir + "rig.json";
+    rigFile.meshPath = dir + "face.obj";
+    rigFile.features = face.features;
+    rigFile.stabilize = face.stabilize;
+    rigFile.alpha = 0.5;
+    for (const auto& [path, text] : {std::pair{dir + "face.obj", formatObj(face.mesh.vertices, face.mesh.triangles)},
+                                     std::pair{dir + "rig.json", formatRigFile(rigFile, "face.obj")},
+                                     std::pair{dir + "capture.csv", formatMocapCsv(capture)}})
+        if (auto written = writeFileAtomically(path, text); !written) return reportError(written.error());
+
+    auto rig = Rig::build(face.mesh, face.features);
+    if (!rig) return reportError(rig.error());
+    auto match = matchMarkersToFeatures(*rig, capture, "built-in capture");
+    if (!match) return reportError(match.error());
+    CaptureOptions options;  // spatial retargeting from the actor's neutral frame 0
+    auto frames = captureToFeatures(*rig, capture, *match, options, "built-in capture");
+    if (!frames) return reportError(frames.error());
+
+    // The performance is known in target space, so the retargeting can be checked.
+    double retargetError = 0.0, motion = 0.0;
+    for (int k = 0; k < args.frames; ++k) {
+        const Eigen::MatrixX3d ideal = rig->featureRest + demoFeatureMotion(face, args.frames > 1 ? k / double(args.frames - 1) : 0.0);
+        retargetError = std::max(retargetError, ((*frames)[k] - ideal).rowwise().norm().maxCoeff());
+        motion = std::max(motion, (ideal - rig->featureRest).rowwise().norm().maxCoeff());
+    }
+    CpuEvaluator evaluator(rig->tables);
+    auto stats = writePointCacheAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, dir + "demo.pc2");
+    if (!stats) return reportError(stats.error());
+
+    std::ostringstream report;
+    const auto& t = rig->timings;
+    report << "facedrive demo: built-in face and performance\n"
+           << "  face:        " << rig->mesh.vertexCount() << " vertices, " << rig->mesh.triangleCount() << " triangles, mouth and eye openings\n"
+           << "  rig:         " << rig->featureCount() << " feature points; precompute " << t.geodesicFactorise + t.geodesicSolve + t.pbw + t.rbf
+           << " s (geodesics " << t.geodesicFactorise + t.geodesicSolve << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s)\n"
+           << "  capture:     " << capture.markerCount() << " markers, " << capture.frameCount() << " frames at " << capture.rateHz
+           << " Hz, actor 8% larger and elsewhere in the volume\n"
+           << "  retargeting: spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
+           << "  deformation: hybrid, alpha 0.5, " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
+           << " ms per frame; largest vertex displacement " << stats->maxDisplacement << " cm\n"
+           << "  wrote:       " << dir << "demo.pc2 (PC2), face.obj, rig.json, capture.csv, report.txt\n";
+    if (auto written = writeFileAtomically(dir + "report.txt", report.str()); !written) return reportError(written.error());
+    if (!args.quiet) std::cout << report.str();
+    return 0;
+}
+
+}  // namespace
+
+Command addDemoCommand(CLI::App& parent) {
+    auto a = std::make_shared<DemoArgs>();
+    CLI::App* app = parent.add_subcommand("demo", "Run the whole pipeline on the built-in face and performance (no input files)");
+    app->add_option("--out", a->out, "Output directory")->capture_default_str();
+    app->add_option("--backend", a->backend, "Evaluator")->check(CLI::IsMember({"cpu"}))->capture_default_str();
+    app->add_option("--frames", a->frames, "Frames of the built-in performance")->check(CLI::Range(1, 100000))->capture_default_str();
+    app->add_flag("--quiet", a->quiet, "Print nothing but errors");
+    return {app, [a] { return runDemo(*a); }};
+}
+
+}  // namespace fd::cli

@@ -1,0 +1,120 @@
+// `facedrive eval`: deformation error against a dense ground-truth point cache.
+#include <algorithm>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <numeric>
+
+#include "engine/animation.h"
+#include "engine/capture_to_features.h"
+#include "engine/cpu_evaluator.h"
+#include "engine/fidelity.h"
+#include "engine/mocap_csv.h"
+#include "engine/rig_file.h"
+#include "host/cli/commands.h"
+
+namespace fd::cli {
+namespace {
+
+struct EvalArgs {
+    std::string rig, mocap, truth;
+    std::string method = "all";
+    double alpha = -1.0;
+    std::string retarget = "none";
+    std::string pbwWeights = "cos";
+    double movingThreshold = 0.05;
+    bool json = false;
+};
+
+int runEval(const EvalArgs& args) {
+    auto rigFile = readRigFile(args.rig);
+    if (!rigFile) return reportError(rigFile.error());
+    auto capture = readMocapCsv(args.mocap);
+    if (!capture) return reportError(capture.error());
+    auto truth = readPointCache(args.truth);
+    if (!truth) return reportError(truth.error());
+    std::vector<DeformationMethod> methods;
+    if (args.method == "all")
+        methods = {DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf};
+    else
+        methods = {*parseMethod(args.method)};
+
+    RigOptions rigOptions;
+    rigOptions.pbw.reading = args.pbwWeights == "sin" ? PbwWeightReading::Sin : PbwWeightReading::Cos;
+    rigOptions.buildGrbf = std::find(methods.begin(), methods.end(), DeformationMethod::Grbf) != methods.end();
+    auto rig = buildRigFromFile(*rigFile, rigOptions);
+    if (!rig) return reportError(rig.error());
+    if (truth->pointCount != rig->mesh.vertexCount())
+        return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->pointCount) + " points, the rig's mesh has " +
+                                                                  std::to_string(rig->mesh.vertexCount()) + " vertices"));
+    if (static_cast<int>(truth->samples.size()) != capture->frameCount())
+        return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->samples.size()) + " samples, " + args.mocap +
+                                                                  " has " + std::to_string(capture->frameCount()) + " frames"));
+    auto match = matchMarkersToFeatures(*rig, *capture, args.mocap);
+    if (!match) return reportError(match.error());
+    CaptureOptions captureOptions;
+    captureOptions.retarget.mode = args.retarget == "none" ? RetargetMode::None : args.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
+    auto frames = captureToFeatures(*rig, *capture, *match, captureOptions, args.mocap);
+    if (!frames) return reportError(frames.error());
+    const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
+    const std::vector<int> dominant = dominantFeatures(rig->geodesics);
+
+    if (!args.json)
+        std::printf("%-7s %6s | %-42s | %-42s | worst regions (RMS by dominant feature)\n", "method", "alpha", "all vertices: unexplained mean p95 max",
+                    "moving vertices: unexplained mean p95 max");
+    CpuEvaluator evaluator(rig->tables);
+    for (DeformationMethod method : methods) {
+        std::vector<std::vector<float>> predicted;
+        auto stats = evaluateAnimation(*rig, evaluator, *frames, method, alpha, [&](const std::vector<float>& p) { predicted.push_back(p); });
+        if (!stats) return reportError(stats.error());
+        const FidelityReport r = compareWithTruth(predicted, *truth, rig->tables.restPositions, args.movingThreshold);
+        // Mean per-vertex RMS error of each feature's cell, worst first.
+        std::vector<double> cellError(static_cast<size_t>(rig->featureCount()), 0.0);
+        std::vector<int> cellSize(cellError.size(), 0);
+        for (size_t v = 0; v < dominant.size(); ++v) cellError[dominant[v]] += r.vertexRms[v], ++cellSize[dominant[v]];
+        for (size_t i = 0; i < cellError.size(); ++i) cellError[i] /= std::max(1, cellSize[i]);
+        std::vector<int> order(cellError.size());
+        std::iota(order.begin(), order.end(), 0);
+        std::sort(order.begin(), order.end(), [&](int a, int b) { return cellError[a] > cellError[b]; });
+        const double shownAlpha = method == DeformationMethod::Hybrid ? alpha : method == DeformationMethod::Pbw ? 1.0 : 0.0;
+        if (args.json) {
+            std::printf("{\"method\":\"%s\",\"alpha\":%g,\"frames\":%d,\"vertices\":%d,\"moving_vertices\":%d,"
+                        "\"unexplained_motion\":%.6f,\"mean_error\":%.6f,\"p95_error\":%.6f,\"max_error\":%.6f,"
+                        "\"moving_unexplained_motion\":%.6f,\"moving_mean_error\":%.6f,\"moving_p95_error\":%.6f,\"moving_max_error\":%.6f,"
+                        "\"worst_region\":\"%s\"}\n",
+                        methodName(method), shownAlpha, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError,
+                        r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError, r.moving.p95Error, r.moving.maxError,
+                        rig->features[order[0]].name.c_str());
+        } else {
+            std::printf("%-7s %6.2f | %10.4f %10.4f %10.4f %9.4f | %10.4f %10.4f %10.4f %9.4f |", methodName(method), shownAlpha,
+                        r.all.unexplainedMotion, r.all.meanError, r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError,
+                        r.moving.p95Error, r.moving.maxError);
+            for (int k = 0; k < std::min<int>(3, static_cast<int>(order.size())); ++k)
+                std::printf(" %s %.3f", rig->features[order[k]].name.c_str(), cellError[order[k]]);
+            std::printf("\n");
+        }
+    }
+    if (!args.json)
+        std::printf("(%d frames; errors in the rig's units (%s); moving = moves more than %g in some frame of the truth)\n", capture->frameCount(),
+                    rigFile->units.c_str(), args.movingThreshold);
+    return 0;
+}
+
+}  // namespace
+
+Command addEvalCommand(CLI::App& parent) {
+    auto a = std::make_shared<EvalArgs>();
+    CLI::App* app = parent.add_subcommand("eval", "Measure each method against a dense ground-truth point cache");
+    app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
+    app->add_option("--mocap", a->mocap, "Feature trajectories (CSV)")->required();
+    app->add_option("--truth", a->truth, "True dense animation (PC2), one sample per capture frame")->required();
+    app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf or all")->check(CLI::IsMember({"all", "hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
+    app->add_option("--alpha", a->alpha, "Blend of hybrid (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
+    app->add_option("--retarget", a->retarget, "How the capture maps to the rig (see animate)")->check(CLI::IsMember({"spatial", "paper", "none"}))->capture_default_str();
+    app->add_option("--pbw-weights", a->pbwWeights, "PBW weight reading")->check(CLI::IsMember({"cos", "sin"}))->capture_default_str();
+    app->add_option("--moving-threshold", a->movingThreshold, "Displacement above which a vertex counts as moving")->capture_default_str();
+    app->add_flag("--json", a->json, "One JSON object per method and line");
+    return {app, [a] { return runEval(*a); }};
+}
+
+}  // namespace fd::cli
