@@ -118,7 +118,7 @@ Result<MarkerSet> readMocapCsv(const std::string& path) {
 
 std::string formatMocapCsv(const MarkerSet& markers) {
     std::ostringstream out;
-    out.precision(9);
+    out.precision(17);  // round-trips doubles exactly
     out << "frame";
     if (markers.rateHz > 0) out << ",time_s";
     for (const auto& label : markers.labels) out << ',' << label << "_X," << label << "_Y," << label << "_Z";

@@ -105,7 +105,7 @@ Result<Mesh> loadMesh(const std::string& path) {
 
 std::string formatObj(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles) {
     std::ostringstream out;
-    out.precision(9);
+    out.precision(17);  // round-trips doubles exactly
     for (int v = 0; v < vertices.rows(); ++v)
         out << "v " << vertices(v, 0) << ' ' << vertices(v, 1) << ' ' << vertices(v, 2) << '\n';
     for (int f = 0; f < triangles.rows(); ++f)

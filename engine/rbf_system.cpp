@@ -4,6 +4,13 @@ namespace fd {
 
 Result<RbfSystem> RbfSystem::create(const Eigen::MatrixXd& distances, const Eigen::VectorXd& radii, RadialKernel kernel) {
     const Eigen::Index n = distances.rows();
+    for (Eigen::Index j = 0; j < n; ++j)
+        if (!(radii[j] > 0.0)) {
+            Eigen::Index other = 0;
+            for (Eigen::Index i = 0; i < n; ++i)
+                if (i != j && distances(i, j) <= 0.0) other = i;
+            return makeError(ErrorCode::Singular, "RBF centres " + std::to_string(other) + " and " + std::to_string(j) + " coincide");
+        }
     RbfSystem system;
     system.m_radii = radii;
     system.m_kernel = kernel;

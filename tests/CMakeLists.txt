@@ -2,15 +2,26 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(facedrive_engine_tests
+  cpu_evaluator_test.cpp
   heat_geodesics_test.cpp
   mesh_check_test.cpp
+  mocap_csv_test.cpp
   obj_reader_test.cpp
+  pbw_weights_test.cpp
+  point_cache_test.cpp
+  rbf_system_test.cpp
+  retarget_test.cpp
+  rig_file_test.cpp
+  rig_test.cpp
+  test_rigs.cpp
 )
+target_include_directories(facedrive_engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
 target_link_libraries(facedrive_engine_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(facedrive_engine_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests run the real binary.
 add_executable(facedrive_cli_tests
+  cli_animate_test.cpp
   cli_geodesics_test.cpp
   cli_runner.cpp
 )

@@ -1,0 +1,121 @@
+// `facedrive demo`, `animate` and `eval` end to end, including bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "engine/mocap_csv.h"
+#include "engine/obj_reader.h"
+#include "engine/point_cache.h"
+#include "tests/cli_runner.h"
+
+namespace fd::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CliAnimate : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = makeTempDir(std::string("animate_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        const auto run = runFacedrive("demo --quiet --frames 12 --out " + dir);
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        out = dir + "/out.pc2";
+    }
+    std::string replace(std::string text, const std::string& from, const std::string& to) {
+        text.replace(text.find(from), from.size(), to);
+        return text;
+    }
+    std::string dir, out;
+};
+
+TEST_F(CliAnimate, DemoOutputLoadsBack) {
+    auto mesh = readObj(dir + "/face.obj");
+    ASSERT_TRUE(mesh.ok());
+    auto cache = readPointCache(dir + "/demo.pc2");
+    ASSERT_TRUE(cache.ok()) << cache.error().message;
+    EXPECT_EQ(cache->pointCount, mesh->mesh.vertexCount());
+    EXPECT_EQ(cache->samples.size(), 12u);
+    EXPECT_NE(readText(dir + "/report.txt").find("retargeting: spatial"), std::string::npos);
+}
+
+TEST_F(CliAnimate, AnimateReproducesTheDemoFromItsFiles) {
+    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + out);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    auto mine = readPointCache(out), demo = readPointCache(dir + "/demo.pc2");
+    ASSERT_TRUE(mine.ok() && demo.ok());
+    ASSERT_EQ(mine->samples.size(), demo->samples.size());
+    float worst = 0;
+    for (size_t k = 0; k < mine->samples.size(); ++k)
+        for (size_t i = 0; i < mine->samples[k].size(); ++i) worst = std::max(worst, std::abs(mine->samples[k][i] - demo->samples[k][i]));
+    EXPECT_LT(worst, 1e-5);  // face.obj and capture.csv round-trip doubles exactly
+}
+
+TEST_F(CliAnimate, EvalOfACacheAgainstItselfIsPerfectForItsMethod) {
+    // Truth = the demo's own hybrid output: hybrid must score 0, the others not.
+    const auto run = runFacedrive("eval --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --retarget spatial --truth " + dir +
+                                  "/demo.pc2 --json");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("{\"method\":\"hybrid\",\"alpha\":0.5,\"frames\":12"), std::string::npos) << run.output;
+    const size_t hybrid = run.output.find("\"method\":\"hybrid\"");
+    const size_t um = run.output.find("\"unexplained_motion\":", hybrid);
+    EXPECT_LT(std::stod(run.output.substr(um + 21)), 1e-5) << run.output;
+    const size_t rbf = run.output.find("\"unexplained_motion\":", run.output.find("\"method\":\"rbf\""));
+    EXPECT_GT(std::stod(run.output.substr(rbf + 21)), 1e-3) << run.output;
+}
+
+struct BadAnimate {
+    const char* name;
+    const char* message;
+};
+
+class CliAnimateRejects : public CliAnimate, public ::testing::WithParamInterface<BadAnimate> {
+protected:
+    // Breaks the demo's rig or capture as the case says; returns the arguments.
+    std::string breakInputs(const std::string& name) {
+        const std::string rig = readText(dir + "/rig.json"), csv = readText(dir + "/capture.csv");
+        std::string rigPath = dir + "/rig.json", csvPath = dir + "/capture.csv";
+        const size_t row2 = csv.find('\n', csv.find('\n') + 1) + 1;  // start of the second frame
+        if (name == "rig_syntax") writeText(rigPath, replace(rig, "\"features\"", "\"features\" ::"));
+        if (name == "rig_index") writeText(rigPath, replace(rig, "\"ForeHead_M\": ", "\"ForeHead_M\": 99999"));
+        if (name == "label_missing") {
+            std::string renamed = csv;
+            for (const char* axis : {"X", "Y", "Z"}) renamed = replace(renamed, std::string("Chin_M_") + axis, std::string("Chin_") + axis);
+            writeText(csvPath, renamed);
+        }
+        if (name == "csv_text") writeText(csvPath, csv.substr(0, row2) + replace(csv.substr(row2), ",", ",oops"));
+        if (name == "csv_inf") {  // the second frame's time_s becomes inf
+            const size_t first = csv.find(',', row2), second = csv.find(',', first + 1);
+            writeText(csvPath, csv.substr(0, first + 1) + "inf" + csv.substr(second));
+        }
+        if (name == "csv_no_frames") writeText(csvPath, csv.substr(0, csv.find('\n') + 1));
+        if (name == "csv_gap") {
+            std::string row = csv.substr(row2, csv.find('\n', row2) - row2);
+            const size_t third = row.find(',', row.find(',', row.find(',') + 1) + 1);  // frame,time_s,X,<here>
+            writeText(csvPath, csv.substr(0, row2) + row.substr(0, third) + ",," + row.substr(row.find(',', third + 1) + 1) + csv.substr(csv.find('\n', row2)));
+        }
+        if (name == "rig_missing_file") rigPath = dir + "/none.json";
+        return "animate --rig " + rigPath + " --mocap " + csvPath + " --out " + out;
+    }
+};
+
+TEST_P(CliAnimateRejects, WithMessageAndNoOutput) {
+    const auto run = runFacedrive(breakInputs(GetParam().name));
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_NE(run.output.find(GetParam().message), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(out));
+    for (const auto& entry : fs::directory_iterator(dir)) EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << entry.path();
+}
+
+INSTANTIATE_TEST_SUITE_P(BadInput, CliAnimateRejects,
+                         ::testing::Values(BadAnimate{"rig_syntax", "rig.json:4: invalid JSON"},
+                                           BadAnimate{"rig_index", "feature 'ForeHead_M': vertex 99999"},
+                                           BadAnimate{"label_missing", "capture.csv: no marker labelled 'Chin_M' (a feature of the rig)"},
+                                           BadAnimate{"csv_text", "capture.csv:3: column 'time_s': 'oops"},
+                                           BadAnimate{"csv_inf", "capture.csv:3: column 'time_s': infinite value"},
+                                           BadAnimate{"csv_no_frames", "capture.csv:1: header but no frames"},
+                                           BadAnimate{"csv_gap", "frame 1, marker 'ForeHead_M': missing sample (gaps in captures are not supported yet)"},
+                                           BadAnimate{"rig_missing_file", "none.json: cannot open for reading"}),
+                         [](const auto& info) { return std::string(info.param.name); });
+
+}  // namespace
+}  // namespace fd::test
