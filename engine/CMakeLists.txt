@@ -9,7 +9,9 @@ add_library(facedrive_engine STATIC
   demo_face.cpp
   fidelity.cpp
   frame_params.cpp
+  geodesics.cpp
   heat_geodesics.cpp
+  marching_geodesics.cpp
   marker_set.cpp
   mesh.cpp
   mesh_check.cpp

@@ -88,14 +88,12 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     }
 
     auto start = Clock::now();
-    auto solver = HeatGeodesicSolver::create(mesh, options.geodesics);
-    if (!solver) return solver.error();
-    rig.timings.geodesicFactorise = secondsSince(start);
-    start = Clock::now();
-    rig.geodesics = solver->distances(vertices);
+    auto geodesics = computeGeodesics(mesh, vertices, options.geodesics);
+    if (!geodesics) return geodesics.error();
+    rig.geodesics = std::move(*geodesics);
     rig.featureGeodesics.resize(n, n);
     for (int i = 0; i < n; ++i) rig.featureGeodesics.row(i) = rig.geodesics.row(vertices[i]);
-    rig.timings.geodesicSolve = secondsSince(start);
+    rig.timings.geodesics = secondsSince(start);
 
     start = Clock::now();
     rig.pbw = computePbwWeights(mesh, vertices, rig.geodesics, options.pbw);

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "engine/heat_geodesics.h"
+#include "engine/geodesics.h"
 #include "engine/mesh.h"
 #include "engine/pbw_weights.h"
 #include "engine/rbf_system.h"
@@ -26,7 +26,7 @@ struct FeaturePoint {
 
 /// Choices of the precompute; every ambiguous reading of METHOD.md is one of these.
 struct RigOptions {
-    HeatGeodesicOptions geodesics;
+    GeodesicOptions geodesics;
     PbwOptions pbw;
     RadialKernel grbfKernel = RadialKernel::Multiquadric;  ///< our reading of Rhee et al.'s kernel
     bool buildGrbf = true;  ///< the dense #V x n geodesic table that only GRBF needs
@@ -51,7 +51,8 @@ struct RigTables {
 
 /// Seconds spent in each precompute stage.
 struct RigTimings {
-    double geodesicFactorise = 0, geodesicSolve = 0, pbw = 0, rbf = 0, tables = 0;
+    double geodesics = 0, pbw = 0, rbf = 0, tables = 0;
+    double total() const { return geodesics + pbw + rbf + tables; }
 };
 
 /// The immutable bundle built once per target face.

@@ -2,8 +2,10 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_executable(facedrive_engine_tests
+  analytic_distances.cpp
   cpu_evaluator_test.cpp
   heat_geodesics_test.cpp
+  marching_geodesics_test.cpp
   mesh_check_test.cpp
   mocap_csv_test.cpp
   obj_reader_test.cpp

@@ -4,68 +4,27 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
-#include <numbers>
 
 #include "engine/mesh_check.h"
 #include "engine/procedural_mesh.h"
+#include "tests/analytic_distances.h"
+#include "tests/test_rigs.h"
 
 namespace fd {
 namespace {
 
-struct ErrorStats {
-    double meanRelative = 0.0;  // over vertices farther than two mean edge lengths
-    double maxRelative = 0.0;
-};
+using test::Analytic;
+using test::aroundHoleDistance;
+using test::planeDistance;
 
-using Analytic = std::function<double(const Eigen::Vector3d& source, const Eigen::Vector3d& p)>;
-
-ErrorStats measure(const Mesh& mesh, const std::vector<int>& sources, const Analytic& exact,
-                   const HeatGeodesicOptions& options = {}) {
+test::ErrorStats measure(const Mesh& mesh, const std::vector<int>& sources, const Analytic& exact, const HeatGeodesicOptions& options = {}) {
     EXPECT_TRUE(checkMesh(mesh).ok());
     auto solver = HeatGeodesicSolver::create(mesh, options);
     EXPECT_TRUE(solver.ok());
-    const Eigen::MatrixXd d = solver->distances(sources);
-    const double h = meanEdgeLength(mesh);
-    ErrorStats stats;
-    int count = 0;
-    for (size_t s = 0; s < sources.size(); ++s) {
-        const Eigen::Vector3d src = mesh.vertices.row(sources[s]);
-        EXPECT_DOUBLE_EQ(d(sources[s], static_cast<int>(s)), 0.0);
-        for (int v = 0; v < mesh.vertexCount(); ++v) {
-            const double truth = exact(src, mesh.vertices.row(v));
-            if (truth <= 2.0 * h) continue;
-            const double rel = std::abs(d(v, static_cast<int>(s)) - truth) / truth;
-            stats.meanRelative += rel;
-            stats.maxRelative = std::max(stats.maxRelative, rel);
-            ++count;
-        }
-    }
-    stats.meanRelative /= count;
-    return stats;
+    return test::measureAgainst(mesh, sources, solver->distances(sources), exact);
 }
 
-double planeDistance(const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return (p - s).norm(); }
-
-/// Shortest path in the plane around a disc of radius r at the origin.
-double aroundHoleDistance(double r, const Eigen::Vector3d& s3, const Eigen::Vector3d& p3) {
-    const Eigen::Vector2d s = s3.head<2>(), p = p3.head<2>();
-    const Eigen::Vector2d dir = p - s;
-    if (dir.norm() < 1e-12) return 0.0;
-    const double t = std::clamp(-s.dot(dir) / dir.squaredNorm(), 0.0, 1.0);
-    if ((s + t * dir).norm() >= r - 1e-9) return dir.norm();  // the straight segment misses the hole
-    const double ls = std::max(r, s.norm()), lp = std::max(r, p.norm());
-    const double angle = std::acos(std::clamp(s.dot(p) / (ls * lp), -1.0, 1.0));
-    const double arc = angle - std::acos(r / ls) - std::acos(r / lp);
-    return std::sqrt(ls * ls - r * r) + std::sqrt(lp * lp - r * r) + r * arc;
-}
-
-int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p) {
-    Eigen::Index best;
-    (mesh.vertices.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);
-    return static_cast<int>(best);
-}
-
+using test::nearestVertex;
 TEST(HeatGeodesics, PlaneConvergesToEuclidean) {
     const Mesh coarse = makeGrid(20, 20, 2.0, 2.0), fine = makeGrid(60, 60, 2.0, 2.0);
     const auto e1 = measure(coarse, {nearestVertex(coarse, {0, 0, 0}), 0}, planeDistance);
@@ -98,9 +57,7 @@ TEST(HeatGeodesics, PathsWrapAroundCircularHole) {
 
 TEST(HeatGeodesics, SphereGreatCircleDistance) {
     const double R = 1.5;
-    const Analytic exact = [R](const Eigen::Vector3d& s, const Eigen::Vector3d& p) {
-        return R * std::acos(std::clamp(s.dot(p) / (R * R), -1.0, 1.0));
-    };
+    const Analytic exact = [R](const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return test::sphereDistance(R, s, p); };
     const Mesh coarse = makeIcosphere(R, 3), fine = makeIcosphere(R, 5);
     const auto e1 = measure(coarse, {0, 17}, exact);
     const auto e2 = measure(fine, {0, 17}, exact);
@@ -111,11 +68,7 @@ TEST(HeatGeodesics, SphereGreatCircleDistance) {
 
 TEST(HeatGeodesics, CylinderUnrolledDistance) {
     const double R = 1.0;
-    const Analytic exact = [R](const Eigen::Vector3d& s, const Eigen::Vector3d& p) {
-        double dtheta = std::abs(std::atan2(p.y(), p.x()) - std::atan2(s.y(), s.x()));
-        dtheta = std::min(dtheta, 2.0 * std::numbers::pi - dtheta);
-        return std::hypot(R * dtheta, p.z() - s.z());
-    };
+    const Analytic exact = [R](const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return test::cylinderDistance(R, s, p); };
     const Mesh coarse = makeCylinder(R, 4.0, 32, 20), fine = makeCylinder(R, 4.0, 96, 60);
     const auto e1 = measure(coarse, {nearestVertex(coarse, {R, 0, 2.0})}, exact);
     const auto e2 = measure(fine, {nearestVertex(fine, {R, 0, 2.0})}, exact);

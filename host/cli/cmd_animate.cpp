@@ -8,6 +8,7 @@
 #include "engine/mocap_csv.h"
 #include "engine/rig_file.h"
 #include "host/cli/commands.h"
+#include "host/cli/deformation_options.h"
 
 namespace fd::cli {
 namespace {
@@ -16,13 +17,9 @@ struct AnimateArgs {
     std::string rig, mocap, out;
     std::string method = "hybrid";
     double alpha = -1.0;  // < 0: the rig file's alpha, else 0.5
-    std::string retarget = "spatial";
-    std::string retargetRadius = "centre";
+    DeformationArgs deformation;
     std::string mocapUnits;
-    int neutralFrame = 0;
     std::string backend = "cpu";
-    std::string pbwWeights = "cos";
-    std::string grbfKernel = "multiquadric";
     bool quiet = false;
 };
 
@@ -33,11 +30,7 @@ int runAnimate(const AnimateArgs& args) {
     if (!capture) return reportError(capture.error());
 
     const DeformationMethod method = *parseMethod(args.method);
-    RigOptions rigOptions;
-    rigOptions.pbw.reading = args.pbwWeights == "sin" ? PbwWeightReading::Sin : PbwWeightReading::Cos;
-    rigOptions.grbfKernel = args.grbfKernel == "inverse-multiquadric" ? RadialKernel::InverseMultiquadric : RadialKernel::Multiquadric;
-    rigOptions.buildGrbf = method == DeformationMethod::Grbf;
-    auto rig = buildRigFromFile(*rigFile, rigOptions);
+    auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, method == DeformationMethod::Grbf));
     if (!rig) return reportError(rig.error());
 
     std::vector<std::string> unmatched;
@@ -48,10 +41,7 @@ int runAnimate(const AnimateArgs& args) {
         for (const auto& label : unmatched) std::cerr << ' ' << label;
         std::cerr << '\n';
     }
-    CaptureOptions captureOptions;
-    captureOptions.retarget.mode = args.retarget == "none" ? RetargetMode::None : args.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
-    captureOptions.retarget.radius = args.retargetRadius == "paper-row" ? RetargetRadius::PaperPerRow : RetargetRadius::PerCentre;
-    captureOptions.neutralFrame = args.neutralFrame;
+    CaptureOptions captureOptions = captureOptionsFrom(args.deformation);
     const std::string units = args.mocapUnits.empty() ? rigFile->units : args.mocapUnits;
     captureOptions.unitScale = *metresPerUnit(units) / *metresPerUnit(rigFile->units);
     auto frames = captureToFeatures(*rig, *capture, *match, captureOptions, args.mocap);
@@ -65,7 +55,7 @@ int runAnimate(const AnimateArgs& args) {
         const auto& t = rig->timings;
         std::cout << "facedrive animate: " << stats->frames << " frames, " << rig->mesh.vertexCount() << " vertices, " << rig->featureCount()
                   << " features, method " << methodName(method) << " (alpha " << alpha << "), " << evaluator.description() << '\n'
-                  << "  precompute: geodesics " << t.geodesicFactorise + t.geodesicSolve << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s\n"
+                  << "  precompute: geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s\n"
                   << "  per frame:  prepare " << 1e3 * stats->prepareSeconds / stats->frames << " ms, evaluate "
                   << 1e3 * stats->evaluateSeconds / stats->frames << " ms\n"
                   << "  wrote " << args.out << " (PC2, start frame 0, sample rate 1.0";
@@ -86,16 +76,9 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_option("--method", a->method, "Deformation: hybrid (PBW + RBF blend), pbw, rbf, grbf (baseline)")
         ->check(CLI::IsMember({"hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
-    app->add_option("--retarget", a->retarget, "spatial (RBF + affine), paper (literal M = Phi W), none (capture holds target feature positions)")
-        ->check(CLI::IsMember({"spatial", "paper", "none"}))->capture_default_str();
-    app->add_option("--retarget-radius", a->retargetRadius, "Kernel radius: centre (per centre, neutral frame) or paper-row (per row and frame)")
-        ->check(CLI::IsMember({"centre", "paper-row"}))->capture_default_str();
+    addDeformationOptions(app, a->deformation);
     app->add_option("--mocap-units", a->mocapUnits, "Units of the CSV capture (default: the rig's)")->check(CLI::IsMember({"mm", "cm", "m"}));
-    app->add_option("--neutral-frame", a->neutralFrame, "Capture frame (0-based) with the neutral face")->capture_default_str();
     app->add_option("--backend", a->backend, "Evaluator")->check(CLI::IsMember({"cpu"}))->capture_default_str();
-    app->add_option("--pbw-weights", a->pbwWeights, "PBW weight reading: cos (default) or sin (literal)")
-        ->check(CLI::IsMember({"cos", "sin"}))->capture_default_str();
-    app->add_option("--grbf-kernel", a->grbfKernel, "GRBF kernel")->check(CLI::IsMember({"multiquadric", "inverse-multiquadric"}))->capture_default_str();
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runAnimate(*a); }};
 }

@@ -67,8 +67,8 @@ int runDemo(const DemoArgs& args) {
     const auto& t = rig->timings;
     report << "facedrive demo: built-in face and performance\n"
            << "  face:        " << rig->mesh.vertexCount() << " vertices, " << rig->mesh.triangleCount() << " triangles, mouth and eye openings\n"
-           << "  rig:         " << rig->featureCount() << " feature points; precompute " << t.geodesicFactorise + t.geodesicSolve + t.pbw + t.rbf
-           << " s (geodesics " << t.geodesicFactorise + t.geodesicSolve << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s)\n"
+           << "  rig:         " << rig->featureCount() << " feature points; precompute " << t.total()
+           << " s (geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s)\n"
            << "  capture:     " << capture.markerCount() << " markers, " << capture.frameCount() << " frames at " << capture.rateHz
            << " Hz, actor 8% larger and elsewhere in the volume\n"
            << "  retargeting: spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"

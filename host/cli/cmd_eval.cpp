@@ -12,6 +12,7 @@
 #include "engine/mocap_csv.h"
 #include "engine/rig_file.h"
 #include "host/cli/commands.h"
+#include "host/cli/deformation_options.h"
 
 namespace fd::cli {
 namespace {
@@ -20,8 +21,7 @@ struct EvalArgs {
     std::string rig, mocap, truth;
     std::string method = "all";
     double alpha = -1.0;
-    std::string retarget = "none";
-    std::string pbwWeights = "cos";
+    DeformationArgs deformation;
     double movingThreshold = 0.05;
     bool json = false;
 };
@@ -39,10 +39,8 @@ int runEval(const EvalArgs& args) {
     else
         methods = {*parseMethod(args.method)};
 
-    RigOptions rigOptions;
-    rigOptions.pbw.reading = args.pbwWeights == "sin" ? PbwWeightReading::Sin : PbwWeightReading::Cos;
-    rigOptions.buildGrbf = std::find(methods.begin(), methods.end(), DeformationMethod::Grbf) != methods.end();
-    auto rig = buildRigFromFile(*rigFile, rigOptions);
+    const bool grbf = std::find(methods.begin(), methods.end(), DeformationMethod::Grbf) != methods.end();
+    auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, grbf));
     if (!rig) return reportError(rig.error());
     if (truth->pointCount != rig->mesh.vertexCount())
         return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->pointCount) + " points, the rig's mesh has " +
@@ -52,9 +50,7 @@ int runEval(const EvalArgs& args) {
                                                                   " has " + std::to_string(capture->frameCount()) + " frames"));
     auto match = matchMarkersToFeatures(*rig, *capture, args.mocap);
     if (!match) return reportError(match.error());
-    CaptureOptions captureOptions;
-    captureOptions.retarget.mode = args.retarget == "none" ? RetargetMode::None : args.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
-    auto frames = captureToFeatures(*rig, *capture, *match, captureOptions, args.mocap);
+    auto frames = captureToFeatures(*rig, *capture, *match, captureOptionsFrom(args.deformation), args.mocap);
     if (!frames) return reportError(frames.error());
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     const std::vector<int> dominant = dominantFeatures(rig->geodesics);
@@ -110,8 +106,8 @@ Command addEvalCommand(CLI::App& parent) {
     app->add_option("--truth", a->truth, "True dense animation (PC2), one sample per capture frame")->required();
     app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf or all")->check(CLI::IsMember({"all", "hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
-    app->add_option("--retarget", a->retarget, "How the capture maps to the rig (see animate)")->check(CLI::IsMember({"spatial", "paper", "none"}))->capture_default_str();
-    app->add_option("--pbw-weights", a->pbwWeights, "PBW weight reading")->check(CLI::IsMember({"cos", "sin"}))->capture_default_str();
+    a->deformation.retarget = "none";  // truth and capture share the target space
+    addDeformationOptions(app, a->deformation);
     app->add_option("--moving-threshold", a->movingThreshold, "Displacement above which a vertex counts as moving")->capture_default_str();
     app->add_flag("--json", a->json, "One JSON object per method and line");
     return {app, [a] { return runEval(*a); }};

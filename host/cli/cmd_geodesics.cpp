@@ -3,7 +3,7 @@
 #include <sstream>
 
 #include "engine/atomic_file.h"
-#include "engine/heat_geodesics.h"
+#include "engine/geodesics.h"
 #include "engine/obj_reader.h"
 #include "engine/text_parse.h"
 #include "host/cli/commands.h"
@@ -17,6 +17,7 @@ struct GeodesicsArgs {
     std::string out;
     double timeFactor = 1.0;
     std::string boundary = "average";
+    std::string method = "marching";
 };
 
 Result<std::vector<int>> parseSources(const std::string& list, int vertexCount) {
@@ -38,14 +39,15 @@ int runGeodesics(const GeodesicsArgs& args) {
     if (!mesh) return reportError(mesh.error());
     auto sources = parseSources(args.from, mesh->vertexCount());
     if (!sources) return reportError(sources.error());
-    HeatGeodesicOptions options;
-    options.timeFactor = args.timeFactor;
-    options.boundary = args.boundary == "neumann" ? HeatBoundary::Neumann
-                       : args.boundary == "dirichlet" ? HeatBoundary::Dirichlet
-                                                      : HeatBoundary::Average;
-    auto solver = HeatGeodesicSolver::create(*mesh, options);
-    if (!solver) return reportError(solver.error());
-    const Eigen::MatrixXd d = solver->distances(*sources);
+    GeodesicOptions options;
+    options.method = args.method == "heat" ? GeodesicMethod::Heat : GeodesicMethod::Marching;
+    options.heat.timeFactor = args.timeFactor;
+    options.heat.boundary = args.boundary == "neumann" ? HeatBoundary::Neumann
+                            : args.boundary == "dirichlet" ? HeatBoundary::Dirichlet
+                                                           : HeatBoundary::Average;
+    auto distances = computeGeodesics(*mesh, *sources, options);
+    if (!distances) return reportError(distances.error());
+    const Eigen::MatrixXd& d = *distances;
 
     auto writer = AtomicFileWriter::open(args.out);
     if (!writer) return reportError(writer.error());
@@ -63,13 +65,15 @@ int runGeodesics(const GeodesicsArgs& args) {
 
 Command addGeodesicsCommand(CLI::App& parent) {
     auto args = std::make_shared<GeodesicsArgs>();
-    CLI::App* app = parent.add_subcommand("geodesics", "Geodesic distances (heat method) from vertices, one CSV column per source");
+    CLI::App* app = parent.add_subcommand("geodesics", "Geodesic distances from vertices, one CSV column per source");
     app->add_option("--mesh", args->mesh, "Mesh file (OBJ)")->required();
     app->add_option("--from", args->from, "Source vertices, 0-based, comma-separated (e.g. 12,507)")->required();
     app->add_option("--out", args->out, "Output CSV: one row per mesh vertex in file order, one column per source")->required();
-    app->add_option("--time-factor", args->timeFactor, "Heat time t = factor * h^2 (h: mean edge length)")
+    app->add_option("--method", args->method, "marching (exact triangle unfolding, default) or heat (Crane et al. 2013)")
+        ->check(CLI::IsMember({"marching", "heat"}))->capture_default_str();
+    app->add_option("--time-factor", args->timeFactor, "heat: time t = factor * h^2 (h: mean edge length)")
         ->check(CLI::PositiveNumber)->capture_default_str();
-    app->add_option("--boundary", args->boundary, "Boundary condition of the heat flow")
+    app->add_option("--boundary", args->boundary, "heat: boundary condition of the heat flow")
         ->check(CLI::IsMember({"average", "neumann", "dirichlet"}))->capture_default_str();
     return {app, [args] { return runGeodesics(*args); }};
 }

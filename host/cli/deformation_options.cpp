@@ -1,0 +1,35 @@
+#include "host/cli/deformation_options.h"
+
+namespace fd::cli {
+
+void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
+    app->add_option("--geodesics", a.geodesics, "Geodesic solver: marching (exact unfolding, default) or heat (Crane et al. 2013)")
+        ->check(CLI::IsMember({"marching", "heat"}))->capture_default_str();
+    app->add_option("--pbw-weights", a.pbwWeights, "PBW weight reading: cos (default) or sin (the literal scramble)")
+        ->check(CLI::IsMember({"cos", "sin"}))->capture_default_str();
+    app->add_option("--grbf-kernel", a.grbfKernel, "GRBF kernel")->check(CLI::IsMember({"multiquadric", "inverse-multiquadric"}))->capture_default_str();
+    app->add_option("--retarget", a.retarget, "spatial (RBF + affine), paper (literal M = Phi W), none (capture holds target feature positions)")
+        ->check(CLI::IsMember({"spatial", "paper", "none"}))->capture_default_str();
+    app->add_option("--retarget-radius", a.retargetRadius, "Kernel radius: centre (per centre, neutral frame) or paper-row (per row and frame)")
+        ->check(CLI::IsMember({"centre", "paper-row"}))->capture_default_str();
+    app->add_option("--neutral-frame", a.neutralFrame, "Capture frame (0-based) with the neutral face")->capture_default_str();
+}
+
+RigOptions rigOptionsFrom(const DeformationArgs& a, bool buildGrbf) {
+    RigOptions o;
+    o.geodesics.method = a.geodesics == "heat" ? GeodesicMethod::Heat : GeodesicMethod::Marching;
+    o.pbw.reading = a.pbwWeights == "sin" ? PbwWeightReading::Sin : PbwWeightReading::Cos;
+    o.grbfKernel = a.grbfKernel == "inverse-multiquadric" ? RadialKernel::InverseMultiquadric : RadialKernel::Multiquadric;
+    o.buildGrbf = buildGrbf;
+    return o;
+}
+
+CaptureOptions captureOptionsFrom(const DeformationArgs& a) {
+    CaptureOptions o;
+    o.retarget.mode = a.retarget == "none" ? RetargetMode::None : a.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
+    o.retarget.radius = a.retargetRadius == "paper-row" ? RetargetRadius::PaperPerRow : RetargetRadius::PerCentre;
+    o.neutralFrame = a.neutralFrame;
+    return o;
+}
+
+}  // namespace fd::cli

@@ -1,0 +1,35 @@
+#pragma once
+/// \file deformation_options.h
+/// Command-line options shared by `animate` and `eval`: precompute readings and
+/// retargeting choices.
+
+#include <string>
+
+#include <CLI/CLI.hpp>
+
+#include "engine/capture_to_features.h"
+#include "engine/rig.h"
+
+namespace fd::cli {
+
+/// Raw option values as typed.
+struct DeformationArgs {
+    std::string geodesics = "marching";
+    std::string pbwWeights = "cos";
+    std::string grbfKernel = "multiquadric";
+    std::string retarget = "spatial";
+    std::string retargetRadius = "centre";
+    int neutralFrame = 0;
+};
+
+/// Registers --geodesics, --pbw-weights, --grbf-kernel, --retarget, --retarget-radius
+/// and --neutral-frame on `app`.
+void addDeformationOptions(CLI::App* app, DeformationArgs& args);
+
+/// The rig options the arguments select.
+RigOptions rigOptionsFrom(const DeformationArgs& args, bool buildGrbf);
+
+/// The capture options the arguments select (unit scale left at 1).
+CaptureOptions captureOptionsFrom(const DeformationArgs& args);
+
+}  // namespace fd::cli
