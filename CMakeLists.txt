@@ -18,6 +18,7 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
 
 add_subdirectory(engine)
+add_subdirectory(shaders)
 add_subdirectory(host)
 add_subdirectory(bench)
 

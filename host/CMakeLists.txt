@@ -1,6 +1,33 @@
+# fd::vulkan: the embeddable Vulkan compute evaluator. Takes borrowed handles and loads
+# its own function table, so it links no Vulkan loader and defines no global symbols.
+find_package(Vulkan REQUIRED)
+add_library(facedrive_vulkan STATIC
+  vulkan/gpu_buffer.cpp
+  vulkan/gpu_rig.cpp
+  vulkan/vulkan_functions.cpp
+)
+add_library(fd::vulkan ALIAS facedrive_vulkan)
+target_include_directories(facedrive_vulkan PUBLIC ${CMAKE_SOURCE_DIR})
+target_compile_definitions(facedrive_vulkan PUBLIC VK_NO_PROTOTYPES)
+target_link_libraries(facedrive_vulkan PUBLIC fd::engine Vulkan::Headers PRIVATE fd::shaders)
+# {sType} initialisers zero the rest of a Vulkan struct on purpose.
+target_compile_options(facedrive_vulkan PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+
+# fd::vulkan_standalone: facedrive's own instance and device through volk (Debian's
+# libvulkan-volk-dev ships volk.c to compile in), for the CLI, benchmarks and tests.
+add_library(facedrive_vulkan_standalone STATIC
+  vulkan/gpu_evaluator.cpp
+  vulkan/standalone_device.cpp
+  /usr/include/volk.c
+)
+add_library(fd::vulkan_standalone ALIAS facedrive_vulkan_standalone)
+target_link_libraries(facedrive_vulkan_standalone PUBLIC fd::vulkan ${CMAKE_DL_LIBS})
+target_compile_options(facedrive_vulkan_standalone PRIVATE -Wno-missing-field-initializers)
+
 # The facedrive command line.
 add_executable(facedrive
   cli/main.cpp
+  cli/backend.cpp
   cli/cmd_animate.cpp
   cli/cmd_demo.cpp
   cli/cmd_eval.cpp
@@ -8,6 +35,6 @@ add_executable(facedrive
   cli/cmd_info.cpp
   cli/deformation_options.cpp
 )
-target_link_libraries(facedrive PRIVATE fd::engine CLI11::CLI11)
+target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11)
 target_include_directories(facedrive PRIVATE ${CMAKE_SOURCE_DIR})
 target_compile_options(facedrive PRIVATE -Wall -Wextra)

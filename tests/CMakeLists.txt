@@ -32,3 +32,22 @@ target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TAR
 target_link_libraries(facedrive_cli_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
 add_dependencies(facedrive_cli_tests facedrive)
 gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
+
+# Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
+add_executable(facedrive_vulkan_tests
+  gpu_rig_test.cpp
+  test_rigs.cpp
+  vulkan_environment.cpp
+)
+target_include_directories(facedrive_vulkan_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_link_libraries(facedrive_vulkan_tests PRIVATE fd::vulkan_standalone GTest::gtest GTest::gtest_main)
+target_compile_options(facedrive_vulkan_tests PRIVATE -Wno-missing-field-initializers)
+# One process for the whole binary: the device is shared, as in a renderer.
+add_test(NAME facedrive_vulkan_tests COMMAND facedrive_vulkan_tests)
+
+# Every SPIR-V module passes spirv-val.
+find_program(SPIRV_VAL spirv-val REQUIRED)
+foreach(spv ${FACEDRIVE_SPIRV_FILES})
+  get_filename_component(name ${spv} NAME_WE)
+  add_test(NAME spirv_val_${name} COMMAND ${SPIRV_VAL} --target-env vulkan1.1 ${spv})
+endforeach()

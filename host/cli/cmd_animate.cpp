@@ -4,9 +4,9 @@
 
 #include "engine/animation.h"
 #include "engine/capture_to_features.h"
-#include "engine/cpu_evaluator.h"
 #include "engine/mocap_csv.h"
 #include "engine/rig_file.h"
+#include "host/cli/backend.h"
 #include "host/cli/commands.h"
 #include "host/cli/deformation_options.h"
 
@@ -48,7 +48,9 @@ int runAnimate(const AnimateArgs& args) {
     if (!frames) return reportError(frames.error());
 
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
-    CpuEvaluator evaluator(rig->tables);
+    auto backend = makeBackend(args.backend, rig->tables);
+    if (!backend) return reportError(backend.error());
+    Evaluator& evaluator = *backend->evaluator;
     auto stats = writePointCacheAnimation(*rig, evaluator, *frames, method, alpha, args.out);
     if (!stats) return reportError(stats.error());
     if (!args.quiet) {
@@ -78,7 +80,7 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     addDeformationOptions(app, a->deformation);
     app->add_option("--mocap-units", a->mocapUnits, "Units of the CSV capture (default: the rig's)")->check(CLI::IsMember({"mm", "cm", "m"}));
-    app->add_option("--backend", a->backend, "Evaluator")->check(CLI::IsMember({"cpu"}))->capture_default_str();
+    addBackendOption(app, a->backend);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runAnimate(*a); }};
 }

@@ -7,11 +7,11 @@
 #include "engine/animation.h"
 #include "engine/atomic_file.h"
 #include "engine/capture_to_features.h"
-#include "engine/cpu_evaluator.h"
 #include "engine/demo_face.h"
 #include "engine/mocap_csv.h"
 #include "engine/obj_reader.h"
 #include "engine/rig_file.h"
+#include "host/cli/backend.h"
 #include "host/cli/commands.h"
 
 namespace fd::cli {
@@ -59,7 +59,9 @@ int runDemo(const DemoArgs& args) {
         retargetError = std::max(retargetError, ((*frames)[k] - ideal).rowwise().norm().maxCoeff());
         motion = std::max(motion, (ideal - rig->featureRest).rowwise().norm().maxCoeff());
     }
-    CpuEvaluator evaluator(rig->tables);
+    auto backend = makeBackend(args.backend, rig->tables);
+    if (!backend) return reportError(backend.error());
+    Evaluator& evaluator = *backend->evaluator;
     auto stats = writePointCacheAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, dir + "demo.pc2");
     if (!stats) return reportError(stats.error());
 
@@ -86,7 +88,7 @@ Command addDemoCommand(CLI::App& parent) {
     auto a = std::make_shared<DemoArgs>();
     CLI::App* app = parent.add_subcommand("demo", "Run the whole pipeline on the built-in face and performance (no input files)");
     app->add_option("--out", a->out, "Output directory")->capture_default_str();
-    app->add_option("--backend", a->backend, "Evaluator")->check(CLI::IsMember({"cpu"}))->capture_default_str();
+    addBackendOption(app, a->backend);
     app->add_option("--frames", a->frames, "Frames of the built-in performance")->check(CLI::Range(1, 100000))->capture_default_str();
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runDemo(*a); }};

@@ -5,11 +5,26 @@
 #include "engine/mesh_check.h"
 #include "engine/obj_reader.h"
 #include "host/cli/commands.h"
+#include "host/vulkan/standalone_device.h"
 
 namespace fd::cli {
 namespace {
 
-int runInfo(const std::string& path) {
+int listVulkanDevices() {
+    auto devices = vk::StandaloneDevice::listDevices();
+    if (!devices) return reportError(devices.error());
+    for (size_t i = 0; i < devices->size(); ++i) {
+        const auto& d = (*devices)[i];
+        std::cout << i << ": " << d.name << " (" << d.type << ", Vulkan " << VK_API_VERSION_MAJOR(d.apiVersion) << '.'
+                  << VK_API_VERSION_MINOR(d.apiVersion) << '.' << VK_API_VERSION_PATCH(d.apiVersion) << ")\n";
+    }
+    if (devices->empty()) std::cout << "no Vulkan devices\n";
+    return 0;
+}
+
+int runInfo(const std::string& path, bool vulkan) {
+    if (vulkan) return listVulkanDevices();
+    if (path.empty()) return reportError(makeError(ErrorCode::InvalidInput, "info: give a FILE or --vulkan"));
     auto mesh = loadMesh(path);
     if (!mesh) return reportError(mesh.error());
     std::cout << path << ": triangle mesh\n" << formatMeshReport(describeMesh(*mesh));
@@ -20,9 +35,11 @@ int runInfo(const std::string& path) {
 
 Command addInfoCommand(CLI::App& parent) {
     auto path = std::make_shared<std::string>();
-    CLI::App* app = parent.add_subcommand("info", "Describe an input file (mesh: counts, components, boundary loops)");
-    app->add_option("file", *path, "Input file (OBJ)")->required();
-    return {app, [path] { return runInfo(*path); }};
+    auto vulkan = std::make_shared<bool>(false);
+    CLI::App* app = parent.add_subcommand("info", "Describe an input file (mesh: counts, components, boundary loops), or list Vulkan devices");
+    app->add_option("file", *path, "Input file (OBJ)");
+    app->add_flag("--vulkan", *vulkan, "List the Vulkan devices (for FACEDRIVE_VULKAN_DEVICE)");
+    return {app, [path, vulkan] { return runInfo(*path, *vulkan); }};
 }
 
 }  // namespace fd::cli

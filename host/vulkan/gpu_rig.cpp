@@ -1,0 +1,261 @@
+#include "host/vulkan/gpu_rig.h"
+
+#include <cstring>
+#include <string>
+
+#include "deform_spv.h"
+#include "normals_spv.h"
+#include "shared_layout.h"
+
+namespace fd::vk {
+namespace {
+
+Error deviceError(const char* what, VkResult r) { return makeError(ErrorCode::Device, std::string(what) + " failed: " + resultName(r)); }
+
+VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) { return (value + alignment - 1) / alignment * alignment; }
+
+uint32_t methodCode(DeformationMethod m) {
+    switch (m) {
+        case DeformationMethod::Pbw: return FD_METHOD_PBW;
+        case DeformationMethod::Rbf: return FD_METHOD_RBF;
+        case DeformationMethod::Grbf: return FD_METHOD_GRBF;
+        case DeformationMethod::Hybrid: break;
+    }
+    return FD_METHOD_HYBRID;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, const RigTables& rig, const GpuRigLimits& limits) {
+    auto functions = loadFunctions(context.instance, context.device, context.getInstanceProcAddr);
+    if (!functions) return functions.error();
+    if (limits.framesInFlight == 0 || limits.maxOutputs == 0) return makeError(ErrorCode::InvalidInput, "GpuRig: framesInFlight and maxOutputs must be at least 1");
+    std::unique_ptr<GpuRig> g(new GpuRig());  // its destructor frees whatever was made if a step fails
+    g->m_vk = *functions;
+    g->m_ctx = context;
+    g->m_limits = limits;
+    g->m_vertexCount = static_cast<uint32_t>(rig.vertexCount);
+    g->m_featureCount = static_cast<uint32_t>(rig.featureCount);
+    g->m_grbfKernel = rig.grbfKernel == RadialKernel::InverseMultiquadric ? FD_KERNEL_INVERSE_MULTIQUADRIC : FD_KERNEL_MULTIQUADRIC;
+    const Functions& vk = g->m_vk;
+
+    VkPhysicalDeviceProperties props;
+    vk.vkGetPhysicalDeviceProperties(context.physicalDevice, &props);
+    const VkDeviceSize align = std::max<VkDeviceSize>(16, props.limits.minStorageBufferOffsetAlignment);
+
+    // Rig tables, one after the other in one buffer, each at an aligned offset.
+    std::vector<float> featureRest(static_cast<size_t>(rig.featureCount) * 4);
+    for (int j = 0; j < rig.featureCount; ++j) {
+        for (int c = 0; c < 3; ++c) featureRest[4 * j + c] = rig.featureRest[3 * j + c];
+        featureRest[4 * j + 3] = rig.globalRadiusSquared[j];
+    }
+    const std::pair<const void*, size_t> tables[9] = {
+        {rig.restPositions.data(), rig.restPositions.size() * 4}, {rig.pbwFeature.data(), rig.pbwFeature.size() * 4},
+        {rig.pbwWeight.data(), rig.pbwWeight.size() * 4},         {featureRest.data(), featureRest.size() * 4},
+        {rig.grbfDistance.data(), rig.grbfDistance.size() * 4},   {rig.grbfRadiusSquared.data(), rig.grbfRadiusSquared.size() * 4},
+        {rig.triangles.data(), rig.triangles.size() * 4},         {rig.vertexFaces.offsets.data(), rig.vertexFaces.offsets.size() * 4},
+        {rig.vertexFaces.faces.data(), rig.vertexFaces.faces.size() * 4},
+    };
+    VkDeviceSize total = 0;
+    for (int b = 0; b < 9; ++b) {
+        g->m_ranges[b].offset = total;
+        g->m_ranges[b].size = std::max<VkDeviceSize>(16, tables[b].second);  // an absent GRBF table still binds
+        total = alignUp(total + g->m_ranges[b].size, align);
+    }
+    auto staging = createBuffer(vk, context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!staging) return staging.error();
+    g->m_staging = *staging;
+    for (int b = 0; b < 9; ++b)
+        if (tables[b].second) std::memcpy(static_cast<char*>(g->m_staging.mapped) + g->m_ranges[b].offset, tables[b].first, tables[b].second);
+    auto device = createBuffer(vk, context, total, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, 0,
+                               VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!device) return device.error();
+    g->m_tables = *device;
+
+    // Frame ring: 4 blocks of n vec4 per slot.
+    g->m_frameStride = alignUp(std::max<VkDeviceSize>(16, 16ull * 4 * rig.featureCount), align);
+    auto frames = createBuffer(vk, context, g->m_frameStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!frames) return frames.error();
+    g->m_frames = *frames;
+    std::memset(g->m_frames.mapped, 0, g->m_frames.size);
+    g->m_frameScratch.resize(static_cast<size_t>(rig.featureCount) * 16);
+    g->m_slotMethod.assign(limits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
+
+    VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
+    for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b)
+        bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = FD_BINDING_COUNT;
+    setInfo.pBindings = bindings;
+    if (VkResult r = vk.vkCreateDescriptorSetLayout(context.device, &setInfo, context.allocator, &g->m_setLayout); r != VK_SUCCESS)
+        return deviceError("vkCreateDescriptorSetLayout", r);
+    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FdPushConstants)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &g->m_setLayout;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &push;
+    if (VkResult r = vk.vkCreatePipelineLayout(context.device, &layoutInfo, context.allocator, &g->m_pipelineLayout); r != VK_SUCCESS)
+        return deviceError("vkCreatePipelineLayout", r);
+    for (auto [code, size, target] : {std::tuple{fd_spirv_deform, sizeof(fd_spirv_deform), &g->m_deform},
+                                      std::tuple{fd_spirv_normals, sizeof(fd_spirv_normals), &g->m_normals}}) {
+        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        moduleInfo.codeSize = size;
+        moduleInfo.pCode = code;
+        VkShaderModule module = VK_NULL_HANDLE;
+        if (VkResult r = vk.vkCreateShaderModule(context.device, &moduleInfo, context.allocator, &module); r != VK_SUCCESS)
+            return deviceError("vkCreateShaderModule", r);
+        VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", nullptr};
+        pipelineInfo.layout = g->m_pipelineLayout;
+        const VkResult r = vk.vkCreateComputePipelines(context.device, VK_NULL_HANDLE, 1, &pipelineInfo, context.allocator, target);
+        vk.vkDestroyShaderModule(context.device, module, context.allocator);
+        if (r != VK_SUCCESS) return deviceError("vkCreateComputePipelines", r);
+    }
+    const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
+    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * FD_BINDING_COUNT};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = sets;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &poolSize;
+    if (VkResult r = vk.vkCreateDescriptorPool(context.device, &poolInfo, context.allocator, &g->m_pool); r != VK_SUCCESS)
+        return deviceError("vkCreateDescriptorPool", r);
+    return g;
+}
+
+void GpuRig::recordUpload(VkCommandBuffer cmd) const {
+    if (!m_staging.buffer) return;
+    VkBufferCopy copy{0, 0, m_tables.size};
+    m_vk.vkCmdCopyBuffer(cmd, m_staging.buffer, m_tables.buffer, 1, &copy);
+    VkBufferMemoryBarrier barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
+    barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.buffer = m_tables.buffer;
+    barrier.size = VK_WHOLE_SIZE;
+    m_vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+}
+
+void GpuRig::releaseUploadBuffers() { destroyBuffer(m_vk, m_ctx, m_staging); }
+
+Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
+    if (m_outputs.size() >= m_limits.maxOutputs)
+        return makeError(ErrorCode::InvalidInput, "GpuRig: all " + std::to_string(m_limits.maxOutputs) + " outputs are registered (raise GpuRigLimits::maxOutputs)");
+    if (output.buffer == VK_NULL_HANDLE || output.offsetBytes % 4 != 0 || output.strideFloats < 3 ||
+        output.positionOffsetFloats + 3 > output.strideFloats ||
+        (output.normalOffsetFloats >= 0 && static_cast<uint32_t>(output.normalOffsetFloats) + 3 > output.strideFloats))
+        return makeError(ErrorCode::InvalidInput, "GpuRig: output binding has a null buffer, an offset that is not a multiple of 4, "
+                                                  "or position/normal offsets that do not fit in the stride");
+    VkPhysicalDeviceProperties props;
+    m_vk.vkGetPhysicalDeviceProperties(m_ctx.physicalDevice, &props);
+    const VkDeviceSize align = props.limits.minStorageBufferOffsetAlignment;
+    Output out;
+    out.binding = output;
+    const VkDeviceSize boundOffset = output.offsetBytes / align * align;
+    out.baseFloats = static_cast<uint32_t>((output.offsetBytes - boundOffset) / 4);
+
+    std::vector<VkDescriptorSetLayout> layouts(m_limits.framesInFlight, m_setLayout);
+    out.sets.resize(m_limits.framesInFlight);
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = m_pool;
+    alloc.descriptorSetCount = m_limits.framesInFlight;
+    alloc.pSetLayouts = layouts.data();
+    if (VkResult r = m_vk.vkAllocateDescriptorSets(m_ctx.device, &alloc, out.sets.data()); r != VK_SUCCESS)
+        return deviceError("vkAllocateDescriptorSets", r);
+    for (uint32_t slot = 0; slot < m_limits.framesInFlight; ++slot) {
+        VkDescriptorBufferInfo infos[FD_BINDING_COUNT];
+        for (int b = 0; b < 9; ++b) infos[b] = {m_tables.buffer, m_ranges[b].offset, m_ranges[b].size};
+        infos[FD_BINDING_FRAME] = {m_frames.buffer, slot * m_frameStride, m_frameStride};
+        infos[FD_BINDING_OUTPUT] = {output.buffer, boundOffset, VK_WHOLE_SIZE};
+        VkWriteDescriptorSet writes[FD_BINDING_COUNT];
+        for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b) {
+            writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            writes[b].dstSet = out.sets[slot];
+            writes[b].dstBinding = b;
+            writes[b].descriptorCount = 1;
+            writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            writes[b].pBufferInfo = &infos[b];
+        }
+        m_vk.vkUpdateDescriptorSets(m_ctx.device, FD_BINDING_COUNT, writes, 0, nullptr);
+    }
+    m_outputs.push_back(std::move(out));
+    return static_cast<OutputId>(m_outputs.size() - 1);
+}
+
+Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
+    const size_t n = m_featureCount;
+    if (slot >= m_limits.framesInFlight) return makeError(ErrorCode::InvalidInput, "GpuRig::update: slot " + std::to_string(slot) + " out of range");
+    if (frame.displacement.size() != 3 * n || frame.present.size() != n)
+        return makeError(ErrorCode::InvalidInput, "GpuRig::update: frame parameters are for " + std::to_string(frame.present.size()) +
+                                                      " features, the rig has " + std::to_string(n));
+    float* f = m_frameScratch.data();
+    for (size_t i = 0; i < n; ++i)
+        for (int c = 0; c < 3; ++c) {
+            f[4 * i + c] = frame.featurePosition[3 * i + c];
+            f[4 * (n + i) + c] = frame.displacement[3 * i + c];
+            f[4 * (2 * n + i) + c] = frame.globalCoeff[3 * i + c];
+            f[4 * (3 * n + i) + c] = frame.grbfCoeff[3 * i + c];
+        }
+    for (size_t i = 0; i < n; ++i) f[4 * i + 3] = frame.present[i];
+    std::memcpy(static_cast<char*>(m_frames.mapped) + slot * m_frameStride, f, m_frameScratch.size() * sizeof(float));
+    m_slotMethod[slot] = {methodCode(frame.method), frame.alpha};
+    return {};
+}
+
+void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
+    const Output& out = m_outputs[id];
+    const OutputBinding& o = out.binding;
+    const Functions& vk = m_vk;
+    VkBufferMemoryBarrier barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
+    barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barrier.buffer = o.buffer;
+    barrier.offset = o.offsetBytes;
+    barrier.size = VK_WHOLE_SIZE;
+    // The consumer of the previous frame must be done before the writes (write after read).
+    barrier.srcAccessMask = o.consumerAccess;
+    barrier.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
+    vk.vkCmdPipelineBarrier(cmd, o.consumerStage, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+
+    const auto [method, alpha] = m_slotMethod[slot];
+    gpu::FdPushConstants pc{};
+    pc.vertexCount = m_vertexCount;
+    pc.featureCount = m_featureCount;
+    pc.method = method;
+    pc.alpha = alpha;
+    pc.grbfKernel = m_grbfKernel;
+    pc.outStride = o.strideFloats;
+    pc.outPosition = o.positionOffsetFloats;
+    pc.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
+    pc.outBase = out.baseFloats;
+    const uint32_t groups = (m_vertexCount + FD_WORKGROUP_SIZE - 1) / FD_WORKGROUP_SIZE;
+    vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
+    vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
+    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_deform);
+    vk.vkCmdDispatch(cmd, groups, 1, 1);
+    if (o.normalOffsetFloats >= 0) {
+        barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+        barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
+        vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_normals);
+        vk.vkCmdDispatch(cmd, groups, 1, 1);
+    }
+    barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    barrier.dstAccessMask = o.consumerAccess;
+    vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, o.consumerStage, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+}
+
+GpuRig::~GpuRig() {
+    const VkDevice d = m_ctx.device;
+    if (!d) return;
+    if (m_pool) m_vk.vkDestroyDescriptorPool(d, m_pool, m_ctx.allocator);
+    if (m_deform) m_vk.vkDestroyPipeline(d, m_deform, m_ctx.allocator);
+    if (m_normals) m_vk.vkDestroyPipeline(d, m_normals, m_ctx.allocator);
+    if (m_pipelineLayout) m_vk.vkDestroyPipelineLayout(d, m_pipelineLayout, m_ctx.allocator);
+    if (m_setLayout) m_vk.vkDestroyDescriptorSetLayout(d, m_setLayout, m_ctx.allocator);
+    destroyBuffer(m_vk, m_ctx, m_frames);
+    destroyBuffer(m_vk, m_ctx, m_tables);
+    destroyBuffer(m_vk, m_ctx, m_staging);
+}
+
+}  // namespace fd::vk

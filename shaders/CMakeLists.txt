@@ -1,0 +1,26 @@
+# Compiles the GLSL compute shaders with glslang into SPIR-V (.spv, checked by spirv-val
+# in the tests) and C headers (embedded in the library), both in the build tree.
+find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+set(shader_headers)
+set(spirv_files)
+foreach(name deform normals)
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name}.comp)
+  set(spv ${CMAKE_CURRENT_BINARY_DIR}/${name}.spv)
+  set(hdr ${CMAKE_CURRENT_BINARY_DIR}/${name}_spv.h)
+  add_custom_command(
+    OUTPUT ${spv} ${hdr}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_CURRENT_SOURCE_DIR} -o ${spv} ${src}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_CURRENT_SOURCE_DIR} --vn fd_spirv_${name} -o ${hdr} ${src}
+    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/shared_layout.h ${CMAKE_CURRENT_SOURCE_DIR}/bindings.glsl
+    COMMENT "glslang: ${name}.comp"
+    VERBATIM)
+  list(APPEND shader_headers ${hdr})
+  list(APPEND spirv_files ${spv})
+endforeach()
+add_custom_target(facedrive_shaders DEPENDS ${shader_headers})
+# The .spv files, for spirv-val in the tests.
+set(FACEDRIVE_SPIRV_FILES ${spirv_files} PARENT_SCOPE)
+add_library(facedrive_shader_headers INTERFACE)
+add_dependencies(facedrive_shader_headers facedrive_shaders)
+target_include_directories(facedrive_shader_headers INTERFACE ${CMAKE_CURRENT_BINARY_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+add_library(fd::shaders ALIAS facedrive_shader_headers)
