@@ -7,7 +7,7 @@ add_library(facedrive_vulkan STATIC
   vulkan/vulkan_functions.cpp
 )
 add_library(fd::vulkan ALIAS facedrive_vulkan)
-target_include_directories(facedrive_vulkan PUBLIC ${CMAKE_SOURCE_DIR})
+target_include_directories(facedrive_vulkan PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(facedrive_vulkan PUBLIC VK_NO_PROTOTYPES)
 target_link_libraries(facedrive_vulkan PUBLIC fd::engine Vulkan::Headers PRIVATE fd::shaders)
 # {sType} initialisers zero the rest of a Vulkan struct on purpose.
@@ -23,18 +23,3 @@ add_library(facedrive_vulkan_standalone STATIC
 add_library(fd::vulkan_standalone ALIAS facedrive_vulkan_standalone)
 target_link_libraries(facedrive_vulkan_standalone PUBLIC fd::vulkan ${CMAKE_DL_LIBS})
 target_compile_options(facedrive_vulkan_standalone PRIVATE -Wno-missing-field-initializers)
-
-# The facedrive command line.
-add_executable(facedrive
-  cli/main.cpp
-  cli/backend.cpp
-  cli/cmd_animate.cpp
-  cli/cmd_demo.cpp
-  cli/cmd_eval.cpp
-  cli/cmd_geodesics.cpp
-  cli/cmd_info.cpp
-  cli/deformation_options.cpp
-)
-target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11)
-target_include_directories(facedrive PRIVATE ${CMAKE_SOURCE_DIR})
-target_compile_options(facedrive PRIVATE -Wall -Wextra)

@@ -4,4 +4,4 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/build.sh > build.log 2>&1 || { tail -50 build.log; exit 1; }
-build/host/facedrive demo "$@"
+build/facedrive demo "$@"

@@ -17,21 +17,23 @@ add_executable(facedrive_engine_tests
   rig_test.cpp
   test_rigs.cpp
 )
-target_include_directories(facedrive_engine_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_include_directories(facedrive_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(facedrive_engine_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(facedrive_engine_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests run the real binary.
+if(TARGET facedrive)
 add_executable(facedrive_cli_tests
   cli_animate_test.cpp
   cli_geodesics_test.cpp
   cli_runner.cpp
 )
-target_include_directories(facedrive_cli_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_include_directories(facedrive_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>")
 target_link_libraries(facedrive_cli_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
 add_dependencies(facedrive_cli_tests facedrive)
 gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
+endif()
 
 # Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
 add_executable(facedrive_vulkan_tests
@@ -39,7 +41,7 @@ add_executable(facedrive_vulkan_tests
   test_rigs.cpp
   vulkan_environment.cpp
 )
-target_include_directories(facedrive_vulkan_tests PRIVATE ${CMAKE_SOURCE_DIR})
+target_include_directories(facedrive_vulkan_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(facedrive_vulkan_tests PRIVATE fd::vulkan_standalone GTest::gtest GTest::gtest_main)
 target_compile_options(facedrive_vulkan_tests PRIVATE -Wno-missing-field-initializers)
 # One process for the whole binary: the device is shared, as in a renderer.
@@ -51,3 +53,12 @@ foreach(spv ${FACEDRIVE_SPIRV_FILES})
   get_filename_component(name ${spv} NAME_WE)
   add_test(NAME spirv_val_${name} COMMAND ${SPIRV_VAL} --target-env vulkan1.1 ${spv})
 endforeach()
+
+# The README's embed snippet, compiled and run in a downstream project that pulls
+# facedrive in with add_subdirectory (a clean configure and build of its own).
+add_test(NAME downstream_embed
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/downstream ${CMAKE_CURRENT_BINARY_DIR}/downstream
+          --build-generator ${CMAKE_GENERATOR}
+          --build-options -DFACEDRIVE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
+          --test-command downstream_embed)
+set_tests_properties(downstream_embed PROPERTIES ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)

@@ -1,6 +1,7 @@
 // `facedrive demo`, `animate` and `eval` end to end, including bad input.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 
 #include "engine/mocap_csv.h"
@@ -61,6 +62,29 @@ TEST_F(CliAnimate, EvalOfACacheAgainstItselfIsPerfectForItsMethod) {
     EXPECT_LT(std::stod(run.output.substr(um + 21)), 1e-5) << run.output;
     const size_t rbf = run.output.find("\"unexplained_motion\":", run.output.find("\"method\":\"rbf\""));
     EXPECT_GT(std::stod(run.output.substr(rbf + 21)), 1e-3) << run.output;
+}
+
+TEST_F(CliAnimate, VulkanBackendWritesTheSameCacheAsCpu) {
+    const auto devices = runFacedrive("info --vulkan");
+    const char* ci = std::getenv("CI");
+    if ((devices.exitCode != 0 || devices.output.find("no Vulkan devices") != std::string::npos) && !(ci && std::string(ci) == "true"))
+        GTEST_SKIP() << "no Vulkan device: " << devices.output;
+    for (const char* method : {"hybrid", "grbf"}) {
+        const std::string common = "animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --method " + method + " --out ";
+        const auto cpu = runFacedrive(common + dir + "/cpu.pc2 --backend cpu");
+        const auto gpu = runFacedrive(common + dir + "/gpu.pc2 --backend vulkan");
+        ASSERT_EQ(cpu.exitCode, 0) << cpu.output;
+        ASSERT_EQ(gpu.exitCode, 0) << gpu.output;
+        EXPECT_NE(gpu.output.find("vulkan: "), std::string::npos) << gpu.output;
+        auto a = readPointCache(dir + "/cpu.pc2"), b = readPointCache(dir + "/gpu.pc2");
+        ASSERT_TRUE(a.ok() && b.ok());
+        ASSERT_EQ(a->samples.size(), b->samples.size());
+        auto mesh = readObj(dir + "/face.obj");
+        const double tolerance = 1e-5 * boundingBoxDiagonal(mesh->mesh.vertices);
+        for (size_t k = 0; k < a->samples.size(); ++k)
+            for (size_t i = 0; i < a->samples[k].size(); ++i)
+                ASSERT_NEAR(a->samples[k][i], b->samples[k][i], tolerance) << method << " frame " << k << " vertex " << i / 3;
+    }
 }
 
 struct BadAnimate {

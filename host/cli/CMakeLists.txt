@@ -1,0 +1,17 @@
+# The facedrive command line.
+add_executable(facedrive
+  main.cpp
+  backend.cpp
+  cmd_animate.cpp
+  cmd_bench.cpp
+  cmd_demo.cpp
+  cmd_eval.cpp
+  cmd_geodesics.cpp
+  cmd_info.cpp
+  deformation_options.cpp
+)
+target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11)
+target_include_directories(facedrive PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_options(facedrive PRIVATE -Wall -Wextra)
+target_compile_options(facedrive PRIVATE -Wno-missing-field-initializers)
+set_target_properties(facedrive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})  # build/facedrive

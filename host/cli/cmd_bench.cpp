@@ -1,0 +1,188 @@
+// `facedrive bench`: per-frame evaluation time, CPU against Vulkan, over mesh sizes.
+#include <volk.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <omp.h>
+
+#include "engine/cpu_evaluator.h"
+#include "engine/demo_face.h"
+#include "engine/text_parse.h"
+#include "host/cli/commands.h"
+#include "host/vulkan/gpu_rig.h"
+#include "host/vulkan/standalone_device.h"
+
+namespace fd::cli {
+namespace {
+
+struct BenchArgs {
+    std::string backend = "all";
+    std::string vertices = "10000,100000";
+    std::string features = "60";
+    std::string method = "hybrid";
+    int frames = 50;
+    bool json = false;
+};
+
+struct Timing {
+    double median = 0, p95 = 0;
+};
+
+Timing summarise(std::vector<double> ms) {
+    std::sort(ms.begin(), ms.end());
+    return {ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)]};
+}
+
+/// Farthest-point sampling: n well-spread feature vertices, deterministic.
+std::vector<FeaturePoint> spreadFeatures(const Mesh& mesh, int n) {
+    std::vector<FeaturePoint> features;
+    Eigen::VectorXd nearest = Eigen::VectorXd::Constant(mesh.vertexCount(), 1e300);
+    int next = 0;
+    for (int k = 0; k < n; ++k) {
+        features.push_back({"B" + std::to_string(k), next});
+        nearest = nearest.cwiseMin((mesh.vertices.rowwise() - mesh.vertices.row(next)).rowwise().norm());
+        nearest.maxCoeff(&next);
+    }
+    return features;
+}
+
+Result<std::vector<int>> parseList(const std::string& text, const char* option) {
+    std::vector<int> values;
+    for (auto field : splitFields(text, ',')) {
+        int v = 0;
+        if (!parseInt(trim(field), v) || v <= 0) return makeError(ErrorCode::InvalidInput, std::string(option) + ": '" + std::string(field) + "' is not a positive integer");
+        values.push_back(v);
+    }
+    return values;
+}
+
+/// Device time (timestamps around the recorded work) and host time (update, submit, wait).
+Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, const Rig& rig, const std::vector<FrameParams>& frames) {
+    const vk::DeviceContext ctx = device.context();
+    auto functions = vk::loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
+    if (!functions) return functions.error();
+    auto gpu = vk::GpuRig::create(ctx, rig.tables, {1, 1});
+    if (!gpu) return gpu.error();
+    auto out = vk::createBuffer(*functions, ctx, 24ull * rig.mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
+                                VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!out) return out.error();
+    vk::OutputBinding binding{out->buffer, 0, 6, 0, 3};
+    auto id = (*gpu)->registerOutput(binding);
+    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    queryInfo.queryCount = 2;
+    VkQueryPool pool = VK_NULL_HANDLE;
+    vkCreateQueryPool(ctx.device, &queryInfo, nullptr, &pool);
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(ctx.physicalDevice, &props);
+    VkCommandBuffer cmd = *device.allocateCommandBuffer();
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    vkBeginCommandBuffer(cmd, &begin);
+    (*gpu)->recordUpload(cmd);
+    vkEndCommandBuffer(cmd);
+    if (auto done = device.submitAndWait(cmd); !done) return done.error();
+    (*gpu)->releaseUploadBuffers();
+    std::vector<double> deviceMs, hostMs;
+    const int warmup = 3;
+    for (int k = 0; k < static_cast<int>(frames.size()) + warmup; ++k) {
+        const auto t0 = std::chrono::steady_clock::now();
+        (void)(*gpu)->update(0, frames[k % frames.size()]);
+        vkResetCommandBuffer(cmd, 0);
+        vkBeginCommandBuffer(cmd, &begin);
+        vkCmdResetQueryPool(cmd, pool, 0, 2);
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, pool, 0);
+        (*gpu)->record(cmd, 0, *id);
+        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool, 1);
+        vkEndCommandBuffer(cmd);
+        if (auto done = device.submitAndWait(cmd); !done) return done.error();
+        const double host = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        uint64_t stamps[2] = {0, 0};
+        vkGetQueryPoolResults(ctx.device, pool, 0, 2, sizeof(stamps), stamps, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+        if (k < warmup) continue;
+        hostMs.push_back(host);
+        deviceMs.push_back(double(stamps[1] - stamps[0]) * props.limits.timestampPeriod * 1e-6);
+    }
+    vkDestroyQueryPool(ctx.device, pool, nullptr);
+    gpu->reset();
+    vk::destroyBuffer(*functions, ctx, *out);
+    return std::pair{summarise(deviceMs), summarise(hostMs)};
+}
+
+int runBench(const BenchArgs& args) {
+    auto sizes = parseList(args.vertices, "--vertices");
+    if (!sizes) return reportError(sizes.error());
+    auto counts = parseList(args.features, "--features");
+    if (!counts) return reportError(counts.error());
+    const DeformationMethod method = *parseMethod(args.method);
+    std::unique_ptr<vk::StandaloneDevice> device;
+    if (args.backend != "cpu") {
+        auto created = vk::StandaloneDevice::create();
+        if (!created) return reportError(created.error());
+        device = std::move(*created);
+    }
+    const int threads = omp_get_max_threads();
+    if (!args.json)
+        std::printf("%-7s %-44s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
+                    "frame_ms_med", "frame_ms_p95", "device_ms", "Mvertices/s");
+    for (int target : *sizes)
+        for (int n : *counts) {
+            const int rows = std::max(8, static_cast<int>(std::lround(std::sqrt(target / 0.83))));
+            const DemoFace face = makeDemoFace(rows);
+            RigOptions options;
+            options.buildGrbf = method == DeformationMethod::Grbf;
+            auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), options);
+            if (!rig) return reportError(rig.error());
+            std::vector<FrameParams> frames;
+            std::srand(1);
+            const double scale = 0.02 * boundingBoxDiagonal(face.mesh.vertices);
+            for (int k = 0; k < args.frames; ++k)
+                frames.push_back(*prepareFrame(*rig, rig->featureRest + scale * Eigen::MatrixX3d::Random(n, 3), method, 0.5));
+            const int nv = rig->mesh.vertexCount();
+            auto print = [&](const char* backend, const std::string& deviceName, Timing host, double deviceMs) {
+                const double rate = nv / (host.median * 1e-3) * 1e-6;
+                if (args.json)
+                    std::printf("{\"backend\":\"%s\",\"device\":\"%s\",\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
+                                "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"precompute_s\":%.3f}\n",
+                                backend, deviceName.c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
+                                deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, rig->timings.total());
+                else
+                    std::printf("%-7s %-44s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,
+                                threads, host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);
+                std::fflush(stdout);
+            };
+            if (args.backend != "vulkan") {
+                std::vector<float> positions(3 * static_cast<size_t>(nv));
+                std::vector<double> ms;
+                for (int k = 0; k < args.frames + 3; ++k) {
+                    const auto t0 = std::chrono::steady_clock::now();
+                    evaluateOnCpu(rig->tables, frames[k % frames.size()], positions.data());
+                    if (k >= 3) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+                }
+                print("cpu", "cpu (" + std::to_string(threads) + " threads, positions only)", summarise(ms), -1);
+            }
+            if (device) {
+                auto t = benchVulkan(*device, *rig, frames);
+                if (!t) return reportError(t.error());
+                print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : ""), t->second, t->first.median);
+            }
+        }
+    return 0;
+}
+
+}  // namespace
+
+Command addBenchCommand(CLI::App& parent) {
+    auto a = std::make_shared<BenchArgs>();
+    CLI::App* app = parent.add_subcommand("bench", "Per-frame timings, CPU against Vulkan, on procedural faces of the requested sizes");
+    app->add_option("--backend", a->backend, "cpu, vulkan or all")->check(CLI::IsMember({"cpu", "vulkan", "all"}))->capture_default_str();
+    app->add_option("--vertices", a->vertices, "Approximate mesh sizes, comma-separated")->capture_default_str();
+    app->add_option("--features", a->features, "Feature counts, comma-separated")->capture_default_str();
+    app->add_option("--method", a->method, "hybrid, pbw, rbf or grbf")->check(CLI::IsMember({"hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
+    app->add_option("--frames", a->frames, "Timed frames per configuration (after 3 warm-up frames)")->check(CLI::Range(1, 100000))->capture_default_str();
+    app->add_flag("--json", a->json, "One JSON object per configuration and line");
+    return {app, [a] { return runBench(*a); }};
+}
+
+}  // namespace fd::cli
