@@ -75,7 +75,7 @@ void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positi
         const Eigen::Vector3f s = vertexDisplacement(rig, frame, p);
         for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
     }
-    if (normals) computeVertexNormals(positions, rig.triangles.data(), rig.vertexFaces, rig.vertexCount, normals);
+    if (normals) computeVertexNormals(positions, rig.vertexFans, rig.vertexCount, normals);
 }
 
 Result<void> CpuEvaluator::evaluate(const FrameParams& frame, float* positions, float* normals) {

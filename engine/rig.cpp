@@ -44,7 +44,6 @@ RigTables makeTables(const Rig& rig) {
     RigTables t;
     t.vertexCount = rig.mesh.vertexCount();
     t.featureCount = rig.featureCount();
-    t.triangleCount = rig.mesh.triangleCount();
     t.restPositions = flatten<float>(rig.mesh.vertices);
     t.featureRest = flatten<float>(rig.featureRest);
     t.pbwFeature.resize(static_cast<size_t>(t.vertexCount) * 3);
@@ -60,8 +59,7 @@ RigTables makeTables(const Rig& rig) {
         for (double r : rig.grbf->radii()) t.grbfRadiusSquared.push_back(static_cast<float>(r * r));
         t.grbfKernel = rig.grbf->kernel();
     }
-    t.triangles = flatten<int>(rig.mesh.triangles);
-    t.vertexFaces = buildVertexFaceTable(rig.mesh.triangles, t.vertexCount);
+    t.vertexFans = buildVertexFanTable(rig.mesh.triangles, t.vertexCount);
     return t;
 }
 

@@ -36,7 +36,6 @@ struct RigOptions {
 struct RigTables {
     int vertexCount = 0;
     int featureCount = 0;
-    int triangleCount = 0;
     std::vector<float> restPositions;  ///< #V x 3
     std::vector<float> featureRest;    ///< n x 3, m_i
     std::vector<int> pbwFeature;       ///< #V x 3, -1 for unused slots
@@ -45,8 +44,7 @@ struct RigTables {
     std::vector<float> grbfDistance;   ///< #V x n geodesics G(p, j), empty without GRBF
     std::vector<float> grbfRadiusSquared;    ///< n
     RadialKernel grbfKernel = RadialKernel::Multiquadric;
-    std::vector<int> triangles;        ///< #F x 3
-    VertexFaceTable vertexFaces;       ///< for normals
+    VertexFanTable vertexFans;         ///< for normals
 };
 
 /// Seconds spent in each precompute stage.

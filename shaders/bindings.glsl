@@ -2,13 +2,14 @@
 layout(std430, set = 0, binding = FD_BINDING_REST_POSITIONS) readonly buffer RestPositions { float restPositions[]; };
 layout(std430, set = 0, binding = FD_BINDING_PBW_FEATURE) readonly buffer PbwFeature { int pbwFeature[]; };
 layout(std430, set = 0, binding = FD_BINDING_PBW_WEIGHT) readonly buffer PbwWeight { float pbwWeight[]; };
-layout(std430, set = 0, binding = FD_BINDING_FEATURE_REST) readonly buffer FeatureRest { vec4 featureRest[]; };
 layout(std430, set = 0, binding = FD_BINDING_GRBF_DISTANCE) readonly buffer GrbfDistance { float grbfDistance[]; };
-layout(std430, set = 0, binding = FD_BINDING_GRBF_RADIUS) readonly buffer GrbfRadius { float grbfRadiusSquared[]; };
-layout(std430, set = 0, binding = FD_BINDING_TRIANGLES) readonly buffer Triangles { int triangles[]; };
-layout(std430, set = 0, binding = FD_BINDING_VERTEX_FACE_OFFSETS) readonly buffer VertexFaceOffsets { int vertexFaceOffsets[]; };
-layout(std430, set = 0, binding = FD_BINDING_VERTEX_FACES) readonly buffer VertexFaces { int vertexFaces[]; };
+layout(std430, set = 0, binding = FD_BINDING_FAN_OFFSETS) readonly buffer FanOffsets { int fanOffsets[]; };
+layout(std430, set = 0, binding = FD_BINDING_FAN_RING) readonly buffer FanRing { int fanRing[]; };
 layout(std430, set = 0, binding = FD_BINDING_FRAME) readonly buffer Frame { vec4 frameData[]; };
+layout(std140, set = 0, binding = FD_BINDING_KERNEL) uniform Kernel {
+    vec4 centre[FD_MAX_FEATURES];
+    vec4 coeff[FD_MAX_FEATURES];
+};
 layout(std430, set = 0, binding = FD_BINDING_OUTPUT) buffer Output { float outData[]; };
 layout(push_constant) uniform Push { FdPushConstants pc; };
 

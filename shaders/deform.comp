@@ -2,23 +2,28 @@
 // Per-vertex deformation of one frame (METHOD.md stages 2a, 2b, 3): PBW local
 // displacement (eq. 8), multiquadric global displacement (eq. 10), their blend
 // (eq. 11), or the GRBF baseline; writes rest + displacement into the output buffer.
+//
+// Each invocation handles VERTICES_PER_INVOCATION vertices (a specialisation constant),
+// FD_WORKGROUP_SIZE apart, so that at every step neighbouring lanes read neighbouring
+// vertices: 1 on GPUs; 8 on CPU drivers, where each feature's centre and coefficients
+// are then loaded once for 8 vertices instead of once per vertex.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_layout.h"
 #include "bindings.glsl"
 
 layout(local_size_x = FD_WORKGROUP_SIZE) in;
+layout(constant_id = 0) const uint VERTICES_PER_INVOCATION = 1;
 
 vec3 localDisplacement(uint p, vec3 P) {
     vec3 num = vec3(0.0);
     float den = 0.0;
-    uint n = pc.featureCount;
     for (uint k = 0u; k < 3u; ++k) {
         int i = pbwFeature[3u * p + k];
         if (i < 0) break;
         vec4 f = frameData[uint(i)];  // xyz: current position, w: present
         float w = pbwWeight[3u * p + k] * f.w;
         if (w == 0.0) continue;
-        vec3 s = frameData[n + uint(i)].xyz;
+        vec3 s = frameData[pc.featureCount + uint(i)].xyz;
         vec3 d = P - f.xyz;
         float d2 = dot(d, d);
         if (d2 <= 1e-30) return s;  // the limit d_ip -> 0
@@ -29,41 +34,60 @@ vec3 localDisplacement(uint p, vec3 P) {
     return den == 0.0 ? vec3(0.0) : num / den;
 }
 
-vec3 globalDisplacement(vec3 P) {
-    vec3 sum = vec3(0.0);
-    uint n = pc.featureCount;
-    for (uint j = 0u; j < n; ++j) {
-        vec4 m = featureRest[j];
-        vec3 d = P - m.xyz;
-        sum += frameData[2u * n + j].xyz * sqrt(dot(d, d) + m.w);
-    }
-    return sum;
-}
-
-vec3 grbfDisplacement(uint p) {
-    vec3 sum = vec3(0.0);
-    uint n = pc.featureCount;
-    bool inverse = pc.grbfKernel == FD_KERNEL_INVERSE_MULTIQUADRIC;
-    for (uint j = 0u; j < n; ++j) {
-        float g = grbfDistance[p * n + j];
-        float q = sqrt(g * g + grbfRadiusSquared[j]);
-        sum += frameData[3u * n + j].xyz * (inverse ? 1.0 / q : q);
-    }
-    return sum;
+uint vertexOf(uint v) {
+    return gl_WorkGroupID.x * (FD_WORKGROUP_SIZE * VERTICES_PER_INVOCATION) + v * FD_WORKGROUP_SIZE + gl_LocalInvocationID.x;
 }
 
 void main() {
-    uint p = gl_GlobalInvocationID.x;
-    if (p >= pc.vertexCount) return;
-    vec3 P = vec3(restPositions[3u * p], restPositions[3u * p + 1u], restPositions[3u * p + 2u]);
-    vec3 s;
-    if (pc.method == FD_METHOD_PBW) s = localDisplacement(p, P);
-    else if (pc.method == FD_METHOD_RBF) s = globalDisplacement(P);
-    else if (pc.method == FD_METHOD_GRBF) s = grbfDisplacement(p);
-    else s = pc.alpha * localDisplacement(p, P) + (1.0 - pc.alpha) * globalDisplacement(P);
-    vec3 q = P + s;
-    uint o = outIndex(p, pc.outPosition);
-    outData[o] = q.x;
-    outData[o + 1u] = q.y;
-    outData[o + 2u] = q.z;
+    vec3 P[VERTICES_PER_INVOCATION];
+    vec3 sum[VERTICES_PER_INVOCATION];
+    for (uint v = 0u; v < VERTICES_PER_INVOCATION; ++v) {
+        const uint p = min(vertexOf(v), pc.vertexCount - 1u);  // past the end: a repeat, never stored
+        P[v] = vec3(restPositions[3u * p], restPositions[3u * p + 1u], restPositions[3u * p + 2u]);
+        sum[v] = vec3(0.0);
+    }
+    const uint n = pc.featureCount;
+    if (pc.method == FD_METHOD_GRBF) {
+        const bool inverse = pc.grbfKernel == FD_KERNEL_INVERSE_MULTIQUADRIC;
+        for (uint j = 0u; j < n; ++j) {
+            const float r2 = centre[j].w;
+            const vec3 c = coeff[j].xyz;
+            for (uint v = 0u; v < VERTICES_PER_INVOCATION; ++v) {
+                const float g = grbfDistance[min(vertexOf(v), pc.vertexCount - 1u) * n + j];
+                const float q = sqrt(g * g + r2);
+                sum[v] += c * (inverse ? 1.0 / q : q);
+            }
+        }
+    } else if (pc.method != FD_METHOD_PBW) {
+        // sum_j c_j sqrt(|P - m_j|^2 + r_j^2), unrolled by two features.
+        uint j = 0u;
+        for (; j + 1u < n; j += 2u) {
+            const vec4 m0 = centre[j], m1 = centre[j + 1u];
+            const vec3 c0 = coeff[j].xyz, c1 = coeff[j + 1u].xyz;
+            for (uint v = 0u; v < VERTICES_PER_INVOCATION; ++v) {
+                const vec3 d0 = P[v] - m0.xyz, d1 = P[v] - m1.xyz;
+                sum[v] += c0 * sqrt(dot(d0, d0) + m0.w) + c1 * sqrt(dot(d1, d1) + m1.w);
+            }
+        }
+        if (j < n) {
+            const vec4 m0 = centre[j];
+            const vec3 c0 = coeff[j].xyz;
+            for (uint v = 0u; v < VERTICES_PER_INVOCATION; ++v) {
+                const vec3 d0 = P[v] - m0.xyz;
+                sum[v] += c0 * sqrt(dot(d0, d0) + m0.w);
+            }
+        }
+    }
+    for (uint v = 0u; v < VERTICES_PER_INVOCATION; ++v) {
+        const uint p = vertexOf(v);
+        if (p >= pc.vertexCount) break;
+        vec3 s = sum[v];
+        if (pc.method == FD_METHOD_PBW) s = localDisplacement(p, P[v]);
+        else if (pc.method == FD_METHOD_HYBRID) s = pc.alpha * localDisplacement(p, P[v]) + (1.0 - pc.alpha) * s;
+        const vec3 q = P[v] + s;
+        const uint o = outIndex(p, pc.outPosition);
+        outData[o] = q.x;
+        outData[o + 1u] = q.y;
+        outData[o + 2u] = q.z;
+    }
 }

@@ -1,6 +1,6 @@
 #version 450
-// Area-weighted unit vertex normals of the deformed mesh: each vertex gathers the
-// area-normals of its triangles (a precomputed vertex-to-face table), no atomics.
+// Area-weighted unit vertex normals of the deformed mesh: each vertex walks its fans of
+// triangles (engine/vertex_normals.h: one neighbour load per triangle), no atomics.
 // Reads the positions the deform pass wrote; runs after a compute-to-compute barrier.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_layout.h"
@@ -8,21 +8,25 @@
 
 layout(local_size_x = FD_WORKGROUP_SIZE) in;
 
-vec3 deformed(int v) {
-    uint o = outIndex(uint(v), pc.outPosition);
+vec3 deformed(uint v) {
+    uint o = outIndex(v, pc.outPosition);
     return vec3(outData[o], outData[o + 1u], outData[o + 2u]);
 }
 
 void main() {
     uint v = gl_GlobalInvocationID.x;
     if (v >= pc.vertexCount || pc.outNormal == FD_NO_NORMALS) return;
+    const vec3 P = deformed(v);
     vec3 n = vec3(0.0);
-    for (int k = vertexFaceOffsets[v]; k < vertexFaceOffsets[v + 1u]; ++k) {
-        int f = vertexFaces[k];
-        vec3 a = deformed(triangles[3 * f]);
-        vec3 b = deformed(triangles[3 * f + 1]);
-        vec3 c = deformed(triangles[3 * f + 2]);
-        n += cross(b - a, c - a);
+    vec3 e1 = vec3(0.0);
+    bool open = false;
+    for (int k = fanOffsets[v]; k < fanOffsets[v + 1u]; ++k) {
+        const int r = fanRing[k];
+        if (r < 0) { open = false; continue; }  // a second fan starts
+        const vec3 e2 = deformed(uint(r)) - P;
+        if (open) n += cross(e1, e2);
+        e1 = e2;
+        open = true;
     }
     float len = length(n);
     n = len > 0.0 ? n / len : vec3(0.0);

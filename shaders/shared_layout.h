@@ -24,22 +24,31 @@ typedef std::uint32_t uint;
 #define FD_KERNEL_MULTIQUADRIC 0
 #define FD_KERNEL_INVERSE_MULTIQUADRIC 1
 
-/* Set 0, storage buffers. Rig tables are written once by the upload. */
+/* Most features a GPU rig may have: the per-frame kernel block below is a uniform
+ * buffer of 2 x FD_MAX_FEATURES vec4 = 16 KiB, the guaranteed maxUniformBufferRange. */
+#define FD_MAX_FEATURES 512
+
+/* Set 0. Rig tables (storage buffers) are written once by the upload. */
 #define FD_BINDING_REST_POSITIONS 0  /* float[3V] */
 #define FD_BINDING_PBW_FEATURE 1     /* int[3V], -1 unused */
 #define FD_BINDING_PBW_WEIGHT 2      /* float[3V] */
-#define FD_BINDING_FEATURE_REST 3    /* vec4[n]: m_j.xyz, r_j^2 of the global multiquadric */
-#define FD_BINDING_GRBF_DISTANCE 4   /* float[V n], geodesic G(p, j) */
-#define FD_BINDING_GRBF_RADIUS 5     /* float[n], r_j^2 of the GRBF kernel */
-#define FD_BINDING_TRIANGLES 6       /* int[3F] */
-#define FD_BINDING_VERTEX_FACE_OFFSETS 7  /* int[V+1] */
-#define FD_BINDING_VERTEX_FACES 8    /* int[3F] */
-/* Per frame slot: vec4[4n] = featurePosition.xyz + present, displacement, global
- * coefficients, GRBF coefficients (xyz used), each block n long. */
-#define FD_BINDING_FRAME 9
+#define FD_BINDING_GRBF_DISTANCE 3   /* float[V n], geodesic G(p, j) */
+#define FD_BINDING_FAN_OFFSETS 4     /* int[V+1], into the fan ring */
+#define FD_BINDING_FAN_RING 5        /* int[], one-ring fans (engine/vertex_normals.h) */
+/* Per frame slot, storage: vec4[2n] = featurePosition.xyz + present, then displacement. */
+#define FD_BINDING_FRAME 6
+/* Per frame slot, uniform: the RBF sum's centres and coefficients (FdKernelBlock). */
+#define FD_BINDING_KERNEL 7
 /* The caller's output buffer, float[], interleaved vertices. */
-#define FD_BINDING_OUTPUT 10
-#define FD_BINDING_COUNT 11
+#define FD_BINDING_OUTPUT 8
+#define FD_BINDING_COUNT 9
+#define FD_TABLE_BINDING_COUNT 6  /* bindings 0 .. 5 live in the rig's table buffer */
+
+/* Layout of the FD_BINDING_KERNEL block (std140 = std430 for vec4 arrays): for rbf and
+ * hybrid centre[j] = (m_j, r_j^2) and coeff[j] = c_j of the global multiquadric; for grbf
+ * centre[j].w = r_j^2 of the GRBF kernel and coeff[j] its coefficients. Uniform data
+ * is what a CPU driver (lavapipe) and GPUs read fastest when all lanes read one j. */
+#define FD_KERNEL_BLOCK_FLOATS (8 * FD_MAX_FEATURES)
 
 /* Push constants of both passes (deform, then normals). */
 struct FdPushConstants {

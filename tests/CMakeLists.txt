@@ -16,6 +16,7 @@ add_executable(facedrive_engine_tests
   rig_file_test.cpp
   rig_test.cpp
   test_rigs.cpp
+  vertex_normals_test.cpp
 )
 target_include_directories(facedrive_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(facedrive_engine_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)

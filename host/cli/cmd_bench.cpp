@@ -68,7 +68,7 @@ Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, cons
     auto out = vk::createBuffer(*functions, ctx, 24ull * rig.mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
                                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!out) return out.error();
-    vk::OutputBinding binding{out->buffer, 0, 6, 0, 3};
+    vk::OutputBinding binding{out->buffer, 0, 6, 0, 3};  // positions and normals, as a renderer draws
     auto id = (*gpu)->registerOutput(binding);
     VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;

@@ -39,25 +39,23 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     g->m_grbfKernel = rig.grbfKernel == RadialKernel::InverseMultiquadric ? FD_KERNEL_INVERSE_MULTIQUADRIC : FD_KERNEL_MULTIQUADRIC;
     const Functions& vk = g->m_vk;
 
+    if (rig.featureCount > FD_MAX_FEATURES)
+        return makeError(ErrorCode::Unsupported, "GpuRig: " + std::to_string(rig.featureCount) + " features, the GPU evaluator takes at most " +
+                                                     std::to_string(FD_MAX_FEATURES));
     VkPhysicalDeviceProperties props;
     vk.vkGetPhysicalDeviceProperties(context.physicalDevice, &props);
     const VkDeviceSize align = std::max<VkDeviceSize>(16, props.limits.minStorageBufferOffsetAlignment);
+    g->m_verticesPerInvocation = limits.verticesPerInvocation ? limits.verticesPerInvocation
+                                 : props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? 8u : 1u;
 
     // Rig tables, one after the other in one buffer, each at an aligned offset.
-    std::vector<float> featureRest(static_cast<size_t>(rig.featureCount) * 4);
-    for (int j = 0; j < rig.featureCount; ++j) {
-        for (int c = 0; c < 3; ++c) featureRest[4 * j + c] = rig.featureRest[3 * j + c];
-        featureRest[4 * j + 3] = rig.globalRadiusSquared[j];
-    }
-    const std::pair<const void*, size_t> tables[9] = {
+    const std::pair<const void*, size_t> tables[FD_TABLE_BINDING_COUNT] = {
         {rig.restPositions.data(), rig.restPositions.size() * 4}, {rig.pbwFeature.data(), rig.pbwFeature.size() * 4},
-        {rig.pbwWeight.data(), rig.pbwWeight.size() * 4},         {featureRest.data(), featureRest.size() * 4},
-        {rig.grbfDistance.data(), rig.grbfDistance.size() * 4},   {rig.grbfRadiusSquared.data(), rig.grbfRadiusSquared.size() * 4},
-        {rig.triangles.data(), rig.triangles.size() * 4},         {rig.vertexFaces.offsets.data(), rig.vertexFaces.offsets.size() * 4},
-        {rig.vertexFaces.faces.data(), rig.vertexFaces.faces.size() * 4},
+        {rig.pbwWeight.data(), rig.pbwWeight.size() * 4},         {rig.grbfDistance.data(), rig.grbfDistance.size() * 4},
+        {rig.vertexFans.offsets.data(), rig.vertexFans.offsets.size() * 4}, {rig.vertexFans.ring.data(), rig.vertexFans.ring.size() * 4},
     };
     VkDeviceSize total = 0;
-    for (int b = 0; b < 9; ++b) {
+    for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) {
         g->m_ranges[b].offset = total;
         g->m_ranges[b].size = std::max<VkDeviceSize>(16, tables[b].second);  // an absent GRBF table still binds
         total = alignUp(total + g->m_ranges[b].size, align);
@@ -65,26 +63,40 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     auto staging = createBuffer(vk, context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!staging) return staging.error();
     g->m_staging = *staging;
-    for (int b = 0; b < 9; ++b)
+    for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b)
         if (tables[b].second) std::memcpy(static_cast<char*>(g->m_staging.mapped) + g->m_ranges[b].offset, tables[b].first, tables[b].second);
     auto device = createBuffer(vk, context, total, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, 0,
                                VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!device) return device.error();
     g->m_tables = *device;
 
-    // Frame ring: 4 blocks of n vec4 per slot.
-    g->m_frameStride = alignUp(std::max<VkDeviceSize>(16, 16ull * 4 * rig.featureCount), align);
+    // Frame ring: per slot 2n vec4 of PBW data (storage) and the kernel block (uniform).
+    g->m_frameStride = alignUp(std::max<VkDeviceSize>(16, 32ull * rig.featureCount), align);
     auto frames = createBuffer(vk, context, g->m_frameStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!frames) return frames.error();
     g->m_frames = *frames;
     std::memset(g->m_frames.mapped, 0, g->m_frames.size);
-    g->m_frameScratch.resize(static_cast<size_t>(rig.featureCount) * 16);
+    g->m_kernelStride = alignUp(FD_KERNEL_BLOCK_FLOATS * 4, std::max<VkDeviceSize>(16, props.limits.minUniformBufferOffsetAlignment));
+    auto kernels = createBuffer(vk, context, g->m_kernelStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!kernels) return kernels.error();
+    g->m_kernels = *kernels;
+    std::memset(g->m_kernels.mapped, 0, g->m_kernels.size);
+    g->m_frameScratch.resize(static_cast<size_t>(rig.featureCount) * 8);
+    g->m_kernelScratch.assign(FD_KERNEL_BLOCK_FLOATS, 0.0f);
     g->m_slotMethod.assign(limits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
+    g->m_globalCentres.resize(static_cast<size_t>(rig.featureCount) * 4);
+    for (int j = 0; j < rig.featureCount; ++j) {
+        for (int c = 0; c < 3; ++c) g->m_globalCentres[4 * j + c] = rig.featureRest[3 * j + c];
+        g->m_globalCentres[4 * j + 3] = rig.globalRadiusSquared[j];
+    }
+    g->m_grbfRadiusSquared = rig.grbfRadiusSquared;
 
     VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
     for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b)
-        bindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+        bindings[b] = {b, b == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+                       VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = FD_BINDING_COUNT;
     setInfo.pBindings = bindings;
@@ -106,19 +118,23 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
         VkShaderModule module = VK_NULL_HANDLE;
         if (VkResult r = vk.vkCreateShaderModule(context.device, &moduleInfo, context.allocator, &module); r != VK_SUCCESS)
             return deviceError("vkCreateShaderModule", r);
+        const VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};  // constant_id 0: VERTICES_PER_INVOCATION
+        const VkSpecializationInfo specialisation{1, &entry, sizeof(uint32_t), &g->m_verticesPerInvocation};
         VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-        pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", nullptr};
+        pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main",
+                              target == &g->m_deform ? &specialisation : nullptr};
         pipelineInfo.layout = g->m_pipelineLayout;
         const VkResult r = vk.vkCreateComputePipelines(context.device, VK_NULL_HANDLE, 1, &pipelineInfo, context.allocator, target);
         vk.vkDestroyShaderModule(context.device, module, context.allocator);
         if (r != VK_SUCCESS) return deviceError("vkCreateComputePipelines", r);
     }
     const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
-    VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * FD_BINDING_COUNT};
+    const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 1)},
+                                               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = sets;
-    poolInfo.poolSizeCount = 1;
-    poolInfo.pPoolSizes = &poolSize;
+    poolInfo.poolSizeCount = 2;
+    poolInfo.pPoolSizes = poolSizes;
     if (VkResult r = vk.vkCreateDescriptorPool(context.device, &poolInfo, context.allocator, &g->m_pool); r != VK_SUCCESS)
         return deviceError("vkCreateDescriptorPool", r);
     return g;
@@ -165,8 +181,9 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
         return deviceError("vkAllocateDescriptorSets", r);
     for (uint32_t slot = 0; slot < m_limits.framesInFlight; ++slot) {
         VkDescriptorBufferInfo infos[FD_BINDING_COUNT];
-        for (int b = 0; b < 9; ++b) infos[b] = {m_tables.buffer, m_ranges[b].offset, m_ranges[b].size};
+        for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) infos[b] = {m_tables.buffer, m_ranges[b].offset, m_ranges[b].size};
         infos[FD_BINDING_FRAME] = {m_frames.buffer, slot * m_frameStride, m_frameStride};
+        infos[FD_BINDING_KERNEL] = {m_kernels.buffer, slot * m_kernelStride, FD_KERNEL_BLOCK_FLOATS * 4};
         infos[FD_BINDING_OUTPUT] = {output.buffer, boundOffset, VK_WHOLE_SIZE};
         VkWriteDescriptorSet writes[FD_BINDING_COUNT];
         for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b) {
@@ -174,7 +191,7 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
             writes[b].dstSet = out.sets[slot];
             writes[b].dstBinding = b;
             writes[b].descriptorCount = 1;
-            writes[b].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            writes[b].descriptorType = b == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
             writes[b].pBufferInfo = &infos[b];
         }
         m_vk.vkUpdateDescriptorSets(m_ctx.device, FD_BINDING_COUNT, writes, 0, nullptr);
@@ -190,15 +207,25 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
         return makeError(ErrorCode::InvalidInput, "GpuRig::update: frame parameters are for " + std::to_string(frame.present.size()) +
                                                       " features, the rig has " + std::to_string(n));
     float* f = m_frameScratch.data();
-    for (size_t i = 0; i < n; ++i)
+    for (size_t i = 0; i < n; ++i) {
         for (int c = 0; c < 3; ++c) {
             f[4 * i + c] = frame.featurePosition[3 * i + c];
             f[4 * (n + i) + c] = frame.displacement[3 * i + c];
-            f[4 * (2 * n + i) + c] = frame.globalCoeff[3 * i + c];
-            f[4 * (3 * n + i) + c] = frame.grbfCoeff[3 * i + c];
         }
-    for (size_t i = 0; i < n; ++i) f[4 * i + 3] = frame.present[i];
+        f[4 * i + 3] = frame.present[i];
+    }
     std::memcpy(static_cast<char*>(m_frames.mapped) + slot * m_frameStride, f, m_frameScratch.size() * sizeof(float));
+    // The kernel block holds the sum the method needs: global multiquadric or GRBF.
+    const bool grbf = frame.method == DeformationMethod::Grbf;
+    float* centre = m_kernelScratch.data();
+    float* coeff = centre + 4 * FD_MAX_FEATURES;
+    const std::vector<float>& c = grbf ? frame.grbfCoeff : frame.globalCoeff;
+    for (size_t j = 0; j < n; ++j) {
+        for (int k = 0; k < 4; ++k) centre[4 * j + k] = grbf ? 0.0f : m_globalCentres[4 * j + k];
+        if (grbf) centre[4 * j + 3] = j < m_grbfRadiusSquared.size() ? m_grbfRadiusSquared[j] : 0.0f;
+        for (int k = 0; k < 3; ++k) coeff[4 * j + k] = c[3 * j + k];
+    }
+    std::memcpy(static_cast<char*>(m_kernels.mapped) + slot * m_kernelStride, m_kernelScratch.data(), m_kernelScratch.size() * sizeof(float));
     m_slotMethod[slot] = {methodCode(frame.method), frame.alpha};
     return {};
 }
@@ -228,11 +255,12 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     pc.outPosition = o.positionOffsetFloats;
     pc.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
     pc.outBase = out.baseFloats;
+    const uint32_t perGroup = FD_WORKGROUP_SIZE * m_verticesPerInvocation;
     const uint32_t groups = (m_vertexCount + FD_WORKGROUP_SIZE - 1) / FD_WORKGROUP_SIZE;
     vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
     vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
     vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_deform);
-    vk.vkCmdDispatch(cmd, groups, 1, 1);
+    vk.vkCmdDispatch(cmd, (m_vertexCount + perGroup - 1) / perGroup, 1, 1);
     if (o.normalOffsetFloats >= 0) {
         barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
         barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
@@ -254,6 +282,7 @@ GpuRig::~GpuRig() {
     if (m_pipelineLayout) m_vk.vkDestroyPipelineLayout(d, m_pipelineLayout, m_ctx.allocator);
     if (m_setLayout) m_vk.vkDestroyDescriptorSetLayout(d, m_setLayout, m_ctx.allocator);
     destroyBuffer(m_vk, m_ctx, m_frames);
+    destroyBuffer(m_vk, m_ctx, m_kernels);
     destroyBuffer(m_vk, m_ctx, m_tables);
     destroyBuffer(m_vk, m_ctx, m_staging);
 }

@@ -35,6 +35,8 @@ using OutputId = uint32_t;
 struct GpuRigLimits {
     uint32_t framesInFlight = 2;  ///< ring of frame-parameter slots
     uint32_t maxOutputs = 4;      ///< outputs that may be registered
+    /// Vertices each deform invocation handles; 0: 8 on CPU devices (lavapipe), else 1.
+    uint32_t verticesPerInvocation = 0;
 };
 
 /// A rig's tables on the device, its pipelines and its frame ring.
@@ -80,10 +82,13 @@ private:
     Functions m_vk;
     DeviceContext m_ctx;
     GpuRigLimits m_limits;
-    uint32_t m_vertexCount = 0, m_featureCount = 0, m_grbfKernel = 0;
-    GpuBuffer m_tables, m_staging, m_frames;
-    Range m_ranges[9];            // the rig tables inside m_tables, by binding
-    VkDeviceSize m_frameStride = 0;  // bytes per frame slot in m_frames
+    uint32_t m_vertexCount = 0, m_featureCount = 0, m_grbfKernel = 0, m_verticesPerInvocation = 1;
+    GpuBuffer m_tables, m_staging, m_frames, m_kernels;
+    Range m_ranges[6];               // the rig tables inside m_tables, by binding (FD_TABLE_BINDING_COUNT)
+    VkDeviceSize m_frameStride = 0;  // bytes per slot in m_frames (storage)
+    VkDeviceSize m_kernelStride = 0; // bytes per slot in m_kernels (uniform)
+    std::vector<float> m_globalCentres;  // n x 4: m_j, r_j^2 of the global multiquadric
+    std::vector<float> m_grbfRadiusSquared;
     VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
     VkPipelineLayout m_pipelineLayout = VK_NULL_HANDLE;
     VkPipeline m_deform = VK_NULL_HANDLE, m_normals = VK_NULL_HANDLE;
@@ -94,7 +99,7 @@ private:
         std::vector<VkDescriptorSet> sets;  // per slot
     };
     std::vector<Output> m_outputs;
-    std::vector<float> m_frameScratch;  // reused by update()
+    std::vector<float> m_frameScratch, m_kernelScratch;  // reused by update()
     std::vector<std::pair<uint32_t, float>> m_slotMethod;  // method code and alpha per slot
 };
 
