@@ -11,6 +11,7 @@ layout(std140, set = 0, binding = FD_BINDING_KERNEL) uniform Kernel {
     vec4 coeff[FD_MAX_FEATURES];
 };
 layout(std430, set = 0, binding = FD_BINDING_OUTPUT) buffer Output { float outData[]; };
+layout(std430, set = 0, binding = FD_BINDING_DEFORMED) buffer Deformed { vec4 deformedPositions[]; };
 layout(push_constant) uniform Push { FdPushConstants pc; };
 
 uint outIndex(uint vertex, uint offset) { return pc.outBase + vertex * pc.outStride + offset; }

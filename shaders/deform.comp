@@ -89,5 +89,6 @@ void main() {
         outData[o] = q.x;
         outData[o + 1u] = q.y;
         outData[o + 2u] = q.z;
+        if (pc.outNormal != FD_NO_NORMALS) deformedPositions[p] = vec4(q, 0.0);
     }
 }

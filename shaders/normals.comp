@@ -1,29 +1,24 @@
 #version 450
 // Area-weighted unit vertex normals of the deformed mesh: each vertex walks its fans of
 // triangles (engine/vertex_normals.h: one neighbour load per triangle), no atomics.
-// Reads the positions the deform pass wrote; runs after a compute-to-compute barrier.
+// Reads the packed positions the deform pass wrote; runs after a compute-to-compute barrier.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_layout.h"
 #include "bindings.glsl"
 
 layout(local_size_x = FD_WORKGROUP_SIZE) in;
 
-vec3 deformed(uint v) {
-    uint o = outIndex(v, pc.outPosition);
-    return vec3(outData[o], outData[o + 1u], outData[o + 2u]);
-}
-
 void main() {
     uint v = gl_GlobalInvocationID.x;
     if (v >= pc.vertexCount || pc.outNormal == FD_NO_NORMALS) return;
-    const vec3 P = deformed(v);
+    const vec3 P = deformedPositions[v].xyz;
     vec3 n = vec3(0.0);
     vec3 e1 = vec3(0.0);
     bool open = false;
     for (int k = fanOffsets[v]; k < fanOffsets[v + 1u]; ++k) {
         const int r = fanRing[k];
         if (r < 0) { open = false; continue; }  // a second fan starts
-        const vec3 e2 = deformed(uint(r)) - P;
+        const vec3 e2 = deformedPositions[uint(r)].xyz - P;
         if (open) n += cross(e1, e2);
         e1 = e2;
         open = true;

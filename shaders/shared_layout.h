@@ -41,7 +41,10 @@ typedef std::uint32_t uint;
 #define FD_BINDING_KERNEL 7
 /* The caller's output buffer, float[], interleaved vertices. */
 #define FD_BINDING_OUTPUT 8
-#define FD_BINDING_COUNT 9
+/* Per frame slot, storage: vec4[V], the deformed positions packed for the normals pass
+ * (one 16-byte load per neighbour instead of three strided floats from the output). */
+#define FD_BINDING_DEFORMED 9
+#define FD_BINDING_COUNT 10
 #define FD_TABLE_BINDING_COUNT 6  /* bindings 0 .. 5 live in the rig's table buffer */
 
 /* Layout of the FD_BINDING_KERNEL block (std140 = std430 for vec4 arrays): for rbf and

@@ -83,6 +83,11 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     if (!kernels) return kernels.error();
     g->m_kernels = *kernels;
     std::memset(g->m_kernels.mapped, 0, g->m_kernels.size);
+    g->m_deformedStride = alignUp(16ull * rig.vertexCount, align);
+    auto deformed = createBuffer(vk, context, g->m_deformedStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, 0,
+                                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!deformed) return deformed.error();
+    g->m_deformed = *deformed;
     g->m_frameScratch.resize(static_cast<size_t>(rig.featureCount) * 8);
     g->m_kernelScratch.assign(FD_KERNEL_BLOCK_FLOATS, 0.0f);
     g->m_slotMethod.assign(limits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
@@ -129,7 +134,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
         if (r != VK_SUCCESS) return deviceError("vkCreateComputePipelines", r);
     }
     const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
-    const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 1)},
+    const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 1)},  // all but the kernel block
                                                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = sets;
@@ -185,6 +190,7 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
         infos[FD_BINDING_FRAME] = {m_frames.buffer, slot * m_frameStride, m_frameStride};
         infos[FD_BINDING_KERNEL] = {m_kernels.buffer, slot * m_kernelStride, FD_KERNEL_BLOCK_FLOATS * 4};
         infos[FD_BINDING_OUTPUT] = {output.buffer, boundOffset, VK_WHOLE_SIZE};
+        infos[FD_BINDING_DEFORMED] = {m_deformed.buffer, slot * m_deformedStride, m_deformedStride};
         VkWriteDescriptorSet writes[FD_BINDING_COUNT];
         for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b) {
             writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
@@ -262,9 +268,13 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_deform);
     vk.vkCmdDispatch(cmd, (m_vertexCount + perGroup - 1) / perGroup, 1, 1);
     if (o.normalOffsetFloats >= 0) {
-        barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
-        barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_SHADER_WRITE_BIT;
-        vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+        VkBufferMemoryBarrier packed = barrier;
+        packed.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+        packed.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+        packed.buffer = m_deformed.buffer;
+        packed.offset = slot * m_deformedStride;
+        packed.size = m_deformedStride;
+        vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &packed, 0, nullptr);
         vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_normals);
         vk.vkCmdDispatch(cmd, groups, 1, 1);
     }
@@ -283,6 +293,7 @@ GpuRig::~GpuRig() {
     if (m_setLayout) m_vk.vkDestroyDescriptorSetLayout(d, m_setLayout, m_ctx.allocator);
     destroyBuffer(m_vk, m_ctx, m_frames);
     destroyBuffer(m_vk, m_ctx, m_kernels);
+    destroyBuffer(m_vk, m_ctx, m_deformed);
     destroyBuffer(m_vk, m_ctx, m_tables);
     destroyBuffer(m_vk, m_ctx, m_staging);
 }
