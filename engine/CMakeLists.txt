@@ -32,7 +32,8 @@ add_library(facedrive_engine STATIC
 add_library(fd::engine ALIAS facedrive_engine)
 target_include_directories(facedrive_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(facedrive_engine PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json OpenMP::OpenMP_CXX)
-target_compile_options(facedrive_engine PRIVATE -Wall -Wextra)
+# -fno-math-errno lets sqrt vectorise (facedrive never reads errno).
+target_compile_options(facedrive_engine PRIVATE -Wall -Wextra -fno-math-errno)
 
 if(FACEDRIVE_USE_CHOLMOD)
   find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse)

@@ -5,11 +5,47 @@
 
 #include <omp.h>
 
+// The RBF sums are the per-frame hot loop: compile them for AVX-512 and AVX2 as well and
+// let the loader pick by CPU (GCC function multi-versioning), keeping one portable binary.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define FD_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define FD_SIMD_CLONES
+#endif
+
 namespace fd {
 namespace {
 
+/// Vertices per SIMD block (RigTables pads its x, y, z arrays to a multiple of this).
+constexpr int kBlock = 16;
+
+/// The centres and coefficients of one frame's sum, as separate arrays.
+struct KernelTerms {
+    std::vector<float> mx, my, mz, r2, cx, cy, cz;
+    explicit KernelTerms(size_t n) : mx(n), my(n), mz(n), r2(n), cx(n), cy(n), cz(n) {}
+};
+
+/// Eq. 10 for kBlock vertices: sum_j c_j sqrt(|P - m_j|^2 + r_j^2), vectorised across vertices.
+FD_SIMD_CLONES void multiquadricBlock(const float* px, const float* py, const float* pz, const KernelTerms& k, int n, float* sx,
+                                      float* sy, float* sz) {
+    float ax[kBlock] = {}, ay[kBlock] = {}, az[kBlock] = {};
+    for (int j = 0; j < n; ++j) {
+        const float mx = k.mx[j], my = k.my[j], mz = k.mz[j], r2 = k.r2[j], cx = k.cx[j], cy = k.cy[j], cz = k.cz[j];
+#pragma omp simd
+        for (int i = 0; i < kBlock; ++i) {
+            const float dx = px[i] - mx, dy = py[i] - my, dz = pz[i] - mz;
+            const float psi = std::sqrt(dx * dx + dy * dy + dz * dz + r2);
+            ax[i] += cx * psi;
+            ay[i] += cy * psi;
+            az[i] += cz * psi;
+        }
+    }
+    for (int i = 0; i < kBlock; ++i) sx[i] = ax[i], sy[i] = ay[i], sz[i] = az[i];
+}
+
 /// Eq. 8: inverse-square-distance weighted mean of at most 3 feature displacements.
-Eigen::Vector3f localDisplacement(const RigTables& rig, const FrameParams& frame, int p, const float* P) {
+Eigen::Vector3f localDisplacement(const RigTables& rig, const FrameParams& frame, int p) {
+    const float* P = &rig.restPositions[3 * static_cast<size_t>(p)];
     float num[3] = {0.f, 0.f, 0.f}, den = 0.f;
     for (int k = 0; k < 3; ++k) {
         const int i = rig.pbwFeature[3 * p + k];
@@ -29,19 +65,6 @@ Eigen::Vector3f localDisplacement(const RigTables& rig, const FrameParams& frame
     return {num[0] / den, num[1] / den, num[2] / den};
 }
 
-/// Eq. 10: sum_j c_j sqrt(|P - m_j|^2 + r_j^2).
-Eigen::Vector3f globalDisplacement(const RigTables& rig, const FrameParams& frame, const float* P) {
-    float sum[3] = {0.f, 0.f, 0.f};
-    for (int j = 0; j < rig.featureCount; ++j) {
-        const float* m = &rig.featureRest[3 * j];
-        const float dx = P[0] - m[0], dy = P[1] - m[1], dz = P[2] - m[2];
-        const float psi = std::sqrt(dx * dx + dy * dy + dz * dz + rig.globalRadiusSquared[j]);
-        const float* c = &frame.globalCoeff[3 * j];
-        sum[0] += c[0] * psi, sum[1] += c[1] * psi, sum[2] += c[2] * psi;
-    }
-    return {sum[0], sum[1], sum[2]};
-}
-
 /// GRBF: sum_j c_j kernel(G(p, j), r_j) with the precomputed geodesic table.
 Eigen::Vector3f grbfDisplacement(const RigTables& rig, const FrameParams& frame, int p) {
     float sum[3] = {0.f, 0.f, 0.f};
@@ -58,22 +81,29 @@ Eigen::Vector3f grbfDisplacement(const RigTables& rig, const FrameParams& frame,
 
 }  // namespace
 
-Eigen::Vector3f vertexDisplacement(const RigTables& rig, const FrameParams& frame, int p) {
-    const float* P = &rig.restPositions[3 * static_cast<size_t>(p)];
-    switch (frame.method) {
-        case DeformationMethod::Pbw: return localDisplacement(rig, frame, p, P);
-        case DeformationMethod::Rbf: return globalDisplacement(rig, frame, P);
-        case DeformationMethod::Grbf: return grbfDisplacement(rig, frame, p);
-        case DeformationMethod::Hybrid: break;
-    }
-    return frame.alpha * localDisplacement(rig, frame, p, P) + (1.f - frame.alpha) * globalDisplacement(rig, frame, P);
-}
-
 void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals) {
+    const int n = rig.featureCount;
+    const bool global = frame.method == DeformationMethod::Hybrid || frame.method == DeformationMethod::Rbf;
+    KernelTerms terms(static_cast<size_t>(global ? n : 0));
+    for (int j = 0; global && j < n; ++j) {
+        terms.mx[j] = rig.featureRest[3 * j], terms.my[j] = rig.featureRest[3 * j + 1], terms.mz[j] = rig.featureRest[3 * j + 2];
+        terms.r2[j] = rig.globalRadiusSquared[j];
+        terms.cx[j] = frame.globalCoeff[3 * j], terms.cy[j] = frame.globalCoeff[3 * j + 1], terms.cz[j] = frame.globalCoeff[3 * j + 2];
+    }
+    const int blocks = (rig.vertexCount + kBlock - 1) / kBlock;
 #pragma omp parallel for schedule(static)
-    for (int p = 0; p < rig.vertexCount; ++p) {
-        const Eigen::Vector3f s = vertexDisplacement(rig, frame, p);
-        for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
+    for (int b = 0; b < blocks; ++b) {
+        const int first = b * kBlock;
+        float gx[kBlock] = {}, gy[kBlock] = {}, gz[kBlock] = {};
+        if (global) multiquadricBlock(&rig.restX[first], &rig.restY[first], &rig.restZ[first], terms, n, gx, gy, gz);
+        for (int i = 0; i < kBlock && first + i < rig.vertexCount; ++i) {
+            const int p = first + i;
+            Eigen::Vector3f s(gx[i], gy[i], gz[i]);
+            if (frame.method == DeformationMethod::Pbw) s = localDisplacement(rig, frame, p);
+            else if (frame.method == DeformationMethod::Grbf) s = grbfDisplacement(rig, frame, p);
+            else if (frame.method == DeformationMethod::Hybrid) s = frame.alpha * localDisplacement(rig, frame, p) + (1.f - frame.alpha) * s;
+            for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
+        }
     }
     if (normals) computeVertexNormals(positions, rig.vertexFans, rig.vertexCount, normals);
 }

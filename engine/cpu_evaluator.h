@@ -25,7 +25,4 @@ private:
     const RigTables& m_rig;
 };
 
-/// Displacement of a single vertex p: the per-vertex kernel, exposed for tests.
-Eigen::Vector3f vertexDisplacement(const RigTables& rig, const FrameParams& frame, int p);
-
 }  // namespace fd

@@ -1,5 +1,6 @@
 #include "engine/rig.h"
 
+#include <algorithm>
 #include <chrono>
 #include <unordered_map>
 
@@ -46,6 +47,12 @@ RigTables makeTables(const Rig& rig) {
     t.featureCount = rig.featureCount();
     t.restPositions = flatten<float>(rig.mesh.vertices);
     t.featureRest = flatten<float>(rig.featureRest);
+    const int padded = (t.vertexCount + 15) / 16 * 16;
+    for (auto* axis : {&t.restX, &t.restY, &t.restZ}) axis->resize(static_cast<size_t>(padded));
+    for (int p = 0; p < padded; ++p) {
+        const int q = std::min(p, t.vertexCount - 1);
+        t.restX[p] = t.restPositions[3 * q], t.restY[p] = t.restPositions[3 * q + 1], t.restZ[p] = t.restPositions[3 * q + 2];
+    }
     t.pbwFeature.resize(static_cast<size_t>(t.vertexCount) * 3);
     t.pbwWeight.resize(static_cast<size_t>(t.vertexCount) * 3);
     for (int p = 0; p < t.vertexCount; ++p)

@@ -37,6 +37,9 @@ struct RigTables {
     int vertexCount = 0;
     int featureCount = 0;
     std::vector<float> restPositions;  ///< #V x 3
+    /// The rest positions again as x, y, z arrays padded to a multiple of 16 vertices
+    /// (repeating the last), for the CPU evaluator's SIMD loops.
+    std::vector<float> restX, restY, restZ;
     std::vector<float> featureRest;    ///< n x 3, m_i
     std::vector<int> pbwFeature;       ///< #V x 3, -1 for unused slots
     std::vector<float> pbwWeight;      ///< #V x 3

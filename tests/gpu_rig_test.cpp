@@ -33,18 +33,23 @@ FrameParams randomFrame(const Rig& rig, DeformationMethod method, unsigned seed,
     return *frame;
 }
 
-/// Compares positions (tolerance relative to the bounding-box diagonal) and normals.
+/// Compares positions with the CPU evaluator's (tolerance relative to the bounding-box
+/// diagonal), and normals with the CPU normals of the GPU's own positions (so that the
+/// normals pass is checked on its own, not through the rounding of the positions).
 void expectMatchesCpu(const Rig& rig, const FrameParams& frame, const float* gpuPositions, const float* gpuNormals, size_t strideFloats = 3,
                       size_t normalOffset = 0) {
     const int nv = rig.mesh.vertexCount();
-    std::vector<float> positions(3 * nv), normals(3 * nv);
-    evaluateOnCpu(rig.tables, frame, positions.data(), normals.data());
+    std::vector<float> positions(3 * nv), packed(3 * nv), normals(3 * nv);
+    evaluateOnCpu(rig.tables, frame, positions.data());
+    for (int v = 0; v < nv; ++v)
+        for (int c = 0; c < 3; ++c) packed[3 * v + c] = gpuPositions[strideFloats * v + c];
+    computeVertexNormals(packed.data(), rig.tables.vertexFans, nv, normals.data());
     const double tolerance = 1e-5 * boundingBoxDiagonal(rig.mesh.vertices);
     double worstP = 0, worstN = 0;
     int worstPVertex = -1, worstNVertex = -1;
     for (int v = 0; v < nv; ++v)
         for (int c = 0; c < 3; ++c) {
-            const double dp = std::abs(double(gpuPositions[strideFloats * v + c]) - positions[3 * v + c]);
+            const double dp = std::abs(double(packed[3 * v + c]) - positions[3 * v + c]);
             if (!(dp <= worstP)) worstP = std::isnan(dp) ? std::numeric_limits<double>::infinity() : dp, worstPVertex = v;
             if (!gpuNormals) continue;
             const double dn = std::abs(double(gpuNormals[strideFloats * v + normalOffset + c]) - normals[3 * v + c]);

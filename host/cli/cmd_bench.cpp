@@ -153,14 +153,14 @@ int runBench(const BenchArgs& args) {
                 std::fflush(stdout);
             };
             if (args.backend != "vulkan") {
-                std::vector<float> positions(3 * static_cast<size_t>(nv));
+                std::vector<float> positions(3 * static_cast<size_t>(nv)), normals(positions.size());
                 std::vector<double> ms;
                 for (int k = 0; k < args.frames + 3; ++k) {
                     const auto t0 = std::chrono::steady_clock::now();
-                    evaluateOnCpu(rig->tables, frames[k % frames.size()], positions.data());
+                    evaluateOnCpu(rig->tables, frames[k % frames.size()], positions.data(), normals.data());
                     if (k >= 3) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
                 }
-                print("cpu", "cpu (" + std::to_string(threads) + " threads, positions only)", summarise(ms), -1);
+                print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarise(ms), -1);
             }
             if (device) {
                 auto t = benchVulkan(*device, *rig, frames);
