@@ -43,7 +43,7 @@ add_executable(facedrive_vulkan_tests
   vulkan_environment.cpp
 )
 target_include_directories(facedrive_vulkan_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(facedrive_vulkan_tests PRIVATE fd::vulkan_standalone GTest::gtest GTest::gtest_main)
+target_link_libraries(facedrive_vulkan_tests PRIVATE fd::vulkan_standalone fd::shaders GTest::gtest GTest::gtest_main)
 target_compile_options(facedrive_vulkan_tests PRIVATE -Wno-missing-field-initializers)
 # One process for the whole binary: the device is shared, as in a renderer.
 add_test(NAME facedrive_vulkan_tests COMMAND facedrive_vulkan_tests)

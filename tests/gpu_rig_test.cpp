@@ -5,7 +5,10 @@
 #include <volk.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+
+#include "shared_layout.h"
 
 #include "engine/cpu_evaluator.h"
 #include "engine/demo_face.h"
@@ -239,6 +242,69 @@ TEST(GpuRig, RejectsBadOutputsAndFrames) {
     EXPECT_FALSE((*gpu)->update(0, wrong).ok());
     EXPECT_FALSE((*gpu)->update(5, randomFrame(rig, DeformationMethod::Rbf, 1)).ok());
     gpu->reset();
+    expectNoValidationMessages();
+}
+
+/// Host allocation callbacks that count live allocations and can fail the k-th one.
+struct CountingAllocator {
+    long live = 0, calls = 0, failAt = -1;
+    static void* allocate(void* self, size_t size, size_t alignment, VkSystemAllocationScope) {
+        auto* a = static_cast<CountingAllocator*>(self);
+        if (a->calls++ == a->failAt) return nullptr;
+        void* p = std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+        if (p) ++a->live;
+        return p;
+    }
+    static void* reallocate(void* self, void* old, size_t size, size_t alignment, VkSystemAllocationScope scope) {
+        if (!old) return allocate(self, size, alignment, scope);
+        if (size == 0) return free(self, old), nullptr;
+        auto* a = static_cast<CountingAllocator*>(self);
+        if (a->calls++ == a->failAt) return nullptr;
+        void* p = std::realloc(old, size);  // alignment of realloc is malloc's, enough for Vulkan host objects here
+        return p;
+    }
+    static void free(void* self, void* p) {
+        if (!p) return;
+        --static_cast<CountingAllocator*>(self)->live;
+        std::free(p);
+    }
+    VkAllocationCallbacks callbacks() { return {this, allocate, reallocate, free, nullptr, nullptr}; }
+};
+
+TEST(GpuRig, FailedCreateLeavesNothingAllocated) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(10);
+    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 6));
+    CountingAllocator counter;
+    const VkAllocationCallbacks callbacks = counter.callbacks();
+    vk::DeviceContext ctx = vulkanDevice()->context();
+    ctx.allocator = &callbacks;
+    // Fail the first, second, ... host allocation until create gets through.
+    int failures = 0;
+    for (long k = 0; k < 200; ++k) {
+        counter.calls = 0;
+        counter.failAt = k;
+        auto gpu = vk::GpuRig::create(ctx, rig.tables);
+        if (gpu.ok()) {
+            gpu->reset();
+            break;
+        }
+        ++failures;
+        EXPECT_EQ(gpu.error().code, ErrorCode::Device);
+        EXPECT_EQ(counter.live, 0) << "allocation " << k << " failed and " << counter.live << " allocations stayed alive";
+    }
+    EXPECT_GT(failures, 3);  // create really passed through allocation failures
+    EXPECT_EQ(counter.live, 0);
+    vulkanDevice()->clearValidationMessages();  // the layer reports the injected out-of-memory results
+}
+
+TEST(GpuRig, TooManyFeaturesIsAnError) {
+    FD_REQUIRE_VULKAN();
+    RigTables tables;
+    tables.featureCount = FD_MAX_FEATURES + 1;
+    auto gpu = vk::GpuRig::create(vulkanDevice()->context(), tables);
+    ASSERT_FALSE(gpu.ok());
+    EXPECT_NE(gpu.error().message.find("at most 512"), std::string::npos) << gpu.error().message;
     expectNoValidationMessages();
 }
 
