@@ -10,6 +10,7 @@ add_library(facedrive_engine STATIC
   fidelity.cpp
   frame_params.cpp
   geodesics.cpp
+  gap_filling.cpp
   heat_geodesics.cpp
   marching_geodesics.cpp
   marker_set.cpp
@@ -24,6 +25,7 @@ add_library(facedrive_engine STATIC
   rbf_system.cpp
   retarget.cpp
   rig.cpp
+  rigid_alignment.cpp
   rig_file.cpp
   sparse_cholesky.cpp
   text_parse.cpp

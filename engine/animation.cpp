@@ -8,14 +8,14 @@
 
 namespace fd {
 
-Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const std::vector<Eigen::MatrixX3d>& featureFrames,
-                                         DeformationMethod method, double alpha, const FrameSink& sink) {
+Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                         double alpha, const FrameSink& sink) {
     using Clock = std::chrono::steady_clock;
     AnimationStats stats;
     std::vector<float> positions(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
-    for (size_t k = 0; k < featureFrames.size(); ++k) {
+    for (int k = 0; k < featureFrames.frameCount(); ++k) {
         const auto t0 = Clock::now();
-        auto frame = prepareFrame(rig, featureFrames[k], method, alpha);
+        auto frame = prepareFrame(rig, featureFrames.positions[k], method, alpha, &featureFrames.present[k]);
         if (!frame) return makeError(frame.error().code, "frame " + std::to_string(k) + ": " + frame.error().message);
         const auto t1 = Clock::now();
         if (auto done = evaluator.evaluate(*frame, positions.data(), nullptr); !done)
@@ -34,9 +34,9 @@ Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, c
     return stats;
 }
 
-Result<AnimationStats> writePointCacheAnimation(const Rig& rig, Evaluator& evaluator, const std::vector<Eigen::MatrixX3d>& featureFrames,
-                                                DeformationMethod method, double alpha, const std::string& path) {
-    auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), static_cast<int>(featureFrames.size()));
+Result<AnimationStats> writePointCacheAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                                double alpha, const std::string& path) {
+    auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount());
     if (!writer) return writer.error();
     auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); });
     if (!stats) return stats.error();

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 
+#include "engine/capture_to_features.h"
 #include "engine/deformation_method.h"
 #include "engine/evaluator.h"
 #include "engine/result.h"
@@ -26,14 +27,14 @@ struct AnimationStats {
 /// Called with each frame's #V x 3 positions, in order.
 using FrameSink = std::function<void(const std::vector<float>& positions)>;
 
-/// Prepares and evaluates every frame (n x 3 target feature positions each) and hands
-/// the positions to `sink`. Stops at the first failing frame, naming it.
-Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const std::vector<Eigen::MatrixX3d>& featureFrames,
-                                         DeformationMethod method, double alpha, const FrameSink& sink);
+/// Prepares and evaluates every frame (features missing in a frame are left out of it)
+/// and hands the positions to `sink`. Stops at the first failing frame, naming it.
+Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                         double alpha, const FrameSink& sink);
 
 /// evaluateAnimation streamed into a PC2 at `path`, which appears only if every frame
 /// succeeded.
-Result<AnimationStats> writePointCacheAnimation(const Rig& rig, Evaluator& evaluator, const std::vector<Eigen::MatrixX3d>& featureFrames,
-                                                DeformationMethod method, double alpha, const std::string& path);
+Result<AnimationStats> writePointCacheAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                                double alpha, const std::string& path);
 
 }  // namespace fd

@@ -143,9 +143,18 @@ MarkerSet makeDemoCapture(const DemoFace& face, int frames, double rateHz) {
     capture.positions.resize(frames, 3 * n);
     capture.rateHz = rateHz;
     capture.units = "cm";
+    const Eigen::RowVector3d pivot = rest.colwise().mean();
     for (int k = 0; k < frames; ++k) {
-        const Eigen::MatrixX3d s = demoFeatureMotion(face, frames > 1 ? k / double(frames - 1) : 0.0);
-        for (Eigen::Index i = 0; i < n; ++i) capture.positions.block<1, 3>(k, 3 * i) = scale * (rest.row(i) + s.row(i)) + offset;
+        const double t = frames > 1 ? k / double(frames - 1) : 0.0;
+        const Eigen::MatrixX3d s = demoFeatureMotion(face, t);
+        // Head motion for stabilisation to remove: a nod and a turn of up to 5 degrees, a sway.
+        const double nod = 0.087 * std::sin(2 * std::numbers::pi * t), turn = 0.06 * std::sin(4 * std::numbers::pi * t);
+        const Eigen::Matrix3d R = (Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(nod, Eigen::Vector3d::UnitX())).toRotationMatrix();
+        const Eigen::RowVector3d sway(1.5 * std::sin(2 * std::numbers::pi * t), 0.0, 0.8 * std::sin(std::numbers::pi * t));
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const Eigen::RowVector3d p = rest.row(i) + s.row(i);
+            capture.positions.block<1, 3>(k, 3 * i) = scale * ((p - pivot) * R.transpose() + pivot + sway) + offset;
+        }
     }
     return capture;
 }

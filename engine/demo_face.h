@@ -30,7 +30,8 @@ DemoFace makeDemoFace(int rows = 80);
 Eigen::MatrixX3d demoFeatureMotion(const DemoFace& face, double t);
 
 /// The source actor's capture: the face's features under a similarity transform (a
-/// differently sized and placed actor) plus the performance, labels = feature names.
+/// differently sized and placed actor) plus the performance, with rigid head motion on
+/// top (up to 5 degrees, 1.5 cm), labels = feature names.
 MarkerSet makeDemoCapture(const DemoFace& face, int frames = 120, double rateHz = 30.0);
 
 }  // namespace fd

@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(facedrive_engine_tests
   analytic_distances.cpp
+  capture_to_features_test.cpp
   cpu_evaluator_test.cpp
   heat_geodesics_test.cpp
   marching_geodesics_test.cpp
@@ -15,6 +16,7 @@ add_executable(facedrive_engine_tests
   retarget_test.cpp
   rig_file_test.cpp
   rig_test.cpp
+  rigid_alignment_test.cpp
   test_rigs.cpp
   vertex_normals_test.cpp
 )

@@ -26,6 +26,17 @@ protected:
         text.replace(text.find(from), from.size(), to);
         return text;
     }
+    /// The capture with the first marker's sample (ForeHead_M) emptied in data row `frame`.
+    std::string withGap(const std::string& csv, int frame) {
+        size_t start = csv.find('\n') + 1;
+        for (int k = 0; k < frame; ++k) start = csv.find('\n', start) + 1;
+        const size_t end = csv.find('\n', start);
+        const std::string row = csv.substr(start, end - start);
+        size_t x = row.find(',', row.find(',') + 1) + 1;  // after frame,time_s,
+        size_t after = x;
+        for (int c = 0; c < 3; ++c) after = row.find(',', after) + 1;
+        return csv.substr(0, start) + row.substr(0, x) + ",,," + row.substr(after) + csv.substr(end);
+    }
     std::string dir, out;
 };
 
@@ -36,7 +47,11 @@ TEST_F(CliAnimate, DemoOutputLoadsBack) {
     ASSERT_TRUE(cache.ok()) << cache.error().message;
     EXPECT_EQ(cache->pointCount, mesh->mesh.vertexCount());
     EXPECT_EQ(cache->samples.size(), 12u);
-    EXPECT_NE(readText(dir + "/report.txt").find("retargeting: spatial"), std::string::npos);
+    // The built-in performance is known in target space: stabilisation plus retargeting must recover it.
+    const std::string report = readText(dir + "/report.txt");
+    const size_t at = report.find("largest feature error ");
+    ASSERT_NE(at, std::string::npos) << report;
+    EXPECT_LT(std::stod(report.substr(at + 22)), 1e-6) << report;
 }
 
 TEST_F(CliAnimate, AnimateReproducesTheDemoFromItsFiles) {
@@ -87,6 +102,18 @@ TEST_F(CliAnimate, VulkanBackendWritesTheSameCacheAsCpu) {
     }
 }
 
+TEST_F(CliAnimate, ShortGapsAreFilled) {
+    writeText(dir + "/gap.csv", withGap(withGap(readText(dir + "/capture.csv"), 4), 5));
+    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/gap.csv --out " + out);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("2 samples filled in short gaps, 0 left missing"), std::string::npos) << run.output;
+    // With --max-gap 1 the two-frame gap stays missing: the feature sits out those frames.
+    const auto strict = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/gap.csv --max-gap 1 --out " + out);
+    ASSERT_EQ(strict.exitCode, 0) << strict.output;
+    EXPECT_NE(strict.output.find("0 samples filled in short gaps, 2 left missing"), std::string::npos) << strict.output;
+    EXPECT_NE(strict.output.find("warning: 2 missing samples"), std::string::npos) << strict.output;
+}
+
 struct BadAnimate {
     const char* name;
     const char* message;
@@ -112,11 +139,7 @@ protected:
             writeText(csvPath, csv.substr(0, first + 1) + "inf" + csv.substr(second));
         }
         if (name == "csv_no_frames") writeText(csvPath, csv.substr(0, csv.find('\n') + 1));
-        if (name == "csv_gap") {
-            std::string row = csv.substr(row2, csv.find('\n', row2) - row2);
-            const size_t third = row.find(',', row.find(',', row.find(',') + 1) + 1);  // frame,time_s,X,<here>
-            writeText(csvPath, csv.substr(0, row2) + row.substr(0, third) + ",," + row.substr(row.find(',', third + 1) + 1) + csv.substr(csv.find('\n', row2)));
-        }
+        if (name == "csv_gap_neutral") writeText(csvPath, withGap(csv, 0));
         if (name == "rig_missing_file") rigPath = dir + "/none.json";
         return "animate --rig " + rigPath + " --mocap " + csvPath + " --out " + out;
     }
@@ -137,7 +160,7 @@ INSTANTIATE_TEST_SUITE_P(BadInput, CliAnimateRejects,
                                            BadAnimate{"csv_text", "capture.csv:3: column 'time_s': 'oops"},
                                            BadAnimate{"csv_inf", "capture.csv:3: column 'time_s': infinite value"},
                                            BadAnimate{"csv_no_frames", "capture.csv:1: header but no frames"},
-                                           BadAnimate{"csv_gap", "frame 1, marker 'ForeHead_M': missing sample (gaps in captures are not supported yet)"},
+                                           BadAnimate{"csv_gap_neutral", "capture.csv: marker 'ForeHead_M' is missing in the neutral frame 0"},
                                            BadAnimate{"rig_missing_file", "none.json: cannot open for reading"}),
                          [](const auto& info) { return std::string(info.param.name); });
 

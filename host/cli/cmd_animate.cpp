@@ -41,11 +41,16 @@ int runAnimate(const AnimateArgs& args) {
         for (const auto& label : unmatched) std::cerr << ' ' << label;
         std::cerr << '\n';
     }
-    CaptureOptions captureOptions = captureOptionsFrom(args.deformation);
+    auto options = captureOptionsFrom(args.deformation, *rig, rigFile->stabilize);
+    if (!options) return reportError(options.error());
+    CaptureOptions captureOptions = *options;
     const std::string units = args.mocapUnits.empty() ? rigFile->units : args.mocapUnits;
     captureOptions.unitScale = *metresPerUnit(units) / *metresPerUnit(rigFile->units);
     auto frames = captureToFeatures(*rig, *capture, *match, captureOptions, args.mocap);
     if (!frames) return reportError(frames.error());
+    if (frames->gaps.missingSamples > 0 && !args.quiet)
+        std::cerr << "facedrive: warning: " << frames->gaps.missingSamples << " missing samples in gaps longer than " << captureOptions.maxGapFrames
+                  << " frames: those features are left out of those frames\n";
 
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     auto backend = makeBackend(args.backend, rig->tables);
@@ -63,6 +68,8 @@ int runAnimate(const AnimateArgs& args) {
                   << "  wrote " << args.out << " (PC2, start frame 0, sample rate 1.0";
         if (capture->rateHz > 0) std::cout << "; capture rate " << capture->rateHz << " Hz";
         std::cout << ")\n";
+        std::cout << "  capture:    " << frames->gaps.filledSamples << " samples filled in short gaps, " << frames->gaps.missingSamples
+                  << " left missing; stabilised on " << captureOptions.stabilizeFeatures.size() << " features\n";
     }
     return 0;
 }

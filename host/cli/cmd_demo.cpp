@@ -48,7 +48,8 @@ int runDemo(const DemoArgs& args) {
     if (!rig) return reportError(rig.error());
     auto match = matchMarkersToFeatures(*rig, capture, "built-in capture");
     if (!match) return reportError(match.error());
-    CaptureOptions options;  // spatial retargeting from the actor's neutral frame 0
+    CaptureOptions options;  // spatial retargeting from the actor's neutral frame 0, stabilised
+    for (const auto& name : face.stabilize) options.stabilizeFeatures.push_back(rig->featureIndex(name));
     auto frames = captureToFeatures(*rig, capture, *match, options, "built-in capture");
     if (!frames) return reportError(frames.error());
 
@@ -56,7 +57,7 @@ int runDemo(const DemoArgs& args) {
     double retargetError = 0.0, motion = 0.0;
     for (int k = 0; k < args.frames; ++k) {
         const Eigen::MatrixX3d ideal = rig->featureRest + demoFeatureMotion(face, args.frames > 1 ? k / double(args.frames - 1) : 0.0);
-        retargetError = std::max(retargetError, ((*frames)[k] - ideal).rowwise().norm().maxCoeff());
+        retargetError = std::max(retargetError, (frames->positions[k] - ideal).rowwise().norm().maxCoeff());
         motion = std::max(motion, (ideal - rig->featureRest).rowwise().norm().maxCoeff());
     }
     auto backend = makeBackend(args.backend, rig->tables);
@@ -72,8 +73,8 @@ int runDemo(const DemoArgs& args) {
            << "  rig:         " << rig->featureCount() << " feature points; precompute " << t.total()
            << " s (geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s)\n"
            << "  capture:     " << capture.markerCount() << " markers, " << capture.frameCount() << " frames at " << capture.rateHz
-           << " Hz, actor 8% larger and elsewhere in the volume\n"
-           << "  retargeting: spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
+           << " Hz, actor 8% larger and elsewhere in the volume, head motion up to 5 degrees\n"
+           << "  retargeting: stabilised on " << options.stabilizeFeatures.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
            << "  deformation: hybrid, alpha 0.5, " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
            << " ms per frame; largest vertex displacement " << stats->maxDisplacement << " cm\n"
            << "  wrote:       " << dir << "demo.pc2 (PC2), face.obj, rig.json, capture.csv, report.txt\n";

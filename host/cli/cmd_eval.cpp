@@ -50,7 +50,9 @@ int runEval(const EvalArgs& args) {
                                                                   " has " + std::to_string(capture->frameCount()) + " frames"));
     auto match = matchMarkersToFeatures(*rig, *capture, args.mocap);
     if (!match) return reportError(match.error());
-    auto frames = captureToFeatures(*rig, *capture, *match, captureOptionsFrom(args.deformation), args.mocap);
+    auto options = captureOptionsFrom(args.deformation, *rig, rigFile->stabilize);
+    if (!options) return reportError(options.error());
+    auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
     if (!frames) return reportError(frames.error());
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     const std::vector<int> dominant = dominantFeatures(rig->geodesics);

@@ -1,5 +1,7 @@
 #include "host/cli/deformation_options.h"
 
+#include "engine/text_parse.h"
+
 namespace fd::cli {
 
 void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
@@ -13,6 +15,9 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--retarget-radius", a.retargetRadius, "Kernel radius: centre (per centre, neutral frame) or paper-row (per row and frame)")
         ->check(CLI::IsMember({"centre", "paper-row"}))->capture_default_str();
     app->add_option("--neutral-frame", a.neutralFrame, "Capture frame (0-based) with the neutral face")->capture_default_str();
+    app->add_option("--stabilize", a.stabilize, "Features on rigid skin for head stabilisation, A,B,C (default: the rig's \"stabilize\" list; none: off)");
+    app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
+        ->check(CLI::NonNegativeNumber)->capture_default_str();
 }
 
 RigOptions rigOptionsFrom(const DeformationArgs& a, bool buildGrbf) {
@@ -24,8 +29,20 @@ RigOptions rigOptionsFrom(const DeformationArgs& a, bool buildGrbf) {
     return o;
 }
 
-CaptureOptions captureOptionsFrom(const DeformationArgs& a) {
+Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& a, const Rig& rig, const std::vector<std::string>& rigStabilize) {
     CaptureOptions o;
+    std::vector<std::string> names = rigStabilize;
+    if (a.stabilize == "none") names.clear();
+    else if (!a.stabilize.empty()) {
+        names.clear();
+        for (auto field : splitFields(a.stabilize, ',')) names.emplace_back(trim(field));
+    }
+    for (const auto& name : names) {
+        const int i = rig.featureIndex(name);
+        if (i < 0) return makeError(ErrorCode::InvalidInput, "--stabilize: '" + name + "' is not a feature of the rig");
+        o.stabilizeFeatures.push_back(i);
+    }
+    o.maxGapFrames = a.maxGapFrames;
     o.retarget.mode = a.retarget == "none" ? RetargetMode::None : a.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
     o.retarget.radius = a.retargetRadius == "paper-row" ? RetargetRadius::PaperPerRow : RetargetRadius::PerCentre;
     o.neutralFrame = a.neutralFrame;

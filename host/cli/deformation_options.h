@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 
 #include "engine/capture_to_features.h"
+#include "engine/result.h"
 #include "engine/rig.h"
 
 namespace fd::cli {
@@ -20,6 +21,8 @@ struct DeformationArgs {
     std::string retarget = "spatial";
     std::string retargetRadius = "centre";
     int neutralFrame = 0;
+    std::string stabilize;  ///< comma-separated feature names, "none", or empty for the rig's list
+    int maxGapFrames = 10;
 };
 
 /// Registers --geodesics, --pbw-weights, --grbf-kernel, --retarget, --retarget-radius
@@ -29,7 +32,8 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& args);
 /// The rig options the arguments select.
 RigOptions rigOptionsFrom(const DeformationArgs& args, bool buildGrbf);
 
-/// The capture options the arguments select (unit scale left at 1).
-CaptureOptions captureOptionsFrom(const DeformationArgs& args);
+/// The capture options the arguments select for `rig` (unit scale left at 1). Fails on
+/// a --stabilize name that is not a feature of the rig.
+Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& args, const Rig& rig, const std::vector<std::string>& rigStabilize);
 
 }  // namespace fd::cli

@@ -1,0 +1,24 @@
+#pragma once
+/// \file rigid_alignment.h
+/// Least-squares rigid alignment of point sets (Kabsch 1976), for head stabilisation.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "engine/result.h"
+
+namespace fd {
+
+/// x -> rotation * x + translation.
+struct RigidTransform {
+    Eigen::Matrix3d rotation = Eigen::Matrix3d::Identity();
+    Eigen::Vector3d translation = Eigen::Vector3d::Zero();
+    Eigen::RowVector3d apply(const Eigen::RowVector3d& x) const { return (rotation * x.transpose() + translation).transpose(); }
+};
+
+/// The proper rotation and translation minimising sum_i |R from_i + t - to_i|^2 over
+/// corresponding rows (k x 3 each). Fails with fewer than 3 points or when they are
+/// (nearly) collinear, where the rotation about their line is undetermined.
+Result<RigidTransform> kabsch(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to);
+
+}  // namespace fd
