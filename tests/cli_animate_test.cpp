@@ -22,6 +22,7 @@ protected:
         ASSERT_EQ(run.exitCode, 0) << run.output;
         out = dir + "/out.pc2";
     }
+    void TearDown() override { fs::remove_all(dir); }
     std::string replace(std::string text, const std::string& from, const std::string& to) {
         text.replace(text.find(from), from.size(), to);
         return text;

@@ -20,6 +20,7 @@ protected:
         writeText(dir + "/grid.obj", formatObj(grid.vertices, grid.triangles));
         out = dir + "/d.csv";
     }
+    void TearDown() override { std::filesystem::remove_all(dir); }
     std::string dir, out;
 };
 

@@ -1,6 +1,7 @@
 #include "tests/cli_runner.h"
 
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <array>
 #include <cstdio>
@@ -24,7 +25,11 @@ CliRun runFacedrive(const std::string& args) {
 }
 
 std::string makeTempDir(const std::string& name) {
-    const auto dir = std::filesystem::temp_directory_path() / ("facedrive_test_" + name);
+    // The pid keeps concurrent runs of the suite (and parallel ctest) apart.
+    std::string safe = name;
+    for (char& c : safe)
+        if (c == '/') c = '_';
+    const auto dir = std::filesystem::temp_directory_path() / ("facedrive_test_" + std::to_string(::getpid()) + "_" + safe);
     std::filesystem::remove_all(dir);
     std::filesystem::create_directories(dir);
     return dir.string();

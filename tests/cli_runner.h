@@ -12,7 +12,7 @@ struct CliRun {
 /// Runs `facedrive <args>` (args are passed to /bin/sh as written).
 CliRun runFacedrive(const std::string& args);
 
-/// A fresh empty directory under the system temp directory.
+/// A fresh empty directory under the system temp directory, unique to this process.
 std::string makeTempDir(const std::string& name);
 
 /// Writes `text` to `path`.

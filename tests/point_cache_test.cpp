@@ -6,11 +6,14 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <unistd.h>
 
 namespace fd {
 namespace {
 
-std::string tempPath(const char* name) { return (std::filesystem::temp_directory_path() / name).string(); }
+std::string tempPath(const char* name) {
+    return (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)).string();
+}
 
 TEST(PointCache, WritesBlenderCompatibleHeaderAndSamples) {
     const std::string path = tempPath("facedrive_pc_test.pc2");
@@ -51,7 +54,7 @@ TEST(PointCache, UnfinishedWriterLeavesNoFile) {
     }
     EXPECT_FALSE(std::filesystem::exists(path));
     for (const auto& e : std::filesystem::directory_iterator(std::filesystem::temp_directory_path()))
-        EXPECT_EQ(e.path().filename().string().find("facedrive_pc_unfinished.pc2.tmp"), std::string::npos);
+        EXPECT_NE(e.path().string().rfind(path + ".tmp", 0), 0u) << "temporary left: " << e.path();
 }
 
 TEST(PointCache, RejectsBadFiles) {
