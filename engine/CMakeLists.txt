@@ -16,7 +16,10 @@ add_library(facedrive_engine STATIC
   marker_set.cpp
   mesh.cpp
   mesh_check.cpp
+  mocap_c3d.cpp
   mocap_csv.cpp
+  mocap_reader.cpp
+  mocap_trc.cpp
   obj_reader.cpp
   pbw_weights.cpp
   point_cache.cpp

@@ -16,6 +16,7 @@ struct MarkerSet {
     double rateHz = 0.0;        ///< 0 when the file does not say
     int firstFrame = 0;
     std::string units;          ///< "mm", "cm", "m", or empty when the file does not say
+    std::vector<std::string> warnings;  ///< what the reader tolerated (e.g. data shorter than declared)
 
     int frameCount() const { return static_cast<int>(positions.rows()); }
     int markerCount() const { return static_cast<int>(labels.size()); }

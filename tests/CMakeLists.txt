@@ -7,8 +7,10 @@ add_executable(facedrive_engine_tests
   cpu_evaluator_test.cpp
   heat_geodesics_test.cpp
   marching_geodesics_test.cpp
+  mocap_c3d_test.cpp
   mesh_check_test.cpp
   mocap_csv_test.cpp
+  mocap_trc_test.cpp
   obj_reader_test.cpp
   pbw_weights_test.cpp
   point_cache_test.cpp
@@ -21,6 +23,8 @@ add_executable(facedrive_engine_tests
   vertex_normals_test.cpp
 )
 target_include_directories(facedrive_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
+# Real sample files beside the clone; their tests skip where the folder is absent.
+target_compile_definitions(facedrive_engine_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 target_link_libraries(facedrive_engine_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(facedrive_engine_tests DISCOVERY_TIMEOUT 60)
 

@@ -40,6 +40,22 @@ TEST_F(CliGeodesics, InfoReportsBoundaryLoops) {
     EXPECT_NE(run.output.find("boundary loops:   2"), std::string::npos) << run.output;
 }
 
+TEST_F(CliGeodesics, ConvertRoundTripsCapturesThroughTrcAndCsv) {
+    writeText(dir + "/in.csv", "frame,time_s,A_X,A_Y,A_Z,B_X,B_Y,B_Z\n0,0,1,2,3,4,5,6\n1,0.5,1.5,2,3,,,\n");
+    ASSERT_EQ(runFacedrive("convert " + dir + "/in.csv " + dir + "/mid.trc").exitCode, 0);
+    const auto back = runFacedrive("convert " + dir + "/mid.trc " + dir + "/out.csv");
+    ASSERT_EQ(back.exitCode, 0) << back.output;
+    const auto info = runFacedrive("info --json " + dir + "/out.csv");
+    ASSERT_EQ(info.exitCode, 0) << info.output;
+    EXPECT_NE(info.output.find("\"markers\":2,\"frames\":2,\"first_frame\":0,\"rate_hz\":2"), std::string::npos) << info.output;
+    EXPECT_NE(info.output.find("\"missing_samples\":1"), std::string::npos) << info.output;
+    EXPECT_NE(readText(dir + "/out.csv").find("1,0.5,1.5,2,3,,,"), std::string::npos) << readText(dir + "/out.csv");
+    const auto bad = runFacedrive("convert " + dir + "/in.csv " + dir + "/out.pc2");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.output.find("can write captures as .csv or .trc"), std::string::npos);
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out.pc2"));
+}
+
 struct BadCase {
     const char* name;
     const char* obj;   // written to bad.obj unless null

@@ -4,6 +4,7 @@ add_executable(facedrive
   backend.cpp
   cmd_animate.cpp
   cmd_bench.cpp
+  cmd_convert.cpp
   cmd_demo.cpp
   cmd_eval.cpp
   cmd_geodesics.cpp

@@ -4,7 +4,7 @@
 
 #include "engine/animation.h"
 #include "engine/capture_to_features.h"
-#include "engine/mocap_csv.h"
+#include "engine/mocap_reader.h"
 #include "engine/rig_file.h"
 #include "host/cli/backend.h"
 #include "host/cli/commands.h"
@@ -26,8 +26,10 @@ struct AnimateArgs {
 int runAnimate(const AnimateArgs& args) {
     auto rigFile = readRigFile(args.rig);
     if (!rigFile) return reportError(rigFile.error());
-    auto capture = readMocapCsv(args.mocap);
+    auto capture = readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
+    if (!args.quiet)
+        for (const auto& w : capture->warnings) std::cerr << "facedrive: warning: " << args.mocap << ": " << w << '\n';
 
     const DeformationMethod method = *parseMethod(args.method);
     auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, method == DeformationMethod::Grbf));
@@ -44,7 +46,8 @@ int runAnimate(const AnimateArgs& args) {
     auto options = captureOptionsFrom(args.deformation, *rig, rigFile->stabilize);
     if (!options) return reportError(options.error());
     CaptureOptions captureOptions = *options;
-    const std::string units = args.mocapUnits.empty() ? rigFile->units : args.mocapUnits;
+    // Units: --mocap-units, else what the file says (C3D POINT:UNITS, TRC header), else the rig's.
+    const std::string units = !args.mocapUnits.empty() ? args.mocapUnits : !capture->units.empty() ? capture->units : rigFile->units;
     captureOptions.unitScale = *metresPerUnit(units) / *metresPerUnit(rigFile->units);
     auto frames = captureToFeatures(*rig, *capture, *match, captureOptions, args.mocap);
     if (!frames) return reportError(frames.error());
@@ -80,13 +83,14 @@ Command addAnimateCommand(CLI::App& parent) {
     auto a = std::make_shared<AnimateArgs>();
     CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 point cache");
     app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
-    app->add_option("--mocap", a->mocap, "Marker capture (CSV: <label>_X,_Y,_Z columns)")->required();
+    app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
     app->add_option("--out", a->out, "Output point cache (.pc2), one sample per capture frame")->required();
     app->add_option("--method", a->method, "Deformation: hybrid (PBW + RBF blend), pbw, rbf, grbf (baseline)")
         ->check(CLI::IsMember({"hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     addDeformationOptions(app, a->deformation);
-    app->add_option("--mocap-units", a->mocapUnits, "Units of the CSV capture (default: the rig's)")->check(CLI::IsMember({"mm", "cm", "m"}));
+    app->add_option("--mocap-units", a->mocapUnits, "Units of the capture (default: the file's for C3D/TRC, else the rig's)")
+        ->check(CLI::IsMember({"mm", "cm", "m"}));
     addBackendOption(app, a->backend);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runAnimate(*a); }};

@@ -9,7 +9,7 @@
 #include "engine/capture_to_features.h"
 #include "engine/cpu_evaluator.h"
 #include "engine/fidelity.h"
-#include "engine/mocap_csv.h"
+#include "engine/mocap_reader.h"
 #include "engine/rig_file.h"
 #include "host/cli/commands.h"
 #include "host/cli/deformation_options.h"
@@ -29,7 +29,7 @@ struct EvalArgs {
 int runEval(const EvalArgs& args) {
     auto rigFile = readRigFile(args.rig);
     if (!rigFile) return reportError(rigFile.error());
-    auto capture = readMocapCsv(args.mocap);
+    auto capture = readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
     auto truth = readPointCache(args.truth);
     if (!truth) return reportError(truth.error());
@@ -52,6 +52,7 @@ int runEval(const EvalArgs& args) {
     if (!match) return reportError(match.error());
     auto options = captureOptionsFrom(args.deformation, *rig, rigFile->stabilize);
     if (!options) return reportError(options.error());
+    if (!capture->units.empty()) options->unitScale = *metresPerUnit(capture->units) / *metresPerUnit(rigFile->units);
     auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
     if (!frames) return reportError(frames.error());
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);

@@ -1,8 +1,10 @@
 // `facedrive info`: what is in an input file.
+#include <filesystem>
 #include <iostream>
 #include <memory>
 
 #include "engine/mesh_check.h"
+#include "engine/mocap_reader.h"
 #include "engine/obj_reader.h"
 #include "host/cli/commands.h"
 #include "host/vulkan/standalone_device.h"
@@ -22,12 +24,55 @@ int listVulkanDevices() {
     return 0;
 }
 
-int runInfo(const std::string& path, bool vulkan) {
+std::string jsonString(const std::string& s) {
+    std::string out = "\"";
+    for (char c : s) {
+        if (c == '"' || c == '\\') out += '\\';
+        if (static_cast<unsigned char>(c) >= 0x20) out += c;
+    }
+    return out + "\"";
+}
+
+int describeCapture(const std::string& path, bool json) {
+    auto m = readMocap(path);
+    if (!m) return reportError(m.error());
+    if (json) {
+        std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"mocap\",\"markers\":" << m->markerCount() << ",\"frames\":" << m->frameCount()
+                  << ",\"first_frame\":" << m->firstFrame << ",\"rate_hz\":" << m->rateHz << ",\"units\":" << jsonString(m->units)
+                  << ",\"missing_samples\":" << m->missingCount() << ",\"labels\":[";
+        for (int i = 0; i < m->markerCount(); ++i) std::cout << (i ? "," : "") << jsonString(m->labels[i]);
+        std::cout << "],\"warnings\":[";
+        for (size_t i = 0; i < m->warnings.size(); ++i) std::cout << (i ? "," : "") << jsonString(m->warnings[i]);
+        std::cout << "]}\n";
+        return 0;
+    }
+    std::cout << path << ": motion capture\n"
+              << "markers:          " << m->markerCount() << '\n'
+              << "frames:           " << m->frameCount() << " (first " << m->firstFrame << ")\n"
+              << "rate:             " << (m->rateHz > 0 ? std::to_string(m->rateHz) + " Hz" : std::string("unknown")) << '\n'
+              << "units:            " << (m->units.empty() ? "not given" : m->units) << '\n'
+              << "missing samples:  " << m->missingCount() << " of " << static_cast<long>(m->frameCount()) * m->markerCount() << '\n'
+              << "labels:          ";
+    for (const auto& l : m->labels) std::cout << ' ' << l;
+    std::cout << '\n';
+    for (const auto& w : m->warnings) std::cout << "warning:          " << w << '\n';
+    return 0;
+}
+
+int runInfo(const std::string& path, bool vulkan, bool json) {
     if (vulkan) return listVulkanDevices();
     if (path.empty()) return reportError(makeError(ErrorCode::InvalidInput, "info: give a FILE or --vulkan"));
+    const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext != ".obj" && ext != ".OBJ") return describeCapture(path, json);
     auto mesh = loadMesh(path);
     if (!mesh) return reportError(mesh.error());
-    std::cout << path << ": triangle mesh\n" << formatMeshReport(describeMesh(*mesh));
+    const MeshReport r = describeMesh(*mesh);
+    if (json) {
+        std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"mesh\",\"vertices\":" << r.vertices << ",\"triangles\":" << r.triangles
+                  << ",\"components\":" << r.components << ",\"boundary_loops\":" << r.boundaryLoops.size() << "}\n";
+        return 0;
+    }
+    std::cout << path << ": triangle mesh\n" << formatMeshReport(r);
     return 0;
 }
 
@@ -35,11 +80,12 @@ int runInfo(const std::string& path, bool vulkan) {
 
 Command addInfoCommand(CLI::App& parent) {
     auto path = std::make_shared<std::string>();
-    auto vulkan = std::make_shared<bool>(false);
-    CLI::App* app = parent.add_subcommand("info", "Describe an input file (mesh: counts, components, boundary loops), or list Vulkan devices");
-    app->add_option("file", *path, "Input file (OBJ)");
+    auto vulkan = std::make_shared<bool>(false), json = std::make_shared<bool>(false);
+    CLI::App* app = parent.add_subcommand("info", "Describe an input file (mesh or capture), or list Vulkan devices");
+    app->add_option("file", *path, "Mesh (.obj) or capture (.c3d, .trc, .csv)");
     app->add_flag("--vulkan", *vulkan, "List the Vulkan devices (for FACEDRIVE_VULKAN_DEVICE)");
-    return {app, [path, vulkan] { return runInfo(*path, *vulkan); }};
+    app->add_flag("--json", *json, "One JSON object");
+    return {app, [path, vulkan, json] { return runInfo(*path, *vulkan, *json); }};
 }
 
 }  // namespace fd::cli
