@@ -30,6 +30,7 @@ add_library(facedrive_engine STATIC
   rig.cpp
   rigid_alignment.cpp
   rig_file.cpp
+  rig_fitting.cpp
   sparse_cholesky.cpp
   text_parse.cpp
   vertex_normals.cpp

@@ -17,6 +17,7 @@ add_executable(facedrive_engine_tests
   rbf_system_test.cpp
   retarget_test.cpp
   rig_file_test.cpp
+  rig_fitting_test.cpp
   rig_test.cpp
   rigid_alignment_test.cpp
   test_rigs.cpp

@@ -103,6 +103,30 @@ TEST_F(CliAnimate, VulkanBackendWritesTheSameCacheAsCpu) {
     }
 }
 
+TEST_F(CliAnimate, RigCommandMakesARigThatAnimates) {
+    // The demo's capture onto the demo's face, aligned by three landmarks.
+    const std::string rigPath = dir + "/made.json";
+    auto demoRig = readText(dir + "/rig.json");
+    auto vertexOf = [&](const std::string& name) {
+        const size_t at = demoRig.find("\"" + name + "\": ");
+        return std::stoi(demoRig.substr(at + name.size() + 4));
+    };
+    const std::string landmarks = "ForeHead_M:" + std::to_string(vertexOf("ForeHead_M")) + ",Chin_M:" + std::to_string(vertexOf("Chin_M")) +
+                                  ",Cheek_L:" + std::to_string(vertexOf("Cheek_L"));
+    const auto made = runFacedrive("rig --mesh " + dir + "/face.obj --mocap " + dir + "/capture.csv --out " + rigPath + " --landmarks " + landmarks +
+                                   " --stabilize ForeHead_M,ForeHead_L,ForeHead_R,Temple_L,Temple_R,NoseTop");
+    ASSERT_EQ(made.exitCode, 0) << made.output;
+    EXPECT_NE(made.output.find("Chin_M               vertex " ), std::string::npos) << made.output;
+    const std::string rig = readText(rigPath);
+    EXPECT_NE(rig.find("\"mesh\": \"face.obj\""), std::string::npos) << rig;  // relative to the rig file
+    EXPECT_NE(rig.find("\"Chin_M\": " + std::to_string(vertexOf("Chin_M"))), std::string::npos) << rig;
+    const auto run = runFacedrive("animate --rig " + rigPath + " --mocap " + dir + "/capture.csv --out " + out);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto twin = runFacedrive("rig --mesh " + dir + "/face.obj --mocap " + dir + "/capture.csv --out " + rigPath + " --landmarks Nope:1,A:2,B:3");
+    EXPECT_EQ(twin.exitCode, 1);
+    EXPECT_NE(twin.output.find("--landmarks: no marker 'Nope'"), std::string::npos) << twin.output;
+}
+
 TEST_F(CliAnimate, ShortGapsAreFilled) {
     writeText(dir + "/gap.csv", withGap(withGap(readText(dir + "/capture.csv"), 4), 5));
     const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/gap.csv --out " + out);

@@ -9,6 +9,7 @@ add_executable(facedrive
   cmd_eval.cpp
   cmd_geodesics.cpp
   cmd_info.cpp
+  cmd_rig.cpp
   deformation_options.cpp
 )
 target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11)

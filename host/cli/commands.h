@@ -21,6 +21,7 @@ Command addAnimateCommand(CLI::App& parent);
 Command addBenchCommand(CLI::App& parent);
 Command addConvertCommand(CLI::App& parent);
 Command addDemoCommand(CLI::App& parent);
+Command addRigCommand(CLI::App& parent);
 Command addEvalCommand(CLI::App& parent);
 Command addGeodesicsCommand(CLI::App& parent);
 Command addInfoCommand(CLI::App& parent);
