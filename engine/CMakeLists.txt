@@ -8,6 +8,7 @@ add_library(facedrive_engine STATIC
   cpu_evaluator.cpp
   demo_face.cpp
   fidelity.cpp
+  file_reading.cpp
   frame_params.cpp
   geodesics.cpp
   gap_filling.cpp

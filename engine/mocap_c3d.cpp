@@ -4,13 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
-#include <sstream>
 #include <vector>
 
+#include "engine/file_reading.h"
 #include "engine/text_parse.h"
 
 namespace fd {
@@ -210,13 +208,9 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
 }
 
 Result<MarkerSet> readC3d(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return makeError(ErrorCode::IoError, path + ": is a directory, not a C3D file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(ErrorCode::IoError, path + ": cannot open for reading");
-    std::ostringstream bytes;
-    bytes << in.rdbuf();
-    return parseC3d(bytes.str(), path);
+    auto bytes = readWholeFile(path, "a C3D file");
+    if (!bytes) return bytes.error();
+    return parseC3d(*bytes, path);
 }
 
 }  // namespace fd

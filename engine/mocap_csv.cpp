@@ -2,12 +2,11 @@
 
 #include <array>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <map>
 #include <sstream>
 
+#include "engine/file_reading.h"
 #include "engine/text_parse.h"
 
 namespace fd {
@@ -107,13 +106,9 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
 }
 
 Result<MarkerSet> readMocapCsv(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return makeError(ErrorCode::IoError, path + ": is a directory, not a CSV file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(ErrorCode::IoError, path + ": cannot open for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseMocapCsv(text.str(), path);
+    auto bytes = readWholeFile(path, "a CSV file");
+    if (!bytes) return bytes.error();
+    return parseMocapCsv(*bytes, path);
 }
 
 std::string formatMocapCsv(const MarkerSet& markers) {

@@ -1,12 +1,11 @@
 #include "engine/mocap_trc.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 #include <vector>
 
+#include "engine/file_reading.h"
 #include "engine/text_parse.h"
 
 namespace fd {
@@ -86,13 +85,9 @@ Result<MarkerSet> parseTrc(const std::string& text, const std::string& name) {
 }
 
 Result<MarkerSet> readTrc(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return makeError(ErrorCode::IoError, path + ": is a directory, not a TRC file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(ErrorCode::IoError, path + ": cannot open for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseTrc(text.str(), path);
+    auto bytes = readWholeFile(path, "a TRC file");
+    if (!bytes) return bytes.error();
+    return parseTrc(*bytes, path);
 }
 
 std::string formatTrc(const MarkerSet& m, const std::string& fileName) {

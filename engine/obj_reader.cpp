@@ -1,11 +1,10 @@
 #include "engine/obj_reader.h"
 
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <sstream>
 
 #include "engine/mesh_check.h"
+#include "engine/file_reading.h"
 #include "engine/text_parse.h"
 
 namespace fd {
@@ -86,14 +85,9 @@ Result<ObjFile> parseObj(const std::string& text, const std::string& name) {
 }
 
 Result<ObjFile> readObj(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return makeError(ErrorCode::IoError, path + ": is a directory, not an OBJ file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(ErrorCode::IoError, path + ": cannot open for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) return makeError(ErrorCode::IoError, path + ": read failed");
-    return parseObj(text.str(), path);
+    auto bytes = readWholeFile(path, "an OBJ file");
+    if (!bytes) return bytes.error();
+    return parseObj(*bytes, path);
 }
 
 Result<Mesh> loadMesh(const std::string& path) {

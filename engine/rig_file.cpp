@@ -2,10 +2,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include <nlohmann/json.hpp>
+
+#include "engine/file_reading.h"
 
 #include "engine/obj_reader.h"
 
@@ -71,13 +71,9 @@ Result<RigFile> parseRigFile(const std::string& text, const std::string& path) {
 }
 
 Result<RigFile> readRigFile(const std::string& path) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) return makeError(ErrorCode::IoError, path + ": is a directory, not a rig file");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(ErrorCode::IoError, path + ": cannot open for reading");
-    std::ostringstream text;
-    text << in.rdbuf();
-    return parseRigFile(text.str(), path);
+    auto bytes = readWholeFile(path, "a rig file");
+    if (!bytes) return bytes.error();
+    return parseRigFile(*bytes, path);
 }
 
 std::string formatRigFile(const RigFile& rig, const std::string& meshPathAsWritten) {

@@ -11,11 +11,7 @@ namespace {
 using test::makeCurvedPatch;
 using test::scatteredFeatures;
 
-Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features) {
-    auto rig = Rig::build(mesh, features);
-    EXPECT_TRUE(rig.ok()) << (rig.ok() ? "" : rig.error().message);
-    return std::move(rig).value();
-}
+using test::buildRig;
 
 Eigen::MatrixX3d randomMotion(int n, double scale, unsigned seed) {
     std::srand(seed);

@@ -22,11 +22,7 @@ namespace {
 using test::expectNoValidationMessages;
 using test::vulkanDevice;
 
-Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features) {
-    auto rig = Rig::build(mesh, features);
-    EXPECT_TRUE(rig.ok());
-    return std::move(rig).value();
-}
+using test::buildRig;
 
 FrameParams randomFrame(const Rig& rig, DeformationMethod method, unsigned seed, const std::vector<bool>* present = nullptr) {
     std::srand(seed);

@@ -15,9 +15,7 @@ namespace {
 Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, PbwWeightReading reading) {
     RigOptions options;
     options.pbw.reading = reading;
-    auto rig = Rig::build(mesh, features, options);
-    EXPECT_TRUE(rig.ok());
-    return std::move(rig).value();
+    return test::buildRig(mesh, features, options);
 }
 
 TEST(PbwWeights, LieInUnitIntervalWithDominantFirst) {

@@ -1,10 +1,18 @@
 #include "tests/test_rigs.h"
 
+#include <gtest/gtest.h>
+
 #include <cmath>
 
 #include "engine/procedural_mesh.h"
 
 namespace fd::test {
+
+Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options) {
+    auto rig = Rig::build(mesh, features, options);
+    EXPECT_TRUE(rig.ok()) << (rig.ok() ? "" : rig.error().message);
+    return rig.ok() ? std::move(rig).value() : Rig{};
+}
 
 int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p) {
     Eigen::Index best;
