@@ -14,6 +14,7 @@ add_library(facedrive_engine STATIC
   gap_filling.cpp
   heat_geodesics.cpp
   marching_geodesics.cpp
+  marker_filters.cpp
   marker_set.cpp
   mesh.cpp
   mesh_check.cpp
@@ -22,6 +23,7 @@ add_library(facedrive_engine STATIC
   mocap_reader.cpp
   mocap_trc.cpp
   obj_reader.cpp
+  obj_sequence.cpp
   pbw_weights.cpp
   point_cache.cpp
   procedural_mesh.cpp

@@ -4,12 +4,13 @@
 #include <cmath>
 
 #include "engine/frame_params.h"
+#include "engine/obj_sequence.h"
 #include "engine/point_cache.h"
 
 namespace fd {
 
 Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                         double alpha, const FrameSink& sink) {
+                                         double alpha, const FrameSink& sink, const Progress& progress) {
     using Clock = std::chrono::steady_clock;
     AnimationStats stats;
     std::vector<float> positions(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
@@ -30,16 +31,30 @@ Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, c
         }
         sink(positions);
         ++stats.frames;
+        if (progress) progress(stats.frames, featureFrames.frameCount());
     }
     return stats;
 }
 
-Result<AnimationStats> writePointCacheAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                                double alpha, const std::string& path) {
-    auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount());
+Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                      double alpha, const std::string& path, const Progress& progress) {
+    const bool pointCache = path.size() >= 4 && path.compare(path.size() - 4, 4, ".pc2") == 0;
+    if (pointCache) {
+        auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount());
+        if (!writer) return writer.error();
+        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); }, progress);
+        if (!stats) return stats.error();
+        if (auto done = writer->finish(); !done) return done.error();
+        return stats;
+    }
+    auto writer = ObjSequenceWriter::open(path, rig.mesh.triangles);
     if (!writer) return writer.error();
-    auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); });
+    Result<void> written;
+    auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) {
+        if (written) written = writer->write(p.data(), rig.mesh.vertexCount());
+    }, progress);
     if (!stats) return stats.error();
+    if (!written) return written.error();
     if (auto done = writer->finish(); !done) return done.error();
     return stats;
 }

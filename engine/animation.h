@@ -27,14 +27,17 @@ struct AnimationStats {
 /// Called with each frame's #V x 3 positions, in order.
 using FrameSink = std::function<void(const std::vector<float>& positions)>;
 
+/// Called after each frame with (frames done, frames in all); may be empty.
+using Progress = std::function<void(int done, int total)>;
+
 /// Prepares and evaluates every frame (features missing in a frame are left out of it)
 /// and hands the positions to `sink`. Stops at the first failing frame, naming it.
 Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                         double alpha, const FrameSink& sink);
+                                         double alpha, const FrameSink& sink, const Progress& progress = {});
 
-/// evaluateAnimation streamed into a PC2 at `path`, which appears only if every frame
-/// succeeded.
-Result<AnimationStats> writePointCacheAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                                double alpha, const std::string& path);
+/// evaluateAnimation streamed into `path`: a PC2 point cache when it ends in .pc2, else a
+/// folder of OBJ frames (frame_0000.obj, ...). Either appears only if every frame succeeded.
+Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                      double alpha, const std::string& path, const Progress& progress = {});
 
 }  // namespace fd

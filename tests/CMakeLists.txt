@@ -7,6 +7,7 @@ add_executable(facedrive_engine_tests
   cpu_evaluator_test.cpp
   heat_geodesics_test.cpp
   marching_geodesics_test.cpp
+  marker_filters_test.cpp
   mocap_c3d_test.cpp
   mesh_check_test.cpp
   mocap_csv_test.cpp

@@ -48,6 +48,7 @@ TEST_F(CliAnimate, DemoOutputLoadsBack) {
     ASSERT_TRUE(cache.ok()) << cache.error().message;
     EXPECT_EQ(cache->pointCount, mesh->mesh.vertexCount());
     EXPECT_EQ(cache->samples.size(), 12u);
+    EXPECT_TRUE(fs::exists(dir + "/frames/frame_0011.obj"));  // the same animation as OBJ frames
     // The built-in performance is known in target space: stabilisation plus retargeting must recover it.
     const std::string report = readText(dir + "/report.txt");
     const size_t at = report.find("largest feature error ");
@@ -125,6 +126,24 @@ TEST_F(CliAnimate, RigCommandMakesARigThatAnimates) {
     const auto twin = runFacedrive("rig --mesh " + dir + "/face.obj --mocap " + dir + "/capture.csv --out " + rigPath + " --landmarks Nope:1,A:2,B:3");
     EXPECT_EQ(twin.exitCode, 1);
     EXPECT_NE(twin.output.find("--landmarks: no marker 'Nope'"), std::string::npos) << twin.output;
+}
+
+TEST_F(CliAnimate, LabelMapResamplingObjFramesAndJson) {
+    // Rename one marker in the capture and map it back; 12 frames at 30 Hz become 23 at 60 Hz.
+    std::string csv = readText(dir + "/capture.csv");
+    for (const char* axis : {"X", "Y", "Z"}) csv = replace(csv, std::string("Chin_M_") + axis, std::string("C7_") + axis);
+    writeText(dir + "/renamed.csv", csv);
+    writeText(dir + "/map.json", R"({"C7": "Chin_M"})");
+    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/renamed.csv --label-map " + dir +
+                                  "/map.json --fps 60 --smooth 1 --json --out " + dir + "/seq");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("\"frames\":23"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("\"rate_hz\":60"), std::string::npos) << run.output;
+    EXPECT_TRUE(fs::exists(dir + "/seq/frame_0022.obj"));
+    EXPECT_FALSE(fs::exists(dir + "/seq/frame_0023.obj"));
+    const auto again = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/renamed.csv --label-map " + dir + "/map.json --out " + dir + "/seq");
+    EXPECT_EQ(again.exitCode, 1);
+    EXPECT_NE(again.output.find("exists and is not an empty folder"), std::string::npos) << again.output;
 }
 
 TEST_F(CliAnimate, ShortGapsAreFilled) {

@@ -63,8 +63,10 @@ int runDemo(const DemoArgs& args) {
     auto backend = makeBackend(args.backend, rig->tables);
     if (!backend) return reportError(backend.error());
     Evaluator& evaluator = *backend->evaluator;
-    auto stats = writePointCacheAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, dir + "demo.pc2");
+    auto stats = writeAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, dir + "demo.pc2");
     if (!stats) return reportError(stats.error());
+    std::filesystem::remove_all(dir + "frames", ec);  // a previous run's
+    if (auto obj = writeAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, dir + "frames"); !obj) return reportError(obj.error());
 
     std::ostringstream report;
     const auto& t = rig->timings;
@@ -77,7 +79,7 @@ int runDemo(const DemoArgs& args) {
            << "  retargeting: stabilised on " << options.stabilizeFeatures.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
            << "  deformation: hybrid, alpha 0.5, " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
            << " ms per frame; largest vertex displacement " << stats->maxDisplacement << " cm\n"
-           << "  wrote:       " << dir << "demo.pc2 (PC2), face.obj, rig.json, capture.csv, report.txt\n";
+           << "  wrote:       " << dir << "demo.pc2 (PC2), frames/frame_0000.obj ..., face.obj, rig.json, capture.csv, report.txt\n";
     if (auto written = writeFileAtomically(dir + "report.txt", report.str()); !written) return reportError(written.error());
     if (!args.quiet) std::cout << report.str();
     return 0;
