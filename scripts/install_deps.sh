@@ -5,8 +5,8 @@ packages=(
   build-essential cmake pkg-config
   libeigen3-dev
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-tools
-  mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
-  libgtest-dev nlohmann-json3-dev libcli11-dev libstb-dev
+  mesa-vulkan-drivers vulkan-validationlayers
+  libgtest-dev nlohmann-json3-dev libcli11-dev
 )
 missing=()
 for p in "${packages[@]}"; do
