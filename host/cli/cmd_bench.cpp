@@ -9,6 +9,7 @@
 
 #include "engine/cpu_evaluator.h"
 #include "engine/demo_face.h"
+#include "engine/rig_file.h"
 #include "engine/text_parse.h"
 #include "host/cli/commands.h"
 #include "host/vulkan/gpu_rig.h"
@@ -23,6 +24,8 @@ struct BenchArgs {
     std::string features = "60";
     std::string method = "hybrid";
     int frames = 50;
+    int threads = 0;  // 0: OpenMP's default
+    std::string rig;  // bench a real rig instead of procedural faces
     bool json = false;
 };
 
@@ -122,52 +125,74 @@ int runBench(const BenchArgs& args) {
         if (!created) return reportError(created.error());
         device = std::move(*created);
     }
+    if (args.threads > 0) omp_set_num_threads(args.threads);
     const int threads = omp_get_max_threads();
-    if (!args.json)
-        std::printf("%-7s %-44s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
+    std::vector<std::pair<std::string, Rig>> rigs;  // (label, rig) per configuration
+    if (!args.rig.empty()) {
+        auto file = readRigFile(args.rig);
+        if (!file) return reportError(file.error());
+        RigOptions options;
+        options.buildGrbf = method == DeformationMethod::Grbf;
+        auto rig = buildRigFromFile(*file, options);
+        if (!rig) return reportError(rig.error());
+        rigs.emplace_back(args.rig, std::move(*rig));
+    } else {
+        for (int target : *sizes)
+            for (int n : *counts) {
+                const int rows = std::max(8, static_cast<int>(std::lround(std::sqrt(target / 0.83))));
+                const DemoFace face = makeDemoFace(rows);
+                RigOptions options;
+                options.buildGrbf = method == DeformationMethod::Grbf;
+                auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), options);
+                if (!rig) return reportError(rig.error());
+                rigs.emplace_back("procedural face", std::move(*rig));
+            }
+    }
+    if (!args.json) {
+        std::printf("precompute (s): %-28s %9s %8s %10s %8s %8s %8s\n", "mesh", "vertices", "features", "geodesics", "PBW", "RBF", "tables");
+        for (const auto& [label, rig] : rigs)
+            std::printf("                %-28s %9d %8d %10.3f %8.3f %8.4f %8.3f\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(), rig.featureCount(),
+                        rig.timings.geodesics, rig.timings.pbw, rig.timings.rbf, rig.timings.tables);
+        std::printf("\n%-7s %-44s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
                     "frame_ms_med", "frame_ms_p95", "device_ms", "Mvertices/s");
-    for (int target : *sizes)
-        for (int n : *counts) {
-            const int rows = std::max(8, static_cast<int>(std::lround(std::sqrt(target / 0.83))));
-            const DemoFace face = makeDemoFace(rows);
-            RigOptions options;
-            options.buildGrbf = method == DeformationMethod::Grbf;
-            auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), options);
-            if (!rig) return reportError(rig.error());
-            std::vector<FrameParams> frames;
-            std::srand(1);
-            const double scale = 0.02 * boundingBoxDiagonal(face.mesh.vertices);
-            for (int k = 0; k < args.frames; ++k)
-                frames.push_back(*prepareFrame(*rig, rig->featureRest + scale * Eigen::MatrixX3d::Random(n, 3), method, 0.5));
-            const int nv = rig->mesh.vertexCount();
-            auto print = [&](const char* backend, const std::string& deviceName, Timing host, double deviceMs) {
-                const double rate = nv / (host.median * 1e-3) * 1e-6;
-                if (args.json)
-                    std::printf("{\"backend\":\"%s\",\"device\":\"%s\",\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
-                                "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"precompute_s\":%.3f}\n",
-                                backend, deviceName.c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
-                                deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, rig->timings.total());
-                else
-                    std::printf("%-7s %-44s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,
-                                threads, host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);
-                std::fflush(stdout);
-            };
-            if (args.backend != "vulkan") {
-                std::vector<float> positions(3 * static_cast<size_t>(nv)), normals(positions.size());
-                std::vector<double> ms;
-                for (int k = 0; k < args.frames + 3; ++k) {
-                    const auto t0 = std::chrono::steady_clock::now();
-                    evaluateOnCpu(rig->tables, frames[k % frames.size()], positions.data(), normals.data());
-                    if (k >= 3) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-                }
-                print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarise(ms), -1);
+    }
+    for (const auto& [label, rigValue] : rigs) {
+        const Rig* rig = &rigValue;
+        const int n = rig->featureCount();
+        std::vector<FrameParams> frames;
+        std::srand(1);
+        const double scale = 0.02 * boundingBoxDiagonal(rig->mesh.vertices);
+        for (int k = 0; k < args.frames; ++k)
+            frames.push_back(*prepareFrame(*rig, rig->featureRest + scale * Eigen::MatrixX3d::Random(n, 3), method, 0.5));
+        const int nv = rig->mesh.vertexCount();
+        auto print = [&](const char* backend, const std::string& deviceName, Timing host, double deviceMs) {
+            const double rate = nv / (host.median * 1e-3) * 1e-6;
+            if (args.json)
+                std::printf("{\"backend\":\"%s\",\"device\":\"%s\",\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
+                            "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"precompute_s\":%.3f}\n",
+                            backend, deviceName.c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
+                            deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, rig->timings.total());
+            else
+                std::printf("%-7s %-44s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,
+                            threads, host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);
+            std::fflush(stdout);
+        };
+        if (args.backend != "vulkan") {
+            std::vector<float> positions(3 * static_cast<size_t>(nv)), normals(positions.size());
+            std::vector<double> ms;
+            for (int k = 0; k < args.frames + 3; ++k) {
+                const auto t0 = std::chrono::steady_clock::now();
+                evaluateOnCpu(rig->tables, frames[k % frames.size()], positions.data(), normals.data());
+                if (k >= 3) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
             }
-            if (device) {
-                auto t = benchVulkan(*device, *rig, frames);
-                if (!t) return reportError(t.error());
-                print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : ""), t->second, t->first.median);
-            }
+            print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarise(ms), -1);
         }
+        if (device) {
+            auto t = benchVulkan(*device, *rig, frames);
+            if (!t) return reportError(t.error());
+            print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : ""), t->second, t->first.median);
+        }
+    }
     return 0;
 }
 
@@ -181,6 +206,8 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_option("--features", a->features, "Feature counts, comma-separated")->capture_default_str();
     app->add_option("--method", a->method, "hybrid, pbw, rbf or grbf")->check(CLI::IsMember({"hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
     app->add_option("--frames", a->frames, "Timed frames per configuration (after 3 warm-up frames)")->check(CLI::Range(1, 100000))->capture_default_str();
+    app->add_option("--threads", a->threads, "CPU threads (default: OpenMP's, the core count)")->check(CLI::PositiveNumber);
+    app->add_option("--rig", a->rig, "Bench this rig (JSON) instead of procedural faces");
     app->add_flag("--json", a->json, "One JSON object per configuration and line");
     return {app, [a] { return runBench(*a); }};
 }
