@@ -91,7 +91,7 @@ Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, cons
     const int warmup = 3;
     for (int k = 0; k < static_cast<int>(frames.size()) + warmup; ++k) {
         const auto t0 = std::chrono::steady_clock::now();
-        (void)(*gpu)->update(0, frames[k % frames.size()]);
+        if (auto updated = (*gpu)->update(0, frames[k % frames.size()]); !updated) return updated.error();
         vkResetCommandBuffer(cmd, 0);
         vkBeginCommandBuffer(cmd, &begin);
         vkCmdResetQueryPool(cmd, pool, 0, 2);
