@@ -25,6 +25,7 @@ struct BenchArgs {
     std::string method = "hybrid";
     int frames = 50;
     int threads = 0;  // 0: OpenMP's default
+    bool noNormals = false;
     std::string rig;  // bench a real rig instead of procedural faces
     bool json = false;
 };
@@ -62,7 +63,7 @@ Result<std::vector<int>> parseList(const std::string& text, const char* option) 
 }
 
 /// Device time (timestamps around the recorded work) and host time (update, submit, wait).
-Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, const Rig& rig, const std::vector<FrameParams>& frames) {
+Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, const Rig& rig, const std::vector<FrameParams>& frames, bool normals) {
     const vk::DeviceContext ctx = device.context();
     auto functions = vk::loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
     if (!functions) return functions.error();
@@ -71,7 +72,7 @@ Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, cons
     auto out = vk::createBuffer(*functions, ctx, 24ull * rig.mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
                                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!out) return out.error();
-    vk::OutputBinding binding{out->buffer, 0, 6, 0, 3};  // positions and normals, as a renderer draws
+    vk::OutputBinding binding{out->buffer, 0, 6, 0, normals ? 3 : -1};
     auto id = (*gpu)->registerOutput(binding);
     VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -188,7 +189,7 @@ int runBench(const BenchArgs& args) {
             print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarise(ms), -1);
         }
         if (device) {
-            auto t = benchVulkan(*device, *rig, frames);
+            auto t = benchVulkan(*device, *rig, frames, !args.noNormals);
             if (!t) return reportError(t.error());
             print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : ""), t->second, t->first.median);
         }
@@ -208,6 +209,7 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_option("--frames", a->frames, "Timed frames per configuration (after 3 warm-up frames)")->check(CLI::Range(1, 100000))->capture_default_str();
     app->add_option("--threads", a->threads, "CPU threads (default: OpenMP's, the core count)")->check(CLI::PositiveNumber);
     app->add_option("--rig", a->rig, "Bench this rig (JSON) instead of procedural faces");
+    app->add_flag("--no-normals", a->noNormals, "Positions only (default: positions and normals, as a renderer needs)");
     app->add_flag("--json", a->json, "One JSON object per configuration and line");
     return {app, [a] { return runBench(*a); }};
 }
