@@ -10,6 +10,8 @@
 #include "engine/demo_face.h"
 #include "engine/mocap_csv.h"
 #include "engine/obj_reader.h"
+#include "engine/obj_sequence.h"
+#include "engine/point_cache.h"
 #include "engine/rig_file.h"
 #include "host/cli/backend.h"
 #include "host/cli/commands.h"
@@ -63,10 +65,21 @@ int runDemo(const DemoArgs& args) {
     auto backend = makeBackend(args.backend, rig->tables);
     if (!backend) return reportError(backend.error());
     Evaluator& evaluator = *backend->evaluator;
-    auto stats = writeAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, dir + "demo.pc2");
+    // One evaluation feeds both outputs: the point cache and the OBJ frames.
+    fs::remove_all(dir + "frames", ec);  // a previous run's
+    auto cache = PointCacheWriter::open(dir + "demo.pc2", rig->mesh.vertexCount(), frames->frameCount());
+    if (!cache) return reportError(cache.error());
+    auto objs = ObjSequenceWriter::open(dir + "frames", rig->mesh.triangles);
+    if (!objs) return reportError(objs.error());
+    Result<void> written;
+    auto stats = evaluateAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, [&](const std::vector<float>& p) {
+        cache->write(p.data());
+        if (written) written = objs->write(p.data(), rig->mesh.vertexCount());
+    });
     if (!stats) return reportError(stats.error());
-    std::filesystem::remove_all(dir + "frames", ec);  // a previous run's
-    if (auto obj = writeAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, dir + "frames"); !obj) return reportError(obj.error());
+    if (!written) return reportError(written.error());
+    if (auto done = cache->finish(); !done) return reportError(done.error());
+    if (auto done = objs->finish(); !done) return reportError(done.error());
 
     std::ostringstream report;
     const auto& t = rig->timings;
