@@ -70,7 +70,7 @@ int runAnimate(const AnimateArgs& args) {
         std::cerr << "facedrive: warning: " << frames->gaps.missingSamples << " missing samples in gaps longer than " << options->maxGapFrames
                   << " frames: those features are left out of those frames\n";
     const double outputHz = args.fps > 0 ? args.fps : capture->rateHz;
-    const FeatureFrames& output = args.fps > 0 ? (*frames = resampleFeatureFrames(*frames, capture->rateHz, args.fps)) : *frames;
+    if (args.fps > 0) *frames = resampleFeatureFrames(*frames, capture->rateHz, args.fps);
 
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     auto backend = makeBackend(args.backend, rig->tables);
@@ -82,7 +82,7 @@ int runAnimate(const AnimateArgs& args) {
         progress = [](int done, int total) {
             if (done % 10 == 0 || done == total) std::fprintf(stderr, "\rframe %d / %d%s", done, total, done == total ? "\n" : "");
         };
-    auto stats = writeAnimation(*rig, evaluator, output, method, alpha, args.out, progress);
+    auto stats = writeAnimation(*rig, evaluator, *frames, method, alpha, args.out, progress);
     if (!stats) return reportError(stats.error());
     const auto& t = rig->timings;
     if (args.json) {
