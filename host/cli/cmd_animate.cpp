@@ -13,6 +13,7 @@
 #include "host/cli/backend.h"
 #include "host/cli/commands.h"
 #include "host/cli/deformation_options.h"
+#include "host/cli/json_text.h"
 
 namespace fd::cli {
 namespace {
@@ -86,10 +87,10 @@ int runAnimate(const AnimateArgs& args) {
     if (!stats) return reportError(stats.error());
     const auto& t = rig->timings;
     if (args.json) {
-        std::printf("{\"out\":\"%s\",\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":\"%s\","
+        std::printf("{\"out\":%s,\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":%s,"
                     "\"rate_hz\":%g,\"precompute_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
                     "\"missing_samples\":%ld,\"stabilize_features\":%zu,\"max_displacement\":%.6f}\n",
-                    args.out.c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha, evaluator.description().c_str(),
+                    jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha, jsonString(evaluator.description()).c_str(),
                     outputHz, t.total(), 1e3 * stats->prepareSeconds / std::max(1, stats->frames), 1e3 * stats->evaluateSeconds / std::max(1, stats->frames),
                     frames->gaps.filledSamples, frames->gaps.missingSamples, options->stabilizeFeatures.size(), stats->maxDisplacement);
     } else if (chatty) {

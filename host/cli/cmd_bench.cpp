@@ -12,6 +12,7 @@
 #include "engine/rig_file.h"
 #include "engine/text_parse.h"
 #include "host/cli/commands.h"
+#include "host/cli/json_text.h"
 #include "host/vulkan/gpu_rig.h"
 #include "host/vulkan/standalone_device.h"
 
@@ -169,9 +170,9 @@ int runBench(const BenchArgs& args) {
         auto print = [&](const char* backend, const std::string& deviceName, Timing host, double deviceMs) {
             const double rate = nv / (host.median * 1e-3) * 1e-6;
             if (args.json)
-                std::printf("{\"backend\":\"%s\",\"device\":\"%s\",\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
+                std::printf("{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
                             "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"precompute_s\":%.3f}\n",
-                            backend, deviceName.c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
+                            backend, jsonString(deviceName).c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
                             deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, rig->timings.total());
             else
                 std::printf("%-7s %-44s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,

@@ -13,6 +13,7 @@
 #include "engine/rig_file.h"
 #include "host/cli/commands.h"
 #include "host/cli/deformation_options.h"
+#include "host/cli/json_text.h"
 
 namespace fd::cli {
 namespace {
@@ -80,10 +81,10 @@ int runEval(const EvalArgs& args) {
             std::printf("{\"method\":\"%s\",\"alpha\":%g,\"frames\":%d,\"vertices\":%d,\"moving_vertices\":%d,"
                         "\"unexplained_motion\":%.6f,\"mean_error\":%.6f,\"p95_error\":%.6f,\"max_error\":%.6f,"
                         "\"moving_unexplained_motion\":%.6f,\"moving_mean_error\":%.6f,\"moving_p95_error\":%.6f,\"moving_max_error\":%.6f,"
-                        "\"worst_region\":\"%s\"}\n",
+                        "\"worst_region\":%s}\n",
                         methodName(method), shownAlpha, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError,
                         r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError, r.moving.p95Error, r.moving.maxError,
-                        rig->features[order[0]].name.c_str());
+                        jsonString(rig->features[order[0]].name).c_str());
         } else {
             std::printf("%-7s %6.2f | %10.4f %10.4f %10.4f %9.4f | %10.4f %10.4f %10.4f %9.4f |", methodName(method), shownAlpha,
                         r.all.unexplainedMotion, r.all.meanError, r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError,

@@ -7,6 +7,7 @@
 #include "engine/mocap_reader.h"
 #include "engine/obj_reader.h"
 #include "host/cli/commands.h"
+#include "host/cli/json_text.h"
 #include "host/vulkan/standalone_device.h"
 
 namespace fd::cli {
@@ -22,15 +23,6 @@ int listVulkanDevices() {
     }
     if (devices->empty()) std::cout << "no Vulkan devices\n";
     return 0;
-}
-
-std::string jsonString(const std::string& s) {
-    std::string out = "\"";
-    for (char c : s) {
-        if (c == '"' || c == '\\') out += '\\';
-        if (static_cast<unsigned char>(c) >= 0x20) out += c;
-    }
-    return out + "\"";
 }
 
 int describeCapture(const std::string& path, bool json) {
