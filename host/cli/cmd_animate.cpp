@@ -23,7 +23,6 @@ struct AnimateArgs {
     std::string method = "hybrid";
     double alpha = -1.0;  // < 0: the rig file's alpha, else 0.5
     DeformationArgs deformation;
-    std::string mocapUnits;
     std::string labelMap;
     int smooth = 0;
     double fps = 0.0;
@@ -60,11 +59,8 @@ int runAnimate(const AnimateArgs& args) {
         for (const auto& label : unmatched) std::cerr << ' ' << label;
         std::cerr << '\n';
     }
-    auto options = captureOptionsFrom(args.deformation, *rig, rigFile->stabilize);
+    auto options = captureOptionsFrom(args.deformation, *rig, *rigFile, *capture);
     if (!options) return reportError(options.error());
-    // Units: --mocap-units, else what the file says (C3D POINT:UNITS, TRC header), else the rig's.
-    const std::string units = !args.mocapUnits.empty() ? args.mocapUnits : !capture->units.empty() ? capture->units : rigFile->units;
-    options->unitScale = *metresPerUnit(units) / *metresPerUnit(rigFile->units);
     auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
     if (!frames) return reportError(frames.error());
     if (frames->gaps.missingSamples > 0 && !args.quiet)
@@ -124,8 +120,6 @@ Command addAnimateCommand(CLI::App& parent) {
         ->check(CLI::IsMember({"hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     addDeformationOptions(app, a->deformation);
-    app->add_option("--mocap-units", a->mocapUnits, "Units of the capture (default: the file's for C3D/TRC, else the rig's)")
-        ->check(CLI::IsMember({"mm", "cm", "m"}));
     app->add_option("--label-map", a->labelMap, "JSON object renaming capture labels to rig feature names");
     app->add_option("--smooth", a->smooth, "Centred moving average of the markers over 2N+1 frames (0: off)")->check(CLI::NonNegativeNumber)->capture_default_str();
     app->add_option("--fps", a->fps, "Resample the output to this frame rate (default: the capture's)")->check(CLI::PositiveNumber);

@@ -51,9 +51,8 @@ int runEval(const EvalArgs& args) {
                                                                   " has " + std::to_string(capture->frameCount()) + " frames"));
     auto match = matchMarkersToFeatures(*rig, *capture, args.mocap);
     if (!match) return reportError(match.error());
-    auto options = captureOptionsFrom(args.deformation, *rig, rigFile->stabilize);
+    auto options = captureOptionsFrom(args.deformation, *rig, *rigFile, *capture);
     if (!options) return reportError(options.error());
-    if (!capture->units.empty()) options->unitScale = *metresPerUnit(capture->units) / *metresPerUnit(rigFile->units);
     auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
     if (!frames) return reportError(frames.error());
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);

@@ -16,6 +16,8 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
         ->check(CLI::IsMember({"centre", "paper-row"}))->capture_default_str();
     app->add_option("--neutral-frame", a.neutralFrame, "Capture frame (0-based) with the neutral face")->capture_default_str();
     app->add_option("--stabilize", a.stabilize, "Features on rigid skin for head stabilisation, A,B,C (default: the rig's \"stabilize\" list; none: off)");
+    app->add_option("--mocap-units", a.mocapUnits, "Units of the capture (default: the file's for C3D/TRC, else the rig's)")
+        ->check(CLI::IsMember({"mm", "cm", "m"}));
     app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
         ->check(CLI::NonNegativeNumber)->capture_default_str();
 }
@@ -29,9 +31,11 @@ RigOptions rigOptionsFrom(const DeformationArgs& a, bool buildGrbf) {
     return o;
 }
 
-Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& a, const Rig& rig, const std::vector<std::string>& rigStabilize) {
+Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& a, const Rig& rig, const RigFile& rigFile, const MarkerSet& capture) {
     CaptureOptions o;
-    std::vector<std::string> names = rigStabilize;
+    const std::string units = !a.mocapUnits.empty() ? a.mocapUnits : !capture.units.empty() ? capture.units : rigFile.units;
+    o.unitScale = *metresPerUnit(units) / *metresPerUnit(rigFile.units);
+    std::vector<std::string> names = rigFile.stabilize;
     if (a.stabilize == "none") names.clear();
     else if (!a.stabilize.empty()) {
         names.clear();

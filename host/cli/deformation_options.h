@@ -9,7 +9,9 @@
 
 #include "engine/capture_to_features.h"
 #include "engine/result.h"
+#include "engine/marker_set.h"
 #include "engine/rig.h"
+#include "engine/rig_file.h"
 
 namespace fd::cli {
 
@@ -23,17 +25,19 @@ struct DeformationArgs {
     int neutralFrame = 0;
     std::string stabilize;  ///< comma-separated feature names, "none", or empty for the rig's list
     int maxGapFrames = 10;
+    std::string mocapUnits;  ///< empty: the capture file's units, else the rig's
 };
 
-/// Registers --geodesics, --pbw-weights, --grbf-kernel, --retarget, --retarget-radius
-/// and --neutral-frame on `app`.
+/// Registers --geodesics, --pbw-weights, --grbf-kernel, --retarget, --retarget-radius,
+/// --neutral-frame, --stabilize, --max-gap and --mocap-units on `app`.
 void addDeformationOptions(CLI::App* app, DeformationArgs& args);
 
 /// The rig options the arguments select.
 RigOptions rigOptionsFrom(const DeformationArgs& args, bool buildGrbf);
 
-/// The capture options the arguments select for `rig` (unit scale left at 1). Fails on
-/// a --stabilize name that is not a feature of the rig.
-Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& args, const Rig& rig, const std::vector<std::string>& rigStabilize);
+/// The capture options the arguments select for `rig` and `capture`. Units: --mocap-units,
+/// else what the file says (C3D POINT:UNITS, TRC header), else the rig's. Fails on a
+/// --stabilize name that is not a feature of the rig.
+Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& args, const Rig& rig, const RigFile& rigFile, const MarkerSet& capture);
 
 }  // namespace fd::cli
