@@ -2,6 +2,7 @@
 add_library(facedrive_engine STATIC
   allocator_tuning.cpp
   animation.cpp
+  biharmonic_weights.cpp
   atomic_file.cpp
   capture_to_features.cpp
   cotan_operators.cpp

@@ -79,6 +79,18 @@ Eigen::Vector3f grbfDisplacement(const RigTables& rig, const FrameParams& frame,
     return {sum[0], sum[1], sum[2]};
 }
 
+/// Screened biharmonic interpolant: the vertex's K weights of the feature displacements.
+Eigen::Vector3f biharmonicDisplacement(const RigTables& rig, const FrameParams& frame, int p) {
+    const size_t first = static_cast<size_t>(p) * kBiharmonicWeightsPerVertex;
+    float sum[3] = {0.f, 0.f, 0.f};
+    for (int k = 0; k < kBiharmonicWeightsPerVertex; ++k) {
+        const float w = rig.biharmonicWeight[first + k];
+        const float* s = &frame.displacement[3 * static_cast<size_t>(rig.biharmonicFeature[first + k])];
+        sum[0] += w * s[0], sum[1] += w * s[1], sum[2] += w * s[2];
+    }
+    return {sum[0], sum[1], sum[2]};
+}
+
 }  // namespace
 
 void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals) {
@@ -101,6 +113,7 @@ void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positi
             Eigen::Vector3f s(gx[i], gy[i], gz[i]);
             if (frame.method == DeformationMethod::Pbw) s = localDisplacement(rig, frame, p);
             else if (frame.method == DeformationMethod::Grbf) s = grbfDisplacement(rig, frame, p);
+            else if (frame.method == DeformationMethod::Biharmonic) s = biharmonicDisplacement(rig, frame, p);
             else if (frame.method == DeformationMethod::Hybrid) s = frame.alpha * localDisplacement(rig, frame, p) + (1.f - frame.alpha) * s;
             for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
         }

@@ -47,6 +47,12 @@ Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& feature
         if (!c) return c.error();
         frame.grbfCoeff = toFloats(*c);
     }
+    if (method == DeformationMethod::Biharmonic) {
+        if (!rig.biharmonic) return makeError(ErrorCode::Unsupported, "this rig was built without the biharmonic weights");
+        auto completed = rig.biharmonic->complete(s, mask);
+        if (!completed) return completed.error();
+        frame.displacement = toFloats(*completed);
+    }
     return frame;
 }
 

@@ -18,7 +18,7 @@ struct FrameParams {
     DeformationMethod method = DeformationMethod::Hybrid;
     float alpha = 0.5f;                  ///< blend of eq. 11 (used by hybrid)
     std::vector<float> featurePosition;  ///< n x 3, m_i + s_i (PBW's d_ip is measured to these)
-    std::vector<float> displacement;     ///< n x 3, s_i (0 where missing)
+    std::vector<float> displacement;     ///< n x 3, s_i (0 where missing; biharmonic: its completion)
     std::vector<float> present;          ///< n, 1 or 0: a missing feature takes no part this frame
     std::vector<float> globalCoeff;      ///< n x 3, c of Psi c = s (rbf, hybrid)
     std::vector<float> grbfCoeff;        ///< n x 3, GRBF coefficients (grbf)

@@ -66,6 +66,10 @@ RigTables makeTables(const Rig& rig) {
         for (double r : rig.grbf->radii()) t.grbfRadiusSquared.push_back(static_cast<float>(r * r));
         t.grbfKernel = rig.grbf->kernel();
     }
+    if (rig.biharmonic) {
+        t.biharmonicFeature = rig.biharmonic->feature();
+        t.biharmonicWeight.assign(rig.biharmonic->weight().begin(), rig.biharmonic->weight().end());
+    }
     t.vertexFans = buildVertexFanTable(rig.mesh.triangles, t.vertexCount);
     return t;
 }
@@ -120,6 +124,14 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
         rig.grbf.emplace(std::move(*grbf));
     }
     rig.timings.rbf = secondsSince(start);
+
+    if (options.buildBiharmonic) {
+        start = Clock::now();
+        auto biharmonic = BiharmonicWeights::compute(mesh, vertices, options.biharmonic);
+        if (!biharmonic) return biharmonic.error();
+        rig.biharmonic.emplace(std::move(*biharmonic));
+        rig.timings.biharmonic = secondsSince(start);
+    }
 
     start = Clock::now();
     rig.tables = makeTables(rig);

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include "engine/biharmonic_weights.h"
 #include "engine/geodesics.h"
 #include "engine/mesh.h"
 #include "engine/pbw_weights.h"
@@ -30,6 +31,8 @@ struct RigOptions {
     PbwOptions pbw;
     RadialKernel grbfKernel = RadialKernel::Multiquadric;  ///< our reading of Rhee et al.'s kernel
     bool buildGrbf = true;  ///< the dense #V x n geodesic table that only GRBF needs
+    BiharmonicOptions biharmonic;
+    bool buildBiharmonic = true;  ///< the sparse factorisation that only the biharmonic method needs
 };
 
 /// Flat, float, evaluator-ready copy of a rig (what the GPU uploads). Row-major.
@@ -47,13 +50,15 @@ struct RigTables {
     std::vector<float> grbfDistance;   ///< #V x n geodesics G(p, j), empty without GRBF
     std::vector<float> grbfRadiusSquared;    ///< n
     RadialKernel grbfKernel = RadialKernel::Multiquadric;
+    std::vector<int> biharmonicFeature;    ///< #V x kBiharmonicWeightsPerVertex, empty without it
+    std::vector<float> biharmonicWeight;   ///< #V x kBiharmonicWeightsPerVertex
     VertexFanTable vertexFans;         ///< for normals
 };
 
 /// Seconds spent in each precompute stage.
 struct RigTimings {
-    double geodesics = 0, pbw = 0, rbf = 0, tables = 0;
-    double total() const { return geodesics + pbw + rbf + tables; }
+    double geodesics = 0, pbw = 0, rbf = 0, biharmonic = 0, tables = 0;
+    double total() const { return geodesics + pbw + rbf + biharmonic + tables; }
 };
 
 /// The immutable bundle built once per target face.
@@ -67,6 +72,7 @@ struct Rig {
     PbwTable pbw;
     std::optional<RbfSystem> global;     ///< Psi_ij = psi_j(|m_i - m_j|), Euclidean
     std::optional<RbfSystem> grbf;       ///< psi_j(g_ij), geodesic
+    std::optional<BiharmonicWeights> biharmonic;
     RigTables tables;
     RigTimings timings;
 

@@ -1,7 +1,7 @@
 #version 450
 // Per-vertex deformation of one frame (METHOD.md stages 2a, 2b, 3): PBW local
 // displacement (eq. 8), multiquadric global displacement (eq. 10), their blend
-// (eq. 11), or the GRBF baseline; writes rest + displacement into the output buffer.
+// (eq. 11), the GRBF baseline, or the screened biharmonic interpolant; writes rest + displacement into the output buffer.
 //
 // Each invocation handles VERTICES_PER_INVOCATION vertices (a specialisation constant),
 // FD_WORKGROUP_SIZE apart, so that at every step neighbouring lanes read neighbouring
@@ -34,6 +34,15 @@ vec3 localDisplacement(uint p, vec3 P) {
     return den == 0.0 ? vec3(0.0) : num / den;
 }
 
+vec3 biharmonicDisplacement(uint p) {
+    vec3 sum = vec3(0.0);
+    for (uint k = 0u; k < FD_BIHARMONIC_WEIGHTS; ++k) {
+        const uint slot = p * FD_BIHARMONIC_WEIGHTS + k;
+        sum += biharmonicWeight[slot] * frameData[pc.featureCount + uint(biharmonicFeature[slot])].xyz;
+    }
+    return sum;
+}
+
 uint vertexOf(uint v) {
     return gl_WorkGroupID.x * (FD_WORKGROUP_SIZE * VERTICES_PER_INVOCATION) + v * FD_WORKGROUP_SIZE + gl_LocalInvocationID.x;
 }
@@ -58,7 +67,7 @@ void main() {
                 sum[v] += c * (inverse ? 1.0 / q : q);
             }
         }
-    } else if (pc.method != FD_METHOD_PBW) {
+    } else if (pc.method == FD_METHOD_HYBRID || pc.method == FD_METHOD_RBF) {
         // sum_j c_j sqrt(|P - m_j|^2 + r_j^2), unrolled by two features.
         uint j = 0u;
         for (; j + 1u < n; j += 2u) {
@@ -83,6 +92,7 @@ void main() {
         if (p >= pc.vertexCount) break;
         vec3 s = sum[v];
         if (pc.method == FD_METHOD_PBW) s = localDisplacement(p, P[v]);
+        else if (pc.method == FD_METHOD_BIHARMONIC) s = biharmonicDisplacement(p);
         else if (pc.method == FD_METHOD_HYBRID) s = pc.alpha * localDisplacement(p, P[v]) + (1.0 - pc.alpha) * s;
         const vec3 q = P[v] + s;
         const uint o = outIndex(p, pc.outPosition);

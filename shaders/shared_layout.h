@@ -19,6 +19,10 @@ typedef std::uint32_t uint;
 #define FD_METHOD_PBW 1
 #define FD_METHOD_RBF 2
 #define FD_METHOD_GRBF 3
+#define FD_METHOD_BIHARMONIC 4
+
+/* Weights per vertex of the biharmonic method (fd::kBiharmonicWeightsPerVertex). */
+#define FD_BIHARMONIC_WEIGHTS 16
 
 /* Kernels of the GRBF baseline. */
 #define FD_KERNEL_MULTIQUADRIC 0
@@ -35,17 +39,19 @@ typedef std::uint32_t uint;
 #define FD_BINDING_GRBF_DISTANCE 3   /* float[V n], geodesic G(p, j) */
 #define FD_BINDING_FAN_OFFSETS 4     /* int[V+1], into the fan ring */
 #define FD_BINDING_FAN_RING 5        /* int[], one-ring fans (engine/vertex_normals.h) */
+#define FD_BINDING_BIHARMONIC_FEATURE 6  /* int[V FD_BIHARMONIC_WEIGHTS] */
+#define FD_BINDING_BIHARMONIC_WEIGHT 7   /* float[V FD_BIHARMONIC_WEIGHTS] */
 /* Per frame slot, storage: vec4[2n] = featurePosition.xyz + present, then displacement. */
-#define FD_BINDING_FRAME 6
+#define FD_BINDING_FRAME 8
 /* Per frame slot, uniform: the RBF sum's centres and coefficients (FdKernelBlock). */
-#define FD_BINDING_KERNEL 7
+#define FD_BINDING_KERNEL 9
 /* The caller's output buffer, float[], interleaved vertices. */
-#define FD_BINDING_OUTPUT 8
+#define FD_BINDING_OUTPUT 10
 /* Per frame slot, storage: vec4[V], the deformed positions packed for the normals pass
  * (one 16-byte load per neighbour instead of three strided floats from the output). */
-#define FD_BINDING_DEFORMED 9
-#define FD_BINDING_COUNT 10
-#define FD_TABLE_BINDING_COUNT 6  /* bindings 0 .. 5 live in the rig's table buffer */
+#define FD_BINDING_DEFORMED 11
+#define FD_BINDING_COUNT 12
+#define FD_TABLE_BINDING_COUNT 8  /* bindings 0 .. 7 live in the rig's table buffer */
 
 /* Layout of the FD_BINDING_KERNEL block (std140 = std430 for vec4 arrays): for rbf and
  * hybrid centre[j] = (m_j, r_j^2) and coeff[j] = c_j of the global multiquadric; for grbf

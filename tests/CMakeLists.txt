@@ -3,6 +3,7 @@ include(GoogleTest)
 
 add_executable(facedrive_engine_tests
   analytic_distances.cpp
+  biharmonic_weights_test.cpp
   capture_to_features_test.cpp
   cpu_evaluator_test.cpp
   heat_geodesics_test.cpp

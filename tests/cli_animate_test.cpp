@@ -4,6 +4,7 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "engine/deformation_method.h"
 #include "engine/mocap_csv.h"
 #include "engine/obj_reader.h"
 #include "engine/point_cache.h"
@@ -69,16 +70,18 @@ TEST_F(CliAnimate, AnimateReproducesTheDemoFromItsFiles) {
 }
 
 TEST_F(CliAnimate, EvalOfACacheAgainstItselfIsPerfectForItsMethod) {
-    // Truth = the demo's own hybrid output: hybrid must score 0, the others not.
+    // Truth = the demo's own output (the default method): it must score 0, the others not.
     const auto run = runFacedrive("eval --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --retarget spatial --truth " + dir +
                                   "/demo.pc2 --json");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("{\"method\":\"hybrid\",\"alpha\":0.5,\"frames\":12"), std::string::npos) << run.output;
-    const size_t hybrid = run.output.find("\"method\":\"hybrid\"");
-    const size_t um = run.output.find("\"unexplained_motion\":", hybrid);
-    EXPECT_LT(std::stod(run.output.substr(um + 21)), 1e-5) << run.output;
-    const size_t rbf = run.output.find("\"unexplained_motion\":", run.output.find("\"method\":\"rbf\""));
-    EXPECT_GT(std::stod(run.output.substr(rbf + 21)), 1e-3) << run.output;
+    EXPECT_NE(run.output.find("{\"method\":\"biharmonic\",\"alpha\":null,\"frames\":12"), std::string::npos) << run.output;
+    const auto unexplained = [&](const std::string& method) {
+        const size_t at = run.output.find("\"unexplained_motion\":", run.output.find("\"method\":\"" + method + "\""));
+        return std::stod(run.output.substr(at + 21));
+    };
+    EXPECT_LT(unexplained(methodName(kDefaultMethod)), 1e-5) << run.output;
+    for (const char* other : {"hybrid", "rbf"}) EXPECT_GT(unexplained(other), 1e-3) << other << "\n" << run.output;
 }
 
 TEST_F(CliAnimate, VulkanBackendWritesTheSameCacheAsCpu) {
@@ -86,7 +89,7 @@ TEST_F(CliAnimate, VulkanBackendWritesTheSameCacheAsCpu) {
     const char* ci = std::getenv("CI");
     if ((devices.exitCode != 0 || devices.output.find("no Vulkan devices") != std::string::npos) && !(ci && std::string(ci) == "true"))
         GTEST_SKIP() << "no Vulkan device: " << devices.output;
-    for (const char* method : {"hybrid", "grbf"}) {
+    for (const char* method : {"hybrid", "grbf", "biharmonic"}) {
         const std::string common = "animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --method " + method + " --out ";
         const auto cpu = runFacedrive(common + dir + "/cpu.pc2 --backend cpu");
         const auto gpu = runFacedrive(common + dir + "/gpu.pc2 --backend vulkan");

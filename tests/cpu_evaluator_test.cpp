@@ -45,7 +45,8 @@ TEST_P(EveryMethod, ZeroDisplacementGivesTheRestPose) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
-                         ::testing::Values(DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf),
+                         ::testing::Values(DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
+                                           DeformationMethod::Biharmonic),
                          [](const auto& info) { return std::string(methodName(info.param)); });
 
 TEST(CpuEvaluator, AlphaOneIsPbwAndAlphaZeroIsRbf) {

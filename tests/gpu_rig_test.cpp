@@ -81,7 +81,8 @@ TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu,
-                         ::testing::Values(DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf),
+                         ::testing::Values(DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
+                                           DeformationMethod::Biharmonic),
                          [](const auto& info) { return std::string(methodName(info.param)); });
 
 TEST(GpuRig, MissingFeaturesMatchCpu) {

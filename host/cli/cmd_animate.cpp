@@ -20,7 +20,7 @@ namespace {
 
 struct AnimateArgs {
     std::string rig, mocap, out;
-    std::string method = "hybrid";
+    std::string method = methodName(kDefaultMethod);
     double alpha = -1.0;  // < 0: the rig file's alpha, else 0.5
     DeformationArgs deformation;
     std::string labelMap;
@@ -49,7 +49,7 @@ int runAnimate(const AnimateArgs& args) {
     smoothMarkers(*capture, args.smooth);
 
     const DeformationMethod method = *parseMethod(args.method);
-    auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, method == DeformationMethod::Grbf));
+    auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, {method}));
     if (!rig) return reportError(rig.error());
     std::vector<std::string> unmatched;
     auto match = matchMarkersToFeatures(*rig, *capture, args.mocap, &unmatched);
@@ -116,8 +116,8 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
     app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
     app->add_option("--out", a->out, "OUT.pc2 (point cache), or a new folder for frame_0000.obj, ...")->required();
-    app->add_option("--method", a->method, "Deformation: hybrid (PBW + RBF blend), pbw, rbf, grbf (baseline)")
-        ->check(CLI::IsMember({"hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
+    app->add_option("--method", a->method, "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline)")
+        ->check(CLI::IsMember(methodNames()))->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     addDeformationOptions(app, a->deformation);
     app->add_option("--label-map", a->labelMap, "JSON object renaming capture labels to rig feature names");

@@ -12,6 +12,7 @@
 #include "engine/rig_file.h"
 #include "engine/text_parse.h"
 #include "host/cli/commands.h"
+#include "host/cli/deformation_options.h"
 #include "host/cli/json_text.h"
 #include "host/vulkan/gpu_rig.h"
 #include "host/vulkan/standalone_device.h"
@@ -34,6 +35,14 @@ struct BenchArgs {
 struct Timing {
     double median = 0, p95 = 0;
 };
+
+/// Only the tables the benched method reads.
+RigOptions rigOptionsFor(DeformationMethod method) {
+    RigOptions options;
+    options.buildGrbf = method == DeformationMethod::Grbf;
+    options.buildBiharmonic = method == DeformationMethod::Biharmonic;
+    return options;
+}
 
 Timing summarise(std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
@@ -133,9 +142,7 @@ int runBench(const BenchArgs& args) {
     if (!args.rig.empty()) {
         auto file = readRigFile(args.rig);
         if (!file) return reportError(file.error());
-        RigOptions options;
-        options.buildGrbf = method == DeformationMethod::Grbf;
-        auto rig = buildRigFromFile(*file, options);
+        auto rig = buildRigFromFile(*file, rigOptionsFor(method));
         if (!rig) return reportError(rig.error());
         rigs.emplace_back(args.rig, std::move(*rig));
     } else {
@@ -143,18 +150,16 @@ int runBench(const BenchArgs& args) {
             for (int n : *counts) {
                 const int rows = std::max(8, static_cast<int>(std::lround(std::sqrt(target / 0.83))));
                 const DemoFace face = makeDemoFace(rows);
-                RigOptions options;
-                options.buildGrbf = method == DeformationMethod::Grbf;
-                auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), options);
+                auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), rigOptionsFor(method));
                 if (!rig) return reportError(rig.error());
                 rigs.emplace_back("procedural face", std::move(*rig));
             }
     }
     if (!args.json) {
-        std::printf("precompute (s): %-28s %9s %8s %10s %8s %8s %8s\n", "mesh", "vertices", "features", "geodesics", "PBW", "RBF", "tables");
+        std::printf("precompute (s): %-28s %9s %8s %10s %8s %8s %10s %8s\n", "mesh", "vertices", "features", "geodesics", "PBW", "RBF", "biharmonic", "tables");
         for (const auto& [label, rig] : rigs)
-            std::printf("                %-28s %9d %8d %10.3f %8.3f %8.4f %8.3f\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(), rig.featureCount(),
-                        rig.timings.geodesics, rig.timings.pbw, rig.timings.rbf, rig.timings.tables);
+            std::printf("                %-28s %9d %8d %10.3f %8.3f %8.4f %10.3f %8.3f\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(), rig.featureCount(),
+                        rig.timings.geodesics, rig.timings.pbw, rig.timings.rbf, rig.timings.biharmonic, rig.timings.tables);
         std::printf("\n%-7s %-44s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
                     "frame_ms_med", "frame_ms_p95", "device_ms", "Mvertices/s");
     }
@@ -206,7 +211,7 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_option("--backend", a->backend, "cpu, vulkan or all")->check(CLI::IsMember({"cpu", "vulkan", "all"}))->capture_default_str();
     app->add_option("--vertices", a->vertices, "Approximate mesh sizes, comma-separated")->capture_default_str();
     app->add_option("--features", a->features, "Feature counts, comma-separated")->capture_default_str();
-    app->add_option("--method", a->method, "hybrid, pbw, rbf or grbf")->check(CLI::IsMember({"hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
+    app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf or biharmonic")->check(CLI::IsMember(methodNames()))->capture_default_str();
     app->add_option("--frames", a->frames, "Timed frames per configuration (after 3 warm-up frames)")->check(CLI::Range(1, 100000))->capture_default_str();
     app->add_option("--threads", a->threads, "CPU threads (default: OpenMP's, the core count)")->check(CLI::PositiveNumber);
     app->add_option("--rig", a->rig, "Bench this rig (JSON) instead of procedural faces");

@@ -72,7 +72,7 @@ int runDemo(const DemoArgs& args) {
     auto objs = ObjSequenceWriter::open(dir + "frames", rig->mesh.triangles);
     if (!objs) return reportError(objs.error());
     Result<void> written;
-    auto stats = evaluateAnimation(*rig, evaluator, *frames, DeformationMethod::Hybrid, 0.5, [&](const std::vector<float>& p) {
+    auto stats = evaluateAnimation(*rig, evaluator, *frames, kDefaultMethod, 0.5, [&](const std::vector<float>& p) {
         cache->write(p.data());
         if (written) written = objs->write(p.data(), rig->mesh.vertexCount());
     });
@@ -86,11 +86,11 @@ int runDemo(const DemoArgs& args) {
     report << "facedrive demo: built-in face and performance\n"
            << "  face:        " << rig->mesh.vertexCount() << " vertices, " << rig->mesh.triangleCount() << " triangles, mouth and eye openings\n"
            << "  rig:         " << rig->featureCount() << " feature points; precompute " << t.total()
-           << " s (geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s)\n"
+           << " s (geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s, biharmonic " << t.biharmonic << " s)\n"
            << "  capture:     " << capture.markerCount() << " markers, " << capture.frameCount() << " frames at " << capture.rateHz
            << " Hz, actor 8% larger and elsewhere in the volume, head motion up to 5 degrees\n"
            << "  retargeting: stabilised on " << options.stabilizeFeatures.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
-           << "  deformation: hybrid, alpha 0.5, " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
+           << "  deformation: " << methodName(kDefaultMethod) << ", " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
            << " ms per frame; largest vertex displacement " << stats->maxDisplacement << " cm\n"
            << "  wrote:       " << dir << "demo.pc2 (PC2), frames/frame_0000.obj ..., face.obj, rig.json, capture.csv, report.txt\n";
     if (auto written = writeFileAtomically(dir + "report.txt", report.str()); !written) return reportError(written.error());

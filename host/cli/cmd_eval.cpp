@@ -36,12 +36,11 @@ int runEval(const EvalArgs& args) {
     if (!truth) return reportError(truth.error());
     std::vector<DeformationMethod> methods;
     if (args.method == "all")
-        methods = {DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf};
+        methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
     else
         methods = {*parseMethod(args.method)};
 
-    const bool grbf = std::find(methods.begin(), methods.end(), DeformationMethod::Grbf) != methods.end();
-    auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, grbf));
+    auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, methods));
     if (!rig) return reportError(rig.error());
     if (truth->pointCount != rig->mesh.vertexCount())
         return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->pointCount) + " points, the rig's mesh has " +
@@ -59,7 +58,7 @@ int runEval(const EvalArgs& args) {
     const std::vector<int> dominant = dominantFeatures(rig->geodesics);
 
     if (!args.json)
-        std::printf("%-7s %6s | %-42s | %-42s | worst regions (RMS by dominant feature)\n", "method", "alpha", "all vertices: unexplained mean p95 max",
+        std::printf("%-10s %5s | %-42s | %-42s | worst regions (RMS by dominant feature)\n", "method", "alpha", "all vertices: unexplained mean p95 max",
                     "moving vertices: unexplained mean p95 max");
     CpuEvaluator evaluator(rig->tables);
     for (DeformationMethod method : methods) {
@@ -75,17 +74,21 @@ int runEval(const EvalArgs& args) {
         std::vector<int> order(cellError.size());
         std::iota(order.begin(), order.end(), 0);
         std::sort(order.begin(), order.end(), [&](int a, int b) { return cellError[a] > cellError[b]; });
+        // The blend weight exists only for hybrid and its two ends.
         const double shownAlpha = method == DeformationMethod::Hybrid ? alpha : method == DeformationMethod::Pbw ? 1.0 : 0.0;
+        const bool blends = method == DeformationMethod::Hybrid || method == DeformationMethod::Pbw || method == DeformationMethod::Rbf;
+        char alphaText[16] = "null";
+        if (blends) std::snprintf(alphaText, sizeof alphaText, "%g", shownAlpha);
         if (args.json) {
-            std::printf("{\"method\":\"%s\",\"alpha\":%g,\"frames\":%d,\"vertices\":%d,\"moving_vertices\":%d,"
+            std::printf("{\"method\":\"%s\",\"alpha\":%s,\"frames\":%d,\"vertices\":%d,\"moving_vertices\":%d,"
                         "\"unexplained_motion\":%.6f,\"mean_error\":%.6f,\"p95_error\":%.6f,\"max_error\":%.6f,"
                         "\"moving_unexplained_motion\":%.6f,\"moving_mean_error\":%.6f,\"moving_p95_error\":%.6f,\"moving_max_error\":%.6f,"
                         "\"worst_region\":%s}\n",
-                        methodName(method), shownAlpha, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError,
+                        methodName(method), alphaText, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError,
                         r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError, r.moving.p95Error, r.moving.maxError,
                         jsonString(rig->features[order[0]].name).c_str());
         } else {
-            std::printf("%-7s %6.2f | %10.4f %10.4f %10.4f %9.4f | %10.4f %10.4f %10.4f %9.4f |", methodName(method), shownAlpha,
+            std::printf("%-10s %5s | %10.4f %10.4f %10.4f %9.4f | %10.4f %10.4f %10.4f %9.4f |", methodName(method), blends ? alphaText : "-",
                         r.all.unexplainedMotion, r.all.meanError, r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError,
                         r.moving.p95Error, r.moving.maxError);
             for (int k = 0; k < std::min<int>(3, static_cast<int>(order.size())); ++k)
@@ -107,7 +110,9 @@ Command addEvalCommand(CLI::App& parent) {
     app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
     app->add_option("--mocap", a->mocap, "Feature trajectories (CSV)")->required();
     app->add_option("--truth", a->truth, "True dense animation (PC2), one sample per capture frame")->required();
-    app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf or all")->check(CLI::IsMember({"all", "hybrid", "pbw", "rbf", "grbf"}))->capture_default_str();
+    std::vector<std::string> methods = methodNames();
+    methods.emplace_back("all");
+    app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf, biharmonic or all")->check(CLI::IsMember(methods))->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     a->deformation.retarget = "none";  // truth and capture share the target space
     addDeformationOptions(app, a->deformation);

@@ -1,5 +1,7 @@
 #include "host/cli/deformation_options.h"
 
+#include <algorithm>
+
 #include "engine/text_parse.h"
 
 namespace fd::cli {
@@ -10,6 +12,9 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--pbw-weights", a.pbwWeights, "PBW weight reading: cos (default) or sin (the literal scramble)")
         ->check(CLI::IsMember({"cos", "sin"}))->capture_default_str();
     app->add_option("--grbf-kernel", a.grbfKernel, "GRBF kernel")->check(CLI::IsMember({"multiquadric", "inverse-multiquadric"}))->capture_default_str();
+    app->add_option("--biharmonic-length", a.biharmonicLength,
+                    "Screening length of the biharmonic method in rig units (default 0: mean distance between neighbouring features)")
+        ->check(CLI::NonNegativeNumber)->capture_default_str();
     app->add_option("--retarget", a.retarget, "spatial (RBF + affine), paper (literal M = Phi W), none (capture holds target feature positions)")
         ->check(CLI::IsMember({"spatial", "paper", "none"}))->capture_default_str();
     app->add_option("--retarget-radius", a.retargetRadius, "Kernel radius: centre (per centre, neutral frame) or paper-row (per row and frame)")
@@ -22,12 +27,21 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
         ->check(CLI::NonNegativeNumber)->capture_default_str();
 }
 
-RigOptions rigOptionsFrom(const DeformationArgs& a, bool buildGrbf) {
+std::vector<std::string> methodNames() {
+    std::vector<std::string> names;
+    for (DeformationMethod m : kAllMethods) names.emplace_back(methodName(m));
+    return names;
+}
+
+RigOptions rigOptionsFrom(const DeformationArgs& a, const std::vector<DeformationMethod>& methods) {
+    const auto uses = [&](DeformationMethod m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
     RigOptions o;
     o.geodesics.method = a.geodesics == "heat" ? GeodesicMethod::Heat : GeodesicMethod::Marching;
     o.pbw.reading = a.pbwWeights == "sin" ? PbwWeightReading::Sin : PbwWeightReading::Cos;
     o.grbfKernel = a.grbfKernel == "inverse-multiquadric" ? RadialKernel::InverseMultiquadric : RadialKernel::Multiquadric;
-    o.buildGrbf = buildGrbf;
+    o.biharmonic.screeningLength = a.biharmonicLength;
+    o.buildGrbf = uses(DeformationMethod::Grbf);
+    o.buildBiharmonic = uses(DeformationMethod::Biharmonic);
     return o;
 }
 

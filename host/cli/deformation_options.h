@@ -4,10 +4,12 @@
 /// retargeting choices.
 
 #include <string>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "engine/capture_to_features.h"
+#include "engine/deformation_method.h"
 #include "engine/result.h"
 #include "engine/marker_set.h"
 #include "engine/rig.h"
@@ -26,14 +28,19 @@ struct DeformationArgs {
     std::string stabilize;  ///< comma-separated feature names, "none", or empty for the rig's list
     int maxGapFrames = 10;
     std::string mocapUnits;  ///< empty: the capture file's units, else the rig's
+    double biharmonicLength = 0.0;  ///< 0: automatic
 };
 
-/// Registers --geodesics, --pbw-weights, --grbf-kernel, --retarget, --retarget-radius,
-/// --neutral-frame, --stabilize, --max-gap and --mocap-units on `app`.
+/// Registers --geodesics, --pbw-weights, --grbf-kernel, --biharmonic-length, --retarget,
+/// --retarget-radius, --neutral-frame, --stabilize, --max-gap and --mocap-units on `app`.
 void addDeformationOptions(CLI::App* app, DeformationArgs& args);
 
-/// The rig options the arguments select.
-RigOptions rigOptionsFrom(const DeformationArgs& args, bool buildGrbf);
+/// The rig options the arguments select; the tables only some methods need are built
+/// when one of `methods` needs them.
+RigOptions rigOptionsFrom(const DeformationArgs& args, const std::vector<DeformationMethod>& methods);
+
+/// Every method's name, for --method checks.
+std::vector<std::string> methodNames();
 
 /// The capture options the arguments select for `rig` and `capture`. Units: --mocap-units,
 /// else what the file says (C3D POINT:UNITS, TRC header), else the rig's. Fails on a

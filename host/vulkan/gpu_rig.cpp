@@ -7,6 +7,9 @@
 #include "normals_spv.h"
 #include "shared_layout.h"
 
+static_assert(FD_BIHARMONIC_WEIGHTS == fd::kBiharmonicWeightsPerVertex, "shaders/shared_layout.h and engine/biharmonic_weights.h disagree");
+static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::m_ranges holds one range per rig table");
+
 namespace fd::vk {
 namespace {
 
@@ -19,6 +22,7 @@ uint32_t methodCode(DeformationMethod m) {
         case DeformationMethod::Pbw: return FD_METHOD_PBW;
         case DeformationMethod::Rbf: return FD_METHOD_RBF;
         case DeformationMethod::Grbf: return FD_METHOD_GRBF;
+        case DeformationMethod::Biharmonic: return FD_METHOD_BIHARMONIC;
         case DeformationMethod::Hybrid: break;
     }
     return FD_METHOD_HYBRID;
@@ -53,11 +57,12 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
         {rig.restPositions.data(), rig.restPositions.size() * 4}, {rig.pbwFeature.data(), rig.pbwFeature.size() * 4},
         {rig.pbwWeight.data(), rig.pbwWeight.size() * 4},         {rig.grbfDistance.data(), rig.grbfDistance.size() * 4},
         {rig.vertexFans.offsets.data(), rig.vertexFans.offsets.size() * 4}, {rig.vertexFans.ring.data(), rig.vertexFans.ring.size() * 4},
+        {rig.biharmonicFeature.data(), rig.biharmonicFeature.size() * 4}, {rig.biharmonicWeight.data(), rig.biharmonicWeight.size() * 4},
     };
     VkDeviceSize total = 0;
     for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) {
         g->m_ranges[b].offset = total;
-        g->m_ranges[b].size = std::max<VkDeviceSize>(16, tables[b].second);  // an absent GRBF table still binds
+        g->m_ranges[b].size = std::max<VkDeviceSize>(16, tables[b].second);  // an absent GRBF or biharmonic table still binds
         total = alignUp(total + g->m_ranges[b].size, align);
     }
     auto staging = createBuffer(vk, context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
@@ -97,6 +102,8 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
         g->m_globalCentres[4 * j + 3] = rig.globalRadiusSquared[j];
     }
     g->m_grbfRadiusSquared = rig.grbfRadiusSquared;
+    g->m_hasGrbf = !rig.grbfDistance.empty();
+    g->m_hasBiharmonic = !rig.biharmonicWeight.empty();
 
     VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
     for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b)
@@ -212,6 +219,8 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
     if (frame.displacement.size() != 3 * n || frame.present.size() != n)
         return makeError(ErrorCode::InvalidInput, "GpuRig::update: frame parameters are for " + std::to_string(frame.present.size()) +
                                                       " features, the rig has " + std::to_string(n));
+    if ((frame.method == DeformationMethod::Grbf && !m_hasGrbf) || (frame.method == DeformationMethod::Biharmonic && !m_hasBiharmonic))
+        return makeError(ErrorCode::Unsupported, std::string("GpuRig::update: the rig tables have no ") + methodName(frame.method) + " table");
     float* f = m_frameScratch.data();
     for (size_t i = 0; i < n; ++i) {
         for (int c = 0; c < 3; ++c) {
