@@ -10,6 +10,7 @@ endif()
 
 option(FACEDRIVE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FACEDRIVE_BUILD_TOOLS "Build the facedrive command line and the benchmarks" ON)
+option(FACEDRIVE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
 option(FACEDRIVE_USE_CHOLMOD "Use SuiteSparse CHOLMOD instead of Eigen for sparse factorisations (measured slower here)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -24,6 +25,10 @@ if(FACEDRIVE_BUILD_TOOLS)
   find_package(CLI11 REQUIRED)
   add_subdirectory(host/cli)
   add_subdirectory(bench)
+endif()
+
+if(FACEDRIVE_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(FACEDRIVE_BUILD_TESTS)

@@ -6,6 +6,7 @@
 #include <cstring>
 #include <limits>
 #include <map>
+#include <unordered_map>
 #include <vector>
 
 #include "engine/file_reading.h"
@@ -164,9 +165,11 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
         labels.insert(labels.end(), more.begin(), more.end());
     }
     labels.resize(static_cast<size_t>(points));  // more labels than points: the first ones
+    std::unordered_map<std::string, int> pointOfLabel;  // a hash, not markerIndex: up to 65535 points
     for (int i = 0; i < points; ++i) {
         std::string label = labels[i].empty() ? "Point" + std::to_string(i + 1) : labels[i];
-        if (m.markerIndex(label) >= 0) return c3dError(name, "duplicate point label '" + label + "' (points " + std::to_string(m.markerIndex(label) + 1) + " and " + std::to_string(i + 1) + ")");
+        if (const auto [it, added] = pointOfLabel.emplace(label, i); !added)
+            return c3dError(name, "duplicate point label '" + label + "' (points " + std::to_string(it->second + 1) + " and " + std::to_string(i + 1) + ")");
         m.labels.push_back(label);
     }
     if (const auto units = strings("POINT:UNITS"); !units.empty()) {

@@ -5,6 +5,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <unordered_map>
 
 #include "engine/file_reading.h"
 #include "engine/text_parse.h"
@@ -43,23 +44,27 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
         if (header.empty()) {
             headerLine = line;
             std::map<std::string, std::array<bool, 3>> seen;
+            std::unordered_map<std::string, int> markerOfLabel;
             for (size_t c = 0; c < fields.size(); ++c) {
                 const std::string column(fields[c]);
                 header.push_back(column);
                 columnTarget.emplace_back(-1, -1);
-                if (column == "frame" || column == "Frame") { frameColumn = static_cast<int>(c); continue; }
-                if (column == "time_s" || column == "time" || column == "Time") { timeColumn = static_cast<int>(c); continue; }
+                const bool isFrame = column == "frame" || column == "Frame";
+                if (isFrame || column == "time_s" || column == "time" || column == "Time") {
+                    int& index = isFrame ? frameColumn : timeColumn;
+                    if (index >= 0) return csvError(name, line, "second " + std::string(isFrame ? "frame" : "time") + " column '" + column + "'");
+                    index = static_cast<int>(c);
+                    continue;
+                }
                 const size_t us = column.rfind('_');
                 const std::string axis = us == std::string::npos ? "" : column.substr(us + 1);
                 const int a = axis == "X" || axis == "x" ? 0 : axis == "Y" || axis == "y" ? 1 : axis == "Z" || axis == "z" ? 2 : -1;
                 if (a < 0 || us == 0)
                     return csvError(name, line, "column '" + column + "' is not <label>_X, <label>_Y, <label>_Z, frame or time_s");
                 const std::string label = column.substr(0, us);
-                int marker = markers.markerIndex(label);
-                if (marker < 0) {
-                    marker = markers.markerCount();
-                    markers.labels.push_back(label);
-                }
+                const auto [known, added] = markerOfLabel.emplace(label, markers.markerCount());
+                if (added) markers.labels.push_back(label);
+                const int marker = known->second;
                 if (seen[label][a]) return csvError(name, line, "duplicate column '" + column + "'");
                 seen[label][a] = true;
                 columnTarget.back() = {marker, a};
@@ -82,6 +87,8 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
             }
             if (static_cast<int>(c) == frameColumn || static_cast<int>(c) == timeColumn) {
                 if (missing) return csvError(name, line, "column '" + header[c] + "' is empty");
+                if (static_cast<int>(c) == frameColumn && std::abs(value) > 1e9)
+                    return csvError(name, line, "frame number " + std::string(fields[c]) + " out of range");
                 (static_cast<int>(c) == frameColumn ? frames : times).push_back(value);
                 continue;
             }
@@ -102,6 +109,7 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
         for (size_t c = 0; c < rows[k].size(); ++c) markers.positions(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) = rows[k][c];
     if (!frames.empty()) markers.firstFrame = static_cast<int>(std::lround(frames.front()));
     if (times.size() >= 2 && times.back() > times.front()) markers.rateHz = static_cast<double>(times.size() - 1) / (times.back() - times.front());
+    if (!std::isfinite(markers.rateHz)) markers.rateHz = 0.0;  // times too close to tell a rate
     return markers;
 }
 

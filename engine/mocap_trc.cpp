@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <unordered_set>
 #include <vector>
 
 #include "engine/file_reading.h"
@@ -42,10 +43,11 @@ Result<MarkerSet> parseTrc(const std::string& text, const std::string& name) {
     }
     // Marker names sit in every third column from the third on.
     const auto names = splitFields(lines[3], '\t');
+    std::unordered_set<std::string> seen;  // a hash, not markerIndex: a name row can be long
     for (size_t c = 2; c < names.size(); c += 3) {
         const std::string label(trim(names[c]));
         if (label.empty()) continue;
-        if (m.markerIndex(label) >= 0) return trcError(name, 4, "duplicate marker '" + label + "'");
+        if (!seen.insert(label).second) return trcError(name, 4, "duplicate marker '" + label + "'");
         m.labels.push_back(label);
     }
     if (declaredMarkers >= 0 && declaredMarkers != m.markerCount())

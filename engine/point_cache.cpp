@@ -3,8 +3,9 @@
 #include <bit>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
+
+#include "engine/file_reading.h"
 
 namespace fd {
 namespace {
@@ -19,35 +20,40 @@ void put(std::ostream& out, T value) { out.write(reinterpret_cast<const char*>(&
 
 }  // namespace
 
-Result<PointCache> readPointCache(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) return makeError(ErrorCode::IoError, path + ": cannot open for reading");
-    char magic[12];
-    std::int32_t version = 0, points = 0, samples = 0;
-    float start = 0, rate = 0;
-    in.read(magic, 12);
-    in.read(reinterpret_cast<char*>(&version), 4);
-    in.read(reinterpret_cast<char*>(&points), 4);
-    in.read(reinterpret_cast<char*>(&start), 4);
-    in.read(reinterpret_cast<char*>(&rate), 4);
-    in.read(reinterpret_cast<char*>(&samples), 4);
-    if (!in) return makeError(ErrorCode::InvalidInput, path + ": truncated PC2 header");
-    if (std::memcmp(magic, kMagic, 12) != 0) return makeError(ErrorCode::InvalidInput, path + ": not a PC2 file (bad magic)");
-    if (version != 1) return makeError(ErrorCode::InvalidInput, path + ": unsupported PC2 version " + std::to_string(version));
-    if (points <= 0 || samples < 0) return makeError(ErrorCode::InvalidInput, path + ": invalid point or sample count in PC2 header");
-    const auto expected = 32 + static_cast<std::uintmax_t>(points) * 12 * static_cast<std::uintmax_t>(samples);
-    std::error_code ec;
-    if (std::filesystem::file_size(path, ec) < expected)
-        return makeError(ErrorCode::InvalidInput, path + ": PC2 data shorter than its header says (" + std::to_string(samples) + " samples of " +
-                                                      std::to_string(points) + " points)");
+Result<PointCache> parsePointCache(const std::string& bytes, const std::string& name) {
+    constexpr size_t kHeader = 32;
+    if (bytes.size() < kHeader) return makeError(ErrorCode::InvalidInput, name + ": truncated PC2 header (" + std::to_string(bytes.size()) + " bytes)");
+    if (std::memcmp(bytes.data(), kMagic, 12) != 0) return makeError(ErrorCode::InvalidInput, name + ": not a PC2 file (bad magic)");
+    const auto field = [&](size_t offset, auto value) {
+        std::memcpy(&value, bytes.data() + offset, sizeof value);
+        return value;
+    };
+    const std::int32_t version = field(12, std::int32_t{}), points = field(16, std::int32_t{}), samples = field(28, std::int32_t{});
+    if (version != 1) return makeError(ErrorCode::InvalidInput, name + ": unsupported PC2 version " + std::to_string(version));
+    if (points <= 0 || samples < 0)
+        return makeError(ErrorCode::InvalidInput, name + ": invalid PC2 header counts (" + std::to_string(points) + " points, " +
+                                                      std::to_string(samples) + " samples)");
+    // Compared by division: points x samples x 12 can overflow 64 bits in a hostile header.
+    const size_t sampleBytes = static_cast<size_t>(points) * 12;
+    if (samples > 0 && (bytes.size() - kHeader) / sampleBytes < static_cast<size_t>(samples))
+        return makeError(ErrorCode::InvalidInput, name + ": PC2 data shorter than its header says (" + std::to_string(samples) + " samples of " +
+                                                      std::to_string(points) + " points, " + std::to_string(bytes.size()) + " bytes)");
     PointCache cache;
     cache.pointCount = points;
-    cache.startFrame = start;
-    cache.sampleRate = rate;
-    cache.samples.assign(static_cast<size_t>(samples), std::vector<float>(static_cast<size_t>(points) * 3));
-    for (auto& s : cache.samples) in.read(reinterpret_cast<char*>(s.data()), static_cast<std::streamsize>(s.size() * sizeof(float)));
-    if (!in) return makeError(ErrorCode::IoError, path + ": read failed");
+    cache.startFrame = field(20, float{});
+    cache.sampleRate = field(24, float{});
+    cache.samples.resize(static_cast<size_t>(samples));
+    for (size_t k = 0; k < cache.samples.size(); ++k) {
+        cache.samples[k].resize(static_cast<size_t>(points) * 3);
+        std::memcpy(cache.samples[k].data(), bytes.data() + kHeader + k * sampleBytes, sampleBytes);
+    }
     return cache;
+}
+
+Result<PointCache> readPointCache(const std::string& path) {
+    auto bytes = readWholeFile(path, "a PC2 file");
+    if (!bytes) return bytes.error();
+    return parsePointCache(*bytes, path);
 }
 
 PointCacheWriter::PointCacheWriter(AtomicFileWriter file, int pointCount, int sampleCount)

@@ -24,6 +24,9 @@ struct PointCache {
 /// Reads a PC2 file; errors name the file and what is wrong (magic, version, size).
 Result<PointCache> readPointCache(const std::string& path);
 
+/// Parses the bytes of a PC2 file; `name` prefixes the errors.
+Result<PointCache> parsePointCache(const std::string& bytes, const std::string& name);
+
 /// Streams samples into a PC2 file that appears only when finish() succeeds.
 class PointCacheWriter {
 public:

@@ -31,6 +31,8 @@ Result<RigFile> parseRigFile(const std::string& text, const std::string& path) {
         const size_t upTo = std::min(text.size(), e.byte > 0 ? e.byte - 1 : 0);
         const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(upTo), '\n'));
         return rigError(path + ":" + std::to_string(line), "invalid JSON: " + std::string(e.what()));
+    } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
+        return rigError(path, "invalid JSON: " + std::string(e.what()));
     }
     if (!json.is_object()) return rigError(path, "top level must be a JSON object");
     RigFile rig;

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Installs facedrive's build and test dependencies from Debian 12 packages.
+# Installs facedrive's build and test dependencies from Debian 12 packages;
+# `install_deps.sh fuzz` adds clang and its fuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -8,6 +9,7 @@ packages=(
   mesa-vulkan-drivers vulkan-validationlayers
   libgtest-dev nlohmann-json3-dev libcli11-dev
 )
+[ "${1:-}" != fuzz ] || packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

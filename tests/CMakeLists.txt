@@ -6,6 +6,7 @@ add_executable(facedrive_engine_tests
   biharmonic_weights_test.cpp
   capture_to_features_test.cpp
   cpu_evaluator_test.cpp
+  fuzz_regressions_test.cpp
   heat_geodesics_test.cpp
   marching_geodesics_test.cpp
   marker_filters_test.cpp
@@ -27,7 +28,8 @@ add_executable(facedrive_engine_tests
 )
 target_include_directories(facedrive_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
 # Real sample files beside the clone; their tests skip where the folder is absent.
-target_compile_definitions(facedrive_engine_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
+target_compile_definitions(facedrive_engine_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
+                                                     FACEDRIVE_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
 target_link_libraries(facedrive_engine_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(facedrive_engine_tests DISCOVERY_TIMEOUT 60)
 
