@@ -49,6 +49,7 @@ endif()
 
 # Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
 add_executable(facedrive_vulkan_tests
+  gpu_failure_test.cpp
   gpu_rig_test.cpp
   test_rigs.cpp
   vulkan_environment.cpp
