@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <set>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -25,14 +27,31 @@ std::optional<double> metresPerUnit(const std::string& units) {
 
 Result<RigFile> parseRigFile(const std::string& text, const std::string& path) {
     nlohmann::ordered_json json;
+    // JSON parsers keep one of two equal keys silently; a rig names each feature once.
+    std::vector<std::set<std::string>> openObjects;
+    std::string duplicateKey;
+    const auto findDuplicates = [&](int, nlohmann::ordered_json::parse_event_t event, nlohmann::ordered_json& parsed) {
+        using Event = nlohmann::ordered_json::parse_event_t;
+        if (event == Event::object_start) openObjects.emplace_back();
+        else if (event == Event::object_end && !openObjects.empty()) openObjects.pop_back();
+        else if (event == Event::key && !openObjects.empty() && !openObjects.back().insert(parsed.get<std::string>()).second && duplicateKey.empty())
+            duplicateKey = parsed.get<std::string>();
+        return true;
+    };
     try {
-        json = nlohmann::ordered_json::parse(text);
+        json = nlohmann::ordered_json::parse(text, findDuplicates);
     } catch (const nlohmann::json::parse_error& e) {
         const size_t upTo = std::min(text.size(), e.byte > 0 ? e.byte - 1 : 0);
         const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(upTo), '\n'));
         return rigError(path + ":" + std::to_string(line), "invalid JSON: " + std::string(e.what()));
     } catch (const nlohmann::json::exception& e) {  // e.g. a number too large for a double
         return rigError(path, "invalid JSON: " + std::string(e.what()));
+    }
+    if (!duplicateKey.empty()) {
+        const std::string quoted = "\"" + duplicateKey + "\"";
+        const size_t second = text.find(quoted, text.find(quoted) + 1);
+        const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(std::min(second, text.size())), '\n'));
+        return rigError(path + ":" + std::to_string(line), "duplicate key " + quoted + " (each feature and setting once)");
     }
     if (!json.is_object()) return rigError(path, "top level must be a JSON object");
     RigFile rig;

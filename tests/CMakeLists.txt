@@ -37,6 +37,7 @@ gtest_discover_tests(facedrive_engine_tests DISCOVERY_TIMEOUT 60)
 if(TARGET facedrive)
 add_executable(facedrive_cli_tests
   cli_animate_test.cpp
+  cli_bad_input_test.cpp
   cli_geodesics_test.cpp
   cli_runner.cpp
 )

@@ -2,6 +2,7 @@
 // A small C3D writer for the reader's tests: any processor, integer or float data, and
 // knobs for the quirks real files have.
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
