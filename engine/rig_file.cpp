@@ -69,6 +69,7 @@ Result<RigFile> parseRigFile(const std::string& text, const std::string& path) {
     if (!json.contains("features") || !json["features"].is_object() || json["features"].empty())
         return rigError(path, "\"features\" must be a non-empty object of name: vertex index");
     for (const auto& [name, value] : json["features"].items()) {
+        if (name.empty()) return rigError(path, "a feature with an empty name (each feature needs the label its marker has)");
         if (!value.is_number_integer() || value.get<long long>() < 0 || value.get<long long>() > 0x7fffffff)
             return rigError(path, "feature '" + name + "': vertex index must be a non-negative integer (0-based), got " + value.dump());
         rig.features.push_back({name, static_cast<int>(value.get<long long>())});

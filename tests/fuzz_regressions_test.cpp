@@ -46,7 +46,9 @@ INSTANTIATE_TEST_SUITE_P(
         // Two "frame" columns: the first one was taken for a marker column, index -1.
         Finding{"csv/crash-81f6fac2acd480a4a383ce12c7cfe2ce3ae756ec", "second frame column 'frame'"},
         // A number too large for a double: nlohmann's out_of_range escaped as an exception.
-        Finding{"rig_json/crash-830d2ab1c0ba80ee4d91a742d4439992ec3d01cf", "number overflow"}),
+        Finding{"rig_json/crash-830d2ab1c0ba80ee4d91a742d4439992ec3d01cf", "number overflow"},
+        // A feature named "": accepted, and no marker label can match it.
+        Finding{"rig_json/crash-75b23583c253062074d2fab1b8f0bf413ea0e396", "a feature with an empty name"}),
     [](const auto& info) { return "finding_" + std::to_string(info.index); });
 
 TEST(FuzzFinding, Pc2CountsWhoseProductOverflowsAreShortData) {

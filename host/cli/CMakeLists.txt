@@ -11,8 +11,9 @@ add_executable(facedrive
   cmd_info.cpp
   cmd_rig.cpp
   deformation_options.cpp
+  machine_rates.cpp
 )
-target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11)
+target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_include_directories(facedrive PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(facedrive PRIVATE -Wall -Wextra)
 target_compile_options(facedrive PRIVATE -Wno-missing-field-initializers)

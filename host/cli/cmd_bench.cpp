@@ -13,7 +13,9 @@
 #include "engine/text_parse.h"
 #include "host/cli/commands.h"
 #include "host/cli/deformation_options.h"
+#include "host/cli/frame_work.h"
 #include "host/cli/json_text.h"
+#include "host/cli/machine_rates.h"
 #include "host/vulkan/gpu_rig.h"
 #include "host/vulkan/standalone_device.h"
 
@@ -155,6 +157,11 @@ int runBench(const BenchArgs& args) {
                 rigs.emplace_back("procedural face", std::move(*rig));
             }
     }
+    const MachineRates machine = measureMachineRates(threads);
+    if (!args.json)
+        std::printf("machine (measured now, %d threads, %s): %.1f GFLOP/s FMA, %.2f Gsqrt/s, %.1f GB/s memory (triad)\n\n", threads,
+                    machine.vectors.c_str(), machine.gflops, machine.gsqrtPerSecond, machine.memoryGBps);
+    std::vector<std::string> roofline;  // one line per CPU configuration, printed after the table
     if (!args.json) {
         std::printf("precompute (s): %-28s %9s %8s %10s %8s %8s %10s %8s\n", "mesh", "vertices", "features", "geodesics", "PBW", "RBF", "biharmonic", "tables");
         for (const auto& [label, rig] : rigs)
@@ -174,11 +181,25 @@ int runBench(const BenchArgs& args) {
         const int nv = rig->mesh.vertexCount();
         auto print = [&](const char* backend, const std::string& deviceName, Timing host, double deviceMs) {
             const double rate = nv / (host.median * 1e-3) * 1e-6;
+            // The CPU roofline: achieved rates of the counted work against the measured machine.
+            const FrameWork work = frameWork(rig->tables, method, n, !args.noNormals);
+            const double perSecond = 1e3 / host.median;
+            const double gflops = work.flops * perSecond * 1e-9, gsqrt = work.sqrts * perSecond * 1e-9, gbytes = work.bytes * perSecond * 1e-9;
+            char fractions[256] = "";
+            if (backend == std::string("cpu")) {
+                std::snprintf(fractions, sizeof fractions,
+                              ",\"gflops\":%.2f,\"fma_fraction\":%.3f,\"gsqrt_per_s\":%.3f,\"sqrt_fraction\":%.3f,\"gbytes_per_s\":%.2f,\"memory_fraction\":%.3f",
+                              gflops, gflops / machine.gflops, gsqrt, gsqrt / machine.gsqrtPerSecond, gbytes, gbytes / machine.memoryGBps);
+                char line[256];
+                std::snprintf(line, sizeof line, "%-10s %9d %8d | %7.1f GFLOP/s %5.1f%% | %6.2f Gsqrt/s %5.1f%% | %6.1f GB/s %5.1f%%", methodName(method), nv, n,
+                              gflops, 100 * gflops / machine.gflops, gsqrt, 100 * gsqrt / machine.gsqrtPerSecond, gbytes, 100 * gbytes / machine.memoryGBps);
+                roofline.emplace_back(line);
+            }
             if (args.json)
                 std::printf("{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
-                            "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"precompute_s\":%.3f}\n",
+                            "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"precompute_s\":%.3f%s}\n",
                             backend, jsonString(deviceName).c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
-                            deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, rig->timings.total());
+                            deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, rig->timings.total(), fractions);
             else
                 std::printf("%-7s %-44s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,
                             threads, host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);
@@ -189,7 +210,7 @@ int runBench(const BenchArgs& args) {
             std::vector<double> ms;
             for (int k = 0; k < args.frames + 3; ++k) {
                 const auto t0 = std::chrono::steady_clock::now();
-                evaluateOnCpu(rig->tables, frames[k % frames.size()], positions.data(), normals.data());
+                evaluateOnCpu(rig->tables, frames[k % frames.size()], positions.data(), args.noNormals ? nullptr : normals.data());
                 if (k >= 3) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
             }
             print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarise(ms), -1);
@@ -199,6 +220,10 @@ int runBench(const BenchArgs& args) {
             if (!t) return reportError(t.error());
             print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : ""), t->second, t->first.median);
         }
+    }
+    if (!args.json && !roofline.empty()) {
+        std::printf("\nCPU roofline (work counted from the loops, host/cli/frame_work.h; %% of the machine's measured rates):\n");
+        for (const auto& line : roofline) std::printf("%s\n", line.c_str());
     }
     return 0;
 }
