@@ -17,9 +17,10 @@ target_compile_options(facedrive_vulkan PRIVATE -Wall -Wextra -Wno-missing-field
 # libvulkan-volk-dev ships volk.c to compile in), for the CLI, benchmarks and tests.
 add_library(facedrive_vulkan_standalone STATIC
   vulkan/gpu_evaluator.cpp
+  vulkan/preview_renderer.cpp
   vulkan/standalone_device.cpp
   /usr/include/volk.c
 )
 add_library(fd::vulkan_standalone ALIAS facedrive_vulkan_standalone)
-target_link_libraries(facedrive_vulkan_standalone PUBLIC fd::vulkan ${CMAKE_DL_LIBS})
+target_link_libraries(facedrive_vulkan_standalone PUBLIC fd::vulkan ${CMAKE_DL_LIBS} PRIVATE fd::shaders)
 target_compile_options(facedrive_vulkan_standalone PRIVATE -Wno-missing-field-initializers)

@@ -1,10 +1,13 @@
-# Compiles the GLSL compute shaders with glslang into SPIR-V (.spv, checked by spirv-val
-# in the tests) and C headers (embedded in the library), both in the build tree.
+# Compiles the GLSL shaders (compute, and the preview renderer's vertex and fragment
+# stages) with glslang into SPIR-V (.spv, checked by spirv-val in the tests) and C
+# headers (embedded in the library), both in the build tree.
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(shader_headers)
 set(spirv_files)
-foreach(name deform normals)
-  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${name}.comp)
+foreach(file deform.comp normals.comp preview.vert preview.frag)
+  string(REPLACE "." "_" name ${file})
+  string(REPLACE "_comp" "" name ${name})
+  set(src ${CMAKE_CURRENT_SOURCE_DIR}/${file})
   set(spv ${CMAKE_CURRENT_BINARY_DIR}/${name}.spv)
   set(hdr ${CMAKE_CURRENT_BINARY_DIR}/${name}_spv.h)
   add_custom_command(
@@ -12,7 +15,7 @@ foreach(name deform normals)
     COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_CURRENT_SOURCE_DIR} -o ${spv} ${src}
     COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_CURRENT_SOURCE_DIR} --vn fd_spirv_${name} -o ${hdr} ${src}
     DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/shared_layout.h ${CMAKE_CURRENT_SOURCE_DIR}/bindings.glsl
-    COMMENT "glslang: ${name}.comp"
+    COMMENT "glslang: ${file}"
     VERBATIM)
   list(APPEND shader_headers ${hdr})
   list(APPEND spirv_files ${spv})

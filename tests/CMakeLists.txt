@@ -52,6 +52,7 @@ endif()
 add_executable(facedrive_vulkan_tests
   gpu_failure_test.cpp
   gpu_rig_test.cpp
+  preview_renderer_test.cpp
   test_rigs.cpp
   vulkan_environment.cpp
 )
