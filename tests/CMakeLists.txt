@@ -39,11 +39,13 @@ add_executable(facedrive_cli_tests
   cli_animate_test.cpp
   cli_bad_input_test.cpp
   cli_geodesics_test.cpp
+  cli_render_test.cpp
   cli_runner.cpp
 )
 target_include_directories(facedrive_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>")
-target_link_libraries(facedrive_cli_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
+find_package(PNG REQUIRED)
+target_link_libraries(facedrive_cli_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main PNG::PNG)
 add_dependencies(facedrive_cli_tests facedrive)
 gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -1,4 +1,5 @@
 # The facedrive command line.
+find_package(PNG REQUIRED)
 add_executable(facedrive
   main.cpp
   backend.cpp
@@ -9,11 +10,16 @@ add_executable(facedrive
   cmd_eval.cpp
   cmd_geodesics.cpp
   cmd_info.cpp
+  cmd_render.cpp
   cmd_rig.cpp
   deformation_options.cpp
+  frame_previewer.cpp
   machine_rates.cpp
+  preview_colors.cpp
+  preview_image.cpp
+  video_writer.cpp
 )
-target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11 OpenMP::OpenMP_CXX)
+target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11 OpenMP::OpenMP_CXX PNG::PNG)
 target_include_directories(facedrive PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(facedrive PRIVATE -Wall -Wextra)
 target_compile_options(facedrive PRIVATE -Wno-missing-field-initializers)

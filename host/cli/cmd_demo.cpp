@@ -15,6 +15,7 @@
 #include "engine/rig_file.h"
 #include "host/cli/backend.h"
 #include "host/cli/commands.h"
+#include "host/cli/frame_previewer.h"
 
 namespace fd::cli {
 namespace {
@@ -23,6 +24,7 @@ struct DemoArgs {
     std::string out = "facedrive_demo";
     std::string backend = "cpu";
     int frames = 120;
+    int previewSize = 320;
     bool quiet = false;
 };
 
@@ -72,14 +74,36 @@ int runDemo(const DemoArgs& args) {
     auto objs = ObjSequenceWriter::open(dir + "frames", rig->mesh.triangles);
     if (!objs) return reportError(objs.error());
     Result<void> written;
+    // Four frames spread over the performance for the preview sheet.
+    std::vector<std::pair<int, std::vector<float>>> previewFrames;
+    const int last = frames->frameCount() - 1;
+    int frameIndex = 0;
     auto stats = evaluateAnimation(*rig, evaluator, *frames, kDefaultMethod, 0.5, [&](const std::vector<float>& p) {
         cache->write(p.data());
         if (written) written = objs->write(p.data(), rig->mesh.vertexCount());
+        for (int q = 0; q < 4; ++q)
+            if (frameIndex == last * q / 3 && (previewFrames.empty() || previewFrames.back().first != frameIndex)) previewFrames.emplace_back(frameIndex, p);
+        ++frameIndex;
     });
     if (!stats) return reportError(stats.error());
     if (!written) return reportError(written.error());
     if (auto done = cache->finish(); !done) return reportError(done.error());
     if (auto done = objs->finish(); !done) return reportError(done.error());
+    // The preview needs a Vulkan device (lavapipe will do); without one the demo still stands.
+    std::string preview = "preview.png (frames";
+    for (const auto& f : previewFrames) preview += " " + std::to_string(f.first);
+    preview += ")";
+    {
+        std::unique_ptr<vk::StandaloneDevice> own;
+        vk::StandaloneDevice* device = backend->device.get();
+        if (!device) {
+            auto created = vk::StandaloneDevice::create();
+            if (created) own = std::move(*created), device = own.get();
+            else preview = "no preview.png (" + created.error().message + ")";
+        }
+        if (device)
+            if (auto sheet = writeSkinSheet(*device, *rig, previewFrames, dir + "preview.png", args.previewSize); !sheet) return reportError(sheet.error());
+    }
 
     std::ostringstream report;
     const auto& t = rig->timings;
@@ -92,7 +116,7 @@ int runDemo(const DemoArgs& args) {
            << "  retargeting: stabilised on " << options.stabilizeFeatures.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
            << "  deformation: " << methodName(kDefaultMethod) << ", " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
            << " ms per frame; largest vertex displacement " << stats->maxDisplacement << " cm\n"
-           << "  wrote:       " << dir << "demo.pc2 (PC2), frames/frame_0000.obj ..., face.obj, rig.json, capture.csv, report.txt\n";
+           << "  wrote:       " << dir << "demo.pc2 (PC2), frames/frame_0000.obj ..., face.obj, rig.json, capture.csv, report.txt, " << preview << "\n";
     if (auto written = writeFileAtomically(dir + "report.txt", report.str()); !written) return reportError(written.error());
     if (!args.quiet) std::cout << report.str();
     return 0;
@@ -106,6 +130,7 @@ Command addDemoCommand(CLI::App& parent) {
     app->add_option("--out", a->out, "Output directory")->capture_default_str();
     addBackendOption(app, a->backend);
     app->add_option("--frames", a->frames, "Frames of the built-in performance")->check(CLI::Range(1, 100000))->capture_default_str();
+    app->add_option("--preview-size", a->previewSize, "Pixels per frame of preview.png")->check(CLI::Range(16, 4096))->capture_default_str();
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runDemo(*a); }};
 }

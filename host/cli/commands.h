@@ -25,6 +25,7 @@ Command addRigCommand(CLI::App& parent);
 Command addEvalCommand(CLI::App& parent);
 Command addGeodesicsCommand(CLI::App& parent);
 Command addInfoCommand(CLI::App& parent);
+Command addRenderCommand(CLI::App& parent);
 
 /// Prints "facedrive: error: <message>" to stderr and returns exit code 1.
 int reportError(const Error& error);

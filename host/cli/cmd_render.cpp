@@ -1,0 +1,204 @@
+// `facedrive render`: pictures of point caches through the Vulkan preview renderer.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+
+#include "engine/point_cache.h"
+#include "engine/rig_file.h"
+#include "engine/text_parse.h"
+#include "host/cli/commands.h"
+#include "host/cli/deformation_options.h"
+#include "host/cli/frame_previewer.h"
+#include "host/cli/preview_colors.h"
+#include "host/cli/preview_image.h"
+#include "host/cli/video_writer.h"
+
+namespace fd::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct RenderArgs {
+    std::string rig, anim, out, truth, feature, video;
+    std::vector<std::string> compare;
+    std::string frames = "0";
+    std::string size = "800x800";
+    std::string view = "front";
+    std::string color = "skin";
+    std::string method = methodName(kDefaultMethod);
+    double fps = 30.0;
+    double maxValue = 0.0;  // 0: the 99th percentile of what is shown
+    bool sheet = false;
+};
+
+/// A point cache shown in the pictures, checked against the rig.
+struct Shown {
+    std::string label;
+    PointCache cache;
+};
+
+Result<std::vector<int>> parseFrames(const std::string& text, int available) {
+    std::vector<int> frames;
+    if (text == "all") {
+        for (int k = 0; k < available; ++k) frames.push_back(k);
+        return frames;
+    }
+    for (auto field : splitFields(text, ',')) {
+        int k = -1;
+        if (!parseInt(trim(field), k) || k < 0) return makeError(ErrorCode::InvalidInput, "--frames: '" + std::string(field) + "' is not a frame number (0-based) or 'all'");
+        if (k >= available) return makeError(ErrorCode::InvalidInput, "--frames: frame " + std::to_string(k) + ", the caches have " + std::to_string(available));
+        frames.push_back(k);
+    }
+    return frames;
+}
+
+Result<PointCache> readCacheFor(const std::string& path, const Rig& rig) {
+    auto cache = readPointCache(path);
+    if (!cache) return cache.error();
+    if (cache->pointCount != rig.mesh.vertexCount())
+        return makeError(ErrorCode::InvalidInput, path + ": " + std::to_string(cache->pointCount) + " points, the rig's mesh has " +
+                                                      std::to_string(rig.mesh.vertexCount()) + " vertices");
+    return cache;
+}
+
+int runRender(const RenderArgs& args) {
+    int width = 0, height = 0;
+    if (std::sscanf(args.size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 || height > 8192)
+        return reportError(makeError(ErrorCode::InvalidInput, "--size: '" + args.size + "' is not WIDTHxHEIGHT (16 to 8192 each)"));
+    if (args.anim.empty() && args.compare.empty()) return reportError(makeError(ErrorCode::InvalidInput, "give --anim or --compare"));
+    const PreviewColouring colouring = args.color == "displacement" ? PreviewColouring::Displacement
+                                       : args.color == "error"      ? PreviewColouring::Error
+                                       : args.color == "cells"      ? PreviewColouring::Cells
+                                       : args.color == "weights"    ? PreviewColouring::Weights
+                                                                    : PreviewColouring::Skin;
+    if (colouring == PreviewColouring::Error && args.truth.empty()) return reportError(makeError(ErrorCode::InvalidInput, "--color error needs --truth"));
+    if (colouring == PreviewColouring::Weights && args.feature.empty()) return reportError(makeError(ErrorCode::InvalidInput, "--color weights needs --feature"));
+    if (!args.video.empty())
+        if (auto found = ffmpegAvailable(); !found) return reportError(found.error());
+
+    auto rigFile = readRigFile(args.rig);
+    if (!rigFile) return reportError(rigFile.error());
+    RigOptions options;
+    options.buildGrbf = false;
+    options.buildBiharmonic = colouring == PreviewColouring::Weights && args.method == "biharmonic";
+    auto rig = buildRigFromFile(*rigFile, options);
+    if (!rig) return reportError(rig.error());
+
+    std::vector<Shown> shown;
+    std::vector<std::string> paths = args.compare;
+    if (!args.anim.empty()) paths.insert(paths.begin(), args.anim);
+    for (const auto& path : paths) {
+        auto cache = readCacheFor(path, *rig);
+        if (!cache) return reportError(cache.error());
+        shown.push_back({fs::path(path).stem().string(), std::move(*cache)});
+    }
+    int available = static_cast<int>(shown[0].cache.samples.size());
+    for (const auto& s : shown) available = std::min(available, static_cast<int>(s.cache.samples.size()));
+    PointCache truth;
+    if (colouring == PreviewColouring::Error) {
+        auto t = readCacheFor(args.truth, *rig);
+        if (!t) return reportError(t.error());
+        truth = std::move(*t);
+        available = std::min(available, static_cast<int>(truth.samples.size()));
+    }
+    auto frames = parseFrames(args.frames, available);
+    if (!frames) return reportError(frames.error());
+
+    PreviewSettings settings;
+    settings.width = width, settings.height = height, settings.view = args.view, settings.colouring = colouring;
+    settings.units = rigFile->units;
+    settings.weightsOf = *parseMethod(args.method);
+    if (colouring == PreviewColouring::Weights && (settings.feature = rig->featureIndex(args.feature)) < 0)
+        return reportError(makeError(ErrorCode::InvalidInput, "--feature: '" + args.feature + "' is not a feature of the rig"));
+
+    // One box (the rest pose's: a method that explodes must not shrink the others) and
+    // one heat-map top for every picture, so that they compare.
+    const Eigen::Vector3f lower = rig->mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig->mesh.vertices.colwise().maxCoeff().cast<float>();
+    float top = static_cast<float>(args.maxValue);
+    if (top <= 0 && (colouring == PreviewColouring::Displacement || colouring == PreviewColouring::Error)) {
+        std::vector<float> rest(rig->tables.restPositions.begin(), rig->tables.restPositions.begin() + 3 * rig->mesh.vertexCount()), values;
+        for (const auto& s : shown)
+            for (int k : *frames) {
+                const auto d = vertexDistances(s.cache.samples[k], colouring == PreviewColouring::Error ? truth.samples[k] : rest);
+                values.insert(values.end(), d.begin(), d.end());
+            }
+        // The 99th percentile: a few wild vertices should not wash out the map.
+        std::nth_element(values.begin(), values.begin() + values.size() * 99 / 100, values.end());
+        top = values[values.size() * 99 / 100];
+    }
+    if (!(top > 0)) top = 1.0f;  // nothing moves: the zero colour everywhere, legend 0 to 1
+
+    auto device = vk::StandaloneDevice::create();
+    if (!device) return reportError(device.error());
+    auto previewer = FramePreviewer::create(**device, *rig, settings, lower, upper);
+    if (!previewer) return reportError(previewer.error());
+    std::error_code ec;
+    fs::create_directories(args.out, ec);
+    if (!fs::is_directory(args.out)) return reportError(makeError(ErrorCode::IoError, args.out + ": cannot create the output folder"));
+    std::unique_ptr<VideoWriter> video;
+    std::vector<vk::RgbaImage> pictures;
+    for (int k : *frames) {
+        std::vector<vk::RgbaImage> panels;
+        std::vector<std::string> labels;
+        for (const auto& s : shown) {
+            auto panel = (*previewer)->render(s.cache.samples[k], colouring == PreviewColouring::Error ? &truth.samples[k] : nullptr, top);
+            if (!panel) return reportError(panel.error());
+            panels.push_back(std::move(*panel));
+            labels.push_back(shown.size() > 1 ? s.label + " - frame " + std::to_string(k) : "frame " + std::to_string(k));
+        }
+        vk::RgbaImage picture = sideBySide(panels, labels, kPreviewBackground);
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", k);
+        if (auto written = writePng((fs::path(args.out) / name).string(), picture); !written) return reportError(written.error());
+        if (!args.video.empty()) {
+            if (!video) {
+                auto opened = VideoWriter::open(args.video, picture.width, picture.height, args.fps);
+                if (!opened) return reportError(opened.error());
+                video = std::move(*opened);
+            }
+            if (auto written = video->write(picture); !written) return reportError(written.error());
+        }
+        if (args.sheet) pictures.push_back(std::move(picture));
+    }
+    if (video)
+        if (auto done = video->finish(); !done) return reportError(done.error());
+    if (args.sheet) {
+        const int columns = shown.size() > 1 ? 1 : static_cast<int>(std::ceil(std::sqrt(double(pictures.size()))));
+        if (auto written = writePng((fs::path(args.out) / "sheet.png").string(), grid(pictures, columns, kPreviewBackground)); !written)
+            return reportError(written.error());
+    }
+    std::printf("facedrive render: %zu frame(s) of %zu cache(s), %dx%d, %s view, %s, on %s -> %s%s%s\n", frames->size(), shown.size(), width, height,
+                args.view.c_str(), args.color.c_str(), (*device)->deviceName().c_str(), args.out.c_str(), args.sheet ? " (and sheet.png)" : "",
+                args.video.empty() ? "" : (", " + args.video).c_str());
+    return 0;
+}
+
+}  // namespace
+
+Command addRenderCommand(CLI::App& parent) {
+    auto a = std::make_shared<RenderArgs>();
+    CLI::App* app = parent.add_subcommand("render", "Render point caches of a rig's mesh to PNG (Vulkan, headless): skin, overlays, comparisons, video");
+    app->add_option("--rig", a->rig, "The rig whose mesh the caches deform")->required();
+    app->add_option("--anim", a->anim, "A PC2 point cache of the rig's mesh");
+    app->add_option("--compare", a->compare, "Further caches, shown side by side with --anim (labelled by file name)");
+    app->add_option("--frames", a->frames, "0-based frames, comma-separated, or all")->capture_default_str();
+    app->add_option("--out", a->out, "Folder for frame_NNNN.png (created if needed)")->required();
+    app->add_option("--size", a->size, "WIDTHxHEIGHT of one panel")->capture_default_str();
+    app->add_option("--view", a->view, "Camera side")->check(CLI::IsMember({"front", "three-quarter", "profile", "back"}))->capture_default_str();
+    app->add_option("--color", a->color, "skin, displacement (heat map from rest), error (against --truth), cells (dominant feature), weights (of --feature)")
+        ->check(CLI::IsMember({"skin", "displacement", "error", "cells", "weights"}))->capture_default_str();
+    app->add_option("--max", a->maxValue, "Value at the top of the heat map, in the rig's units (default: the 99th percentile shown)")
+        ->check(CLI::NonNegativeNumber);
+    app->add_option("--truth", a->truth, "The true point cache, for --color error");
+    app->add_option("--feature", a->feature, "Feature name, for --color weights");
+    app->add_option("--method", a->method, "Whose weights --color weights shows: biharmonic, or the PBW weights of the others")
+        ->check(CLI::IsMember(methodNames()))->capture_default_str();
+    app->add_flag("--sheet", a->sheet, "Also write sheet.png: every frame in one contact sheet");
+    app->add_option("--video", a->video, "Also encode the frames to this MP4 file with ffmpeg (apt package ffmpeg)");
+    app->add_option("--fps", a->fps, "Frame rate of --video")->check(CLI::PositiveNumber)->capture_default_str();
+    return {app, [a] { return runRender(*a); }};
+}
+
+}  // namespace fd::cli
