@@ -1,5 +1,6 @@
 #include "engine/cpu_evaluator.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -43,26 +44,30 @@ FD_SIMD_CLONES void multiquadricBlock(const float* px, const float* py, const fl
     for (int i = 0; i < kBlock; ++i) sx[i] = ax[i], sy[i] = ay[i], sz[i] = az[i];
 }
 
-/// Eq. 8: inverse-square-distance weighted mean of at most 3 feature displacements.
-Eigen::Vector3f localDisplacement(const RigTables& rig, const FrameParams& frame, int p) {
-    const float* P = &rig.restPositions[3 * static_cast<size_t>(p)];
-    float num[3] = {0.f, 0.f, 0.f}, den = 0.f;
-    for (int k = 0; k < 3; ++k) {
-        const int i = rig.pbwFeature[3 * p + k];
-        if (i < 0) break;
-        const float w = rig.pbwWeight[3 * p + k] * frame.present[i];
-        if (w == 0.f) continue;
-        const float* f = &frame.featurePosition[3 * i];
-        const float* s = &frame.displacement[3 * i];
-        const float dx = P[0] - f[0], dy = P[1] - f[1], dz = P[2] - f[2];
-        const float d2 = dx * dx + dy * dy + dz * dz;
-        if (d2 <= 1e-30f) return {s[0], s[1], s[2]};  // the limit d_ip -> 0
-        const float q = w / d2;
-        num[0] += q * s[0], num[1] += q * s[1], num[2] += q * s[2];
-        den += q;
+/// Eq. 8 for `count` <= kBlock vertices: the inverse-square-distance weighted mean of at
+/// most 3 feature displacements, branch-free so that it vectorises across vertices (the
+/// gathers of feature data become vector gathers). A vertex on its feature (d -> 0)
+/// gets q = w / 1e-30, which outweighs the others: the limit, the feature's displacement.
+FD_SIMD_CLONES void pbwBlock(const float* px, const float* py, const float* pz, const int* feature, const float* weight, const FrameParams& frame,
+                             int count, float* sx, float* sy, float* sz) {
+    const float* fp = frame.featurePosition.data();
+    const float* fs = frame.displacement.data();
+    const float* present = frame.present.data();
+#pragma omp simd
+    for (int i = 0; i < count; ++i) {
+        float nx = 0.f, ny = 0.f, nz = 0.f, den = 0.f;
+        for (int k = 0; k < 3; ++k) {
+            const int raw = feature[3 * i + k];
+            const int f = raw < 0 ? 0 : raw;  // unused slot: weight 0
+            const float w = raw < 0 ? 0.f : weight[3 * i + k] * present[f];
+            const float dx = px[i] - fp[3 * f], dy = py[i] - fp[3 * f + 1], dz = pz[i] - fp[3 * f + 2];
+            const float q = w / std::max(dx * dx + dy * dy + dz * dz, 1e-30f);
+            nx += q * fs[3 * f], ny += q * fs[3 * f + 1], nz += q * fs[3 * f + 2];
+            den += q;
+        }
+        const float inv = den > 0.f ? 1.f / den : 0.f;
+        sx[i] = nx * inv, sy[i] = ny * inv, sz[i] = nz * inv;
     }
-    if (den == 0.f) return Eigen::Vector3f::Zero();
-    return {num[0] / den, num[1] / den, num[2] / den};
 }
 
 /// GRBF: sum_j c_j kernel(G(p, j), r_j) with the precomputed geodesic table.
@@ -96,6 +101,7 @@ Eigen::Vector3f biharmonicDisplacement(const RigTables& rig, const FrameParams& 
 void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals) {
     const int n = rig.featureCount;
     const bool global = frame.method == DeformationMethod::Hybrid || frame.method == DeformationMethod::Rbf;
+    const bool local = frame.method == DeformationMethod::Hybrid || frame.method == DeformationMethod::Pbw;
     KernelTerms terms(static_cast<size_t>(global ? n : 0));
     for (int j = 0; global && j < n; ++j) {
         terms.mx[j] = rig.featureRest[3 * j], terms.my[j] = rig.featureRest[3 * j + 1], terms.mz[j] = rig.featureRest[3 * j + 2];
@@ -106,15 +112,19 @@ void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positi
 #pragma omp parallel for schedule(static)
     for (int b = 0; b < blocks; ++b) {
         const int first = b * kBlock;
-        float gx[kBlock] = {}, gy[kBlock] = {}, gz[kBlock] = {};
+        const int count = std::min(kBlock, rig.vertexCount - first);
+        float gx[kBlock] = {}, gy[kBlock] = {}, gz[kBlock] = {}, lx[kBlock] = {}, ly[kBlock] = {}, lz[kBlock] = {};
         if (global) multiquadricBlock(&rig.restX[first], &rig.restY[first], &rig.restZ[first], terms, n, gx, gy, gz);
-        for (int i = 0; i < kBlock && first + i < rig.vertexCount; ++i) {
+        if (local)
+            pbwBlock(&rig.restX[first], &rig.restY[first], &rig.restZ[first], &rig.pbwFeature[3 * static_cast<size_t>(first)],
+                     &rig.pbwWeight[3 * static_cast<size_t>(first)], frame, count, lx, ly, lz);
+        for (int i = 0; i < count; ++i) {
             const int p = first + i;
             Eigen::Vector3f s(gx[i], gy[i], gz[i]);
-            if (frame.method == DeformationMethod::Pbw) s = localDisplacement(rig, frame, p);
+            if (frame.method == DeformationMethod::Pbw) s = Eigen::Vector3f(lx[i], ly[i], lz[i]);
             else if (frame.method == DeformationMethod::Grbf) s = grbfDisplacement(rig, frame, p);
             else if (frame.method == DeformationMethod::Biharmonic) s = biharmonicDisplacement(rig, frame, p);
-            else if (frame.method == DeformationMethod::Hybrid) s = frame.alpha * localDisplacement(rig, frame, p) + (1.f - frame.alpha) * s;
+            else if (frame.method == DeformationMethod::Hybrid) s = frame.alpha * Eigen::Vector3f(lx[i], ly[i], lz[i]) + (1.f - frame.alpha) * s;
             for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
         }
     }

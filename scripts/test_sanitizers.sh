@@ -9,5 +9,13 @@ cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined"
 cmake --build build-sanitize -j "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
+# The Vulkan loader unloads the driver at vkDestroyInstance; memory lavapipe still holds
+# from its own globals then looks leaked (frames in "<unknown module>"). Keeping the
+# driver loaded for the whole process leaves LeakSanitizer able to see those roots;
+# leaks of facedrive's own stay reported.
+lavapipe=$(ls /usr/lib/*/libvulkan_lvp.so 2>/dev/null | head -1 || true)
+if [ -n "$lavapipe" ]; then
+  export LD_PRELOAD="$lavapipe" ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0"
+fi
 # The downstream project test builds its own copy without sanitizers: skipped here.
 ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E downstream_embed
