@@ -58,14 +58,14 @@ FD_SIMD_CLONES void pbwBlock(const float* px, const float* py, const float* pz, 
         float nx = 0.f, ny = 0.f, nz = 0.f, den = 0.f;
         for (int k = 0; k < 3; ++k) {
             const int raw = feature[3 * i + k];
-            const int f = raw < 0 ? 0 : raw;  // unused slot: weight 0
-            const float w = raw < 0 ? 0.f : weight[3 * i + k] * present[f];
+            const int f = std::max(raw, 0);  // an unused slot (-1) reads feature 0 with weight 0: loads stay unconditional
+            const float w = weight[3 * i + k] * present[f] * static_cast<float>(raw >= 0);
             const float dx = px[i] - fp[3 * f], dy = py[i] - fp[3 * f + 1], dz = pz[i] - fp[3 * f + 2];
             const float q = w / std::max(dx * dx + dy * dy + dz * dz, 1e-30f);
             nx += q * fs[3 * f], ny += q * fs[3 * f + 1], nz += q * fs[3 * f + 2];
             den += q;
         }
-        const float inv = den > 0.f ? 1.f / den : 0.f;
+        const float inv = static_cast<float>(den > 0.f) / std::max(den, 1e-30f);
         sx[i] = nx * inv, sy[i] = ny * inv, sz[i] = nz * inv;
     }
 }
