@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <string>
+#include <utility>
+
 #include "tests/test_rigs.h"
 #include "tests/vulkan_environment.h"
 
@@ -24,136 +27,85 @@ struct FailureInjector {
 PFN_vkGetInstanceProcAddr realGetInstanceProcAddr;
 PFN_vkGetDeviceProcAddr realGetDeviceProcAddr;
 
-#define FD_REAL(name) static const auto real_##name = reinterpret_cast<PFN_##name>(realGetDeviceProcAddr(device, #name))
+/// The driver's (or the next layer's) entry point `name`, looked up once per instantiation.
+template <class Fn, const char* Name>
+Fn real(VkDevice device) {
+    static const Fn fn = reinterpret_cast<Fn>(realGetDeviceProcAddr(device, Name));
+    return fn;
+}
 
-VKAPI_ATTR VkResult VKAPI_CALL createBuffer(VkDevice device, const VkBufferCreateInfo* info, const VkAllocationCallbacks* a, VkBuffer* out) {
-    FD_REAL(vkCreateBuffer);
-    if (injector.fail()) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
-    const VkResult r = real_vkCreateBuffer(device, info, a, out);
+/// vkCreate*/vkAllocate* of one object: fails with `Failure` when its turn comes.
+template <class Info, class Handle, const char* Name, VkResult Failure>
+VKAPI_ATTR VkResult VKAPI_CALL create(VkDevice device, const Info* info, const VkAllocationCallbacks* a, Handle* out) {
+    using Fn = VkResult(VKAPI_PTR*)(VkDevice, const Info*, const VkAllocationCallbacks*, Handle*);
+    if (injector.fail()) return Failure;
+    const VkResult r = real<Fn, Name>(device)(device, info, a, out);
     injector.alive += r == VK_SUCCESS;
     return r;
 }
-VKAPI_ATTR void VKAPI_CALL destroyBuffer(VkDevice device, VkBuffer buffer, const VkAllocationCallbacks* a) {
-    FD_REAL(vkDestroyBuffer);
-    injector.alive -= buffer != VK_NULL_HANDLE;
-    real_vkDestroyBuffer(device, buffer, a);
+
+template <class Handle, const char* Name>
+VKAPI_ATTR void VKAPI_CALL destroy(VkDevice device, Handle handle, const VkAllocationCallbacks* a) {
+    using Fn = void(VKAPI_PTR*)(VkDevice, Handle, const VkAllocationCallbacks*);
+    injector.alive -= handle != VK_NULL_HANDLE;
+    real<Fn, Name>(device)(device, handle, a);
 }
-VKAPI_ATTR VkResult VKAPI_CALL allocateMemory(VkDevice device, const VkMemoryAllocateInfo* info, const VkAllocationCallbacks* a, VkDeviceMemory* out) {
-    FD_REAL(vkAllocateMemory);
-    if (injector.fail()) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
-    const VkResult r = real_vkAllocateMemory(device, info, a, out);
-    injector.alive += r == VK_SUCCESS;
-    return r;
-}
-VKAPI_ATTR void VKAPI_CALL freeMemory(VkDevice device, VkDeviceMemory memory, const VkAllocationCallbacks* a) {
-    FD_REAL(vkFreeMemory);
-    injector.alive -= memory != VK_NULL_HANDLE;
-    real_vkFreeMemory(device, memory, a);
-}
+
+constexpr char kCreateBuffer[] = "vkCreateBuffer", kDestroyBuffer[] = "vkDestroyBuffer", kAllocateMemory[] = "vkAllocateMemory",
+               kFreeMemory[] = "vkFreeMemory", kBindBufferMemory[] = "vkBindBufferMemory", kMapMemory[] = "vkMapMemory",
+               kCreateShaderModule[] = "vkCreateShaderModule", kDestroyShaderModule[] = "vkDestroyShaderModule",
+               kCreateSetLayout[] = "vkCreateDescriptorSetLayout", kDestroySetLayout[] = "vkDestroyDescriptorSetLayout",
+               kCreatePipelineLayout[] = "vkCreatePipelineLayout", kDestroyPipelineLayout[] = "vkDestroyPipelineLayout",
+               kCreateComputePipelines[] = "vkCreateComputePipelines", kDestroyPipeline[] = "vkDestroyPipeline",
+               kCreatePool[] = "vkCreateDescriptorPool", kDestroyPool[] = "vkDestroyDescriptorPool", kAllocateSets[] = "vkAllocateDescriptorSets";
+
 VKAPI_ATTR VkResult VKAPI_CALL bindBufferMemory(VkDevice device, VkBuffer buffer, VkDeviceMemory memory, VkDeviceSize offset) {
-    FD_REAL(vkBindBufferMemory);
     if (injector.fail()) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
-    return real_vkBindBufferMemory(device, buffer, memory, offset);
+    return real<PFN_vkBindBufferMemory, kBindBufferMemory>(device)(device, buffer, memory, offset);
 }
 VKAPI_ATTR VkResult VKAPI_CALL mapMemory(VkDevice device, VkDeviceMemory memory, VkDeviceSize offset, VkDeviceSize size, VkMemoryMapFlags flags,
                                          void** data) {
-    FD_REAL(vkMapMemory);
     if (injector.fail()) return VK_ERROR_MEMORY_MAP_FAILED;
-    return real_vkMapMemory(device, memory, offset, size, flags, data);
-}
-VKAPI_ATTR VkResult VKAPI_CALL createShaderModule(VkDevice device, const VkShaderModuleCreateInfo* info, const VkAllocationCallbacks* a,
-                                                  VkShaderModule* out) {
-    FD_REAL(vkCreateShaderModule);
-    if (injector.fail()) return VK_ERROR_OUT_OF_HOST_MEMORY;
-    const VkResult r = real_vkCreateShaderModule(device, info, a, out);
-    injector.alive += r == VK_SUCCESS;
-    return r;
-}
-VKAPI_ATTR void VKAPI_CALL destroyShaderModule(VkDevice device, VkShaderModule module, const VkAllocationCallbacks* a) {
-    FD_REAL(vkDestroyShaderModule);
-    injector.alive -= module != VK_NULL_HANDLE;
-    real_vkDestroyShaderModule(device, module, a);
-}
-VKAPI_ATTR VkResult VKAPI_CALL createSetLayout(VkDevice device, const VkDescriptorSetLayoutCreateInfo* info, const VkAllocationCallbacks* a,
-                                               VkDescriptorSetLayout* out) {
-    FD_REAL(vkCreateDescriptorSetLayout);
-    if (injector.fail()) return VK_ERROR_OUT_OF_HOST_MEMORY;
-    const VkResult r = real_vkCreateDescriptorSetLayout(device, info, a, out);
-    injector.alive += r == VK_SUCCESS;
-    return r;
-}
-VKAPI_ATTR void VKAPI_CALL destroySetLayout(VkDevice device, VkDescriptorSetLayout layout, const VkAllocationCallbacks* a) {
-    FD_REAL(vkDestroyDescriptorSetLayout);
-    injector.alive -= layout != VK_NULL_HANDLE;
-    real_vkDestroyDescriptorSetLayout(device, layout, a);
-}
-VKAPI_ATTR VkResult VKAPI_CALL createPipelineLayout(VkDevice device, const VkPipelineLayoutCreateInfo* info, const VkAllocationCallbacks* a,
-                                                    VkPipelineLayout* out) {
-    FD_REAL(vkCreatePipelineLayout);
-    if (injector.fail()) return VK_ERROR_OUT_OF_HOST_MEMORY;
-    const VkResult r = real_vkCreatePipelineLayout(device, info, a, out);
-    injector.alive += r == VK_SUCCESS;
-    return r;
-}
-VKAPI_ATTR void VKAPI_CALL destroyPipelineLayout(VkDevice device, VkPipelineLayout layout, const VkAllocationCallbacks* a) {
-    FD_REAL(vkDestroyPipelineLayout);
-    injector.alive -= layout != VK_NULL_HANDLE;
-    real_vkDestroyPipelineLayout(device, layout, a);
+    return real<PFN_vkMapMemory, kMapMemory>(device)(device, memory, offset, size, flags, data);
 }
 VKAPI_ATTR VkResult VKAPI_CALL createComputePipelines(VkDevice device, VkPipelineCache cache, uint32_t count, const VkComputePipelineCreateInfo* infos,
                                                       const VkAllocationCallbacks* a, VkPipeline* out) {
-    FD_REAL(vkCreateComputePipelines);
     if (injector.fail()) {
         for (uint32_t i = 0; i < count; ++i) out[i] = VK_NULL_HANDLE;  // as the spec requires of a failed create
         return VK_ERROR_OUT_OF_DEVICE_MEMORY;
     }
-    const VkResult r = real_vkCreateComputePipelines(device, cache, count, infos, a, out);
+    const VkResult r = real<PFN_vkCreateComputePipelines, kCreateComputePipelines>(device)(device, cache, count, infos, a, out);
     if (r == VK_SUCCESS) injector.alive += static_cast<int>(count);
     return r;
 }
-VKAPI_ATTR void VKAPI_CALL destroyPipeline(VkDevice device, VkPipeline pipeline, const VkAllocationCallbacks* a) {
-    FD_REAL(vkDestroyPipeline);
-    injector.alive -= pipeline != VK_NULL_HANDLE;
-    real_vkDestroyPipeline(device, pipeline, a);
-}
-VKAPI_ATTR VkResult VKAPI_CALL createPool(VkDevice device, const VkDescriptorPoolCreateInfo* info, const VkAllocationCallbacks* a, VkDescriptorPool* out) {
-    FD_REAL(vkCreateDescriptorPool);
-    if (injector.fail()) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
-    const VkResult r = real_vkCreateDescriptorPool(device, info, a, out);
-    injector.alive += r == VK_SUCCESS;
-    return r;
-}
-VKAPI_ATTR void VKAPI_CALL destroyPool(VkDevice device, VkDescriptorPool pool, const VkAllocationCallbacks* a) {
-    FD_REAL(vkDestroyDescriptorPool);
-    injector.alive -= pool != VK_NULL_HANDLE;
-    real_vkDestroyDescriptorPool(device, pool, a);
-}
 VKAPI_ATTR VkResult VKAPI_CALL allocateSets(VkDevice device, const VkDescriptorSetAllocateInfo* info, VkDescriptorSet* out) {
-    FD_REAL(vkAllocateDescriptorSets);
     if (injector.fail()) return VK_ERROR_OUT_OF_POOL_MEMORY;
-    return real_vkAllocateDescriptorSets(device, info, out);  // freed with their pool
+    return real<PFN_vkAllocateDescriptorSets, kAllocateSets>(device)(device, info, out);  // freed with their pool
 }
 
 VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL getDeviceProcAddr(VkDevice device, const char* name) {
-    const std::string n = name;
     const auto fn = [](auto f) { return reinterpret_cast<PFN_vkVoidFunction>(f); };
-    if (n == "vkCreateBuffer") return fn(&createBuffer);
-    if (n == "vkDestroyBuffer") return fn(&destroyBuffer);
-    if (n == "vkAllocateMemory") return fn(&allocateMemory);
-    if (n == "vkFreeMemory") return fn(&freeMemory);
-    if (n == "vkBindBufferMemory") return fn(&bindBufferMemory);
-    if (n == "vkMapMemory") return fn(&mapMemory);
-    if (n == "vkCreateShaderModule") return fn(&createShaderModule);
-    if (n == "vkDestroyShaderModule") return fn(&destroyShaderModule);
-    if (n == "vkCreateDescriptorSetLayout") return fn(&createSetLayout);
-    if (n == "vkDestroyDescriptorSetLayout") return fn(&destroySetLayout);
-    if (n == "vkCreatePipelineLayout") return fn(&createPipelineLayout);
-    if (n == "vkDestroyPipelineLayout") return fn(&destroyPipelineLayout);
-    if (n == "vkCreateComputePipelines") return fn(&createComputePipelines);
-    if (n == "vkDestroyPipeline") return fn(&destroyPipeline);
-    if (n == "vkCreateDescriptorPool") return fn(&createPool);
-    if (n == "vkDestroyDescriptorPool") return fn(&destroyPool);
-    if (n == "vkAllocateDescriptorSets") return fn(&allocateSets);
+    const std::pair<const char*, PFN_vkVoidFunction> interposed[] = {
+        {kCreateBuffer, fn(&create<VkBufferCreateInfo, VkBuffer, kCreateBuffer, VK_ERROR_OUT_OF_DEVICE_MEMORY>)},
+        {kDestroyBuffer, fn(&destroy<VkBuffer, kDestroyBuffer>)},
+        {kAllocateMemory, fn(&create<VkMemoryAllocateInfo, VkDeviceMemory, kAllocateMemory, VK_ERROR_OUT_OF_DEVICE_MEMORY>)},
+        {kFreeMemory, fn(&destroy<VkDeviceMemory, kFreeMemory>)},
+        {kBindBufferMemory, fn(&bindBufferMemory)},
+        {kMapMemory, fn(&mapMemory)},
+        {kCreateShaderModule, fn(&create<VkShaderModuleCreateInfo, VkShaderModule, kCreateShaderModule, VK_ERROR_OUT_OF_HOST_MEMORY>)},
+        {kDestroyShaderModule, fn(&destroy<VkShaderModule, kDestroyShaderModule>)},
+        {kCreateSetLayout, fn(&create<VkDescriptorSetLayoutCreateInfo, VkDescriptorSetLayout, kCreateSetLayout, VK_ERROR_OUT_OF_HOST_MEMORY>)},
+        {kDestroySetLayout, fn(&destroy<VkDescriptorSetLayout, kDestroySetLayout>)},
+        {kCreatePipelineLayout, fn(&create<VkPipelineLayoutCreateInfo, VkPipelineLayout, kCreatePipelineLayout, VK_ERROR_OUT_OF_HOST_MEMORY>)},
+        {kDestroyPipelineLayout, fn(&destroy<VkPipelineLayout, kDestroyPipelineLayout>)},
+        {kCreateComputePipelines, fn(&createComputePipelines)},
+        {kDestroyPipeline, fn(&destroy<VkPipeline, kDestroyPipeline>)},
+        {kCreatePool, fn(&create<VkDescriptorPoolCreateInfo, VkDescriptorPool, kCreatePool, VK_ERROR_OUT_OF_DEVICE_MEMORY>)},
+        {kDestroyPool, fn(&destroy<VkDescriptorPool, kDestroyPool>)},
+        {kAllocateSets, fn(&allocateSets)},
+    };
+    for (const auto& [n, f] : interposed)
+        if (std::string(name) == n) return f;
     return realGetDeviceProcAddr(device, name);
 }
 
