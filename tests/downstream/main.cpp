@@ -46,7 +46,7 @@ int main() {
     vkEndCommandBuffer(cmd);
     if (!(*device)->submitAndWait(cmd)) return 1;
 
-    auto frame = fd::prepareFrame(*rig, target, fd::DeformationMethod::Hybrid, 0.5);
+    auto frame = fd::prepareFrame(*rig, target, fd::kDefaultMethod, 0.5);
     std::vector<float> positions(3 * nv);
     fd::evaluateOnCpu(rig->tables, *frame, positions.data());
     const float* out = static_cast<const float*>(vertices.mapped);
