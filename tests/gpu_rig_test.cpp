@@ -85,6 +85,22 @@ INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu,
                                            DeformationMethod::Biharmonic),
                          [](const auto& info) { return std::string(methodName(info.param)); });
 
+TEST(GpuRig, NormalsOfAGivenPoseMatchCpu) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(20);
+    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 12));
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    // A pose from the CPU evaluator, as a point cache would hold it.
+    std::vector<float> positions(3 * mesh.vertexCount()), gpuNormals(positions.size()), cpuNormals(positions.size());
+    evaluateOnCpu(rig.tables, randomFrame(rig, DeformationMethod::Pbw, 9), positions.data());
+    (*gpu)->fillOutput(std::numeric_limits<float>::quiet_NaN());
+    ASSERT_TRUE((*gpu)->normalsOf(positions.data(), gpuNormals.data()).ok());
+    computeVertexNormals(positions.data(), rig.tables.vertexFans, mesh.vertexCount(), cpuNormals.data());
+    for (size_t k = 0; k < positions.size(); ++k) ASSERT_NEAR(gpuNormals[k], cpuNormals[k], 1e-5) << "float " << k;
+    expectNoValidationMessages();
+}
+
 TEST(GpuRig, MissingFeaturesMatchCpu) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(20);

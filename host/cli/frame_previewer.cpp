@@ -3,7 +3,6 @@
 #include <cmath>
 
 #include "engine/pbw_weights.h"
-#include "engine/vertex_normals.h"
 #include "host/cli/preview_colors.h"
 
 namespace fd::cli {
@@ -22,6 +21,9 @@ Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(vk::StandaloneDev
     auto renderer = vk::PreviewRenderer::create(device, settings.width, settings.height, rig.mesh.triangles, rig.mesh.vertexCount());
     if (!renderer) return renderer.error();
     p->m_renderer = std::move(*renderer);
+    auto normals = vk::GpuEvaluator::create(device, rig.tables);
+    if (!normals) return normals.error();
+    p->m_normals = std::move(*normals);
     p->m_camera = framedCamera(settings.view, lower, upper, settings.width, settings.height);
     const int nv = rig.mesh.vertexCount();
     if (settings.colouring == PreviewColouring::Skin)
@@ -52,7 +54,7 @@ Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(vk::StandaloneDev
 Result<vk::RgbaImage> FramePreviewer::render(const std::vector<float>& positions, const std::vector<float>* truth, float top) {
     const int nv = m_rig.mesh.vertexCount();
     std::vector<float> normals(positions.size());
-    computeVertexNormals(positions.data(), m_rig.tables.vertexFans, nv, normals.data());
+    if (auto done = m_normals->normalsOf(positions.data(), normals.data()); !done) return done.error();
     std::vector<float> colours = m_fixedColours;
     if (m_settings.colouring == PreviewColouring::Displacement) {
         std::vector<float> rest(m_rig.tables.restPositions.begin(), m_rig.tables.restPositions.begin() + 3 * nv);

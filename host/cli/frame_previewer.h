@@ -12,6 +12,7 @@
 #include "engine/deformation_method.h"
 #include "engine/rig.h"
 #include "host/cli/preview_image.h"
+#include "host/vulkan/gpu_evaluator.h"
 #include "host/vulkan/preview_renderer.h"
 
 namespace fd::cli {
@@ -43,6 +44,7 @@ private:
     PreviewSettings m_settings;
     vk::PreviewCamera m_camera;
     std::unique_ptr<vk::PreviewRenderer> m_renderer;
+    std::unique_ptr<vk::GpuEvaluator> m_normals;  ///< the evaluator's normals shader, on each pose shown
     std::vector<float> m_fixedColours;  ///< Skin, Cells, Weights
 };
 

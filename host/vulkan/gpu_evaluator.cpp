@@ -66,6 +66,29 @@ Result<void> GpuEvaluator::evaluate(const FrameParams& frame, float* positions, 
     return {};
 }
 
+Result<void> GpuEvaluator::normalsOf(const float* positions, float* normals) {
+    const uint32_t nv = m_rig->vertexCount();
+    if (!m_positions.buffer) {
+        auto buffer = createBuffer(m_vk, m_device.context(), std::max<VkDeviceSize>(16, 16ull * nv), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        if (!buffer) return buffer.error();
+        m_positions = *buffer;
+    }
+    auto* packed = static_cast<float*>(m_positions.mapped);
+    for (uint32_t v = 0; v < nv; ++v) packed[4 * v] = positions[3 * v], packed[4 * v + 1] = positions[3 * v + 1], packed[4 * v + 2] = positions[3 * v + 2];
+    vkResetCommandBuffer(m_cmd, 0);
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    vkBeginCommandBuffer(m_cmd, &begin);
+    m_rig->recordNormalsOf(m_cmd, 0, m_outputId, m_positions.buffer);
+    vkEndCommandBuffer(m_cmd);
+    if (auto done = m_device.submitAndWait(m_cmd); !done) return done.error();
+    const float* out = mappedOutput();
+    for (uint32_t v = 0; v < nv; ++v)
+        for (int c = 0; c < 3; ++c) normals[3 * v + c] = out[6 * v + 3 + c];
+    return {};
+}
+
 std::string GpuEvaluator::description() const {
     return "vulkan: " + m_device.deviceName() + (m_device.isCpu() ? " (a CPU device)" : "");
 }
@@ -73,6 +96,7 @@ std::string GpuEvaluator::description() const {
 GpuEvaluator::~GpuEvaluator() {
     if (m_rig) m_rig.reset();
     destroyBuffer(m_vk, m_device.context(), m_output);
+    destroyBuffer(m_vk, m_device.context(), m_positions);
 }
 
 }  // namespace fd::vk

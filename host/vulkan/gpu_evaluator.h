@@ -20,6 +20,10 @@ public:
     static Result<std::unique_ptr<GpuEvaluator>> create(StandaloneDevice& device, const RigTables& rig);
 
     Result<void> evaluate(const FrameParams& frame, float* positions, float* normals) override;
+
+    /// The normals shader alone on a pose made elsewhere (a cached frame): #V x 3
+    /// positions in, #V x 3 unit normals out.
+    Result<void> normalsOf(const float* positions, float* normals);
     std::string description() const override;
 
     /// The raw output of the last evaluation (#V x 6), before de-interleaving.
@@ -34,6 +38,7 @@ private:
     StandaloneDevice& m_device;
     std::unique_ptr<GpuRig> m_rig;
     GpuBuffer m_output;
+    GpuBuffer m_positions;  ///< normalsOf's upload (#V vec4), made on first use
     OutputId m_outputId = 0;
     VkCommandBuffer m_cmd = VK_NULL_HANDLE;
     Functions m_vk;

@@ -89,7 +89,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     g->m_kernels = *kernels;
     std::memset(g->m_kernels.mapped, 0, g->m_kernels.size);
     g->m_deformedStride = alignUp(16ull * rig.vertexCount, align);
-    auto deformed = createBuffer(vk, context, g->m_deformedStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, 0,
+    auto deformed = createBuffer(vk, context, g->m_deformedStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, 0,
                                  VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!deformed) return deformed.error();
     g->m_deformed = *deformed;
@@ -290,6 +290,34 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     barrier.dstAccessMask = o.consumerAccess;
     vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, o.consumerStage, 0, 0, nullptr, 1, &barrier, 0, nullptr);
+}
+
+void GpuRig::recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId id, VkBuffer positions) const {
+    const Output& out = m_outputs[id];
+    const OutputBinding& o = out.binding;
+    const VkBufferCopy copy{0, slot * m_deformedStride, 16ull * m_vertexCount};
+    m_vk.vkCmdCopyBuffer(cmd, positions, m_deformed.buffer, 1, &copy);
+    VkBufferMemoryBarrier barriers[2] = {{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER}, {VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER}};
+    for (auto& b : barriers) b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    barriers[0].srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT, barriers[0].dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+    barriers[0].buffer = m_deformed.buffer, barriers[0].offset = copy.dstOffset, barriers[0].size = copy.size;
+    m_vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barriers[0], 0, nullptr);
+    barriers[1].srcAccessMask = o.consumerAccess, barriers[1].dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    barriers[1].buffer = o.buffer, barriers[1].offset = o.offsetBytes, barriers[1].size = VK_WHOLE_SIZE;
+    m_vk.vkCmdPipelineBarrier(cmd, o.consumerStage, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
+    gpu::FdPushConstants pc{};
+    pc.vertexCount = m_vertexCount;
+    pc.featureCount = m_featureCount;
+    pc.outStride = o.strideFloats;
+    pc.outPosition = o.positionOffsetFloats;
+    pc.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
+    pc.outBase = out.baseFloats;
+    m_vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
+    m_vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
+    m_vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_normals);
+    m_vk.vkCmdDispatch(cmd, (m_vertexCount + FD_WORKGROUP_SIZE - 1) / FD_WORKGROUP_SIZE, 1, 1);
+    barriers[1].srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT, barriers[1].dstAccessMask = o.consumerAccess;
+    m_vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, o.consumerStage, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
 }
 
 GpuRig::~GpuRig() {

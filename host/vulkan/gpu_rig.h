@@ -67,6 +67,12 @@ public:
     /// submission or wait.
     void record(VkCommandBuffer cmd, uint32_t slot, OutputId output) const;
 
+    /// Contract: records the normals pass alone for poses made elsewhere (a point cache):
+    /// copies `positions` (#V vec4, 16 bytes each, TRANSFER_SRC usage) into slot `slot`,
+    /// then writes unit normals, and only normals, into the output. No allocation,
+    /// submission or wait; the same barriers as record().
+    void recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId output, VkBuffer positions) const;
+
     uint32_t vertexCount() const { return m_vertexCount; }
     uint32_t framesInFlight() const { return m_limits.framesInFlight; }
 
