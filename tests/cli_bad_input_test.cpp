@@ -165,6 +165,17 @@ const BadCase kCases[] = {
      }, "t.pc2: 3 points, the rig's mesh has "},
     // Label map.
     {"label_map_syntax", [](auto d) { put(d, "map.json", "{\"a\": "); return animate(d) + " --label-map " + d + "/map.json"; }, "map.json: a label map is a JSON object"},
+    // Render inputs: a cache of another mesh, a cache that is not PC2, frames past the end, an output under a file.
+    {"render_wrong_vertex_count", [](auto d) {
+         put(d, "small.pc2", pc2Header(3, 1) + std::string(36, '\0'));
+         return "render --rig " + d + "/rig.json --anim " + d + "/small.pc2 --out " + d + "/pictures";
+     }, "small.pc2: 3 points, the rig's mesh has "},
+    {"render_not_a_cache", [](auto d) { return "render --rig " + d + "/rig.json --anim " + d + "/face.obj --out " + d + "/pictures"; },
+     "face.obj: not a PC2 file (bad magic)"},
+    {"render_frame_past_the_end", [](auto d) { return "render --rig " + d + "/rig.json --anim " + d + "/demo.pc2 --frames 0,6 --out " + d + "/pictures"; },
+     "--frames: frame 6, the caches have 6"},
+    {"render_out_under_a_file", [](auto d) { return "render --rig " + d + "/rig.json --anim " + d + "/demo.pc2 --out " + d + "/face.obj/pictures"; },
+     "face.obj/pictures: cannot create the output folder"},
     // Unwritable outputs: a path under a regular file, a missing folder.
     {"out_under_a_file", [](auto d) { return animate(d, "rig.json", "capture.csv", "face.obj/out.pc2"); }, "face.obj/out.pc2: cannot open for writing"},
     {"out_in_missing_folder", [](auto d) { return animate(d, "rig.json", "capture.csv", "missing/out.pc2"); }, "missing/out.pc2: cannot open for writing"},
