@@ -9,6 +9,7 @@
 
 #include "engine/cpu_evaluator.h"
 #include "engine/demo_face.h"
+#include "engine/mesh_check.h"
 #include "engine/rig_file.h"
 #include "engine/text_parse.h"
 #include "host/cli/commands.h"
@@ -163,10 +164,17 @@ int runBench(const BenchArgs& args) {
                     machine.vectors.c_str(), machine.gflops, machine.gsqrtPerSecond, machine.memoryGBps);
     std::vector<std::string> roofline;  // one line per CPU configuration, printed after the table
     if (!args.json) {
-        std::printf("precompute (s): %-28s %9s %8s %10s %8s %8s %10s %8s\n", "mesh", "vertices", "features", "geodesics", "PBW", "RBF", "biharmonic", "tables");
-        for (const auto& [label, rig] : rigs)
-            std::printf("                %-28s %9d %8d %10.3f %8.3f %8.4f %10.3f %8.3f\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(), rig.featureCount(),
-                        rig.timings.geodesics, rig.timings.pbw, rig.timings.rbf, rig.timings.biharmonic, rig.timings.tables);
+        std::printf("precompute (s): %-28s %9s %8s %11s %10s %8s %8s %10s %8s\n", "mesh", "vertices", "features", "mesh checks", "geodesics", "PBW", "RBF",
+                    "biharmonic", "tables");
+        for (const auto& [label, rig] : rigs) {
+            // The checks every mesh file gets on loading (loadMesh), timed on the same mesh.
+            const auto t0 = std::chrono::steady_clock::now();
+            const bool valid = checkMesh(rig.mesh).ok();
+            const double checks = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            std::printf("                %-28s %9d %8d %11.3f %10.3f %8.3f %8.4f %10.3f %8.3f%s\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(),
+                        rig.featureCount(), checks, rig.timings.geodesics, rig.timings.pbw, rig.timings.rbf, rig.timings.biharmonic, rig.timings.tables,
+                        valid ? "" : " (mesh checks fail)");
+        }
         std::printf("\n%-7s %-44s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
                     "frame_ms_med", "frame_ms_p95", "device_ms", "Mvertices/s");
     }
