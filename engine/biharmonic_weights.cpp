@@ -41,7 +41,10 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
     const Eigen::Index n = static_cast<Eigen::Index>(featureVertices.size());
     if (n == 0) return makeError(ErrorCode::InvalidInput, "biharmonic weights need at least one feature point");
     BiharmonicWeights w;
-    w.m_length = options.screeningLength > 0 ? options.screeningLength : meanNearestFeatureDistance(mesh, featureVertices);
+    // The automatic length needs two features; one alone gets the size of the mesh.
+    w.m_length = options.screeningLength > 0 ? options.screeningLength
+                 : n > 1                     ? meanNearestFeatureDistance(mesh, featureVertices)
+                                             : boundingBoxDiagonal(mesh.vertices);
     if (!(w.m_length > 0)) return makeError(ErrorCode::InvalidInput, "biharmonic screening length must be positive");
 
     if (!std::isfinite(w.m_length)) {  // unscreened, a component without features has no unique minimiser

@@ -26,7 +26,8 @@ inline constexpr int kBiharmonicWeightsPerVertex = 16;
 
 struct BiharmonicOptions {
     /// Screening length l in mesh units; 0: the mean distance from a feature point to its
-    /// nearest neighbour (the best on facecap_dev, docs/FIDELITY.md); infinity: none.
+    /// nearest neighbour (the best on facecap_dev, docs/FIDELITY.md), or the mesh's
+    /// bounding-box diagonal for a single feature; infinity: none.
     double screeningLength = 0.0;
 };
 
