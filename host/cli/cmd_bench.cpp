@@ -39,14 +39,6 @@ struct Timing {
     double median = 0, p95 = 0;
 };
 
-/// Only the tables the benched method reads.
-RigOptions rigOptionsFor(DeformationMethod method) {
-    RigOptions options;
-    options.buildGrbf = method == DeformationMethod::Grbf;
-    options.buildBiharmonic = method == DeformationMethod::Biharmonic;
-    return options;
-}
-
 Timing summarise(std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
     return {ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)]};
@@ -145,7 +137,7 @@ int runBench(const BenchArgs& args) {
     if (!args.rig.empty()) {
         auto file = readRigFile(args.rig);
         if (!file) return reportError(file.error());
-        auto rig = buildRigFromFile(*file, rigOptionsFor(method));
+        auto rig = buildRigFromFile(*file, rigOptionsFrom(DeformationArgs{}, {method}));
         if (!rig) return reportError(rig.error());
         rigs.emplace_back(args.rig, std::move(*rig));
     } else {
@@ -153,7 +145,7 @@ int runBench(const BenchArgs& args) {
             for (int n : *counts) {
                 const int rows = std::max(8, static_cast<int>(std::lround(std::sqrt(target / 0.83))));
                 const DemoFace face = makeDemoFace(rows);
-                auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), rigOptionsFor(method));
+                auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), rigOptionsFrom(DeformationArgs{}, {method}));
                 if (!rig) return reportError(rig.error());
                 rigs.emplace_back("procedural face", std::move(*rig));
             }

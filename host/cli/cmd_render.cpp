@@ -82,7 +82,8 @@ int runRender(const RenderArgs& args) {
     if (!rigFile) return reportError(rigFile.error());
     RigOptions options;
     options.buildGrbf = false;
-    options.buildBiharmonic = colouring == PreviewColouring::Weights && args.method == "biharmonic";
+    const DeformationMethod weightsOf = *parseMethod(args.method);  // CLI11 has checked the name
+    options.buildBiharmonic = colouring == PreviewColouring::Weights && weightsOf == DeformationMethod::Biharmonic;
     auto rig = buildRigFromFile(*rigFile, options);
     if (!rig) return reportError(rig.error());
 
@@ -109,7 +110,7 @@ int runRender(const RenderArgs& args) {
     PreviewSettings settings;
     settings.width = width, settings.height = height, settings.view = args.view, settings.colouring = colouring;
     settings.units = rigFile->units;
-    settings.weightsOf = *parseMethod(args.method);
+    settings.weightsOf = weightsOf;
     if (colouring == PreviewColouring::Weights && (settings.feature = rig->featureIndex(args.feature)) < 0)
         return reportError(makeError(ErrorCode::InvalidInput, "--feature: '" + args.feature + "' is not a feature of the rig"));
 
@@ -118,10 +119,10 @@ int runRender(const RenderArgs& args) {
     const Eigen::Vector3f lower = rig->mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig->mesh.vertices.colwise().maxCoeff().cast<float>();
     float top = static_cast<float>(args.maxValue);
     if (top <= 0 && (colouring == PreviewColouring::Displacement || colouring == PreviewColouring::Error)) {
-        std::vector<float> rest(rig->tables.restPositions.begin(), rig->tables.restPositions.begin() + 3 * rig->mesh.vertexCount()), values;
+        std::vector<float> values;
         for (const auto& s : shown)
             for (int k : *frames) {
-                const auto d = vertexDistances(s.cache.samples[k], colouring == PreviewColouring::Error ? truth.samples[k] : rest);
+                const auto d = vertexDistances(s.cache.samples[k], colouring == PreviewColouring::Error ? truth.samples[k] : rig->tables.restPositions);
                 values.insert(values.end(), d.begin(), d.end());
             }
         // The 99th percentile: a few wild vertices should not wash out the map.

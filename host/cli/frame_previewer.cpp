@@ -52,18 +52,15 @@ Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(vk::StandaloneDev
 }
 
 Result<vk::RgbaImage> FramePreviewer::render(const std::vector<float>& positions, const std::vector<float>* truth, float top) {
-    const int nv = m_rig.mesh.vertexCount();
     std::vector<float> normals(positions.size());
     if (auto done = m_normals->normalsOf(positions.data(), normals.data()); !done) return done.error();
-    std::vector<float> colours = m_fixedColours;
-    if (m_settings.colouring == PreviewColouring::Displacement) {
-        std::vector<float> rest(m_rig.tables.restPositions.begin(), m_rig.tables.restPositions.begin() + 3 * nv);
-        colours = heatColours(vertexDistances(positions, rest), top);
-    }
+    std::vector<float> heat;  // the overlays that change with the pose
+    if (m_settings.colouring == PreviewColouring::Displacement) heat = heatColours(vertexDistances(positions, m_rig.tables.restPositions), top);
     if (m_settings.colouring == PreviewColouring::Error) {
         if (!truth) return makeError(ErrorCode::InvalidInput, "the error overlay needs the true pose");
-        colours = heatColours(vertexDistances(positions, *truth), top);
+        heat = heatColours(vertexDistances(positions, *truth), top);
     }
+    const std::vector<float>& colours = heat.empty() ? m_fixedColours : heat;
     auto image = m_renderer->render(positions.data(), normals.data(), colours.data(), m_camera, kPreviewBackground);
     if (!image) return image.error();
     if (m_settings.colouring == PreviewColouring::Cells)  // feature points facing the camera, as dots

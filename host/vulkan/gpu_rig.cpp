@@ -17,6 +17,18 @@ Error deviceError(const char* what, VkResult r) { return makeError(ErrorCode::De
 
 VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) { return (value + alignment - 1) / alignment * alignment; }
 
+/// The push constants both passes read: the sizes and where the output's vertices go.
+gpu::FdPushConstants outputConstants(uint32_t vertexCount, uint32_t featureCount, const OutputBinding& o, uint32_t baseFloats) {
+    gpu::FdPushConstants pc{};
+    pc.vertexCount = vertexCount;
+    pc.featureCount = featureCount;
+    pc.outStride = o.strideFloats;
+    pc.outPosition = o.positionOffsetFloats;
+    pc.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
+    pc.outBase = baseFloats;
+    return pc;
+}
+
 uint32_t methodCode(DeformationMethod m) {
     switch (m) {
         case DeformationMethod::Pbw: return FD_METHOD_PBW;
@@ -260,16 +272,10 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     vk.vkCmdPipelineBarrier(cmd, o.consumerStage, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barrier, 0, nullptr);
 
     const auto [method, alpha] = m_slotMethod[slot];
-    gpu::FdPushConstants pc{};
-    pc.vertexCount = m_vertexCount;
-    pc.featureCount = m_featureCount;
+    gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
     pc.method = method;
     pc.alpha = alpha;
     pc.grbfKernel = m_grbfKernel;
-    pc.outStride = o.strideFloats;
-    pc.outPosition = o.positionOffsetFloats;
-    pc.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
-    pc.outBase = out.baseFloats;
     const uint32_t perGroup = FD_WORKGROUP_SIZE * m_verticesPerInvocation;
     const uint32_t groups = (m_vertexCount + FD_WORKGROUP_SIZE - 1) / FD_WORKGROUP_SIZE;
     vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
@@ -305,13 +311,7 @@ void GpuRig::recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId id, Vk
     barriers[1].srcAccessMask = o.consumerAccess, barriers[1].dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     barriers[1].buffer = o.buffer, barriers[1].offset = o.offsetBytes, barriers[1].size = VK_WHOLE_SIZE;
     m_vk.vkCmdPipelineBarrier(cmd, o.consumerStage, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
-    gpu::FdPushConstants pc{};
-    pc.vertexCount = m_vertexCount;
-    pc.featureCount = m_featureCount;
-    pc.outStride = o.strideFloats;
-    pc.outPosition = o.positionOffsetFloats;
-    pc.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
-    pc.outBase = out.baseFloats;
+    const gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
     m_vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
     m_vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
     m_vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_normals);
