@@ -1,5 +1,7 @@
 cmake_minimum_required(VERSION 3.20)
-project(facedrive VERSION 0.1.0 LANGUAGES C CXX)
+# The version is set here and nowhere else: version.h, `facedrive --version` and the
+# package's facedriveConfigVersion.cmake all come from it.
+project(facedrive VERSION 0.2.0 LANGUAGES C CXX)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -7,31 +9,44 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 
-option(FACEDRIVE_BUILD_TESTS "Build the GoogleTest suite" ON)
-option(FACEDRIVE_BUILD_TOOLS "Build the facedrive command line and the benchmarks" ON)
+# Tools and tests default on only when facedrive is the top-level project: an engine that
+# add_subdirectory()s it gets the libraries alone.
+option(FACEDRIVE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
+option(FACEDRIVE_BUILD_TOOLS "Build the facedrive command line and the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(FACEDRIVE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
 option(FACEDRIVE_USE_CHOLMOD "Use SuiteSparse CHOLMOD instead of Eigen for sparse factorisations (measured slower here)" OFF)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(nanoflann 1.4 REQUIRED)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(Threads REQUIRED)
+find_package(Vulkan REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(shaders)
 add_subdirectory(host)
 if(FACEDRIVE_BUILD_TOOLS)
-  find_package(CLI11 REQUIRED)
-  add_subdirectory(host/cli)
   add_subdirectory(bench)
 endif()
-
 if(FACEDRIVE_BUILD_FUZZERS)
   add_subdirectory(fuzz)
 endif()
-
 if(FACEDRIVE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
 endif()
+
+# The CMake package: find_package(facedrive 0.2) gives facedrive::engine and facedrive::vulkan.
+include(CMakePackageConfigHelpers)
+set(FACEDRIVE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/facedrive)
+install(EXPORT facedriveTargets NAMESPACE facedrive:: DESTINATION ${FACEDRIVE_CMAKE_DIR})
+configure_package_config_file(cmake/facedriveConfig.cmake.in ${PROJECT_BINARY_DIR}/facedriveConfig.cmake
+  INSTALL_DESTINATION ${FACEDRIVE_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/facedriveConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/facedriveConfig.cmake ${PROJECT_BINARY_DIR}/facedriveConfigVersion.cmake
+  DESTINATION ${FACEDRIVE_CMAKE_DIR})
+install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/facedrive)

@@ -1,6 +1,6 @@
 # Benchmark programs: they print numbers, they never pass or fail on time.
 add_executable(facedrive_geodesics_bench geodesics_bench.cpp)
-target_link_libraries(facedrive_geodesics_bench PRIVATE fd::engine)
+target_link_libraries(facedrive_geodesics_bench PRIVATE facedrive::engine facedrive::toolkit)
 
 add_executable(facedrive_soak soak.cpp)
-target_link_libraries(facedrive_soak PRIVATE fd::engine fd::vulkan_standalone)
+target_link_libraries(facedrive_soak PRIVATE facedrive::engine facedrive::toolkit facedrive::standalone)

@@ -8,12 +8,12 @@
 #include <thread>
 #include <vector>
 
-#include "engine/allocator_tuning.h"
-#include "engine/heat_geodesics.h"
-#include "engine/marching_geodesics.h"
-#include "engine/procedural_mesh.h"
-#include "engine/sparse_cholesky.h"
-#include "engine/text_parse.h"
+#include <facedrive/toolkit/allocator_tuning.h>
+#include <facedrive/geodesics/heat_geodesics.h>
+#include <facedrive/geodesics/marching_geodesics.h>
+#include <facedrive/toolkit/procedural_mesh.h>
+#include <facedrive/numerics/sparse_cholesky.h>
+#include <facedrive/core/text_parse.h>
 
 namespace {
 

@@ -9,10 +9,10 @@
 #include <string>
 #include <unistd.h>
 
-#include "engine/cpu_evaluator.h"
-#include "engine/demo_face.h"
-#include "engine/rig.h"
-#include "host/vulkan/gpu_evaluator.h"
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/toolkit/demo_face.h>
+#include <facedrive/deform/rig.h>
+#include <facedrive/standalone/gpu_evaluator.h>
 
 using namespace fd;
 

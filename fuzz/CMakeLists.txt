@@ -3,11 +3,10 @@
 # libFuzzer sees its coverage.
 foreach(harness c3d trc csv obj rig_json pc2)
   add_executable(fuzz_${harness} fuzz_${harness}.cpp)
-  target_include_directories(fuzz_${harness} PRIVATE ${PROJECT_SOURCE_DIR})
-  target_link_libraries(fuzz_${harness} PRIVATE fd::engine)
+  target_link_libraries(fuzz_${harness} PRIVATE facedrive::engine)
   target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
 add_executable(fuzz_make_seeds make_seeds.cpp)
-target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(fuzz_make_seeds PRIVATE fd::engine)
+target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fuzz_make_seeds PRIVATE facedrive::engine facedrive::toolkit)

@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "engine/mocap_csv.h"
-#include "fuzz/fuzz_invariants.h"
+#include <facedrive/capture/mocap_csv.h>
+#include "fuzz_invariants.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto result = fd::parseMocapCsv(std::string(reinterpret_cast<const char*>(data), size), fd::fuzz::kName);

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <string>
 
-#include "engine/marker_set.h"
-#include "engine/result.h"
+#include <facedrive/capture/marker_set.h>
+#include <facedrive/core/result.h>
 
 namespace fd::fuzz {
 

@@ -2,9 +2,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "engine/mesh_check.h"
-#include "engine/obj_reader.h"
-#include "fuzz/fuzz_invariants.h"
+#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/mesh/obj_reader.h>
+#include "fuzz_invariants.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto obj = fd::parseObj(std::string(reinterpret_cast<const char*>(data), size), fd::fuzz::kName);

@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "engine/point_cache.h"
-#include "fuzz/fuzz_invariants.h"
+#include <facedrive/io/point_cache.h>
+#include "fuzz_invariants.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto cache = fd::parsePointCache(std::string(reinterpret_cast<const char*>(data), size), fd::fuzz::kName);

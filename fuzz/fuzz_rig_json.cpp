@@ -2,8 +2,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "engine/rig_file.h"
-#include "fuzz/fuzz_invariants.h"
+#include <facedrive/io/rig_file.h>
+#include "fuzz_invariants.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     const auto rig = fd::parseRigFile(std::string(reinterpret_cast<const char*>(data), size), fd::fuzz::kName);

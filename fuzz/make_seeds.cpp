@@ -7,13 +7,13 @@
 #include <limits>
 #include <string>
 
-#include "engine/mocap_csv.h"
-#include "engine/mocap_trc.h"
-#include "engine/obj_reader.h"
-#include "engine/point_cache.h"
-#include "engine/procedural_mesh.h"
-#include "engine/rig_file.h"
-#include "tests/c3d_writer.h"
+#include <facedrive/capture/mocap_csv.h>
+#include <facedrive/capture/mocap_trc.h>
+#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/io/point_cache.h>
+#include <facedrive/toolkit/procedural_mesh.h>
+#include <facedrive/io/rig_file.h>
+#include "support/c3d_writer.h"
 
 namespace fs = std::filesystem;
 using namespace fd;

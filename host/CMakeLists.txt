@@ -1,26 +1,16 @@
-# fd::vulkan: the embeddable Vulkan compute evaluator. Takes borrowed handles and loads
-# its own function table, so it links no Vulkan loader and defines no global symbols.
-find_package(Vulkan REQUIRED)
-add_library(facedrive_vulkan STATIC
-  vulkan/gpu_buffer.cpp
-  vulkan/gpu_rig.cpp
-  vulkan/vulkan_functions.cpp
-)
-add_library(fd::vulkan ALIAS facedrive_vulkan)
-target_include_directories(facedrive_vulkan PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(facedrive_vulkan PUBLIC VK_NO_PROTOTYPES)
-target_link_libraries(facedrive_vulkan PUBLIC fd::engine Vulkan::Headers PRIVATE fd::shaders)
-# {sType} initialisers zero the rest of a Vulkan struct on purpose.
-target_compile_options(facedrive_vulkan PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
-
-# fd::vulkan_standalone: facedrive's own instance and device through volk (Debian's
-# libvulkan-volk-dev ships volk.c to compile in), for the CLI, benchmarks and tests.
-add_library(facedrive_vulkan_standalone STATIC
-  vulkan/gpu_evaluator.cpp
-  vulkan/preview_renderer.cpp
-  vulkan/standalone_device.cpp
-  /usr/include/volk.c
-)
-add_library(fd::vulkan_standalone ALIAS facedrive_vulkan_standalone)
-target_link_libraries(facedrive_vulkan_standalone PUBLIC fd::vulkan ${CMAKE_DL_LIBS} PRIVATE fd::shaders)
-target_compile_options(facedrive_vulkan_standalone PRIVATE -Wno-missing-field-initializers)
+# Everything that talks to a device or a person, above the CPU engine:
+#   vulkan      facedrive::vulkan, the embeddable compute runtime (installed)
+#   standalone  facedrive's own instance and device through volk, and an Evaluator on it
+#   preview     the headless preview renderer (a graphics pipeline to PNG)
+#   toolkit     what the programs share beyond the library: the demo face, procedural
+#               meshes, fidelity measures, allocator tuning
+#   cli         the facedrive command line
+add_subdirectory(vulkan)
+if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS)
+  add_subdirectory(toolkit)
+  add_subdirectory(standalone)
+  add_subdirectory(preview)
+endif()
+if(FACEDRIVE_BUILD_TOOLS)
+  add_subdirectory(cli)
+endif()

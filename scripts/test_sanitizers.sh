@@ -17,5 +17,5 @@ lavapipe=$(ls /usr/lib/*/libvulkan_lvp.so 2>/dev/null | head -1 || true)
 if [ -n "$lavapipe" ]; then
   export LD_PRELOAD="$lavapipe" ASAN_OPTIONS="$ASAN_OPTIONS:verify_asan_link_order=0"
 fi
-# The downstream project test builds its own copy without sanitizers: skipped here.
-ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E downstream_embed
+# The consumer projects build without sanitizers against this build: skipped here.
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -E "_consumer$|^package_install$"

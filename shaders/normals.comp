@@ -1,6 +1,6 @@
 #version 450
 // Area-weighted unit vertex normals of the deformed mesh: each vertex walks its fans of
-// triangles (engine/vertex_normals.h: one neighbour load per triangle), no atomics.
+// triangles (facedrive/mesh/vertex_normals.h: one neighbour load per triangle), no atomics.
 // Reads the packed positions the deform pass wrote; runs after a compute-to-compute barrier.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_layout.h"

@@ -1,65 +1,72 @@
+# Tests mirror the layout: engine/<area>/ for facedrive::engine, vulkan/ for the embeddable
+# runtime, preview/ for the renderer, cli/ for the binary end to end, package/ for the
+# installed CMake package, layout/ for the include graph; support/ holds shared helpers.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-add_executable(facedrive_engine_tests
-  analytic_distances.cpp
-  biharmonic_weights_test.cpp
-  capture_to_features_test.cpp
-  cpu_evaluator_test.cpp
-  fuzz_regressions_test.cpp
-  heat_geodesics_test.cpp
-  marching_geodesics_test.cpp
-  marker_filters_test.cpp
-  mocap_c3d_test.cpp
-  mesh_check_test.cpp
-  mocap_csv_test.cpp
-  mocap_trc_test.cpp
-  obj_reader_test.cpp
-  pbw_weights_test.cpp
-  point_cache_test.cpp
-  rbf_system_test.cpp
-  retarget_test.cpp
-  rig_file_test.cpp
-  rig_fitting_test.cpp
-  rig_test.cpp
-  rigid_alignment_test.cpp
-  test_rigs.cpp
-  vertex_normals_test.cpp
+add_library(facedrive_test_support STATIC
+  support/analytic_distances.cpp
+  support/test_rigs.cpp
 )
-target_include_directories(facedrive_engine_tests PRIVATE ${PROJECT_SOURCE_DIR})
+target_include_directories(facedrive_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(facedrive_test_support PUBLIC facedrive::engine facedrive::toolkit GTest::gtest)
+
+add_executable(facedrive_engine_tests
+  engine/fuzz_regressions_test.cpp
+  engine/capture/capture_to_features_test.cpp
+  engine/capture/marker_filters_test.cpp
+  engine/capture/mocap_c3d_test.cpp
+  engine/capture/mocap_csv_test.cpp
+  engine/capture/mocap_trc_test.cpp
+  engine/capture/retarget_test.cpp
+  engine/capture/rig_fitting_test.cpp
+  engine/deform/biharmonic_weights_test.cpp
+  engine/deform/cpu_evaluator_test.cpp
+  engine/deform/pbw_weights_test.cpp
+  engine/deform/rbf_system_test.cpp
+  engine/deform/rig_test.cpp
+  engine/geodesics/heat_geodesics_test.cpp
+  engine/geodesics/marching_geodesics_test.cpp
+  engine/io/point_cache_test.cpp
+  engine/io/rig_file_test.cpp
+  engine/mesh/mesh_check_test.cpp
+  engine/mesh/obj_reader_test.cpp
+  engine/mesh/seams_test.cpp
+  engine/mesh/vertex_normals_test.cpp
+  engine/numerics/rigid_alignment_test.cpp
+)
 # Real sample files beside the clone; their tests skip where the folder is absent.
 target_compile_definitions(facedrive_engine_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
                                                      FACEDRIVE_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
-target_link_libraries(facedrive_engine_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main)
+target_link_libraries(facedrive_engine_tests PRIVATE facedrive_test_support GTest::gtest_main)
 gtest_discover_tests(facedrive_engine_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests run the real binary.
 if(TARGET facedrive)
-add_executable(facedrive_cli_tests
-  cli_animate_test.cpp
-  cli_bad_input_test.cpp
-  cli_geodesics_test.cpp
-  cli_render_test.cpp
-  cli_runner.cpp
-)
-target_include_directories(facedrive_cli_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>")
-find_package(PNG REQUIRED)
-target_link_libraries(facedrive_cli_tests PRIVATE fd::engine GTest::gtest GTest::gtest_main PNG::PNG)
-add_dependencies(facedrive_cli_tests facedrive)
-gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
+  find_package(PNG REQUIRED)
+  add_executable(facedrive_cli_tests
+    cli/cli_animate_test.cpp
+    cli/cli_bad_input_test.cpp
+    cli/cli_geodesics_test.cpp
+    cli/cli_render_test.cpp
+    cli/cli_runner.cpp
+  )
+  target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>"
+                                                    FACEDRIVE_VERSION_TEXT="${PROJECT_VERSION}")
+  target_link_libraries(facedrive_cli_tests PRIVATE facedrive_test_support GTest::gtest_main PNG::PNG)
+  add_dependencies(facedrive_cli_tests facedrive)
+  gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
 endif()
 
 # Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
 add_executable(facedrive_vulkan_tests
-  gpu_failure_test.cpp
-  gpu_rig_test.cpp
-  preview_renderer_test.cpp
-  test_rigs.cpp
-  vulkan_environment.cpp
+  vulkan/gpu_failure_test.cpp
+  vulkan/gpu_rig_test.cpp
+  preview/preview_renderer_test.cpp
+  support/vulkan_environment.cpp
 )
-target_include_directories(facedrive_vulkan_tests PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(facedrive_vulkan_tests PRIVATE fd::vulkan_standalone fd::shaders GTest::gtest GTest::gtest_main)
+target_link_libraries(facedrive_vulkan_tests PRIVATE facedrive_test_support facedrive::standalone facedrive::preview
+                                                     facedrive_shader_headers GTest::gtest_main)
 target_compile_options(facedrive_vulkan_tests PRIVATE -Wno-missing-field-initializers)
 # One process for the whole binary: the device is shared, as in a renderer.
 add_test(NAME facedrive_vulkan_tests COMMAND facedrive_vulkan_tests)
@@ -71,11 +78,40 @@ foreach(spv ${FACEDRIVE_SPIRV_FILES})
   add_test(NAME spirv_val_${name} COMMAND ${SPIRV_VAL} --target-env vulkan1.1 ${spv})
 endforeach()
 
-# The README's embed snippet, compiled and run in a downstream project that pulls
-# facedrive in with add_subdirectory (a clean configure and build of its own).
-add_test(NAME downstream_embed
-  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/downstream ${CMAKE_CURRENT_BINARY_DIR}/downstream
+# Each installed header compiles on its own (one translation unit per header).
+file(GLOB_RECURSE public_headers RELATIVE ${PROJECT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/engine/include/facedrive/*.h ${PROJECT_SOURCE_DIR}/host/vulkan/include/facedrive/*.h)
+set(header_units)
+foreach(header ${public_headers})
+  string(REGEX REPLACE "^.*/include/" "" include_path ${header})
+  string(MAKE_C_IDENTIFIER ${include_path} unit)
+  set(unit_file ${CMAKE_CURRENT_BINARY_DIR}/header_units/${unit}.cpp)
+  file(CONFIGURE OUTPUT ${unit_file} CONTENT "#include <${include_path}>\n")
+  list(APPEND header_units ${unit_file})
+endforeach()
+add_library(facedrive_header_units OBJECT ${header_units})
+target_link_libraries(facedrive_header_units PRIVATE facedrive::engine facedrive::vulkan)
+
+# The include graph follows the layout (layout/check_include_graph.cmake says the rules).
+add_test(NAME layout_include_graph
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_include_graph.cmake)
+
+# The installed package: install into the build tree, then configure, build and run a
+# separate consumer project (the README's embed snippet) with find_package.
+add_test(NAME package_install
+  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${CMAKE_CURRENT_BINARY_DIR}/package_prefix)
+set_tests_properties(package_install PROPERTIES FIXTURES_SETUP installed_package)
+add_test(NAME package_consumer
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package ${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+          --build-generator ${CMAKE_GENERATOR}
+          --build-options -DCMAKE_PREFIX_PATH=${CMAKE_CURRENT_BINARY_DIR}/package_prefix -DCMAKE_BUILD_TYPE=Release
+                          -DFACEDRIVE_README=${PROJECT_SOURCE_DIR}/README.md
+          --test-command facedrive_consumer)
+set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED installed_package ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)
+# The same consumer with add_subdirectory of the source tree (its own full build).
+add_test(NAME subdirectory_consumer
+  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package ${CMAKE_CURRENT_BINARY_DIR}/subdirectory_consumer
           --build-generator ${CMAKE_GENERATOR}
           --build-options -DFACEDRIVE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
-          --test-command downstream_embed)
-set_tests_properties(downstream_embed PROPERTIES ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)
+          --test-command facedrive_consumer)
+set_tests_properties(subdirectory_consumer PROPERTIES ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)

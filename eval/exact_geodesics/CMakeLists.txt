@@ -1,6 +1,6 @@
 # Accuracy of facedrive's heat-method geodesics against exact polyhedral geodesics
 # (CGAL's Surface_mesh_shortest_path, Xin-Wang). A separate program on purpose: CGAL is
-# GPL, so it is kept out of the library, its tests and the main build.
+# GPL, so it is kept out of the library, its tests and the main build (README.md here).
 #   cmake -S eval/exact_geodesics -B build-eval && cmake --build build-eval
 #   build-eval/exact_geodesics_check MESH.obj [sources]
 cmake_minimum_required(VERSION 3.20)
@@ -10,9 +10,7 @@ if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
 find_package(CGAL REQUIRED)
-find_package(Eigen3 3.3 REQUIRED NO_MODULE)
-find_package(nlohmann_json 3 REQUIRED)
-find_package(OpenMP REQUIRED COMPONENTS CXX)
-add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../../engine ${CMAKE_BINARY_DIR}/engine)
+# facedrive's libraries alone (tools and tests default off under add_subdirectory).
+add_subdirectory(${CMAKE_CURRENT_SOURCE_DIR}/../.. ${CMAKE_BINARY_DIR}/facedrive)
 add_executable(exact_geodesics_check exact_geodesics_check.cpp)
-target_link_libraries(exact_geodesics_check PRIVATE fd::engine CGAL::CGAL)
+target_link_libraries(exact_geodesics_check PRIVATE facedrive::engine CGAL::CGAL)

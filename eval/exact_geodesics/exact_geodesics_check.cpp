@@ -10,9 +10,9 @@
 #include <cstdlib>
 #include <vector>
 
-#include "engine/heat_geodesics.h"
-#include "engine/marching_geodesics.h"
-#include "engine/obj_reader.h"
+#include <facedrive/geodesics/heat_geodesics.h>
+#include <facedrive/geodesics/marching_geodesics.h>
+#include <facedrive/mesh/obj_reader.h>
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;

@@ -1,4 +1,5 @@
 # The facedrive command line.
+find_package(CLI11 REQUIRED)
 find_package(PNG REQUIRED)
 add_executable(facedrive
   main.cpp
@@ -19,8 +20,8 @@ add_executable(facedrive
   preview_image.cpp
   video_writer.cpp
 )
-target_link_libraries(facedrive PRIVATE fd::engine fd::vulkan_standalone CLI11::CLI11 OpenMP::OpenMP_CXX PNG::PNG)
-target_include_directories(facedrive PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(facedrive PRIVATE -Wall -Wextra)
-target_compile_options(facedrive PRIVATE -Wno-missing-field-initializers)
+target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::toolkit facedrive::standalone facedrive::preview
+                                        CLI11::CLI11 OpenMP::OpenMP_CXX PNG::PNG)
+target_compile_options(facedrive PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 set_target_properties(facedrive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})  # build/facedrive
+install(TARGETS facedrive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

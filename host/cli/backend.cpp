@@ -1,7 +1,7 @@
-#include "host/cli/backend.h"
+#include "backend.h"
 
-#include "engine/cpu_evaluator.h"
-#include "host/vulkan/gpu_evaluator.h"
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/standalone/gpu_evaluator.h>
 
 namespace fd::cli {
 

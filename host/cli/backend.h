@@ -7,9 +7,9 @@
 
 #include <CLI/CLI.hpp>
 
-#include "engine/evaluator.h"
-#include "engine/rig.h"
-#include "host/vulkan/standalone_device.h"
+#include <facedrive/deform/evaluator.h>
+#include <facedrive/deform/rig.h>
+#include <facedrive/standalone/standalone_device.h>
 
 namespace fd::cli {
 

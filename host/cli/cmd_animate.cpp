@@ -5,15 +5,15 @@
 #include <iostream>
 #include <memory>
 
-#include "engine/animation.h"
-#include "engine/capture_to_features.h"
-#include "engine/marker_filters.h"
-#include "engine/mocap_reader.h"
-#include "engine/rig_file.h"
-#include "host/cli/backend.h"
-#include "host/cli/commands.h"
-#include "host/cli/deformation_options.h"
-#include "host/cli/json_text.h"
+#include <facedrive/io/animation.h>
+#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/capture/marker_filters.h>
+#include <facedrive/capture/mocap_reader.h>
+#include <facedrive/io/rig_file.h>
+#include "backend.h"
+#include "commands.h"
+#include "deformation_options.h"
+#include "json_text.h"
 
 namespace fd::cli {
 namespace {

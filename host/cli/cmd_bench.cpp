@@ -7,18 +7,18 @@
 #include <memory>
 #include <omp.h>
 
-#include "engine/cpu_evaluator.h"
-#include "engine/demo_face.h"
-#include "engine/mesh_check.h"
-#include "engine/rig_file.h"
-#include "engine/text_parse.h"
-#include "host/cli/commands.h"
-#include "host/cli/deformation_options.h"
-#include "host/cli/frame_work.h"
-#include "host/cli/json_text.h"
-#include "host/cli/machine_rates.h"
-#include "host/vulkan/gpu_rig.h"
-#include "host/vulkan/standalone_device.h"
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/toolkit/demo_face.h>
+#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/io/rig_file.h>
+#include <facedrive/core/text_parse.h>
+#include "commands.h"
+#include "deformation_options.h"
+#include "frame_work.h"
+#include "json_text.h"
+#include "machine_rates.h"
+#include <facedrive/vulkan/gpu_rig.h>
+#include <facedrive/standalone/standalone_device.h>
 
 namespace fd::cli {
 namespace {

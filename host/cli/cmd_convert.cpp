@@ -2,8 +2,8 @@
 #include <iostream>
 #include <memory>
 
-#include "engine/mocap_reader.h"
-#include "host/cli/commands.h"
+#include <facedrive/capture/mocap_reader.h>
+#include "commands.h"
 
 namespace fd::cli {
 namespace {

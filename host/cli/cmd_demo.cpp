@@ -4,18 +4,18 @@
 #include <memory>
 #include <sstream>
 
-#include "engine/animation.h"
-#include "engine/atomic_file.h"
-#include "engine/capture_to_features.h"
-#include "engine/demo_face.h"
-#include "engine/mocap_csv.h"
-#include "engine/obj_reader.h"
-#include "engine/obj_sequence.h"
-#include "engine/point_cache.h"
-#include "engine/rig_file.h"
-#include "host/cli/backend.h"
-#include "host/cli/commands.h"
-#include "host/cli/frame_previewer.h"
+#include <facedrive/io/animation.h>
+#include <facedrive/core/atomic_file.h>
+#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/toolkit/demo_face.h>
+#include <facedrive/capture/mocap_csv.h>
+#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/io/obj_sequence.h>
+#include <facedrive/io/point_cache.h>
+#include <facedrive/io/rig_file.h>
+#include "backend.h"
+#include "commands.h"
+#include "frame_previewer.h"
 
 namespace fd::cli {
 namespace {

@@ -5,15 +5,15 @@
 #include <memory>
 #include <numeric>
 
-#include "engine/animation.h"
-#include "engine/capture_to_features.h"
-#include "engine/cpu_evaluator.h"
-#include "engine/fidelity.h"
-#include "engine/mocap_reader.h"
-#include "engine/rig_file.h"
-#include "host/cli/commands.h"
-#include "host/cli/deformation_options.h"
-#include "host/cli/json_text.h"
+#include <facedrive/io/animation.h>
+#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/toolkit/fidelity.h>
+#include <facedrive/capture/mocap_reader.h>
+#include <facedrive/io/rig_file.h>
+#include "commands.h"
+#include "deformation_options.h"
+#include "json_text.h"
 
 namespace fd::cli {
 namespace {

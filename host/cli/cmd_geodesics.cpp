@@ -2,11 +2,11 @@
 #include <memory>
 #include <sstream>
 
-#include "engine/atomic_file.h"
-#include "engine/geodesics.h"
-#include "engine/obj_reader.h"
-#include "engine/text_parse.h"
-#include "host/cli/commands.h"
+#include <facedrive/core/atomic_file.h>
+#include <facedrive/geodesics/geodesics.h>
+#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/core/text_parse.h>
+#include "commands.h"
 
 namespace fd::cli {
 namespace {

@@ -3,12 +3,12 @@
 #include <iostream>
 #include <memory>
 
-#include "engine/mesh_check.h"
-#include "engine/mocap_reader.h"
-#include "engine/obj_reader.h"
-#include "host/cli/commands.h"
-#include "host/cli/json_text.h"
-#include "host/vulkan/standalone_device.h"
+#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/capture/mocap_reader.h>
+#include <facedrive/mesh/obj_reader.h>
+#include "commands.h"
+#include "json_text.h"
+#include <facedrive/standalone/standalone_device.h>
 
 namespace fd::cli {
 namespace {
@@ -61,7 +61,8 @@ int runInfo(const std::string& path, bool vulkan, bool json) {
     const MeshReport r = describeMesh(*mesh);
     if (json) {
         std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"mesh\",\"vertices\":" << r.vertices << ",\"triangles\":" << r.triangles
-                  << ",\"components\":" << r.components << ",\"boundary_loops\":" << r.boundaryLoops.size() << "}\n";
+                  << ",\"surface_points\":" << r.surfacePoints << ",\"seam_points\":" << r.seamPoints
+                  << ",\"components\":" << r.components << ",\"components_before_welding\":" << r.componentsAsFile << ",\"boundary_loops\":" << r.boundaryLoops.size() << "}\n";
         return 0;
     }
     std::cout << path << ": triangle mesh\n" << formatMeshReport(r);

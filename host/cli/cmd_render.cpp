@@ -5,15 +5,15 @@
 #include <filesystem>
 #include <memory>
 
-#include "engine/point_cache.h"
-#include "engine/rig_file.h"
-#include "engine/text_parse.h"
-#include "host/cli/commands.h"
-#include "host/cli/deformation_options.h"
-#include "host/cli/frame_previewer.h"
-#include "host/cli/preview_colors.h"
-#include "host/cli/preview_image.h"
-#include "host/cli/video_writer.h"
+#include <facedrive/io/point_cache.h>
+#include <facedrive/io/rig_file.h>
+#include <facedrive/core/text_parse.h>
+#include "commands.h"
+#include "deformation_options.h"
+#include "frame_previewer.h"
+#include "preview_colors.h"
+#include "preview_image.h"
+#include "video_writer.h"
 
 namespace fd::cli {
 namespace {

@@ -4,13 +4,13 @@
 #include <iostream>
 #include <memory>
 
-#include "engine/atomic_file.h"
-#include "engine/mocap_reader.h"
-#include "engine/obj_reader.h"
-#include "engine/rig_file.h"
-#include "engine/rig_fitting.h"
-#include "engine/text_parse.h"
-#include "host/cli/commands.h"
+#include <facedrive/core/atomic_file.h>
+#include <facedrive/capture/mocap_reader.h>
+#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/io/rig_file.h>
+#include <facedrive/capture/rig_fitting.h>
+#include <facedrive/core/text_parse.h>
+#include "commands.h"
 
 namespace fd::cli {
 namespace {

@@ -7,7 +7,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include "engine/result.h"
+#include <facedrive/core/result.h>
 
 namespace fd::cli {
 

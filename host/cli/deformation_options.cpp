@@ -1,8 +1,8 @@
-#include "host/cli/deformation_options.h"
+#include "deformation_options.h"
 
 #include <algorithm>
 
-#include "engine/text_parse.h"
+#include <facedrive/core/text_parse.h>
 
 namespace fd::cli {
 

@@ -8,12 +8,12 @@
 
 #include <CLI/CLI.hpp>
 
-#include "engine/capture_to_features.h"
-#include "engine/deformation_method.h"
-#include "engine/result.h"
-#include "engine/marker_set.h"
-#include "engine/rig.h"
-#include "engine/rig_file.h"
+#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/deform/deformation_method.h>
+#include <facedrive/core/result.h>
+#include <facedrive/capture/marker_set.h>
+#include <facedrive/deform/rig.h>
+#include <facedrive/io/rig_file.h>
 
 namespace fd::cli {
 

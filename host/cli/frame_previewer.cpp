@@ -1,9 +1,9 @@
-#include "host/cli/frame_previewer.h"
+#include "frame_previewer.h"
 
 #include <cmath>
 
-#include "engine/pbw_weights.h"
-#include "host/cli/preview_colors.h"
+#include <facedrive/deform/pbw_weights.h>
+#include "preview_colors.h"
 
 namespace fd::cli {
 

@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "engine/deformation_method.h"
-#include "engine/rig.h"
-#include "host/cli/preview_image.h"
-#include "host/vulkan/gpu_evaluator.h"
-#include "host/vulkan/preview_renderer.h"
+#include <facedrive/deform/deformation_method.h>
+#include <facedrive/deform/rig.h>
+#include "preview_image.h"
+#include <facedrive/standalone/gpu_evaluator.h>
+#include <facedrive/preview/preview_renderer.h>
 
 namespace fd::cli {
 

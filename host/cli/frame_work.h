@@ -1,12 +1,12 @@
 #pragma once
 /// \file frame_work.h
 /// The arithmetic and memory traffic of one CPU frame, counted from the evaluator's
-/// loops (engine/cpu_evaluator.cpp), for the benchmark's roofline. Per vertex with n
+/// loops (engine/src/deform/cpu_evaluator.cpp), for the benchmark's roofline. Per vertex with n
 /// features: rest position read and position written (24 bytes); the method's tables;
 /// flops as the loops do them (FMA counted as 2, a division as 1).
 
-#include "engine/deformation_method.h"
-#include "engine/rig.h"
+#include <facedrive/deform/deformation_method.h>
+#include <facedrive/deform/rig.h>
 
 namespace fd::cli {
 

@@ -1,4 +1,4 @@
-#include "host/cli/machine_rates.h"
+#include "machine_rates.h"
 
 #include <algorithm>
 #include <chrono>

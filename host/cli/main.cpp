@@ -2,8 +2,9 @@
 #include <iostream>
 #include <vector>
 
-#include "engine/allocator_tuning.h"
-#include "host/cli/commands.h"
+#include <facedrive/toolkit/allocator_tuning.h>
+#include <facedrive/version.h>
+#include "commands.h"
 
 namespace fd::cli {
 
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
     fd::tuneAllocatorForLargeArrays();
     CLI::App app{"facedrive: drives a 3D face mesh from sparse facial motion-capture markers "
                  "(Li, Zhang, Zhou, Wei 2013, hybrid PBW + multiquadric RBF)."};
+    app.set_version_flag("--version", "facedrive " FACEDRIVE_VERSION_STRING);
     app.require_subcommand(1);
     std::vector<fd::cli::Command> commands = {
         fd::cli::addDemoCommand(app),

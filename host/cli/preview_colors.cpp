@@ -1,4 +1,4 @@
-#include "host/cli/preview_colors.h"
+#include "preview_colors.h"
 
 #include <algorithm>
 #include <cmath>

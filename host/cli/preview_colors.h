@@ -9,8 +9,8 @@
 
 #include <Eigen/Core>
 
-#include "host/cli/preview_image.h"
-#include "host/vulkan/preview_renderer.h"
+#include "preview_image.h"
+#include <facedrive/preview/preview_renderer.h>
 
 namespace fd::cli {
 

@@ -1,4 +1,4 @@
-#include "host/cli/preview_image.h"
+#include "preview_image.h"
 
 #include <png.h>
 
@@ -6,7 +6,7 @@
 #include <cctype>
 #include <cmath>
 
-#include "engine/atomic_file.h"
+#include <facedrive/core/atomic_file.h>
 
 namespace fd::cli {
 namespace {

@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "engine/result.h"
-#include "host/vulkan/preview_renderer.h"
+#include <facedrive/core/result.h>
+#include <facedrive/preview/preview_renderer.h>
 
 namespace fd::cli {
 

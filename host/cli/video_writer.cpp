@@ -1,4 +1,4 @@
-#include "host/cli/video_writer.h"
+#include "video_writer.h"
 
 #include <unistd.h>
 

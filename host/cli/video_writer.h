@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include "engine/result.h"
-#include "host/vulkan/preview_renderer.h"
+#include <facedrive/core/result.h>
+#include <facedrive/preview/preview_renderer.h>
 
 namespace fd::cli {
 

@@ -1,0 +1,51 @@
+#pragma once
+/// \file capture_to_features.h
+/// From a marker capture to per-frame target feature positions: label matching, unit
+/// conversion, gap filling, rigid head stabilisation and retargeting (METHOD.md stage 1).
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <facedrive/capture/gap_filling.h>
+#include <facedrive/capture/marker_set.h>
+#include <facedrive/core/result.h>
+#include <facedrive/capture/retarget.h>
+#include <facedrive/deform/rig.h>
+
+namespace fd {
+
+/// How a capture drives a rig.
+struct CaptureOptions {
+    RetargetOptions retarget;
+    int neutralFrame = 0;    ///< frame (0-based row of the capture) holding the neutral face
+    double unitScale = 1.0;  ///< capture units -> rig units
+    /// Rig features on rigid skin (forehead, temples, nose bridge) whose markers define
+    /// the head's pose; empty: no stabilisation. Each frame is aligned (Kabsch) to the
+    /// neutral frame for a source capture, to the rig's rest positions with RetargetMode::None.
+    std::vector<int> stabilizeFeatures;
+    int maxGapFrames = 0;  ///< gaps up to this long are filled; longer ones leave the feature out
+};
+
+/// Per-frame target feature positions, with the features each frame has.
+struct FeatureFrames {
+    std::vector<Eigen::MatrixX3d> positions;  ///< per frame n x 3, rig units (missing rows: rest)
+    std::vector<std::vector<bool>> present;   ///< per frame n
+    GapReport gaps;
+    int frameCount() const { return static_cast<int>(positions.size()); }
+};
+
+/// For each rig feature, the capture column (marker index) with the same label. An
+/// absent label is an error naming the feature and the file; unmatched markers are
+/// returned in `unmatched` for a warning.
+Result<std::vector<int>> matchMarkersToFeatures(const Rig& rig, const MarkerSet& capture, const std::string& captureName,
+                                                std::vector<std::string>* unmatched = nullptr);
+
+/// Runs the whole chain for every frame. Errors name the capture and the frame: a
+/// neutral frame with missing markers (retargeting trains on it), fewer than 3
+/// stabilisation markers in a frame, degenerate stabilisation markers.
+Result<FeatureFrames> captureToFeatures(const Rig& rig, const MarkerSet& capture, const std::vector<int>& match, const CaptureOptions& options,
+                                        const std::string& captureName);
+
+}  // namespace fd

@@ -1,0 +1,41 @@
+#pragma once
+/// \file atomic_file.h
+/// Output files that appear whole or not at all: write to a temporary beside the
+/// target, rename over it on commit, delete the temporary otherwise.
+
+#include <fstream>
+#include <string>
+#include <string_view>
+
+#include <facedrive/core/result.h>
+
+namespace fd {
+
+/// Streams into `<path>.tmp-<pid>`; commit() renames it to `path`. Destroyed
+/// without a successful commit, it removes the temporary, leaving no half file.
+class AtomicFileWriter {
+public:
+    /// Opens the temporary; fails (naming the path) if it cannot be created.
+    static Result<AtomicFileWriter> open(const std::string& path);
+
+    std::ostream& stream() { return m_stream; }
+
+    /// Flushes, closes and renames; fails if any write failed.
+    Result<void> commit();
+
+    AtomicFileWriter(AtomicFileWriter&& other) noexcept;
+    AtomicFileWriter& operator=(AtomicFileWriter&&) = delete;
+    ~AtomicFileWriter();
+
+private:
+    AtomicFileWriter(std::string path, std::string tempPath);
+    std::string m_path;
+    std::string m_tempPath;
+    std::ofstream m_stream;
+    bool m_committed = false;
+};
+
+/// Writes `bytes` to `path` atomically.
+Result<void> writeFileAtomically(const std::string& path, std::string_view bytes);
+
+}  // namespace fd

@@ -1,0 +1,28 @@
+#pragma once
+/// \file cpu_evaluator.h
+/// Reference (and fallback) per-frame evaluation on the CPU, in float, multi-threaded:
+/// PBW local displacement (eq. 8), multiquadric global displacement (eq. 10), blend
+/// (eq. 11) or GRBF, then area-weighted normals. The GPU evaluator is tested against it.
+
+#include <facedrive/deform/evaluator.h>
+#include <facedrive/deform/frame_params.h>
+#include <facedrive/deform/rig.h>
+
+namespace fd {
+
+/// Writes #V x 3 deformed positions (rest + displacement) and, when `normals` is not
+/// null, #V x 3 unit vertex normals of the deformed mesh. Both row-major, packed.
+void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals = nullptr);
+
+/// The CPU backend as an Evaluator (holds a reference to the rig's tables).
+class CpuEvaluator final : public Evaluator {
+public:
+    explicit CpuEvaluator(const RigTables& rig) : m_rig(rig) {}
+    Result<void> evaluate(const FrameParams& frame, float* positions, float* normals) override;
+    std::string description() const override;
+
+private:
+    const RigTables& m_rig;
+};
+
+}  // namespace fd

@@ -1,0 +1,43 @@
+#pragma once
+/// \file animation.h
+/// Evaluating a whole performance: into a point cache, or into memory.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/deform/deformation_method.h>
+#include <facedrive/deform/evaluator.h>
+#include <facedrive/core/result.h>
+#include <facedrive/deform/rig.h>
+
+namespace fd {
+
+/// What evaluating an animation took.
+struct AnimationStats {
+    int frames = 0;
+    double prepareSeconds = 0.0;   ///< prepareFrame (RBF solves) over all frames
+    double evaluateSeconds = 0.0;  ///< the evaluator over all frames
+    double maxDisplacement = 0.0;  ///< largest vertex displacement seen, rig units
+};
+
+/// Called with each frame's #V x 3 positions, in order.
+using FrameSink = std::function<void(const std::vector<float>& positions)>;
+
+/// Called after each frame with (frames done, frames in all); may be empty.
+using Progress = std::function<void(int done, int total)>;
+
+/// Prepares and evaluates every frame (features missing in a frame are left out of it)
+/// and hands the positions to `sink`. Stops at the first failing frame, naming it.
+Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                         double alpha, const FrameSink& sink, const Progress& progress = {});
+
+/// evaluateAnimation streamed into `path`: a PC2 point cache when it ends in .pc2, else a
+/// folder of OBJ frames (frame_0000.obj, ...). Either appears only if every frame succeeded.
+Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                      double alpha, const std::string& path, const Progress& progress = {});
+
+}  // namespace fd

@@ -1,0 +1,41 @@
+#pragma once
+/// \file rig_file.h
+/// The rig JSON file (DESIGN.md): mesh path relative to the rig file, units, feature
+/// name -> 0-based vertex index, stabilisation markers, blend alpha.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <facedrive/core/result.h>
+#include <facedrive/deform/rig.h>
+
+namespace fd {
+
+/// Contents of a rig file, validated for types; vertex ranges are checked by Rig::build.
+struct RigFile {
+    std::string path;                    ///< the rig file itself
+    std::string meshPath;                ///< resolved against the rig file's folder
+    std::string units = "cm";            ///< "mm", "cm" or "m"
+    std::vector<FeaturePoint> features;  ///< in file order
+    std::vector<std::string> stabilize;  ///< feature names used for rigid stabilisation
+    std::optional<double> alpha;         ///< default blend of the hybrid method
+};
+
+/// Reads and validates a rig file; errors name the file, the line (for JSON syntax)
+/// or the key, and the problem.
+Result<RigFile> readRigFile(const std::string& path);
+
+/// Parses rig JSON text; `path` names it in errors and anchors the relative mesh path.
+Result<RigFile> parseRigFile(const std::string& text, const std::string& path);
+
+/// JSON text of a rig file (mesh path written as given).
+std::string formatRigFile(const RigFile& rig, const std::string& meshPathAsWritten);
+
+/// Loads and checks the rig file's mesh, then builds the rig from its features.
+Result<Rig> buildRigFromFile(const RigFile& file, const RigOptions& options);
+
+/// Metres per unit for "mm", "cm", "m"; nullopt for anything else.
+std::optional<double> metresPerUnit(const std::string& units);
+
+}  // namespace fd

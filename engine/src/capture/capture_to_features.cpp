@@ -1,0 +1,87 @@
+#include <facedrive/capture/capture_to_features.h>
+
+#include <facedrive/numerics/rigid_alignment.h>
+
+namespace fd {
+
+Result<std::vector<int>> matchMarkersToFeatures(const Rig& rig, const MarkerSet& capture, const std::string& captureName,
+                                                std::vector<std::string>* unmatched) {
+    std::vector<int> match;
+    std::vector<bool> used(static_cast<size_t>(capture.markerCount()), false);
+    for (const FeaturePoint& f : rig.features) {
+        const int m = capture.markerIndex(f.name);
+        if (m < 0) return makeError(ErrorCode::InvalidInput, captureName + ": no marker labelled '" + f.name + "' (a feature of the rig)");
+        used[m] = true;
+        match.push_back(m);
+    }
+    if (unmatched)
+        for (int m = 0; m < capture.markerCount(); ++m)
+            if (!used[m]) unmatched->push_back(capture.labels[m]);
+    return match;
+}
+
+Result<FeatureFrames> captureToFeatures(const Rig& rig, const MarkerSet& capture, const std::vector<int>& match, const CaptureOptions& options,
+                                        const std::string& captureName) {
+    const int n = rig.featureCount();
+    const int frames = capture.frameCount();
+    if (options.neutralFrame < 0 || options.neutralFrame >= frames)
+        return makeError(ErrorCode::InvalidInput, captureName + ": neutral frame " + std::to_string(options.neutralFrame) + " out of range (capture has " +
+                                                      std::to_string(frames) + " frames)");
+    // The rig's features only, in rig order and units.
+    MarkerSet markers;
+    for (const auto& f : rig.features) markers.labels.push_back(f.name);
+    markers.positions.resize(frames, 3 * n);
+    for (int i = 0; i < n; ++i) markers.positions.middleCols(3 * i, 3) = options.unitScale * capture.positions.middleCols(3 * match[i], 3);
+    FeatureFrames out;
+    out.gaps = fillShortGaps(markers, options.maxGapFrames);
+    auto frameMarkers = [&](int k) {
+        Eigen::MatrixX3d F(n, 3);
+        for (int i = 0; i < n; ++i) F.row(i) = markers.positions.block<1, 3>(k, 3 * i);
+        return F;
+    };
+    const bool toRest = options.retarget.mode == RetargetMode::None;
+
+    std::vector<Eigen::MatrixX3d> aligned(static_cast<size_t>(frames));
+    for (int k = 0; k < frames; ++k) aligned[k] = frameMarkers(k);
+    if (!options.stabilizeFeatures.empty()) {
+        const Eigen::MatrixX3d reference = toRest ? rig.featureRest : aligned[options.neutralFrame];
+        for (int k = 0; k < frames; ++k) {
+            std::vector<int> usable;
+            for (int i : options.stabilizeFeatures)
+                if (!markers.missing(k, i) && (toRest || !markers.missing(options.neutralFrame, i))) usable.push_back(i);
+            if (usable.size() < 3)
+                return makeError(ErrorCode::InvalidInput, captureName + ": frame " + std::to_string(k) + ": only " + std::to_string(usable.size()) +
+                                                              " of the stabilisation markers present, 3 needed");
+            Eigen::MatrixX3d from(static_cast<Eigen::Index>(usable.size()), 3), to(from.rows(), 3);
+            for (size_t u = 0; u < usable.size(); ++u) from.row(u) = aligned[k].row(usable[u]), to.row(u) = reference.row(usable[u]);
+            auto pose = kabsch(from, to);
+            if (!pose) return makeError(pose.error().code, captureName + ": frame " + std::to_string(k) + ": stabilisation markers: " + pose.error().message);
+            for (int i = 0; i < n; ++i) aligned[k].row(i) = pose->apply(aligned[k].row(i));
+        }
+    }
+    if (!toRest)
+        for (int i = 0; i < n; ++i)
+            if (markers.missing(options.neutralFrame, i))
+                return makeError(ErrorCode::InvalidInput, captureName + ": marker '" + rig.features[i].name + "' is missing in the neutral frame " +
+                                                              std::to_string(options.neutralFrame) + " (retargeting trains on it; choose another with --neutral-frame)");
+    const Eigen::MatrixX3d& neutral = aligned[options.neutralFrame];
+    auto retargeter = Retargeter::create(toRest ? rig.featureRest : neutral, rig.featureRest, rig.featureGeodesics, options.retarget);
+    if (!retargeter) return makeError(retargeter.error().code, captureName + ": " + retargeter.error().message);
+    for (int k = 0; k < frames; ++k) {
+        std::vector<bool> present(static_cast<size_t>(n));
+        Eigen::MatrixX3d F = aligned[k];
+        for (int i = 0; i < n; ++i) {
+            present[i] = !markers.missing(k, i);
+            // Row i of the retargeting depends on marker i alone: park missing ones at neutral.
+            if (!present[i]) F.row(i) = toRest ? rig.featureRest.row(i) : neutral.row(i);
+        }
+        Eigen::MatrixX3d target = retargeter->apply(F);
+        for (int i = 0; i < n; ++i)
+            if (!present[i]) target.row(i) = rig.featureRest.row(i);
+        out.positions.push_back(std::move(target));
+        out.present.push_back(std::move(present));
+    }
+    return out;
+}
+
+}  // namespace fd

@@ -1,0 +1,97 @@
+#include <facedrive/capture/rigid_markers.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+
+namespace fd {
+namespace {
+
+/// 2nd to 98th percentile range of the distance between markers a and b, or infinity.
+double distanceRange(const MarkerSet& capture, int a, int b, int minFrames) {
+    std::vector<double> d;
+    d.reserve(static_cast<size_t>(capture.frameCount()));
+    for (int k = 0; k < capture.frameCount(); ++k)
+        if (!capture.missing(k, a) && !capture.missing(k, b))
+            d.push_back((capture.positions.block<1, 3>(k, 3 * a) - capture.positions.block<1, 3>(k, 3 * b)).norm());
+    if (static_cast<int>(d.size()) < minFrames) return std::numeric_limits<double>::infinity();
+    std::sort(d.begin(), d.end());
+    auto at = [&](double q) { return d[static_cast<size_t>(std::lround(q * (d.size() - 1)))]; };
+    return at(0.98) - at(0.02);
+}
+
+/// Maximum clique by Bron-Kerbosch with pivoting over a few dozen markers; among the
+/// largest, the one whose worst pair range is smallest.
+struct CliqueSearch {
+    const std::vector<std::vector<double>>& range;
+    const std::vector<std::vector<bool>>& edge;
+    std::vector<int> best;
+    double bestSpread = std::numeric_limits<double>::infinity();
+
+    double spreadOf(const std::vector<int>& set) const {
+        double s = 0;
+        for (size_t i = 0; i < set.size(); ++i)
+            for (size_t j = i + 1; j < set.size(); ++j) s = std::max(s, range[set[i]][set[j]]);
+        return s;
+    }
+    void expand(std::vector<int>& clique, std::vector<int> candidates, std::vector<int> excluded) {
+        if (candidates.empty() && excluded.empty()) {
+            const double s = spreadOf(clique);
+            if (clique.size() > best.size() || (clique.size() == best.size() && s < bestSpread)) best = clique, bestSpread = s;
+            return;
+        }
+        if (clique.size() + candidates.size() < best.size()) return;  // cannot beat the best
+        int pivot = !candidates.empty() ? candidates.front() : excluded.front();
+        for (int v : std::vector<int>(candidates)) {
+            if (edge[pivot][v]) continue;
+            std::vector<int> nextCandidates, nextExcluded;
+            for (int u : candidates)
+                if (edge[v][u]) nextCandidates.push_back(u);
+            for (int u : excluded)
+                if (edge[v][u]) nextExcluded.push_back(u);
+            clique.push_back(v);
+            expand(clique, nextCandidates, nextExcluded);
+            clique.pop_back();
+            candidates.erase(std::find(candidates.begin(), candidates.end(), v));
+            excluded.push_back(v);
+        }
+    }
+};
+
+}  // namespace
+
+Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOptions& options, const std::string& captureName) {
+    std::vector<int> markers = options.candidates;
+    if (markers.empty())
+        for (int m = 0; m < capture.markerCount(); ++m) markers.push_back(m);
+    const int n = static_cast<int>(markers.size());
+    std::vector<std::vector<double>> range(n, std::vector<double>(n, 0.0));
+    std::vector<std::vector<bool>> edge(n, std::vector<bool>(n, false));
+    for (int i = 0; i < n; ++i)
+        for (int j = i + 1; j < n; ++j) {
+            range[i][j] = range[j][i] = distanceRange(capture, markers[i], markers[j], options.minFramesTogether);
+            edge[i][j] = edge[j][i] = range[i][j] <= options.tolerance;
+        }
+    CliqueSearch search{range, edge, {}, std::numeric_limits<double>::infinity()};
+    std::vector<int> clique, all(static_cast<size_t>(n));
+    for (int i = 0; i < n; ++i) all[i] = i;
+    search.expand(clique, all, {});
+    if (search.best.size() < 3) {
+        double tightest = std::numeric_limits<double>::infinity();  // of any three markers
+        for (int i = 0; i < n; ++i)
+            for (int j = i + 1; j < n; ++j)
+                for (int k = j + 1; k < n; ++k) tightest = std::min(tightest, std::max({range[i][j], range[i][k], range[j][k]}));
+        char text[160];
+        std::snprintf(text, sizeof text, ": no three markers keep their distances within %g over the take (the most rigid three vary by %g)",
+                      options.tolerance, tightest);
+        return makeError(ErrorCode::InvalidInput, captureName + text + "; name the rigid markers with --stabilize A,B,C or turn it off with --stabilize none");
+    }
+    RigidSet set;
+    for (int i : search.best) set.markers.push_back(markers[i]);
+    std::sort(set.markers.begin(), set.markers.end());
+    set.spread = search.bestSpread;
+    return set;
+}
+
+}  // namespace fd

@@ -1,0 +1,141 @@
+#include <facedrive/deform/cpu_evaluator.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <omp.h>
+
+// The RBF sums are the per-frame hot loop: compile them for AVX-512 and AVX2 as well and
+// let the loader pick by CPU (GCC function multi-versioning), keeping one portable binary.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define FD_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define FD_SIMD_CLONES
+#endif
+
+namespace fd {
+namespace {
+
+/// Vertices per SIMD block (RigTables pads its x, y, z arrays to a multiple of this).
+constexpr int kBlock = 16;
+
+/// The centres and coefficients of one frame's sum, as separate arrays.
+struct KernelTerms {
+    std::vector<float> mx, my, mz, r2, cx, cy, cz;
+    explicit KernelTerms(size_t n) : mx(n), my(n), mz(n), r2(n), cx(n), cy(n), cz(n) {}
+};
+
+/// Eq. 10 for kBlock vertices: sum_j c_j sqrt(|P - m_j|^2 + r_j^2), vectorised across vertices.
+FD_SIMD_CLONES void multiquadricBlock(const float* px, const float* py, const float* pz, const KernelTerms& k, int n, float* sx,
+                                      float* sy, float* sz) {
+    float ax[kBlock] = {}, ay[kBlock] = {}, az[kBlock] = {};
+    for (int j = 0; j < n; ++j) {
+        const float mx = k.mx[j], my = k.my[j], mz = k.mz[j], r2 = k.r2[j], cx = k.cx[j], cy = k.cy[j], cz = k.cz[j];
+#pragma omp simd
+        for (int i = 0; i < kBlock; ++i) {
+            const float dx = px[i] - mx, dy = py[i] - my, dz = pz[i] - mz;
+            const float psi = std::sqrt(dx * dx + dy * dy + dz * dz + r2);
+            ax[i] += cx * psi;
+            ay[i] += cy * psi;
+            az[i] += cz * psi;
+        }
+    }
+    for (int i = 0; i < kBlock; ++i) sx[i] = ax[i], sy[i] = ay[i], sz[i] = az[i];
+}
+
+/// Eq. 8 for `count` <= kBlock vertices: the inverse-square-distance weighted mean of at
+/// most 3 feature displacements, branch-free so that it vectorises across vertices (the
+/// gathers of feature data become vector gathers). A vertex on its feature (d -> 0)
+/// gets q = w / 1e-30, which outweighs the others: the limit, the feature's displacement.
+FD_SIMD_CLONES void pbwBlock(const float* px, const float* py, const float* pz, const int* feature, const float* weight, const FrameParams& frame,
+                             int count, float* sx, float* sy, float* sz) {
+    const float* fp = frame.featurePosition.data();
+    const float* fs = frame.displacement.data();
+    const float* present = frame.present.data();
+#pragma omp simd
+    for (int i = 0; i < count; ++i) {
+        float nx = 0.f, ny = 0.f, nz = 0.f, den = 0.f;
+        for (int k = 0; k < 3; ++k) {
+            const int raw = feature[3 * i + k];
+            const int f = std::max(raw, 0);  // an unused slot (-1) reads feature 0 with weight 0: loads stay unconditional
+            const float w = weight[3 * i + k] * present[f] * static_cast<float>(raw >= 0);
+            const float dx = px[i] - fp[3 * f], dy = py[i] - fp[3 * f + 1], dz = pz[i] - fp[3 * f + 2];
+            const float q = w / std::max(dx * dx + dy * dy + dz * dz, 1e-30f);
+            nx += q * fs[3 * f], ny += q * fs[3 * f + 1], nz += q * fs[3 * f + 2];
+            den += q;
+        }
+        const float inv = static_cast<float>(den > 0.f) / std::max(den, 1e-30f);
+        sx[i] = nx * inv, sy[i] = ny * inv, sz[i] = nz * inv;
+    }
+}
+
+/// GRBF: sum_j c_j kernel(G(p, j), r_j) with the precomputed geodesic table.
+Eigen::Vector3f grbfDisplacement(const RigTables& rig, const FrameParams& frame, int p) {
+    float sum[3] = {0.f, 0.f, 0.f};
+    const float* g = &rig.grbfDistance[static_cast<size_t>(p) * rig.featureCount];
+    const bool inverse = rig.grbfKernel == RadialKernel::InverseMultiquadric;
+    for (int j = 0; j < rig.featureCount; ++j) {
+        const float q = std::sqrt(g[j] * g[j] + rig.grbfRadiusSquared[j]);
+        const float k = inverse ? 1.f / q : q;
+        const float* c = &frame.grbfCoeff[3 * j];
+        sum[0] += c[0] * k, sum[1] += c[1] * k, sum[2] += c[2] * k;
+    }
+    return {sum[0], sum[1], sum[2]};
+}
+
+/// Screened biharmonic interpolant: the vertex's K weights of the feature displacements.
+Eigen::Vector3f biharmonicDisplacement(const RigTables& rig, const FrameParams& frame, int p) {
+    const size_t first = static_cast<size_t>(p) * kBiharmonicWeightsPerVertex;
+    float sum[3] = {0.f, 0.f, 0.f};
+    for (int k = 0; k < kBiharmonicWeightsPerVertex; ++k) {
+        const float w = rig.biharmonicWeight[first + k];
+        const float* s = &frame.displacement[3 * static_cast<size_t>(rig.biharmonicFeature[first + k])];
+        sum[0] += w * s[0], sum[1] += w * s[1], sum[2] += w * s[2];
+    }
+    return {sum[0], sum[1], sum[2]};
+}
+
+}  // namespace
+
+void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals) {
+    const int n = rig.featureCount;
+    const bool global = frame.method == DeformationMethod::Hybrid || frame.method == DeformationMethod::Rbf;
+    const bool local = frame.method == DeformationMethod::Hybrid || frame.method == DeformationMethod::Pbw;
+    KernelTerms terms(static_cast<size_t>(global ? n : 0));
+    for (int j = 0; global && j < n; ++j) {
+        terms.mx[j] = rig.featureRest[3 * j], terms.my[j] = rig.featureRest[3 * j + 1], terms.mz[j] = rig.featureRest[3 * j + 2];
+        terms.r2[j] = rig.globalRadiusSquared[j];
+        terms.cx[j] = frame.globalCoeff[3 * j], terms.cy[j] = frame.globalCoeff[3 * j + 1], terms.cz[j] = frame.globalCoeff[3 * j + 2];
+    }
+    const int blocks = (rig.vertexCount + kBlock - 1) / kBlock;
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b < blocks; ++b) {
+        const int first = b * kBlock;
+        const int count = std::min(kBlock, rig.vertexCount - first);
+        float gx[kBlock] = {}, gy[kBlock] = {}, gz[kBlock] = {}, lx[kBlock] = {}, ly[kBlock] = {}, lz[kBlock] = {};
+        if (global) multiquadricBlock(&rig.restX[first], &rig.restY[first], &rig.restZ[first], terms, n, gx, gy, gz);
+        if (local)
+            pbwBlock(&rig.restX[first], &rig.restY[first], &rig.restZ[first], &rig.pbwFeature[3 * static_cast<size_t>(first)],
+                     &rig.pbwWeight[3 * static_cast<size_t>(first)], frame, count, lx, ly, lz);
+        for (int i = 0; i < count; ++i) {
+            const int p = first + i;
+            Eigen::Vector3f s(gx[i], gy[i], gz[i]);
+            if (frame.method == DeformationMethod::Pbw) s = Eigen::Vector3f(lx[i], ly[i], lz[i]);
+            else if (frame.method == DeformationMethod::Grbf) s = grbfDisplacement(rig, frame, p);
+            else if (frame.method == DeformationMethod::Biharmonic) s = biharmonicDisplacement(rig, frame, p);
+            else if (frame.method == DeformationMethod::Hybrid) s = frame.alpha * Eigen::Vector3f(lx[i], ly[i], lz[i]) + (1.f - frame.alpha) * s;
+            for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
+        }
+    }
+    if (normals) computeVertexNormals(positions, rig.vertexFans, rig.vertexCount, normals);
+}
+
+Result<void> CpuEvaluator::evaluate(const FrameParams& frame, float* positions, float* normals) {
+    evaluateOnCpu(m_rig, frame, positions, normals);
+    return {};
+}
+
+std::string CpuEvaluator::description() const { return "cpu (" + std::to_string(omp_get_max_threads()) + " threads)"; }
+
+}  // namespace fd

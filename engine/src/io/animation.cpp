@@ -1,0 +1,62 @@
+#include <facedrive/io/animation.h>
+
+#include <chrono>
+#include <cmath>
+
+#include <facedrive/deform/frame_params.h>
+#include <facedrive/io/obj_sequence.h>
+#include <facedrive/io/point_cache.h>
+
+namespace fd {
+
+Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                         double alpha, const FrameSink& sink, const Progress& progress) {
+    using Clock = std::chrono::steady_clock;
+    AnimationStats stats;
+    std::vector<float> positions(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
+    for (int k = 0; k < featureFrames.frameCount(); ++k) {
+        const auto t0 = Clock::now();
+        auto frame = prepareFrame(rig, featureFrames.positions[k], method, alpha, &featureFrames.present[k]);
+        if (!frame) return makeError(frame.error().code, "frame " + std::to_string(k) + ": " + frame.error().message);
+        const auto t1 = Clock::now();
+        if (auto done = evaluator.evaluate(*frame, positions.data(), nullptr); !done)
+            return makeError(done.error().code, "frame " + std::to_string(k) + ": " + done.error().message);
+        const auto t2 = Clock::now();
+        stats.prepareSeconds += std::chrono::duration<double>(t1 - t0).count();
+        stats.evaluateSeconds += std::chrono::duration<double>(t2 - t1).count();
+        for (size_t i = 0; i < positions.size(); i += 3) {
+            const float* rest = &rig.tables.restPositions[i];
+            stats.maxDisplacement = std::max(stats.maxDisplacement, std::hypot(double(positions[i] - rest[0]), double(positions[i + 1] - rest[1]),
+                                                                               double(positions[i + 2] - rest[2])));
+        }
+        sink(positions);
+        ++stats.frames;
+        if (progress) progress(stats.frames, featureFrames.frameCount());
+    }
+    return stats;
+}
+
+Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+                                      double alpha, const std::string& path, const Progress& progress) {
+    const bool pointCache = path.size() >= 4 && path.compare(path.size() - 4, 4, ".pc2") == 0;
+    if (pointCache) {
+        auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount());
+        if (!writer) return writer.error();
+        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); }, progress);
+        if (!stats) return stats.error();
+        if (auto done = writer->finish(); !done) return done.error();
+        return stats;
+    }
+    auto writer = ObjSequenceWriter::open(path, rig.mesh.triangles);
+    if (!writer) return writer.error();
+    Result<void> written;
+    auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) {
+        if (written) written = writer->write(p.data(), rig.mesh.vertexCount());
+    }, progress);
+    if (!stats) return stats.error();
+    if (!written) return written.error();
+    if (auto done = writer->finish(); !done) return done.error();
+    return stats;
+}
+
+}  // namespace fd

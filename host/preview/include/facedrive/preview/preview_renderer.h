@@ -1,0 +1,72 @@
+#pragma once
+/// \file preview_renderer.h
+/// Headless previews: a depth-tested, lit Vulkan graphics pipeline drawing one mesh
+/// into an offscreen image that is read back as RGBA8. Runs on a StandaloneDevice
+/// (lavapipe here, any GPU elsewhere); the command line's `render` builds on it.
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <facedrive/vulkan/gpu_buffer.h>
+#include <facedrive/standalone/standalone_device.h>
+
+namespace fd::vk {
+
+/// Row-major RGBA8 pixels, top row first.
+struct RgbaImage {
+    int width = 0, height = 0;
+    std::vector<uint8_t> pixels;
+};
+
+/// Where the camera is and how it projects (Vulkan clip space: y down, depth 0..1).
+struct PreviewCamera {
+    Eigen::Matrix4f viewProjection = Eigen::Matrix4f::Identity();
+    Eigen::Vector3f eye = Eigen::Vector3f::Zero();
+    Eigen::Vector3f lightDirection = Eigen::Vector3f(0.3f, 0.5f, 1.0f);  ///< towards the key light
+    float ambient = 0.25f;
+};
+
+/// A perspective camera at `eye` looking at `target`, +Y up, vertical field of view in
+/// radians, width / height aspect.
+PreviewCamera lookAt(const Eigen::Vector3f& eye, const Eigen::Vector3f& target, float fovY, float aspect, float near, float far);
+
+class PreviewRenderer {
+public:
+    /// Buffers for `vertexCount` vertices and the triangles, a width x height colour and
+    /// depth target, and the pipeline. Fails if the device's queue cannot draw.
+    static Result<std::unique_ptr<PreviewRenderer>> create(StandaloneDevice& device, int width, int height, const Eigen::MatrixX3i& triangles,
+                                                           int vertexCount);
+
+    /// Draws #V x 3 positions, normals and RGB colours in [0, 1] on `background` and reads the image back.
+    Result<RgbaImage> render(const float* positions, const float* normals, const float* colors, const PreviewCamera& camera,
+                             const Eigen::Vector3f& background = Eigen::Vector3f(0.16f, 0.17f, 0.19f));
+
+    ~PreviewRenderer();
+    PreviewRenderer(const PreviewRenderer&) = delete;
+    PreviewRenderer& operator=(const PreviewRenderer&) = delete;
+
+private:
+    explicit PreviewRenderer(StandaloneDevice& device) : m_device(device) {}
+    Result<void> createTargets();
+    Result<void> createPipeline();
+
+    StandaloneDevice& m_device;
+    Functions m_vk;
+    int m_width = 0, m_height = 0, m_vertexCount = 0;
+    uint32_t m_indexCount = 0;
+    GpuBuffer m_vertices, m_indices, m_readback;
+    VkImage m_color = VK_NULL_HANDLE, m_depth = VK_NULL_HANDLE;
+    VkDeviceMemory m_colorMemory = VK_NULL_HANDLE, m_depthMemory = VK_NULL_HANDLE;
+    VkImageView m_colorView = VK_NULL_HANDLE, m_depthView = VK_NULL_HANDLE;
+    VkRenderPass m_renderPass = VK_NULL_HANDLE;
+    VkFramebuffer m_framebuffer = VK_NULL_HANDLE;
+    VkPipelineLayout m_layout = VK_NULL_HANDLE;
+    VkPipeline m_pipeline = VK_NULL_HANDLE;
+    VkCommandBuffer m_cmd = VK_NULL_HANDLE;
+};
+
+}  // namespace fd::vk

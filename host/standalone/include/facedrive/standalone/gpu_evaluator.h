@@ -1,0 +1,47 @@
+#pragma once
+/// \file gpu_evaluator.h
+/// The Vulkan evaluator as an fd::Evaluator with host read-back: what the command line
+/// and the tests use. A renderer uses GpuRig directly and never reads back.
+
+#include <memory>
+
+#include <facedrive/deform/evaluator.h>
+#include <facedrive/deform/rig.h>
+#include <facedrive/vulkan/gpu_rig.h>
+#include <facedrive/standalone/standalone_device.h>
+
+namespace fd::vk {
+
+/// Evaluates frames of one rig on a StandaloneDevice and copies the result to the host.
+class GpuEvaluator final : public Evaluator {
+public:
+    /// Creates the GpuRig, uploads its tables (waiting for the upload) and a
+    /// host-visible output of 6 floats per vertex (position, normal).
+    static Result<std::unique_ptr<GpuEvaluator>> create(StandaloneDevice& device, const RigTables& rig);
+
+    Result<void> evaluate(const FrameParams& frame, float* positions, float* normals) override;
+
+    /// The normals shader alone on a pose made elsewhere (a cached frame): #V x 3
+    /// positions in, #V x 3 unit normals out.
+    Result<void> normalsOf(const float* positions, float* normals);
+    std::string description() const override;
+
+    /// The raw output of the last evaluation (#V x 6), before de-interleaving.
+    const float* mappedOutput() const { return static_cast<const float*>(m_output.mapped); }
+    /// Fills the output with `value` (tests poison it to catch unwritten vertices).
+    void fillOutput(float value);
+
+    ~GpuEvaluator() override;
+
+private:
+    GpuEvaluator(StandaloneDevice& device) : m_device(device) {}
+    StandaloneDevice& m_device;
+    std::unique_ptr<GpuRig> m_rig;
+    GpuBuffer m_output;
+    GpuBuffer m_positions;  ///< normalsOf's upload (#V vec4), made on first use
+    OutputId m_outputId = 0;
+    VkCommandBuffer m_cmd = VK_NULL_HANDLE;
+    Functions m_vk;
+};
+
+}  // namespace fd::vk

@@ -1,0 +1,81 @@
+#pragma once
+/// \file standalone_device.h
+/// facedrive's own Vulkan instance and device, for the command line, benchmarks and
+/// tests (an embedding renderer brings its own and uses DeviceContext directly). Loads
+/// Vulkan through volk, so it owns the process-wide function pointers.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <facedrive/vulkan/device_context.h>
+
+namespace fd::vk {
+
+/// How to pick and set up the device.
+struct StandaloneDeviceOptions {
+    /// Pick the first device whose name contains this (case-insensitive); empty: the
+    /// environment variable FACEDRIVE_VULKAN_DEVICE, else the first discrete or
+    /// integrated GPU, else the first device (lavapipe on a machine without a GPU).
+    std::string deviceName;
+    bool validation = false;  ///< enable VK_LAYER_KHRONOS_validation and count its messages
+};
+
+/// One physical device as listed by `facedrive info --vulkan`.
+struct PhysicalDeviceInfo {
+    std::string name;
+    std::string type;  ///< "discrete GPU", "integrated GPU", "CPU", ...
+    uint32_t apiVersion = 0;
+};
+
+/// An instance, a device with one compute-capable queue, a command pool, and a fence.
+class StandaloneDevice {
+public:
+    static Result<std::unique_ptr<StandaloneDevice>> create(const StandaloneDeviceOptions& options = {});
+
+    /// Every physical device the loader sees.
+    static Result<std::vector<PhysicalDeviceInfo>> listDevices();
+
+    /// The borrowed-handle view that GpuRig takes.
+    DeviceContext context() const;
+    VkDevice device() const { return m_device; }
+    VkQueue queue() const { return m_queue; }
+    const std::string& deviceName() const { return m_deviceName; }
+    bool isCpu() const { return m_isCpu; }
+
+    /// A primary command buffer from the device's pool (freed with the device).
+    Result<VkCommandBuffer> allocateCommandBuffer();
+
+    /// Submits one command buffer and waits for it to finish.
+    Result<void> submitAndWait(VkCommandBuffer cmd);
+
+    /// Validation-layer warnings and errors received so far (with validation on).
+    const std::vector<std::string>& validationMessages() const { return m_messages; }
+    void clearValidationMessages() { m_messages.clear(); }
+
+    /// Destroys device and instance now and returns every validation message, including
+    /// those raised by the destruction itself (objects left undestroyed). Idempotent.
+    std::vector<std::string> shutdown();
+
+    ~StandaloneDevice();
+    StandaloneDevice(const StandaloneDevice&) = delete;
+    StandaloneDevice& operator=(const StandaloneDevice&) = delete;
+
+private:
+    StandaloneDevice() = default;
+    static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
+                                                     const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
+    VkInstance m_instance = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT m_messenger = VK_NULL_HANDLE;
+    VkPhysicalDevice m_physical = VK_NULL_HANDLE;
+    VkDevice m_device = VK_NULL_HANDLE;
+    VkQueue m_queue = VK_NULL_HANDLE;
+    uint32_t m_queueFamily = 0;
+    VkCommandPool m_pool = VK_NULL_HANDLE;
+    VkFence m_fence = VK_NULL_HANDLE;
+    std::string m_deviceName;
+    bool m_isCpu = false;
+    std::vector<std::string> m_messages;
+};
+
+}  // namespace fd::vk

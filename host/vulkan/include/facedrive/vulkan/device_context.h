@@ -1,0 +1,20 @@
+#pragma once
+/// \file device_context.h
+/// The Vulkan objects a renderer lends to facedrive.
+
+#include <facedrive/vulkan/vulkan_functions.h>
+
+namespace fd::vk {
+
+/// Borrowed handles: facedrive never creates or destroys any of them. Vulkan 1.1 core
+/// is all it needs (storage buffers, compute pipelines, push constants).
+struct DeviceContext {
+    VkInstance instance = VK_NULL_HANDLE;
+    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
+    VkDevice device = VK_NULL_HANDLE;
+    uint32_t queueFamily = 0;  ///< the family whose queues will run facedrive's commands
+    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+    const VkAllocationCallbacks* allocator = nullptr;  ///< passed to every create/destroy
+};
+
+}  // namespace fd::vk

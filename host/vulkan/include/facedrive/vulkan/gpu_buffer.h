@@ -1,0 +1,26 @@
+#pragma once
+/// \file gpu_buffer.h
+/// A VkBuffer with its own memory allocation (facedrive makes a handful per rig).
+
+#include <facedrive/vulkan/device_context.h>
+
+namespace fd::vk {
+
+/// Buffer, memory and, for host-visible memory, its persistent mapping.
+struct GpuBuffer {
+    VkBuffer buffer = VK_NULL_HANDLE;
+    VkDeviceMemory memory = VK_NULL_HANDLE;
+    VkDeviceSize size = 0;
+    void* mapped = nullptr;
+};
+
+/// Creates a buffer in the first memory type with `required` properties (and
+/// `preferred` ones when such a type exists); maps it when host-visible. On failure
+/// nothing stays allocated.
+Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
+                               VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0);
+
+/// Releases what createBuffer made (safe on an empty GpuBuffer).
+void destroyBuffer(const Functions& vk, const DeviceContext& ctx, GpuBuffer& buffer);
+
+}  // namespace fd::vk

@@ -1,0 +1,47 @@
+#include "cli/cli_runner.h"
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace fd::test {
+
+CliRun runFacedrive(const std::string& args) {
+    const std::string command = std::string(FACEDRIVE_CLI_PATH) + " " + args + " 2>&1";
+    CliRun run;
+    FILE* pipe = popen(command.c_str(), "r");
+    if (!pipe) return run;
+    std::array<char, 4096> buffer;
+    size_t n;
+    while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.output.append(buffer.data(), n);
+    const int status = pclose(pipe);
+    run.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    return run;
+}
+
+std::string makeTempDir(const std::string& name) {
+    // The pid keeps concurrent runs of the suite (and parallel ctest) apart.
+    std::string safe = name;
+    for (char& c : safe)
+        if (c == '/') c = '_';
+    const auto dir = std::filesystem::temp_directory_path() / ("facedrive_test_" + std::to_string(::getpid()) + "_" + safe);
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    return dir.string();
+}
+
+void writeText(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+
+std::string readText(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+}
+
+}  // namespace fd::test

@@ -1,0 +1,101 @@
+// Gap filling, stabilisation and retargeting from a capture.
+#include <facedrive/capture/capture_to_features.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include <facedrive/toolkit/demo_face.h>
+#include <facedrive/capture/gap_filling.h>
+#include <facedrive/numerics/rigid_alignment.h>
+
+namespace fd {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(GapFilling, ShortGapsFollowTheMotionLongOnesStayMissing) {
+    MarkerSet m;
+    m.labels = {"A"};
+    m.positions.resize(30, 3);
+    for (int k = 0; k < 30; ++k) m.positions.row(k) << 0.1 * k, 2.0 - 0.05 * k, 1.0;  // uniform motion
+    for (int k : {5, 6, 7}) m.positions.row(k).setConstant(kNaN);                     // short gap
+    for (int k = 12; k < 24; ++k) m.positions.row(k).setConstant(kNaN);               // long gap
+    m.positions.row(29).setConstant(kNaN);                                            // at the end
+    const GapReport report = fillShortGaps(m, 5);
+    EXPECT_EQ(report.filledSamples, 3);
+    EXPECT_EQ(report.missingSamples, 13);
+    for (int k : {5, 6, 7}) EXPECT_NEAR(m.positions(k, 0), 0.1 * k, 1e-12);  // Hermite reproduces uniform motion
+    for (int k : {12, 23, 29}) EXPECT_TRUE(m.missing(k, 0));
+}
+
+struct DemoSetup {
+    DemoFace face = makeDemoFace(30);
+    Rig rig = std::move(Rig::build(face.mesh, face.features).value());
+    MarkerSet capture = makeDemoCapture(face, 20);
+    std::vector<int> match = std::move(matchMarkersToFeatures(rig, capture, "demo").value());
+    CaptureOptions options() const {
+        CaptureOptions o;
+        for (const auto& name : face.stabilize) o.stabilizeFeatures.push_back(rig.featureIndex(name));
+        return o;
+    }
+};
+
+TEST(CaptureToFeatures, StabilisationRemovesAKnownHeadMotionExactly) {
+    DemoSetup d;
+    MarkerSet moved = d.capture;
+    for (int k = 0; k < moved.frameCount(); ++k) {
+        const RigidTransform head{Eigen::AngleAxisd(0.15 * std::sin(0.3 * k), Eigen::Vector3d(0.2, 1, 0.1).normalized()).toRotationMatrix(),
+                                  Eigen::Vector3d(0.5 * k, -0.2 * k, 1.0)};
+        for (int i = 0; i < moved.markerCount(); ++i) moved.positions.block<1, 3>(k, 3 * i) = head.apply(d.capture.positions.block<1, 3>(k, 3 * i));
+    }
+    // The demo's forehead, temple and nose-bridge features do not move, so the head's
+    // motion is exactly recoverable from them.
+    auto still = captureToFeatures(d.rig, d.capture, d.match, d.options(), "still");
+    auto shaken = captureToFeatures(d.rig, moved, d.match, d.options(), "moved");
+    ASSERT_TRUE(still.ok() && shaken.ok());
+    for (int k = 0; k < still->frameCount(); ++k) EXPECT_LT((still->positions[k] - shaken->positions[k]).cwiseAbs().maxCoeff(), 1e-9) << "frame " << k;
+}
+
+TEST(CaptureToFeatures, SpatialRetargetingOfTheFacesOwnMotionReproducesIt) {
+    // Markers recorded on the target face itself (no transform): retargeting is the identity.
+    DemoSetup d;
+    MarkerSet own = d.capture;
+    for (int k = 0; k < own.frameCount(); ++k) {
+        const Eigen::MatrixX3d s = demoFeatureMotion(d.face, k / 19.0);
+        for (int i = 0; i < d.rig.featureCount(); ++i) own.positions.block<1, 3>(k, 3 * i) = d.rig.featureRest.row(i) + s.row(i);
+    }
+    auto frames = captureToFeatures(d.rig, own, d.match, {}, "own");
+    ASSERT_TRUE(frames.ok());
+    for (int k = 0; k < frames->frameCount(); ++k)
+        EXPECT_LT((frames->positions[k] - (d.rig.featureRest + demoFeatureMotion(d.face, k / 19.0))).cwiseAbs().maxCoeff(), 1e-9);
+}
+
+TEST(CaptureToFeatures, LongGapsMarkTheFeatureMissing) {
+    DemoSetup d;
+    MarkerSet gappy = d.capture;
+    for (int k = 3; k < 15; ++k) gappy.positions.block<1, 3>(k, 3 * d.match[20]).setConstant(kNaN);
+    CaptureOptions o = d.options();
+    o.maxGapFrames = 4;
+    auto frames = captureToFeatures(d.rig, gappy, d.match, o, "gappy");
+    ASSERT_TRUE(frames.ok());
+    EXPECT_EQ(frames->gaps.missingSamples, 12);
+    EXPECT_TRUE(frames->present[2][20]);
+    EXPECT_FALSE(frames->present[3][20]);
+    EXPECT_FALSE(frames->present[14][20]);
+    EXPECT_TRUE(frames->present[15][20]);
+}
+
+TEST(CaptureToFeatures, TooFewStabilisationMarkersIsAnErrorNamingTheFrame) {
+    DemoSetup d;
+    MarkerSet gappy = d.capture;
+    const auto o = d.options();
+    for (size_t s = 0; s + 2 < o.stabilizeFeatures.size(); ++s) gappy.positions.block<1, 3>(7, 3 * d.match[o.stabilizeFeatures[s]]).setConstant(kNaN);
+    auto frames = captureToFeatures(d.rig, gappy, d.match, o, "gappy.csv");
+    ASSERT_FALSE(frames.ok());
+    EXPECT_NE(frames.error().message.find("gappy.csv: frame 7: only 2 of the stabilisation markers present"), std::string::npos) << frames.error().message;
+}
+
+}  // namespace
+}  // namespace fd

@@ -1,0 +1,118 @@
+// The CPU evaluator: interpolation at features, rest pose, blend limits, lips.
+#include <facedrive/deform/cpu_evaluator.h>
+
+#include <gtest/gtest.h>
+
+#include "support/test_rigs.h"
+
+namespace fd {
+namespace {
+
+using test::makeCurvedPatch;
+using test::scatteredFeatures;
+
+using test::buildRig;
+
+Eigen::MatrixX3d randomMotion(int n, double scale, unsigned seed) {
+    std::srand(seed);
+    return scale * Eigen::MatrixX3d::Random(n, 3);
+}
+
+std::vector<float> evaluate(const Rig& rig, const Eigen::MatrixX3d& positions, DeformationMethod method, double alpha = 0.5) {
+    auto frame = prepareFrame(rig, positions, method, alpha);
+    EXPECT_TRUE(frame.ok());
+    std::vector<float> out(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
+    evaluateOnCpu(rig.tables, *frame, out.data());
+    return out;
+}
+
+class EveryMethod : public ::testing::TestWithParam<DeformationMethod> {};
+
+TEST_P(EveryMethod, FeatureVerticesFollowTheirFeatures) {
+    const Mesh mesh = makeCurvedPatch(30);
+    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 25));
+    const Eigen::MatrixX3d target = rig.featureRest + randomMotion(rig.featureCount(), 0.05, 7);
+    const std::vector<float> out = evaluate(rig, target, GetParam());
+    for (int i = 0; i < rig.featureCount(); ++i)
+        for (int c = 0; c < 3; ++c) EXPECT_NEAR(out[3 * rig.features[i].vertex + c], target(i, c), 2e-5) << rig.features[i].name;
+}
+
+TEST_P(EveryMethod, ZeroDisplacementGivesTheRestPose) {
+    const Mesh mesh = makeCurvedPatch(20);
+    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 12));
+    const std::vector<float> out = evaluate(rig, rig.featureRest, GetParam());
+    for (size_t k = 0; k < out.size(); ++k) ASSERT_NEAR(out[k], rig.tables.restPositions[k], 1e-6) << "float " << k;
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
+                         ::testing::Values(DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
+                                           DeformationMethod::Biharmonic),
+                         [](const auto& info) { return std::string(methodName(info.param)); });
+
+TEST(CpuEvaluator, AlphaOneIsPbwAndAlphaZeroIsRbf) {
+    const Mesh mesh = makeCurvedPatch(24);
+    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 16));
+    const Eigen::MatrixX3d target = rig.featureRest + randomMotion(rig.featureCount(), 0.05, 3);
+    const auto pbw = evaluate(rig, target, DeformationMethod::Pbw), rbf = evaluate(rig, target, DeformationMethod::Rbf);
+    const auto one = evaluate(rig, target, DeformationMethod::Hybrid, 1.0), zero = evaluate(rig, target, DeformationMethod::Hybrid, 0.0);
+    const auto half = evaluate(rig, target, DeformationMethod::Hybrid, 0.5);
+    double differs = 0;
+    for (size_t k = 0; k < pbw.size(); ++k) {
+        EXPECT_NEAR(one[k], pbw[k], 1e-6);
+        EXPECT_NEAR(zero[k], rbf[k], 1e-6);
+        EXPECT_NEAR(half[k], 0.5f * (pbw[k] + rbf[k]), 1e-5);
+        differs = std::max(differs, double(std::abs(pbw[k] - rbf[k])));
+    }
+    EXPECT_GT(differs, 1e-3);  // the two methods really differ, so the checks above mean something
+}
+
+TEST(CpuEvaluator, UpperLipMotionStaysOffTheLowerLipUnderPbw) {
+    const auto patch = test::makeMouthPatch();
+    const Rig rig = buildRig(patch.mesh, patch.features);
+    const double lift = 0.1;
+    Eigen::MatrixX3d target = rig.featureRest;
+    for (int i : patch.upperLipFeatures) target(i, 1) += lift;
+    const auto pbw = evaluate(rig, target, DeformationMethod::Pbw), rbf = evaluate(rig, target, DeformationMethod::Rbf);
+    double pbwMax = 0, rbfMax = 0;
+    for (int v : patch.lowerLipVertices) {
+        const Eigen::Vector3d rest = patch.mesh.vertices.row(v);
+        pbwMax = std::max(pbwMax, (Eigen::Vector3d(pbw[3 * v], pbw[3 * v + 1], pbw[3 * v + 2]) - rest).norm());
+        rbfMax = std::max(rbfMax, (Eigen::Vector3d(rbf[3 * v], rbf[3 * v + 1], rbf[3 * v + 2]) - rest).norm());
+    }
+    ASSERT_GT(patch.lowerLipVertices.size(), 10u);
+    EXPECT_LT(pbwMax, 0.01 * lift);  // geodesic cells keep the lips apart
+    EXPECT_GT(rbfMax, 0.1 * lift);   // Euclidean RBF drags the lower lip along
+}
+
+TEST(CpuEvaluator, NormalsAreUnitAndFaceThePatchNormal) {
+    const Mesh mesh = makeCurvedPatch(10);
+    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 6));
+    auto frame = prepareFrame(rig, rig.featureRest, DeformationMethod::Hybrid, 0.5);
+    ASSERT_TRUE(frame.ok());
+    std::vector<float> positions(static_cast<size_t>(mesh.vertexCount()) * 3), normals(positions.size());
+    evaluateOnCpu(rig.tables, *frame, positions.data(), normals.data());
+    for (int v = 0; v < mesh.vertexCount(); ++v) {
+        const Eigen::Vector3f n(normals[3 * v], normals[3 * v + 1], normals[3 * v + 2]);
+        EXPECT_NEAR(n.norm(), 1.0f, 1e-5);
+        EXPECT_GT(n.z(), 0.9f);  // the grid is counter-clockwise seen from +z
+    }
+}
+
+TEST(CpuEvaluator, MissingFeatureTakesNoPart) {
+    const Mesh mesh = makeCurvedPatch(20);
+    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 12));
+    Eigen::MatrixX3d target = rig.featureRest;
+    target.row(0) += Eigen::RowVector3d(0, 0, 0.3);  // a wild sample, then declared missing
+    std::vector<bool> present(static_cast<size_t>(rig.featureCount()), true);
+    present[0] = false;
+    for (DeformationMethod m : {DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Hybrid}) {
+        auto frame = prepareFrame(rig, target, m, 0.5, &present);
+        ASSERT_TRUE(frame.ok());
+        std::vector<float> out(static_cast<size_t>(mesh.vertexCount()) * 3);
+        evaluateOnCpu(rig.tables, *frame, out.data());
+        for (size_t k = 0; k < out.size(); ++k) ASSERT_NEAR(out[k], rig.tables.restPositions[k], 1e-6) << methodName(m);
+    }
+}
+
+}  // namespace
+}  // namespace fd

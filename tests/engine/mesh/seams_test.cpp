@@ -1,0 +1,105 @@
+// Seams: vertices at one position are one surface point for the precompute, and a mesh
+// cut along seams deforms exactly like its welded twin.
+#include <gtest/gtest.h>
+
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/deform/frame_params.h>
+#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/mesh/seams.h>
+#include <facedrive/toolkit/demo_face.h>
+#include "support/test_rigs.h"
+
+namespace fd {
+namespace {
+
+/// `mesh` cut along the line x = 0 the way an exporter splits a UV seam: every vertex
+/// shared by triangles on both sides gets a copy (appended after the originals) that the
+/// triangles with x > 0 use instead. `copyOf` maps each copy to its original.
+Mesh cutAlongSeam(const Mesh& mesh, std::vector<int>& copyOf) {
+    const int nv = mesh.vertexCount();
+    std::vector<int> side(static_cast<size_t>(mesh.triangleCount()));
+    std::vector<int> seenSides(static_cast<size_t>(nv), 0);  // bit 0: left, bit 1: right
+    for (int t = 0; t < mesh.triangleCount(); ++t) {
+        double x = 0;
+        for (int c = 0; c < 3; ++c) x += mesh.vertices(mesh.triangles(t, c), 0);
+        side[t] = x > 0 ? 1 : 0;
+        for (int c = 0; c < 3; ++c) seenSides[mesh.triangles(t, c)] |= 1 << side[t];
+    }
+    std::vector<int> copy(static_cast<size_t>(nv), -1);
+    copyOf.clear();
+    for (int v = 0; v < nv; ++v)
+        if (seenSides[v] == 3) copy[v] = nv + static_cast<int>(copyOf.size()), copyOf.push_back(v);
+    Mesh cut;
+    cut.vertices.resize(nv + static_cast<int>(copyOf.size()), 3);
+    cut.vertices.topRows(nv) = mesh.vertices;
+    for (size_t k = 0; k < copyOf.size(); ++k) cut.vertices.row(nv + static_cast<int>(k)) = mesh.vertices.row(copyOf[k]);
+    cut.triangles = mesh.triangles;
+    for (int t = 0; t < mesh.triangleCount(); ++t)
+        for (int c = 0; c < 3; ++c)
+            if (side[t] == 1 && copy[mesh.triangles(t, c)] >= 0) cut.triangles(t, c) = copy[mesh.triangles(t, c)];
+    return cut;
+}
+
+TEST(Seams, CoincidentVerticesAreOneSurfacePoint) {
+    const DemoFace face = makeDemoFace(30);
+    std::vector<int> copyOf;
+    const Mesh cut = cutAlongSeam(face.mesh, copyOf);
+    ASSERT_GT(copyOf.size(), 10u);
+    std::vector<int> component;
+    EXPECT_GT(connectedComponents(cut, component), connectedComponents(face.mesh, component));  // the seam cuts it
+
+    const SurfacePoints points = findSurfacePoints(cut);
+    EXPECT_EQ(points.pointCount(), face.mesh.vertexCount());
+    EXPECT_EQ(points.seamPoints, static_cast<int>(copyOf.size()));
+    for (int v = 0; v < face.mesh.vertexCount(); ++v) EXPECT_EQ(points.pointOfVertex[v], v);
+    for (size_t k = 0; k < copyOf.size(); ++k) EXPECT_EQ(points.pointOfVertex[face.mesh.vertexCount() + k], copyOf[k]);
+    const Mesh welded = weldSeams(cut, points);
+    EXPECT_EQ(welded.vertices, face.mesh.vertices);
+    EXPECT_EQ(welded.triangles, face.mesh.triangles);
+
+    const MeshReport report = describeMesh(cut);
+    EXPECT_EQ(report.seamPoints, static_cast<int>(copyOf.size()));
+    EXPECT_EQ(report.components, connectedComponents(face.mesh, component));
+    EXPECT_GT(report.componentsAsFile, report.components);
+    EXPECT_EQ(report.boundaryLoops.size(), describeMesh(face.mesh).boundaryLoops.size());  // the seam is no hole
+}
+
+TEST(Seams, NoSeamsWithoutCoincidentVertices) {
+    const SurfacePoints points = findSurfacePoints(test::makeCurvedPatch(10));
+    EXPECT_FALSE(points.hasSeams());
+    EXPECT_EQ(points.pointCount(), 121);
+}
+
+TEST(Seams, CutMeshDeformsExactlyLikeItsWeldedTwin) {
+    const DemoFace face = makeDemoFace(30);
+    std::vector<int> copyOf;
+    const Mesh cut = cutAlongSeam(face.mesh, copyOf);
+    const Rig welded = test::buildRig(face.mesh, face.features);
+    const Rig seamed = test::buildRig(cut, face.features);
+    ASSERT_EQ(seamed.tables.vertexCount, cut.vertexCount());
+    const int nv = face.mesh.vertexCount();
+    auto twinOf = [&](int v) { return v < nv ? v : copyOf[v - nv]; };
+
+    const Eigen::MatrixX3d target = welded.featureRest + demoFeatureMotion(face, 0.6);
+    std::vector<bool> present(face.features.size(), true);
+    present[3] = present[11] = false;  // missing features take the same path on both
+    for (DeformationMethod method : kAllMethods) {
+        SCOPED_TRACE(methodName(method));
+        auto a = prepareFrame(welded, target, method, 0.5, &present);
+        auto b = prepareFrame(seamed, target, method, 0.5, &present);
+        ASSERT_TRUE(a && b);
+        std::vector<float> pa(3 * nv), na(3 * nv), pb(3 * cut.vertexCount()), nb(3 * cut.vertexCount());
+        evaluateOnCpu(welded.tables, *a, pa.data(), na.data());
+        evaluateOnCpu(seamed.tables, *b, pb.data(), nb.data());
+        int different = 0;
+        for (int v = 0; v < cut.vertexCount(); ++v)
+            for (int c = 0; c < 3; ++c) {
+                different += pb[3 * v + c] != pa[3 * twinOf(v) + c];
+                different += nb[3 * v + c] != na[3 * twinOf(v) + c];
+            }
+        EXPECT_EQ(different, 0);
+    }
+}
+
+}  // namespace
+}  // namespace fd

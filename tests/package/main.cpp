@@ -1,0 +1,210 @@
+// Runs the README's embed snippet the way a renderer would: the renderer (this file)
+// creates its own instance, device, vertex buffer and command buffers with the system's
+// Vulkan loader and the validation layer, hands the handles to facedrive, and checks the
+// vertices written against facedrive's CPU evaluator. Any validation message fails it.
+// Exit 0 on success.
+#include <vulkan/vulkan.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <vector>
+
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/version.h>
+#include "readme_embed_snippet.h"
+
+namespace {
+
+int g_validationMessages = 0;
+
+VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
+                                                   const VkDebugUtilsMessengerCallbackDataEXT* data, void*) {
+    std::fprintf(stderr, "validation: %s\n", data->pMessage);
+    ++g_validationMessages;
+    return VK_FALSE;
+}
+
+// A gently curved 40 x 40 sheet with a slit "mouth", and features on a 5 x 5 grid.
+void makeSheet(fd::Mesh& mesh, std::vector<fd::FeaturePoint>& features) {
+    const int n = 40;
+    mesh.vertices.resize(n * n, 3);
+    for (int y = 0; y < n; ++y)
+        for (int x = 0; x < n; ++x) {
+            const double u = x / double(n - 1) - 0.5, v = y / double(n - 1) - 0.5;
+            mesh.vertices.row(y * n + x) << u, v, 0.3 * (u * u + v * v);
+        }
+    std::vector<Eigen::Vector3i> triangles;
+    for (int y = 0; y + 1 < n; ++y)
+        for (int x = 0; x + 1 < n; ++x) {
+            if (y == n / 2 && x > n / 3 && x < 2 * n / 3) continue;  // the slit
+            const int a = y * n + x, b = a + 1, c = a + n, d = c + 1;
+            triangles.push_back({a, b, d});
+            triangles.push_back({a, d, c});
+        }
+    mesh.triangles.resize(static_cast<int>(triangles.size()), 3);
+    for (int t = 0; t < static_cast<int>(triangles.size()); ++t) mesh.triangles.row(t) = triangles[t];
+    for (int i = 0; i < 5; ++i)
+        for (int j = 0; j < 5; ++j) features.push_back({"f" + std::to_string(5 * i + j), (4 + 8 * i) * n + 4 + 8 * j});
+}
+
+#define CHECK_VK(call)                                                          \
+    do {                                                                        \
+        if (VkResult r_ = (call); r_ != VK_SUCCESS) {                           \
+            std::fprintf(stderr, "%s failed: %d\n", #call, static_cast<int>(r_)); \
+            return 1;                                                           \
+        }                                                                       \
+    } while (0)
+
+}  // namespace
+
+int main() {
+    std::printf("facedrive %s\n", FACEDRIVE_VERSION_STRING);
+    // --- the renderer's own Vulkan objects ---
+    VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
+    app.apiVersion = VK_API_VERSION_1_1;
+    const char* layer = "VK_LAYER_KHRONOS_validation";
+    const char* extension = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
+    VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
+    messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
+    messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
+                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    messengerInfo.pfnUserCallback = onValidationMessage;
+    VkInstanceCreateInfo instanceInfo{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    instanceInfo.pNext = &messengerInfo;  // also covers instance creation and destruction
+    instanceInfo.pApplicationInfo = &app;
+    instanceInfo.enabledLayerCount = 1;
+    instanceInfo.ppEnabledLayerNames = &layer;
+    instanceInfo.enabledExtensionCount = 1;
+    instanceInfo.ppEnabledExtensionNames = &extension;
+    VkInstance instance = VK_NULL_HANDLE;
+    CHECK_VK(vkCreateInstance(&instanceInfo, nullptr, &instance));
+    auto createMessenger = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkCreateDebugUtilsMessengerEXT"));
+    auto destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(instance, "vkDestroyDebugUtilsMessengerEXT"));
+    VkDebugUtilsMessengerEXT messenger = VK_NULL_HANDLE;
+    CHECK_VK(createMessenger(instance, &messengerInfo, nullptr, &messenger));
+
+    uint32_t count = 1;
+    VkPhysicalDevice physical = VK_NULL_HANDLE;
+    if (vkEnumeratePhysicalDevices(instance, &count, &physical) < 0 || count == 0) {
+        std::fprintf(stderr, "no Vulkan device\n");
+        return 1;
+    }
+    VkPhysicalDeviceProperties properties;
+    vkGetPhysicalDeviceProperties(physical, &properties);
+    uint32_t familyCount = 0;
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &familyCount, nullptr);
+    std::vector<VkQueueFamilyProperties> families(familyCount);
+    vkGetPhysicalDeviceQueueFamilyProperties(physical, &familyCount, families.data());
+    uint32_t family = 0;
+    while (family < familyCount && !(families[family].queueFlags & VK_QUEUE_COMPUTE_BIT)) ++family;
+    const float priority = 1.0f;
+    VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
+    queueInfo.queueFamilyIndex = family;
+    queueInfo.queueCount = 1;
+    queueInfo.pQueuePriorities = &priority;
+    VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    deviceInfo.queueCreateInfoCount = 1;
+    deviceInfo.pQueueCreateInfos = &queueInfo;
+    VkDevice device = VK_NULL_HANDLE;
+    CHECK_VK(vkCreateDevice(physical, &deviceInfo, nullptr, &device));
+    VkQueue queue = VK_NULL_HANDLE;
+    vkGetDeviceQueue(device, family, 0, &queue);
+
+    fd::Mesh mesh;
+    std::vector<fd::FeaturePoint> features;
+    makeSheet(mesh, features);
+    auto rig = fd::Rig::build(mesh, features);
+    if (!rig) {
+        std::fprintf(stderr, "rig: %s\n", rig.error().message.c_str());
+        return 1;
+    }
+    const int nv = rig->mesh.vertexCount();
+
+    // The renderer's vertex buffer: 8 floats per vertex, host-visible so this test can read it.
+    VkBufferCreateInfo bufferInfo{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    bufferInfo.size = 32ull * nv;
+    bufferInfo.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+    VkBuffer vertexBuffer = VK_NULL_HANDLE;
+    CHECK_VK(vkCreateBuffer(device, &bufferInfo, nullptr, &vertexBuffer));
+    VkMemoryRequirements requirements;
+    vkGetBufferMemoryRequirements(device, vertexBuffer, &requirements);
+    VkPhysicalDeviceMemoryProperties memory;
+    vkGetPhysicalDeviceMemoryProperties(physical, &memory);
+    const VkMemoryPropertyFlags wanted = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+    uint32_t type = 0;
+    while (type < memory.memoryTypeCount &&
+           !((requirements.memoryTypeBits & (1u << type)) && (memory.memoryTypes[type].propertyFlags & wanted) == wanted))
+        ++type;
+    VkMemoryAllocateInfo allocation{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    allocation.allocationSize = requirements.size;
+    allocation.memoryTypeIndex = type;
+    VkDeviceMemory vertexMemory = VK_NULL_HANDLE;
+    CHECK_VK(vkAllocateMemory(device, &allocation, nullptr, &vertexMemory));
+    CHECK_VK(vkBindBufferMemory(device, vertexBuffer, vertexMemory, 0));
+    void* mapped = nullptr;
+    CHECK_VK(vkMapMemory(device, vertexMemory, 0, VK_WHOLE_SIZE, 0, &mapped));
+
+    VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    poolInfo.queueFamilyIndex = family;
+    VkCommandPool pool = VK_NULL_HANDLE;
+    CHECK_VK(vkCreateCommandPool(device, &poolInfo, nullptr, &pool));
+    VkCommandBufferAllocateInfo cmdInfo{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+    cmdInfo.commandPool = pool;
+    cmdInfo.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+    cmdInfo.commandBufferCount = 1;
+    VkCommandBuffer cmd = VK_NULL_HANDLE;
+    CHECK_VK(vkAllocateCommandBuffers(device, &cmdInfo, &cmd));
+    auto submitAndWait = [&]() {
+        VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
+        submit.commandBufferCount = 1;
+        submit.pCommandBuffers = &cmd;
+        return vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE) == VK_SUCCESS && vkQueueWaitIdle(queue) == VK_SUCCESS;
+    };
+    const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+
+    // --- the README's code ---
+    const fd::vk::DeviceContext ctx{instance, physical, device, family, vkGetInstanceProcAddr, nullptr};
+    fd::vk::OutputId output = 0;
+    vkBeginCommandBuffer(cmd, &begin);
+    std::unique_ptr<fd::vk::GpuRig> gpu = setUpFace(ctx, *rig, vertexBuffer, cmd, output);
+    vkEndCommandBuffer(cmd);
+    if (!gpu || !submitAndWait()) return 1;
+    gpu->releaseUploadBuffers();
+
+    // A frame: features pushed out of the sheet, the middle row lifted more.
+    Eigen::MatrixX3d target = rig->featureRest;
+    for (int i = 0; i < target.rows(); ++i) target(i, 2) += 0.02 * (1 + i % 5) + (i / 5 == 2 ? 0.03 : 0.0);
+    vkResetCommandBuffer(cmd, 0);
+    vkBeginCommandBuffer(cmd, &begin);
+    animateFace(*gpu, *rig, target, 0, cmd, output);
+    VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    toHost.srcAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT;
+    toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+    vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr, 0, nullptr);
+    vkEndCommandBuffer(cmd);
+    if (!submitAndWait()) return 1;
+
+    auto frame = fd::prepareFrame(*rig, target, fd::kDefaultMethod, 0.5);
+    std::vector<float> positions(3 * nv);
+    fd::evaluateOnCpu(rig->tables, *frame, positions.data());
+    const float* out = static_cast<const float*>(mapped);
+    double worst = 0, moved = 0;
+    for (int v = 0; v < nv; ++v)
+        for (int c = 0; c < 3; ++c) {
+            worst = std::max(worst, std::abs(double(out[8 * v + c]) - positions[3 * v + c]));
+            moved = std::max(moved, std::abs(double(out[8 * v + c]) - rig->mesh.vertices(v, c)));
+        }
+
+    gpu.reset();
+    vkDestroyCommandPool(device, pool, nullptr);
+    vkDestroyBuffer(device, vertexBuffer, nullptr);
+    vkFreeMemory(device, vertexMemory, nullptr);
+    vkDestroyDevice(device, nullptr);
+    destroyMessenger(instance, messenger, nullptr);
+    vkDestroyInstance(instance, nullptr);
+    std::printf("consumer on %s: %d vertices, max |gpu - cpu| = %g, largest motion %g, %d validation messages\n",
+                properties.deviceName, nv, worst, moved, g_validationMessages);
+    return worst < 1e-4 && moved > 0.01 && g_validationMessages == 0 ? 0 : 1;
+}

@@ -1,0 +1,34 @@
+#pragma once
+// Small rigs on procedural meshes shared by the deformation tests.
+#include <string>
+#include <vector>
+
+#include <facedrive/mesh/mesh.h>
+#include <facedrive/deform/rig.h>
+
+namespace fd::test {
+
+/// Rig::build that fails the current test (and returns an empty rig) on error.
+Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {});
+
+/// Vertex of `mesh` nearest to p.
+int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p);
+
+/// A 2 x 2 patch (40 x 40 quads) with a mouth slit 1.0 long at y in [0, 0.05]:
+/// upper-lip features UL0..UL2 on y = 0.05, lower-lip LL0..LL2 on y = 0, mouth
+/// corners at the slit's ends, and a ring of 8 skin features further out.
+struct MouthPatch {
+    Mesh mesh;
+    std::vector<FeaturePoint> features;
+    std::vector<int> upperLipFeatures, lowerLipFeatures;
+    std::vector<int> lowerLipVertices;  ///< the vertices along the slit's lower edge
+};
+MouthPatch makeMouthPatch();
+
+/// Features at every k-th vertex of a curved grid patch (no holes), for generic tests.
+std::vector<FeaturePoint> scatteredFeatures(const Mesh& mesh, int count);
+
+/// A gently curved grid (z = 0.2 sin x cos y) of (n+1)^2 vertices.
+Mesh makeCurvedPatch(int n);
+
+}  // namespace fd::test

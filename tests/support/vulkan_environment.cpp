@@ -1,0 +1,55 @@
+#include "support/vulkan_environment.h"
+
+#include <cstdlib>
+#include <cstring>
+#include <iostream>
+
+namespace fd::test {
+namespace {
+
+std::unique_ptr<vk::StandaloneDevice>& device() {
+    static std::unique_ptr<vk::StandaloneDevice> d;
+    return d;
+}
+
+bool inCi() {
+    const char* ci = std::getenv("CI");
+    return ci && (std::strcmp(ci, "true") == 0 || std::strcmp(ci, "1") == 0);
+}
+
+class VulkanEnvironment : public ::testing::Environment {
+public:
+    void SetUp() override {
+        vk::StandaloneDeviceOptions options;
+        options.validation = true;
+        auto created = vk::StandaloneDevice::create(options);
+        if (!created) {
+            // Locally a missing driver is a skip; in CI it must never look green.
+            if (inCi()) FAIL() << "CI=true but no Vulkan device with validation: " << created.error().message;
+            std::cerr << "[ vulkan ] no device, GPU tests skip: " << created.error().message << '\n';
+            return;
+        }
+        device() = std::move(*created);
+        std::cerr << "[ vulkan ] device: " << device()->deviceName() << ", validation layer on\n";
+    }
+    void TearDown() override {
+        if (!device()) return;
+        // Includes what destroying the device reports: objects a test left alive.
+        for (const auto& m : device()->shutdown()) ADD_FAILURE() << "validation: " << m;
+        device().reset();
+    }
+};
+
+const auto* const registered = ::testing::AddGlobalTestEnvironment(new VulkanEnvironment);
+
+}  // namespace
+
+vk::StandaloneDevice* vulkanDevice() { return device().get(); }
+
+void expectNoValidationMessages() {
+    if (!device()) return;
+    for (const auto& m : device()->validationMessages()) ADD_FAILURE() << "validation: " << m;
+    device()->clearValidationMessages();
+}
+
+}  // namespace fd::test

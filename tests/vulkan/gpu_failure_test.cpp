@@ -1,0 +1,181 @@
+// GpuRig's failure paths on the real device: every object-creating call in turn fails
+// (out of device memory, or out of host memory for the host-side calls), through an
+// interposed vkGetInstanceProcAddr, the way a layer would. Each failure must give an
+// error, leave no object alive and keep the validation layer silent.
+#include <facedrive/vulkan/gpu_rig.h>
+
+#include <gtest/gtest.h>
+
+#include <string>
+#include <utility>
+
+#include "support/test_rigs.h"
+#include "support/vulkan_environment.h"
+
+namespace fd {
+namespace {
+
+/// Counts object-creating calls, fails the one numbered `failAt`, and tracks how many
+/// objects are alive.
+struct FailureInjector {
+    int calls = 0;
+    int failAt = -1;  ///< -1: never
+    int alive = 0;
+    bool fail() { return calls++ == failAt; }
+} injector;
+
+PFN_vkGetInstanceProcAddr realGetInstanceProcAddr;
+PFN_vkGetDeviceProcAddr realGetDeviceProcAddr;
+
+/// The driver's (or the next layer's) entry point `name`, looked up once per instantiation.
+template <class Fn, const char* Name>
+Fn real(VkDevice device) {
+    static const Fn fn = reinterpret_cast<Fn>(realGetDeviceProcAddr(device, Name));
+    return fn;
+}
+
+/// vkCreate*/vkAllocate* of one object: fails with `Failure` when its turn comes.
+template <class Info, class Handle, const char* Name, VkResult Failure>
+VKAPI_ATTR VkResult VKAPI_CALL create(VkDevice device, const Info* info, const VkAllocationCallbacks* a, Handle* out) {
+    using Fn = VkResult(VKAPI_PTR*)(VkDevice, const Info*, const VkAllocationCallbacks*, Handle*);
+    if (injector.fail()) return Failure;
+    const VkResult r = real<Fn, Name>(device)(device, info, a, out);
+    injector.alive += r == VK_SUCCESS;
+    return r;
+}
+
+template <class Handle, const char* Name>
+VKAPI_ATTR void VKAPI_CALL destroy(VkDevice device, Handle handle, const VkAllocationCallbacks* a) {
+    using Fn = void(VKAPI_PTR*)(VkDevice, Handle, const VkAllocationCallbacks*);
+    injector.alive -= handle != VK_NULL_HANDLE;
+    real<Fn, Name>(device)(device, handle, a);
+}
+
+constexpr char kCreateBuffer[] = "vkCreateBuffer", kDestroyBuffer[] = "vkDestroyBuffer", kAllocateMemory[] = "vkAllocateMemory",
+               kFreeMemory[] = "vkFreeMemory", kBindBufferMemory[] = "vkBindBufferMemory", kMapMemory[] = "vkMapMemory",
+               kCreateShaderModule[] = "vkCreateShaderModule", kDestroyShaderModule[] = "vkDestroyShaderModule",
+               kCreateSetLayout[] = "vkCreateDescriptorSetLayout", kDestroySetLayout[] = "vkDestroyDescriptorSetLayout",
+               kCreatePipelineLayout[] = "vkCreatePipelineLayout", kDestroyPipelineLayout[] = "vkDestroyPipelineLayout",
+               kCreateComputePipelines[] = "vkCreateComputePipelines", kDestroyPipeline[] = "vkDestroyPipeline",
+               kCreatePool[] = "vkCreateDescriptorPool", kDestroyPool[] = "vkDestroyDescriptorPool", kAllocateSets[] = "vkAllocateDescriptorSets";
+
+VKAPI_ATTR VkResult VKAPI_CALL bindBufferMemory(VkDevice device, VkBuffer buffer, VkDeviceMemory memory, VkDeviceSize offset) {
+    if (injector.fail()) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+    return real<PFN_vkBindBufferMemory, kBindBufferMemory>(device)(device, buffer, memory, offset);
+}
+VKAPI_ATTR VkResult VKAPI_CALL mapMemory(VkDevice device, VkDeviceMemory memory, VkDeviceSize offset, VkDeviceSize size, VkMemoryMapFlags flags,
+                                         void** data) {
+    if (injector.fail()) return VK_ERROR_MEMORY_MAP_FAILED;
+    return real<PFN_vkMapMemory, kMapMemory>(device)(device, memory, offset, size, flags, data);
+}
+VKAPI_ATTR VkResult VKAPI_CALL createComputePipelines(VkDevice device, VkPipelineCache cache, uint32_t count, const VkComputePipelineCreateInfo* infos,
+                                                      const VkAllocationCallbacks* a, VkPipeline* out) {
+    if (injector.fail()) {
+        for (uint32_t i = 0; i < count; ++i) out[i] = VK_NULL_HANDLE;  // as the spec requires of a failed create
+        return VK_ERROR_OUT_OF_DEVICE_MEMORY;
+    }
+    const VkResult r = real<PFN_vkCreateComputePipelines, kCreateComputePipelines>(device)(device, cache, count, infos, a, out);
+    if (r == VK_SUCCESS) injector.alive += static_cast<int>(count);
+    return r;
+}
+VKAPI_ATTR VkResult VKAPI_CALL allocateSets(VkDevice device, const VkDescriptorSetAllocateInfo* info, VkDescriptorSet* out) {
+    if (injector.fail()) return VK_ERROR_OUT_OF_POOL_MEMORY;
+    return real<PFN_vkAllocateDescriptorSets, kAllocateSets>(device)(device, info, out);  // freed with their pool
+}
+
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL getDeviceProcAddr(VkDevice device, const char* name) {
+    const auto fn = [](auto f) { return reinterpret_cast<PFN_vkVoidFunction>(f); };
+    const std::pair<const char*, PFN_vkVoidFunction> interposed[] = {
+        {kCreateBuffer, fn(&create<VkBufferCreateInfo, VkBuffer, kCreateBuffer, VK_ERROR_OUT_OF_DEVICE_MEMORY>)},
+        {kDestroyBuffer, fn(&destroy<VkBuffer, kDestroyBuffer>)},
+        {kAllocateMemory, fn(&create<VkMemoryAllocateInfo, VkDeviceMemory, kAllocateMemory, VK_ERROR_OUT_OF_DEVICE_MEMORY>)},
+        {kFreeMemory, fn(&destroy<VkDeviceMemory, kFreeMemory>)},
+        {kBindBufferMemory, fn(&bindBufferMemory)},
+        {kMapMemory, fn(&mapMemory)},
+        {kCreateShaderModule, fn(&create<VkShaderModuleCreateInfo, VkShaderModule, kCreateShaderModule, VK_ERROR_OUT_OF_HOST_MEMORY>)},
+        {kDestroyShaderModule, fn(&destroy<VkShaderModule, kDestroyShaderModule>)},
+        {kCreateSetLayout, fn(&create<VkDescriptorSetLayoutCreateInfo, VkDescriptorSetLayout, kCreateSetLayout, VK_ERROR_OUT_OF_HOST_MEMORY>)},
+        {kDestroySetLayout, fn(&destroy<VkDescriptorSetLayout, kDestroySetLayout>)},
+        {kCreatePipelineLayout, fn(&create<VkPipelineLayoutCreateInfo, VkPipelineLayout, kCreatePipelineLayout, VK_ERROR_OUT_OF_HOST_MEMORY>)},
+        {kDestroyPipelineLayout, fn(&destroy<VkPipelineLayout, kDestroyPipelineLayout>)},
+        {kCreateComputePipelines, fn(&createComputePipelines)},
+        {kDestroyPipeline, fn(&destroy<VkPipeline, kDestroyPipeline>)},
+        {kCreatePool, fn(&create<VkDescriptorPoolCreateInfo, VkDescriptorPool, kCreatePool, VK_ERROR_OUT_OF_DEVICE_MEMORY>)},
+        {kDestroyPool, fn(&destroy<VkDescriptorPool, kDestroyPool>)},
+        {kAllocateSets, fn(&allocateSets)},
+    };
+    for (const auto& [n, f] : interposed)
+        if (std::string(name) == n) return f;
+    return realGetDeviceProcAddr(device, name);
+}
+
+VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL getInstanceProcAddr(VkInstance instance, const char* name) {
+    if (std::string(name) == "vkGetDeviceProcAddr") return reinterpret_cast<PFN_vkVoidFunction>(&getDeviceProcAddr);
+    return realGetInstanceProcAddr(instance, name);
+}
+
+/// The shared device's context with the injector interposed.
+vk::DeviceContext injectedContext() {
+    vk::DeviceContext context = test::vulkanDevice()->context();
+    realGetInstanceProcAddr = context.getInstanceProcAddr;
+    realGetDeviceProcAddr = reinterpret_cast<PFN_vkGetDeviceProcAddr>(realGetInstanceProcAddr(context.instance, "vkGetDeviceProcAddr"));
+    context.getInstanceProcAddr = &getInstanceProcAddr;
+    return context;
+}
+
+TEST(GpuRigFailure, EveryFailingCallDuringCreationLeavesNothingAlive) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(12);
+    const Rig rig = test::buildRig(mesh, test::scatteredFeatures(mesh, 8));
+    const vk::DeviceContext context = injectedContext();
+    int failAt = 0;
+    for (;; ++failAt) {
+        injector = FailureInjector{0, failAt, 0};
+        {
+            auto gpu = vk::GpuRig::create(context, rig.tables);
+            if (injector.calls <= failAt) {  // not reached: every call has failed once
+                EXPECT_TRUE(gpu.ok()) << gpu.error().message;
+                break;
+            }
+            ASSERT_FALSE(gpu.ok()) << "call " << failAt << " failed, yet creation succeeded";
+            EXPECT_NE(gpu.error().message.find("VK_ERROR_"), std::string::npos) << gpu.error().message;  // says what failed
+            EXPECT_EQ(injector.alive, 0) << "call " << failAt << " failed (" << gpu.error().message << ")";
+        }
+    }
+    EXPECT_EQ(injector.alive, 0) << "the destructor of a whole GpuRig";
+    EXPECT_GE(failAt, 12);  // buffers, memory, binds, maps, shaders, layouts, pipelines, pool were all reached
+    test::expectNoValidationMessages();
+}
+
+TEST(GpuRigFailure, FailedOutputRegistrationLeavesTheRigUsable) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(8);
+    const Rig rig = test::buildRig(mesh, test::scatteredFeatures(mesh, 6));
+    const vk::DeviceContext context = injectedContext();
+    injector = FailureInjector{};
+    auto vkf = vk::loadFunctions(context.instance, context.device, context.getInstanceProcAddr);
+    ASSERT_TRUE(vkf.ok());
+    {
+        vk::GpuRigLimits limits;
+        limits.maxOutputs = 1;
+        auto gpu = vk::GpuRig::create(context, rig.tables, limits);
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        auto buffer = vk::createBuffer(*vkf, context, 12ull * mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        ASSERT_TRUE(buffer.ok());
+        const int alive = injector.alive;
+        injector.failAt = injector.calls;  // the next call: the descriptor set allocation
+        auto failed = (*gpu)->registerOutput({buffer->buffer});
+        ASSERT_FALSE(failed.ok());
+        EXPECT_NE(failed.error().message.find("vkAllocateDescriptorSets"), std::string::npos) << failed.error().message;
+        EXPECT_EQ(injector.alive, alive);
+        injector.failAt = -1;
+        auto registered = (*gpu)->registerOutput({buffer->buffer});  // the failure did not use up the one slot
+        EXPECT_TRUE(registered.ok()) << registered.error().message;
+        vk::destroyBuffer(*vkf, context, *buffer);
+    }
+    EXPECT_EQ(injector.alive, 0);
+    test::expectNoValidationMessages();
+}
+
+}  // namespace
+}  // namespace fd

@@ -1,0 +1,325 @@
+// The Vulkan evaluator against the CPU one, and GpuRig embedded as a renderer would.
+#include <facedrive/vulkan/gpu_rig.h>
+
+#include <gtest/gtest.h>
+#include <volk.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <limits>
+
+#include "shared_layout.h"
+
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/toolkit/demo_face.h>
+#include <facedrive/standalone/gpu_evaluator.h>
+#include "support/test_rigs.h"
+#include "support/vulkan_environment.h"
+
+namespace fd {
+namespace {
+
+using test::expectNoValidationMessages;
+using test::vulkanDevice;
+
+using test::buildRig;
+
+FrameParams randomFrame(const Rig& rig, DeformationMethod method, unsigned seed, const std::vector<bool>* present = nullptr) {
+    std::srand(seed);
+    const double scale = 0.03 * boundingBoxDiagonal(rig.mesh.vertices);
+    auto frame = prepareFrame(rig, rig.featureRest + scale * Eigen::MatrixX3d::Random(rig.featureCount(), 3), method, 0.35, present);
+    EXPECT_TRUE(frame.ok());
+    return *frame;
+}
+
+/// Compares positions with the CPU evaluator's (tolerance relative to the bounding-box
+/// diagonal), and normals with the CPU normals of the GPU's own positions (so that the
+/// normals pass is checked on its own, not through the rounding of the positions).
+void expectMatchesCpu(const Rig& rig, const FrameParams& frame, const float* gpuPositions, const float* gpuNormals, size_t strideFloats = 3,
+                      size_t normalOffset = 0) {
+    const int nv = rig.mesh.vertexCount();
+    std::vector<float> positions(3 * nv), packed(3 * nv), normals(3 * nv);
+    evaluateOnCpu(rig.tables, frame, positions.data());
+    for (int v = 0; v < nv; ++v)
+        for (int c = 0; c < 3; ++c) packed[3 * v + c] = gpuPositions[strideFloats * v + c];
+    computeVertexNormals(packed.data(), rig.tables.vertexFans, nv, normals.data());
+    const double tolerance = 1e-5 * boundingBoxDiagonal(rig.mesh.vertices);
+    double worstP = 0, worstN = 0;
+    int worstPVertex = -1, worstNVertex = -1;
+    for (int v = 0; v < nv; ++v)
+        for (int c = 0; c < 3; ++c) {
+            const double dp = std::abs(double(packed[3 * v + c]) - positions[3 * v + c]);
+            if (!(dp <= worstP)) worstP = std::isnan(dp) ? std::numeric_limits<double>::infinity() : dp, worstPVertex = v;
+            if (!gpuNormals) continue;
+            const double dn = std::abs(double(gpuNormals[strideFloats * v + normalOffset + c]) - normals[3 * v + c]);
+            if (!(dn <= worstN)) worstN = std::isnan(dn) ? std::numeric_limits<double>::infinity() : dn, worstNVertex = v;
+        }
+    EXPECT_LE(worstP, tolerance) << methodName(frame.method) << ": worst position at vertex " << worstPVertex;
+    EXPECT_LE(worstN, 1e-4) << methodName(frame.method) << ": worst normal at vertex " << worstNVertex;
+}
+
+class GpuMatchesCpu : public ::testing::TestWithParam<DeformationMethod> {};
+
+TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
+    FD_REQUIRE_VULKAN();
+    const Mesh patch = test::makeCurvedPatch(18);  // 361 vertices
+    const DemoFace face = makeDemoFace(37);        // holes, ~1,100 vertices
+    for (const auto& [mesh, features] : {std::pair{patch, test::scatteredFeatures(patch, 13)}, std::pair{face.mesh, face.features}}) {
+        ASSERT_NE(mesh.vertexCount() % 64, 0);
+        const Rig rig = buildRig(mesh, features);
+        auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        for (unsigned seed : {1u, 2u}) {
+            const FrameParams frame = randomFrame(rig, GetParam(), seed);
+            (*gpu)->fillOutput(std::numeric_limits<float>::quiet_NaN());  // unwritten vertices fail
+            std::vector<float> positions(3 * mesh.vertexCount()), normals(3 * mesh.vertexCount());
+            ASSERT_TRUE((*gpu)->evaluate(frame, positions.data(), normals.data()).ok());
+            expectMatchesCpu(rig, frame, positions.data(), normals.data());
+        }
+    }
+    expectNoValidationMessages();
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu,
+                         ::testing::Values(DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
+                                           DeformationMethod::Biharmonic),
+                         [](const auto& info) { return std::string(methodName(info.param)); });
+
+TEST(GpuRig, NormalsOfAGivenPoseMatchCpu) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(20);
+    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 12));
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    // A pose from the CPU evaluator, as a point cache would hold it.
+    std::vector<float> positions(3 * mesh.vertexCount()), gpuNormals(positions.size()), cpuNormals(positions.size());
+    evaluateOnCpu(rig.tables, randomFrame(rig, DeformationMethod::Pbw, 9), positions.data());
+    (*gpu)->fillOutput(std::numeric_limits<float>::quiet_NaN());
+    ASSERT_TRUE((*gpu)->normalsOf(positions.data(), gpuNormals.data()).ok());
+    computeVertexNormals(positions.data(), rig.tables.vertexFans, mesh.vertexCount(), cpuNormals.data());
+    for (size_t k = 0; k < positions.size(); ++k) ASSERT_NEAR(gpuNormals[k], cpuNormals[k], 1e-5) << "float " << k;
+    expectNoValidationMessages();
+}
+
+TEST(GpuRig, MissingFeaturesMatchCpu) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(20);
+    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 12));
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok());
+    std::vector<bool> present(12, true);
+    present[2] = present[9] = false;
+    const FrameParams frame = randomFrame(rig, DeformationMethod::Hybrid, 4, &present);
+    std::vector<float> positions(3 * mesh.vertexCount()), normals(3 * mesh.vertexCount());
+    ASSERT_TRUE((*gpu)->evaluate(frame, positions.data(), normals.data()).ok());
+    expectMatchesCpu(rig, frame, positions.data(), normals.data());
+    expectNoValidationMessages();
+}
+
+/// Plays a renderer: its own interleaved vertex buffer and its own command buffer.
+class Renderer {
+public:
+    explicit Renderer(vk::StandaloneDevice& device) : m_device(device), m_ctx(device.context()) {
+        m_vk = *vk::loadFunctions(m_ctx.instance, m_ctx.device, m_ctx.getInstanceProcAddr);
+        VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+        poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;  // re-recorded every frame
+        poolInfo.queueFamilyIndex = m_ctx.queueFamily;
+        vkCreateCommandPool(m_ctx.device, &poolInfo, nullptr, &m_pool);
+        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        alloc.commandPool = m_pool;
+        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        alloc.commandBufferCount = 1;
+        vkAllocateCommandBuffers(m_ctx.device, &alloc, &m_cmd);
+    }
+    ~Renderer() {
+        vk::destroyBuffer(m_vk, m_ctx, m_vertices);
+        vkDestroyCommandPool(m_ctx.device, m_pool, nullptr);
+    }
+    float* makeVertexBuffer(VkDeviceSize bytes) {
+        m_vertices = *vk::createBuffer(m_vk, m_ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        return static_cast<float*>(m_vertices.mapped);
+    }
+    VkBuffer vertexBuffer() const { return m_vertices.buffer; }
+    template <class Record>
+    void submit(Record record) {
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        vkBeginCommandBuffer(m_cmd, &begin);
+        record(m_cmd);
+        // The frame's end: make the vertex writes visible to the host for the checks.
+        VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        toHost.srcAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT;
+        toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
+        vkCmdPipelineBarrier(m_cmd, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr, 0, nullptr);
+        vkEndCommandBuffer(m_cmd);
+        ASSERT_TRUE(m_device.submitAndWait(m_cmd).ok());
+    }
+
+private:
+    vk::StandaloneDevice& m_device;
+    vk::DeviceContext m_ctx;
+    vk::Functions m_vk;
+    VkCommandPool m_pool = VK_NULL_HANDLE;
+    VkCommandBuffer m_cmd = VK_NULL_HANDLE;
+    vk::GpuBuffer m_vertices;
+};
+
+TEST(GpuRigEmbedding, WritesPositionAndNormalIntoTheCallersInterleavedBuffer) {
+    FD_REQUIRE_VULKAN();
+    const DemoFace face = makeDemoFace(30);
+    const Rig rig = buildRig(face.mesh, face.features);
+    const int nv = rig.mesh.vertexCount();
+    Renderer renderer(*vulkanDevice());
+    // 8 floats per vertex: uv (2), position (3), normal (3); the mesh starts 20 bytes in.
+    const VkDeviceSize offset = 20;
+    float* vertices = renderer.makeVertexBuffer(offset + 32ull * nv);
+    const size_t first = offset / 4, total = first + 8 * nv;
+    for (size_t i = 0; i < total; ++i) vertices[i] = -7.25f;  // everything not ours must stay so
+
+    auto gpu = vk::GpuRig::create(vulkanDevice()->context(), rig.tables, {2, 1});
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    vk::OutputBinding binding;
+    binding.buffer = renderer.vertexBuffer();
+    binding.offsetBytes = offset;
+    binding.strideFloats = 8;
+    binding.positionOffsetFloats = 2;
+    binding.normalOffsetFloats = 5;
+    auto output = (*gpu)->registerOutput(binding);
+    ASSERT_TRUE(output.ok()) << output.error().message;
+    renderer.submit([&](VkCommandBuffer cmd) { (*gpu)->recordUpload(cmd); });
+    (*gpu)->releaseUploadBuffers();
+
+    for (uint32_t frameIndex = 0; frameIndex < 3; ++frameIndex) {
+        const uint32_t slot = frameIndex % 2;
+        const FrameParams frame = randomFrame(rig, DeformationMethod::Hybrid, 10 + frameIndex);
+        ASSERT_TRUE((*gpu)->update(slot, frame).ok());
+        renderer.submit([&](VkCommandBuffer cmd) { (*gpu)->record(cmd, slot, *output); });
+        expectMatchesCpu(rig, frame, vertices + first + 2, vertices + first, 8, 5);
+        for (int v = 0; v < nv; ++v) {
+            ASSERT_EQ(vertices[first + 8 * v], -7.25f) << "uv of vertex " << v << " was written";
+            ASSERT_EQ(vertices[first + 8 * v + 1], -7.25f) << "uv of vertex " << v << " was written";
+        }
+        for (size_t i = 0; i < first; ++i) ASSERT_EQ(vertices[i], -7.25f) << "float " << i << " before the mesh was written";
+    }
+    gpu->reset();
+    expectNoValidationMessages();
+}
+
+TEST(GpuRigEmbedding, TwoRigsInOneCommandBuffer) {
+    FD_REQUIRE_VULKAN();
+    const DemoFace face = makeDemoFace(24);
+    const Mesh patch = test::makeCurvedPatch(15);
+    const Rig a = buildRig(face.mesh, face.features), b = buildRig(patch, test::scatteredFeatures(patch, 9));
+    Renderer renderer(*vulkanDevice());
+    const int na = a.mesh.vertexCount(), nb = b.mesh.vertexCount();
+    float* vertices = renderer.makeVertexBuffer(24ull * (na + nb));
+    auto ga = vk::GpuRig::create(vulkanDevice()->context(), a.tables), gb = vk::GpuRig::create(vulkanDevice()->context(), b.tables);
+    ASSERT_TRUE(ga.ok() && gb.ok());
+    vk::OutputBinding oa{renderer.vertexBuffer(), 0, 6, 0, 3}, ob{renderer.vertexBuffer(), 24ull * na, 6, 0, 3};
+    auto ia = (*ga)->registerOutput(oa), ib = (*gb)->registerOutput(ob);
+    ASSERT_TRUE(ia.ok() && ib.ok());
+    renderer.submit([&](VkCommandBuffer cmd) {
+        (*ga)->recordUpload(cmd);
+        (*gb)->recordUpload(cmd);
+    });
+    const FrameParams fa = randomFrame(a, DeformationMethod::Pbw, 21), fb = randomFrame(b, DeformationMethod::Rbf, 22);
+    ASSERT_TRUE((*ga)->update(0, fa).ok());
+    ASSERT_TRUE((*gb)->update(0, fb).ok());
+    renderer.submit([&](VkCommandBuffer cmd) {
+        (*ga)->record(cmd, 0, *ia);
+        (*gb)->record(cmd, 0, *ib);
+    });
+    expectMatchesCpu(a, fa, vertices, vertices, 6, 3);
+    expectMatchesCpu(b, fb, vertices + 6 * na, vertices + 6 * na, 6, 3);
+    ga->reset();
+    gb->reset();
+    expectNoValidationMessages();
+}
+
+TEST(GpuRig, RejectsBadOutputsAndFrames) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(8);
+    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 5));
+    auto gpu = vk::GpuRig::create(vulkanDevice()->context(), rig.tables, {1, 1});
+    ASSERT_TRUE(gpu.ok());
+    vk::OutputBinding unaligned;
+    unaligned.buffer = reinterpret_cast<VkBuffer>(1);  // never used: rejected before any Vulkan call
+    unaligned.offsetBytes = 2;
+    EXPECT_FALSE((*gpu)->registerOutput(unaligned).ok());
+    vk::OutputBinding tooNarrow = unaligned;
+    tooNarrow.offsetBytes = 0;
+    tooNarrow.strideFloats = 4;
+    tooNarrow.normalOffsetFloats = 2;
+    EXPECT_FALSE((*gpu)->registerOutput(tooNarrow).ok());
+    FrameParams wrong;
+    EXPECT_FALSE((*gpu)->update(0, wrong).ok());
+    EXPECT_FALSE((*gpu)->update(5, randomFrame(rig, DeformationMethod::Rbf, 1)).ok());
+    gpu->reset();
+    expectNoValidationMessages();
+}
+
+/// Host allocation callbacks that count live allocations and can fail the k-th one.
+struct CountingAllocator {
+    long live = 0, calls = 0, failAt = -1;
+    static void* allocate(void* self, size_t size, size_t alignment, VkSystemAllocationScope) {
+        auto* a = static_cast<CountingAllocator*>(self);
+        if (a->calls++ == a->failAt) return nullptr;
+        void* p = std::aligned_alloc(alignment, (size + alignment - 1) / alignment * alignment);
+        if (p) ++a->live;
+        return p;
+    }
+    static void* reallocate(void* self, void* old, size_t size, size_t alignment, VkSystemAllocationScope scope) {
+        if (!old) return allocate(self, size, alignment, scope);
+        if (size == 0) return free(self, old), nullptr;
+        auto* a = static_cast<CountingAllocator*>(self);
+        if (a->calls++ == a->failAt) return nullptr;
+        void* p = std::realloc(old, size);  // alignment of realloc is malloc's, enough for Vulkan host objects here
+        return p;
+    }
+    static void free(void* self, void* p) {
+        if (!p) return;
+        --static_cast<CountingAllocator*>(self)->live;
+        std::free(p);
+    }
+    VkAllocationCallbacks callbacks() { return {this, allocate, reallocate, free, nullptr, nullptr}; }
+};
+
+TEST(GpuRig, FailedCreateLeavesNothingAllocated) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(10);
+    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 6));
+    CountingAllocator counter;
+    const VkAllocationCallbacks callbacks = counter.callbacks();
+    vk::DeviceContext ctx = vulkanDevice()->context();
+    ctx.allocator = &callbacks;
+    // Fail the first, second, ... host allocation until create gets through.
+    int failures = 0;
+    for (long k = 0; k < 200; ++k) {
+        counter.calls = 0;
+        counter.failAt = k;
+        auto gpu = vk::GpuRig::create(ctx, rig.tables);
+        if (gpu.ok()) {
+            gpu->reset();
+            break;
+        }
+        ++failures;
+        EXPECT_EQ(gpu.error().code, ErrorCode::Device);
+        EXPECT_EQ(counter.live, 0) << "allocation " << k << " failed and " << counter.live << " allocations stayed alive";
+    }
+    EXPECT_GT(failures, 3);  // create really passed through allocation failures
+    EXPECT_EQ(counter.live, 0);
+    vulkanDevice()->clearValidationMessages();  // the layer reports the injected out-of-memory results
+}
+
+TEST(GpuRig, TooManyFeaturesIsAnError) {
+    FD_REQUIRE_VULKAN();
+    RigTables tables;
+    tables.featureCount = FD_MAX_FEATURES + 1;
+    auto gpu = vk::GpuRig::create(vulkanDevice()->context(), tables);
+    ASSERT_FALSE(gpu.ok());
+    EXPECT_NE(gpu.error().message.find("at most 512"), std::string::npos) << gpu.error().message;
+    expectNoValidationMessages();
+}
+
+}  // namespace
+}  // namespace fd
