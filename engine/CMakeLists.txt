@@ -10,6 +10,7 @@
 add_library(facedrive_engine STATIC
   src/core/atomic_file.cpp
   src/core/file_reading.cpp
+  src/core/quoted_text.cpp
   src/core/text_parse.cpp
   src/numerics/point_index.cpp
   src/numerics/rigid_alignment.cpp
@@ -38,6 +39,7 @@ add_library(facedrive_engine STATIC
   src/capture/mocap_csv.cpp
   src/capture/mocap_reader.cpp
   src/capture/mocap_trc.cpp
+  src/capture/plausibility.cpp
   src/capture/retarget.cpp
   src/capture/rig_fitting.cpp
   src/capture/rigid_markers.cpp

@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_library(facedrive_test_support STATIC
   support/analytic_distances.cpp
+  support/lab_capture.cpp
   support/test_rigs.cpp
 )
 target_include_directories(facedrive_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -20,6 +21,7 @@ add_executable(facedrive_engine_tests
   engine/capture/mocap_trc_test.cpp
   engine/capture/retarget_test.cpp
   engine/capture/rig_fitting_test.cpp
+  engine/capture/rigid_markers_test.cpp
   engine/deform/biharmonic_weights_test.cpp
   engine/deform/cpu_evaluator_test.cpp
   engine/deform/pbw_weights_test.cpp
@@ -48,6 +50,7 @@ if(TARGET facedrive)
     cli/cli_animate_test.cpp
     cli/cli_bad_input_test.cpp
     cli/cli_geodesics_test.cpp
+    cli/cli_new_user_test.cpp
     cli/cli_render_test.cpp
     cli/cli_runner.cpp
   )

@@ -1,12 +1,15 @@
 // `facedrive animate`: drive a rigged face from a capture into a point cache or OBJ frames.
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
 #include <facedrive/io/animation.h>
 #include <facedrive/capture/capture_to_features.h>
+#include <facedrive/capture/plausibility.h>
+#include <facedrive/core/quoted_text.h>
 #include <facedrive/capture/marker_filters.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/io/rig_file.h>
@@ -27,6 +30,9 @@ struct AnimateArgs {
     int smooth = 0;
     double fps = 0.0;
     std::string backend = "cpu";
+    double maxDisplacement = 0.25;  // of the face's size
+    double maxJump = 0.1;           // of the face's size, per frame
+    bool strict = false;
     bool quiet = false;
     bool json = false;
 };
@@ -38,7 +44,7 @@ int runAnimate(const AnimateArgs& args) {
     auto capture = readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
     if (!args.quiet)
-        for (const auto& w : capture->warnings) std::cerr << "facedrive: warning: " << args.mocap << ": " << w << '\n';
+        for (const auto& w : capture->warnings) reportWarning(args.mocap + ": " + w);
     if (!args.labelMap.empty()) {
         auto map = readLabelMap(args.labelMap);
         if (!map) return reportError(map.error());
@@ -54,18 +60,33 @@ int runAnimate(const AnimateArgs& args) {
     std::vector<std::string> unmatched;
     auto match = matchMarkersToFeatures(*rig, *capture, args.mocap, &unmatched);
     if (!match) return reportError(match.error());
-    if (!unmatched.empty() && !args.quiet) {
-        std::cerr << "facedrive: warning: " << unmatched.size() << " marker(s) of " << args.mocap << " match no rig feature:";
-        for (const auto& label : unmatched) std::cerr << ' ' << label;
-        std::cerr << '\n';
-    }
-    auto options = captureOptionsFrom(args.deformation, *rig, *rigFile, *capture);
+    StabilizationChoice stabilization;
+    auto options = captureOptionsFrom(args.deformation, *rigFile, *capture, args.mocap, stabilization);
     if (!options) return reportError(options.error());
+    if (!unmatched.empty() && !args.quiet) {
+        std::string list;
+        for (const auto& label : unmatched)
+            if (std::find(stabilization.labels.begin(), stabilization.labels.end(), label) == stabilization.labels.end()) list += " " + quote(label);
+        if (!list.empty()) reportWarning("marker(s) of " + args.mocap + " that match no rig feature and do not stabilise:" + list);
+    }
+    if (!stabilization.warning.empty() && !args.quiet) reportWarning(stabilization.warning + "; not stabilised");
     auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
     if (!frames) return reportError(frames.error());
     if (frames->gaps.missingSamples > 0 && !args.quiet)
-        std::cerr << "facedrive: warning: " << frames->gaps.missingSamples << " missing samples in gaps longer than " << options->maxGapFrames
-                  << " frames: those features are left out of those frames\n";
+        reportWarning(std::to_string(frames->gaps.missingSamples) + " missing samples in gaps longer than " + std::to_string(options->maxGapFrames) +
+                      " frames: those features are left out of those frames");
+    // Guard rails, stated against the face's size.
+    const double size = faceSize(*rig);
+    const std::vector<MarkerJump> jumps = findMarkerJumps(*frames, args.maxJump * size);
+    if (!jumps.empty()) {
+        std::string text = std::to_string(jumps.size()) + " marker jump(s) over " + std::to_string(args.maxJump * size) + " " + rigFile->units +
+                           " (--max-jump " + std::to_string(args.maxJump) + " of the face's size) between frames:";
+        for (size_t j = 0; j < std::min<size_t>(jumps.size(), 10); ++j)
+            text += " " + quote(rig->features[jumps[j].feature].name) + " at frame " + std::to_string(jumps[j].frame);
+        if (jumps.size() > 10) text += " ...";
+        if (args.strict) return reportError(makeError(ErrorCode::InvalidInput, args.mocap + ": " + text + " (--strict)"));
+        if (!args.quiet) reportWarning(args.mocap + ": " + text);
+    }
     const double outputHz = args.fps > 0 ? args.fps : capture->rateHz;
     if (args.fps > 0) *frames = resampleFeatureFrames(*frames, capture->rateHz, args.fps);
 
@@ -79,16 +100,27 @@ int runAnimate(const AnimateArgs& args) {
         progress = [](int done, int total) {
             if (done % 10 == 0 || done == total) std::fprintf(stderr, "\rframe %d / %d%s", done, total, done == total ? "\n" : "");
         };
-    auto stats = writeAnimation(*rig, evaluator, *frames, method, alpha, args.out, progress);
+    PlausibilityLimits limits{args.maxDisplacement * size, args.strict};
+    auto stats = writeAnimation(*rig, evaluator, *frames, method, alpha, args.out, progress, limits);
     if (!stats) return reportError(stats.error());
+    if (!stats->implausible.empty() && !args.quiet) {
+        std::string text = std::to_string(stats->implausible.size()) + " implausible frame(s), a vertex displaced more than " +
+                           std::to_string(limits.maxDisplacement) + " " + rigFile->units + " (--max-displacement " + std::to_string(args.maxDisplacement) +
+                           " of the face's size):";
+        for (size_t j = 0; j < std::min<size_t>(stats->implausible.size(), 10); ++j)
+            text += " " + std::to_string(stats->implausible[j].frame);
+        if (stats->implausible.size() > 10) text += " ...";
+        reportWarning(text + "; check the rig's alignment and stabilisation (--strict makes this an error)");
+    }
     const auto& t = rig->timings;
     if (args.json) {
         std::printf("{\"out\":%s,\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":%s,"
                     "\"rate_hz\":%g,\"precompute_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
-                    "\"missing_samples\":%ld,\"stabilize_features\":%zu,\"max_displacement\":%.6f}\n",
+                    "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu}\n",
                     jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha, jsonString(evaluator.description()).c_str(),
                     outputHz, t.total(), 1e3 * stats->prepareSeconds / std::max(1, stats->frames), 1e3 * stats->evaluateSeconds / std::max(1, stats->frames),
-                    frames->gaps.filledSamples, frames->gaps.missingSamples, options->stabilizeFeatures.size(), stats->maxDisplacement);
+                    frames->gaps.filledSamples, frames->gaps.missingSamples, options->stabilizeMarkers.size(), stats->maxDisplacement,
+                    stats->implausible.size(), jumps.size());
     } else if (chatty) {
         std::cout << "facedrive animate: " << stats->frames << " frames, " << rig->mesh.vertexCount() << " vertices, " << rig->featureCount()
                   << " features, method " << methodName(method) << " (alpha " << alpha << "), " << evaluator.description() << '\n'
@@ -96,7 +128,8 @@ int runAnimate(const AnimateArgs& args) {
                   << "  per frame:  prepare " << 1e3 * stats->prepareSeconds / std::max(1, stats->frames) << " ms, evaluate "
                   << 1e3 * stats->evaluateSeconds / std::max(1, stats->frames) << " ms\n"
                   << "  capture:    " << frames->gaps.filledSamples << " samples filled in short gaps, " << frames->gaps.missingSamples
-                  << " left missing; stabilised on " << options->stabilizeFeatures.size() << " features\n"
+                  << " left missing\n"
+                  << "  stabilised: " << stabilizationText(stabilization) << '\n'
                   << "  wrote " << args.out;
         if (args.out.size() >= 4 && args.out.compare(args.out.size() - 4, 4, ".pc2") == 0)
             std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";
@@ -124,6 +157,11 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_option("--smooth", a->smooth, "Centred moving average of the markers over 2N+1 frames (0: off)")->check(CLI::NonNegativeNumber)->capture_default_str();
     app->add_option("--fps", a->fps, "Resample the output to this frame rate (default: the capture's)")->check(CLI::PositiveNumber);
     addBackendOption(app, a->backend);
+    app->add_option("--max-displacement", a->maxDisplacement, "A frame is implausible when a vertex moves further than this fraction of the face's size")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app->add_option("--max-jump", a->maxJump, "A marker jumps when it moves further than this fraction of the face's size between frames")
+        ->check(CLI::PositiveNumber)->capture_default_str();
+    app->add_flag("--strict", a->strict, "Implausible frames and marker jumps are errors: nothing is written");
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     app->add_flag("--json", a->json, "Print a JSON summary instead of the report");
     return {app, [a] { return runAnimate(*a); }};

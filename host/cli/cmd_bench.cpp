@@ -19,6 +19,7 @@
 #include "machine_rates.h"
 #include <facedrive/vulkan/gpu_rig.h>
 #include <facedrive/standalone/standalone_device.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd::cli {
 namespace {
@@ -61,7 +62,7 @@ Result<std::vector<int>> parseList(const std::string& text, const char* option) 
     std::vector<int> values;
     for (auto field : splitFields(text, ',')) {
         int v = 0;
-        if (!parseInt(trim(field), v) || v <= 0) return makeError(ErrorCode::InvalidInput, std::string(option) + ": '" + std::string(field) + "' is not a positive integer");
+        if (!parseInt(trim(field), v) || v <= 0) return makeError(ErrorCode::InvalidInput, std::string(option) + ": " + quote(field) + " is not a positive integer");
         values.push_back(v);
     }
     return values;

@@ -11,7 +11,7 @@ namespace {
 int runConvert(const std::string& in, const std::string& out) {
     auto markers = readMocap(in);
     if (!markers) return reportError(markers.error());
-    for (const auto& w : markers->warnings) std::cerr << "facedrive: warning: " << in << ": " << w << '\n';
+    for (const auto& w : markers->warnings) reportWarning(in + ": " + w);
     if (auto written = writeMocap(*markers, out); !written) return reportError(written.error());
     return 0;
 }

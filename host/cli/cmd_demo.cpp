@@ -53,7 +53,7 @@ int runDemo(const DemoArgs& args) {
     auto match = matchMarkersToFeatures(*rig, capture, "built-in capture");
     if (!match) return reportError(match.error());
     CaptureOptions options;  // spatial retargeting from the actor's neutral frame 0, stabilised
-    for (const auto& name : face.stabilize) options.stabilizeFeatures.push_back(rig->featureIndex(name));
+    for (const auto& name : face.stabilize) options.stabilizeMarkers.push_back(capture.markerIndex(name));
     auto frames = captureToFeatures(*rig, capture, *match, options, "built-in capture");
     if (!frames) return reportError(frames.error());
 
@@ -113,7 +113,7 @@ int runDemo(const DemoArgs& args) {
            << " s (geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s, biharmonic " << t.biharmonic << " s)\n"
            << "  capture:     " << capture.markerCount() << " markers, " << capture.frameCount() << " frames at " << capture.rateHz
            << " Hz, actor 8% larger and elsewhere in the volume, head motion up to 5 degrees\n"
-           << "  retargeting: stabilised on " << options.stabilizeFeatures.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
+           << "  retargeting: stabilised on " << options.stabilizeMarkers.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
            << "  deformation: " << methodName(kDefaultMethod) << ", " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
            << " ms per frame; largest vertex displacement " << stats->maxDisplacement << " cm\n"
            << "  wrote:       " << dir << "demo.pc2 (PC2), frames/frame_0000.obj ..., face.obj, rig.json, capture.csv, report.txt, " << preview << "\n";

@@ -50,7 +50,8 @@ int runEval(const EvalArgs& args) {
                                                                   " has " + std::to_string(capture->frameCount()) + " frames"));
     auto match = matchMarkersToFeatures(*rig, *capture, args.mocap);
     if (!match) return reportError(match.error());
-    auto options = captureOptionsFrom(args.deformation, *rig, *rigFile, *capture);
+    StabilizationChoice stabilization;
+    auto options = captureOptionsFrom(args.deformation, *rigFile, *capture, args.mocap, stabilization);
     if (!options) return reportError(options.error());
     auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
     if (!frames) return reportError(frames.error());

@@ -7,6 +7,7 @@
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/core/text_parse.h>
 #include "commands.h"
+#include <facedrive/core/quoted_text.h>
 
 namespace fd::cli {
 namespace {
@@ -25,7 +26,7 @@ Result<std::vector<int>> parseSources(const std::string& list, int vertexCount) 
     for (std::string_view field : splitFields(list, ',')) {
         field = trim(field);
         int v = 0;
-        if (!parseInt(field, v)) return makeError(ErrorCode::InvalidInput, "--from: '" + std::string(field) + "' is not a vertex index");
+        if (!parseInt(field, v)) return makeError(ErrorCode::InvalidInput, "--from: " + quote(field) + " is not a vertex index");
         if (v < 0 || v >= vertexCount)
             return makeError(ErrorCode::InvalidInput, "--from: vertex " + std::to_string(v) + " out of range (mesh has " +
                                                           std::to_string(vertexCount) + " vertices, 0-based)");

@@ -6,6 +6,7 @@
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/mesh/obj_reader.h>
+#include <facedrive/core/quoted_text.h>
 #include "commands.h"
 #include "json_text.h"
 #include <facedrive/standalone/standalone_device.h>
@@ -45,9 +46,9 @@ int describeCapture(const std::string& path, bool json) {
               << "units:            " << (m->units.empty() ? "not given" : m->units) << '\n'
               << "missing samples:  " << m->missingCount() << " of " << static_cast<long>(m->frameCount()) * m->markerCount() << '\n'
               << "labels:          ";
-    for (const auto& l : m->labels) std::cout << ' ' << l;
+    for (const auto& l : m->labels) std::cout << ' ' << printable(l);
     std::cout << '\n';
-    for (const auto& w : m->warnings) std::cout << "warning:          " << w << '\n';
+    for (const auto& w : m->warnings) std::cout << "warning:          " << printable(w) << '\n';
     return 0;
 }
 

@@ -14,6 +14,7 @@
 #include "preview_colors.h"
 #include "preview_image.h"
 #include "video_writer.h"
+#include <facedrive/core/quoted_text.h>
 
 namespace fd::cli {
 namespace {
@@ -47,7 +48,7 @@ Result<std::vector<int>> parseFrames(const std::string& text, int available) {
     }
     for (auto field : splitFields(text, ',')) {
         int k = -1;
-        if (!parseInt(trim(field), k) || k < 0) return makeError(ErrorCode::InvalidInput, "--frames: '" + std::string(field) + "' is not a frame number (0-based) or 'all'");
+        if (!parseInt(trim(field), k) || k < 0) return makeError(ErrorCode::InvalidInput, "--frames: " + quote(field) + " is not a frame number (0-based) or 'all'");
         if (k >= available) return makeError(ErrorCode::InvalidInput, "--frames: frame " + std::to_string(k) + ", the caches have " + std::to_string(available));
         frames.push_back(k);
     }
@@ -66,7 +67,7 @@ Result<PointCache> readCacheFor(const std::string& path, const Rig& rig) {
 int runRender(const RenderArgs& args) {
     int width = 0, height = 0;
     if (std::sscanf(args.size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 || height > 8192)
-        return reportError(makeError(ErrorCode::InvalidInput, "--size: '" + args.size + "' is not WIDTHxHEIGHT (16 to 8192 each)"));
+        return reportError(makeError(ErrorCode::InvalidInput, "--size: " + quote(args.size) + " is not WIDTHxHEIGHT (16 to 8192 each)"));
     if (args.anim.empty() && args.compare.empty()) return reportError(makeError(ErrorCode::InvalidInput, "give --anim or --compare"));
     const PreviewColouring colouring = args.color == "displacement" ? PreviewColouring::Displacement
                                        : args.color == "error"      ? PreviewColouring::Error
@@ -112,7 +113,7 @@ int runRender(const RenderArgs& args) {
     settings.units = rigFile->units;
     settings.weightsOf = weightsOf;
     if (colouring == PreviewColouring::Weights && (settings.feature = rig->featureIndex(args.feature)) < 0)
-        return reportError(makeError(ErrorCode::InvalidInput, "--feature: '" + args.feature + "' is not a feature of the rig"));
+        return reportError(makeError(ErrorCode::InvalidInput, "--feature: " + quote(args.feature) + " is not a feature of the rig"));
 
     // One box (the rest pose's: a method that explodes must not shrink the others) and
     // one heat-map top for every picture, so that they compare.

@@ -1,16 +1,19 @@
 // `facedrive rig`: make a rig file from a mesh and a capture's neutral frame.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 
-#include <facedrive/core/atomic_file.h>
 #include <facedrive/capture/mocap_reader.h>
-#include <facedrive/mesh/obj_reader.h>
-#include <facedrive/io/rig_file.h>
 #include <facedrive/capture/rig_fitting.h>
+#include <facedrive/core/atomic_file.h>
+#include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/io/rig_file.h>
+#include <facedrive/mesh/obj_reader.h>
 #include "commands.h"
+#include "deformation_options.h"
 
 namespace fd::cli {
 namespace {
@@ -20,23 +23,47 @@ struct RigArgs {
     int frame = 0;
     std::string landmarks;
     std::string units = "cm";
-    std::string mocapUnits;
-    std::string stabilize;
+    DeformationArgs capture;  // --mocap-units, --stabilize, --rigid-tolerance
     bool quiet = false;
 };
 
-Result<std::vector<std::pair<std::string, int>>> parseLandmarks(const std::string& text) {
-    std::vector<std::pair<std::string, int>> pairs;
-    if (text.empty()) return pairs;
+/// LABEL:VERTEX or LABEL:x,y,z, comma-separated: a field with a colon starts a landmark,
+/// the fields after it without one are the rest of its point.
+Result<std::vector<Landmark>> parseLandmarks(const std::string& text) {
+    std::vector<Landmark> landmarks;
+    if (text.empty()) return landmarks;
+    std::vector<std::pair<std::string, std::vector<std::string>>> groups;
     for (auto field : splitFields(text, ',')) {
         const std::string_view f = trim(field);
         const size_t colon = f.rfind(':');
-        int vertex = 0;
-        if (colon == std::string_view::npos || !parseInt(f.substr(colon + 1), vertex))
-            return makeError(ErrorCode::InvalidInput, "--landmarks: '" + std::string(f) + "' is not LABEL:VERTEX");
-        pairs.emplace_back(std::string(f.substr(0, colon)), vertex);
+        if (colon != std::string_view::npos) groups.push_back({std::string(f.substr(0, colon)), {std::string(f.substr(colon + 1))}});
+        else if (!groups.empty()) groups.back().second.emplace_back(f);
+        else return makeError(ErrorCode::InvalidInput, "--landmarks: " + quote(f) + " is not LABEL:VERTEX or LABEL:x,y,z");
     }
-    return pairs;
+    for (const auto& [label, values] : groups) {
+        int vertex = 0;
+        Eigen::Vector3d point;
+        if (values.size() == 1 && parseInt(values[0], vertex)) {
+            landmarks.emplace_back(label, vertex);
+        } else if (values.size() == 3 && parseDouble(values[0], point.x()) && parseDouble(values[1], point.y()) && parseDouble(values[2], point.z()) &&
+                   point.allFinite()) {
+            landmarks.emplace_back(label, point);
+        } else {
+            std::string given = label + ":";
+            for (size_t i = 0; i < values.size(); ++i) given += (i ? "," : "") + values[i];
+            return makeError(ErrorCode::InvalidInput, "--landmarks: " + quote(given) + " is not LABEL:VERTEX or LABEL:x,y,z");
+        }
+    }
+    return landmarks;
+}
+
+/// "+Y" for a unit axis vector, else the vector itself.
+std::string axisName(const Eigen::Vector3d& v) {
+    for (int a = 0; a < 3; ++a)
+        if (std::abs(std::abs(v[a]) - 1.0) < 1e-3) return std::string(v[a] > 0 ? "+" : "-") + "XYZ"[a];
+    char text[64];
+    std::snprintf(text, sizeof text, "(%.3f, %.3f, %.3f)", v.x(), v.y(), v.z());
+    return text;
 }
 
 int runRig(const RigArgs& args) {
@@ -44,37 +71,50 @@ int runRig(const RigArgs& args) {
     if (!mesh) return reportError(mesh.error());
     auto capture = readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
+    if (!args.quiet)
+        for (const auto& w : capture->warnings) reportWarning(args.mocap + ": " + w);
     auto landmarks = parseLandmarks(args.landmarks);
     if (!landmarks) return reportError(landmarks.error());
-    const std::string captureUnits = !args.mocapUnits.empty() ? args.mocapUnits : !capture->units.empty() ? capture->units : args.units;
+    const std::string captureUnits = cli::captureUnits(args.capture.mocapUnits, *capture, args.units);
     RigFitOptions options;
     options.frame = args.frame;
     options.unitScale = *metresPerUnit(captureUnits) / *metresPerUnit(args.units);
     options.landmarks = *landmarks;
+    options.captureUp = capture->upAxis;
     auto fit = fitMarkersToMesh(*mesh, *capture, options, args.mocap);
     if (!fit) return reportError(fit.error());
 
     RigFile rig;
     rig.units = args.units;
     rig.features = fit->features;
-    for (auto field : splitFields(args.stabilize, ',')) {
-        const std::string name(trim(field));
-        if (name.empty()) continue;
-        if (std::none_of(rig.features.begin(), rig.features.end(), [&](const FeaturePoint& f) { return f.name == name; }))
-            return reportError(makeError(ErrorCode::InvalidInput, "--stabilize: '" + name + "' is not a marker of " + args.mocap));
-        rig.stabilize.push_back(name);
-    }
+    StabilizationChoice stabilization;
+    auto stabilizers = stabilizationMarkers(args.capture, {}, *capture, args.mocap, captureUnits, stabilization);
+    if (!stabilizers) return reportError(stabilizers.error());
+    rig.stabilize = stabilization.labels;
     rig.alpha = 0.5;
     namespace fs = std::filesystem;
     const fs::path outDir = fs::absolute(args.out).parent_path();
     const std::string meshPath = fs::relative(fs::absolute(args.mesh), outDir).string();
     if (auto written = writeFileAtomically(args.out, formatRigFile(rig, meshPath)); !written) return reportError(written.error());
     if (!args.quiet) {
-        std::printf("facedrive rig: %zu markers of %s on %s (scale %.4f after alignment)\n", fit->features.size(), args.mocap.c_str(), args.mesh.c_str(),
-                    fit->transform.scale);
+        const SimilarityTransform& T = fit->transform;
+        const double scale = T.scale * options.unitScale;  // capture units -> mesh units
+        std::printf("facedrive rig: %zu of %d markers of %s on %s as features\n", fit->features.size(), capture->markerCount(),
+                    printable(args.mocap).c_str(), printable(args.mesh).c_str());
+        std::printf("  alignment:  %s; capture +X -> mesh %s, +Y -> %s, +Z -> %s\n",
+                    landmarks->empty() ? ("searched (" + std::to_string(fit->startsTried) + " starts)").c_str() : "from the landmarks",
+                    axisName(T.rotation.col(0)).c_str(), axisName(T.rotation.col(1)).c_str(), axisName(T.rotation.col(2)).c_str());
+        std::printf("  scale:      1 %s of the capture = %.5g %s of the mesh (%.4g times what the units say)\n", captureUnits.c_str(), scale,
+                    args.units.c_str(), T.scale);
+        std::printf("  offset:     (%.4g, %.4g, %.4g) %s\n", T.translation.x(), T.translation.y(), T.translation.z(), args.units.c_str());
+        std::printf("  residuals:  distance from the surface in mean marker spacings (%.4g %s)\n", fit->markerSpacing, args.units.c_str());
         for (size_t i = 0; i < fit->features.size(); ++i)
-            std::printf("  %-20s vertex %6d  residual %.3f %s\n", fit->features[i].name.c_str(), fit->features[i].vertex, fit->residuals[i], args.units.c_str());
-        std::printf("wrote %s\n", args.out.c_str());
+            std::printf("    %-24s vertex %6d  %.3f\n", printable(fit->features[i].name).c_str(), fit->features[i].vertex, fit->residuals[i] / fit->markerSpacing);
+        for (size_t i = 0; i < fit->offSkin.size(); ++i)
+            std::printf("    %-24s off the skin %.3f: not a feature\n", printable(fit->offSkin[i]).c_str(), fit->offSkinResiduals[i] / fit->markerSpacing);
+        std::printf("  stabilise:  %s\n", stabilizationText(stabilization).c_str());
+        if (!stabilization.warning.empty()) reportWarning(stabilization.warning);
+        std::printf("wrote %s\n", printable(args.out).c_str());
     }
     return 0;
 }
@@ -88,10 +128,15 @@ Command addRigCommand(CLI::App& parent) {
     app->add_option("--mocap", a->mocap, "Capture (.c3d, .trc, .csv) whose markers become the features")->required();
     app->add_option("--out", a->out, "Rig file to write (.json)")->required();
     app->add_option("--frame", a->frame, "Capture frame (0-based) with the neutral face")->capture_default_str();
-    app->add_option("--landmarks", a->landmarks, "Three or more LABEL:VERTEX pairs for the initial alignment (0-based vertices)");
+    app->add_option("--landmarks", a->landmarks,
+                    "Three or more markers placed by hand, LABEL:VERTEX (0-based) or LABEL:x,y,z (a point in mesh units, snapped to the surface), "
+                    "comma-separated (default: orientation, scale and position are searched)");
     app->add_option("--units", a->units, "Units of the mesh and the rig")->check(CLI::IsMember({"mm", "cm", "m"}))->capture_default_str();
-    app->add_option("--mocap-units", a->mocapUnits, "Units of the capture (default: the file's, else --units)")->check(CLI::IsMember({"mm", "cm", "m"}));
-    app->add_option("--stabilize", a->stabilize, "Markers on rigid skin to record as the rig's stabilisation set, A,B,C");
+    app->add_option("--mocap-units", a->capture.mocapUnits, "Units of the capture (default: the file's, else --units)")->check(CLI::IsMember({"mm", "cm", "m"}));
+    app->add_option("--stabilize", a->capture.stabilize, "Markers that move with the skull, A,B,C; auto (default): the most rigid set of the take; none")
+        ->default_str("auto");
+    app->add_option("--rigid-tolerance", a->capture.rigidToleranceMm, "--stabilize auto: markers whose distances stay within this many mm are rigid together")
+        ->check(CLI::PositiveNumber)->capture_default_str();
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runRig(*a); }};
 }

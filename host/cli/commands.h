@@ -27,7 +27,12 @@ Command addGeodesicsCommand(CLI::App& parent);
 Command addInfoCommand(CLI::App& parent);
 Command addRenderCommand(CLI::App& parent);
 
-/// Prints "facedrive: error: <message>" to stderr and returns exit code 1.
+/// Prints "facedrive: error: <message>" to stderr and returns exit code 1. Like every
+/// message below, the text is made printable first (fd::printable): input quoted in it
+/// cannot reach the terminal raw.
 int reportError(const Error& error);
+
+/// Prints "facedrive: warning: <message>" to stderr.
+void reportWarning(const std::string& message);
 
 }  // namespace fd::cli

@@ -25,7 +25,8 @@ struct DeformationArgs {
     std::string retarget = "spatial";
     std::string retargetRadius = "centre";
     int neutralFrame = 0;
-    std::string stabilize;  ///< comma-separated feature names, "none", or empty for the rig's list
+    std::string stabilize;  ///< comma-separated marker labels, "auto", "none", or empty for the rig's list (else auto)
+    double rigidToleranceMm = 2.0;  ///< --stabilize auto: how constant "rigid" distances are (mm)
     int maxGapFrames = 10;
     std::string mocapUnits;  ///< empty: the capture file's units, else the rig's
     double biharmonicLength = 0.0;  ///< 0: automatic
@@ -42,9 +43,29 @@ RigOptions rigOptionsFrom(const DeformationArgs& args, const std::vector<Deforma
 /// Every method's name, for --method checks.
 std::vector<std::string> methodNames();
 
-/// The capture options the arguments select for `rig` and `capture`. Units: --mocap-units,
-/// else what the file says (C3D POINT:UNITS, TRC header), else the rig's. Fails on a
-/// --stabilize name that is not a feature of the rig.
-Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& args, const Rig& rig, const RigFile& rigFile, const MarkerSet& capture);
+/// How the stabilisation markers were chosen, for the report.
+struct StabilizationChoice {
+    std::vector<std::string> labels;
+    std::string how;      ///< e.g. "the rig's list", "found: distances within 0.4 mm"
+    std::string warning;  ///< set when an implicit auto search found no rigid set
+};
+
+/// Units of a capture: --mocap-units, else what the file says (C3D POINT:UNITS, TRC
+/// header), else `fallback`.
+std::string captureUnits(const std::string& mocapUnitsOption, const MarkerSet& capture, const std::string& fallback);
+
+/// The stabilisation markers (capture columns) --stabilize selects: named labels, the
+/// rig's list when none are given, else the most rigid set of the take (`auto`, the
+/// default; an explicit `auto` that finds none is an error, the implicit one a warning),
+/// or none. Fails on a label that is not in the capture.
+Result<std::vector<int>> stabilizationMarkers(const DeformationArgs& args, const std::vector<std::string>& rigList, const MarkerSet& capture,
+                                              const std::string& captureName, const std::string& captureUnits, StabilizationChoice& choice);
+
+/// "A, B, C (how)" for the report.
+std::string stabilizationText(const StabilizationChoice& choice);
+
+/// The capture options the arguments select for `animate` and `eval`.
+Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& args, const RigFile& rigFile, const MarkerSet& capture, const std::string& captureName,
+                                          StabilizationChoice& choice);
 
 }  // namespace fd::cli

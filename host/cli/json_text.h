@@ -4,10 +4,14 @@
 
 #include <string>
 
+#include <facedrive/core/quoted_text.h>
+
 namespace fd::cli {
 
-/// `s` quoted, with quotes and backslashes escaped and control characters dropped.
-inline std::string jsonString(const std::string& s) {
+/// `s` quoted, with quotes and backslashes escaped; control bytes and invalid UTF-8 are
+/// written as \xNN text first (fd::printable).
+inline std::string jsonString(const std::string& text) {
+    const std::string s = printable(text);
     std::string out = "\"";
     for (char c : s) {
         if (c == '"' || c == '\\') out += '\\';

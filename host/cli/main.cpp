@@ -2,6 +2,7 @@
 #include <iostream>
 #include <vector>
 
+#include <facedrive/core/quoted_text.h>
 #include <facedrive/toolkit/allocator_tuning.h>
 #include <facedrive/version.h>
 #include "commands.h"
@@ -9,9 +10,11 @@
 namespace fd::cli {
 
 int reportError(const Error& error) {
-    std::cerr << "facedrive: error: " << error.message << '\n';
+    std::cerr << "facedrive: error: " << printable(error.message) << '\n';
     return 1;
 }
+
+void reportWarning(const std::string& message) { std::cerr << "facedrive: warning: " << printable(message) << '\n'; }
 
 }  // namespace fd::cli
 

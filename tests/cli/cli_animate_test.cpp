@@ -120,7 +120,7 @@ TEST_F(CliAnimate, RigCommandMakesARigThatAnimates) {
     const auto made = runFacedrive("rig --mesh " + dir + "/face.obj --mocap " + dir + "/capture.csv --out " + rigPath + " --landmarks " + landmarks +
                                    " --stabilize ForeHead_M,ForeHead_L,ForeHead_R,Temple_L,Temple_R,NoseTop");
     ASSERT_EQ(made.exitCode, 0) << made.output;
-    EXPECT_NE(made.output.find("Chin_M               vertex " ), std::string::npos) << made.output;
+    EXPECT_NE(made.output.find("Chin_M" + std::string(19, ' ') + "vertex "), std::string::npos) << made.output;
     const std::string rig = readText(rigPath);
     EXPECT_NE(rig.find("\"mesh\": \"face.obj\""), std::string::npos) << rig;  // relative to the rig file
     EXPECT_NE(rig.find("\"Chin_M\": " + std::to_string(vertexOf("Chin_M"))), std::string::npos) << rig;

@@ -19,6 +19,7 @@ struct C3dSpec {
     int points = 0;                   // POINT:USED (may be less than labels)
     int splitLabelsAt = 1000;         // labels from here on go to POINT:LABELS2
     std::string units = "mm";
+    int labelWidth = 8;        // bytes per label (real files use 4 to 32)
     std::vector<std::vector<float>> frames;  // per frame: x y z residual per point
     int declaredFrames = -1;   // header last - first + 1; -1: frames.size()
     int dropDataBytes = 0;     // cut this many bytes off the end of the file
@@ -104,7 +105,7 @@ private:
         entry(out, name, group, body, last);
     }
     void labels(std::string& out, const std::string& name, const std::vector<std::string>& values) {
-        const uint8_t width = 8;
+        const uint8_t width = static_cast<uint8_t>(m_s.labelWidth);
         std::string data;
         for (const auto& v : values) data += (v + std::string(width, ' ')).substr(0, width);
         parameter(out, name, 1, -1, {width, static_cast<uint8_t>(values.size())}, data);

@@ -1,6 +1,9 @@
 #include <facedrive/capture/capture_to_features.h>
 
+#include <algorithm>
+
 #include <facedrive/numerics/rigid_alignment.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 
@@ -10,7 +13,7 @@ Result<std::vector<int>> matchMarkersToFeatures(const Rig& rig, const MarkerSet&
     std::vector<bool> used(static_cast<size_t>(capture.markerCount()), false);
     for (const FeaturePoint& f : rig.features) {
         const int m = capture.markerIndex(f.name);
-        if (m < 0) return makeError(ErrorCode::InvalidInput, captureName + ": no marker labelled '" + f.name + "' (a feature of the rig)");
+        if (m < 0) return makeError(ErrorCode::InvalidInput, captureName + ": no marker labelled " + quote(f.name) + " (a feature of the rig)");
         used[m] = true;
         match.push_back(m);
     }
@@ -27,28 +30,40 @@ Result<FeatureFrames> captureToFeatures(const Rig& rig, const MarkerSet& capture
     if (options.neutralFrame < 0 || options.neutralFrame >= frames)
         return makeError(ErrorCode::InvalidInput, captureName + ": neutral frame " + std::to_string(options.neutralFrame) + " out of range (capture has " +
                                                       std::to_string(frames) + " frames)");
-    // The rig's features only, in rig order and units.
+    // The rig's features in rig order and units, then the stabilisation markers that are
+    // not features; gaps filled in both.
+    std::vector<int> columns = match, stabilizers;  // stabilizers: rows of `columns`
+    for (int m : options.stabilizeMarkers) {
+        if (m < 0 || m >= capture.markerCount()) return makeError(ErrorCode::InvalidInput, captureName + ": stabilisation marker " + std::to_string(m) + " out of range");
+        auto at = std::find(columns.begin(), columns.end(), m);
+        stabilizers.push_back(static_cast<int>(at - columns.begin()));
+        if (at == columns.end()) columns.push_back(m);
+    }
+    const int columnCount = static_cast<int>(columns.size());
     MarkerSet markers;
-    for (const auto& f : rig.features) markers.labels.push_back(f.name);
-    markers.positions.resize(frames, 3 * n);
-    for (int i = 0; i < n; ++i) markers.positions.middleCols(3 * i, 3) = options.unitScale * capture.positions.middleCols(3 * match[i], 3);
+    for (int m : columns) markers.labels.push_back(capture.labels[m]);
+    markers.positions.resize(frames, 3 * columnCount);
+    for (int i = 0; i < columnCount; ++i) markers.positions.middleCols(3 * i, 3) = options.unitScale * capture.positions.middleCols(3 * columns[i], 3);
     FeatureFrames out;
     out.gaps = fillShortGaps(markers, options.maxGapFrames);
     auto frameMarkers = [&](int k) {
-        Eigen::MatrixX3d F(n, 3);
-        for (int i = 0; i < n; ++i) F.row(i) = markers.positions.block<1, 3>(k, 3 * i);
+        Eigen::MatrixX3d F(columnCount, 3);
+        for (int i = 0; i < columnCount; ++i) F.row(i) = markers.positions.block<1, 3>(k, 3 * i);
         return F;
     };
     const bool toRest = options.retarget.mode == RetargetMode::None;
+    // The rig's rest pose is the reference only when every stabiliser has one.
+    const bool toRestPose = toRest && std::all_of(stabilizers.begin(), stabilizers.end(), [&](int i) { return i < n; });
 
     std::vector<Eigen::MatrixX3d> aligned(static_cast<size_t>(frames));
     for (int k = 0; k < frames; ++k) aligned[k] = frameMarkers(k);
-    if (!options.stabilizeFeatures.empty()) {
-        const Eigen::MatrixX3d reference = toRest ? rig.featureRest : aligned[options.neutralFrame];
+    if (!stabilizers.empty()) {
+        Eigen::MatrixX3d reference = aligned[options.neutralFrame];
+        if (toRestPose) reference.topRows(n) = rig.featureRest;
         for (int k = 0; k < frames; ++k) {
             std::vector<int> usable;
-            for (int i : options.stabilizeFeatures)
-                if (!markers.missing(k, i) && (toRest || !markers.missing(options.neutralFrame, i))) usable.push_back(i);
+            for (int i : stabilizers)
+                if (!markers.missing(k, i) && (toRestPose || !markers.missing(options.neutralFrame, i))) usable.push_back(i);
             if (usable.size() < 3)
                 return makeError(ErrorCode::InvalidInput, captureName + ": frame " + std::to_string(k) + ": only " + std::to_string(usable.size()) +
                                                               " of the stabilisation markers present, 3 needed");
@@ -56,13 +71,14 @@ Result<FeatureFrames> captureToFeatures(const Rig& rig, const MarkerSet& capture
             for (size_t u = 0; u < usable.size(); ++u) from.row(u) = aligned[k].row(usable[u]), to.row(u) = reference.row(usable[u]);
             auto pose = kabsch(from, to);
             if (!pose) return makeError(pose.error().code, captureName + ": frame " + std::to_string(k) + ": stabilisation markers: " + pose.error().message);
-            for (int i = 0; i < n; ++i) aligned[k].row(i) = pose->apply(aligned[k].row(i));
+            for (int i = 0; i < columnCount; ++i) aligned[k].row(i) = pose->apply(aligned[k].row(i));
         }
     }
+    for (auto& frame : aligned) frame.conservativeResize(n, 3);  // features only from here on
     if (!toRest)
         for (int i = 0; i < n; ++i)
             if (markers.missing(options.neutralFrame, i))
-                return makeError(ErrorCode::InvalidInput, captureName + ": marker '" + rig.features[i].name + "' is missing in the neutral frame " +
+                return makeError(ErrorCode::InvalidInput, captureName + ": marker " + quote(rig.features[i].name) + " is missing in the neutral frame " +
                                                               std::to_string(options.neutralFrame) + " (retargeting trains on it; choose another with --neutral-frame)");
     const Eigen::MatrixX3d& neutral = aligned[options.neutralFrame];
     auto retargeter = Retargeter::create(toRest ? rig.featureRest : neutral, rig.featureRest, rig.featureGeodesics, options.retarget);

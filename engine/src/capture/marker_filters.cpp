@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include <facedrive/core/file_reading.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 
@@ -30,7 +31,7 @@ Result<void> renameMarkers(MarkerSet& markers, const std::map<std::string, std::
         for (size_t j = i + 1; j < markers.labels.size(); ++j)
             if (markers.labels[i] == markers.labels[j])
                 return makeError(ErrorCode::InvalidInput, captureName + ": after the label map, markers " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-                                                              " are both '" + markers.labels[i] + "'");
+                                                              " are both " + quote(markers.labels[i]) + "");
     return {};
 }
 
@@ -41,7 +42,7 @@ Result<std::map<std::string, std::string>> readLabelMap(const std::string& path)
     if (json.is_discarded() || !json.is_object()) return makeError(ErrorCode::InvalidInput, path + ": a label map is a JSON object of \"capture label\": \"feature name\"");
     std::map<std::string, std::string> map;
     for (const auto& [from, to] : json.items()) {
-        if (!to.is_string()) return makeError(ErrorCode::InvalidInput, path + ": label '" + from + "' maps to " + to.dump() + ", not a string");
+        if (!to.is_string()) return makeError(ErrorCode::InvalidInput, path + ": label " + quote(from) + " maps to " + to.dump() + ", not a string");
         map[from] = to.get<std::string>();
     }
     return map;

@@ -11,6 +11,7 @@
 
 #include <facedrive/core/file_reading.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 namespace {
@@ -106,15 +107,15 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
         } else if (id > 0) {
             Parameter p;
             size_t q = offsetAt + 2;
-            if (!d.has(q, 2)) return c3dError(name, "truncated parameter '" + entryName + "' at byte " + std::to_string(q));
+            if (!d.has(q, 2)) return c3dError(name, "truncated parameter " + quote(entryName) + " at byte " + std::to_string(q));
             p.type = d.i8(q);
             const int dimCount = d.u8(q + 1);
-            if (!d.has(q + 2, dimCount)) return c3dError(name, "truncated parameter '" + entryName + "' at byte " + std::to_string(q));
+            if (!d.has(q + 2, dimCount)) return c3dError(name, "truncated parameter " + quote(entryName) + " at byte " + std::to_string(q));
             for (int k = 0; k < dimCount; ++k) p.dims.push_back(d.u8(q + 2 + k));
             p.data = q + 2 + dimCount;
             if (p.type != -1 && p.type != 1 && p.type != 2 && p.type != 4)
-                return c3dError(name, "parameter '" + entryName + "' has invalid type " + std::to_string(p.type) + " at byte " + std::to_string(q));
-            if (!d.has(p.data, p.count() * std::abs(p.type))) return c3dError(name, "truncated parameter '" + entryName + "' data at byte " + std::to_string(p.data));
+                return c3dError(name, "parameter " + quote(entryName) + " has invalid type " + std::to_string(p.type) + " at byte " + std::to_string(q));
+            if (!d.has(p.data, p.count() * std::abs(p.type))) return c3dError(name, "truncated parameter " + quote(entryName) + " data at byte " + std::to_string(p.data));
             pending.push_back({id, {entryName, p}});
         }
         if (offset == 0) break;
@@ -169,13 +170,21 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
     for (int i = 0; i < points; ++i) {
         std::string label = labels[i].empty() ? "Point" + std::to_string(i + 1) : labels[i];
         if (const auto [it, added] = pointOfLabel.emplace(label, i); !added)
-            return c3dError(name, "duplicate point label '" + label + "' (points " + std::to_string(it->second + 1) + " and " + std::to_string(i + 1) + ")");
+            return c3dError(name, "duplicate point label " + quote(label) + " (points " + std::to_string(it->second + 1) + " and " + std::to_string(i + 1) + ")");
         m.labels.push_back(label);
     }
     if (const auto units = strings("POINT:UNITS"); !units.empty()) {
         const std::string u = units[0];
         m.units = u == "mm" || u == "cm" || u == "m" ? u : "";
-        if (m.units.empty() && !u.empty()) m.warnings.push_back("unknown POINT:UNITS '" + u + "'; give --mocap-units");
+        if (m.units.empty() && !u.empty()) m.warnings.push_back("unknown POINT:UNITS " + quote(u) + "; give --mocap-units");
+    }
+    // Up: POINT:Y_SCREEN where the file says (the axis a viewer draws upwards), else
+    // the Z-up convention of motion-capture labs.
+    m.upAxis = Eigen::Vector3d::UnitZ();
+    if (const auto up = strings("POINT:Y_SCREEN"); !up.empty() && up[0].size() == 2 && (up[0][0] == '+' || up[0][0] == '-') &&
+                                                   up[0][1] >= 'X' && up[0][1] <= 'Z') {
+        m.upAxis = Eigen::Vector3d::Zero();
+        m.upAxis[up[0][1] - 'X'] = up[0][0] == '+' ? 1.0 : -1.0;
     }
 
     const bool isFloat = scale < 0.0f;

@@ -9,6 +9,7 @@
 
 #include <facedrive/core/file_reading.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 namespace {
@@ -52,7 +53,7 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
                 const bool isFrame = column == "frame" || column == "Frame";
                 if (isFrame || column == "time_s" || column == "time" || column == "Time") {
                     int& index = isFrame ? frameColumn : timeColumn;
-                    if (index >= 0) return csvError(name, line, "second " + std::string(isFrame ? "frame" : "time") + " column '" + column + "'");
+                    if (index >= 0) return csvError(name, line, "second " + std::string(isFrame ? "frame" : "time") + " column " + quote(column) + "");
                     index = static_cast<int>(c);
                     continue;
                 }
@@ -60,17 +61,17 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
                 const std::string axis = us == std::string::npos ? "" : column.substr(us + 1);
                 const int a = axis == "X" || axis == "x" ? 0 : axis == "Y" || axis == "y" ? 1 : axis == "Z" || axis == "z" ? 2 : -1;
                 if (a < 0 || us == 0)
-                    return csvError(name, line, "column '" + column + "' is not <label>_X, <label>_Y, <label>_Z, frame or time_s");
+                    return csvError(name, line, "column " + quote(column) + " is not <label>_X, <label>_Y, <label>_Z, frame or time_s");
                 const std::string label = column.substr(0, us);
                 const auto [known, added] = markerOfLabel.emplace(label, markers.markerCount());
                 if (added) markers.labels.push_back(label);
                 const int marker = known->second;
-                if (seen[label][a]) return csvError(name, line, "duplicate column '" + column + "'");
+                if (seen[label][a]) return csvError(name, line, "duplicate column " + quote(column) + "");
                 seen[label][a] = true;
                 columnTarget.back() = {marker, a};
             }
             for (const auto& [label, axes] : seen)
-                if (!(axes[0] && axes[1] && axes[2])) return csvError(name, line, "marker '" + label + "' lacks one of its _X, _Y, _Z columns");
+                if (!(axes[0] && axes[1] && axes[2])) return csvError(name, line, "marker " + quote(label) + " lacks one of its _X, _Y, _Z columns");
             if (markers.labels.empty()) return csvError(name, line, "header names no marker columns");
             continue;
         }
@@ -82,11 +83,11 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
             const bool missing = isMissingToken(fields[c]);
             if (!missing) {
                 if (!parseDouble(fields[c], value))
-                    return csvError(name, line, "column '" + header[c] + "': '" + std::string(fields[c]) + "' is not a number");
-                if (!std::isfinite(value)) return csvError(name, line, "column '" + header[c] + "': infinite value");
+                    return csvError(name, line, "column " + quote(header[c]) + ": " + quote(fields[c]) + " is not a number");
+                if (!std::isfinite(value)) return csvError(name, line, "column " + quote(header[c]) + ": infinite value");
             }
             if (static_cast<int>(c) == frameColumn || static_cast<int>(c) == timeColumn) {
-                if (missing) return csvError(name, line, "column '" + header[c] + "' is empty");
+                if (missing) return csvError(name, line, "column " + quote(header[c]) + " is empty");
                 if (static_cast<int>(c) == frameColumn && std::abs(value) > 1e9)
                     return csvError(name, line, "frame number " + std::string(fields[c]) + " out of range");
                 (static_cast<int>(c) == frameColumn ? frames : times).push_back(value);

@@ -8,6 +8,7 @@
 
 #include <facedrive/core/file_reading.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 namespace {
@@ -32,13 +33,13 @@ Result<MarkerSet> parseTrc(const std::string& text, const std::string& name) {
         const std::string key(trim(keys[k])), value(trim(values[k]));
         double v = 0;
         if (key == "DataRate") {
-            if (!parseDouble(value, v) || !std::isfinite(v) || v <= 0) return trcError(name, 3, "DataRate '" + value + "' is not a positive number");
+            if (!parseDouble(value, v) || !std::isfinite(v) || v <= 0) return trcError(name, 3, "DataRate " + quote(value) + " is not a positive number");
             m.rateHz = v;
         } else if (key == "NumMarkers") {
-            if (!parseInt(value, declaredMarkers) || declaredMarkers < 0) return trcError(name, 3, "NumMarkers '" + value + "' is not a count");
+            if (!parseInt(value, declaredMarkers) || declaredMarkers < 0) return trcError(name, 3, "NumMarkers " + quote(value) + " is not a count");
         } else if (key == "Units") {
             m.units = value == "mm" || value == "cm" || value == "m" ? value : "";
-            if (m.units.empty()) return trcError(name, 3, "unknown Units '" + value + "' (mm, cm or m)");
+            if (m.units.empty()) return trcError(name, 3, "unknown Units " + quote(value) + " (mm, cm or m)");
         }
     }
     // Marker names sit in every third column from the third on.
@@ -47,7 +48,7 @@ Result<MarkerSet> parseTrc(const std::string& text, const std::string& name) {
     for (size_t c = 2; c < names.size(); c += 3) {
         const std::string label(trim(names[c]));
         if (label.empty()) continue;
-        if (!seen.insert(label).second) return trcError(name, 4, "duplicate marker '" + label + "'");
+        if (!seen.insert(label).second) return trcError(name, 4, "duplicate marker " + quote(label) + "");
         m.labels.push_back(label);
     }
     if (declaredMarkers >= 0 && declaredMarkers != m.markerCount())
@@ -64,13 +65,13 @@ Result<MarkerSet> parseTrc(const std::string& text, const std::string& name) {
             return trcError(name, line, "more fields than Frame#, Time and 3 per marker (" + std::to_string(fields.size()) + ")");
         std::vector<double> row(3 * m.labels.size(), std::numeric_limits<double>::quiet_NaN());
         int frame = 0;
-        if (fields.empty() || !parseInt(trim(fields[0]), frame)) return trcError(name, line, "Frame# '" + std::string(fields.empty() ? "" : trim(fields[0])) + "' is not a frame number");
+        if (fields.empty() || !parseInt(trim(fields[0]), frame)) return trcError(name, line, "Frame# " + quote(fields.empty() ? std::string_view{} : trim(fields[0])) + " is not a frame number");
         if (first) m.firstFrame = frame, first = false;
         for (size_t c = 2; c < fields.size() && c - 2 < row.size(); ++c) {
             const std::string_view f = trim(fields[c]);
             if (f.empty() || f == "nan" || f == "NaN") continue;
             double v = 0;
-            if (!parseDouble(f, v)) return trcError(name, line, "column " + std::to_string(c + 1) + ": '" + std::string(f) + "' is not a number");
+            if (!parseDouble(f, v)) return trcError(name, line, "column " + std::to_string(c + 1) + ": " + quote(f) + " is not a number");
             if (!std::isfinite(v)) return trcError(name, line, "column " + std::to_string(c + 1) + ": infinite value");
             row[c - 2] = v;
         }

@@ -87,10 +87,31 @@ Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOption
                       options.tolerance, tightest);
         return makeError(ErrorCode::InvalidInput, captureName + text + "; name the rigid markers with --stabilize A,B,C or turn it off with --stabilize none");
     }
+    // A member much less rigid than the rest (a marker that moves a little, just within
+    // tolerance) tilts every pose it takes part in: drop such members while more than
+    // four remain. "Much less": its median range to the others over twice the members'
+    // typical median range.
+    std::vector<int> members = search.best;
+    while (members.size() > 4) {
+        std::vector<double> typical;
+        for (int i : members) {
+            std::vector<double> r;
+            for (int j : members)
+                if (j != i) r.push_back(range[i][j]);
+            std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+            typical.push_back(r[r.size() / 2]);
+        }
+        std::vector<double> sorted = typical;
+        std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+        const double median = sorted[sorted.size() / 2];
+        const size_t loosest = static_cast<size_t>(std::max_element(typical.begin(), typical.end()) - typical.begin());
+        if (typical[loosest] <= 2.0 * median + 0.05 * options.tolerance) break;
+        members.erase(members.begin() + static_cast<std::ptrdiff_t>(loosest));
+    }
     RigidSet set;
-    for (int i : search.best) set.markers.push_back(markers[i]);
+    for (int i : members) set.markers.push_back(markers[i]);
     std::sort(set.markers.begin(), set.markers.end());
-    set.spread = search.bestSpread;
+    set.spread = search.spreadOf(members);
     return set;
 }
 

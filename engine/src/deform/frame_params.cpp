@@ -1,4 +1,5 @@
 #include <facedrive/deform/frame_params.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 namespace {
@@ -24,7 +25,7 @@ Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& feature
             s.row(i).setZero();
             continue;
         }
-        if (!s.row(i).allFinite()) return makeError(ErrorCode::InvalidInput, "feature '" + rig.features[i].name + "': non-finite position");
+        if (!s.row(i).allFinite()) return makeError(ErrorCode::InvalidInput, "feature " + quote(rig.features[i].name) + ": non-finite position");
     }
     FrameParams frame;
     frame.method = method;

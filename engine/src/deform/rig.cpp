@@ -5,6 +5,7 @@
 #include <unordered_map>
 
 #include <facedrive/mesh/mesh_check.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 namespace {
@@ -18,18 +19,18 @@ Result<void> validateFeatures(const Mesh& mesh, const std::vector<FeaturePoint>&
     std::unordered_map<std::string, int> byName;
     for (const FeaturePoint& f : features) {
         if (f.vertex < 0 || f.vertex >= mesh.vertexCount())
-            return makeError(ErrorCode::InvalidInput, "feature '" + f.name + "': vertex " + std::to_string(f.vertex) +
+            return makeError(ErrorCode::InvalidInput, "feature " + quote(f.name) + ": vertex " + std::to_string(f.vertex) +
                                                           " out of range (mesh has " + std::to_string(mesh.vertexCount()) + " vertices, 0-based)");
-        if (!byName.emplace(f.name, f.vertex).second) return makeError(ErrorCode::InvalidInput, "feature '" + f.name + "' is defined twice");
+        if (!byName.emplace(f.name, f.vertex).second) return makeError(ErrorCode::InvalidInput, "feature " + quote(f.name) + " is defined twice");
         if (auto [it, inserted] = byVertex.emplace(f.vertex, &f); !inserted)
-            return makeError(ErrorCode::InvalidInput, "features '" + it->second->name + "' and '" + f.name + "' are both on vertex " +
+            return makeError(ErrorCode::InvalidInput, "features " + quote(it->second->name) + " and " + quote(f.name) + " are both on vertex " +
                                                           std::to_string(f.vertex) + " (duplicate feature points)");
     }
     const double tolerance = 1e-9 * boundingBoxDiagonal(mesh.vertices);
     for (size_t i = 0; i < features.size(); ++i)
         for (size_t j = i + 1; j < features.size(); ++j)
             if ((mesh.vertices.row(features[i].vertex) - mesh.vertices.row(features[j].vertex)).norm() <= tolerance)
-                return makeError(ErrorCode::InvalidInput, "features '" + features[i].name + "' and '" + features[j].name +
+                return makeError(ErrorCode::InvalidInput, "features " + quote(features[i].name) + " and '" + features[j].name +
                                                               "' coincide in space (vertices " + std::to_string(features[i].vertex) + " and " +
                                                               std::to_string(features[j].vertex) + ")");
     return {};

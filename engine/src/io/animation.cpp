@@ -10,7 +10,7 @@
 namespace fd {
 
 Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                         double alpha, const FrameSink& sink, const Progress& progress) {
+                                         double alpha, const FrameSink& sink, const Progress& progress, const PlausibilityLimits& limits) {
     using Clock = std::chrono::steady_clock;
     AnimationStats stats;
     std::vector<float> positions(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
@@ -24,10 +24,19 @@ Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, c
         const auto t2 = Clock::now();
         stats.prepareSeconds += std::chrono::duration<double>(t1 - t0).count();
         stats.evaluateSeconds += std::chrono::duration<double>(t2 - t1).count();
+        ImplausibleFrame furthest{k, 0, 0.0};
         for (size_t i = 0; i < positions.size(); i += 3) {
             const float* rest = &rig.tables.restPositions[i];
-            stats.maxDisplacement = std::max(stats.maxDisplacement, std::hypot(double(positions[i] - rest[0]), double(positions[i + 1] - rest[1]),
-                                                                               double(positions[i + 2] - rest[2])));
+            const double d = std::hypot(double(positions[i] - rest[0]), double(positions[i + 1] - rest[1]), double(positions[i + 2] - rest[2]));
+            if (d > furthest.displacement) furthest.vertex = static_cast<int>(i / 3), furthest.displacement = d;
+        }
+        stats.maxDisplacement = std::max(stats.maxDisplacement, furthest.displacement);
+        if (furthest.displacement > limits.maxDisplacement) {
+            if (limits.strict)
+                return makeError(ErrorCode::InvalidInput, "frame " + std::to_string(k) + ": vertex " + std::to_string(furthest.vertex) + " moved " +
+                                                              std::to_string(furthest.displacement) + ", more than the plausible " +
+                                                              std::to_string(limits.maxDisplacement) + " (--strict)");
+            stats.implausible.push_back(furthest);
         }
         sink(positions);
         ++stats.frames;
@@ -37,12 +46,12 @@ Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, c
 }
 
 Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                      double alpha, const std::string& path, const Progress& progress) {
+                                      double alpha, const std::string& path, const Progress& progress, const PlausibilityLimits& limits) {
     const bool pointCache = path.size() >= 4 && path.compare(path.size() - 4, 4, ".pc2") == 0;
     if (pointCache) {
         auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount());
         if (!writer) return writer.error();
-        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); }, progress);
+        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); }, progress, limits);
         if (!stats) return stats.error();
         if (auto done = writer->finish(); !done) return done.error();
         return stats;
@@ -52,7 +61,7 @@ Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, cons
     Result<void> written;
     auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) {
         if (written) written = writer->write(p.data(), rig.mesh.vertexCount());
-    }, progress);
+    }, progress, limits);
     if (!stats) return stats.error();
     if (!written) return written.error();
     if (auto done = writer->finish(); !done) return done.error();

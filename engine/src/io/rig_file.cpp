@@ -10,6 +10,7 @@
 #include <facedrive/core/file_reading.h>
 
 #include <facedrive/mesh/obj_reader.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 namespace {
@@ -71,16 +72,16 @@ Result<RigFile> parseRigFile(const std::string& text, const std::string& path) {
     for (const auto& [name, value] : json["features"].items()) {
         if (name.empty()) return rigError(path, "a feature with an empty name (each feature needs the label its marker has)");
         if (!value.is_number_integer() || value.get<long long>() < 0 || value.get<long long>() > 0x7fffffff)
-            return rigError(path, "feature '" + name + "': vertex index must be a non-negative integer (0-based), got " + value.dump());
+            return rigError(path, "feature " + quote(name) + ": vertex index must be a non-negative integer (0-based), got " + value.dump());
         rig.features.push_back({name, static_cast<int>(value.get<long long>())});
     }
     if (json.contains("stabilize")) {
-        if (!json["stabilize"].is_array()) return rigError(path, "\"stabilize\" must be an array of feature names");
+        if (!json["stabilize"].is_array()) return rigError(path, "\"stabilize\" must be an array of marker labels");
         for (const auto& name : json["stabilize"]) {
             if (!name.is_string()) return rigError(path, "\"stabilize\" entries must be strings, got " + name.dump());
             const std::string label = name.get<std::string>();
-            if (std::none_of(rig.features.begin(), rig.features.end(), [&](const FeaturePoint& f) { return f.name == label; }))
-                return rigError(path, "\"stabilize\" names '" + label + "', which is not a feature");
+            if (label.empty() || std::find(rig.stabilize.begin(), rig.stabilize.end(), label) != rig.stabilize.end())
+                return rigError(path, "\"stabilize\" names " + quote(label) + (label.empty() ? ", an empty label" : " twice"));
             rig.stabilize.push_back(label);
         }
     }

@@ -6,6 +6,7 @@
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/core/file_reading.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd {
 namespace {
@@ -38,9 +39,9 @@ Result<ObjFile> parseObj(const std::string& text, const std::string& name) {
             Eigen::Vector3d p;
             for (int c = 0; c < 3; ++c) {
                 if (!parseDouble(tokens[c + 1], p[c]))
-                    return objError(name, line, "invalid vertex coordinate '" + std::string(tokens[c + 1]) + "'");
+                    return objError(name, line, "invalid vertex coordinate " + quote(tokens[c + 1]));
                 if (!std::isfinite(p[c]))
-                    return objError(name, line, "non-finite vertex coordinate '" + std::string(tokens[c + 1]) + "'");
+                    return objError(name, line, "non-finite vertex coordinate " + quote(tokens[c + 1]));
             }
             positions.push_back(p);
             obj.source.vertexLine.push_back(line);
@@ -51,7 +52,7 @@ Result<ObjFile> parseObj(const std::string& text, const std::string& name) {
                 const std::string_view first = tokens[t].substr(0, tokens[t].find('/'));
                 int index = 0;
                 if (!parseInt(first, index) || index == 0)
-                    return objError(name, line, "invalid face index '" + std::string(tokens[t]) + "'");
+                    return objError(name, line, "invalid face index " + quote(tokens[t]));
                 face.indices.push_back(index);
             }
             faces.push_back(std::move(face));

@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <mutex>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd::vk {
 namespace {
@@ -117,7 +118,7 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
                             : (p.deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU || p.deviceType == VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU))
             chosen = static_cast<int>(i);
     }
-    if (chosen < 0 && !wanted.empty()) return makeError(ErrorCode::Device, "no Vulkan 1.1 device named like '" + wanted + "'");
+    if (chosen < 0 && !wanted.empty()) return makeError(ErrorCode::Device, "no Vulkan 1.1 device named like " + quote(wanted) + "");
     if (chosen < 0) chosen = 0;
     s->m_physical = devices[chosen];
     VkPhysicalDeviceProperties props;

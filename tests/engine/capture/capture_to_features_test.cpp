@@ -37,7 +37,7 @@ struct DemoSetup {
     std::vector<int> match = std::move(matchMarkersToFeatures(rig, capture, "demo").value());
     CaptureOptions options() const {
         CaptureOptions o;
-        for (const auto& name : face.stabilize) o.stabilizeFeatures.push_back(rig.featureIndex(name));
+        for (const auto& name : face.stabilize) o.stabilizeMarkers.push_back(capture.markerIndex(name));
         return o;
     }
 };
@@ -91,7 +91,7 @@ TEST(CaptureToFeatures, TooFewStabilisationMarkersIsAnErrorNamingTheFrame) {
     DemoSetup d;
     MarkerSet gappy = d.capture;
     const auto o = d.options();
-    for (size_t s = 0; s + 2 < o.stabilizeFeatures.size(); ++s) gappy.positions.block<1, 3>(7, 3 * d.match[o.stabilizeFeatures[s]]).setConstant(kNaN);
+    for (size_t s = 0; s + 2 < o.stabilizeMarkers.size(); ++s) gappy.positions.block<1, 3>(7, 3 * o.stabilizeMarkers[s]).setConstant(kNaN);
     auto frames = captureToFeatures(d.rig, gappy, d.match, o, "gappy.csv");
     ASSERT_FALSE(frames.ok());
     EXPECT_NE(frames.error().message.find("gappy.csv: frame 7: only 2 of the stabilisation markers present"), std::string::npos) << frames.error().message;

@@ -4,8 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <random>
 
 #include <facedrive/toolkit/demo_face.h>
+#include "support/lab_capture.h"
 
 namespace fd {
 namespace {
@@ -20,6 +22,7 @@ void expectRecovers(const DemoFace& face, const MarkerSet& capture, const RigFit
         EXPECT_LT(fit->residuals[i], 1e-6);
     }
     EXPECT_NEAR(fit->transform.scale, scale, 1e-9);
+    EXPECT_TRUE(fit->offSkin.empty());
 }
 
 TEST(RigFitting, LandmarksRecoverAScaledAndMovedActor) {
@@ -30,27 +33,61 @@ TEST(RigFitting, LandmarksRecoverAScaledAndMovedActor) {
     expectRecovers(face, capture, options, 1.0 / 1.08);
 }
 
-TEST(RigFitting, SharedAxesAndUnitsPlaceAMovedCaptureWithinAnEdge) {
+TEST(RigFitting, SearchRecoversALabCaptureOnASeamedHead) {
+    // A Z-up lab capture in millimetres, the subject facing a diagonal, a headband off the
+    // skin; the mesh cut along a seam. No landmarks.
     const DemoFace face = makeDemoFace(60);
-    MarkerSet capture;
-    capture.positions.resize(1, 3 * static_cast<Eigen::Index>(face.features.size()));
-    for (size_t i = 0; i < face.features.size(); ++i) {
-        capture.labels.push_back(face.features[i].name);
-        capture.positions.block<1, 3>(0, 3 * i) = face.mesh.vertices.row(face.features[i].vertex) + Eigen::RowVector3d(12.0, 140.0, -30.0);
-    }
-    // Without landmarks the start is the markers' extent against the mesh's front, and a
-    // point-to-surface fit slides slowly on a smooth face: close, not exact (hence --landmarks).
-    auto fit = fitMarkersToMesh(face.mesh, capture, {}, "moved");
+    test::LabCaptureTruth truth;
+    const MarkerSet capture = test::makeLabCapture(face, 5, 0.0, truth);
+    std::vector<int> copyOf;
+    const Mesh seamed = test::cutAlongSeam(face.mesh, copyOf);
+    RigFitOptions options;
+    options.unitScale = 0.1;  // mm -> cm, as the files say
+    options.captureUp = capture.upAxis;
+    auto fit = fitMarkersToMesh(seamed, capture, options, "lab.c3d");
     ASSERT_TRUE(fit.ok()) << fit.error().message;
-    const double edge = meanEdgeLength(face.mesh);
-    int exact = 0;
+
+    // The transform is the lab's, undone (the head is at rest in frame 0).
+    const Eigen::Matrix3d expectedRotation = truth.labFromFace.rotation.transpose();
+    EXPECT_LT((fit->transform.rotation - expectedRotation).norm(), 1e-6) << fit->transform.rotation;
+    EXPECT_NEAR(fit->transform.scale * options.unitScale * truth.labFromFace.scale, 1.0, 1e-6);
+    // Every feature on its own vertex (or that vertex's seam twin), the band set aside.
+    ASSERT_EQ(fit->features.size(), face.features.size());
+    const int nv = face.mesh.vertexCount();
     for (size_t i = 0; i < face.features.size(); ++i) {
-        const double miss = (face.mesh.vertices.row(fit->features[i].vertex) - face.mesh.vertices.row(face.features[i].vertex)).norm();
-        EXPECT_LT(miss, 1.5 * edge) << face.features[i].name;
-        exact += fit->features[i].vertex == face.features[i].vertex;
+        EXPECT_EQ(fit->features[i].name, face.features[i].name);
+        const int v = fit->features[i].vertex;
+        EXPECT_EQ(v < nv ? v : copyOf[v - nv], face.features[i].vertex) << face.features[i].name;
+        EXPECT_LT(fit->residuals[i], 1e-6);
     }
-    std::printf("  %d of %zu markers on their own vertex\n", exact, face.features.size());
-    EXPECT_DOUBLE_EQ(fit->transform.scale, 1.0);
+    EXPECT_EQ(fit->offSkin, truth.band);
+}
+
+TEST(RigFitting, RefusesACloudThatIsNoFace) {
+    const DemoFace face = makeDemoFace(40);
+    MarkerSet capture;
+    std::mt19937 random(3);
+    std::uniform_real_distribution<double> uniform(-10.0, 10.0);
+    capture.positions.resize(1, 3 * 30);
+    for (int i = 0; i < 30; ++i) {
+        capture.labels.push_back("R" + std::to_string(i));
+        for (int c = 0; c < 3; ++c) capture.positions(0, 3 * i + c) = uniform(random);
+    }
+    auto fit = fitMarkersToMesh(face.mesh, capture, {}, "random.csv");
+    ASSERT_FALSE(fit.ok()) << fit->features.size() << " features";
+    EXPECT_NE(fit.error().message.find("random.csv: the markers of frame 0 do not fit the mesh"), std::string::npos) << fit.error().message;
+    EXPECT_NE(fit.error().message.find("--landmarks"), std::string::npos);
+}
+
+TEST(RigFitting, LandmarkPointsAreSnappedToTheSurface) {
+    const DemoFace face = makeDemoFace(60);
+    const MarkerSet capture = makeDemoCapture(face, 1);
+    RigFitOptions options;
+    for (int i : {0, 20, 35}) {  // points picked slightly off the skin, as in a 3D tool
+        const Eigen::Vector3d p = face.mesh.vertices.row(face.features[i].vertex).transpose() + Eigen::Vector3d(0.01, -0.01, 0.02);
+        options.landmarks.emplace_back(face.features[i].name, p);
+    }
+    expectRecovers(face, capture, options, 1.0 / 1.08);
 }
 
 TEST(RigFitting, RefusesTwoMarkersOnOneVertex) {

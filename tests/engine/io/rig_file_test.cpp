@@ -41,7 +41,7 @@ TEST(RigFile, ErrorsNameTheProblem) {
         {R"({"mesh": "a.obj", "features": {"A": 1.5}})", "feature 'A': vertex index must be a non-negative integer"},
         {R"({"mesh": "a.obj", "features": {"A": "7"}})", "feature 'A': vertex index must be a non-negative integer"},
         {R"({"mesh": "a.obj", "units": "inch", "features": {"A": 1}})", "\"units\" must be"},
-        {R"({"mesh": "a.obj", "features": {"A": 1}, "stabilize": ["B"]})", "\"stabilize\" names 'B', which is not a feature"},
+        {R"({"mesh": "a.obj", "features": {"A": 1}, "stabilize": ["B", "B"]})", "\"stabilize\" names 'B' twice"},
         {R"({"mesh": "a.obj", "features": {"A": 1}, "alpha": 2})", "\"alpha\" must be a number in [0, 1]"},
     };
     for (const auto& [text, message] : cases) {

@@ -7,43 +7,16 @@
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/mesh/seams.h>
 #include <facedrive/toolkit/demo_face.h>
+#include "support/lab_capture.h"
 #include "support/test_rigs.h"
 
 namespace fd {
 namespace {
 
-/// `mesh` cut along the line x = 0 the way an exporter splits a UV seam: every vertex
-/// shared by triangles on both sides gets a copy (appended after the originals) that the
-/// triangles with x > 0 use instead. `copyOf` maps each copy to its original.
-Mesh cutAlongSeam(const Mesh& mesh, std::vector<int>& copyOf) {
-    const int nv = mesh.vertexCount();
-    std::vector<int> side(static_cast<size_t>(mesh.triangleCount()));
-    std::vector<int> seenSides(static_cast<size_t>(nv), 0);  // bit 0: left, bit 1: right
-    for (int t = 0; t < mesh.triangleCount(); ++t) {
-        double x = 0;
-        for (int c = 0; c < 3; ++c) x += mesh.vertices(mesh.triangles(t, c), 0);
-        side[t] = x > 0 ? 1 : 0;
-        for (int c = 0; c < 3; ++c) seenSides[mesh.triangles(t, c)] |= 1 << side[t];
-    }
-    std::vector<int> copy(static_cast<size_t>(nv), -1);
-    copyOf.clear();
-    for (int v = 0; v < nv; ++v)
-        if (seenSides[v] == 3) copy[v] = nv + static_cast<int>(copyOf.size()), copyOf.push_back(v);
-    Mesh cut;
-    cut.vertices.resize(nv + static_cast<int>(copyOf.size()), 3);
-    cut.vertices.topRows(nv) = mesh.vertices;
-    for (size_t k = 0; k < copyOf.size(); ++k) cut.vertices.row(nv + static_cast<int>(k)) = mesh.vertices.row(copyOf[k]);
-    cut.triangles = mesh.triangles;
-    for (int t = 0; t < mesh.triangleCount(); ++t)
-        for (int c = 0; c < 3; ++c)
-            if (side[t] == 1 && copy[mesh.triangles(t, c)] >= 0) cut.triangles(t, c) = copy[mesh.triangles(t, c)];
-    return cut;
-}
-
 TEST(Seams, CoincidentVerticesAreOneSurfacePoint) {
     const DemoFace face = makeDemoFace(30);
     std::vector<int> copyOf;
-    const Mesh cut = cutAlongSeam(face.mesh, copyOf);
+    const Mesh cut = test::cutAlongSeam(face.mesh, copyOf);
     ASSERT_GT(copyOf.size(), 10u);
     std::vector<int> component;
     EXPECT_GT(connectedComponents(cut, component), connectedComponents(face.mesh, component));  // the seam cuts it
@@ -73,7 +46,7 @@ TEST(Seams, NoSeamsWithoutCoincidentVertices) {
 TEST(Seams, CutMeshDeformsExactlyLikeItsWeldedTwin) {
     const DemoFace face = makeDemoFace(30);
     std::vector<int> copyOf;
-    const Mesh cut = cutAlongSeam(face.mesh, copyOf);
+    const Mesh cut = test::cutAlongSeam(face.mesh, copyOf);
     const Rig welded = test::buildRig(face.mesh, face.features);
     const Rig seamed = test::buildRig(cut, face.features);
     ASSERT_EQ(seamed.tables.vertexCount, cut.vertexCount());

@@ -21,10 +21,11 @@ struct CaptureOptions {
     RetargetOptions retarget;
     int neutralFrame = 0;    ///< frame (0-based row of the capture) holding the neutral face
     double unitScale = 1.0;  ///< capture units -> rig units
-    /// Rig features on rigid skin (forehead, temples, nose bridge) whose markers define
-    /// the head's pose; empty: no stabilisation. Each frame is aligned (Kabsch) to the
-    /// neutral frame for a source capture, to the rig's rest positions with RetargetMode::None.
-    std::vector<int> stabilizeFeatures;
+    /// Capture markers (columns) that move with the skull: rigid skin (forehead, nose
+    /// bridge) or off the skin (a headband); features or not. Their pose in each frame is
+    /// aligned (Kabsch) to the neutral frame; with RetargetMode::None and every one a
+    /// feature, to the rig's rest positions. Empty: no stabilisation.
+    std::vector<int> stabilizeMarkers;
     int maxGapFrames = 0;  ///< gaps up to this long are filled; longer ones leave the feature out
 };
 

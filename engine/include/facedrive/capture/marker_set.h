@@ -16,6 +16,9 @@ struct MarkerSet {
     double rateHz = 0.0;        ///< 0 when the file does not say
     int firstFrame = 0;
     std::string units;          ///< "mm", "cm", "m", or empty when the file does not say
+    /// The capture's up axis by its format's convention: C3D POINT:Y_SCREEN, else +Z (labs);
+    /// TRC and CSV +Y. A hint for aligning without landmarks, not a promise.
+    Eigen::Vector3d upAxis = Eigen::Vector3d::UnitY();
     std::vector<std::string> warnings;  ///< what the reader tolerated (e.g. data shorter than declared)
 
     int frameCount() const { return static_cast<int>(positions.rows()); }

@@ -16,7 +16,7 @@ struct RigidSetOptions {
     /// Two markers are rigid together when the 2nd to 98th percentile range of their
     /// distance over the take is at most this, in the capture's units (robust to noise
     /// spikes and to gaps: frames missing either marker are skipped).
-    double tolerance = 0.0;  // capture units; the command line asks for 1 mm by default
+    double tolerance = 0.0;  // capture units; the command line asks for 2 mm by default
     int minFramesTogether = 10;  ///< pairs seen together less often are not trusted
     std::vector<int> candidates;  ///< capture markers to consider; empty: all
 };
@@ -27,7 +27,9 @@ struct RigidSet {
 };
 
 /// The largest set of at least three markers whose pairwise distance ranges are all
-/// within tolerance (ties: the smallest spread). Errors when no such set exists, naming
+/// within tolerance (ties: the smallest spread), less the members much less rigid than the
+/// rest (their median range to the others over twice the members' typical one) while
+/// more than four remain. Errors when no such set exists, naming
 /// the capture, the smallest spread of any three markers and the tolerance.
 Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOptions& options, const std::string& captureName);
 

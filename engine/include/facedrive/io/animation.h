@@ -3,6 +3,7 @@
 /// Evaluating a whole performance: into a point cache, or into memory.
 
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,12 +17,27 @@
 
 namespace fd {
 
+/// A frame whose deformation is implausible: a vertex moved further than the limit.
+struct ImplausibleFrame {
+    int frame = 0;
+    int vertex = 0;             ///< the vertex that moved furthest
+    double displacement = 0.0;  ///< how far, rig units
+};
+
+/// Guard rails: a vertex displaced further than this (rig units) marks its frame
+/// implausible; with `strict` the first such frame is an error and nothing is written.
+struct PlausibilityLimits {
+    double maxDisplacement = std::numeric_limits<double>::infinity();
+    bool strict = false;
+};
+
 /// What evaluating an animation took.
 struct AnimationStats {
     int frames = 0;
     double prepareSeconds = 0.0;   ///< prepareFrame (RBF solves) over all frames
     double evaluateSeconds = 0.0;  ///< the evaluator over all frames
     double maxDisplacement = 0.0;  ///< largest vertex displacement seen, rig units
+    std::vector<ImplausibleFrame> implausible;  ///< frames over PlausibilityLimits::maxDisplacement
 };
 
 /// Called with each frame's #V x 3 positions, in order.
@@ -33,11 +49,11 @@ using Progress = std::function<void(int done, int total)>;
 /// Prepares and evaluates every frame (features missing in a frame are left out of it)
 /// and hands the positions to `sink`. Stops at the first failing frame, naming it.
 Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                         double alpha, const FrameSink& sink, const Progress& progress = {});
+                                         double alpha, const FrameSink& sink, const Progress& progress = {}, const PlausibilityLimits& limits = {});
 
 /// evaluateAnimation streamed into `path`: a PC2 point cache when it ends in .pc2, else a
 /// folder of OBJ frames (frame_0000.obj, ...). Either appears only if every frame succeeded.
 Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                      double alpha, const std::string& path, const Progress& progress = {});
+                                      double alpha, const std::string& path, const Progress& progress = {}, const PlausibilityLimits& limits = {});
 
 }  // namespace fd

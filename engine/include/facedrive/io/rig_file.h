@@ -18,7 +18,9 @@ struct RigFile {
     std::string meshPath;                ///< resolved against the rig file's folder
     std::string units = "cm";            ///< "mm", "cm" or "m"
     std::vector<FeaturePoint> features;  ///< in file order
-    std::vector<std::string> stabilize;  ///< feature names used for rigid stabilisation
+    /// Capture markers that move with the skull (features or not: a headband's markers are
+    /// not on the skin), for rigid stabilisation.
+    std::vector<std::string> stabilize;
     std::optional<double> alpha;         ///< default blend of the hybrid method
 };
 

@@ -1,0 +1,18 @@
+#include <facedrive/capture/plausibility.h>
+
+namespace fd {
+
+double faceSize(const Rig& rig) { return boundingBoxDiagonal(rig.featureRest); }
+
+std::vector<MarkerJump> findMarkerJumps(const FeatureFrames& frames, double limit) {
+    std::vector<MarkerJump> jumps;
+    for (int k = 1; k < frames.frameCount(); ++k)
+        for (int i = 0; i < static_cast<int>(frames.present[k].size()); ++i) {
+            if (!frames.present[k][i] || !frames.present[k - 1][i]) continue;
+            const double d = (frames.positions[k].row(i) - frames.positions[k - 1].row(i)).norm();
+            if (d > limit) jumps.push_back({k, i, d});
+        }
+    return jumps;
+}
+
+}  // namespace fd

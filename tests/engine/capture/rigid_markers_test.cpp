@@ -1,0 +1,51 @@
+// Finding the markers that move with the skull.
+#include <facedrive/capture/rigid_markers.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include <facedrive/toolkit/demo_face.h>
+#include "support/lab_capture.h"
+
+namespace fd {
+namespace {
+
+TEST(RigidMarkers, FindsTheHeadbandAndTheStillSkinDespiteGapsAndHeadMotion) {
+    const DemoFace face = makeDemoFace(30);
+    test::LabCaptureTruth truth;
+    const MarkerSet capture = test::makeLabCapture(face, 80, 0.03, truth);
+    RigidSetOptions options;
+    options.tolerance = 2.0;  // mm, the capture's units
+    auto set = findRigidMarkers(capture, options, "lab.c3d");
+    ASSERT_TRUE(set.ok()) << set.error().message;
+    std::vector<std::string> found;
+    for (int m : set->markers) found.push_back(capture.labels[m]);
+    for (const auto& band : truth.band) EXPECT_NE(std::find(found.begin(), found.end(), band), found.end()) << band;
+    // Nothing that the performance moves: its motion over the take, in mm.
+    for (int m : set->markers) {
+        if (m >= static_cast<int>(face.features.size())) continue;
+        double moved = 0;
+        for (double t = 0; t <= 1.0; t += 0.01) moved = std::max(moved, 10.0 * demoFeatureMotion(face, t).row(m).norm());
+        EXPECT_LE(moved, options.tolerance) << capture.labels[m] << " moves " << moved << " mm yet was taken as rigid";
+    }
+    EXPECT_LE(set->spread, options.tolerance);
+    EXPECT_GE(found.size(), 6u);  // the band and the forehead, temples and nose bridge
+}
+
+TEST(RigidMarkers, NoRigidTripleIsAnErrorThatSaysWhatToDo) {
+    MarkerSet capture;
+    capture.labels = {"A", "B", "C", "D"};
+    capture.positions.resize(50, 12);
+    for (int k = 0; k < 50; ++k)
+        for (int m = 0; m < 4; ++m) capture.positions.block<1, 3>(k, 3 * m) = Eigen::RowVector3d(m * 10.0 + (m % 2 ? k : 0), m * m, k * m * 0.5);
+    RigidSetOptions options;
+    options.tolerance = 1.0;
+    auto set = findRigidMarkers(capture, options, "drift.csv");
+    ASSERT_FALSE(set.ok());
+    EXPECT_NE(set.error().message.find("drift.csv: no three markers keep their distances within 1"), std::string::npos) << set.error().message;
+    EXPECT_NE(set.error().message.find("--stabilize"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace fd
