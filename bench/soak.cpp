@@ -9,6 +9,7 @@
 #include <string>
 #include <unistd.h>
 
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/deform/cpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/deform/rig.h>
@@ -35,11 +36,10 @@ bool soak(const char* backend, Evaluator& evaluator, const Rig& rig, const DemoF
     for (long k = 0; k < frames; ++k) {
         const DeformationMethod method = kAllMethods[k % std::size(kAllMethods)];
         // One frame in seven loses one to three features, from a rotating set of gap patterns.
-        std::vector<bool> present(static_cast<size_t>(n), true);
+        Eigen::MatrixX3d positionsNow = rig.featureRest + demoFeatureMotion(face, (k % 240) / 239.0);
         if (k % 7 == 0)
-            for (int g = 0; g <= static_cast<int>(k / 7 % 3); ++g) present[(k / 7 * 5 + 11 * g) % n] = false;
-        const Eigen::MatrixX3d positionsNow = rig.featureRest + demoFeatureMotion(face, (k % 240) / 239.0);
-        auto frame = prepareFrame(rig, positionsNow, method, 0.5, &present);
+            for (int g = 0; g <= static_cast<int>(k / 7 % 3); ++g) positionsNow.row((k / 7 * 5 + 11 * g) % n).setConstant(kMissing);
+        auto frame = prepareFrame(rig, positionsNow, method, 0.5);
         if (!frame) return std::fprintf(stderr, "frame %ld: %s\n", k, frame.error().message.c_str()), false;
         if (auto done = evaluator.evaluate(*frame, positions.data(), normals.data()); !done)
             return std::fprintf(stderr, "frame %ld: %s\n", k, done.error().message.c_str()), false;

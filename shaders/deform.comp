@@ -1,5 +1,5 @@
 #version 450
-// Per-vertex deformation of one frame (METHOD.md stages 2a, 2b, 3): PBW local
+// Per-vertex deformation of one frame (docs/METHOD.md stages 2a, 2b, 3): PBW local
 // displacement (eq. 8), multiquadric global displacement (eq. 10), their blend
 // (eq. 11), the GRBF baseline, or the screened biharmonic interpolant; writes rest + displacement into the output buffer.
 //

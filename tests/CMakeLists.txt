@@ -14,6 +14,7 @@ target_link_libraries(facedrive_test_support PUBLIC facedrive::engine facedrive:
 
 add_executable(facedrive_engine_tests
   engine/fuzz_regressions_test.cpp
+  engine/core/quoted_text_test.cpp
   engine/capture/capture_to_features_test.cpp
   engine/capture/marker_filters_test.cpp
   engine/capture/mocap_c3d_test.cpp
@@ -36,6 +37,7 @@ add_executable(facedrive_engine_tests
   engine/mesh/seams_test.cpp
   engine/mesh/vertex_normals_test.cpp
   engine/numerics/rigid_alignment_test.cpp
+  engine/numerics/subset_cache_test.cpp
 )
 # Real sample files beside the clone; their tests skip where the folder is absent.
 target_compile_definitions(facedrive_engine_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"

@@ -206,3 +206,42 @@ INSTANTIATE_TEST_SUITE_P(Table, CliBadInput, ::testing::ValuesIn(kCases), [](con
 
 }  // namespace
 }  // namespace fd::test
+
+namespace fd::test {
+namespace {
+
+/// No control byte but newline, no byte of invalid UTF-8 (a coarse check: any lead byte
+/// 0x80-0xFF must start a well-formed sequence).
+bool reachesTheTerminalSafely(const std::string& s) {
+    for (size_t i = 0; i < s.size(); ++i) {
+        const unsigned char c = static_cast<unsigned char>(s[i]);
+        if ((c < 0x20 && c != '\n') || c == 0x7F) return false;
+        if (c >= 0x80) {
+            const size_t length = (c & 0xE0) == 0xC0 ? 2 : (c & 0xF0) == 0xE0 ? 3 : (c & 0xF8) == 0xF0 ? 4 : 0;
+            if (length == 0 || i + length > s.size()) return false;
+            for (size_t k = 1; k < length; ++k)
+                if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+            i += length - 1;
+        }
+    }
+    return true;
+}
+
+TEST(CliQuotedInput, ABinaryFileReadAsACaptureNeverReachesTheTerminalRaw) {
+    const std::string dir = makeTempDir("quoted_input");
+    std::string bytes = "frame,\x1b]0;owned\x07\x1b[2J\xff\xfe_X,B_Y\n";
+    for (int c = 0; c < 256; ++c) bytes += static_cast<char>(c);
+    writeText(dir + "/binary.csv", bytes);
+    for (const std::string args : {"info " + dir + "/binary.csv", "convert " + dir + "/binary.csv " + dir + "/out.trc",
+                                   "rig --mesh " + BadInputFiles::base() + "/face.obj --mocap " + dir + "/binary.csv --out " + dir + "/rig.json"}) {
+        const auto run = runFacedrive(args);
+        EXPECT_EQ(run.exitCode, 1) << args;
+        EXPECT_NE(run.output.find("binary.csv"), std::string::npos) << run.output;
+        EXPECT_NE(run.output.find("\\x1B"), std::string::npos) << run.output;  // shown, escaped
+        EXPECT_TRUE(reachesTheTerminalSafely(run.output)) << args << "\n" << run.output;
+    }
+    fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace fd::test

@@ -139,6 +139,11 @@ TEST(GpuRigFailure, EveryFailingCallDuringCreationLeavesNothingAlive) {
             }
             ASSERT_FALSE(gpu.ok()) << "call " << failAt << " failed, yet creation succeeded";
             EXPECT_NE(gpu.error().message.find("VK_ERROR_"), std::string::npos) << gpu.error().message;  // says what failed
+            // and keeps the VkResult, so an embedder can tell lost devices from full memory
+            EXPECT_EQ(gpu.error().code, ErrorCode::Device);
+            EXPECT_TRUE(gpu.error().vkResult == VK_ERROR_OUT_OF_DEVICE_MEMORY || gpu.error().vkResult == VK_ERROR_OUT_OF_HOST_MEMORY ||
+                        gpu.error().vkResult == VK_ERROR_MEMORY_MAP_FAILED || gpu.error().vkResult == VK_ERROR_OUT_OF_POOL_MEMORY)
+                << gpu.error().vkResult << ": " << gpu.error().message;
             EXPECT_EQ(injector.alive, 0) << "call " << failAt << " failed (" << gpu.error().message << ")";
         }
     }
@@ -167,6 +172,7 @@ TEST(GpuRigFailure, FailedOutputRegistrationLeavesTheRigUsable) {
         auto failed = (*gpu)->registerOutput({buffer->buffer});
         ASSERT_FALSE(failed.ok());
         EXPECT_NE(failed.error().message.find("vkAllocateDescriptorSets"), std::string::npos) << failed.error().message;
+        EXPECT_EQ(failed.error().vkResult, VK_ERROR_OUT_OF_POOL_MEMORY);
         EXPECT_EQ(injector.alive, alive);
         injector.failAt = -1;
         auto registered = (*gpu)->registerOutput({buffer->buffer});  // the failure did not use up the one slot

@@ -1,4 +1,5 @@
 // The Vulkan evaluator against the CPU one, and GpuRig embedded as a renderer would.
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/vulkan/gpu_rig.h>
 
 #include <gtest/gtest.h>
@@ -24,10 +25,12 @@ using test::vulkanDevice;
 
 using test::buildRig;
 
-FrameParams randomFrame(const Rig& rig, DeformationMethod method, unsigned seed, const std::vector<bool>* present = nullptr) {
+FrameParams randomFrame(const Rig& rig, DeformationMethod method, unsigned seed, const std::vector<int>& missing = {}) {
     std::srand(seed);
     const double scale = 0.03 * boundingBoxDiagonal(rig.mesh.vertices);
-    auto frame = prepareFrame(rig, rig.featureRest + scale * Eigen::MatrixX3d::Random(rig.featureCount(), 3), method, 0.35, present);
+    Eigen::MatrixX3d positions = rig.featureRest + scale * Eigen::MatrixX3d::Random(rig.featureCount(), 3);
+    for (int i : missing) positions.row(i).setConstant(kMissing);
+    auto frame = prepareFrame(rig, positions, method, 0.35);
     EXPECT_TRUE(frame.ok());
     return *frame;
 }
@@ -107,9 +110,7 @@ TEST(GpuRig, MissingFeaturesMatchCpu) {
     const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 12));
     auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok());
-    std::vector<bool> present(12, true);
-    present[2] = present[9] = false;
-    const FrameParams frame = randomFrame(rig, DeformationMethod::Hybrid, 4, &present);
+    const FrameParams frame = randomFrame(rig, DeformationMethod::Hybrid, 4, {2, 9});
     std::vector<float> positions(3 * mesh.vertexCount()), normals(3 * mesh.vertexCount());
     ASSERT_TRUE((*gpu)->evaluate(frame, positions.data(), normals.data()).ok());
     expectMatchesCpu(rig, frame, positions.data(), normals.data());

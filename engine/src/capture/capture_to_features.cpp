@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/numerics/rigid_alignment.h>
 #include <facedrive/core/quoted_text.h>
 
@@ -84,18 +85,14 @@ Result<FeatureFrames> captureToFeatures(const Rig& rig, const MarkerSet& capture
     auto retargeter = Retargeter::create(toRest ? rig.featureRest : neutral, rig.featureRest, rig.featureGeodesics, options.retarget);
     if (!retargeter) return makeError(retargeter.error().code, captureName + ": " + retargeter.error().message);
     for (int k = 0; k < frames; ++k) {
-        std::vector<bool> present(static_cast<size_t>(n));
         Eigen::MatrixX3d F = aligned[k];
-        for (int i = 0; i < n; ++i) {
-            present[i] = !markers.missing(k, i);
-            // Row i of the retargeting depends on marker i alone: park missing ones at neutral.
-            if (!present[i]) F.row(i) = toRest ? rig.featureRest.row(i) : neutral.row(i);
-        }
+        // Row i of the retargeting depends on marker i alone: park missing ones at neutral.
+        for (int i = 0; i < n; ++i)
+            if (markers.missing(k, i)) F.row(i) = toRest ? rig.featureRest.row(i) : neutral.row(i);
         Eigen::MatrixX3d target = retargeter->apply(F);
         for (int i = 0; i < n; ++i)
-            if (!present[i]) target.row(i) = rig.featureRest.row(i);
+            if (markers.missing(k, i)) target.row(i).setConstant(kMissing);
         out.positions.push_back(std::move(target));
-        out.present.push_back(std::move(present));
     }
     return out;
 }

@@ -58,10 +58,8 @@ FeatureFrames resampleFeatureFrames(const FeatureFrames& in, double inputHz, dou
         const double at = k / outputHz * inputHz;  // in input frames
         const int a = std::min(static_cast<int>(std::floor(at)), in.frameCount() - 1), b = std::min(a + 1, in.frameCount() - 1);
         const double w = at - a;
-        out.positions.push_back((1.0 - w) * in.positions[a] + w * in.positions[b]);
-        std::vector<bool> present(in.present[a].size());
-        for (size_t i = 0; i < present.size(); ++i) present[i] = in.present[a][i] && (w == 0.0 || in.present[b][i]);
-        out.present.push_back(std::move(present));
+        // NaN (missing) in either frame stays NaN in the blend.
+        out.positions.push_back(w == 0.0 ? in.positions[a] : Eigen::MatrixX3d((1.0 - w) * in.positions[a] + w * in.positions[b]));
     }
     return out;
 }

@@ -1,5 +1,7 @@
 #include <facedrive/deform/biharmonic_weights.h>
 
+#include <facedrive/core/missing_samples.h>
+
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -16,9 +18,6 @@ namespace {
 /// Weight columns solved per pass: enough for the solver's threads, few enough that a
 /// million-vertex mesh needs only #V x 16 doubles at a time.
 constexpr Eigen::Index kColumnsPerPass = 16;
-
-/// Gap patterns whose factorisation is kept; a real capture has a handful.
-constexpr size_t kCachedMissingSets = 256;
 
 double meanNearestFeatureDistance(const Mesh& mesh, const std::vector<int>& featureVertices) {
     Eigen::MatrixX3d points(static_cast<Eigen::Index>(featureVertices.size()), 3);
@@ -114,24 +113,23 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
     return w;
 }
 
-Result<Eigen::MatrixX3d> BiharmonicWeights::complete(const Eigen::MatrixX3d& values, const std::vector<bool>& present) const {
+Result<Eigen::MatrixX3d> BiharmonicWeights::complete(const Eigen::MatrixX3d& values) const {
+    const std::vector<bool> present = presentRows(values);
     std::vector<Eigen::Index> kept, missing;
     for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(present.size()); ++i) (present[i] ? kept : missing).push_back(i);
     if (missing.empty()) return values;
     if (kept.empty()) return Eigen::MatrixX3d(Eigen::MatrixX3d::Zero(values.rows(), 3));
     const Eigen::Index m = static_cast<Eigen::Index>(missing.size()), k = static_cast<Eigen::Index>(kept.size());
-    std::lock_guard<std::mutex> lock(m_cache->mutex);
-    auto it = m_cache->ldlt.find(present);
-    if (it == m_cache->ldlt.end()) {
-        Eigen::LDLT<Eigen::MatrixXd> ldlt(m_energy(missing, missing));
-        if (ldlt.info() != Eigen::Success || !ldlt.isPositive())
+    auto ldlt = m_cache->get(present, [&]() -> Result<Eigen::LDLT<Eigen::MatrixXd>> {
+        Eigen::LDLT<Eigen::MatrixXd> factorised(m_energy(missing, missing));
+        if (factorised.info() != Eigen::Success || !factorised.isPositive())
             return makeError(ErrorCode::Singular, "biharmonic energy restricted to the missing features is not positive definite");
-        if (m_cache->ldlt.size() >= kCachedMissingSets) m_cache->ldlt.clear();  // bounded memory over any capture
-        it = m_cache->ldlt.emplace(present, std::move(ldlt)).first;
-    }
+        return factorised;
+    });
+    if (!ldlt) return ldlt.error();
     Eigen::MatrixX3d keptValues(k, 3);
     for (Eigen::Index a = 0; a < k; ++a) keptValues.row(a) = values.row(kept[a]);
-    const Eigen::MatrixX3d filled = -it->second.solve(m_energy(missing, kept) * keptValues);
+    const Eigen::MatrixX3d filled = -(*ldlt)->solve(m_energy(missing, kept) * keptValues);
     Eigen::MatrixX3d out = values;
     for (Eigen::Index a = 0; a < m; ++a) out.row(missing[a]) = filled.row(a);
     return out;

@@ -1,4 +1,5 @@
 #include <facedrive/deform/frame_params.h>
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/core/quoted_text.h>
 
 namespace fd {
@@ -13,44 +14,41 @@ std::vector<float> toFloats(const Eigen::MatrixX3d& m) {
 
 }  // namespace
 
-Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha,
-                                 const std::vector<bool>* present) {
+Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha) {
     const int n = rig.featureCount();
     if (featurePositions.rows() != n)
         return makeError(ErrorCode::InvalidInput, "frame has " + std::to_string(featurePositions.rows()) + " feature positions, rig has " + std::to_string(n));
-    std::vector<bool> mask = present ? *present : std::vector<bool>(static_cast<size_t>(n), true);
-    Eigen::MatrixX3d s = featurePositions - rig.featureRest;
-    for (int i = 0; i < n; ++i) {
-        if (!mask[i]) {
-            s.row(i).setZero();
-            continue;
-        }
-        if (!s.row(i).allFinite()) return makeError(ErrorCode::InvalidInput, "feature " + quote(rig.features[i].name) + ": non-finite position");
-    }
+    const std::vector<bool> mask = presentRows(featurePositions);
+    Eigen::MatrixX3d s = featurePositions - rig.featureRest;  // NaN rows where missing
+    for (int i = 0; i < n; ++i)
+        if (mask[i] && !s.row(i).allFinite()) return makeError(ErrorCode::InvalidInput, "feature " + quote(rig.features[i].name) + ": infinite position");
+    Eigen::MatrixX3d known = s;
+    for (int i = 0; i < n; ++i)
+        if (!mask[i]) known.row(i).setZero();
     FrameParams frame;
     frame.method = method;
     frame.alpha = static_cast<float>(method == DeformationMethod::Pbw ? 1.0 : method == DeformationMethod::Rbf ? 0.0 : alpha);
-    frame.displacement = toFloats(s);
-    frame.featurePosition = toFloats(rig.featureRest + s);
+    frame.displacement = toFloats(known);
+    frame.featurePosition = toFloats(rig.featureRest + known);
     frame.present.resize(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) frame.present[i] = mask[i] ? 1.0f : 0.0f;
     frame.globalCoeff.assign(static_cast<size_t>(n) * 3, 0.0f);
     frame.grbfCoeff.assign(static_cast<size_t>(n) * 3, 0.0f);
 
     if (method == DeformationMethod::Hybrid || method == DeformationMethod::Rbf) {
-        auto c = rig.global->solveSubset(s, mask);
+        auto c = rig.global->solveSubset(s);
         if (!c) return c.error();
         frame.globalCoeff = toFloats(*c);
     }
     if (method == DeformationMethod::Grbf) {
         if (!rig.grbf) return makeError(ErrorCode::Unsupported, "this rig was built without the GRBF table");
-        auto c = rig.grbf->solveSubset(s, mask);
+        auto c = rig.grbf->solveSubset(s);
         if (!c) return c.error();
         frame.grbfCoeff = toFloats(*c);
     }
     if (method == DeformationMethod::Biharmonic) {
         if (!rig.biharmonic) return makeError(ErrorCode::Unsupported, "this rig was built without the biharmonic weights");
-        auto completed = rig.biharmonic->complete(s, mask);
+        auto completed = rig.biharmonic->complete(s);
         if (!completed) return completed.error();
         frame.displacement = toFloats(*completed);
     }

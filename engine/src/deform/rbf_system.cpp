@@ -1,5 +1,7 @@
 #include <facedrive/deform/rbf_system.h>
 
+#include <facedrive/core/missing_samples.h>
+
 namespace fd {
 
 Result<RbfSystem> RbfSystem::create(const Eigen::MatrixXd& distances, const Eigen::VectorXd& radii, RadialKernel kernel) {
@@ -27,7 +29,8 @@ Result<RbfSystem> RbfSystem::create(const Eigen::MatrixXd& distances, const Eige
 
 Eigen::MatrixX3d RbfSystem::solve(const Eigen::MatrixX3d& values) const { return m_lu.solve(values); }
 
-Result<Eigen::MatrixX3d> RbfSystem::solveSubset(const Eigen::MatrixX3d& values, const std::vector<bool>& present) const {
+Result<Eigen::MatrixX3d> RbfSystem::solveSubset(const Eigen::MatrixX3d& values) const {
+    const std::vector<bool> present = presentRows(values);
     std::vector<Eigen::Index> kept;
     for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(present.size()); ++i)
         if (present[i]) kept.push_back(i);
@@ -35,19 +38,18 @@ Result<Eigen::MatrixX3d> RbfSystem::solveSubset(const Eigen::MatrixX3d& values, 
     Eigen::MatrixX3d result = Eigen::MatrixX3d::Zero(values.rows(), 3);
     if (kept.empty()) return result;
     const Eigen::Index m = static_cast<Eigen::Index>(kept.size());
-    std::lock_guard<std::mutex> lock(m_cache->mutex);
-    auto it = m_cache->lu.find(present);
-    if (it == m_cache->lu.end()) {
+    auto lu = m_cache->get(present, [&]() -> Result<Eigen::PartialPivLU<Eigen::MatrixXd>> {
         Eigen::MatrixXd sub(m, m);
         for (Eigen::Index a = 0; a < m; ++a)
             for (Eigen::Index b = 0; b < m; ++b) sub(a, b) = m_matrix(kept[a], kept[b]);
-        Eigen::PartialPivLU<Eigen::MatrixXd> lu(sub);
-        if (!(lu.rcond() > 1e-14)) return makeError(ErrorCode::Singular, "RBF matrix restricted to the present features is singular");
-        it = m_cache->lu.emplace(present, std::move(lu)).first;
-    }
+        Eigen::PartialPivLU<Eigen::MatrixXd> factorised(sub);
+        if (!(factorised.rcond() > 1e-14)) return makeError(ErrorCode::Singular, "RBF matrix restricted to the present features is singular");
+        return factorised;
+    });
+    if (!lu) return lu.error();
     Eigen::MatrixX3d subValues(m, 3);
     for (Eigen::Index a = 0; a < m; ++a) subValues.row(a) = values.row(kept[a]);
-    const Eigen::MatrixX3d c = it->second.solve(subValues);
+    const Eigen::MatrixX3d c = (*lu)->solve(subValues);
     for (Eigen::Index a = 0; a < m; ++a) result.row(kept[a]) = c.row(a);
     return result;
 }

@@ -16,7 +16,7 @@ Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, c
     std::vector<float> positions(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
     for (int k = 0; k < featureFrames.frameCount(); ++k) {
         const auto t0 = Clock::now();
-        auto frame = prepareFrame(rig, featureFrames.positions[k], method, alpha, &featureFrames.present[k]);
+        auto frame = prepareFrame(rig, featureFrames.positions[k], method, alpha);
         if (!frame) return makeError(frame.error().code, "frame " + std::to_string(k) + ": " + frame.error().message);
         const auto t1 = Clock::now();
         if (auto done = evaluator.evaluate(*frame, positions.data(), nullptr); !done)

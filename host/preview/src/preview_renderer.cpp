@@ -21,7 +21,6 @@ struct PushConstants {
     float light[4];
 };
 
-Error vulkanError(const char* call, VkResult r) { return makeError(ErrorCode::Device, std::string(call) + " failed: " + resultName(r)); }
 
 Result<VkDeviceMemory> allocateImageMemory(const StandaloneDevice& device, VkImage image) {
     VkMemoryRequirements req;

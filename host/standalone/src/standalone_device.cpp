@@ -11,7 +11,6 @@
 namespace fd::vk {
 namespace {
 
-Error deviceError(const std::string& what, VkResult r) { return makeError(ErrorCode::Device, what + " failed: " + resultName(r)); }
 
 Result<void> initialiseLoader() {
     static std::once_flag once;
@@ -60,7 +59,7 @@ Result<VkInstance> createInstance(bool validation) {
         info.ppEnabledExtensionNames = &extension;
     }
     VkInstance instance = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateInstance(&info, nullptr, &instance); r != VK_SUCCESS) return deviceError("vkCreateInstance", r);
+    if (VkResult r = vkCreateInstance(&info, nullptr, &instance); r != VK_SUCCESS) return vulkanError("vkCreateInstance", r);
     volkLoadInstanceOnly(instance);
     return instance;
 }
@@ -99,7 +98,7 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
         info.pfnUserCallback = &StandaloneDevice::onMessage;
         info.pUserData = s.get();
         if (VkResult r = vkCreateDebugUtilsMessengerEXT(s->m_instance, &info, nullptr, &s->m_messenger); r != VK_SUCCESS)
-            return deviceError("vkCreateDebugUtilsMessengerEXT", r);
+            return vulkanError("vkCreateDebugUtilsMessengerEXT", r);
     }
     uint32_t count = 0;
     vkEnumeratePhysicalDevices(s->m_instance, &count, nullptr);
@@ -144,15 +143,15 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     deviceInfo.queueCreateInfoCount = 1;
     deviceInfo.pQueueCreateInfos = &queueInfo;
-    if (VkResult r = vkCreateDevice(s->m_physical, &deviceInfo, nullptr, &s->m_device); r != VK_SUCCESS) return deviceError("vkCreateDevice", r);
+    if (VkResult r = vkCreateDevice(s->m_physical, &deviceInfo, nullptr, &s->m_device); r != VK_SUCCESS) return vulkanError("vkCreateDevice", r);
     volkLoadDevice(s->m_device);
     vkGetDeviceQueue(s->m_device, s->m_queueFamily, 0, &s->m_queue);
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = s->m_queueFamily;
-    if (VkResult r = vkCreateCommandPool(s->m_device, &poolInfo, nullptr, &s->m_pool); r != VK_SUCCESS) return deviceError("vkCreateCommandPool", r);
+    if (VkResult r = vkCreateCommandPool(s->m_device, &poolInfo, nullptr, &s->m_pool); r != VK_SUCCESS) return vulkanError("vkCreateCommandPool", r);
     VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    if (VkResult r = vkCreateFence(s->m_device, &fenceInfo, nullptr, &s->m_fence); r != VK_SUCCESS) return deviceError("vkCreateFence", r);
+    if (VkResult r = vkCreateFence(s->m_device, &fenceInfo, nullptr, &s->m_fence); r != VK_SUCCESS) return vulkanError("vkCreateFence", r);
     return s;
 }
 
@@ -172,7 +171,7 @@ Result<VkCommandBuffer> StandaloneDevice::allocateCommandBuffer() {
     info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     info.commandBufferCount = 1;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
-    if (VkResult r = vkAllocateCommandBuffers(m_device, &info, &cmd); r != VK_SUCCESS) return deviceError("vkAllocateCommandBuffers", r);
+    if (VkResult r = vkAllocateCommandBuffers(m_device, &info, &cmd); r != VK_SUCCESS) return vulkanError("vkAllocateCommandBuffers", r);
     return cmd;
 }
 
@@ -180,8 +179,8 @@ Result<void> StandaloneDevice::submitAndWait(VkCommandBuffer cmd) {
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &cmd;
-    if (VkResult r = vkQueueSubmit(m_queue, 1, &submit, m_fence); r != VK_SUCCESS) return deviceError("vkQueueSubmit", r);
-    if (VkResult r = vkWaitForFences(m_device, 1, &m_fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return deviceError("vkWaitForFences", r);
+    if (VkResult r = vkQueueSubmit(m_queue, 1, &submit, m_fence); r != VK_SUCCESS) return vulkanError("vkQueueSubmit", r);
+    if (VkResult r = vkWaitForFences(m_device, 1, &m_fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vulkanError("vkWaitForFences", r);
     vkResetFences(m_device, 1, &m_fence);
     return {};
 }

@@ -22,7 +22,7 @@ Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, Vk
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     if (VkResult r = vk.vkCreateBuffer(ctx.device, &info, ctx.allocator, &b.buffer); r != VK_SUCCESS)
-        return makeError(ErrorCode::Device, std::string("vkCreateBuffer failed: ") + resultName(r));
+        return vulkanError("vkCreateBuffer", r);
     VkMemoryRequirements req;
     vk.vkGetBufferMemoryRequirements(ctx.device, b.buffer, &req);
     VkPhysicalDeviceMemoryProperties props;
@@ -38,16 +38,16 @@ Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, Vk
     alloc.memoryTypeIndex = static_cast<uint32_t>(type);
     if (VkResult r = vk.vkAllocateMemory(ctx.device, &alloc, ctx.allocator, &b.memory); r != VK_SUCCESS) {
         destroyBuffer(vk, ctx, b);
-        return makeError(ErrorCode::Device, std::string("vkAllocateMemory of ") + std::to_string(req.size) + " bytes failed: " + resultName(r));
+        return vulkanError("vkAllocateMemory of " + std::to_string(req.size) + " bytes", r);
     }
     if (VkResult r = vk.vkBindBufferMemory(ctx.device, b.buffer, b.memory, 0); r != VK_SUCCESS) {
         destroyBuffer(vk, ctx, b);
-        return makeError(ErrorCode::Device, std::string("vkBindBufferMemory failed: ") + resultName(r));
+        return vulkanError("vkBindBufferMemory", r);
     }
     if (props.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
         if (VkResult r = vk.vkMapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped); r != VK_SUCCESS) {
             destroyBuffer(vk, ctx, b);
-            return makeError(ErrorCode::Device, std::string("vkMapMemory failed: ") + resultName(r));
+            return vulkanError("vkMapMemory", r);
         }
     }
     return b;

@@ -13,7 +13,6 @@ static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::m_ranges holds one range per
 namespace fd::vk {
 namespace {
 
-Error deviceError(const char* what, VkResult r) { return makeError(ErrorCode::Device, std::string(what) + " failed: " + resultName(r)); }
 
 VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) { return (value + alignment - 1) / alignment * alignment; }
 
@@ -125,7 +124,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     setInfo.bindingCount = FD_BINDING_COUNT;
     setInfo.pBindings = bindings;
     if (VkResult r = vk.vkCreateDescriptorSetLayout(context.device, &setInfo, context.allocator, &g->m_setLayout); r != VK_SUCCESS)
-        return deviceError("vkCreateDescriptorSetLayout", r);
+        return vulkanError("vkCreateDescriptorSetLayout", r);
     VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FdPushConstants)};
     VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layoutInfo.setLayoutCount = 1;
@@ -133,7 +132,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     layoutInfo.pushConstantRangeCount = 1;
     layoutInfo.pPushConstantRanges = &push;
     if (VkResult r = vk.vkCreatePipelineLayout(context.device, &layoutInfo, context.allocator, &g->m_pipelineLayout); r != VK_SUCCESS)
-        return deviceError("vkCreatePipelineLayout", r);
+        return vulkanError("vkCreatePipelineLayout", r);
     for (auto [code, size, target] : {std::tuple{fd_spirv_deform, sizeof(fd_spirv_deform), &g->m_deform},
                                       std::tuple{fd_spirv_normals, sizeof(fd_spirv_normals), &g->m_normals}}) {
         VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
@@ -141,7 +140,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
         moduleInfo.pCode = code;
         VkShaderModule module = VK_NULL_HANDLE;
         if (VkResult r = vk.vkCreateShaderModule(context.device, &moduleInfo, context.allocator, &module); r != VK_SUCCESS)
-            return deviceError("vkCreateShaderModule", r);
+            return vulkanError("vkCreateShaderModule", r);
         const VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};  // constant_id 0: VERTICES_PER_INVOCATION
         const VkSpecializationInfo specialisation{1, &entry, sizeof(uint32_t), &g->m_verticesPerInvocation};
         VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
@@ -150,7 +149,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
         pipelineInfo.layout = g->m_pipelineLayout;
         const VkResult r = vk.vkCreateComputePipelines(context.device, VK_NULL_HANDLE, 1, &pipelineInfo, context.allocator, target);
         vk.vkDestroyShaderModule(context.device, module, context.allocator);
-        if (r != VK_SUCCESS) return deviceError("vkCreateComputePipelines", r);
+        if (r != VK_SUCCESS) return vulkanError("vkCreateComputePipelines", r);
     }
     const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
     const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 1)},  // all but the kernel block
@@ -160,7 +159,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     poolInfo.poolSizeCount = 2;
     poolInfo.pPoolSizes = poolSizes;
     if (VkResult r = vk.vkCreateDescriptorPool(context.device, &poolInfo, context.allocator, &g->m_pool); r != VK_SUCCESS)
-        return deviceError("vkCreateDescriptorPool", r);
+        return vulkanError("vkCreateDescriptorPool", r);
     return g;
 }
 
@@ -202,7 +201,7 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
     alloc.descriptorSetCount = m_limits.framesInFlight;
     alloc.pSetLayouts = layouts.data();
     if (VkResult r = m_vk.vkAllocateDescriptorSets(m_ctx.device, &alloc, out.sets.data()); r != VK_SUCCESS)
-        return deviceError("vkAllocateDescriptorSets", r);
+        return vulkanError("vkAllocateDescriptorSets", r);
     for (uint32_t slot = 0; slot < m_limits.framesInFlight; ++slot) {
         VkDescriptorBufferInfo infos[FD_BINDING_COUNT];
         for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) infos[b] = {m_tables.buffer, m_ranges[b].offset, m_ranges[b].size};

@@ -38,4 +38,10 @@ const char* resultName(VkResult result) {
     }
 }
 
+Error vulkanError(const std::string& call, VkResult result) {
+    Error e = makeError(ErrorCode::Device, call + " failed: " + resultName(result));
+    e.vkResult = static_cast<int32_t>(result);
+    return e;
+}
+
 }  // namespace fd::vk

@@ -1,4 +1,5 @@
 // Gap filling, stabilisation and retargeting from a capture.
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/capture/capture_to_features.h>
 
 #include <gtest/gtest.h>
@@ -81,10 +82,10 @@ TEST(CaptureToFeatures, LongGapsMarkTheFeatureMissing) {
     auto frames = captureToFeatures(d.rig, gappy, d.match, o, "gappy");
     ASSERT_TRUE(frames.ok());
     EXPECT_EQ(frames->gaps.missingSamples, 12);
-    EXPECT_TRUE(frames->present[2][20]);
-    EXPECT_FALSE(frames->present[3][20]);
-    EXPECT_FALSE(frames->present[14][20]);
-    EXPECT_TRUE(frames->present[15][20]);
+    EXPECT_FALSE(isMissing(frames->positions[2].row(20)));
+    EXPECT_TRUE(isMissing(frames->positions[3].row(20)));
+    EXPECT_TRUE(isMissing(frames->positions[14].row(20)));
+    EXPECT_FALSE(isMissing(frames->positions[15].row(20)));
 }
 
 TEST(CaptureToFeatures, TooFewStabilisationMarkersIsAnErrorNamingTheFrame) {

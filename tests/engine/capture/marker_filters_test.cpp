@@ -1,4 +1,5 @@
 // Smoothing, renaming and resampling of captures; OBJ sequences.
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/capture/marker_filters.h>
 
 #include <gtest/gtest.h>
@@ -54,14 +55,15 @@ TEST(MarkerFilters, ResamplingInterpolatesAndIntersectsPresence) {
     FeatureFrames f;
     for (int k = 0; k < 3; ++k) {
         f.positions.push_back(Eigen::MatrixX3d::Constant(2, 3, 10.0 * k));
-        f.present.push_back({true, k != 2});
+        if (k == 2) f.positions.back().row(1).setConstant(kMissing);
     }
     const FeatureFrames r = resampleFeatureFrames(f, 30.0, 60.0);
     ASSERT_EQ(r.frameCount(), 5);  // 2/30 s at 60 Hz
     EXPECT_DOUBLE_EQ(r.positions[1](0, 0), 5.0);
-    EXPECT_DOUBLE_EQ(r.positions[4](1, 2), 20.0);
-    EXPECT_TRUE(r.present[2][1]);
-    EXPECT_FALSE(r.present[3][1]);  // between a present and a missing frame
+    EXPECT_DOUBLE_EQ(r.positions[4](0, 2), 20.0);
+    EXPECT_TRUE(isMissing(r.positions[4].row(1)));
+    EXPECT_FALSE(isMissing(r.positions[2].row(1)));
+    EXPECT_TRUE(isMissing(r.positions[3].row(1)));  // between a present and a missing frame
 }
 
 TEST(ObjSequence, AppearsWholeOrNotAtAll) {

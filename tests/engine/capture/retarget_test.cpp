@@ -1,4 +1,4 @@
-// Retargeting (METHOD.md stage 1).
+// Retargeting (docs/METHOD.md stage 1).
 #include <facedrive/capture/retarget.h>
 
 #include <gtest/gtest.h>

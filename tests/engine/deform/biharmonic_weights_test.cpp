@@ -1,4 +1,5 @@
 // Screened biharmonic interpolation (facedrive/deform/biharmonic_weights.h) on procedural patches.
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/deform/biharmonic_weights.h>
 
 #include <gtest/gtest.h>
@@ -83,7 +84,7 @@ TEST(BiharmonicWeights, CompletionEqualsARigWithoutTheMissingFeatures) {
     values.row(3).setConstant(std::numeric_limits<double>::quiet_NaN());  // missing samples are not read
     values.row(8).setConstant(std::numeric_limits<double>::quiet_NaN());
     const BiharmonicWeights reduced = computeOrFail(mesh, kept, 0.5);
-    auto completed = full.complete(values, present);
+    auto completed = full.complete(values);
     ASSERT_TRUE(completed.ok()) << completed.error().message;
     ASSERT_TRUE(completed->allFinite());
     for (int p = 0; p < mesh.vertexCount(); ++p)
@@ -93,7 +94,7 @@ TEST(BiharmonicWeights, CompletionEqualsARigWithoutTheMissingFeatures) {
 TEST(BiharmonicWeights, AllMissingIsRest) {
     const Mesh mesh = test::makeCurvedPatch(10);
     const BiharmonicWeights w = computeOrFail(mesh, featureVertices(test::scatteredFeatures(mesh, 5)), 0.0);
-    auto completed = w.complete(Eigen::MatrixX3d::Ones(5, 3), std::vector<bool>(5, false));
+    auto completed = w.complete(Eigen::MatrixX3d::Constant(5, 3, kMissing));
     ASSERT_TRUE(completed.ok());
     EXPECT_EQ(completed->norm(), 0.0);
 }

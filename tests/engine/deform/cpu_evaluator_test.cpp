@@ -1,4 +1,5 @@
 // The CPU evaluator: interpolation at features, rest pose, blend limits, lips.
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/deform/cpu_evaluator.h>
 
 #include <gtest/gtest.h>
@@ -102,11 +103,9 @@ TEST(CpuEvaluator, MissingFeatureTakesNoPart) {
     const Mesh mesh = makeCurvedPatch(20);
     const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 12));
     Eigen::MatrixX3d target = rig.featureRest;
-    target.row(0) += Eigen::RowVector3d(0, 0, 0.3);  // a wild sample, then declared missing
-    std::vector<bool> present(static_cast<size_t>(rig.featureCount()), true);
-    present[0] = false;
+    target.row(0).setConstant(kMissing);
     for (DeformationMethod m : {DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Hybrid}) {
-        auto frame = prepareFrame(rig, target, m, 0.5, &present);
+        auto frame = prepareFrame(rig, target, m, 0.5);
         ASSERT_TRUE(frame.ok());
         std::vector<float> out(static_cast<size_t>(mesh.vertexCount()) * 3);
         evaluateOnCpu(rig.tables, *frame, out.data());

@@ -1,4 +1,4 @@
-// PBW weights (METHOD.md stage 2a) on procedural patches.
+// PBW weights (docs/METHOD.md stage 2a) on procedural patches.
 #include <facedrive/deform/pbw_weights.h>
 
 #include <gtest/gtest.h>

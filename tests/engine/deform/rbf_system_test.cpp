@@ -1,4 +1,5 @@
 // RBF systems: exact interpolation, subsets, singular input.
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/deform/rbf_system.h>
 
 #include <gtest/gtest.h>
@@ -40,11 +41,12 @@ TEST(RbfSystem, SubsetSolveLeavesMissingCentresOut) {
     const Eigen::MatrixXd d = pairwiseDistances(centres);
     auto system = RbfSystem::create(d, nearestNeighbourRadii(d), RadialKernel::Multiquadric);
     ASSERT_TRUE(system.ok());
-    std::vector<bool> present(12, true);
-    present[3] = present[7] = false;
-    const Eigen::MatrixX3d values = Eigen::MatrixX3d::Random(12, 3);
+    Eigen::MatrixX3d values = Eigen::MatrixX3d::Random(12, 3);
+    values.row(3).setConstant(kMissing);
+    values.row(7).setConstant(kMissing);
+    const std::vector<bool> present = presentRows(values);
     for (int repeat = 0; repeat < 2; ++repeat) {  // the second call uses the cached factorisation
-        auto c = system->solveSubset(values, present);
+        auto c = system->solveSubset(values);
         ASSERT_TRUE(c.ok());
         EXPECT_EQ(c->row(3).norm(), 0.0);
         EXPECT_EQ(c->row(7).norm(), 0.0);

@@ -2,6 +2,7 @@
 // cut along seams deforms exactly like its welded twin.
 #include <gtest/gtest.h>
 
+#include <facedrive/core/missing_samples.h>
 #include <facedrive/deform/cpu_evaluator.h>
 #include <facedrive/deform/frame_params.h>
 #include <facedrive/mesh/mesh_check.h>
@@ -53,13 +54,13 @@ TEST(Seams, CutMeshDeformsExactlyLikeItsWeldedTwin) {
     const int nv = face.mesh.vertexCount();
     auto twinOf = [&](int v) { return v < nv ? v : copyOf[v - nv]; };
 
-    const Eigen::MatrixX3d target = welded.featureRest + demoFeatureMotion(face, 0.6);
-    std::vector<bool> present(face.features.size(), true);
-    present[3] = present[11] = false;  // missing features take the same path on both
+    Eigen::MatrixX3d target = welded.featureRest + demoFeatureMotion(face, 0.6);
+    target.row(3).setConstant(kMissing);  // missing features take the same path on both
+    target.row(11).setConstant(kMissing);
     for (DeformationMethod method : kAllMethods) {
         SCOPED_TRACE(methodName(method));
-        auto a = prepareFrame(welded, target, method, 0.5, &present);
-        auto b = prepareFrame(seamed, target, method, 0.5, &present);
+        auto a = prepareFrame(welded, target, method, 0.5);
+        auto b = prepareFrame(seamed, target, method, 0.5);
         ASSERT_TRUE(a && b);
         std::vector<float> pa(3 * nv), na(3 * nv), pb(3 * cut.vertexCount()), nb(3 * cut.vertexCount());
         evaluateOnCpu(welded.tables, *a, pa.data(), na.data());

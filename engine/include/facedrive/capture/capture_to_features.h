@@ -1,7 +1,7 @@
 #pragma once
 /// \file capture_to_features.h
 /// From a marker capture to per-frame target feature positions: label matching, unit
-/// conversion, gap filling, rigid head stabilisation and retargeting (METHOD.md stage 1).
+/// conversion, gap filling, rigid head stabilisation and retargeting (docs/METHOD.md stage 1).
 
 #include <string>
 #include <vector>
@@ -29,10 +29,9 @@ struct CaptureOptions {
     int maxGapFrames = 0;  ///< gaps up to this long are filled; longer ones leave the feature out
 };
 
-/// Per-frame target feature positions, with the features each frame has.
+/// Per-frame target feature positions.
 struct FeatureFrames {
-    std::vector<Eigen::MatrixX3d> positions;  ///< per frame n x 3, rig units (missing rows: rest)
-    std::vector<std::vector<bool>> present;   ///< per frame n
+    std::vector<Eigen::MatrixX3d> positions;  ///< per frame n x 3, rig units; a feature missing in a frame is a NaN row
     GapReport gaps;
     int frameCount() const { return static_cast<int>(positions.size()); }
 };

@@ -1,6 +1,6 @@
 #pragma once
 /// \file mocap_csv.h
-/// Marker trajectories as CSV (DESIGN.md): a header row, columns <label>_X,<label>_Y,
+/// Marker trajectories as CSV (docs/CLI.md, file formats): a header row, columns <label>_X,<label>_Y,
 /// <label>_Z, optional `frame` and `time_s` (or `time`) columns, `#` comment lines;
 /// an empty or NaN field is a missing sample. CSV carries no units.
 

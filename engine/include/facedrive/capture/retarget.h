@@ -2,7 +2,7 @@
 /// \file retarget.h
 /// Retargeting source motion-capture markers into target feature positions with an
 /// inverse-multiquadric RBF trained on the neutral frame (paper section 2.1,
-/// METHOD.md stage 1, with our readings of its open points).
+/// docs/METHOD.md stage 1, with our readings of its open points).
 
 #include <optional>
 

@@ -3,6 +3,7 @@
 /// Error values returned across facedrive's public API (no exceptions cross it).
 
 #include <cassert>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <utility>
@@ -22,6 +23,10 @@ enum class ErrorCode {
 struct Error {
     ErrorCode code = ErrorCode::InvalidInput;
     std::string message;
+    /// For ErrorCode::Device: the VkResult of the failed call (VK_ERROR_DEVICE_LOST = -4,
+    /// VK_ERROR_OUT_OF_DEVICE_MEMORY = -2, ...), so a caller can tell a lost device from
+    /// exhausted memory; 0 where no Vulkan call returned one.
+    int32_t vkResult = 0;
 };
 
 /// Either a value or an Error, like std::expected.
@@ -66,6 +71,6 @@ private:
 };
 
 /// Shorthand for building an Error.
-inline Error makeError(ErrorCode code, std::string message) { return Error{code, std::move(message)}; }
+inline Error makeError(ErrorCode code, std::string message) { return Error{code, std::move(message), 0}; }
 
 }  // namespace fd

@@ -8,9 +8,7 @@
 /// screening lengths l away from every feature (back of the head, neck).
 /// Linear in s: u(p) = sum_i W(p, i) s_i, precomputed as the K largest weights per vertex.
 
-#include <map>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -19,6 +17,7 @@
 #include <facedrive/mesh/mesh.h>
 #include <facedrive/mesh/seams.h>
 #include <facedrive/core/result.h>
+#include <facedrive/numerics/subset_cache.h>
 
 namespace fd {
 
@@ -47,11 +46,11 @@ public:
     /// Weights computed over surface points, re-indexed to the file's vertices.
     void spreadToVertices(const SurfacePoints& points);
 
-    /// `values` (n x 3) with the rows where present[i] is false replaced by the values
-    /// that minimise the energy given the present ones: the same field as a rig built
-    /// without the missing features, from the n x n energy matrix (factorised on first
-    /// use and cached per missing set). All missing: zero.
-    Result<Eigen::MatrixX3d> complete(const Eigen::MatrixX3d& values, const std::vector<bool>& present) const;
+    /// `values` (n x 3) with the missing (NaN) rows replaced by the values that minimise
+    /// the energy given the others: the same field as a rig built without the missing
+    /// features, from the n x n energy matrix (factorised on first use and cached per
+    /// missing set). All missing: zero.
+    Result<Eigen::MatrixX3d> complete(const Eigen::MatrixX3d& values) const;
 
 private:
     BiharmonicWeights() = default;
@@ -60,11 +59,7 @@ private:
     double m_length = 0.0;
     /// Energy of the interpolant as a function of the feature values: E(s) = s^T S s.
     Eigen::MatrixXd m_energy;
-    struct CompletionCache {
-        std::mutex mutex;
-        std::map<std::vector<bool>, Eigen::LDLT<Eigen::MatrixXd>> ldlt;
-    };
-    std::shared_ptr<CompletionCache> m_cache = std::make_shared<CompletionCache>();
+    std::shared_ptr<SubsetCache<Eigen::LDLT<Eigen::MatrixXd>>> m_cache = std::make_shared<SubsetCache<Eigen::LDLT<Eigen::MatrixXd>>>();
 };
 
 }  // namespace fd

@@ -19,16 +19,16 @@ struct FrameParams {
     float alpha = 0.5f;                  ///< blend of eq. 11 (used by hybrid)
     std::vector<float> featurePosition;  ///< n x 3, m_i + s_i (PBW's d_ip is measured to these)
     std::vector<float> displacement;     ///< n x 3, s_i (0 where missing; biharmonic: its completion)
-    std::vector<float> present;          ///< n, 1 or 0: a missing feature takes no part this frame
+    std::vector<float> present;          ///< n, 1 or 0, from the NaN rows: for the evaluators' loops
     std::vector<float> globalCoeff;      ///< n x 3, c of Psi c = s (rbf, hybrid)
     std::vector<float> grbfCoeff;        ///< n x 3, GRBF coefficients (grbf)
 };
 
 /// Turns target-space feature positions (n x 3, in the rig's units) into FrameParams:
-/// s_i = position - m_i and the RBF solves the method needs. `present` (optional, n)
-/// marks features missing this frame: they get zero displacement, are left out of the
-/// RBF solves (factorisations cached per missing set) and out of PBW.
-Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha,
-                                 const std::vector<bool>* present = nullptr);
+/// s_i = position - m_i and the RBF solves the method needs. A NaN row is a feature
+/// missing this frame (facedrive/core/missing_samples.h): it gets zero displacement (the
+/// biharmonic method: its completion), is left out of the RBF solves (factorisations
+/// cached per missing set) and out of PBW. An infinite coordinate is an error.
+Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha);
 
 }  // namespace fd

@@ -1,6 +1,6 @@
 #pragma once
 /// \file pbw_weights.h
-/// Proximity-based weights for the local deformation (paper section 2.2.1, METHOD.md
+/// Proximity-based weights for the local deformation (paper section 2.2.1, docs/METHOD.md
 /// stage 2a): per vertex at most 3 (feature, weight) pairs, precomputed once.
 
 #include <array>

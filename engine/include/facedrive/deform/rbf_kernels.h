@@ -1,6 +1,6 @@
 #pragma once
 /// \file rbf_kernels.h
-/// Radial kernels of the paper and the per-centre radius rule (METHOD.md stages 1, 2b).
+/// Radial kernels of the paper and the per-centre radius rule (docs/METHOD.md stages 1, 2b).
 
 #include <cmath>
 
@@ -14,7 +14,7 @@ inline double multiquadric(double r, double c) { return std::sqrt(r * r + c * c)
 /// Inverse multiquadric phi(r) = 1 / sqrt(r^2 + c^2) (paper eq. 1, retargeting).
 inline double inverseMultiquadric(double r, double c) { return 1.0 / std::sqrt(r * r + c * c); }
 
-/// Kernel choice where METHOD.md leaves it open (GRBF).
+/// Kernel choice where docs/METHOD.md leaves it open (GRBF).
 enum class RadialKernel { Multiquadric, InverseMultiquadric };
 
 inline double evaluateKernel(RadialKernel kernel, double r, double c) {

@@ -3,9 +3,7 @@
 /// An interpolating RBF system over n centres, factorised once (LU with partial
 /// pivoting: multiquadric matrices are not positive definite), solved per frame.
 
-#include <map>
 #include <memory>
-#include <mutex>
 #include <vector>
 
 #include <Eigen/Core>
@@ -13,6 +11,7 @@
 
 #include <facedrive/deform/rbf_kernels.h>
 #include <facedrive/core/result.h>
+#include <facedrive/numerics/subset_cache.h>
 
 namespace fd {
 
@@ -26,9 +25,10 @@ public:
     /// n x 3 coefficients C with K C = S for n x 3 values S at the centres.
     Eigen::MatrixX3d solve(const Eigen::MatrixX3d& values) const;
 
-    /// Coefficients using only the centres with present[i] true (the others get 0):
-    /// the system restricted to them, factorised on first use and cached per subset.
-    Result<Eigen::MatrixX3d> solveSubset(const Eigen::MatrixX3d& values, const std::vector<bool>& present) const;
+    /// Coefficients using only the centres whose values are not missing (NaN rows; the
+    /// others get 0): the system restricted to them, factorised on first use and cached
+    /// per subset (SubsetCache: bounded, least recently used dropped).
+    Result<Eigen::MatrixX3d> solveSubset(const Eigen::MatrixX3d& values) const;
 
     /// Reciprocal condition estimate of K (LAPACK-style rcond from the LU).
     double reciprocalCondition() const { return m_rcond; }
@@ -43,12 +43,8 @@ private:
     RadialKernel m_kernel = RadialKernel::Multiquadric;
     Eigen::PartialPivLU<Eigen::MatrixXd> m_lu;
     double m_rcond = 0.0;
-    // Subset factorisations, keyed by the presence mask; shared so the system stays copyable.
-    struct SubsetCache {
-        std::mutex mutex;
-        std::map<std::vector<bool>, Eigen::PartialPivLU<Eigen::MatrixXd>> lu;
-    };
-    std::shared_ptr<SubsetCache> m_cache = std::make_shared<SubsetCache>();
+    // Shared so that the system stays copyable.
+    std::shared_ptr<SubsetCache<Eigen::PartialPivLU<Eigen::MatrixXd>>> m_cache = std::make_shared<SubsetCache<Eigen::PartialPivLU<Eigen::MatrixXd>>>();
 };
 
 }  // namespace fd

@@ -1,6 +1,6 @@
 #pragma once
 /// \file rig.h
-/// Everything precomputed once per target face (METHOD.md stage 0, 2a, 2b), and the
+/// Everything precomputed once per target face (docs/METHOD.md stage 0, 2a, 2b), and the
 /// flat float tables the evaluators read.
 
 #include <optional>
@@ -26,7 +26,7 @@ struct FeaturePoint {
     int vertex = -1;
 };
 
-/// Choices of the precompute; every ambiguous reading of METHOD.md is one of these.
+/// Choices of the precompute; every ambiguous reading of docs/METHOD.md is one of these.
 struct RigOptions {
     GeodesicOptions geodesics;
     PbwOptions pbw;

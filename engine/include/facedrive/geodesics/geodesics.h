@@ -15,7 +15,7 @@ namespace fd {
 /// marching (default): front propagation with exact triangle unfolding; on Face Cap's
 /// face against exact polyhedral geodesics it measured 0.98% mean / 2.75% p95 relative
 /// error, the heat method 3.6% / 9.0% (docs/GEODESICS.md). heat: Crane et al. 2013,
-/// METHOD.md's method of choice, smoother but biased around holes.
+/// docs/METHOD.md's method of choice, smoother but biased around holes.
 enum class GeodesicMethod { Marching, Heat };
 
 /// Solver choice and its parameters.

@@ -1,6 +1,6 @@
 #pragma once
 /// \file rig_file.h
-/// The rig JSON file (DESIGN.md): mesh path relative to the rig file, units, feature
+/// The rig JSON file (docs/CLI.md, file formats): mesh path relative to the rig file, units, feature
 /// name -> 0-based vertex index, stabilisation markers, blend alpha.
 
 #include <optional>

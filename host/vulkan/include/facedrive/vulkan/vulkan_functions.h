@@ -8,6 +8,8 @@
 // renderer may link the loader directly or use volk.
 #include <vulkan/vulkan.h>
 
+#include <string>
+
 #include <facedrive/core/result.h>
 
 namespace fd::vk {
@@ -58,5 +60,8 @@ Result<Functions> loadFunctions(VkInstance instance, VkDevice device, PFN_vkGetI
 
 /// "VK_ERROR_OUT_OF_DEVICE_MEMORY" etc., for error messages.
 const char* resultName(VkResult result);
+
+/// ErrorCode::Device, "<call> failed: <result name>", and the VkResult kept in the Error.
+Error vulkanError(const std::string& call, VkResult result);
 
 }  // namespace fd::vk
