@@ -6,39 +6,45 @@
 // Each invocation handles VERTICES_PER_INVOCATION vertices (a specialisation constant),
 // FD_WORKGROUP_SIZE apart, so that at every step neighbouring lanes read neighbouring
 // vertices: 1 on GPUs; 8 on CPU drivers, where each feature's centre and coefficients
-// are then loaded once for 8 vertices instead of once per vertex.
+// are then loaded once for 8 vertices instead of once per vertex. The method and the
+// GRBF kernel are specialisation constants too, one pipeline each: a branch on a push
+// constant around the loops cost llvmpipe 2.8x on the rbf sum (docs/BENCHMARKS.md).
 #extension GL_GOOGLE_include_directive : require
 #include "shared_layout.h"
 #include "bindings.glsl"
 
 layout(local_size_x = FD_WORKGROUP_SIZE) in;
 layout(constant_id = 0) const uint VERTICES_PER_INVOCATION = 1;
+layout(constant_id = 1) const uint METHOD = FD_METHOD_HYBRID;
+layout(constant_id = 2) const uint GRBF_KERNEL = FD_KERNEL_MULTIQUADRIC;
 
+// Eq. 8, branch-free as in the CPU evaluator: an unused slot (-1) reads feature 0 with
+// weight 0, and a vertex on its feature (d -> 0) gets q = w / 1e-30, which outweighs the
+// others: the limit, that feature's displacement.
 vec3 localDisplacement(uint p, vec3 P) {
     vec3 num = vec3(0.0);
     float den = 0.0;
     for (uint k = 0u; k < 3u; ++k) {
-        int i = pbwFeature[3u * p + k];
-        if (i < 0) break;
-        vec4 f = frameData[uint(i)];  // xyz: current position, w: present
-        float w = pbwWeight[3u * p + k] * f.w;
-        if (w == 0.0) continue;
-        vec3 s = frameData[pc.featureCount + uint(i)].xyz;
-        vec3 d = P - f.xyz;
-        float d2 = dot(d, d);
-        if (d2 <= 1e-30) return s;  // the limit d_ip -> 0
-        float q = w / d2;
-        num += q * s;
+        const int raw = pbwFeature[3u * p + k];
+        const uint i = uint(max(raw, 0));
+        const vec4 f = frameData[i];  // xyz: current position, w: present
+        const float w = pbwWeight[3u * p + k] * f.w * float(raw >= 0);
+        const vec3 d = P - f.xyz;
+        const float q = w / max(dot(d, d), 1e-30);
+        num += q * frameData[pc.featureCount + i].xyz;
         den += q;
     }
-    return den == 0.0 ? vec3(0.0) : num / den;
+    return num * (float(den > 0.0) / max(den, 1e-30));
 }
 
+// Read four slots per load: llvmpipe loads storage buffers lane by lane, so fewer and
+// wider loads are what makes this pass cheaper there (and on GPUs, 16-byte loads).
 vec3 biharmonicDisplacement(uint p) {
     vec3 sum = vec3(0.0);
-    for (uint k = 0u; k < FD_BIHARMONIC_WEIGHTS; ++k) {
-        const uint slot = p * FD_BIHARMONIC_WEIGHTS + k;
-        sum += biharmonicWeight[slot] * frameData[pc.featureCount + uint(biharmonicFeature[slot])].xyz;
+    for (uint k = 0u; k < FD_BIHARMONIC_WEIGHTS / 4u; ++k) {
+        const vec4 w = biharmonicWeight[p * (FD_BIHARMONIC_WEIGHTS / 4u) + k];
+        const ivec4 f = biharmonicFeature[p * (FD_BIHARMONIC_WEIGHTS / 4u) + k] + int(pc.featureCount);
+        sum += w.x * frameData[f.x].xyz + w.y * frameData[f.y].xyz + w.z * frameData[f.z].xyz + w.w * frameData[f.w].xyz;
     }
     return sum;
 }
@@ -56,8 +62,8 @@ void main() {
         sum[v] = vec3(0.0);
     }
     const uint n = pc.featureCount;
-    if (pc.method == FD_METHOD_GRBF) {
-        const bool inverse = pc.grbfKernel == FD_KERNEL_INVERSE_MULTIQUADRIC;
+    if (METHOD == FD_METHOD_GRBF) {
+        const bool inverse = GRBF_KERNEL == FD_KERNEL_INVERSE_MULTIQUADRIC;
         for (uint j = 0u; j < n; ++j) {
             const float r2 = centre[j].w;
             const vec3 c = coeff[j].xyz;
@@ -67,7 +73,7 @@ void main() {
                 sum[v] += c * (inverse ? 1.0 / q : q);
             }
         }
-    } else if (pc.method == FD_METHOD_HYBRID || pc.method == FD_METHOD_RBF) {
+    } else if (METHOD == FD_METHOD_HYBRID || METHOD == FD_METHOD_RBF) {
         // sum_j c_j sqrt(|P - m_j|^2 + r_j^2), unrolled by two features.
         uint j = 0u;
         for (; j + 1u < n; j += 2u) {
@@ -91,9 +97,9 @@ void main() {
         const uint p = vertexOf(v);
         if (p >= pc.vertexCount) break;
         vec3 s = sum[v];
-        if (pc.method == FD_METHOD_PBW) s = localDisplacement(p, P[v]);
-        else if (pc.method == FD_METHOD_BIHARMONIC) s = biharmonicDisplacement(p);
-        else if (pc.method == FD_METHOD_HYBRID) s = pc.alpha * localDisplacement(p, P[v]) + (1.0 - pc.alpha) * s;
+        if (METHOD == FD_METHOD_PBW) s = localDisplacement(p, P[v]);
+        else if (METHOD == FD_METHOD_BIHARMONIC) s = biharmonicDisplacement(p);
+        else if (METHOD == FD_METHOD_HYBRID) s = pc.alpha * localDisplacement(p, P[v]) + (1.0 - pc.alpha) * s;
         const vec3 q = P[v] + s;
         const uint o = outIndex(p, pc.outPosition);
         outData[o] = q.x;

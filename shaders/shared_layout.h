@@ -14,7 +14,7 @@ typedef std::uint32_t uint;
 /* Invocations per workgroup of every facedrive compute shader. */
 #define FD_WORKGROUP_SIZE 64
 
-/* Methods (match fd::DeformationMethod). */
+/* Methods (match fd::DeformationMethod): the deform pass's specialisation constant 1. */
 #define FD_METHOD_HYBRID 0
 #define FD_METHOD_PBW 1
 #define FD_METHOD_RBF 2
@@ -24,12 +24,12 @@ typedef std::uint32_t uint;
 /* Weights per vertex of the biharmonic method (fd::kBiharmonicWeightsPerVertex). */
 #define FD_BIHARMONIC_WEIGHTS 16
 
-/* Kernels of the GRBF baseline. */
+/* Kernels of the GRBF baseline: the deform pass's specialisation constant 2. */
 #define FD_KERNEL_MULTIQUADRIC 0
 #define FD_KERNEL_INVERSE_MULTIQUADRIC 1
 
-/* Most features a GPU rig may have: the per-frame kernel block below is a uniform
- * buffer of 2 x FD_MAX_FEATURES vec4 = 16 KiB, the guaranteed maxUniformBufferRange. */
+/* Most features a GPU rig may have: the per-frame frame and kernel blocks below are
+ * uniform buffers of 2 x FD_MAX_FEATURES vec4 = 16 KiB, the guaranteed maxUniformBufferRange. */
 #define FD_MAX_FEATURES 512
 
 /* Set 0. Rig tables (storage buffers) are written once by the upload. */
@@ -41,8 +41,12 @@ typedef std::uint32_t uint;
 #define FD_BINDING_FAN_RING 5        /* int[], one-ring fans (facedrive/mesh/vertex_normals.h) */
 #define FD_BINDING_BIHARMONIC_FEATURE 6  /* int[V FD_BIHARMONIC_WEIGHTS] */
 #define FD_BINDING_BIHARMONIC_WEIGHT 7   /* float[V FD_BIHARMONIC_WEIGHTS] */
-/* Per frame slot, storage: vec4[2n] = featurePosition.xyz + present, then displacement. */
+/* Per frame slot, uniform: vec4[2n] = featurePosition.xyz + present, then displacement
+ * (FD_FRAME_BLOCK_FLOATS). Uniform, not storage: llvmpipe loads storage buffers lane by
+ * lane but gathers uniform data with vector loads, and the PBW and biharmonic passes
+ * read it at each vertex's features. */
 #define FD_BINDING_FRAME 8
+#define FD_FRAME_BLOCK_FLOATS (8 * FD_MAX_FEATURES)
 /* Per frame slot, uniform: the RBF sum's centres and coefficients (FdKernelBlock). */
 #define FD_BINDING_KERNEL 9
 /* The caller's output buffer, float[], interleaved vertices. */
@@ -63,9 +67,7 @@ typedef std::uint32_t uint;
 struct FdPushConstants {
     uint vertexCount;
     uint featureCount;
-    uint method;          /* FD_METHOD_* */
-    float alpha;          /* hybrid blend */
-    uint grbfKernel;      /* FD_KERNEL_* */
+    float alpha;          /* hybrid blend (the method is the pipeline's) */
     uint outStride;       /* floats per output vertex */
     uint outPosition;     /* float offset of the position inside a vertex */
     uint outNormal;       /* float offset of the normal, or FD_NO_NORMALS */

@@ -88,6 +88,47 @@ INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu,
                                            DeformationMethod::Biharmonic),
                          [](const auto& info) { return std::string(methodName(info.param)); });
 
+// The method and the GRBF kernel are specialisation constants: each pipeline on its own.
+TEST(GpuRig, InverseMultiquadricGrbfMatchesCpu) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(18);
+    RigOptions options;
+    options.grbfKernel = RadialKernel::InverseMultiquadric;
+    options.buildBiharmonic = false;
+    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 11), options);
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    const FrameParams frame = randomFrame(rig, DeformationMethod::Grbf, 5);
+    std::vector<float> positions(3 * mesh.vertexCount()), normals(3 * mesh.vertexCount());
+    ASSERT_TRUE((*gpu)->evaluate(frame, positions.data(), normals.data()).ok());
+    expectMatchesCpu(rig, frame, positions.data(), normals.data());
+    expectNoValidationMessages();
+}
+
+// A rig built without the GRBF or biharmonic tables has no pipeline for those methods.
+TEST(GpuRig, RefusesAMethodWhoseTableWasNotBuilt) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(12);
+    RigOptions options;
+    options.buildGrbf = false;
+    options.buildBiharmonic = false;
+    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 8), options);
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    std::vector<float> positions(3 * mesh.vertexCount());
+    for (DeformationMethod method : {DeformationMethod::Grbf, DeformationMethod::Biharmonic}) {
+        FrameParams frame = randomFrame(rig, DeformationMethod::Hybrid, 6);
+        frame.method = method;
+        auto result = (*gpu)->evaluate(frame, positions.data(), nullptr);
+        ASSERT_FALSE(result.ok());
+        EXPECT_NE(result.error().message.find(std::string("no ") + methodName(method) + " table"), std::string::npos) << result.error().message;
+    }
+    const FrameParams hybrid = randomFrame(rig, DeformationMethod::Hybrid, 7);
+    ASSERT_TRUE((*gpu)->evaluate(hybrid, positions.data(), nullptr).ok());
+    expectMatchesCpu(rig, hybrid, positions.data(), nullptr);
+    expectNoValidationMessages();
+}
+
 TEST(GpuRig, NormalsOfAGivenPoseMatchCpu) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(20);

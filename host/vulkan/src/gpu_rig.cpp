@@ -1,5 +1,6 @@
 #include <facedrive/vulkan/gpu_rig.h>
 
+#include <cstddef>
 #include <cstring>
 #include <string>
 
@@ -26,6 +27,11 @@ gpu::FdPushConstants outputConstants(uint32_t vertexCount, uint32_t featureCount
     pc.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
     pc.outBase = baseFloats;
     return pc;
+}
+
+/// The per-frame blocks are uniform buffers, everything else storage.
+VkDescriptorType descriptorType(uint32_t binding) {
+    return binding == FD_BINDING_FRAME || binding == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
 
 uint32_t methodCode(DeformationMethod m) {
@@ -86,14 +92,15 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     if (!device) return device.error();
     g->m_tables = *device;
 
-    // Frame ring: per slot 2n vec4 of PBW data (storage) and the kernel block (uniform).
-    g->m_frameStride = alignUp(std::max<VkDeviceSize>(16, 32ull * rig.featureCount), align);
-    auto frames = createBuffer(vk, context, g->m_frameStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    // Frame ring: per slot the frame block and the kernel block (both uniform).
+    const VkDeviceSize uniformAlign = std::max<VkDeviceSize>(16, props.limits.minUniformBufferOffsetAlignment);
+    g->m_frameStride = alignUp(FD_FRAME_BLOCK_FLOATS * 4, uniformAlign);
+    auto frames = createBuffer(vk, context, g->m_frameStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!frames) return frames.error();
     g->m_frames = *frames;
     std::memset(g->m_frames.mapped, 0, g->m_frames.size);
-    g->m_kernelStride = alignUp(FD_KERNEL_BLOCK_FLOATS * 4, std::max<VkDeviceSize>(16, props.limits.minUniformBufferOffsetAlignment));
+    g->m_kernelStride = alignUp(FD_KERNEL_BLOCK_FLOATS * 4, uniformAlign);
     auto kernels = createBuffer(vk, context, g->m_kernelStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!kernels) return kernels.error();
@@ -118,7 +125,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
 
     VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
     for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b)
-        bindings[b] = {b, b == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+        bindings[b] = {b, descriptorType(b), 1,
                        VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
     VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
     setInfo.bindingCount = FD_BINDING_COUNT;
@@ -133,27 +140,53 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     layoutInfo.pPushConstantRanges = &push;
     if (VkResult r = vk.vkCreatePipelineLayout(context.device, &layoutInfo, context.allocator, &g->m_pipelineLayout); r != VK_SUCCESS)
         return vulkanError("vkCreatePipelineLayout", r);
-    for (auto [code, size, target] : {std::tuple{fd_spirv_deform, sizeof(fd_spirv_deform), &g->m_deform},
-                                      std::tuple{fd_spirv_normals, sizeof(fd_spirv_normals), &g->m_normals}}) {
+    // One deform pipeline per method the tables allow, the method and the GRBF kernel
+    // specialised in (shaders/deform.comp says why), and the normals pipeline.
+    struct DeformConstants {
+        uint32_t verticesPerInvocation, method, grbfKernel;
+    };
+    const VkSpecializationMapEntry entries[3] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
+                                                 {1, offsetof(DeformConstants, method), sizeof(uint32_t)},
+                                                 {2, offsetof(DeformConstants, grbfKernel), sizeof(uint32_t)}};
+    DeformConstants constants[5];
+    VkSpecializationInfo specialisations[5];
+    VkComputePipelineCreateInfo pipelineInfos[6];
+    VkPipeline* targets[6];
+    uint32_t pipelineCount = 0;
+    const auto addPipeline = [&](VkShaderModule module, const VkSpecializationInfo* specialisation, VkPipeline* target) {
+        VkComputePipelineCreateInfo& info = pipelineInfos[pipelineCount];
+        info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", specialisation};
+        info.layout = g->m_pipelineLayout;
+        targets[pipelineCount++] = target;
+    };
+    VkShaderModule modules[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
+    const std::pair<const uint32_t*, size_t> code[2] = {{fd_spirv_deform, sizeof(fd_spirv_deform)}, {fd_spirv_normals, sizeof(fd_spirv_normals)}};
+    VkResult r = VK_SUCCESS;
+    for (int m = 0; m < 2 && r == VK_SUCCESS; ++m) {
         VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-        moduleInfo.codeSize = size;
-        moduleInfo.pCode = code;
-        VkShaderModule module = VK_NULL_HANDLE;
-        if (VkResult r = vk.vkCreateShaderModule(context.device, &moduleInfo, context.allocator, &module); r != VK_SUCCESS)
-            return vulkanError("vkCreateShaderModule", r);
-        const VkSpecializationMapEntry entry{0, 0, sizeof(uint32_t)};  // constant_id 0: VERTICES_PER_INVOCATION
-        const VkSpecializationInfo specialisation{1, &entry, sizeof(uint32_t), &g->m_verticesPerInvocation};
-        VkComputePipelineCreateInfo pipelineInfo{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-        pipelineInfo.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main",
-                              target == &g->m_deform ? &specialisation : nullptr};
-        pipelineInfo.layout = g->m_pipelineLayout;
-        const VkResult r = vk.vkCreateComputePipelines(context.device, VK_NULL_HANDLE, 1, &pipelineInfo, context.allocator, target);
-        vk.vkDestroyShaderModule(context.device, module, context.allocator);
-        if (r != VK_SUCCESS) return vulkanError("vkCreateComputePipelines", r);
+        moduleInfo.codeSize = code[m].second;
+        moduleInfo.pCode = code[m].first;
+        r = vk.vkCreateShaderModule(context.device, &moduleInfo, context.allocator, &modules[m]);
     }
+    if (r == VK_SUCCESS) {
+        for (uint32_t method : {FD_METHOD_HYBRID, FD_METHOD_PBW, FD_METHOD_RBF, FD_METHOD_GRBF, FD_METHOD_BIHARMONIC}) {
+            if ((method == FD_METHOD_GRBF && !g->m_hasGrbf) || (method == FD_METHOD_BIHARMONIC && !g->m_hasBiharmonic)) continue;
+            constants[method] = {g->m_verticesPerInvocation, method, g->m_grbfKernel};
+            specialisations[method] = {3, entries, sizeof(DeformConstants), &constants[method]};
+            addPipeline(modules[0], &specialisations[method], &g->m_deform[method]);
+        }
+        addPipeline(modules[1], nullptr, &g->m_normals);
+        VkPipeline made[6] = {};
+        r = vk.vkCreateComputePipelines(context.device, VK_NULL_HANDLE, pipelineCount, pipelineInfos, context.allocator, made);
+        for (uint32_t i = 0; i < pipelineCount; ++i) *targets[i] = made[i];  // on failure, those made are destroyed with g
+    }
+    for (VkShaderModule module : modules)
+        if (module) vk.vkDestroyShaderModule(context.device, module, context.allocator);
+    if (r != VK_SUCCESS) return vulkanError(modules[1] ? "vkCreateComputePipelines" : "vkCreateShaderModule", r);
     const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
-    const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 1)},  // all but the kernel block
-                                               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets}};
+    const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 2)},  // all but the frame and kernel blocks
+                                               {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets * 2}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = sets;
     poolInfo.poolSizeCount = 2;
@@ -205,7 +238,7 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
     for (uint32_t slot = 0; slot < m_limits.framesInFlight; ++slot) {
         VkDescriptorBufferInfo infos[FD_BINDING_COUNT];
         for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) infos[b] = {m_tables.buffer, m_ranges[b].offset, m_ranges[b].size};
-        infos[FD_BINDING_FRAME] = {m_frames.buffer, slot * m_frameStride, m_frameStride};
+        infos[FD_BINDING_FRAME] = {m_frames.buffer, slot * m_frameStride, FD_FRAME_BLOCK_FLOATS * 4};
         infos[FD_BINDING_KERNEL] = {m_kernels.buffer, slot * m_kernelStride, FD_KERNEL_BLOCK_FLOATS * 4};
         infos[FD_BINDING_OUTPUT] = {output.buffer, boundOffset, VK_WHOLE_SIZE};
         infos[FD_BINDING_DEFORMED] = {m_deformed.buffer, slot * m_deformedStride, m_deformedStride};
@@ -215,7 +248,7 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
             writes[b].dstSet = out.sets[slot];
             writes[b].dstBinding = b;
             writes[b].descriptorCount = 1;
-            writes[b].descriptorType = b == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            writes[b].descriptorType = descriptorType(b);
             writes[b].pBufferInfo = &infos[b];
         }
         m_vk.vkUpdateDescriptorSets(m_ctx.device, FD_BINDING_COUNT, writes, 0, nullptr);
@@ -272,14 +305,12 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
 
     const auto [method, alpha] = m_slotMethod[slot];
     gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
-    pc.method = method;
     pc.alpha = alpha;
-    pc.grbfKernel = m_grbfKernel;
     const uint32_t perGroup = FD_WORKGROUP_SIZE * m_verticesPerInvocation;
     const uint32_t groups = (m_vertexCount + FD_WORKGROUP_SIZE - 1) / FD_WORKGROUP_SIZE;
     vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
     vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
-    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_deform);
+    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_deform[method]);
     vk.vkCmdDispatch(cmd, (m_vertexCount + perGroup - 1) / perGroup, 1, 1);
     if (o.normalOffsetFloats >= 0) {
         VkBufferMemoryBarrier packed = barrier;
@@ -323,7 +354,8 @@ GpuRig::~GpuRig() {
     const VkDevice d = m_ctx.device;
     if (!d) return;
     if (m_pool) m_vk.vkDestroyDescriptorPool(d, m_pool, m_ctx.allocator);
-    if (m_deform) m_vk.vkDestroyPipeline(d, m_deform, m_ctx.allocator);
+    for (VkPipeline p : m_deform)
+        if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
     if (m_normals) m_vk.vkDestroyPipeline(d, m_normals, m_ctx.allocator);
     if (m_pipelineLayout) m_vk.vkDestroyPipelineLayout(d, m_pipelineLayout, m_ctx.allocator);
     if (m_setLayout) m_vk.vkDestroyDescriptorSetLayout(d, m_setLayout, m_ctx.allocator);

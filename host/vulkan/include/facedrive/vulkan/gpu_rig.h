@@ -91,7 +91,7 @@ private:
     uint32_t m_vertexCount = 0, m_featureCount = 0, m_grbfKernel = 0, m_verticesPerInvocation = 1;
     GpuBuffer m_tables, m_staging, m_frames, m_kernels, m_deformed;
     Range m_ranges[8];               // the rig tables inside m_tables, by binding (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp)
-    VkDeviceSize m_frameStride = 0;  // bytes per slot in m_frames (storage)
+    VkDeviceSize m_frameStride = 0;  // bytes per slot in m_frames (uniform)
     VkDeviceSize m_kernelStride = 0; // bytes per slot in m_kernels (uniform)
     VkDeviceSize m_deformedStride = 0;  // bytes per slot in m_deformed (storage, device-local)
     std::vector<float> m_globalCentres;  // n x 4: m_j, r_j^2 of the global multiquadric
@@ -99,7 +99,8 @@ private:
     bool m_hasGrbf = false, m_hasBiharmonic = false;
     VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
     VkPipelineLayout m_pipelineLayout = VK_NULL_HANDLE;
-    VkPipeline m_deform = VK_NULL_HANDLE, m_normals = VK_NULL_HANDLE;
+    VkPipeline m_deform[5] = {};  // by FD_METHOD_* code; none for a method without its table
+    VkPipeline m_normals = VK_NULL_HANDLE;
     VkDescriptorPool m_pool = VK_NULL_HANDLE;
     struct Output {
         OutputBinding binding;
