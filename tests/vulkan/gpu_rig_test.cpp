@@ -88,6 +88,27 @@ INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu,
                                            DeformationMethod::Biharmonic),
                          [](const auto& info) { return std::string(methodName(info.param)); });
 
+// A head as scenes hold it: 30 cm tall, in centimetres, standing 1.6 m above the origin,
+// with a capture's range of motion (features moved by up to 2 cm).
+TEST_P(GpuMatchesCpu, OnAHeadInCentimetresAwayFromTheOrigin) {
+    FD_REQUIRE_VULKAN();
+    DemoFace face = makeDemoFace(40);
+    const Eigen::RowVector3d lo = face.mesh.vertices.colwise().minCoeff(), hi = face.mesh.vertices.colwise().maxCoeff();
+    const double scale = 30.0 / (hi.y() - lo.y());
+    face.mesh.vertices = ((face.mesh.vertices.rowwise() - lo) * scale).rowwise() + Eigen::RowVector3d(-10.0, 160.0, 5.0);
+    const Rig rig = buildRig(face.mesh, face.features);
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    std::srand(11);
+    const Eigen::MatrixX3d positions = rig.featureRest + 2.0 * Eigen::MatrixX3d::Random(rig.featureCount(), 3);
+    auto frame = prepareFrame(rig, positions, GetParam(), 0.5);
+    ASSERT_TRUE(frame.ok());
+    std::vector<float> out(3 * face.mesh.vertexCount()), normals(3 * face.mesh.vertexCount());
+    ASSERT_TRUE((*gpu)->evaluate(*frame, out.data(), normals.data()).ok());
+    expectMatchesCpu(rig, *frame, out.data(), normals.data());
+    expectNoValidationMessages();
+}
+
 // The method and the GRBF kernel are specialisation constants: each pipeline on its own.
 TEST(GpuRig, InverseMultiquadricGrbfMatchesCpu) {
     FD_REQUIRE_VULKAN();
