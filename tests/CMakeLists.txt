@@ -73,6 +73,7 @@ add_executable(facedrive_vulkan_tests
 target_link_libraries(facedrive_vulkan_tests PRIVATE facedrive_test_support facedrive::standalone facedrive::preview
                                                      facedrive_shader_headers GTest::gtest_main)
 target_compile_options(facedrive_vulkan_tests PRIVATE -Wno-missing-field-initializers)
+target_compile_definitions(facedrive_vulkan_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 # One process for the whole binary: the device is shared, as in a renderer.
 add_test(NAME facedrive_vulkan_tests COMMAND facedrive_vulkan_tests)
 

@@ -1,5 +1,9 @@
 // The Vulkan evaluator against the CPU one, and GpuRig embedded as a renderer would.
+#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/missing_samples.h>
+#include <facedrive/io/rig_file.h>
+#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/vulkan/gpu_rig.h>
 
 #include <gtest/gtest.h>
@@ -7,6 +11,7 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <limits>
 
 #include "shared_layout.h"
@@ -104,6 +109,64 @@ TEST_P(GpuMatchesCpu, OnAHeadInCentimetresAwayFromTheOrigin) {
     auto frame = prepareFrame(rig, positions, GetParam(), 0.5);
     ASSERT_TRUE(frame.ok());
     std::vector<float> out(3 * face.mesh.vertexCount()), normals(3 * face.mesh.vertexCount());
+    ASSERT_TRUE((*gpu)->evaluate(*frame, out.data(), normals.data()).ok());
+    expectMatchesCpu(rig, *frame, out.data(), normals.data());
+    expectNoValidationMessages();
+}
+
+// The real heads of ../shared/data, in centimetres (skipped where that folder is absent:
+// a user's clone does not have it). Face Cap with its own performance, frames across it.
+const std::string kSharedData = FACEDRIVE_SHARED_DATA;
+
+TEST_P(GpuMatchesCpu, OnTheFaceCapPerformance) {
+    FD_REQUIRE_VULKAN();
+    const std::string dir = kSharedData + "/facecap_dev/";
+    if (!std::filesystem::exists(dir + "rig.json")) GTEST_SKIP() << "no " << dir << " (shared data is not in a user's clone)";
+    auto file = readRigFile(dir + "rig.json");
+    ASSERT_TRUE(file.ok()) << file.error().message;
+    auto rig = buildRigFromFile(*file, {});
+    ASSERT_TRUE(rig.ok()) << rig.error().message;
+    auto capture = readMocap(dir + "markers.csv");
+    ASSERT_TRUE(capture.ok()) << capture.error().message;
+    auto match = matchMarkersToFeatures(*rig, *capture, "markers.csv");
+    ASSERT_TRUE(match.ok()) << match.error().message;
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig->tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    std::vector<float> out(3 * rig->mesh.vertexCount()), normals(out.size());
+    for (int k = 0; k < capture->frameCount(); k += 67) {
+        Eigen::MatrixX3d positions(rig->featureCount(), 3);
+        for (int i = 0; i < rig->featureCount(); ++i) positions.row(i) = capture->positions.block<1, 3>(k, 3 * (*match)[i]);
+        auto frame = prepareFrame(*rig, positions, GetParam(), 0.5);
+        ASSERT_TRUE(frame.ok()) << frame.error().message;
+        ASSERT_TRUE((*gpu)->evaluate(*frame, out.data(), normals.data()).ok());
+        expectMatchesCpu(*rig, *frame, out.data(), normals.data());
+    }
+    expectNoValidationMessages();
+}
+
+// LeePerrySmith (seams welded) scaled to a 30 cm bust, 41 features moved by up to 1 cm.
+TEST_P(GpuMatchesCpu, OnLeePerrySmithInCentimetres) {
+    FD_REQUIRE_VULKAN();
+    const std::string path = kSharedData + "/leeperrysmith/LeePerrySmith.obj";
+    if (!std::filesystem::exists(path)) GTEST_SKIP() << "no " << path << " (shared data is not in a user's clone)";
+    auto mesh = loadMesh(path);
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const Eigen::RowVector3d lo = mesh->vertices.colwise().minCoeff(), hi = mesh->vertices.colwise().maxCoeff();
+    mesh->vertices *= 30.0 / (hi.y() - lo.y());
+    std::vector<FeaturePoint> features;  // 41 of the scattered vertices, one per seam point
+    for (const FeaturePoint& f : test::scatteredFeatures(*mesh, 60)) {
+        bool seen = false;
+        for (const FeaturePoint& g : features) seen |= mesh->vertices.row(f.vertex) == mesh->vertices.row(g.vertex);
+        if (!seen && features.size() < 41) features.push_back(f);
+    }
+    const Rig rig = buildRig(*mesh, features);
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    std::srand(12);
+    const Eigen::MatrixX3d positions = rig.featureRest + Eigen::MatrixX3d::Random(rig.featureCount(), 3);
+    auto frame = prepareFrame(rig, positions, GetParam(), 0.5);
+    ASSERT_TRUE(frame.ok());
+    std::vector<float> out(3 * mesh->vertexCount()), normals(out.size());
     ASSERT_TRUE((*gpu)->evaluate(*frame, out.data(), normals.data()).ok());
     expectMatchesCpu(rig, *frame, out.data(), normals.data());
     expectNoValidationMessages();
