@@ -8,7 +8,7 @@
 // vertices: 1 on GPUs; 8 on CPU drivers, where each feature's centre and coefficients
 // are then loaded once for 8 vertices instead of once per vertex. The method and the
 // GRBF kernel are specialisation constants too, one pipeline each: a branch on a push
-// constant around the loops cost llvmpipe 2.8x on the rbf sum (docs/BENCHMARKS.md).
+// constant around the loops kept llvmpipe from compiling them straight (docs/BENCHMARKS.md).
 #extension GL_GOOGLE_include_directive : require
 #include "shared_layout.h"
 #include "bindings.glsl"

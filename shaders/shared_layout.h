@@ -20,6 +20,7 @@ typedef std::uint32_t uint;
 #define FD_METHOD_RBF 2
 #define FD_METHOD_GRBF 3
 #define FD_METHOD_BIHARMONIC 4
+#define FD_METHOD_COUNT 5
 
 /* Weights per vertex of the biharmonic method (fd::kBiharmonicWeightsPerVertex). */
 #define FD_BIHARMONIC_WEIGHTS 16

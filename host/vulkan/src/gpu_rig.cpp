@@ -10,6 +10,7 @@
 
 static_assert(FD_BIHARMONIC_WEIGHTS == fd::kBiharmonicWeightsPerVertex, "shaders/shared_layout.h and facedrive/deform/biharmonic_weights.h disagree");
 static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::m_ranges holds one range per rig table");
+static_assert(FD_METHOD_COUNT == 5, "GpuRig::m_deform holds one pipeline per method");
 
 namespace fd::vk {
 namespace {
@@ -148,10 +149,10 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     const VkSpecializationMapEntry entries[3] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
                                                  {1, offsetof(DeformConstants, method), sizeof(uint32_t)},
                                                  {2, offsetof(DeformConstants, grbfKernel), sizeof(uint32_t)}};
-    DeformConstants constants[5];
-    VkSpecializationInfo specialisations[5];
-    VkComputePipelineCreateInfo pipelineInfos[6];
-    VkPipeline* targets[6];
+    DeformConstants constants[FD_METHOD_COUNT];
+    VkSpecializationInfo specialisations[FD_METHOD_COUNT];
+    VkComputePipelineCreateInfo pipelineInfos[FD_METHOD_COUNT + 1];  // and the normals pass
+    VkPipeline* targets[FD_METHOD_COUNT + 1];
     uint32_t pipelineCount = 0;
     const auto addPipeline = [&](VkShaderModule module, const VkSpecializationInfo* specialisation, VkPipeline* target) {
         VkComputePipelineCreateInfo& info = pipelineInfos[pipelineCount];
@@ -177,7 +178,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
             addPipeline(modules[0], &specialisations[method], &g->m_deform[method]);
         }
         addPipeline(modules[1], nullptr, &g->m_normals);
-        VkPipeline made[6] = {};
+        VkPipeline made[FD_METHOD_COUNT + 1] = {};
         r = vk.vkCreateComputePipelines(context.device, VK_NULL_HANDLE, pipelineCount, pipelineInfos, context.allocator, made);
         for (uint32_t i = 0; i < pipelineCount; ++i) *targets[i] = made[i];  // on failure, those made are destroyed with g
     }

@@ -99,7 +99,7 @@ private:
     bool m_hasGrbf = false, m_hasBiharmonic = false;
     VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
     VkPipelineLayout m_pipelineLayout = VK_NULL_HANDLE;
-    VkPipeline m_deform[5] = {};  // by FD_METHOD_* code; none for a method without its table
+    VkPipeline m_deform[5] = {};  // by FD_METHOD_* code (FD_METHOD_COUNT, checked in gpu_rig.cpp); none for a method without its table
     VkPipeline m_normals = VK_NULL_HANDLE;
     VkDescriptorPool m_pool = VK_NULL_HANDLE;
     struct Output {
