@@ -44,6 +44,8 @@ add_library(facedrive_engine STATIC
   src/capture/rig_fitting.cpp
   src/capture/rigid_markers.cpp
   src/io/animation.cpp
+  src/io/gltf_export.cpp
+  src/io/morph_targets.cpp
   src/io/obj_sequence.cpp
   src/io/point_cache.cpp
   src/io/rig_file.cpp

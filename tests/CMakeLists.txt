@@ -30,6 +30,7 @@ add_executable(facedrive_engine_tests
   engine/deform/rig_test.cpp
   engine/geodesics/heat_geodesics_test.cpp
   engine/geodesics/marching_geodesics_test.cpp
+  engine/io/gltf_export_test.cpp
   engine/io/point_cache_test.cpp
   engine/io/rig_file_test.cpp
   engine/mesh/mesh_check_test.cpp
@@ -42,7 +43,7 @@ add_executable(facedrive_engine_tests
 # Real sample files beside the clone; their tests skip where the folder is absent.
 target_compile_definitions(facedrive_engine_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
                                                      FACEDRIVE_FUZZ_REGRESSIONS="${CMAKE_CURRENT_SOURCE_DIR}/fuzz_regressions")
-target_link_libraries(facedrive_engine_tests PRIVATE facedrive_test_support GTest::gtest_main)
+target_link_libraries(facedrive_engine_tests PRIVATE facedrive_test_support GTest::gtest_main nlohmann_json::nlohmann_json)
 gtest_discover_tests(facedrive_engine_tests DISCOVERY_TIMEOUT 60)
 
 # Command-line tests run the real binary.
@@ -51,14 +52,16 @@ if(TARGET facedrive)
   add_executable(facedrive_cli_tests
     cli/cli_animate_test.cpp
     cli/cli_bad_input_test.cpp
+    cli/cli_export_test.cpp
     cli/cli_geodesics_test.cpp
     cli/cli_new_user_test.cpp
     cli/cli_render_test.cpp
     cli/cli_runner.cpp
   )
   target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>"
-                                                    FACEDRIVE_VERSION_TEXT="${PROJECT_VERSION}")
-  target_link_libraries(facedrive_cli_tests PRIVATE facedrive_test_support GTest::gtest_main PNG::PNG)
+                                                    FACEDRIVE_VERSION_TEXT="${PROJECT_VERSION}"
+                                                    FACEDRIVE_GLTF_VALIDATOR="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.mjs")
+  target_link_libraries(facedrive_cli_tests PRIVATE facedrive_test_support GTest::gtest_main PNG::PNG nlohmann_json::nlohmann_json)
   add_dependencies(facedrive_cli_tests facedrive)
   gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
 endif()

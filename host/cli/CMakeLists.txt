@@ -9,12 +9,14 @@ add_executable(facedrive
   cmd_convert.cpp
   cmd_demo.cpp
   cmd_eval.cpp
+  cmd_export.cpp
   cmd_geodesics.cpp
   cmd_info.cpp
   cmd_render.cpp
   cmd_rig.cpp
   deformation_options.cpp
   frame_previewer.cpp
+  gltf_options.cpp
   machine_rates.cpp
   preview_colors.cpp
   preview_image.cpp

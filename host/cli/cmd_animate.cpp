@@ -1,4 +1,4 @@
-// `facedrive animate`: drive a rigged face from a capture into a point cache or OBJ frames.
+// `facedrive animate`: drive a rigged face from a capture into a point cache, a glTF file or OBJ frames.
 #include <unistd.h>
 
 #include <algorithm>
@@ -13,6 +13,7 @@
 #include <facedrive/capture/marker_filters.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/io/rig_file.h>
+#include "gltf_options.h"
 #include "backend.h"
 #include "commands.h"
 #include "deformation_options.h"
@@ -33,6 +34,7 @@ struct AnimateArgs {
     double maxDisplacement = 0.25;  // of the face's size
     double maxJump = 0.1;           // of the face's size, per frame
     bool strict = false;
+    MorphTargetOptions morph;  // --targets, --max-targets (.glb)
     bool quiet = false;
     bool json = false;
 };
@@ -88,6 +90,9 @@ int runAnimate(const AnimateArgs& args) {
         if (!args.quiet) reportWarning(args.mocap + ": " + text);
     }
     const double outputHz = args.fps > 0 ? args.fps : capture->rateHz;
+    const bool gltf = hasExtension(args.out, ".glb");
+    if (gltf && !(outputHz > 0))
+        return reportError(makeError(ErrorCode::InvalidInput, args.mocap + ": a .glb plays at the capture's rate, and the file gives none (add a time_s column or give --fps)"));
     if (args.fps > 0) *frames = resampleFeatureFrames(*frames, capture->rateHz, args.fps);
 
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
@@ -101,7 +106,8 @@ int runAnimate(const AnimateArgs& args) {
             if (done % 10 == 0 || done == total) std::fprintf(stderr, "\rframe %d / %d%s", done, total, done == total ? "\n" : "");
         };
     PlausibilityLimits limits{args.maxDisplacement * size, args.strict};
-    auto stats = writeAnimation(*rig, evaluator, *frames, method, alpha, args.out, progress, limits);
+    const GltfExportOptions gltfOptions{outputHz, *metresPerUnit(rigFile->units), args.morph};
+    auto stats = writeAnimation(*rig, evaluator, *frames, method, alpha, args.out, progress, limits, gltfOptions);
     if (!stats) return reportError(stats.error());
     if (!stats->implausible.empty() && !args.quiet) {
         std::string text = std::to_string(stats->implausible.size()) + " implausible frame(s), a vertex displaced more than " +
@@ -131,8 +137,10 @@ int runAnimate(const AnimateArgs& args) {
                   << " left missing\n"
                   << "  stabilised: " << stabilizationText(stabilization) << '\n'
                   << "  wrote " << args.out;
-        if (args.out.size() >= 4 && args.out.compare(args.out.size() - 4, 4, ".pc2") == 0)
+        if (hasExtension(args.out, ".pc2"))
             std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";
+        else if (gltf)
+            std::cout << " (" << gltfSummary(stats->gltf);
         else
             std::cout << " (OBJ frames";
         if (outputHz > 0) std::cout << "; " << outputHz << " Hz";
@@ -145,10 +153,10 @@ int runAnimate(const AnimateArgs& args) {
 
 Command addAnimateCommand(CLI::App& parent) {
     auto a = std::make_shared<AnimateArgs>();
-    CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 point cache or OBJ frames");
+    CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 point cache, a glTF file or OBJ frames");
     app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
     app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
-    app->add_option("--out", a->out, "OUT.pc2 (point cache), or a new folder for frame_0000.obj, ...")->required();
+    app->add_option("--out", a->out, "OUT.pc2 (point cache), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")->required();
     app->add_option("--method", a->method, "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline)")
         ->check(CLI::IsMember(methodNames()))->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
@@ -162,6 +170,7 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_option("--max-jump", a->maxJump, "A marker jumps when it moves further than this fraction of the face's size between frames")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app->add_flag("--strict", a->strict, "Implausible frames and marker jumps are errors: nothing is written");
+    addMorphTargetOptions(app, a->morph);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     app->add_flag("--json", a->json, "Print a JSON summary instead of the report");
     return {app, [a] { return runAnimate(*a); }};

@@ -23,6 +23,7 @@ Command addConvertCommand(CLI::App& parent);
 Command addDemoCommand(CLI::App& parent);
 Command addRigCommand(CLI::App& parent);
 Command addEvalCommand(CLI::App& parent);
+Command addExportCommand(CLI::App& parent);
 Command addGeodesicsCommand(CLI::App& parent);
 Command addInfoCommand(CLI::App& parent);
 Command addRenderCommand(CLI::App& parent);

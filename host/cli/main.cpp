@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
         fd::cli::addDemoCommand(app),
         fd::cli::addAnimateCommand(app),
         fd::cli::addEvalCommand(app),
+        fd::cli::addExportCommand(app),
         fd::cli::addRenderCommand(app),
         fd::cli::addRigCommand(app),
         fd::cli::addConvertCommand(app),

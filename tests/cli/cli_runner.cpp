@@ -11,8 +11,10 @@
 
 namespace fd::test {
 
-CliRun runFacedrive(const std::string& args) {
-    const std::string command = std::string(FACEDRIVE_CLI_PATH) + " " + args + " 2>&1";
+CliRun runFacedrive(const std::string& args) { return runCommand(std::string(FACEDRIVE_CLI_PATH) + " " + args); }
+
+CliRun runCommand(const std::string& commandLine) {
+    const std::string command = commandLine + " 2>&1";
     CliRun run;
     FILE* pipe = popen(command.c_str(), "r");
     if (!pipe) return run;

@@ -12,6 +12,9 @@ struct CliRun {
 /// Runs `facedrive <args>` (args are passed to /bin/sh as written).
 CliRun runFacedrive(const std::string& args);
 
+/// Runs any command line through /bin/sh (another tool that checks our files).
+CliRun runCommand(const std::string& commandLine);
+
 /// A fresh empty directory under the system temp directory, unique to this process.
 std::string makeTempDir(const std::string& name);
 

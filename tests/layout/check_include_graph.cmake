@@ -12,8 +12,8 @@ function(check_file file allowed)
   file(STRINGS ${file} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]facedrive/")
   foreach(line ${lines})
     string(REGEX MATCH "facedrive/([a-z_]+)/" _ "${line}")
-    set(area ${CMAKE_MATCH_1})
-    if(area STREQUAL "")  # facedrive/version.h and the like sit at the top
+    set(area "${CMAKE_MATCH_1}")
+    if("${area}" STREQUAL "")  # facedrive/version.h and the like sit at the top
       continue()
     endif()
     list(FIND allowed ${area} found)

@@ -81,8 +81,7 @@ RigTables makeTables(const Rig& rig) {
         t.biharmonicWeight.assign(rig.biharmonic->weight().begin(), rig.biharmonic->weight().end());
     }
     const SurfacePoints& points = rig.surfacePoints;
-    t.vertexFans = points.hasSeams() ? spreadFansToVertices(buildVertexFanTable(weldSeams(rig.mesh, points).triangles, points.pointCount()), points)
-                                     : buildVertexFanTable(rig.mesh.triangles, t.vertexCount);
+    t.vertexFans = buildWeldedVertexFans(rig.mesh, points);
     return t;
 }
 

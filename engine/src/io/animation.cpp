@@ -1,5 +1,6 @@
 #include <facedrive/io/animation.h>
 
+#include <cctype>
 #include <chrono>
 #include <cmath>
 
@@ -45,10 +46,26 @@ Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, c
     return stats;
 }
 
+bool hasExtension(const std::string& path, const std::string& extension) {
+    if (path.size() < extension.size()) return false;
+    for (size_t i = 0; i < extension.size(); ++i)
+        if (std::tolower(static_cast<unsigned char>(path[path.size() - extension.size() + i])) != extension[i]) return false;
+    return true;
+}
+
 Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                      double alpha, const std::string& path, const Progress& progress, const PlausibilityLimits& limits) {
-    const bool pointCache = path.size() >= 4 && path.compare(path.size() - 4, 4, ".pc2") == 0;
-    if (pointCache) {
+                                      double alpha, const std::string& path, const Progress& progress, const PlausibilityLimits& limits,
+                                      const GltfExportOptions& gltf) {
+    if (hasExtension(path, ".glb")) {
+        std::vector<std::vector<float>> frames;
+        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { frames.push_back(p); }, progress, limits);
+        if (!stats) return stats.error();
+        auto report = writeGlb(rig.mesh, frames, gltf, path);
+        if (!report) return report.error();
+        stats->gltf = *report;
+        return stats;
+    }
+    if (hasExtension(path, ".pc2")) {
         auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount());
         if (!writer) return writer.error();
         auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); }, progress, limits);

@@ -50,4 +50,9 @@ VertexFanTable spreadFansToVertices(const VertexFanTable& perPoint, const Surfac
     return fans;
 }
 
+VertexFanTable buildWeldedVertexFans(const Mesh& mesh, const SurfacePoints& points) {
+    if (!points.hasSeams()) return buildVertexFanTable(mesh.triangles, mesh.vertexCount());
+    return spreadFansToVertices(buildVertexFanTable(weldSeams(mesh, points).triangles, points.pointCount()), points);
+}
+
 }  // namespace fd

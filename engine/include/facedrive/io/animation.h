@@ -14,6 +14,7 @@
 #include <facedrive/deform/evaluator.h>
 #include <facedrive/core/result.h>
 #include <facedrive/deform/rig.h>
+#include <facedrive/io/gltf_export.h>
 
 namespace fd {
 
@@ -38,6 +39,7 @@ struct AnimationStats {
     double evaluateSeconds = 0.0;  ///< the evaluator over all frames
     double maxDisplacement = 0.0;  ///< largest vertex displacement seen, rig units
     std::vector<ImplausibleFrame> implausible;  ///< frames over PlausibilityLimits::maxDisplacement
+    GltfExportReport gltf;                      ///< what a .glb holds (writeAnimation to .glb only)
 };
 
 /// Called with each frame's #V x 3 positions, in order.
@@ -51,9 +53,15 @@ using Progress = std::function<void(int done, int total)>;
 Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
                                          double alpha, const FrameSink& sink, const Progress& progress = {}, const PlausibilityLimits& limits = {});
 
-/// evaluateAnimation streamed into `path`: a PC2 point cache when it ends in .pc2, else a
-/// folder of OBJ frames (frame_0000.obj, ...). Either appears only if every frame succeeded.
+/// evaluateAnimation into `path`: a PC2 point cache when it ends in .pc2, a glTF file with
+/// morph targets when it ends in .glb (`gltf` says its rate and units; the frames are
+/// held in memory until then), else a folder of OBJ frames (frame_0000.obj, ...). Each
+/// appears only if every frame succeeded.
 Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                      double alpha, const std::string& path, const Progress& progress = {}, const PlausibilityLimits& limits = {});
+                                      double alpha, const std::string& path, const Progress& progress = {}, const PlausibilityLimits& limits = {},
+                                      const GltfExportOptions& gltf = {});
+
+/// True when `path` ends in `extension` (".pc2"), ignoring case.
+bool hasExtension(const std::string& path, const std::string& extension);
 
 }  // namespace fd

@@ -45,4 +45,8 @@ std::vector<T> spreadToVertices(const std::vector<T>& perPoint, const SurfacePoi
 /// share one position, so any of them would do).
 VertexFanTable spreadFansToVertices(const VertexFanTable& perPoint, const SurfacePoints& points);
 
+/// The fans of `mesh` with its seams welded (the normals' table): duplicates of a point
+/// get the same normal.
+VertexFanTable buildWeldedVertexFans(const Mesh& mesh, const SurfacePoints& points);
+
 }  // namespace fd

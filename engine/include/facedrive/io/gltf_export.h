@@ -1,0 +1,43 @@
+#pragma once
+/// \file gltf_export.h
+/// An animation as a binary glTF 2.0 file (.glb) that game engines, Blender and three.js
+/// load: the mesh in the file's vertex order (positions and rest normals, metres), the
+/// animation's principal components as morph targets, and one animation of their
+/// weights sampled at every frame's real time (LINEAR). docs/CLI.md, file formats, says
+/// what the file holds and why.
+
+#include <string>
+#include <vector>
+
+#include <facedrive/core/result.h>
+#include <facedrive/io/morph_targets.h>
+#include <facedrive/mesh/mesh.h>
+
+namespace fd {
+
+struct GltfExportOptions {
+    double rateHz = 0.0;         ///< frames per second of the animation (> 0)
+    double metresPerUnit = 0.01; ///< the mesh's units (glTF is in metres)
+    MorphTargetOptions morph;
+};
+
+/// What an export wrote.
+struct GltfExportReport {
+    int components = 0;        ///< principal components kept
+    int morphTargets = 0;      ///< targets in the file (each component's positive and negative side)
+    double unexplained = 0.0;  ///< motion the components leave unexplained (MorphTargets::unexplained)
+    size_t bytes = 0;
+};
+
+/// The .glb bytes of `frames` (each #V x 3 floats, the mesh's units) played at
+/// options.rateHz. Every weight lies in [0, 1] (Blender clamps shape-key values there):
+/// each component becomes two targets, its largest positive and its largest negative
+/// excursion, the rest pose stays the file's mesh. `name` prefixes errors.
+Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
+                              const std::string& name, GltfExportReport* report = nullptr);
+
+/// formatGlb written to `path` atomically (nothing appears on an error).
+Result<GltfExportReport> writeGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
+                                  const std::string& path);
+
+}  // namespace fd

@@ -1,0 +1,181 @@
+#include <facedrive/io/gltf_export.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#include <nlohmann/json.hpp>
+
+#include <facedrive/core/atomic_file.h>
+#include <facedrive/mesh/seams.h>
+#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/version.h>
+
+namespace fd {
+namespace {
+
+static_assert(std::endian::native == std::endian::little, "glTF's binary chunk is little-endian");
+
+// glTF 2.0 constants.
+constexpr int kFloat = 5126, kUnsignedInt = 5125, kArrayBuffer = 34962, kElementArrayBuffer = 34963, kTriangles = 4;
+
+/// The binary chunk and the JSON that indexes it: one buffer view per accessor.
+class GlbBuilder {
+public:
+    /// Appends `count` elements of `type` ("VEC3", "SCALAR") of floats; returns the accessor.
+    int addFloats(const std::vector<float>& values, const char* type, int components, int target, bool minMax) {
+        const int count = static_cast<int>(values.size()) / components;
+        nlohmann::json accessor = {{"bufferView", addView(values.data(), values.size() * 4, target)},
+                                   {"componentType", kFloat}, {"count", count}, {"type", type}};
+        if (minMax) {
+            std::vector<float> lo(components, INFINITY), hi(components, -INFINITY);
+            for (size_t i = 0; i < values.size(); ++i) {
+                lo[i % components] = std::min(lo[i % components], values[i]);
+                hi[i % components] = std::max(hi[i % components], values[i]);
+            }
+            accessor["min"] = lo;
+            accessor["max"] = hi;
+        }
+        m_json["accessors"].push_back(accessor);
+        return static_cast<int>(m_json["accessors"].size()) - 1;
+    }
+
+    int addIndices(const std::vector<uint32_t>& indices) {
+        m_json["accessors"].push_back({{"bufferView", addView(indices.data(), indices.size() * 4, kElementArrayBuffer)},
+                                       {"componentType", kUnsignedInt}, {"count", indices.size()}, {"type", "SCALAR"}});
+        return static_cast<int>(m_json["accessors"].size()) - 1;
+    }
+
+    nlohmann::json& json() { return m_json; }
+
+    /// Header, JSON chunk (padded with spaces), binary chunk (padded with zeros).
+    std::string bytes() {
+        m_json["buffers"] = nlohmann::json::array({{{"byteLength", m_bin.size()}}});
+        std::string text = m_json.dump();
+        text.resize((text.size() + 3) / 4 * 4, ' ');
+        std::string out;
+        const auto put = [&](uint32_t v) { out.append(reinterpret_cast<const char*>(&v), 4); };
+        put(0x46546C67u);  // "glTF"
+        put(2);
+        put(static_cast<uint32_t>(12 + 8 + text.size() + 8 + m_bin.size()));
+        put(static_cast<uint32_t>(text.size()));
+        put(0x4E4F534Au);  // "JSON"
+        out += text;
+        put(static_cast<uint32_t>(m_bin.size()));
+        put(0x004E4942u);  // "BIN\0"
+        out += m_bin;
+        return out;
+    }
+
+private:
+    int addView(const void* data, size_t size, int target) {
+        nlohmann::json view = {{"buffer", 0}, {"byteOffset", m_bin.size()}, {"byteLength", size}};
+        if (target) view["target"] = target;
+        m_bin.append(static_cast<const char*>(data), size);
+        m_bin.resize((m_bin.size() + 3) / 4 * 4, '\0');
+        m_json["bufferViews"].push_back(view);
+        return static_cast<int>(m_json["bufferViews"].size()) - 1;
+    }
+
+    nlohmann::json m_json = nlohmann::json::object();
+    std::string m_bin;
+};
+
+/// Unit rest normals with the seams welded; a vertex without area gets +Z (glTF wants
+/// every normal of unit length).
+std::vector<float> restNormals(const Mesh& mesh, const std::vector<float>& rest) {
+    const VertexFanTable fans = buildWeldedVertexFans(mesh, findSurfacePoints(mesh));
+    std::vector<float> normals(rest.size());
+    computeVertexNormals(rest.data(), fans, mesh.vertexCount(), normals.data());
+    for (size_t v = 0; v < normals.size(); v += 3)
+        if (normals[v] == 0.0f && normals[v + 1] == 0.0f && normals[v + 2] == 0.0f) normals[v + 2] = 1.0f;
+    return normals;
+}
+
+}  // namespace
+
+Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
+                              const std::string& name, GltfExportReport* report) {
+    if (!(options.rateHz > 0.0) || !std::isfinite(options.rateHz))
+        return makeError(ErrorCode::InvalidInput, name + ": frame rate " + std::to_string(options.rateHz) + " Hz; it must be positive");
+    if (!(options.metresPerUnit > 0.0)) return makeError(ErrorCode::InvalidInput, name + ": the mesh's units must be positive");
+    std::vector<float> rest(3 * static_cast<size_t>(mesh.vertexCount()));
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+        for (int c = 0; c < 3; ++c) rest[3 * v + c] = static_cast<float>(mesh.vertices(v, c));
+    auto morph = compressToMorphTargets(rest, frames, options.morph, name);
+    if (!morph) return morph.error();
+    const float metres = static_cast<float>(options.metresPerUnit);
+
+    GlbBuilder glb;
+    nlohmann::json& json = glb.json();
+    json["asset"] = {{"version", "2.0"}, {"generator", std::string("facedrive ") + FACEDRIVE_VERSION_STRING}};
+    std::vector<float> positions = rest;
+    for (float& p : positions) p *= metres;
+    nlohmann::json primitive = {{"attributes", {{"POSITION", glb.addFloats(positions, "VEC3", 3, kArrayBuffer, true)},
+                                                {"NORMAL", glb.addFloats(restNormals(mesh, rest), "VEC3", 3, kArrayBuffer, false)}}},
+                                {"mode", kTriangles}};
+    std::vector<uint32_t> indices;
+    indices.reserve(3 * static_cast<size_t>(mesh.triangles.rows()));
+    for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f)
+        for (int c = 0; c < 3; ++c) indices.push_back(static_cast<uint32_t>(mesh.triangles(f, c)));
+    primitive["indices"] = glb.addIndices(indices);
+
+    // Each component's two sides as targets scaled to their extreme excursion, so that
+    // weight = coefficient / extreme lies in [0, 1]; a side the animation never takes is left out.
+    const Eigen::MatrixXf& c = morph->coefficients;
+    const int frameCount = static_cast<int>(c.rows());
+    std::vector<std::vector<float>> weights;  // per target, per frame
+    nlohmann::json targetNames = nlohmann::json::array();
+    for (Eigen::Index k = 0; k < c.cols(); ++k) {
+        const float sides[2] = {c.col(k).maxCoeff(), c.col(k).minCoeff()};
+        for (int side = 0; side < 2; ++side) {
+            const float extreme = sides[side];
+            if (side == 0 ? !(extreme > 0.0f) : !(extreme < 0.0f)) continue;
+            std::vector<float> target(morph->targets.cols());
+            for (Eigen::Index i = 0; i < morph->targets.cols(); ++i) target[i] = morph->targets(k, i) * extreme * metres;
+            primitive["targets"].push_back({{"POSITION", glb.addFloats(target, "VEC3", 3, kArrayBuffer, true)}});
+            std::vector<float> w(frameCount);
+            for (int t = 0; t < frameCount; ++t) w[t] = std::clamp(c(t, k) / extreme, 0.0f, 1.0f);
+            weights.push_back(std::move(w));
+            targetNames.push_back("component" + std::to_string(k) + (side == 0 ? "+" : "-"));
+        }
+    }
+    nlohmann::json gltfMesh = {{"primitives", nlohmann::json::array({primitive})}};
+    if (!weights.empty()) {
+        gltfMesh["weights"] = std::vector<float>(weights.size(), 0.0f);
+        gltfMesh["extras"] = {{"targetNames", targetNames}};
+    }
+    json["meshes"] = nlohmann::json::array({gltfMesh});
+    json["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"name", "face"}}});
+    json["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
+    json["scene"] = 0;
+    if (!weights.empty() && frameCount > 1) {
+        std::vector<float> times(frameCount), output;
+        for (int t = 0; t < frameCount; ++t) times[t] = static_cast<float>(t / options.rateHz);
+        output.reserve(weights.size() * frameCount);
+        for (int t = 0; t < frameCount; ++t)
+            for (const auto& w : weights) output.push_back(w[t]);
+        const int input = glb.addFloats(times, "SCALAR", 1, 0, true);
+        const int values = glb.addFloats(output, "SCALAR", 1, 0, false);
+        json["animations"] = nlohmann::json::array(
+            {{{"name", "performance"},
+              {"samplers", nlohmann::json::array({{{"input", input}, {"output", values}, {"interpolation", "LINEAR"}}})},
+              {"channels", nlohmann::json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
+    }
+    std::string bytes = glb.bytes();
+    if (report) *report = {static_cast<int>(c.cols()), static_cast<int>(weights.size()), morph->unexplained, bytes.size()};
+    return bytes;
+}
+
+Result<GltfExportReport> writeGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
+                                  const std::string& path) {
+    GltfExportReport report;
+    auto bytes = formatGlb(mesh, frames, options, path, &report);
+    if (!bytes) return bytes.error();
+    if (auto written = writeFileAtomically(path, *bytes); !written) return written.error();
+    return report;
+}
+
+}  // namespace fd

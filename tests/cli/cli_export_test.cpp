@@ -1,0 +1,80 @@
+// glTF export from the command line (`animate --out .glb`, `export`), checked by the
+// Khronos glTF Validator (tests/gltf: npm ci there, as scripts/install_deps.sh does).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include <facedrive/io/point_cache.h>
+#include "cli/cli_runner.h"
+
+namespace fd::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+class CliExport : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = makeTempDir(std::string("export_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        const auto run = runFacedrive("demo --quiet --frames 40 --out " + dir);
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    /// The validator's report on `path`: no errors and no warnings expected.
+    void expectValid(const std::string& path) {
+        const std::string validator = FACEDRIVE_GLTF_VALIDATOR;
+        ASSERT_TRUE(fs::exists(fs::path(validator).parent_path() / "node_modules" / "gltf-validator"))
+            << "the glTF validator is not installed: npm ci --prefix " << fs::path(validator).parent_path() << " (scripts/install_deps.sh does it)";
+        const CliRun run = runCommand("node " + validator + " " + path);
+        ASSERT_EQ(run.exitCode, 0) << run.output;
+        const auto report = nlohmann::json::parse(run.output);
+        EXPECT_EQ(report["numErrors"], 0) << run.output;
+        EXPECT_EQ(report["numWarnings"], 0) << run.output;
+    }
+    std::string dir;
+};
+
+TEST_F(CliExport, AnimateWritesAGlbTheValidatorAccepts) {
+    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/face.glb");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("morph targets"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("of the motion unexplained; 30 Hz"), std::string::npos) << run.output;
+    expectValid(dir + "/face.glb");
+}
+
+TEST_F(CliExport, ExportOfAPointCacheTheValidatorAccepts) {
+    const auto run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --targets 4 --out " + dir + "/face.glb");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("4 components"), std::string::npos) << run.output;
+    expectValid(dir + "/face.glb");
+}
+
+TEST_F(CliExport, BadInputWritesNothing) {
+    const std::string out = dir + "/face.glb";
+    // A cache of another mesh: too few points.
+    auto writer = PointCacheWriter::open(dir + "/other.pc2", 3, 2);
+    ASSERT_TRUE(writer.ok());
+    const float points[9] = {};
+    writer->write(points);
+    writer->write(points);
+    ASSERT_TRUE(writer->finish().ok());
+    auto run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/other.pc2 --rate 30 --out " + out);
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_NE(run.output.find("other.pc2: 3 points per frame, the rig's mesh"), std::string::npos) << run.output;
+    run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --targets 41 --out " + out);
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_NE(run.output.find("41 targets asked for 40 frames"), std::string::npos) << run.output;
+    for (const char* bad : {"--rate 0", "--rate 30 --targets 0"}) {
+        run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 " + bad + " --out " + out);
+        EXPECT_NE(run.exitCode, 0) << bad << ": " << run.output;
+    }
+    run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --out " + dir + "/no/such/folder/face.glb");
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+}  // namespace
+}  // namespace fd::test
