@@ -45,6 +45,7 @@ add_library(facedrive_engine STATIC
   src/capture/rigid_markers.cpp
   src/io/animation.cpp
   src/io/gltf_export.cpp
+  src/io/mdd_cache.cpp
   src/io/morph_targets.cpp
   src/io/obj_sequence.cpp
   src/io/point_cache.cpp

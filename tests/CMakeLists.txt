@@ -31,6 +31,7 @@ add_executable(facedrive_engine_tests
   engine/geodesics/heat_geodesics_test.cpp
   engine/geodesics/marching_geodesics_test.cpp
   engine/io/gltf_export_test.cpp
+  engine/io/mdd_cache_test.cpp
   engine/io/point_cache_test.cpp
   engine/io/rig_file_test.cpp
   engine/mesh/mesh_check_test.cpp

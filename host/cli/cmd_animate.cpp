@@ -90,9 +90,10 @@ int runAnimate(const AnimateArgs& args) {
         if (!args.quiet) reportWarning(args.mocap + ": " + text);
     }
     const double outputHz = args.fps > 0 ? args.fps : capture->rateHz;
-    const bool gltf = hasExtension(args.out, ".glb");
-    if (gltf && !(outputHz > 0))
-        return reportError(makeError(ErrorCode::InvalidInput, args.mocap + ": a .glb plays at the capture's rate, and the file gives none (add a time_s column or give --fps)"));
+    const bool gltf = hasExtension(args.out, ".glb"), mdd = hasExtension(args.out, ".mdd");
+    if ((gltf || mdd) && !(outputHz > 0))
+        return reportError(makeError(ErrorCode::InvalidInput, args.mocap + ": a " + (gltf ? ".glb" : ".mdd") +
+                                                                  " plays at the capture's rate, and the file gives none (add a time_s column or give --fps)"));
     if (args.fps > 0) *frames = resampleFeatureFrames(*frames, capture->rateHz, args.fps);
 
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
@@ -141,6 +142,8 @@ int runAnimate(const AnimateArgs& args) {
             std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";
         else if (gltf)
             std::cout << " (" << gltfSummary(stats->gltf);
+        else if (mdd)
+            std::cout << " (MDD, each frame's time in seconds";
         else
             std::cout << " (OBJ frames";
         if (outputHz > 0) std::cout << "; " << outputHz << " Hz";
@@ -156,7 +159,7 @@ Command addAnimateCommand(CLI::App& parent) {
     CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 point cache, a glTF file or OBJ frames");
     app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
     app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
-    app->add_option("--out", a->out, "OUT.pc2 (point cache), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")->required();
+    app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")->required();
     app->add_option("--method", a->method, "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline)")
         ->check(CLI::IsMember(methodNames()))->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));

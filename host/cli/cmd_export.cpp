@@ -1,10 +1,11 @@
-// `facedrive export`: a point cache made earlier, as a glTF file with morph targets.
+// `facedrive export`: a point cache made earlier, as a glTF file with morph targets or an MDD cache.
 #include <cstdio>
 #include <memory>
 
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/io/animation.h>
 #include <facedrive/io/gltf_export.h>
+#include <facedrive/io/mdd_cache.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/io/rig_file.h>
 #include <facedrive/mesh/obj_reader.h>
@@ -22,8 +23,9 @@ struct ExportArgs {
 };
 
 int runExport(const ExportArgs& args) {
-    if (!hasExtension(args.out, ".glb"))
-        return reportError(makeError(ErrorCode::InvalidInput, "--out " + quote(args.out) + ": export writes glTF binary files (.glb)"));
+    const bool mdd = hasExtension(args.out, ".mdd");
+    if (!hasExtension(args.out, ".glb") && !mdd)
+        return reportError(makeError(ErrorCode::InvalidInput, "--out " + quote(args.out) + ": export writes glTF binary (.glb) or MDD (.mdd) files"));
     auto rigFile = readRigFile(args.rig);
     if (!rigFile) return reportError(rigFile.error());
     auto mesh = loadMesh(rigFile->meshPath);
@@ -33,12 +35,21 @@ int runExport(const ExportArgs& args) {
     if (cache->pointCount != mesh->vertexCount())
         return reportError(makeError(ErrorCode::InvalidInput, args.anim + ": " + std::to_string(cache->pointCount) + " points per frame, the rig's mesh " +
                                                                   quote(rigFile->meshPath) + " has " + std::to_string(mesh->vertexCount()) + " vertices"));
-    const GltfExportOptions options{args.rateHz, *metresPerUnit(rigFile->units), args.morph};
-    auto report = writeGlb(*mesh, cache->samples, options, args.out);
-    if (!report) return reportError(report.error());
+    std::string summary = "MDD, each frame's time in seconds";
+    if (mdd) {
+        auto writer = MddWriter::open(args.out, mesh->vertexCount(), static_cast<int>(cache->samples.size()), args.rateHz);
+        if (!writer) return reportError(writer.error());
+        for (const auto& sample : cache->samples) writer->write(sample.data());
+        if (auto done = writer->finish(); !done) return reportError(done.error());
+    } else {
+        const GltfExportOptions options{args.rateHz, *metresPerUnit(rigFile->units), args.morph};
+        auto report = writeGlb(*mesh, cache->samples, options, args.out);
+        if (!report) return reportError(report.error());
+        summary = gltfSummary(*report);
+    }
     if (!args.quiet)
         std::printf("facedrive export: %zu frames at %g Hz, %d vertices\n  wrote %s (%s)\n", cache->samples.size(), args.rateHz, mesh->vertexCount(),
-                    printable(args.out).c_str(), gltfSummary(*report).c_str());
+                    printable(args.out).c_str(), summary.c_str());
     return 0;
 }
 
@@ -46,11 +57,11 @@ int runExport(const ExportArgs& args) {
 
 Command addExportCommand(CLI::App& parent) {
     auto a = std::make_shared<ExportArgs>();
-    CLI::App* app = parent.add_subcommand("export", "Export a point cache of a rig's mesh as glTF (.glb): morph targets and their animation, in metres");
+    CLI::App* app = parent.add_subcommand("export", "Export a point cache of a rig's mesh as glTF (.glb: morph targets and their animation, in metres) or MDD (.mdd: with the frame times)");
     app->add_option("--rig", a->rig, "Rig file (JSON) whose mesh the cache animates")->required();
     app->add_option("--anim", a->anim, "Point cache (.pc2) of that mesh")->required();
     app->add_option("--rate", a->rateHz, "Frames per second of the cache (PC2 does not carry it)")->required()->check(CLI::PositiveNumber);
-    app->add_option("--out", a->out, "FACE.glb to write (atomically)")->required();
+    app->add_option("--out", a->out, "FACE.glb or FACE.mdd to write (atomically)")->required();
     addMorphTargetOptions(app, a->morph);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runExport(*a); }};

@@ -2,6 +2,8 @@
 // Khronos glTF Validator (tests/gltf: npm ci there, as scripts/install_deps.sh does).
 #include <gtest/gtest.h>
 
+#include <cstdint>
+#include <cstring>
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
@@ -52,6 +54,26 @@ TEST_F(CliExport, ExportOfAPointCacheTheValidatorAccepts) {
     expectValid(dir + "/face.glb");
 }
 
+TEST_F(CliExport, MddHoldsThePointCacheAndItsTimes) {
+    const auto run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --out " + dir + "/face.mdd");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    auto cache = readPointCache(dir + "/demo.pc2");
+    ASSERT_TRUE(cache.ok());
+    const std::string mdd = readText(dir + "/face.mdd");
+    const size_t frames = cache->samples.size(), points = cache->pointCount;
+    ASSERT_EQ(mdd.size(), 8 + 4 * frames + 12 * frames * points);
+    const auto bigEndianFloat = [&](size_t offset) {
+        uint32_t bits = 0;
+        for (int b = 0; b < 4; ++b) bits = (bits << 8) | static_cast<unsigned char>(mdd[offset + b]);
+        float value;
+        std::memcpy(&value, &bits, 4);
+        return value;
+    };
+    EXPECT_FLOAT_EQ(bigEndianFloat(8 + 4 * 30), 1.0f);  // frame 30 at 30 Hz
+    const size_t last = frames - 1;
+    for (size_t i = 0; i < 3 * points; i += 97) EXPECT_EQ(bigEndianFloat(8 + 4 * frames + 4 * (3 * points * last + i)), cache->samples[last][i]);
+}
+
 TEST_F(CliExport, BadInputWritesNothing) {
     const std::string out = dir + "/face.glb";
     // A cache of another mesh: too few points.
@@ -73,6 +95,9 @@ TEST_F(CliExport, BadInputWritesNothing) {
     }
     run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --out " + dir + "/no/such/folder/face.glb");
     EXPECT_EQ(run.exitCode, 1) << run.output;
+    run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --out " + dir + "/face.obj");
+    EXPECT_EQ(run.exitCode, 1) << run.output;
+    EXPECT_NE(run.output.find("export writes glTF binary (.glb) or MDD (.mdd) files"), std::string::npos) << run.output;
     EXPECT_FALSE(fs::exists(out));
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <facedrive/deform/frame_params.h>
+#include <facedrive/io/mdd_cache.h>
 #include <facedrive/io/obj_sequence.h>
 #include <facedrive/io/point_cache.h>
 
@@ -63,6 +64,14 @@ Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, cons
         auto report = writeGlb(rig.mesh, frames, gltf, path);
         if (!report) return report.error();
         stats->gltf = *report;
+        return stats;
+    }
+    if (hasExtension(path, ".mdd")) {
+        auto writer = MddWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount(), gltf.rateHz);
+        if (!writer) return writer.error();
+        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); }, progress, limits);
+        if (!stats) return stats.error();
+        if (auto done = writer->finish(); !done) return done.error();
         return stats;
     }
     if (hasExtension(path, ".pc2")) {

@@ -53,10 +53,11 @@ using Progress = std::function<void(int done, int total)>;
 Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
                                          double alpha, const FrameSink& sink, const Progress& progress = {}, const PlausibilityLimits& limits = {});
 
-/// evaluateAnimation into `path`: a PC2 point cache when it ends in .pc2, a glTF file with
-/// morph targets when it ends in .glb (`gltf` says its rate and units; the frames are
-/// held in memory until then), else a folder of OBJ frames (frame_0000.obj, ...). Each
-/// appears only if every frame succeeded.
+/// evaluateAnimation into `path`: a PC2 point cache when it ends in .pc2, an MDD point
+/// cache at `gltf.rateHz` when it ends in .mdd, a glTF file with morph targets when it
+/// ends in .glb (`gltf` says its rate, units and targets; the frames are held in memory
+/// until then), else a folder of OBJ frames (frame_0000.obj, ...). Each appears only if
+/// every frame succeeded.
 Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
                                       double alpha, const std::string& path, const Progress& progress = {}, const PlausibilityLimits& limits = {},
                                       const GltfExportOptions& gltf = {});
