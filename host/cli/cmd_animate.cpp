@@ -141,7 +141,7 @@ int runAnimate(const AnimateArgs& args) {
         if (hasExtension(args.out, ".pc2"))
             std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";
         else if (gltf)
-            std::cout << " (" << gltfSummary(stats->gltf);
+            std::cout << " (" << gltfSummary(stats->gltf, args.morph);
         else if (mdd)
             std::cout << " (MDD, each frame's time in seconds";
         else

@@ -45,7 +45,7 @@ int runExport(const ExportArgs& args) {
         const GltfExportOptions options{args.rateHz, *metresPerUnit(rigFile->units), args.morph};
         auto report = writeGlb(*mesh, cache->samples, options, args.out);
         if (!report) return reportError(report.error());
-        summary = gltfSummary(*report);
+        summary = gltfSummary(*report, args.morph);
     }
     if (!args.quiet)
         std::printf("facedrive export: %zu frames at %g Hz, %d vertices\n  wrote %s (%s)\n", cache->samples.size(), args.rateHz, mesh->vertexCount(),

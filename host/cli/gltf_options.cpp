@@ -11,10 +11,12 @@ void addMorphTargetOptions(CLI::App* app, MorphTargetOptions& options) {
     app->add_option("--max-targets", options.maxTargets, ".glb: at most this many components by default")->check(CLI::PositiveNumber)->capture_default_str();
 }
 
-std::string gltfSummary(const GltfExportReport& report) {
-    char text[160];
-    std::snprintf(text, sizeof text, "glTF, %d components as %d morph targets, %.3g%% of the motion unexplained", report.components, report.morphTargets,
-                  100.0 * report.unexplained);
+std::string gltfSummary(const GltfExportReport& report, const MorphTargetOptions& options) {
+    char text[256];
+    int n = std::snprintf(text, sizeof text, "glTF, %d components as %d morph targets, %.3g%% of the motion unexplained", report.components,
+                          report.morphTargets, 100.0 * report.unexplained);
+    if (options.targets == 0 && report.unexplained > options.maxUnexplained)
+        std::snprintf(text + n, sizeof text - n, ": the cap of --max-targets %d, short of %.3g%%", options.maxTargets, 100.0 * options.maxUnexplained);
     return text;
 }
 

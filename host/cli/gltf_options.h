@@ -13,7 +13,8 @@ namespace fd::cli {
 /// --targets K, --max-targets N.
 void addMorphTargetOptions(CLI::App* app, MorphTargetOptions& options);
 
-/// "glTF, 12 components as 24 morph targets, 0.41% of the motion unexplained".
-std::string gltfSummary(const GltfExportReport& report);
+/// "glTF, 12 components as 24 morph targets, 0.41% of the motion unexplained", and where
+/// the default target was not reached, that the --max-targets cap stopped it.
+std::string gltfSummary(const GltfExportReport& report, const MorphTargetOptions& options);
 
 }  // namespace fd::cli

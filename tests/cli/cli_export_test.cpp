@@ -52,6 +52,10 @@ TEST_F(CliExport, ExportOfAPointCacheTheValidatorAccepts) {
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("4 components"), std::string::npos) << run.output;
     expectValid(dir + "/face.glb");
+    // One component cannot hold the demo's performance: the cap is said.
+    const auto capped = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --max-targets 1 --out " + dir + "/one.glb");
+    ASSERT_EQ(capped.exitCode, 0) << capped.output;
+    EXPECT_NE(capped.output.find("the cap of --max-targets 1, short of 0.5%"), std::string::npos) << capped.output;
 }
 
 TEST_F(CliExport, MddHoldsThePointCacheAndItsTimes) {
