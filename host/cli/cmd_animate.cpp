@@ -1,4 +1,4 @@
-// `facedrive animate`: drive a rigged face from a capture into a point cache, a glTF file or OBJ frames.
+// `facedrive animate`: drive a rigged face from a capture into a point cache (PC2, MDD), a glTF file or OBJ frames.
 #include <unistd.h>
 
 #include <algorithm>
@@ -156,7 +156,7 @@ int runAnimate(const AnimateArgs& args) {
 
 Command addAnimateCommand(CLI::App& parent) {
     auto a = std::make_shared<AnimateArgs>();
-    CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 point cache, a glTF file or OBJ frames");
+    CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 or MDD point cache, a glTF file or OBJ frames");
     app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
     app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
     app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")->required();

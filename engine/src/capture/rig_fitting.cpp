@@ -227,10 +227,9 @@ std::optional<Eigen::Matrix3d> conventionalRotation(const Eigen::Vector3d& front
     Eigen::Vector3d level = front - front.dot(up) * up;  // the direction the face looks, level
     if (level.norm() < 0.3) return std::nullopt;        // looking up or down: no level front
     level.normalize();
-    Eigen::Matrix3d fromCapture, toMesh;
+    Eigen::Matrix3d fromCapture;
     fromCapture << up.cross(level), up, level;  // columns: capture right, up, front
-    toMesh = Eigen::Matrix3d::Identity();
-    return toMesh * fromCapture.transpose();
+    return fromCapture.transpose();  // onto the mesh's +X right, +Y up, +Z front
 }
 
 /// Starts for the search: orientations (the conventional one, then the 24 axis-aligned

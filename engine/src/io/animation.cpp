@@ -57,37 +57,33 @@ bool hasExtension(const std::string& path, const std::string& extension) {
 Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
                                       double alpha, const std::string& path, const Progress& progress, const PlausibilityLimits& limits,
                                       const GltfExportOptions& gltf) {
-    if (hasExtension(path, ".glb")) {
-        std::vector<std::vector<float>> frames;
-        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { frames.push_back(p); }, progress, limits);
+    const auto evaluateInto = [&](const FrameSink& sink) { return evaluateAnimation(rig, evaluator, featureFrames, method, alpha, sink, progress, limits); };
+    // A point cache (PC2, MDD) streams frame by frame and appears on finish().
+    const auto streamInto = [&](auto writer) -> Result<AnimationStats> {
+        if (!writer) return writer.error();
+        auto stats = evaluateInto([&](const std::vector<float>& p) { writer->write(p.data()); });
         if (!stats) return stats.error();
-        auto report = writeGlb(rig.mesh, frames, gltf, path);
+        if (auto done = writer->finish(); !done) return done.error();
+        return stats;
+    };
+    const int vertices = rig.mesh.vertexCount(), frames = featureFrames.frameCount();
+    if (hasExtension(path, ".pc2")) return streamInto(PointCacheWriter::open(path, vertices, frames));
+    if (hasExtension(path, ".mdd")) return streamInto(MddWriter::open(path, vertices, frames, gltf.rateHz));
+    if (hasExtension(path, ".glb")) {
+        std::vector<std::vector<float>> all;
+        auto stats = evaluateInto([&](const std::vector<float>& p) { all.push_back(p); });
+        if (!stats) return stats.error();
+        auto report = writeGlb(rig.mesh, all, gltf, path);
         if (!report) return report.error();
         stats->gltf = *report;
-        return stats;
-    }
-    if (hasExtension(path, ".mdd")) {
-        auto writer = MddWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount(), gltf.rateHz);
-        if (!writer) return writer.error();
-        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); }, progress, limits);
-        if (!stats) return stats.error();
-        if (auto done = writer->finish(); !done) return done.error();
-        return stats;
-    }
-    if (hasExtension(path, ".pc2")) {
-        auto writer = PointCacheWriter::open(path, rig.mesh.vertexCount(), featureFrames.frameCount());
-        if (!writer) return writer.error();
-        auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) { writer->write(p.data()); }, progress, limits);
-        if (!stats) return stats.error();
-        if (auto done = writer->finish(); !done) return done.error();
         return stats;
     }
     auto writer = ObjSequenceWriter::open(path, rig.mesh.triangles);
     if (!writer) return writer.error();
     Result<void> written;
-    auto stats = evaluateAnimation(rig, evaluator, featureFrames, method, alpha, [&](const std::vector<float>& p) {
-        if (written) written = writer->write(p.data(), rig.mesh.vertexCount());
-    }, progress, limits);
+    auto stats = evaluateInto([&](const std::vector<float>& p) {
+        if (written) written = writer->write(p.data(), vertices);
+    });
     if (!stats) return stats.error();
     if (!written) return written.error();
     if (auto done = writer->finish(); !done) return done.error();
