@@ -4,3 +4,6 @@ target_link_libraries(facedrive_geodesics_bench PRIVATE facedrive::engine facedr
 
 add_executable(facedrive_soak soak.cpp)
 target_link_libraries(facedrive_soak PRIVATE facedrive::engine facedrive::toolkit facedrive::standalone)
+
+add_executable(facedrive_bake_bench bake_bench.cpp)
+target_link_libraries(facedrive_bake_bench PRIVATE facedrive::engine facedrive::toolkit)

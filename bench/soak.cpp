@@ -26,7 +26,7 @@ double residentMegabytes() {
 }
 
 /// Runs `frames` frames through `evaluator`; returns false on the first error.
-bool soak(const char* backend, Evaluator& evaluator, const Rig& rig, const DemoFace& face, long frames) {
+bool soak(const char* backend, Evaluator& evaluator, const RigRuntime& rig, const DemoFace& face, long frames) {
     const int n = rig.featureCount();
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount())), normals(positions.size());
     std::printf("%-7s %s\n%-7s %10s %12s %14s\n", backend, evaluator.description().c_str(), "", "frame", "RSS (MB)", "frame (ms)");
@@ -67,8 +67,9 @@ int main(int argc, char** argv) {
         return 2;
     }
     const DemoFace face = makeDemoFace();
-    auto rig = Rig::build(face.mesh, face.features);
-    if (!rig) return std::fprintf(stderr, "%s\n", rig.error().message.c_str()), 1;
+    auto built = Rig::build(face.mesh, face.features);
+    if (!built) return std::fprintf(stderr, "%s\n", built.error().message.c_str()), 1;
+    const RigRuntime* rig = &built->runtime;
     std::printf("soak: %ld frames, demo face (%d vertices, %d features), methods in turn, gaps in 1 frame of 7\n", frames, rig->mesh.vertexCount(),
                 rig->featureCount());
     if (which != "vulkan") {

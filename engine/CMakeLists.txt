@@ -1,12 +1,12 @@
 # facedrive::engine: the CPU library (Eigen, no Vulkan). Public headers live in
 # include/facedrive/<area>/, sources in src/<area>/, one folder per area:
 #   core       results and errors, text parsing and quoting, whole-file and atomic I/O
-#   numerics   sparse Cholesky, rigid and similarity alignment, nearest-point index
+#   numerics   sparse Cholesky, dense subset solves, rigid and similarity alignment, nearest-point index
 #   mesh       the mesh, OBJ reader, checks, seams, normals, cotan operators
 #   geodesics  marching (exact unfolding) and heat-method distances
-#   deform     PBW, RBF systems, biharmonic weights, the rig, frame solve, CPU evaluator
+#   deform     PBW, RBF systems, biharmonic weights, the rig precompute and its runtime, frame solve, CPU evaluator
 #   capture    capture readers, gaps, filters, stabilisation, retargeting, rig fitting
-#   io         point caches, rig files, OBJ frames, whole-animation writing
+#   io         point caches, rig files, baked rigs, OBJ frames, glTF, whole-animation writing
 add_library(facedrive_engine STATIC
   src/core/atomic_file.cpp
   src/core/file_reading.cpp
@@ -15,6 +15,7 @@ add_library(facedrive_engine STATIC
   src/numerics/point_index.cpp
   src/numerics/rigid_alignment.cpp
   src/numerics/sparse_cholesky.cpp
+  src/numerics/subset_solver.cpp
   src/mesh/cotan_operators.cpp
   src/mesh/mesh.cpp
   src/mesh/mesh_check.cpp
@@ -31,6 +32,8 @@ add_library(facedrive_engine STATIC
   src/deform/rbf_kernels.cpp
   src/deform/rbf_system.cpp
   src/deform/rig.cpp
+  src/deform/rig_runtime.cpp
+  src/deform/rig_tables.cpp
   src/capture/capture_to_features.cpp
   src/capture/gap_filling.cpp
   src/capture/marker_filters.cpp
@@ -44,12 +47,14 @@ add_library(facedrive_engine STATIC
   src/capture/rig_fitting.cpp
   src/capture/rigid_markers.cpp
   src/io/animation.cpp
+  src/io/baked_rig.cpp
   src/io/gltf_export.cpp
   src/io/mdd_cache.cpp
   src/io/morph_targets.cpp
   src/io/obj_sequence.cpp
   src/io/point_cache.cpp
   src/io/rig_file.cpp
+  src/io/rig_loading.cpp
 )
 add_library(facedrive::engine ALIAS facedrive_engine)
 set_target_properties(facedrive_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME facedrive_engine)
@@ -64,7 +69,7 @@ target_include_directories(facedrive_engine PUBLIC
 # nlohmann_json and nanoflann are header-only and used inside the sources alone: not part
 # of the package's interface.
 target_link_libraries(facedrive_engine PUBLIC Eigen3::Eigen
-  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:nanoflann::nanoflann> OpenMP::OpenMP_CXX)
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:nanoflann::nanoflann> OpenMP::OpenMP_CXX ZLIB::ZLIB)
 # -fno-math-errno lets sqrt vectorise (facedrive never reads errno).
 target_compile_options(facedrive_engine PRIVATE -Wall -Wextra -fno-math-errno)
 

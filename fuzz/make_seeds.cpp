@@ -12,6 +12,8 @@
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/toolkit/procedural_mesh.h>
+#include <facedrive/deform/rig.h>
+#include <facedrive/io/baked_rig.h>
 #include <facedrive/io/rig_file.h>
 #include "support/c3d_writer.h"
 
@@ -58,6 +60,16 @@ int main(int argc, char** argv) {
     rig.stabilize = {"Brow_L"};
     rig.alpha = 0.5;
     save(out / "rig_json", 0, formatRigFile(rig, "face.obj"));
+
+    // Baked rigs of the slit grid: every table, and the required ones alone.
+    const std::vector<FeaturePoint> features = {{"A", 8}, {"B", 11}, {"C", 26}, {"D", 29}, {"E", 45}};
+    RigOptions options;
+    for (int bare = 0; bare < 2; ++bare) {
+        options.buildGrbf = options.buildBiharmonic = bare == 0;
+        auto built = Rig::build(grid, features, options);
+        if (!built) return std::fprintf(stderr, "seed rig: %s\n", built.error().message.c_str()), 1;
+        save(out / "baked_rig", bare, formatBakedRig(rig, built->runtime, "seed"));
+    }
 
     const fs::path pc2 = out / "pc2" / "seed_0";
     fs::create_directories(pc2.parent_path());

@@ -8,7 +8,7 @@ packages=(
   libeigen3-dev libnanoflann-dev
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-tools
   mesa-vulkan-drivers vulkan-validationlayers
-  libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev
+  libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev
 )
 [ "${1:-}" != fuzz ] || packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
 # Node.js runs the Khronos glTF Validator of the tests (any Node.js >= 18 will do).

@@ -30,6 +30,7 @@ add_executable(facedrive_engine_tests
   engine/deform/rig_test.cpp
   engine/geodesics/heat_geodesics_test.cpp
   engine/geodesics/marching_geodesics_test.cpp
+  engine/io/baked_rig_test.cpp
   engine/io/gltf_export_test.cpp
   engine/io/mdd_cache_test.cpp
   engine/io/point_cache_test.cpp
@@ -52,6 +53,7 @@ if(TARGET facedrive)
   find_package(PNG REQUIRED)
   add_executable(facedrive_cli_tests
     cli/cli_animate_test.cpp
+    cli/cli_bake_test.cpp
     cli/cli_bad_input_test.cpp
     cli/cli_export_test.cpp
     cli/cli_geodesics_test.cpp
@@ -105,6 +107,14 @@ target_link_libraries(facedrive_header_units PRIVATE facedrive::engine facedrive
 # The include graph follows the layout (layout/check_include_graph.cmake says the rules).
 add_test(NAME layout_include_graph
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_include_graph.cmake)
+
+# What an embedder of baked rigs includes reads none of the precompute's headers.
+get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
+set(runtime_includes ${PROJECT_SOURCE_DIR}/engine/include ${PROJECT_BINARY_DIR}/generated/include ${PROJECT_SOURCE_DIR}/host/vulkan/include
+                     ${eigen_includes} ${Vulkan_INCLUDE_DIRS})
+add_test(NAME layout_runtime_headers
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DINCLUDES=${runtime_includes}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_runtime_headers.cmake)
 
 # The installed package: install into the build tree, then configure, build and run a
 # separate consumer project (the README's embed snippet) with find_package.

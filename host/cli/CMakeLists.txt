@@ -5,6 +5,7 @@ add_executable(facedrive
   main.cpp
   backend.cpp
   cmd_animate.cpp
+  cmd_bake.cpp
   cmd_bench.cpp
   cmd_convert.cpp
   cmd_demo.cpp
@@ -20,6 +21,7 @@ add_executable(facedrive
   machine_rates.cpp
   preview_colors.cpp
   preview_image.cpp
+  rig_input.cpp
   video_writer.cpp
 )
 target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::toolkit facedrive::standalone facedrive::preview

@@ -12,18 +12,18 @@
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/capture/marker_filters.h>
 #include <facedrive/capture/mocap_reader.h>
-#include <facedrive/io/rig_file.h>
 #include "gltf_options.h"
 #include "backend.h"
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
+#include "rig_input.h"
 
 namespace fd::cli {
 namespace {
 
 struct AnimateArgs {
-    std::string rig, mocap, out;
+    std::string rig, mesh, mocap, out;
     std::string method = methodName(kDefaultMethod);
     double alpha = -1.0;  // < 0: the rig file's alpha, else 0.5
     DeformationArgs deformation;
@@ -41,8 +41,6 @@ struct AnimateArgs {
 
 int runAnimate(const AnimateArgs& args) {
     const bool chatty = !args.quiet && !args.json;
-    auto rigFile = readRigFile(args.rig);
-    if (!rigFile) return reportError(rigFile.error());
     auto capture = readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
     if (!args.quiet)
@@ -57,8 +55,10 @@ int runAnimate(const AnimateArgs& args) {
     smoothMarkers(*capture, args.smooth);
 
     const DeformationMethod method = *parseMethod(args.method);
-    auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, {method}));
-    if (!rig) return reportError(rig.error());
+    auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {method});
+    if (!loaded) return reportError(loaded.error());
+    const RigFile* rigFile = &loaded->file;
+    const RigRuntime* rig = &loaded->runtime;
     std::vector<std::string> unmatched;
     auto match = matchMarkersToFeatures(*rig, *capture, args.mocap, &unmatched);
     if (!match) return reportError(match.error());
@@ -119,19 +119,18 @@ int runAnimate(const AnimateArgs& args) {
         if (stats->implausible.size() > 10) text += " ...";
         reportWarning(text + "; check the rig's alignment and stabilisation (--strict makes this an error)");
     }
-    const auto& t = rig->timings;
     if (args.json) {
         std::printf("{\"out\":%s,\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":%s,"
-                    "\"rate_hz\":%g,\"precompute_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
+                    "\"rate_hz\":%g,\"rig_load_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
                     "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu}\n",
                     jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha, jsonString(evaluator.description()).c_str(),
-                    outputHz, t.total(), 1e3 * stats->prepareSeconds / std::max(1, stats->frames), 1e3 * stats->evaluateSeconds / std::max(1, stats->frames),
+                    outputHz, loaded->loadSeconds, 1e3 * stats->prepareSeconds / std::max(1, stats->frames), 1e3 * stats->evaluateSeconds / std::max(1, stats->frames),
                     frames->gaps.filledSamples, frames->gaps.missingSamples, options->stabilizeMarkers.size(), stats->maxDisplacement,
                     stats->implausible.size(), jumps.size());
     } else if (chatty) {
         std::cout << "facedrive animate: " << stats->frames << " frames, " << rig->mesh.vertexCount() << " vertices, " << rig->featureCount()
                   << " features, method " << methodName(method) << " (alpha " << alpha << "), " << evaluator.description() << '\n'
-                  << "  precompute: geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s\n"
+                  << "  " << rigSourceText(*loaded) << '\n'
                   << "  per frame:  prepare " << 1e3 * stats->prepareSeconds / std::max(1, stats->frames) << " ms, evaluate "
                   << 1e3 * stats->evaluateSeconds / std::max(1, stats->frames) << " ms\n"
                   << "  capture:    " << frames->gaps.filledSamples << " samples filled in short gaps, " << frames->gaps.missingSamples
@@ -157,7 +156,7 @@ int runAnimate(const AnimateArgs& args) {
 Command addAnimateCommand(CLI::App& parent) {
     auto a = std::make_shared<AnimateArgs>();
     CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 or MDD point cache, a glTF file or OBJ frames");
-    app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
+    addRigInputOptions(app, a->rig, a->mesh);
     app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
     app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")->required();
     app->add_option("--method", a->method, "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline)")

@@ -10,13 +10,13 @@
 #include <facedrive/deform/cpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/mesh/mesh_check.h>
-#include <facedrive/io/rig_file.h>
 #include <facedrive/core/text_parse.h>
 #include "commands.h"
 #include "deformation_options.h"
 #include "frame_work.h"
 #include "json_text.h"
 #include "machine_rates.h"
+#include "rig_input.h"
 #include <facedrive/vulkan/gpu_rig.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/core/quoted_text.h>
@@ -32,7 +32,7 @@ struct BenchArgs {
     int frames = 50;
     int threads = 0;  // 0: OpenMP's default
     bool noNormals = false;
-    std::string rig;  // bench a real rig instead of procedural faces
+    std::string rig, mesh;  // bench a real rig instead of procedural faces
     bool json = false;
 };
 
@@ -45,18 +45,6 @@ Timing summarise(std::vector<double> ms) {
     return {ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)]};
 }
 
-/// Farthest-point sampling: n well-spread feature vertices, deterministic.
-std::vector<FeaturePoint> spreadFeatures(const Mesh& mesh, int n) {
-    std::vector<FeaturePoint> features;
-    Eigen::VectorXd nearest = Eigen::VectorXd::Constant(mesh.vertexCount(), 1e300);
-    int next = 0;
-    for (int k = 0; k < n; ++k) {
-        features.push_back({"B" + std::to_string(k), next});
-        nearest = nearest.cwiseMin((mesh.vertices.rowwise() - mesh.vertices.row(next)).rowwise().norm());
-        nearest.maxCoeff(&next);
-    }
-    return features;
-}
 
 Result<std::vector<int>> parseList(const std::string& text, const char* option) {
     std::vector<int> values;
@@ -69,7 +57,7 @@ Result<std::vector<int>> parseList(const std::string& text, const char* option) 
 }
 
 /// Device time (timestamps around the recorded work) and host time (update, submit, wait).
-Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, const Rig& rig, const std::vector<FrameParams>& frames, bool normals) {
+Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, const RigRuntime& rig, const std::vector<FrameParams>& frames, bool normals) {
     const vk::DeviceContext ctx = device.context();
     auto functions = vk::loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
     if (!functions) return functions.error();
@@ -134,21 +122,18 @@ int runBench(const BenchArgs& args) {
     }
     if (args.threads > 0) omp_set_num_threads(args.threads);
     const int threads = omp_get_max_threads();
-    std::vector<std::pair<std::string, Rig>> rigs;  // (label, rig) per configuration
+    std::vector<std::pair<std::string, LoadedRig>> rigs;  // (label, rig) per configuration
     if (!args.rig.empty()) {
-        auto file = readRigFile(args.rig);
-        if (!file) return reportError(file.error());
-        auto rig = buildRigFromFile(*file, rigOptionsFrom(DeformationArgs{}, {method}));
+        auto rig = loadRigInput(args.rig, args.mesh, DeformationArgs{}, {method});
         if (!rig) return reportError(rig.error());
         rigs.emplace_back(args.rig, std::move(*rig));
     } else {
         for (int target : *sizes)
             for (int n : *counts) {
-                const int rows = std::max(8, static_cast<int>(std::lround(std::sqrt(target / 0.83))));
-                const DemoFace face = makeDemoFace(rows);
+                const DemoFace face = makeDemoFaceOfSize(target);
                 auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), rigOptionsFrom(DeformationArgs{}, {method}));
                 if (!rig) return reportError(rig.error());
-                rigs.emplace_back("procedural face", std::move(*rig));
+                rigs.emplace_back("procedural face", LoadedRig{{}, std::move(rig->runtime), rig->timings, std::nullopt, rig->timings.total()});
             }
     }
     const MachineRates machine = measureMachineRates(threads);
@@ -159,20 +144,26 @@ int runBench(const BenchArgs& args) {
     if (!args.json) {
         std::printf("precompute (s): %-28s %9s %8s %11s %10s %8s %8s %10s %8s\n", "mesh", "vertices", "features", "mesh checks", "geodesics", "PBW", "RBF",
                     "biharmonic", "tables");
-        for (const auto& [label, rig] : rigs) {
+        for (const auto& [label, loaded] : rigs) {
+            const RigRuntime& rig = loaded.runtime;
+            if (!loaded.precompute) {
+                std::printf("                %-28s %9d %8d baked: loaded in %.1f ms\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(), rig.featureCount(),
+                            1e3 * loaded.loadSeconds);
+                continue;
+            }
             // The checks every mesh file gets on loading (loadMesh), timed on the same mesh.
             const auto t0 = std::chrono::steady_clock::now();
             const bool valid = checkMesh(rig.mesh).ok();
             const double checks = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            const RigTimings& t = *loaded.precompute;
             std::printf("                %-28s %9d %8d %11.3f %10.3f %8.3f %8.4f %10.3f %8.3f%s\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(),
-                        rig.featureCount(), checks, rig.timings.geodesics, rig.timings.pbw, rig.timings.rbf, rig.timings.biharmonic, rig.timings.tables,
-                        valid ? "" : " (mesh checks fail)");
+                        rig.featureCount(), checks, t.geodesics, t.pbw, t.rbf, t.biharmonic, t.tables, valid ? "" : " (mesh checks fail)");
         }
         std::printf("\n%-7s %-44s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
                     "frame_ms_med", "frame_ms_p95", "device_ms", "Mvertices/s");
     }
-    for (const auto& [label, rigValue] : rigs) {
-        const Rig* rig = &rigValue;
+    for (const auto& [label, loaded] : rigs) {
+        const RigRuntime* rig = &loaded.runtime;
         const int n = rig->featureCount();
         std::vector<FrameParams> frames;
         std::srand(1);
@@ -198,9 +189,9 @@ int runBench(const BenchArgs& args) {
             }
             if (args.json)
                 std::printf("{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
-                            "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"precompute_s\":%.3f%s}\n",
+                            "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"rig_load_s\":%.3f%s}\n",
                             backend, jsonString(deviceName).c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
-                            deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, rig->timings.total(), fractions);
+                            deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, loaded.loadSeconds, fractions);
             else
                 std::printf("%-7s %-44s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,
                             threads, host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);
@@ -240,7 +231,7 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf or biharmonic")->check(CLI::IsMember(methodNames()))->capture_default_str();
     app->add_option("--frames", a->frames, "Timed frames per configuration (after 3 warm-up frames)")->check(CLI::Range(1, 100000))->capture_default_str();
     app->add_option("--threads", a->threads, "CPU threads (default: OpenMP's, the core count)")->check(CLI::PositiveNumber);
-    app->add_option("--rig", a->rig, "Bench this rig (JSON) instead of procedural faces");
+    addRigInputOptions(app, a->rig, a->mesh, /*optional=*/true);
     app->add_flag("--no-normals", a->noNormals, "Positions only (default: positions and normals, as a renderer needs)");
     app->add_flag("--json", a->json, "One JSON object per configuration and line");
     return {app, [a] { return runBench(*a); }};

@@ -12,6 +12,7 @@
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/io/obj_sequence.h>
 #include <facedrive/io/point_cache.h>
+#include <facedrive/deform/rig.h>
 #include <facedrive/io/rig_file.h>
 #include "backend.h"
 #include "commands.h"
@@ -48,8 +49,9 @@ int runDemo(const DemoArgs& args) {
                                      std::pair{dir + "capture.csv", formatMocapCsv(capture)}})
         if (auto written = writeFileAtomically(path, text); !written) return reportError(written.error());
 
-    auto rig = Rig::build(face.mesh, face.features);
-    if (!rig) return reportError(rig.error());
+    auto built = Rig::build(face.mesh, face.features);
+    if (!built) return reportError(built.error());
+    const RigRuntime* rig = &built->runtime;
     auto match = matchMarkersToFeatures(*rig, capture, "built-in capture");
     if (!match) return reportError(match.error());
     CaptureOptions options;  // spatial retargeting from the actor's neutral frame 0, stabilised
@@ -106,7 +108,7 @@ int runDemo(const DemoArgs& args) {
     }
 
     std::ostringstream report;
-    const auto& t = rig->timings;
+    const auto& t = built->timings;
     report << "facedrive demo: built-in face and performance\n"
            << "  face:        " << rig->mesh.vertexCount() << " vertices, " << rig->mesh.triangleCount() << " triangles, mouth and eye openings\n"
            << "  rig:         " << rig->featureCount() << " feature points; precompute " << t.total()

@@ -10,7 +10,7 @@
 #include <facedrive/deform/cpu_evaluator.h>
 #include <facedrive/toolkit/fidelity.h>
 #include <facedrive/capture/mocap_reader.h>
-#include <facedrive/io/rig_file.h>
+#include "rig_input.h"
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
@@ -19,7 +19,7 @@ namespace fd::cli {
 namespace {
 
 struct EvalArgs {
-    std::string rig, mocap, truth;
+    std::string rig, mesh, mocap, truth;
     std::string method = "all";
     double alpha = -1.0;
     DeformationArgs deformation;
@@ -28,8 +28,6 @@ struct EvalArgs {
 };
 
 int runEval(const EvalArgs& args) {
-    auto rigFile = readRigFile(args.rig);
-    if (!rigFile) return reportError(rigFile.error());
     auto capture = readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
     auto truth = readPointCache(args.truth);
@@ -40,8 +38,10 @@ int runEval(const EvalArgs& args) {
     else
         methods = {*parseMethod(args.method)};
 
-    auto rig = buildRigFromFile(*rigFile, rigOptionsFrom(args.deformation, methods));
-    if (!rig) return reportError(rig.error());
+    auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, methods);
+    if (!loaded) return reportError(loaded.error());
+    const RigFile* rigFile = &loaded->file;
+    const RigRuntime* rig = &loaded->runtime;
     if (truth->pointCount != rig->mesh.vertexCount())
         return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->pointCount) + " points, the rig's mesh has " +
                                                                   std::to_string(rig->mesh.vertexCount()) + " vertices"));
@@ -56,7 +56,8 @@ int runEval(const EvalArgs& args) {
     auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
     if (!frames) return reportError(frames.error());
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
-    const std::vector<int> dominant = dominantFeatures(rig->geodesics);
+    std::vector<int> dominant(static_cast<size_t>(rig->mesh.vertexCount()));  // PBW's slot 0: the vertex's geodesic cell
+    for (size_t v = 0; v < dominant.size(); ++v) dominant[v] = rig->tables.pbwFeature[3 * v];
 
     if (!args.json)
         std::printf("%-10s %5s | %-42s | %-42s | worst regions (RMS by dominant feature)\n", "method", "alpha", "all vertices: unexplained mean p95 max",
@@ -108,7 +109,7 @@ int runEval(const EvalArgs& args) {
 Command addEvalCommand(CLI::App& parent) {
     auto a = std::make_shared<EvalArgs>();
     CLI::App* app = parent.add_subcommand("eval", "Measure each method against a dense ground-truth point cache");
-    app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
+    addRigInputOptions(app, a->rig, a->mesh);
     app->add_option("--mocap", a->mocap, "Feature trajectories (CSV)")->required();
     app->add_option("--truth", a->truth, "True dense animation (PC2), one sample per capture frame")->required();
     std::vector<std::string> methods = methodNames();

@@ -7,7 +7,7 @@
 #include <facedrive/io/gltf_export.h>
 #include <facedrive/io/mdd_cache.h>
 #include <facedrive/io/point_cache.h>
-#include <facedrive/io/rig_file.h>
+#include <facedrive/io/rig_loading.h>
 #include <facedrive/mesh/obj_reader.h>
 #include "commands.h"
 #include "gltf_options.h"
@@ -26,10 +26,10 @@ int runExport(const ExportArgs& args) {
     const bool mdd = hasExtension(args.out, ".mdd");
     if (!hasExtension(args.out, ".glb") && !mdd)
         return reportError(makeError(ErrorCode::InvalidInput, "--out " + quote(args.out) + ": export writes glTF binary (.glb) or MDD (.mdd) files"));
-    auto rigFile = readRigFile(args.rig);
-    if (!rigFile) return reportError(rigFile.error());
-    auto mesh = loadMesh(rigFile->meshPath);
-    if (!mesh) return reportError(mesh.error());
+    auto rig = loadRigMesh(args.rig);
+    if (!rig) return reportError(rig.error());
+    const RigFile* rigFile = &rig->first;
+    const Mesh* mesh = &rig->second;
     auto cache = readPointCache(args.anim);
     if (!cache) return reportError(cache.error());
     if (cache->pointCount != mesh->vertexCount())
@@ -58,7 +58,7 @@ int runExport(const ExportArgs& args) {
 Command addExportCommand(CLI::App& parent) {
     auto a = std::make_shared<ExportArgs>();
     CLI::App* app = parent.add_subcommand("export", "Export a point cache of a rig's mesh as glTF (.glb: morph targets and their animation, in metres) or MDD (.mdd: with the frame times)");
-    app->add_option("--rig", a->rig, "Rig file (JSON) whose mesh the cache animates")->required();
+    app->add_option("--rig", a->rig, "Rig file (JSON) or baked rig (.fdrig) whose mesh the cache animates")->required();
     app->add_option("--anim", a->anim, "Point cache (.pc2) of that mesh")->required();
     app->add_option("--rate", a->rateHz, "Frames per second of the cache (PC2 does not carry it)")->required()->check(CLI::PositiveNumber);
     app->add_option("--out", a->out, "FACE.glb or FACE.mdd to write (atomically)")->required();

@@ -6,7 +6,7 @@
 #include <memory>
 
 #include <facedrive/io/point_cache.h>
-#include <facedrive/io/rig_file.h>
+#include "rig_input.h"
 #include <facedrive/core/text_parse.h>
 #include "commands.h"
 #include "deformation_options.h"
@@ -22,7 +22,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct RenderArgs {
-    std::string rig, anim, out, truth, feature, video;
+    std::string rig, mesh, anim, out, truth, feature, video;
     std::vector<std::string> compare;
     std::string frames = "0";
     std::string size = "800x800";
@@ -55,7 +55,7 @@ Result<std::vector<int>> parseFrames(const std::string& text, int available) {
     return frames;
 }
 
-Result<PointCache> readCacheFor(const std::string& path, const Rig& rig) {
+Result<PointCache> readCacheFor(const std::string& path, const RigRuntime& rig) {
     auto cache = readPointCache(path);
     if (!cache) return cache.error();
     if (cache->pointCount != rig.mesh.vertexCount())
@@ -79,14 +79,13 @@ int runRender(const RenderArgs& args) {
     if (!args.video.empty())
         if (auto found = ffmpegAvailable(); !found) return reportError(found.error());
 
-    auto rigFile = readRigFile(args.rig);
-    if (!rigFile) return reportError(rigFile.error());
-    RigOptions options;
-    options.buildGrbf = false;
     const DeformationMethod weightsOf = *parseMethod(args.method);  // CLI11 has checked the name
-    options.buildBiharmonic = colouring == PreviewColouring::Weights && weightsOf == DeformationMethod::Biharmonic;
-    auto rig = buildRigFromFile(*rigFile, options);
-    if (!rig) return reportError(rig.error());
+    std::vector<DeformationMethod> needs;  // the tables beyond PBW's that the picture shows
+    if (colouring == PreviewColouring::Weights && weightsOf == DeformationMethod::Biharmonic) needs.push_back(weightsOf);
+    auto loaded = loadRigInput(args.rig, args.mesh, DeformationArgs{}, needs);
+    if (!loaded) return reportError(loaded.error());
+    const RigFile* rigFile = &loaded->file;
+    const RigRuntime* rig = &loaded->runtime;
 
     std::vector<Shown> shown;
     std::vector<std::string> paths = args.compare;
@@ -182,7 +181,7 @@ int runRender(const RenderArgs& args) {
 Command addRenderCommand(CLI::App& parent) {
     auto a = std::make_shared<RenderArgs>();
     CLI::App* app = parent.add_subcommand("render", "Render point caches of a rig's mesh to PNG (Vulkan, headless): skin, overlays, comparisons, video");
-    app->add_option("--rig", a->rig, "The rig whose mesh the caches deform")->required();
+    addRigInputOptions(app, a->rig, a->mesh);
     app->add_option("--anim", a->anim, "A PC2 point cache of the rig's mesh");
     app->add_option("--compare", a->compare, "Further caches, shown side by side with --anim (labelled by file name)");
     app->add_option("--frames", a->frames, "0-based frames, comma-separated, or all")->capture_default_str();

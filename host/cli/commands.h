@@ -18,6 +18,7 @@ struct Command {
 };
 
 Command addAnimateCommand(CLI::App& parent);
+Command addBakeCommand(CLI::App& parent);
 Command addBenchCommand(CLI::App& parent);
 Command addConvertCommand(CLI::App& parent);
 Command addDemoCommand(CLI::App& parent);

@@ -9,15 +9,22 @@
 
 namespace fd::cli {
 
-void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
+void addPrecomputeOptions(CLI::App* app, DeformationArgs& a) {
+    // Each records that it was given: a baked rig's precompute cannot change.
+    const auto given = [&a](const char* name) { return [&a, name](const std::string&) { a.precomputeGiven.emplace_back(name); }; };
     app->add_option("--geodesics", a.geodesics, "Geodesic solver: marching (exact unfolding, default) or heat (Crane et al. 2013)")
-        ->check(CLI::IsMember({"marching", "heat"}))->capture_default_str();
+        ->check(CLI::IsMember({"marching", "heat"}))->capture_default_str()->each(given("--geodesics"));
     app->add_option("--pbw-weights", a.pbwWeights, "PBW weight reading: cos (default) or sin (the literal scramble)")
-        ->check(CLI::IsMember({"cos", "sin"}))->capture_default_str();
-    app->add_option("--grbf-kernel", a.grbfKernel, "GRBF kernel")->check(CLI::IsMember({"multiquadric", "inverse-multiquadric"}))->capture_default_str();
+        ->check(CLI::IsMember({"cos", "sin"}))->capture_default_str()->each(given("--pbw-weights"));
+    app->add_option("--grbf-kernel", a.grbfKernel, "GRBF kernel")->check(CLI::IsMember({"multiquadric", "inverse-multiquadric"}))->capture_default_str()
+        ->each(given("--grbf-kernel"));
     app->add_option("--biharmonic-length", a.biharmonicLength,
                     "Screening length of the biharmonic method in rig units (default 0: mean distance between neighbouring features)")
-        ->check(CLI::NonNegativeNumber)->capture_default_str();
+        ->check(CLI::NonNegativeNumber)->capture_default_str()->each(given("--biharmonic-length"));
+}
+
+void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
+    addPrecomputeOptions(app, a);
     app->add_option("--retarget", a.retarget, "spatial (RBF + affine), paper (literal M = Phi W), none (capture holds target feature positions)")
         ->check(CLI::IsMember({"spatial", "paper", "none"}))->capture_default_str();
     app->add_option("--retarget-radius", a.retargetRadius, "Kernel radius: centre (per centre, neutral frame) or paper-row (per row and frame)")
@@ -50,6 +57,24 @@ RigOptions rigOptionsFrom(const DeformationArgs& a, const std::vector<Deformatio
     o.buildGrbf = uses(DeformationMethod::Grbf);
     o.buildBiharmonic = uses(DeformationMethod::Biharmonic);
     return o;
+}
+
+namespace {
+std::string shortNumber(double value) {
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", value);
+    return text;
+}
+}  // namespace
+
+std::string precomputeText(const DeformationArgs& a, const std::vector<DeformationMethod>& methods, std::optional<double> biharmonicLength) {
+    std::string text = "geodesics " + a.geodesics + ", pbw-weights " + a.pbwWeights;
+    const auto uses = [&](DeformationMethod m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
+    if (uses(DeformationMethod::Grbf)) text += ", grbf-kernel " + a.grbfKernel;
+    if (biharmonicLength) text += ", biharmonic-length " + shortNumber(*biharmonicLength) + (a.biharmonicLength > 0 ? "" : " (automatic)");
+    text += "; methods";
+    for (DeformationMethod m : methods) text += std::string(" ") + methodName(m);
+    return text;
 }
 
 std::string captureUnits(const std::string& mocapUnitsOption, const MarkerSet& capture, const std::string& fallback) {

@@ -3,6 +3,7 @@
 /// Command-line options shared by `animate` and `eval`: precompute readings and
 /// retargeting choices.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -30,15 +31,24 @@ struct DeformationArgs {
     int maxGapFrames = 10;
     std::string mocapUnits;  ///< empty: the capture file's units, else the rig's
     double biharmonicLength = 0.0;  ///< 0: automatic
+    std::vector<std::string> precomputeGiven;  ///< the precompute options given on the command line
 };
 
-/// Registers --geodesics, --pbw-weights, --grbf-kernel, --biharmonic-length, --retarget,
-/// --retarget-radius, --neutral-frame, --stabilize, --max-gap and --mocap-units on `app`.
+/// Registers the precompute's options: --geodesics, --pbw-weights, --grbf-kernel,
+/// --biharmonic-length.
+void addPrecomputeOptions(CLI::App* app, DeformationArgs& args);
+
+/// Registers the precompute's options and --retarget, --retarget-radius, --neutral-frame,
+/// --stabilize, --max-gap and --mocap-units on `app`.
 void addDeformationOptions(CLI::App* app, DeformationArgs& args);
 
 /// The rig options the arguments select; the tables only some methods need are built
 /// when one of `methods` needs them.
 RigOptions rigOptionsFrom(const DeformationArgs& args, const std::vector<DeformationMethod>& methods);
+
+/// The precompute's options as text, as a baked rig records them: "geodesics marching,
+/// pbw-weights cos, biharmonic-length 1.2 (automatic); methods hybrid biharmonic".
+std::string precomputeText(const DeformationArgs& args, const std::vector<DeformationMethod>& methods, std::optional<double> biharmonicLength);
 
 /// Every method's name, for --method checks.
 std::vector<std::string> methodNames();

@@ -15,7 +15,7 @@ std::vector<float> vertexDistances(const std::vector<float>& a, const std::vecto
     return d;
 }
 
-Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(vk::StandaloneDevice& device, const Rig& rig, const PreviewSettings& settings,
+Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(vk::StandaloneDevice& device, const RigRuntime& rig, const PreviewSettings& settings,
                                                                const Eigen::Vector3f& lower, const Eigen::Vector3f& upper) {
     std::unique_ptr<FramePreviewer> p(new FramePreviewer(rig, settings));
     auto renderer = vk::PreviewRenderer::create(device, settings.width, settings.height, rig.mesh.triangles, rig.mesh.vertexCount());
@@ -29,9 +29,8 @@ Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(vk::StandaloneDev
     if (settings.colouring == PreviewColouring::Skin)
         for (int v = 0; v < nv; ++v) p->m_fixedColours.insert(p->m_fixedColours.end(), {kSkin.x(), kSkin.y(), kSkin.z()});
     if (settings.colouring == PreviewColouring::Cells) {
-        const std::vector<int> dominant = dominantFeatures(rig.geodesics);
         for (int v = 0; v < nv; ++v) {
-            const Rgb c = cellColour(dominant[v]);
+            const Rgb c = cellColour(rig.tables.pbwFeature[3 * static_cast<size_t>(v)]);  // PBW's slot 0: the geodesic cell
             p->m_fixedColours.insert(p->m_fixedColours.end(), {c.x(), c.y(), c.z()});
         }
     }
@@ -80,7 +79,7 @@ Result<vk::RgbaImage> FramePreviewer::render(const std::vector<float>& positions
     return image;
 }
 
-Result<void> writeSkinSheet(vk::StandaloneDevice& device, const Rig& rig, const std::vector<std::pair<int, std::vector<float>>>& frames,
+Result<void> writeSkinSheet(vk::StandaloneDevice& device, const RigRuntime& rig, const std::vector<std::pair<int, std::vector<float>>>& frames,
                             const std::string& path, int panel) {
     PreviewSettings settings;
     settings.width = settings.height = panel;

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include <facedrive/deform/deformation_method.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_runtime.h>
 #include "preview_image.h"
 #include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/preview/preview_renderer.h>
@@ -31,7 +31,7 @@ struct PreviewSettings {
 class FramePreviewer {
 public:
     /// The camera frames `lower`..`upper` (the box every pose shown fits in).
-    static Result<std::unique_ptr<FramePreviewer>> create(vk::StandaloneDevice& device, const Rig& rig, const PreviewSettings& settings,
+    static Result<std::unique_ptr<FramePreviewer>> create(vk::StandaloneDevice& device, const RigRuntime& rig, const PreviewSettings& settings,
                                                           const Eigen::Vector3f& lower, const Eigen::Vector3f& upper);
 
     /// The mesh at `positions` (#V x 3); `truth` the true pose for Error; `top` the value
@@ -39,8 +39,8 @@ public:
     Result<vk::RgbaImage> render(const std::vector<float>& positions, const std::vector<float>* truth = nullptr, float top = 1.0f);
 
 private:
-    FramePreviewer(const Rig& rig, const PreviewSettings& settings) : m_rig(rig), m_settings(settings) {}
-    const Rig& m_rig;
+    FramePreviewer(const RigRuntime& rig, const PreviewSettings& settings) : m_rig(rig), m_settings(settings) {}
+    const RigRuntime& m_rig;
     PreviewSettings m_settings;
     vk::PreviewCamera m_camera;
     std::unique_ptr<vk::PreviewRenderer> m_renderer;
@@ -50,7 +50,7 @@ private:
 
 /// A contact sheet of skin-coloured frames (index, #V x 3 positions), three-quarter view,
 /// `panel` pixels square each, labelled by frame: what `demo` writes as preview.png.
-Result<void> writeSkinSheet(vk::StandaloneDevice& device, const Rig& rig, const std::vector<std::pair<int, std::vector<float>>>& frames,
+Result<void> writeSkinSheet(vk::StandaloneDevice& device, const RigRuntime& rig, const std::vector<std::pair<int, std::vector<float>>>& frames,
                             const std::string& path, int panel);
 
 /// Per-vertex distance between two #V x 3 poses.

@@ -6,7 +6,7 @@
 /// flops as the loops do them (FMA counted as 2, a division as 1).
 
 #include <facedrive/deform/deformation_method.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_tables.h>
 
 namespace fd::cli {
 

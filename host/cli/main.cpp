@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     std::vector<fd::cli::Command> commands = {
         fd::cli::addDemoCommand(app),
         fd::cli::addAnimateCommand(app),
+        fd::cli::addBakeCommand(app),
         fd::cli::addEvalCommand(app),
         fd::cli::addExportCommand(app),
         fd::cli::addRenderCommand(app),

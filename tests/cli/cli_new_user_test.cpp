@@ -3,6 +3,8 @@
 // `facedrive rig` then `facedrive animate`, against the same capture rigged by hand.
 #include <gtest/gtest.h>
 
+#include <facedrive/deform/rig.h>
+
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -92,7 +94,7 @@ TEST_F(CliNewUser, RigAndAnimateWithoutLandmarksOrStabilisationEqualTheHandMadeR
     ASSERT_EQ(b->samples.size(), a->samples.size());
 
     // The truth: the performance in the head's own frame, through the same deformation.
-    const Rig truthRig = std::move(Rig::build(seamed, face.features).value());
+    const RigRuntime truthRig = std::move(Rig::build(seamed, face.features).value().runtime);
     std::vector<float> expected(3 * static_cast<size_t>(seamed.vertexCount()));
     double autoError = 0, handError = 0, motion = 0;
     for (int k = 0; k < capture.frameCount(); ++k) {

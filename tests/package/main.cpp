@@ -10,7 +10,14 @@
 #include <cstring>
 #include <vector>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <optional>
+#include <string>
+
 #include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/deform/rig.h>
 #include <facedrive/version.h>
 #include "readme_embed_snippet.h"
 
@@ -114,11 +121,21 @@ int main() {
     fd::Mesh mesh;
     std::vector<fd::FeaturePoint> features;
     makeSheet(mesh, features);
-    auto rig = fd::Rig::build(mesh, features);
-    if (!rig) {
-        std::fprintf(stderr, "rig: %s\n", rig.error().message.c_str());
+    // The face's rig, precomputed and baked as `facedrive bake` does, then loaded as the
+    // README's renderer loads it.
+    auto built = fd::Rig::build(mesh, features);
+    if (!built) {
+        std::fprintf(stderr, "rig: %s\n", built.error().message.c_str());
         return 1;
     }
+    const std::string bakedPath = (std::filesystem::temp_directory_path() / ("facedrive_package_" + std::to_string(::getpid()) + ".fdrig")).string();
+    if (auto written = fd::writeBakedRig(bakedPath, {}, built->runtime, "package test"); !written) {
+        std::fprintf(stderr, "bake: %s\n", written.error().message.c_str());
+        return 1;
+    }
+    std::optional<fd::RigRuntime> rig = loadFace(bakedPath);
+    std::filesystem::remove(bakedPath);
+    if (!rig) return std::fprintf(stderr, "could not load %s\n", bakedPath.c_str()), 1;
     const int nv = rig->mesh.vertexCount();
 
     // The renderer's vertex buffer: 8 floats per vertex, host-visible so this test can read it.

@@ -5,6 +5,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <Eigen/Geometry>
 
 namespace fd::test {
 

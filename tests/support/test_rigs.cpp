@@ -14,6 +14,10 @@ Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const 
     return rig.ok() ? std::move(rig).value() : Rig{};
 }
 
+RigRuntime buildRuntime(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options) {
+    return std::move(buildRig(mesh, features, options).runtime);
+}
+
 int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p) {
     Eigen::Index best;
     (mesh.vertices.rowwise() - p.transpose()).rowwise().squaredNorm().minCoeff(&best);

@@ -11,6 +11,9 @@ namespace fd::test {
 /// Rig::build that fails the current test (and returns an empty rig) on error.
 Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {});
 
+/// The runtime of buildRig's rig, the intermediates dropped.
+RigRuntime buildRuntime(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {});
+
 /// Vertex of `mesh` nearest to p.
 int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p);
 

@@ -132,7 +132,7 @@ TEST(GpuRigFailure, EveryFailingCallDuringCreationLeavesNothingAlive) {
     for (;; ++failAt) {
         injector = FailureInjector{0, failAt, 0};
         {
-            auto gpu = vk::GpuRig::create(context, rig.tables);
+            auto gpu = vk::GpuRig::create(context, rig.runtime.tables);
             if (injector.calls <= failAt) {  // not reached: every call has failed once
                 EXPECT_TRUE(gpu.ok()) << gpu.error().message;
                 break;
@@ -163,7 +163,7 @@ TEST(GpuRigFailure, FailedOutputRegistrationLeavesTheRigUsable) {
     {
         vk::GpuRigLimits limits;
         limits.maxOutputs = 1;
-        auto gpu = vk::GpuRig::create(context, rig.tables, limits);
+        auto gpu = vk::GpuRig::create(context, rig.runtime.tables, limits);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
         auto buffer = vk::createBuffer(*vkf, context, 12ull * mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         ASSERT_TRUE(buffer.ok());

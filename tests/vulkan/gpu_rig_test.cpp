@@ -2,7 +2,7 @@
 #include <facedrive/capture/capture_to_features.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/missing_samples.h>
-#include <facedrive/io/rig_file.h>
+#include <facedrive/io/rig_loading.h>
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/vulkan/gpu_rig.h>
 
@@ -28,9 +28,9 @@ namespace {
 using test::expectNoValidationMessages;
 using test::vulkanDevice;
 
-using test::buildRig;
+using test::buildRuntime;
 
-FrameParams randomFrame(const Rig& rig, DeformationMethod method, unsigned seed, const std::vector<int>& missing = {}) {
+FrameParams randomFrame(const RigRuntime& rig, DeformationMethod method, unsigned seed, const std::vector<int>& missing = {}) {
     std::srand(seed);
     const double scale = 0.03 * boundingBoxDiagonal(rig.mesh.vertices);
     Eigen::MatrixX3d positions = rig.featureRest + scale * Eigen::MatrixX3d::Random(rig.featureCount(), 3);
@@ -43,7 +43,7 @@ FrameParams randomFrame(const Rig& rig, DeformationMethod method, unsigned seed,
 /// Compares positions with the CPU evaluator's (tolerance relative to the bounding-box
 /// diagonal), and normals with the CPU normals of the GPU's own positions (so that the
 /// normals pass is checked on its own, not through the rounding of the positions).
-void expectMatchesCpu(const Rig& rig, const FrameParams& frame, const float* gpuPositions, const float* gpuNormals, size_t strideFloats = 3,
+void expectMatchesCpu(const RigRuntime& rig, const FrameParams& frame, const float* gpuPositions, const float* gpuNormals, size_t strideFloats = 3,
                       size_t normalOffset = 0) {
     const int nv = rig.mesh.vertexCount();
     std::vector<float> positions(3 * nv), packed(3 * nv), normals(3 * nv);
@@ -74,7 +74,7 @@ TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
     const DemoFace face = makeDemoFace(37);        // holes, ~1,100 vertices
     for (const auto& [mesh, features] : {std::pair{patch, test::scatteredFeatures(patch, 13)}, std::pair{face.mesh, face.features}}) {
         ASSERT_NE(mesh.vertexCount() % 64, 0);
-        const Rig rig = buildRig(mesh, features);
+        const RigRuntime rig = buildRuntime(mesh, features);
         auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
         for (unsigned seed : {1u, 2u}) {
@@ -101,7 +101,7 @@ TEST_P(GpuMatchesCpu, OnAHeadInCentimetresAwayFromTheOrigin) {
     const Eigen::RowVector3d lo = face.mesh.vertices.colwise().minCoeff(), hi = face.mesh.vertices.colwise().maxCoeff();
     const double scale = 30.0 / (hi.y() - lo.y());
     face.mesh.vertices = ((face.mesh.vertices.rowwise() - lo) * scale).rowwise() + Eigen::RowVector3d(-10.0, 160.0, 5.0);
-    const Rig rig = buildRig(face.mesh, face.features);
+    const RigRuntime rig = buildRuntime(face.mesh, face.features);
     auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::srand(11);
@@ -122,10 +122,9 @@ TEST_P(GpuMatchesCpu, OnTheFaceCapPerformance) {
     FD_REQUIRE_VULKAN();
     const std::string dir = kSharedData + "/facecap_dev/";
     if (!std::filesystem::exists(dir + "rig.json")) GTEST_SKIP() << "no " << dir << " (shared data is not in a user's clone)";
-    auto file = readRigFile(dir + "rig.json");
-    ASSERT_TRUE(file.ok()) << file.error().message;
-    auto rig = buildRigFromFile(*file, {});
-    ASSERT_TRUE(rig.ok()) << rig.error().message;
+    auto loaded = loadRig(dir + "rig.json", {});
+    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+    const RigRuntime* rig = &loaded->runtime;
     auto capture = readMocap(dir + "markers.csv");
     ASSERT_TRUE(capture.ok()) << capture.error().message;
     auto match = matchMarkersToFeatures(*rig, *capture, "markers.csv");
@@ -159,7 +158,7 @@ TEST_P(GpuMatchesCpu, OnLeePerrySmithInCentimetres) {
         for (const FeaturePoint& g : features) seen |= mesh->vertices.row(f.vertex) == mesh->vertices.row(g.vertex);
         if (!seen && features.size() < 41) features.push_back(f);
     }
-    const Rig rig = buildRig(*mesh, features);
+    const RigRuntime rig = buildRuntime(*mesh, features);
     auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::srand(12);
@@ -179,7 +178,7 @@ TEST(GpuRig, InverseMultiquadricGrbfMatchesCpu) {
     RigOptions options;
     options.grbfKernel = RadialKernel::InverseMultiquadric;
     options.buildBiharmonic = false;
-    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 11), options);
+    const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 11), options);
     auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     const FrameParams frame = randomFrame(rig, DeformationMethod::Grbf, 5);
@@ -196,7 +195,7 @@ TEST(GpuRig, RefusesAMethodWhoseTableWasNotBuilt) {
     RigOptions options;
     options.buildGrbf = false;
     options.buildBiharmonic = false;
-    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 8), options);
+    const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 8), options);
     auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::vector<float> positions(3 * mesh.vertexCount());
@@ -216,7 +215,7 @@ TEST(GpuRig, RefusesAMethodWhoseTableWasNotBuilt) {
 TEST(GpuRig, NormalsOfAGivenPoseMatchCpu) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(20);
-    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 12));
+    const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 12));
     auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     // A pose from the CPU evaluator, as a point cache would hold it.
@@ -232,7 +231,7 @@ TEST(GpuRig, NormalsOfAGivenPoseMatchCpu) {
 TEST(GpuRig, MissingFeaturesMatchCpu) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(20);
-    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 12));
+    const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 12));
     auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok());
     const FrameParams frame = randomFrame(rig, DeformationMethod::Hybrid, 4, {2, 9});
@@ -293,7 +292,7 @@ private:
 TEST(GpuRigEmbedding, WritesPositionAndNormalIntoTheCallersInterleavedBuffer) {
     FD_REQUIRE_VULKAN();
     const DemoFace face = makeDemoFace(30);
-    const Rig rig = buildRig(face.mesh, face.features);
+    const RigRuntime rig = buildRuntime(face.mesh, face.features);
     const int nv = rig.mesh.vertexCount();
     Renderer renderer(*vulkanDevice());
     // 8 floats per vertex: uv (2), position (3), normal (3); the mesh starts 20 bytes in.
@@ -335,7 +334,7 @@ TEST(GpuRigEmbedding, TwoRigsInOneCommandBuffer) {
     FD_REQUIRE_VULKAN();
     const DemoFace face = makeDemoFace(24);
     const Mesh patch = test::makeCurvedPatch(15);
-    const Rig a = buildRig(face.mesh, face.features), b = buildRig(patch, test::scatteredFeatures(patch, 9));
+    const RigRuntime a = buildRuntime(face.mesh, face.features), b = buildRuntime(patch, test::scatteredFeatures(patch, 9));
     Renderer renderer(*vulkanDevice());
     const int na = a.mesh.vertexCount(), nb = b.mesh.vertexCount();
     float* vertices = renderer.makeVertexBuffer(24ull * (na + nb));
@@ -365,7 +364,7 @@ TEST(GpuRigEmbedding, TwoRigsInOneCommandBuffer) {
 TEST(GpuRig, RejectsBadOutputsAndFrames) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(8);
-    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 5));
+    const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 5));
     auto gpu = vk::GpuRig::create(vulkanDevice()->context(), rig.tables, {1, 1});
     ASSERT_TRUE(gpu.ok());
     vk::OutputBinding unaligned;
@@ -413,7 +412,7 @@ struct CountingAllocator {
 TEST(GpuRig, FailedCreateLeavesNothingAllocated) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(10);
-    const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 6));
+    const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 6));
     CountingAllocator counter;
     const VkAllocationCallbacks callbacks = counter.callbacks();
     vk::DeviceContext ctx = vulkanDevice()->context();

@@ -8,7 +8,7 @@
 
 namespace fd {
 
-Result<std::vector<int>> matchMarkersToFeatures(const Rig& rig, const MarkerSet& capture, const std::string& captureName,
+Result<std::vector<int>> matchMarkersToFeatures(const RigRuntime& rig, const MarkerSet& capture, const std::string& captureName,
                                                 std::vector<std::string>* unmatched) {
     std::vector<int> match;
     std::vector<bool> used(static_cast<size_t>(capture.markerCount()), false);
@@ -24,7 +24,7 @@ Result<std::vector<int>> matchMarkersToFeatures(const Rig& rig, const MarkerSet&
     return match;
 }
 
-Result<FeatureFrames> captureToFeatures(const Rig& rig, const MarkerSet& capture, const std::vector<int>& match, const CaptureOptions& options,
+Result<FeatureFrames> captureToFeatures(const RigRuntime& rig, const MarkerSet& capture, const std::vector<int>& match, const CaptureOptions& options,
                                         const std::string& captureName) {
     const int n = rig.featureCount();
     const int frames = capture.frameCount();

@@ -2,7 +2,7 @@
 
 namespace fd {
 
-double faceSize(const Rig& rig) { return boundingBoxDiagonal(rig.featureRest); }
+double faceSize(const RigRuntime& rig) { return boundingBoxDiagonal(rig.featureRest); }
 
 std::vector<MarkerJump> findMarkerJumps(const FeatureFrames& frames, double limit) {
     std::vector<MarkerJump> jumps;

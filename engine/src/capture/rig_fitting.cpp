@@ -7,6 +7,7 @@
 #include <map>
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
 
 #include <facedrive/mesh/seams.h>
 #include <facedrive/mesh/vertex_normals.h>

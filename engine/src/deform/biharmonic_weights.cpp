@@ -1,7 +1,5 @@
 #include <facedrive/deform/biharmonic_weights.h>
 
-#include <facedrive/core/missing_samples.h>
-
 #include <algorithm>
 #include <cmath>
 #include <string>
@@ -91,7 +89,7 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
         w.m_weight[static_cast<size_t>(featureVertices[i]) * kBiharmonicWeightsPerVertex] = 1.0;
     }
     // E(s) = s^T (Qcc + Qcf Wf) s for the minimiser Wf = -Qff^-1 Qfc.
-    w.m_energy = Qcc;
+    Eigen::MatrixXd energy = Qcc;
     if (nf > 0) {
         auto factor = SparseCholesky::factorise(Qff);
         if (!factor)
@@ -101,7 +99,7 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
             const Eigen::Index width = std::min(kColumnsPerPass, n - first);
             const Eigen::MatrixXd columns = factor->solve(-Eigen::MatrixXd(Qfc.middleCols(first, width)));
             if (!columns.allFinite()) return makeError(ErrorCode::Singular, "biharmonic weights: the solve produced non-finite weights");
-            w.m_energy.middleCols(first, width) += Qcf * columns;
+            energy.middleCols(first, width) += Qcf * columns;
             for (Eigen::Index r = 0; r < nf; ++r) {
                 const size_t slot = static_cast<size_t>(freeVertices[r]) * kBiharmonicWeightsPerVertex;
                 for (Eigen::Index c = 0; c < width; ++c)
@@ -109,30 +107,8 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
             }
         }
     }
-    w.m_energy = 0.5 * (w.m_energy + w.m_energy.transpose()).eval();  // symmetric up to rounding
+    w.m_energy = SubsetSolver(0.5 * (energy + energy.transpose()));  // symmetric up to rounding
     return w;
-}
-
-Result<Eigen::MatrixX3d> BiharmonicWeights::complete(const Eigen::MatrixX3d& values) const {
-    const std::vector<bool> present = presentRows(values);
-    std::vector<Eigen::Index> kept, missing;
-    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(present.size()); ++i) (present[i] ? kept : missing).push_back(i);
-    if (missing.empty()) return values;
-    if (kept.empty()) return Eigen::MatrixX3d(Eigen::MatrixX3d::Zero(values.rows(), 3));
-    const Eigen::Index m = static_cast<Eigen::Index>(missing.size()), k = static_cast<Eigen::Index>(kept.size());
-    auto ldlt = m_cache->get(present, [&]() -> Result<Eigen::LDLT<Eigen::MatrixXd>> {
-        Eigen::LDLT<Eigen::MatrixXd> factorised(m_energy(missing, missing));
-        if (factorised.info() != Eigen::Success || !factorised.isPositive())
-            return makeError(ErrorCode::Singular, "biharmonic energy restricted to the missing features is not positive definite");
-        return factorised;
-    });
-    if (!ldlt) return ldlt.error();
-    Eigen::MatrixX3d keptValues(k, 3);
-    for (Eigen::Index a = 0; a < k; ++a) keptValues.row(a) = values.row(kept[a]);
-    const Eigen::MatrixX3d filled = -(*ldlt)->solve(m_energy(missing, kept) * keptValues);
-    Eigen::MatrixX3d out = values;
-    for (Eigen::Index a = 0; a < m; ++a) out.row(missing[a]) = filled.row(a);
-    return out;
 }
 
 void BiharmonicWeights::spreadToVertices(const SurfacePoints& points) {

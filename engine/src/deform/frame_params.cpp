@@ -14,7 +14,7 @@ std::vector<float> toFloats(const Eigen::MatrixX3d& m) {
 
 }  // namespace
 
-Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha) {
+Result<FrameParams> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha) {
     const int n = rig.featureCount();
     if (featurePositions.rows() != n)
         return makeError(ErrorCode::InvalidInput, "frame has " + std::to_string(featurePositions.rows()) + " feature positions, rig has " + std::to_string(n));
@@ -36,19 +36,19 @@ Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& feature
     frame.grbfCoeff.assign(static_cast<size_t>(n) * 3, 0.0f);
 
     if (method == DeformationMethod::Hybrid || method == DeformationMethod::Rbf) {
-        auto c = rig.global->solveSubset(s);
+        auto c = rig.global.solvePresent(s);
         if (!c) return c.error();
         frame.globalCoeff = toFloats(*c);
     }
     if (method == DeformationMethod::Grbf) {
-        if (!rig.grbf) return makeError(ErrorCode::Unsupported, "this rig was built without the GRBF table");
-        auto c = rig.grbf->solveSubset(s);
+        if (!rig.supports(method)) return makeError(ErrorCode::Unsupported, "this rig was built without the GRBF table");
+        auto c = rig.grbf->solvePresent(s);
         if (!c) return c.error();
         frame.grbfCoeff = toFloats(*c);
     }
     if (method == DeformationMethod::Biharmonic) {
-        if (!rig.biharmonic) return makeError(ErrorCode::Unsupported, "this rig was built without the biharmonic weights");
-        auto completed = rig.biharmonic->complete(s);
+        if (!rig.supports(method)) return makeError(ErrorCode::Unsupported, "this rig was built without the biharmonic weights");
+        auto completed = rig.biharmonicEnergy->completeMissing(s);
         if (!completed) return completed.error();
         frame.displacement = toFloats(*completed);
     }

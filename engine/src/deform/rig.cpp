@@ -4,6 +4,7 @@
 #include <chrono>
 #include <unordered_map>
 
+#include <facedrive/deform/rbf_system.h>
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/core/quoted_text.h>
 
@@ -51,18 +52,13 @@ Eigen::MatrixXd geodesicsOnSurface(const Rig& rig) {
     return g;
 }
 
-RigTables makeTables(const Rig& rig) {
+RigTables makeTables(const Rig& rig, const RbfSystem& global, const std::optional<RbfSystem>& grbf, const std::optional<BiharmonicWeights>& biharmonic) {
     RigTables t;
-    t.vertexCount = rig.mesh.vertexCount();
-    t.featureCount = rig.featureCount();
+    t.vertexCount = rig.runtime.mesh.vertexCount();
+    t.featureCount = rig.runtime.featureCount();
     t.restPositions = flatten<float>(rig.restPositions);
-    t.featureRest = flatten<float>(rig.featureRest);
-    const int padded = (t.vertexCount + 15) / 16 * 16;
-    for (auto* axis : {&t.restX, &t.restY, &t.restZ}) axis->resize(static_cast<size_t>(padded));
-    for (int p = 0; p < padded; ++p) {
-        const int q = std::min(p, t.vertexCount - 1);
-        t.restX[p] = t.restPositions[3 * q], t.restY[p] = t.restPositions[3 * q + 1], t.restZ[p] = t.restPositions[3 * q + 2];
-    }
+    fillPaddedRest(t);
+    t.featureRest = flatten<float>(rig.runtime.featureRest);
     t.pbwFeature.resize(static_cast<size_t>(t.vertexCount) * 3);
     t.pbwWeight.resize(static_cast<size_t>(t.vertexCount) * 3);
     for (int p = 0; p < t.vertexCount; ++p)
@@ -70,34 +66,28 @@ RigTables makeTables(const Rig& rig) {
             t.pbwFeature[3 * p + k] = rig.pbw.feature[p][k];
             t.pbwWeight[3 * p + k] = static_cast<float>(rig.pbw.weight[p][k]);
         }
-    for (double r : rig.global->radii()) t.globalRadiusSquared.push_back(static_cast<float>(r * r));
-    if (rig.grbf) {
+    for (double r : global.radii()) t.globalRadiusSquared.push_back(static_cast<float>(r * r));
+    if (grbf) {
         t.grbfDistance = flatten<float>(rig.geodesics);
-        for (double r : rig.grbf->radii()) t.grbfRadiusSquared.push_back(static_cast<float>(r * r));
-        t.grbfKernel = rig.grbf->kernel();
+        for (double r : grbf->radii()) t.grbfRadiusSquared.push_back(static_cast<float>(r * r));
+        t.grbfKernel = grbf->kernel();
     }
-    if (rig.biharmonic) {
-        t.biharmonicFeature = rig.biharmonic->feature();
-        t.biharmonicWeight.assign(rig.biharmonic->weight().begin(), rig.biharmonic->weight().end());
+    if (biharmonic) {
+        t.biharmonicFeature = biharmonic->feature();
+        t.biharmonicWeight.assign(biharmonic->weight().begin(), biharmonic->weight().end());
     }
-    const SurfacePoints& points = rig.surfacePoints;
-    t.vertexFans = buildWeldedVertexFans(rig.mesh, points);
+    t.vertexFans = buildWeldedVertexFans(rig.runtime.mesh, rig.surfacePoints);
     return t;
 }
 
 }  // namespace
 
-int Rig::featureIndex(const std::string& name) const {
-    for (size_t i = 0; i < features.size(); ++i)
-        if (features[i].name == name) return static_cast<int>(i);
-    return -1;
-}
-
 Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options) {
     if (auto valid = validateFeatures(mesh, features); !valid) return valid.error();
     Rig rig;
-    rig.mesh = mesh;
-    rig.features = features;
+    RigRuntime& runtime = rig.runtime;
+    runtime.mesh = mesh;
+    runtime.features = features;
     rig.options = options;
     // The precompute runs on the surface (seams welded); its per-point results are spread
     // back to the file's vertices.
@@ -109,19 +99,19 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
             return makeError(welded.error().code, "the mesh with its " + std::to_string(points.seamPoints) + " seam points welded: " + welded.error().message);
     rig.restPositions.resize(mesh.vertexCount(), 3);
     for (int v = 0; v < mesh.vertexCount(); ++v) rig.restPositions.row(v) = surface.vertices.row(points.pointOfVertex[v]);
-    const int n = rig.featureCount();
+    const int n = runtime.featureCount();
     std::vector<int> vertices;  // the features' surface points
-    rig.featureRest.resize(n, 3);
+    runtime.featureRest.resize(n, 3);
     for (int i = 0; i < n; ++i) {
         vertices.push_back(points.pointOfVertex[features[i].vertex]);
-        rig.featureRest.row(i) = surface.vertices.row(vertices.back());
+        runtime.featureRest.row(i) = surface.vertices.row(vertices.back());
     }
 
     auto start = Clock::now();
     auto geodesics = computeGeodesics(surface, vertices, options.geodesics);
     if (!geodesics) return geodesics.error();
-    rig.featureGeodesics.resize(n, n);
-    for (int i = 0; i < n; ++i) rig.featureGeodesics.row(i) = geodesics->row(vertices[i]);
+    runtime.featureGeodesics.resize(n, n);
+    for (int i = 0; i < n; ++i) runtime.featureGeodesics.row(i) = geodesics->row(vertices[i]);
     if (points.hasSeams()) {
         rig.geodesics.resize(mesh.vertexCount(), n);
         for (int v = 0; v < mesh.vertexCount(); ++v) rig.geodesics.row(v) = geodesics->row(points.pointOfVertex[v]);
@@ -143,33 +133,38 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     rig.timings.pbw = secondsSince(start);
 
     start = Clock::now();
-    const Eigen::MatrixXd euclidean = pairwiseDistances(rig.featureRest);
+    const Eigen::MatrixXd euclidean = pairwiseDistances(runtime.featureRest);
     auto global = RbfSystem::create(euclidean, nearestNeighbourRadii(euclidean), RadialKernel::Multiquadric);
     if (!global) return makeError(global.error().code, "global multiquadric RBF: " + global.error().message);
-    rig.global.emplace(std::move(*global));
+    runtime.global = global->solver();
+    std::optional<RbfSystem> grbf;
     if (options.buildGrbf) {
-        if (!rig.featureGeodesics.allFinite())
+        if (!runtime.featureGeodesics.allFinite())
             return makeError(ErrorCode::InvalidInput, "GRBF: some feature points lie on different connected components of the mesh");
         // Not symmetrised: the rows must be exactly what the evaluator reads at the
         // feature vertices, so that GRBF interpolates the features exactly.
-        const Eigen::MatrixXd& g = rig.featureGeodesics;
-        auto grbf = RbfSystem::create(g, nearestNeighbourRadii(g), options.grbfKernel);
-        if (!grbf) return makeError(grbf.error().code, "GRBF: " + grbf.error().message);
-        rig.grbf.emplace(std::move(*grbf));
+        const Eigen::MatrixXd& g = runtime.featureGeodesics;
+        auto system = RbfSystem::create(g, nearestNeighbourRadii(g), options.grbfKernel);
+        if (!system) return makeError(system.error().code, "GRBF: " + system.error().message);
+        runtime.grbf = system->solver();
+        grbf.emplace(std::move(*system));
     }
     rig.timings.rbf = secondsSince(start);
 
+    std::optional<BiharmonicWeights> biharmonic;
     if (options.buildBiharmonic) {
         start = Clock::now();
-        auto biharmonic = BiharmonicWeights::compute(surface, vertices, options.biharmonic);
-        if (!biharmonic) return biharmonic.error();
-        if (points.hasSeams()) biharmonic->spreadToVertices(points);
-        rig.biharmonic.emplace(std::move(*biharmonic));
+        auto weights = BiharmonicWeights::compute(surface, vertices, options.biharmonic);
+        if (!weights) return weights.error();
+        if (points.hasSeams()) weights->spreadToVertices(points);
+        runtime.biharmonicEnergy = weights->energy();
+        rig.biharmonicScreeningLength = weights->screeningLength();
+        biharmonic.emplace(std::move(*weights));
         rig.timings.biharmonic = secondsSince(start);
     }
 
     start = Clock::now();
-    rig.tables = makeTables(rig);
+    runtime.tables = makeTables(rig, *global, grbf, biharmonic);
     rig.timings.tables = secondsSince(start);
     return rig;
 }

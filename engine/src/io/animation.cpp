@@ -11,7 +11,7 @@
 
 namespace fd {
 
-Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+Result<AnimationStats> evaluateAnimation(const RigRuntime& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
                                          double alpha, const FrameSink& sink, const Progress& progress, const PlausibilityLimits& limits) {
     using Clock = std::chrono::steady_clock;
     AnimationStats stats;
@@ -54,7 +54,7 @@ bool hasExtension(const std::string& path, const std::string& extension) {
     return true;
 }
 
-Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+Result<AnimationStats> writeAnimation(const RigRuntime& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
                                       double alpha, const std::string& path, const Progress& progress, const PlausibilityLimits& limits,
                                       const GltfExportOptions& gltf) {
     const auto evaluateInto = [&](const FrameSink& sink) { return evaluateAnimation(rig, evaluator, featureFrames, method, alpha, sink, progress, limits); };

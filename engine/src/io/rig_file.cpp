@@ -9,7 +9,6 @@
 
 #include <facedrive/core/file_reading.h>
 
-#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/core/quoted_text.h>
 
 namespace fd {
@@ -108,14 +107,6 @@ std::string formatRigFile(const RigFile& rig, const std::string& meshPathAsWritt
     json["stabilize"] = rig.stabilize;
     if (rig.alpha) json["alpha"] = *rig.alpha;
     return json.dump(1) + "\n";
-}
-
-Result<Rig> buildRigFromFile(const RigFile& file, const RigOptions& options) {
-    auto mesh = loadMesh(file.meshPath);
-    if (!mesh) return mesh.error();
-    auto rig = Rig::build(*mesh, file.features, options);
-    if (!rig) return makeError(rig.error().code, file.path + ": " + rig.error().message);
-    return rig;
 }
 
 }  // namespace fd

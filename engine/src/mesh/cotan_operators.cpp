@@ -1,6 +1,7 @@
 #include <facedrive/mesh/cotan_operators.h>
 
 #include <vector>
+#include <Eigen/Geometry>
 
 namespace fd {
 namespace {

@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 #include <unordered_map>
+#include <Eigen/Geometry>
 
 #include <facedrive/core/text_parse.h>
 

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstring>
+#include <Eigen/Geometry>
 
 #include "preview_frag_spv.h"
 #include "preview_vert_spv.h"

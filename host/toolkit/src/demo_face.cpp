@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>
+
 namespace fd {
 namespace {
 
@@ -157,6 +159,20 @@ MarkerSet makeDemoCapture(const DemoFace& face, int frames, double rateHz) {
         }
     }
     return capture;
+}
+
+DemoFace makeDemoFaceOfSize(int vertices) { return makeDemoFace(std::max(8, static_cast<int>(std::lround(std::sqrt(vertices / 0.83))))); }
+
+std::vector<FeaturePoint> spreadFeatures(const Mesh& mesh, int n) {
+    std::vector<FeaturePoint> features;
+    Eigen::VectorXd nearest = Eigen::VectorXd::Constant(mesh.vertexCount(), 1e300);
+    int next = 0;
+    for (int k = 0; k < n; ++k) {
+        features.push_back({std::string("B").append(std::to_string(k)), next});
+        nearest = nearest.cwiseMin((mesh.vertices.rowwise() - mesh.vertices.row(next)).rowwise().norm());
+        nearest.maxCoeff(&next);
+    }
+    return features;
 }
 
 }  // namespace fd

@@ -8,6 +8,10 @@
 #include "normals_spv.h"
 #include "shared_layout.h"
 
+#include <facedrive/deform/rig_runtime.h>
+
+static_assert(fd::kMaxGpuFeatures == FD_MAX_FEATURES, "the engine states the shaders' feature limit");
+
 static_assert(FD_BIHARMONIC_WEIGHTS == fd::kBiharmonicWeightsPerVertex, "shaders/shared_layout.h and facedrive/deform/biharmonic_weights.h disagree");
 static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::m_ranges holds one range per rig table");
 static_assert(FD_METHOD_COUNT == 5, "GpuRig::m_deform holds one pipeline per method");

@@ -6,9 +6,11 @@
 
 #include <cmath>
 #include <limits>
+#include <Eigen/Geometry>
 
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/capture/gap_filling.h>
+#include <facedrive/deform/rig.h>
 #include <facedrive/numerics/rigid_alignment.h>
 
 namespace fd {
@@ -33,7 +35,7 @@ TEST(GapFilling, ShortGapsFollowTheMotionLongOnesStayMissing) {
 
 struct DemoSetup {
     DemoFace face = makeDemoFace(30);
-    Rig rig = std::move(Rig::build(face.mesh, face.features).value());
+    RigRuntime rig = std::move(Rig::build(face.mesh, face.features).value().runtime);
     MarkerSet capture = makeDemoCapture(face, 20);
     std::vector<int> match = std::move(matchMarkersToFeatures(rig, capture, "demo").value());
     CaptureOptions options() const {

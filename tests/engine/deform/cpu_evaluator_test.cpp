@@ -12,14 +12,14 @@ namespace {
 using test::makeCurvedPatch;
 using test::scatteredFeatures;
 
-using test::buildRig;
+using test::buildRuntime;
 
 Eigen::MatrixX3d randomMotion(int n, double scale, unsigned seed) {
     std::srand(seed);
     return scale * Eigen::MatrixX3d::Random(n, 3);
 }
 
-std::vector<float> evaluate(const Rig& rig, const Eigen::MatrixX3d& positions, DeformationMethod method, double alpha = 0.5) {
+std::vector<float> evaluate(const RigRuntime& rig, const Eigen::MatrixX3d& positions, DeformationMethod method, double alpha = 0.5) {
     auto frame = prepareFrame(rig, positions, method, alpha);
     EXPECT_TRUE(frame.ok());
     std::vector<float> out(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
@@ -31,7 +31,7 @@ class EveryMethod : public ::testing::TestWithParam<DeformationMethod> {};
 
 TEST_P(EveryMethod, FeatureVerticesFollowTheirFeatures) {
     const Mesh mesh = makeCurvedPatch(30);
-    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 25));
+    const RigRuntime rig = buildRuntime(mesh, scatteredFeatures(mesh, 25));
     const Eigen::MatrixX3d target = rig.featureRest + randomMotion(rig.featureCount(), 0.05, 7);
     const std::vector<float> out = evaluate(rig, target, GetParam());
     for (int i = 0; i < rig.featureCount(); ++i)
@@ -40,7 +40,7 @@ TEST_P(EveryMethod, FeatureVerticesFollowTheirFeatures) {
 
 TEST_P(EveryMethod, ZeroDisplacementGivesTheRestPose) {
     const Mesh mesh = makeCurvedPatch(20);
-    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 12));
+    const RigRuntime rig = buildRuntime(mesh, scatteredFeatures(mesh, 12));
     const std::vector<float> out = evaluate(rig, rig.featureRest, GetParam());
     for (size_t k = 0; k < out.size(); ++k) ASSERT_NEAR(out[k], rig.tables.restPositions[k], 1e-6) << "float " << k;
 }
@@ -52,7 +52,7 @@ INSTANTIATE_TEST_SUITE_P(Methods, EveryMethod,
 
 TEST(CpuEvaluator, AlphaOneIsPbwAndAlphaZeroIsRbf) {
     const Mesh mesh = makeCurvedPatch(24);
-    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 16));
+    const RigRuntime rig = buildRuntime(mesh, scatteredFeatures(mesh, 16));
     const Eigen::MatrixX3d target = rig.featureRest + randomMotion(rig.featureCount(), 0.05, 3);
     const auto pbw = evaluate(rig, target, DeformationMethod::Pbw), rbf = evaluate(rig, target, DeformationMethod::Rbf);
     const auto one = evaluate(rig, target, DeformationMethod::Hybrid, 1.0), zero = evaluate(rig, target, DeformationMethod::Hybrid, 0.0);
@@ -69,7 +69,7 @@ TEST(CpuEvaluator, AlphaOneIsPbwAndAlphaZeroIsRbf) {
 
 TEST(CpuEvaluator, UpperLipMotionStaysOffTheLowerLipUnderPbw) {
     const auto patch = test::makeMouthPatch();
-    const Rig rig = buildRig(patch.mesh, patch.features);
+    const RigRuntime rig = buildRuntime(patch.mesh, patch.features);
     const double lift = 0.1;
     Eigen::MatrixX3d target = rig.featureRest;
     for (int i : patch.upperLipFeatures) target(i, 1) += lift;
@@ -87,7 +87,7 @@ TEST(CpuEvaluator, UpperLipMotionStaysOffTheLowerLipUnderPbw) {
 
 TEST(CpuEvaluator, NormalsAreUnitAndFaceThePatchNormal) {
     const Mesh mesh = makeCurvedPatch(10);
-    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 6));
+    const RigRuntime rig = buildRuntime(mesh, scatteredFeatures(mesh, 6));
     auto frame = prepareFrame(rig, rig.featureRest, DeformationMethod::Hybrid, 0.5);
     ASSERT_TRUE(frame.ok());
     std::vector<float> positions(static_cast<size_t>(mesh.vertexCount()) * 3), normals(positions.size());
@@ -101,7 +101,7 @@ TEST(CpuEvaluator, NormalsAreUnitAndFaceThePatchNormal) {
 
 TEST(CpuEvaluator, MissingFeatureTakesNoPart) {
     const Mesh mesh = makeCurvedPatch(20);
-    const Rig rig = buildRig(mesh, scatteredFeatures(mesh, 12));
+    const RigRuntime rig = buildRuntime(mesh, scatteredFeatures(mesh, 12));
     Eigen::MatrixX3d target = rig.featureRest;
     target.row(0).setConstant(kMissing);
     for (DeformationMethod m : {DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Hybrid}) {

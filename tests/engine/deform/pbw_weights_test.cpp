@@ -40,8 +40,8 @@ TEST(PbwWeights, LieInUnitIntervalWithDominantFirst) {
 TEST(PbwWeights, CosReadingGivesDominantWeightOneOnItself) {
     const Mesh mesh = test::makeCurvedPatch(20);
     const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 10), PbwWeightReading::Cos);
-    for (int i = 0; i < rig.featureCount(); ++i) {
-        const int v = rig.features[i].vertex;
+    for (int i = 0; i < rig.runtime.featureCount(); ++i) {
+        const int v = rig.runtime.features[i].vertex;
         EXPECT_EQ(rig.pbw.feature[v][0], i);
         EXPECT_EQ(rig.pbw.weight[v][0], 1.0);
         EXPECT_EQ(rig.pbw.feature[v][1], -1);  // on a feature: F1 alone
@@ -55,7 +55,7 @@ TEST(PbwWeights, MatchesTheFormulaAtAVertex) {
     for (int p = 0; p < mesh.vertexCount(); ++p) {
         if (rig.pbw.feature[p][2] < 0) continue;
         const int f1 = rig.pbw.feature[p][0], f2 = rig.pbw.feature[p][1], f3 = rig.pbw.feature[p][2];
-        const Eigen::Vector3d P = mesh.vertices.row(p), m1 = rig.featureRest.row(f1), m2 = rig.featureRest.row(f2), m3 = rig.featureRest.row(f3);
+        const Eigen::Vector3d P = mesh.vertices.row(p), m1 = rig.runtime.featureRest.row(f1), m2 = rig.runtime.featureRest.row(f2), m3 = rig.runtime.featureRest.row(f3);
         auto cosAngle = [&](const Eigen::Vector3d& m) { return (P - m1).dot(m - m1) / ((P - m1).norm() * (m - m1).norm()); };
         const double d = 0.5 * ((m2 - m1).norm() * cosAngle(m2) + (m3 - m1).norm() * cosAngle(m3));
         const double expected2 = std::cos(0.5 * std::numbers::pi * std::min(1.0, rig.geodesics(p, f2) / d));
@@ -69,10 +69,10 @@ TEST(PbwWeights, MatchesTheFormulaAtAVertex) {
 TEST(PbwWeights, CellsAcrossAMouthAreNotNeighbours) {
     const auto patch = test::makeMouthPatch();
     const Rig rig = buildRig(patch.mesh, patch.features, PbwWeightReading::Cos);
-    const auto cells = neighbouringCells(patch.mesh, dominantFeatures(rig.geodesics), rig.featureCount());
+    const auto cells = neighbouringCells(patch.mesh, dominantFeatures(rig.geodesics), rig.runtime.featureCount());
     for (int upper : patch.upperLipFeatures)
         for (int lower : patch.lowerLipFeatures)
-            EXPECT_EQ(std::count(cells[upper].begin(), cells[upper].end(), lower), 0) << rig.features[upper].name << " ~ " << rig.features[lower].name;
+            EXPECT_EQ(std::count(cells[upper].begin(), cells[upper].end(), lower), 0) << rig.runtime.features[upper].name << " ~ " << rig.runtime.features[lower].name;
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ TEST(RbfSystem, InterpolatesItsCentres) {
         auto system = RbfSystem::create(d, nearestNeighbourRadii(d), kernel);
         ASSERT_TRUE(system.ok());
         const Eigen::MatrixX3d values = Eigen::MatrixX3d::Random(30, 3);
-        const Eigen::MatrixX3d c = system->solve(values);
+        const Eigen::MatrixX3d c = system->solveSubset(values).value();
         Eigen::MatrixX3d reproduced = Eigen::MatrixX3d::Zero(30, 3);
         for (int i = 0; i < 30; ++i)
             for (int j = 0; j < 30; ++j) reproduced.row(i) += c.row(j) * evaluateKernel(kernel, d(i, j), system->radii()[j]);

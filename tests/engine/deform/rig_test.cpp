@@ -40,15 +40,18 @@ TEST(Rig, TablesMatchThePrecompute) {
     const Mesh mesh = test::makeCurvedPatch(12);
     auto rig = Rig::build(mesh, test::scatteredFeatures(mesh, 8));
     ASSERT_TRUE(rig.ok());
-    const RigTables& t = rig->tables;
+    const RigTables& t = rig->runtime.tables;
     EXPECT_EQ(t.vertexCount, mesh.vertexCount());
     EXPECT_EQ(t.featureCount, 8);
     EXPECT_EQ(t.grbfDistance.size(), static_cast<size_t>(mesh.vertexCount()) * 8);
     EXPECT_FLOAT_EQ(t.grbfDistance[5 * 8 + 3], static_cast<float>(rig->geodesics(5, 3)));
-    EXPECT_FLOAT_EQ(t.globalRadiusSquared[2], static_cast<float>(std::pow(rig->global->radii()[2], 2)));
-    EXPECT_EQ(rig->featureIndex("F3"), 3);
-    EXPECT_EQ(rig->featureIndex("nope"), -1);
-    for (int i = 0; i < 8; ++i) EXPECT_NEAR(rig->geodesics(rig->features[i].vertex, i), 0.0, 1e-12);
+    // r_j: the distance from feature j to its nearest other feature.
+    const Eigen::MatrixXd distances = pairwiseDistances(rig->runtime.featureRest);
+    EXPECT_FLOAT_EQ(t.globalRadiusSquared[2], static_cast<float>(std::pow(nearestNeighbourRadii(distances)[2], 2)));
+    EXPECT_EQ(rig->runtime.featureIndex("F3"), 3);
+    EXPECT_EQ(rig->runtime.featureIndex("nope"), -1);
+    for (int i = 0; i < 8; ++i) EXPECT_NEAR(rig->geodesics(rig->runtime.features[i].vertex, i), 0.0, 1e-12);
+    EXPECT_TRUE(rig->runtime.supports(DeformationMethod::Grbf) && rig->runtime.supports(DeformationMethod::Biharmonic));
 }
 
 }  // namespace

@@ -48,8 +48,8 @@ TEST(Seams, CutMeshDeformsExactlyLikeItsWeldedTwin) {
     const DemoFace face = makeDemoFace(30);
     std::vector<int> copyOf;
     const Mesh cut = test::cutAlongSeam(face.mesh, copyOf);
-    const Rig welded = test::buildRig(face.mesh, face.features);
-    const Rig seamed = test::buildRig(cut, face.features);
+    const RigRuntime welded = test::buildRuntime(face.mesh, face.features);
+    const RigRuntime seamed = test::buildRuntime(cut, face.features);
     ASSERT_EQ(seamed.tables.vertexCount, cut.vertexCount());
     const int nv = face.mesh.vertexCount();
     auto twinOf = [&](int v) { return v < nv ? v : copyOf[v - nv]; };

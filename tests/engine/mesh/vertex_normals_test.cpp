@@ -1,5 +1,6 @@
 // Fan tables and vertex normals against the per-face formula.
 #include <facedrive/mesh/vertex_normals.h>
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 

@@ -1,5 +1,6 @@
 // Kabsch alignment.
 #include <facedrive/numerics/rigid_alignment.h>
+#include <Eigen/Geometry>
 
 #include <gtest/gtest.h>
 

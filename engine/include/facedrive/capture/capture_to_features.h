@@ -12,7 +12,7 @@
 #include <facedrive/capture/marker_set.h>
 #include <facedrive/core/result.h>
 #include <facedrive/capture/retarget.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_runtime.h>
 
 namespace fd {
 
@@ -39,13 +39,13 @@ struct FeatureFrames {
 /// For each rig feature, the capture column (marker index) with the same label. An
 /// absent label is an error naming the feature and the file; unmatched markers are
 /// returned in `unmatched` for a warning.
-Result<std::vector<int>> matchMarkersToFeatures(const Rig& rig, const MarkerSet& capture, const std::string& captureName,
+Result<std::vector<int>> matchMarkersToFeatures(const RigRuntime& rig, const MarkerSet& capture, const std::string& captureName,
                                                 std::vector<std::string>* unmatched = nullptr);
 
 /// Runs the whole chain for every frame. Errors name the capture and the frame: a
 /// neutral frame with missing markers (retargeting trains on it), fewer than 3
 /// stabilisation markers in a frame, degenerate stabilisation markers.
-Result<FeatureFrames> captureToFeatures(const Rig& rig, const MarkerSet& capture, const std::vector<int>& match, const CaptureOptions& options,
+Result<FeatureFrames> captureToFeatures(const RigRuntime& rig, const MarkerSet& capture, const std::vector<int>& match, const CaptureOptions& options,
                                         const std::string& captureName);
 
 }  // namespace fd

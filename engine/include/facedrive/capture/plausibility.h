@@ -6,13 +6,13 @@
 #include <vector>
 
 #include <facedrive/capture/capture_to_features.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_runtime.h>
 
 namespace fd {
 
 /// The face's size: the diagonal of the bounding box of the rig's features at rest (the
 /// part of the mesh the markers cover; a head with shoulders is not a bigger face).
-double faceSize(const Rig& rig);
+double faceSize(const RigRuntime& rig);
 
 /// A feature that moved further than the limit from one frame to the next.
 struct MarkerJump {

@@ -12,7 +12,7 @@
 
 #include <facedrive/capture/marker_set.h>
 #include <facedrive/core/result.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_runtime.h>
 #include <facedrive/mesh/mesh.h>
 #include <facedrive/numerics/rigid_alignment.h>
 

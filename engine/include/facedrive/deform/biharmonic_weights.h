@@ -8,21 +8,17 @@
 /// screening lengths l away from every feature (back of the head, neck).
 /// Linear in s: u(p) = sum_i W(p, i) s_i, precomputed as the K largest weights per vertex.
 
-#include <memory>
 #include <vector>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
+#include <facedrive/core/result.h>
+#include <facedrive/deform/rig_tables.h>
 #include <facedrive/mesh/mesh.h>
 #include <facedrive/mesh/seams.h>
-#include <facedrive/core/result.h>
-#include <facedrive/numerics/subset_cache.h>
+#include <facedrive/numerics/subset_solver.h>
 
 namespace fd {
-
-/// Weights kept per vertex; the dropped ones are tiny (measured in docs/FIDELITY.md).
-inline constexpr int kBiharmonicWeightsPerVertex = 16;
 
 struct BiharmonicOptions {
     /// Screening length l in mesh units; 0: the mean distance from a feature point to its
@@ -48,18 +44,17 @@ public:
 
     /// `values` (n x 3) with the missing (NaN) rows replaced by the values that minimise
     /// the energy given the others: the same field as a rig built without the missing
-    /// features, from the n x n energy matrix (factorised on first use and cached per
-    /// missing set). All missing: zero.
-    Result<Eigen::MatrixX3d> complete(const Eigen::MatrixX3d& values) const;
+    /// features (SubsetSolver::completeMissing over the n x n energy). All missing: zero.
+    Result<Eigen::MatrixX3d> complete(const Eigen::MatrixX3d& values) const { return m_energy.completeMissing(values); }
+    /// The energy of the interpolant as a function of the feature values: E(s) = s^T S s.
+    const SubsetSolver& energy() const { return m_energy; }
 
 private:
     BiharmonicWeights() = default;
     std::vector<int> m_feature;
     std::vector<double> m_weight;
     double m_length = 0.0;
-    /// Energy of the interpolant as a function of the feature values: E(s) = s^T S s.
-    Eigen::MatrixXd m_energy;
-    std::shared_ptr<SubsetCache<Eigen::LDLT<Eigen::MatrixXd>>> m_cache = std::make_shared<SubsetCache<Eigen::LDLT<Eigen::MatrixXd>>>();
+    SubsetSolver m_energy;
 };
 
 }  // namespace fd

@@ -6,7 +6,7 @@
 
 #include <facedrive/deform/evaluator.h>
 #include <facedrive/deform/frame_params.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_tables.h>
 
 namespace fd {
 

@@ -9,7 +9,7 @@
 
 #include <facedrive/deform/deformation_method.h>
 #include <facedrive/core/result.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_runtime.h>
 
 namespace fd {
 
@@ -29,6 +29,6 @@ struct FrameParams {
 /// missing this frame (facedrive/core/missing_samples.h): it gets zero displacement (the
 /// biharmonic method: its completion), is left out of the RBF solves (factorisations
 /// cached per missing set) and out of PBW. An infinite coordinate is an error.
-Result<FrameParams> prepareFrame(const Rig& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha);
+Result<FrameParams> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha);
 
 }  // namespace fd

@@ -13,7 +13,7 @@
 #include <facedrive/deform/deformation_method.h>
 #include <facedrive/deform/evaluator.h>
 #include <facedrive/core/result.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_runtime.h>
 #include <facedrive/io/gltf_export.h>
 
 namespace fd {
@@ -50,7 +50,7 @@ using Progress = std::function<void(int done, int total)>;
 
 /// Prepares and evaluates every frame (features missing in a frame are left out of it)
 /// and hands the positions to `sink`. Stops at the first failing frame, naming it.
-Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+Result<AnimationStats> evaluateAnimation(const RigRuntime& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
                                          double alpha, const FrameSink& sink, const Progress& progress = {}, const PlausibilityLimits& limits = {});
 
 /// evaluateAnimation into `path`: a PC2 point cache when it ends in .pc2, an MDD point
@@ -58,7 +58,7 @@ Result<AnimationStats> evaluateAnimation(const Rig& rig, Evaluator& evaluator, c
 /// ends in .glb (`gltf` says its rate, units and targets; the frames are held in memory
 /// until then), else a folder of OBJ frames (frame_0000.obj, ...). Each appears only if
 /// every frame succeeded.
-Result<AnimationStats> writeAnimation(const Rig& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
+Result<AnimationStats> writeAnimation(const RigRuntime& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
                                       double alpha, const std::string& path, const Progress& progress = {}, const PlausibilityLimits& limits = {},
                                       const GltfExportOptions& gltf = {});
 

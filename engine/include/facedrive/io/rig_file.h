@@ -8,11 +8,12 @@
 #include <vector>
 
 #include <facedrive/core/result.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_runtime.h>
 
 namespace fd {
 
 /// Contents of a rig file, validated for types; vertex ranges are checked by Rig::build.
+/// A baked rig carries the same (facedrive/io/baked_rig.h).
 struct RigFile {
     std::string path;                    ///< the rig file itself
     std::string meshPath;                ///< resolved against the rig file's folder
@@ -33,9 +34,6 @@ Result<RigFile> parseRigFile(const std::string& text, const std::string& path);
 
 /// JSON text of a rig file (mesh path written as given).
 std::string formatRigFile(const RigFile& rig, const std::string& meshPathAsWritten);
-
-/// Loads and checks the rig file's mesh, then builds the rig from its features.
-Result<Rig> buildRigFromFile(const RigFile& file, const RigOptions& options);
 
 /// Metres per unit for "mm", "cm", "m"; nullopt for anything else.
 std::optional<double> metresPerUnit(const std::string& units);

@@ -3,7 +3,6 @@
 /// Triangle mesh as flat arrays, with the topology queries the precompute needs.
 
 #include <Eigen/Core>
-#include <Eigen/Geometry>
 #include <vector>
 
 namespace fd {

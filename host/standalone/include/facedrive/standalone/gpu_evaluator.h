@@ -6,7 +6,7 @@
 #include <memory>
 
 #include <facedrive/deform/evaluator.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_tables.h>
 #include <facedrive/vulkan/gpu_rig.h>
 #include <facedrive/standalone/standalone_device.h>
 

@@ -10,7 +10,7 @@
 
 #include <facedrive/capture/marker_set.h>
 #include <facedrive/mesh/mesh.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_runtime.h>
 
 namespace fd {
 
@@ -24,6 +24,12 @@ struct DemoFace {
 /// Builds the face; `rows` grid rows (about 1.2 rows per column), so vertex count grows
 /// as rows^2 (rows = 80 gives about 5,000 vertices).
 DemoFace makeDemoFace(int rows = 80);
+
+/// A procedural face of about `vertices` vertices (the benchmarks' faces).
+DemoFace makeDemoFaceOfSize(int vertices);
+
+/// Farthest-point sampling: n well-spread feature vertices named B0, B1, ..., deterministic.
+std::vector<FeaturePoint> spreadFeatures(const Mesh& mesh, int n);
 
 /// Target-space displacement of every feature at time t in [0, 1] of the performance
 /// (n x 3, centimetres): what an ideal retargeting would produce.

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include <facedrive/deform/frame_params.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/deform/rig_tables.h>
 #include <facedrive/vulkan/device_context.h>
 #include <facedrive/vulkan/gpu_buffer.h>
 

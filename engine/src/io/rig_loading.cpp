@@ -1,0 +1,78 @@
+#include <facedrive/io/rig_loading.h>
+
+#include <chrono>
+
+#include <facedrive/core/file_reading.h>
+#include <facedrive/mesh/obj_reader.h>
+
+namespace fd {
+
+Result<Rig> buildRigFromFile(const RigFile& file, const RigOptions& options) {
+    auto mesh = loadMesh(file.meshPath);
+    if (!mesh) return mesh.error();
+    auto rig = Rig::build(*mesh, file.features, options);
+    if (!rig) return makeError(rig.error().code, file.path + ": " + rig.error().message);
+    return rig;
+}
+
+Result<void> checkSameMesh(const RigRuntime& runtime, const Mesh& mesh, const std::string& rigName, const std::string& meshName) {
+    const Mesh& baked = runtime.mesh;
+    const std::string prefix = rigName + " was baked for another mesh than " + meshName + ": ";
+    if (mesh.vertexCount() != baked.vertexCount())
+        return makeError(ErrorCode::InvalidInput, prefix + std::to_string(mesh.vertexCount()) + " vertices against " + std::to_string(baked.vertexCount()));
+    if (mesh.triangleCount() != baked.triangleCount())
+        return makeError(ErrorCode::InvalidInput, prefix + std::to_string(mesh.triangleCount()) + " triangles against " + std::to_string(baked.triangleCount()));
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+        if (mesh.vertices.row(v) != baked.vertices.row(v)) return makeError(ErrorCode::InvalidInput, prefix + "vertex " + std::to_string(v) + " is elsewhere");
+    for (int f = 0; f < mesh.triangleCount(); ++f)
+        if (mesh.triangles.row(f) != baked.triangles.row(f))
+            return makeError(ErrorCode::InvalidInput, prefix + "triangle " + std::to_string(f) + " joins other vertices");
+    return {};
+}
+
+Result<std::pair<RigFile, Mesh>> loadRigMesh(const std::string& path) {
+    auto bytes = readWholeFile(path, "a rig file");
+    if (!bytes) return bytes.error();
+    if (looksLikeBakedRig(*bytes)) {
+        auto baked = parseBakedRig(*bytes, path);
+        if (!baked) return baked.error();
+        return std::pair{std::move(baked->file), std::move(baked->runtime.mesh)};
+    }
+    auto file = parseRigFile(*bytes, path);
+    if (!file) return file.error();
+    auto mesh = loadMesh(file->meshPath);
+    if (!mesh) return mesh.error();
+    return std::pair{std::move(*file), std::move(*mesh)};
+}
+
+Result<LoadedRig> loadRig(const std::string& path, const RigOptions& options, const std::string& meshPath) {
+    const auto start = std::chrono::steady_clock::now();
+    auto bytes = readWholeFile(path, "a rig file");
+    if (!bytes) return bytes.error();
+    LoadedRig loaded;
+    if (looksLikeBakedRig(*bytes)) {
+        auto baked = parseBakedRig(*bytes, path);
+        if (!baked) return baked.error();
+        if (!meshPath.empty()) {
+            auto mesh = loadMesh(meshPath);
+            if (!mesh) return mesh.error();
+            if (auto same = checkSameMesh(baked->runtime, *mesh, path, meshPath); !same) return same.error();
+        }
+        loaded.file = std::move(baked->file);
+        loaded.runtime = std::move(baked->runtime);
+        loaded.bakedWith = std::move(baked->precompute);
+    } else {
+        auto file = parseRigFile(*bytes, path);
+        if (!file) return file.error();
+        if (!meshPath.empty()) file->meshPath = meshPath;
+        auto rig = buildRigFromFile(*file, options);
+        if (!rig) return rig.error();
+        loaded.file = std::move(*file);
+        loaded.runtime = std::move(rig->runtime);
+        loaded.precompute = rig->timings;
+    }
+    loaded.loadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    return loaded;
+}
+
+}  // namespace fd
