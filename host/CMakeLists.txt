@@ -4,6 +4,7 @@
 #   preview     the headless preview renderer (a graphics pipeline to PNG)
 #   toolkit     what the programs share beyond the library: the demo face, procedural
 #               meshes, fidelity measures, allocator tuning
+#   viewer      the web page of `facedrive view`, three.js embedded at build time
 #   cli         the facedrive command line
 add_subdirectory(vulkan)
 if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS)
@@ -12,5 +13,6 @@ if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS)
   add_subdirectory(preview)
 endif()
 if(FACEDRIVE_BUILD_TOOLS)
+  add_subdirectory(viewer)
   add_subdirectory(cli)
 endif()

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# Installs facedrive's build and test dependencies from Debian 12 packages, and the
-# tests' glTF validator from npm; `install_deps.sh fuzz` adds clang and its fuzzer
-# runtime for scripts/fuzz.sh.
+# Installs facedrive's build dependencies from Debian 12 packages and the web viewer's
+# three.js from npm (embedded in the binary for `facedrive view`). `install_deps.sh tests`
+# adds what the tests run beside facedrive: the Khronos glTF Validator (npm), headless
+# Chromium and python3 (the viewer's test), Blender (the glTF import test);
+# `install_deps.sh fuzz` adds clang and its fuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 packages=(
   build-essential cmake pkg-config
@@ -10,8 +12,15 @@ packages=(
   mesa-vulkan-drivers vulkan-validationlayers
   libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev
 )
-[ "${1:-}" != fuzz ] || packages+=(clang-14 libclang-rt-14-dev libomp-14-dev)
-# Node.js runs the Khronos glTF Validator of the tests (any Node.js >= 18 will do).
+tests=false
+for mode in "$@"; do
+  case "$mode" in
+    fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
+    tests) tests=true; packages+=(chromium python3 blender python3-numpy) ;;
+    *) echo "usage: install_deps.sh [tests] [fuzz]" >&2; exit 2 ;;
+  esac
+done
+# npm fetches three.js and the validator; Node.js runs the validator (any Node.js >= 18).
 command -v npm > /dev/null || packages+=(nodejs npm)
 missing=()
 for p in "${packages[@]}"; do
@@ -24,7 +33,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   "${sudo_cmd[@]}" apt-get update -qq
   "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
-# The glTF validator, at the version tests/gltf/package-lock.json pins.
-validator=tests/gltf
+# three.js and the glTF validator, at the versions their package-lock.json files pin.
 cd "$(dirname "$0")/.."
-[ -d "$validator/node_modules/gltf-validator" ] || npm ci --prefix "$validator" --no-audit --no-fund --loglevel=error
+[ -d host/viewer/node_modules/three ] || npm ci --prefix host/viewer --no-audit --no-fund --loglevel=error
+! $tests || [ -d tests/gltf/node_modules/gltf-validator ] || npm ci --prefix tests/gltf --no-audit --no-fund --loglevel=error

@@ -15,6 +15,7 @@ add_executable(facedrive
   cmd_info.cpp
   cmd_render.cpp
   cmd_rig.cpp
+  cmd_view.cpp
   deformation_options.cpp
   frame_previewer.cpp
   gltf_options.cpp
@@ -27,5 +28,9 @@ add_executable(facedrive
 target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::toolkit facedrive::standalone facedrive::preview
                                         CLI11::CLI11 OpenMP::OpenMP_CXX PNG::PNG)
 target_compile_options(facedrive PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
+if(TARGET facedrive_viewer_assets)
+  target_link_libraries(facedrive PRIVATE facedrive_viewer_assets)
+  target_compile_definitions(facedrive PRIVATE FACEDRIVE_HAVE_VIEWER=1)
+endif()
 set_target_properties(facedrive PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})  # build/facedrive
 install(TARGETS facedrive RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

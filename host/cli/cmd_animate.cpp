@@ -34,7 +34,7 @@ struct AnimateArgs {
     double maxDisplacement = 0.25;  // of the face's size
     double maxJump = 0.1;           // of the face's size, per frame
     bool strict = false;
-    MorphTargetOptions morph;  // --targets, --max-targets (.glb)
+    GltfExportOptions gltf;  // --targets, --max-targets, --no-normal-targets (.glb); rate and units set when run
     bool quiet = false;
     bool json = false;
 };
@@ -107,7 +107,9 @@ int runAnimate(const AnimateArgs& args) {
             if (done % 10 == 0 || done == total) std::fprintf(stderr, "\rframe %d / %d%s", done, total, done == total ? "\n" : "");
         };
     PlausibilityLimits limits{args.maxDisplacement * size, args.strict};
-    const GltfExportOptions gltfOptions{outputHz, *metresPerUnit(rigFile->units), args.morph};
+    GltfExportOptions gltfOptions = args.gltf;
+    gltfOptions.rateHz = outputHz;
+    gltfOptions.metresPerUnit = *metresPerUnit(rigFile->units);
     auto stats = writeAnimation(*rig, evaluator, *frames, method, alpha, args.out, progress, limits, gltfOptions);
     if (!stats) return reportError(stats.error());
     if (!stats->implausible.empty() && !args.quiet) {
@@ -140,7 +142,7 @@ int runAnimate(const AnimateArgs& args) {
         if (hasExtension(args.out, ".pc2"))
             std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";
         else if (gltf)
-            std::cout << " (" << gltfSummary(stats->gltf, args.morph);
+            std::cout << " (" << gltfSummary(stats->gltf, args.gltf);
         else if (mdd)
             std::cout << " (MDD, each frame's time in seconds";
         else
@@ -172,7 +174,7 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_option("--max-jump", a->maxJump, "A marker jumps when it moves further than this fraction of the face's size between frames")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app->add_flag("--strict", a->strict, "Implausible frames and marker jumps are errors: nothing is written");
-    addMorphTargetOptions(app, a->morph);
+    addGltfOptions(app, a->gltf);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     app->add_flag("--json", a->json, "Print a JSON summary instead of the report");
     return {app, [a] { return runAnimate(*a); }};

@@ -18,7 +18,7 @@ namespace {
 struct ExportArgs {
     std::string rig, anim, out;
     double rateHz = 0.0;
-    MorphTargetOptions morph;
+    GltfExportOptions gltf;  // rate and units set when run
     bool quiet = false;
 };
 
@@ -42,10 +42,12 @@ int runExport(const ExportArgs& args) {
         for (const auto& sample : cache->samples) writer->write(sample.data());
         if (auto done = writer->finish(); !done) return reportError(done.error());
     } else {
-        const GltfExportOptions options{args.rateHz, *metresPerUnit(rigFile->units), args.morph};
+        GltfExportOptions options = args.gltf;
+        options.rateHz = args.rateHz;
+        options.metresPerUnit = *metresPerUnit(rigFile->units);
         auto report = writeGlb(*mesh, cache->samples, options, args.out);
         if (!report) return reportError(report.error());
-        summary = gltfSummary(*report, args.morph);
+        summary = gltfSummary(*report, args.gltf);
     }
     if (!args.quiet)
         std::printf("facedrive export: %zu frames at %g Hz, %d vertices\n  wrote %s (%s)\n", cache->samples.size(), args.rateHz, mesh->vertexCount(),
@@ -62,7 +64,7 @@ Command addExportCommand(CLI::App& parent) {
     app->add_option("--anim", a->anim, "Point cache (.pc2) of that mesh")->required();
     app->add_option("--rate", a->rateHz, "Frames per second of the cache (PC2 does not carry it)")->required()->check(CLI::PositiveNumber);
     app->add_option("--out", a->out, "FACE.glb or FACE.mdd to write (atomically)")->required();
-    addMorphTargetOptions(app, a->morph);
+    addGltfOptions(app, a->gltf);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runExport(*a); }};
 }

@@ -28,6 +28,7 @@ Command addExportCommand(CLI::App& parent);
 Command addGeodesicsCommand(CLI::App& parent);
 Command addInfoCommand(CLI::App& parent);
 Command addRenderCommand(CLI::App& parent);
+Command addViewCommand(CLI::App& parent);
 
 /// Prints "facedrive: error: <message>" to stderr and returns exit code 1. Like every
 /// message below, the text is made printable first (fd::printable): input quoted in it

@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
         fd::cli::addEvalCommand(app),
         fd::cli::addExportCommand(app),
         fd::cli::addRenderCommand(app),
+        fd::cli::addViewCommand(app),
         fd::cli::addRigCommand(app),
         fd::cli::addConvertCommand(app),
         fd::cli::addBenchCommand(app),

@@ -1,5 +1,5 @@
 // glTF export from the command line (`animate --out .glb`, `export`), checked by the
-// Khronos glTF Validator (tests/gltf: npm ci there, as scripts/install_deps.sh does).
+// Khronos glTF Validator (tests/gltf: npm ci there, as scripts/install_deps.sh tests does).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -29,7 +29,7 @@ protected:
     void expectValid(const std::string& path) {
         const std::string validator = FACEDRIVE_GLTF_VALIDATOR;
         ASSERT_TRUE(fs::exists(fs::path(validator).parent_path() / "node_modules" / "gltf-validator"))
-            << "the glTF validator is not installed: npm ci --prefix " << fs::path(validator).parent_path() << " (scripts/install_deps.sh does it)";
+            << "the glTF validator is not installed: npm ci --prefix " << fs::path(validator).parent_path() << " (scripts/install_deps.sh tests does it)";
         const CliRun run = runCommand("node " + validator + " " + path);
         ASSERT_EQ(run.exitCode, 0) << run.output;
         const auto report = nlohmann::json::parse(run.output);
@@ -43,7 +43,8 @@ TEST_F(CliExport, AnimateWritesAGlbTheValidatorAccepts) {
     const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/face.glb");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("morph targets"), std::string::npos) << run.output;
-    EXPECT_NE(run.output.find("of the motion unexplained; 30 Hz"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("of the motion unexplained; normal targets: normals within"), std::string::npos) << run.output;
+    EXPECT_NE(run.output.find("; 30 Hz)"), std::string::npos) << run.output;
     expectValid(dir + "/face.glb");
 }
 

@@ -1,35 +1,17 @@
 // `facedrive render` end to end on the demo's output: files, sizes, the error overlay
 // of a cache against itself, and --video with and without ffmpeg.
 #include <gtest/gtest.h>
-#include <png.h>
 
 #include <cstdlib>
 #include <filesystem>
 
 #include "cli/cli_runner.h"
+#include "cli/png_file.h"
 
 namespace fd::test {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Png {
-    int width = 0, height = 0;
-    std::vector<uint8_t> rgb;
-    const uint8_t* at(int x, int y) const { return &rgb[3 * (static_cast<size_t>(y) * width + x)]; }
-};
-
-Png readPng(const std::string& path) {
-    Png out;
-    png_image image{};
-    image.version = PNG_IMAGE_VERSION;
-    if (!png_image_begin_read_from_file(&image, path.c_str())) return out;
-    image.format = PNG_FORMAT_RGB;
-    out.rgb.resize(PNG_IMAGE_SIZE(image));
-    if (!png_image_finish_read(&image, nullptr, out.rgb.data(), 0, nullptr)) return Png{};
-    out.width = static_cast<int>(image.width), out.height = static_cast<int>(image.height);
-    return out;
-}
 
 class CliRender : public ::testing::Test {
 protected:

@@ -4,6 +4,9 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <numbers>
+
+#include <Eigen/Cholesky>
 
 #include <nlohmann/json.hpp>
 
@@ -82,15 +85,74 @@ private:
     std::string m_bin;
 };
 
-/// Unit rest normals with the seams welded; a vertex without area gets +Z (glTF wants
-/// every normal of unit length).
-std::vector<float> restNormals(const Mesh& mesh, const std::vector<float>& rest) {
-    const VertexFanTable fans = buildWeldedVertexFans(mesh, findSurfacePoints(mesh));
-    std::vector<float> normals(rest.size());
-    computeVertexNormals(rest.data(), fans, mesh.vertexCount(), normals.data());
+/// Unit normals of #V x 3 positions over the welded fans; a vertex without area gets +Z
+/// (glTF wants every normal of unit length).
+std::vector<float> unitNormals(const std::vector<float>& positions, const VertexFanTable& fans) {
+    std::vector<float> normals(positions.size());
+    computeVertexNormals(positions.data(), fans, static_cast<int>(positions.size() / 3), normals.data());
     for (size_t v = 0; v < normals.size(); v += 3)
         if (normals[v] == 0.0f && normals[v + 1] == 0.0f && normals[v + 2] == 0.0f) normals[v + 2] = 1.0f;
     return normals;
+}
+
+/// Frames handled together by the normal fits (two matrix products per block).
+constexpr int kFramesPerBlock = 64;
+
+/// Each block of frames' normals minus the rest normals, as rows (frames x 3V), to `use`.
+template <class Use>
+void forNormalChanges(const std::vector<std::vector<float>>& frames, const VertexFanTable& fans, const std::vector<float>& rest, Use&& use) {
+    const int count = static_cast<int>(frames.size()), width = static_cast<int>(rest.size());
+    for (int first = 0; first < count; first += kFramesPerBlock) {
+        const int rows = std::min(kFramesPerBlock, count - first);
+        Eigen::MatrixXd change(rows, width);
+        for (int r = 0; r < rows; ++r) {
+            const std::vector<float> n = unitNormals(frames[first + r], fans);
+            for (int i = 0; i < width; ++i) change(r, i) = double(n[i]) - rest[i];
+        }
+        use(first, rows, change);
+    }
+}
+
+/// Normal targets: the deltas whose sum, with the weights the positions play with, fits
+/// every frame's normals best (least squares over the frames). Normals do not move
+/// linearly with the positions; this is the closest the file's linear morphing carries.
+/// `weights` is frames x targets.
+Eigen::MatrixXd fitNormalTargets(const Eigen::MatrixXd& weights, const std::vector<std::vector<float>>& frames, const VertexFanTable& fans,
+                                 const std::vector<float>& rest) {
+    Eigen::MatrixXd gram = weights.transpose() * weights;
+    Eigen::MatrixXd right = Eigen::MatrixXd::Zero(weights.cols(), static_cast<Eigen::Index>(rest.size()));
+    forNormalChanges(frames, fans, rest, [&](int first, int rows, const Eigen::MatrixXd& change) {
+        right.noalias() += weights.middleRows(first, rows).transpose() * change;
+    });
+    // A little ridge keeps targets that rarely play from taking wild deltas.
+    gram.diagonal().array() += 1e-9 * std::max(1.0, gram.diagonal().maxCoeff());
+    return gram.ldlt().solve(right);
+}
+
+/// 95th percentile, in degrees, of the angle between every frame's normals and the
+/// file's (rest + weighted normal targets, normalised; the rest alone without targets).
+double normalAngleP95(const Eigen::MatrixXd& weights, const Eigen::MatrixXd* normalTargets, const std::vector<std::vector<float>>& frames,
+                      const VertexFanTable& fans, const std::vector<float>& rest) {
+    constexpr int kBinsPerDegree = 20;
+    std::vector<long> histogram(180 * kBinsPerDegree + 1, 0);
+    long total = 0;
+    forNormalChanges(frames, fans, rest, [&](int first, int rows, const Eigen::MatrixXd& change) {
+        const Eigen::MatrixXd played = normalTargets ? Eigen::MatrixXd(weights.middleRows(first, rows) * *normalTargets)
+                                                     : Eigen::MatrixXd::Zero(rows, change.cols());
+        for (int r = 0; r < rows; ++r)
+            for (Eigen::Index v = 0; v < change.cols(); v += 3) {
+                const Eigen::Vector3d base(rest[v], rest[v + 1], rest[v + 2]);
+                const Eigen::Vector3d truth = base + change.row(r).segment<3>(v).transpose();
+                const Eigen::Vector3d file = (base + played.row(r).segment<3>(v).transpose()).normalized();
+                const double angle = std::acos(std::clamp(truth.normalized().dot(file), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+                ++histogram[static_cast<size_t>(std::lround(angle * kBinsPerDegree))];
+                ++total;
+            }
+    });
+    long seen = 0;
+    for (size_t bin = 0; bin < histogram.size(); ++bin)
+        if ((seen += histogram[bin]) >= 0.95 * total) return double(bin) / kBinsPerDegree;
+    return 180.0;
 }
 
 }  // namespace
@@ -112,8 +174,10 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
     json["asset"] = {{"version", "2.0"}, {"generator", std::string("facedrive ") + FACEDRIVE_VERSION_STRING}};
     std::vector<float> positions = rest;
     for (float& p : positions) p *= metres;
+    const VertexFanTable fans = buildWeldedVertexFans(mesh, findSurfacePoints(mesh));
+    const std::vector<float> normals = unitNormals(rest, fans);
     nlohmann::json primitive = {{"attributes", {{"POSITION", glb.addFloats(positions, "VEC3", 3, kArrayBuffer, true)},
-                                                {"NORMAL", glb.addFloats(restNormals(mesh, rest), "VEC3", 3, kArrayBuffer, false)}}},
+                                                {"NORMAL", glb.addFloats(normals, "VEC3", 3, kArrayBuffer, false)}}},
                                 {"mode", kTriangles}};
     std::vector<uint32_t> indices;
     indices.reserve(3 * static_cast<size_t>(mesh.triangles.rows()));
@@ -141,6 +205,25 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
             targetNames.push_back("component" + std::to_string(k) + (side == 0 ? "+" : "-"));
         }
     }
+    // Normal targets, fitted to the weights the positions play with, and written where
+    // they halve the normals' error at least (a linear fit cannot follow normals that flip).
+    Eigen::MatrixXd played(frameCount, static_cast<Eigen::Index>(weights.size()));
+    for (size_t k = 0; k < weights.size(); ++k)
+        for (int t = 0; t < frameCount; ++t) played(t, static_cast<Eigen::Index>(k)) = weights[k][t];
+    GltfExportReport summary;
+    summary.restNormalAngleP95 = summary.normalAngleP95 = normalAngleP95(played, nullptr, frames, fans, normals);
+    if (options.normalTargets && !weights.empty()) {
+        const Eigen::MatrixXd normalTargets = fitNormalTargets(played, frames, fans, normals);
+        const double fitted = normalAngleP95(played, &normalTargets, frames, fans, normals);
+        if (fitted <= 0.5 * summary.restNormalAngleP95) {
+            summary.normalAngleP95 = fitted;
+            summary.normalTargets = true;
+            for (size_t k = 0; k < weights.size(); ++k) {
+                const Eigen::VectorXf delta = normalTargets.row(static_cast<Eigen::Index>(k)).transpose().cast<float>();
+                primitive["targets"][k]["NORMAL"] = glb.addFloats(std::vector<float>(delta.data(), delta.data() + delta.size()), "VEC3", 3, kArrayBuffer, false);
+            }
+        }
+    }
     nlohmann::json gltfMesh = {{"primitives", nlohmann::json::array({primitive})}};
     if (!weights.empty()) {
         gltfMesh["weights"] = std::vector<float>(weights.size(), 0.0f);
@@ -164,7 +247,11 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
               {"channels", nlohmann::json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
     }
     std::string bytes = glb.bytes();
-    if (report) *report = {static_cast<int>(c.cols()), static_cast<int>(weights.size()), morph->unexplained, bytes.size()};
+    summary.components = static_cast<int>(c.cols());
+    summary.morphTargets = static_cast<int>(weights.size());
+    summary.unexplained = morph->unexplained;
+    summary.bytes = bytes.size();
+    if (report) *report = summary;
     return bytes;
 }
 

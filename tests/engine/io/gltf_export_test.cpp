@@ -5,12 +5,14 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
+#include <facedrive/mesh/vertex_normals.h>
 #include <facedrive/toolkit/procedural_mesh.h>
 
 namespace fd {
@@ -160,6 +162,67 @@ TEST(GltfExport, TheFilePlaysTheAnimationAtItsRateInMetres) {
     const auto normals = glb.accessor<float>(primitive["attributes"]["NORMAL"]);
     for (size_t v = 0; v < normals.size(); v += 3)
         EXPECT_NEAR(std::hypot(normals[v], normals[v + 1], normals[v + 2]), 1.0, 1e-6);
+}
+
+// The file's normals (rest + weighted normal targets, normalised) against each frame's own.
+TEST(GltfExport, NormalTargetsLightTheMovingFaceWithItsOwnNormals) {
+    const Mesh mesh = makeGrid(12, 10, 20.0, 15.0);
+    // The three modes at a tenth of their size: normals that turn by tens of degrees, not flip.
+    auto frames = threeModeAnimation(mesh, 50, 0.5);
+    const std::vector<float> still = restOf(mesh);
+    for (auto& frame : frames)
+        for (size_t i = 0; i < frame.size(); ++i) frame[i] = still[i] + 0.1f * (frame[i] - still[i]);
+    GltfExportOptions options;
+    options.rateHz = 25.0;
+    GltfExportReport report;
+    auto bytes = formatGlb(mesh, frames, options, "face.glb", &report);
+    ASSERT_TRUE(bytes.ok()) << bytes.error().message;
+    const Glb glb = parseGlb(*bytes);
+    const auto& primitive = glb.json["meshes"][0]["primitives"][0];
+    const auto& targets = primitive["targets"];
+    const auto weights = glb.accessor<float>(glb.json["animations"][0]["samplers"][0]["output"]);
+    const auto rest = glb.accessor<float>(primitive["attributes"]["NORMAL"]);
+    const VertexFanTable fans = buildVertexFanTable(mesh.triangles, mesh.vertexCount());
+    std::vector<double> angles;
+    for (size_t t = 0; t < frames.size(); ++t) {
+        std::vector<double> file(rest.begin(), rest.end());
+        for (size_t k = 0; k < targets.size(); ++k) {
+            ASSERT_TRUE(targets[k].contains("NORMAL"));
+            const auto delta = glb.accessor<float>(targets[k]["NORMAL"]);
+            for (size_t i = 0; i < delta.size(); ++i) file[i] += weights[t * targets.size() + k] * delta[i];
+        }
+        std::vector<float> truth(frames[t].size());
+        computeVertexNormals(frames[t].data(), fans, mesh.vertexCount(), truth.data());
+        for (size_t v = 0; v < truth.size(); v += 3) {
+            const double length = std::hypot(file[v], file[v + 1], file[v + 2]);
+            const double cosine = (file[v] * truth[v] + file[v + 1] * truth[v + 1] + file[v + 2] * truth[v + 2]) / length;
+            angles.push_back(std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / 3.141592653589793);
+        }
+    }
+    std::sort(angles.begin(), angles.end());
+    const double p95 = angles[angles.size() * 95 / 100];
+    EXPECT_NEAR(p95, report.normalAngleP95, 0.1);
+    EXPECT_GT(report.restNormalAngleP95, 5.0);  // the animation turns the normals
+    EXPECT_LT(report.normalAngleP95, report.restNormalAngleP95 / 4);
+    EXPECT_TRUE(report.normalTargets);
+
+    options.normalTargets = false;
+    GltfExportReport bare;
+    auto without = formatGlb(mesh, frames, options, "face.glb", &bare);
+    ASSERT_TRUE(without.ok());
+    for (const auto& target : parseGlb(*without).json["meshes"][0]["primitives"][0]["targets"]) EXPECT_FALSE(target.contains("NORMAL"));
+    EXPECT_FALSE(bare.normalTargets);
+    EXPECT_EQ(bare.normalAngleP95, bare.restNormalAngleP95);
+    EXPECT_NEAR(bare.restNormalAngleP95, report.restNormalAngleP95, 1e-9);
+    EXPECT_LT(without->size(), bytes->size());
+    // At full size the modes fold the grid over: no linear fit follows normals that flip,
+    // and the export leaves the targets out rather than light it worse.
+    options.normalTargets = true;
+    GltfExportReport folded;
+    auto large = formatGlb(mesh, threeModeAnimation(mesh, 50, 0.5), options, "face.glb", &folded);
+    ASSERT_TRUE(large.ok());
+    EXPECT_FALSE(folded.normalTargets);
+    for (const auto& target : parseGlb(*large).json["meshes"][0]["primitives"][0]["targets"]) EXPECT_FALSE(target.contains("NORMAL"));
 }
 
 TEST(GltfExport, BadOptionsWriteNothing) {

@@ -19,6 +19,11 @@ struct GltfExportOptions {
     double rateHz = 0.0;         ///< frames per second of the animation (> 0)
     double metresPerUnit = 0.01; ///< the mesh's units (glTF is in metres)
     MorphTargetOptions morph;
+    /// Normal targets beside the position targets, where they at least halve the error of
+    /// the file's normals: lit with the rest normals alone, a moving face is off by 16
+    /// degrees at the 95th percentile on the Face Cap performance, by 0.2 with them
+    /// (docs/CLI.md, export). They double the targets' size.
+    bool normalTargets = true;
 };
 
 /// What an export wrote.
@@ -27,6 +32,10 @@ struct GltfExportReport {
     int morphTargets = 0;      ///< targets in the file (each component's positive and negative side)
     double unexplained = 0.0;  ///< motion the components leave unexplained (MorphTargets::unexplained)
     size_t bytes = 0;
+    /// 95th percentile over vertices and frames of the angle (degrees) between the true
+    /// normals and the file's (with its normal targets, if any), and with the rest normals alone.
+    double normalAngleP95 = 0.0, restNormalAngleP95 = 0.0;
+    bool normalTargets = false;  ///< whether normal targets were written
 };
 
 /// The .glb bytes of `frames` (each #V x 3 floats, the mesh's units) played at
