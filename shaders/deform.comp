@@ -4,16 +4,17 @@
 // (eq. 11), the GRBF baseline, or the screened biharmonic interpolant; writes rest + displacement into the output buffer.
 //
 // Each invocation handles VERTICES_PER_INVOCATION vertices (a specialisation constant),
-// FD_WORKGROUP_SIZE apart, so that at every step neighbouring lanes read neighbouring
+// a workgroup apart, so that at every step neighbouring lanes read neighbouring
 // vertices: 1 on GPUs; 8 on CPU drivers, where each feature's centre and coefficients
-// are then loaded once for 8 vertices instead of once per vertex. The method and the
+// are then loaded once for 8 vertices instead of once per vertex. The workgroup size is
+// specialised too (facedrive/vulkan/dispatch_shape.h chooses both from the device). The method and the
 // GRBF kernel are specialisation constants too, one pipeline each: a branch on a push
 // constant around the loops kept llvmpipe from compiling them straight (docs/BENCHMARKS.md).
 #extension GL_GOOGLE_include_directive : require
 #include "shared_layout.h"
 #include "bindings.glsl"
 
-layout(local_size_x = FD_WORKGROUP_SIZE) in;
+layout(local_size_x = FD_WORKGROUP_SIZE, local_size_x_id = 3) in;
 layout(constant_id = 0) const uint VERTICES_PER_INVOCATION = 1;
 layout(constant_id = 1) const uint METHOD = FD_METHOD_HYBRID;
 layout(constant_id = 2) const uint GRBF_KERNEL = FD_KERNEL_MULTIQUADRIC;
@@ -50,7 +51,7 @@ vec3 biharmonicDisplacement(uint p) {
 }
 
 uint vertexOf(uint v) {
-    return gl_WorkGroupID.x * (FD_WORKGROUP_SIZE * VERTICES_PER_INVOCATION) + v * FD_WORKGROUP_SIZE + gl_LocalInvocationID.x;
+    return gl_WorkGroupID.x * (gl_WorkGroupSize.x * VERTICES_PER_INVOCATION) + v * gl_WorkGroupSize.x + gl_LocalInvocationID.x;
 }
 
 void main() {

@@ -6,7 +6,7 @@
 #include "shared_layout.h"
 #include "bindings.glsl"
 
-layout(local_size_x = FD_WORKGROUP_SIZE) in;
+layout(local_size_x = FD_WORKGROUP_SIZE, local_size_x_id = 0) in;  // the size specialised per device
 
 void main() {
     uint v = gl_GlobalInvocationID.x;

@@ -12,7 +12,7 @@ typedef std::uint32_t uint;
 #endif
 
 /* Invocations per workgroup of every facedrive compute shader. */
-#define FD_WORKGROUP_SIZE 64
+#define FD_WORKGROUP_SIZE 64  /* the default; pipelines specialise the size per device */
 
 /* Methods (match fd::DeformationMethod): the deform pass's specialisation constant 1. */
 #define FD_METHOD_HYBRID 0

@@ -56,13 +56,16 @@ Result<std::vector<int>> parseList(const std::string& text, const char* option) 
     return values;
 }
 
-/// Device time (timestamps around the recorded work) and host time (update, submit, wait).
-Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, const RigRuntime& rig, const std::vector<FrameParams>& frames, bool normals) {
+/// Device time (timestamps around the recorded work) and host time (update, submit, wait);
+/// `shape` gets the dispatch shape the device chose.
+Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, const RigRuntime& rig, const std::vector<FrameParams>& frames, bool normals,
+                                              vk::DispatchShape& shape) {
     const vk::DeviceContext ctx = device.context();
     auto functions = vk::loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
     if (!functions) return functions.error();
     auto gpu = vk::GpuRig::create(ctx, rig.tables, {1, 1});
     if (!gpu) return gpu.error();
+    shape = (*gpu)->dispatchShape();
     auto out = vk::createBuffer(*functions, ctx, 24ull * rig.mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
                                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!out) return out.error();
@@ -159,7 +162,7 @@ int runBench(const BenchArgs& args) {
             std::printf("                %-28s %9d %8d %11.3f %10.3f %8.3f %8.4f %10.3f %8.3f%s\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(),
                         rig.featureCount(), checks, t.geodesics, t.pbw, t.rbf, t.biharmonic, t.tables, valid ? "" : " (mesh checks fail)");
         }
-        std::printf("\n%-7s %-44s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
+        std::printf("\n%-7s %-52s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
                     "frame_ms_med", "frame_ms_p95", "device_ms", "Mvertices/s");
     }
     for (const auto& [label, loaded] : rigs) {
@@ -193,7 +196,7 @@ int runBench(const BenchArgs& args) {
                             backend, jsonString(deviceName).c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
                             deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, loaded.loadSeconds, fractions);
             else
-                std::printf("%-7s %-44s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,
+                std::printf("%-7s %-52s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,
                             threads, host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);
             std::fflush(stdout);
         };
@@ -208,9 +211,11 @@ int runBench(const BenchArgs& args) {
             print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarise(ms), -1);
         }
         if (device) {
-            auto t = benchVulkan(*device, *rig, frames, !args.noNormals);
+            vk::DispatchShape shape;
+            auto t = benchVulkan(*device, *rig, frames, !args.noNormals, shape);
             if (!t) return reportError(t.error());
-            print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : ""), t->second, t->first.median);
+            print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : "") + " wg " + std::to_string(shape.workgroupSize) + "x" +
+                                std::to_string(shape.verticesPerInvocation), t->second, t->first.median);
         }
     }
     if (!args.json && !roofline.empty()) {

@@ -2,6 +2,7 @@
 # loads its own function table, so it links no Vulkan loader and defines no global symbols.
 add_library(facedrive_vulkan STATIC
   src/gpu_buffer.cpp
+  src/dispatch_shape.cpp
   src/gpu_rig.cpp
   src/vulkan_functions.cpp
 )

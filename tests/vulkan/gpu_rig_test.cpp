@@ -88,6 +88,43 @@ TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
     expectNoValidationMessages();
 }
 
+// Every dispatch shape a device may choose (facedrive/vulkan/dispatch_shape.h), and odd
+// ones, computes the same: sizes that do not divide the mesh, one vertex or many per lane.
+TEST_P(GpuMatchesCpu, WithEveryDispatchShape) {
+    FD_REQUIRE_VULKAN();
+    const DemoFace face = makeDemoFace(37);
+    const RigRuntime rig = buildRuntime(face.mesh, face.features);
+    for (const vk::DispatchShape shape : {vk::DispatchShape{32, 1}, vk::DispatchShape{64, 1}, vk::DispatchShape{128, 1}, vk::DispatchShape{256, 8},
+                                          vk::DispatchShape{48, 3}}) {
+        SCOPED_TRACE("workgroups of " + std::to_string(shape.workgroupSize) + " x " + std::to_string(shape.verticesPerInvocation));
+        auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables, shape);
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        EXPECT_NE((*gpu)->description().find("workgroups of " + std::to_string(shape.workgroupSize) + " x"), std::string::npos) << (*gpu)->description();
+        const FrameParams frame = randomFrame(rig, GetParam(), 3);
+        (*gpu)->fillOutput(std::numeric_limits<float>::quiet_NaN());
+        std::vector<float> positions(3 * face.mesh.vertexCount()), normals(3 * face.mesh.vertexCount());
+        ASSERT_TRUE((*gpu)->evaluate(frame, positions.data(), normals.data()).ok());
+        expectMatchesCpu(rig, frame, positions.data(), normals.data());
+    }
+    expectNoValidationMessages();
+}
+
+TEST(DispatchShape, FollowsTheDeviceTypeAndSubgroupSize) {
+    const auto shape = [](VkPhysicalDeviceType type, uint32_t subgroup, uint32_t limit) {
+        const vk::DispatchShape s = vk::chooseDispatchShape(type, subgroup, limit);
+        return std::pair{s.workgroupSize, s.verticesPerInvocation};
+    };
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_CPU, 8, 1024), std::pair(64u, 8u));           // lavapipe, 256-bit lanes
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_CPU, 128, 1024), std::pair(128u, 8u));        // a subgroup larger than 64
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 32, 1024), std::pair(64u, 1u));  // NVIDIA
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 64, 1024), std::pair(128u, 1u)); // AMD wave64
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 16, 1024), std::pair(64u, 1u)); // narrow subgroups: at least 64
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 256, 1024), std::pair(256u, 1u)); // at most 256
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 0, 1024), std::pair(64u, 1u));   // unknown: as 32
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 64, 96), std::pair(64u, 1u));    // the device's limit, whole subgroups
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_OTHER, 32, 48), std::pair(32u, 1u));
+}
+
 INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu,
                          ::testing::Values(DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
                                            DeformationMethod::Biharmonic),

@@ -6,13 +6,13 @@
 
 namespace fd::vk {
 
-Result<std::unique_ptr<GpuEvaluator>> GpuEvaluator::create(StandaloneDevice& device, const RigTables& rig) {
+Result<std::unique_ptr<GpuEvaluator>> GpuEvaluator::create(StandaloneDevice& device, const RigTables& rig, DispatchShape shape) {
     std::unique_ptr<GpuEvaluator> e(new GpuEvaluator(device));
     const DeviceContext ctx = device.context();
     auto functions = loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
     if (!functions) return functions.error();
     e->m_vk = *functions;
-    auto gpuRig = GpuRig::create(ctx, rig, {1, 1});
+    auto gpuRig = GpuRig::create(ctx, rig, {1, 1, shape.verticesPerInvocation, shape.workgroupSize});
     if (!gpuRig) return gpuRig.error();
     e->m_rig = std::move(*gpuRig);
     auto output = createBuffer(e->m_vk, ctx, std::max<VkDeviceSize>(16, 24ull * rig.vertexCount), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -90,7 +90,9 @@ Result<void> GpuEvaluator::normalsOf(const float* positions, float* normals) {
 }
 
 std::string GpuEvaluator::description() const {
-    return "vulkan: " + m_device.deviceName() + (m_device.isCpu() ? " (a CPU device)" : "");
+    const DispatchShape shape = m_rig->dispatchShape();
+    return "vulkan: " + m_device.deviceName() + (m_device.isCpu() ? " (a CPU device)" : "") + ", workgroups of " + std::to_string(shape.workgroupSize) +
+           " x " + std::to_string(shape.verticesPerInvocation) + " vertices";
 }
 
 GpuEvaluator::~GpuEvaluator() {

@@ -71,8 +71,15 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     VkPhysicalDeviceProperties props;
     vk.vkGetPhysicalDeviceProperties(context.physicalDevice, &props);
     const VkDeviceSize align = std::max<VkDeviceSize>(16, props.limits.minStorageBufferOffsetAlignment);
-    g->m_verticesPerInvocation = limits.verticesPerInvocation ? limits.verticesPerInvocation
-                                 : props.deviceType == VK_PHYSICAL_DEVICE_TYPE_CPU ? 8u : 1u;
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+    vk.vkGetPhysicalDeviceProperties2(context.physicalDevice, &props2);
+    g->m_shape = chooseDispatchShape(props.deviceType, subgroup.subgroupSize, props.limits.maxComputeWorkGroupSize[0]);
+    if (limits.verticesPerInvocation) g->m_shape.verticesPerInvocation = limits.verticesPerInvocation;
+    if (limits.workgroupSize) g->m_shape.workgroupSize = limits.workgroupSize;
+    if (g->m_shape.workgroupSize > props.limits.maxComputeWorkGroupSize[0] || g->m_shape.workgroupSize > props.limits.maxComputeWorkGroupInvocations)
+        return makeError(ErrorCode::Unsupported, "GpuRig: workgroups of " + std::to_string(g->m_shape.workgroupSize) + ", the device takes at most " +
+                                                     std::to_string(std::min(props.limits.maxComputeWorkGroupSize[0], props.limits.maxComputeWorkGroupInvocations)));
 
     // Rig tables, one after the other in one buffer, each at an aligned offset.
     const std::pair<const void*, size_t> tables[FD_TABLE_BINDING_COUNT] = {
@@ -148,11 +155,14 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     // One deform pipeline per method the tables allow, the method and the GRBF kernel
     // specialised in (shaders/deform.comp says why), and the normals pipeline.
     struct DeformConstants {
-        uint32_t verticesPerInvocation, method, grbfKernel;
+        uint32_t verticesPerInvocation, method, grbfKernel, workgroupSize;
     };
-    const VkSpecializationMapEntry entries[3] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
+    const VkSpecializationMapEntry entries[4] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
                                                  {1, offsetof(DeformConstants, method), sizeof(uint32_t)},
-                                                 {2, offsetof(DeformConstants, grbfKernel), sizeof(uint32_t)}};
+                                                 {2, offsetof(DeformConstants, grbfKernel), sizeof(uint32_t)},
+                                                 {3, offsetof(DeformConstants, workgroupSize), sizeof(uint32_t)}};
+    const VkSpecializationMapEntry normalsEntry{0, 0, sizeof(uint32_t)};  // the workgroup size
+    const VkSpecializationInfo normalsSpecialisation{1, &normalsEntry, sizeof(uint32_t), &g->m_shape.workgroupSize};
     DeformConstants constants[FD_METHOD_COUNT];
     VkSpecializationInfo specialisations[FD_METHOD_COUNT];
     VkComputePipelineCreateInfo pipelineInfos[FD_METHOD_COUNT + 1];  // and the normals pass
@@ -177,11 +187,11 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     if (r == VK_SUCCESS) {
         for (uint32_t method : {FD_METHOD_HYBRID, FD_METHOD_PBW, FD_METHOD_RBF, FD_METHOD_GRBF, FD_METHOD_BIHARMONIC}) {
             if ((method == FD_METHOD_GRBF && !g->m_hasGrbf) || (method == FD_METHOD_BIHARMONIC && !g->m_hasBiharmonic)) continue;
-            constants[method] = {g->m_verticesPerInvocation, method, g->m_grbfKernel};
-            specialisations[method] = {3, entries, sizeof(DeformConstants), &constants[method]};
+            constants[method] = {g->m_shape.verticesPerInvocation, method, g->m_grbfKernel, g->m_shape.workgroupSize};
+            specialisations[method] = {4, entries, sizeof(DeformConstants), &constants[method]};
             addPipeline(modules[0], &specialisations[method], &g->m_deform[method]);
         }
-        addPipeline(modules[1], nullptr, &g->m_normals);
+        addPipeline(modules[1], &normalsSpecialisation, &g->m_normals);
         VkPipeline made[FD_METHOD_COUNT + 1] = {};
         r = vk.vkCreateComputePipelines(context.device, VK_NULL_HANDLE, pipelineCount, pipelineInfos, context.allocator, made);
         for (uint32_t i = 0; i < pipelineCount; ++i) *targets[i] = made[i];  // on failure, those made are destroyed with g
@@ -311,8 +321,8 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     const auto [method, alpha] = m_slotMethod[slot];
     gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
     pc.alpha = alpha;
-    const uint32_t perGroup = FD_WORKGROUP_SIZE * m_verticesPerInvocation;
-    const uint32_t groups = (m_vertexCount + FD_WORKGROUP_SIZE - 1) / FD_WORKGROUP_SIZE;
+    const uint32_t perGroup = m_shape.workgroupSize * m_shape.verticesPerInvocation;
+    const uint32_t groups = (m_vertexCount + m_shape.workgroupSize - 1) / m_shape.workgroupSize;
     vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
     vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
     vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_deform[method]);
@@ -350,7 +360,7 @@ void GpuRig::recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId id, Vk
     m_vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
     m_vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
     m_vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_normals);
-    m_vk.vkCmdDispatch(cmd, (m_vertexCount + FD_WORKGROUP_SIZE - 1) / FD_WORKGROUP_SIZE, 1, 1);
+    m_vk.vkCmdDispatch(cmd, (m_vertexCount + m_shape.workgroupSize - 1) / m_shape.workgroupSize, 1, 1);
     barriers[1].srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT, barriers[1].dstAccessMask = o.consumerAccess;
     m_vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, o.consumerStage, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
 }

@@ -16,8 +16,9 @@ namespace fd::vk {
 class GpuEvaluator final : public Evaluator {
 public:
     /// Creates the GpuRig, uploads its tables (waiting for the upload) and a
-    /// host-visible output of 6 floats per vertex (position, normal).
-    static Result<std::unique_ptr<GpuEvaluator>> create(StandaloneDevice& device, const RigTables& rig);
+    /// host-visible output of 6 floats per vertex (position, normal). `shape` overrides the
+    /// dispatch shape the device would get (0: its choice).
+    static Result<std::unique_ptr<GpuEvaluator>> create(StandaloneDevice& device, const RigTables& rig, DispatchShape shape = {0, 0});
 
     Result<void> evaluate(const FrameParams& frame, float* positions, float* normals) override;
 

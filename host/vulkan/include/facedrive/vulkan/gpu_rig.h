@@ -11,6 +11,7 @@
 #include <facedrive/deform/frame_params.h>
 #include <facedrive/deform/rig_tables.h>
 #include <facedrive/vulkan/device_context.h>
+#include <facedrive/vulkan/dispatch_shape.h>
 #include <facedrive/vulkan/gpu_buffer.h>
 
 namespace fd::vk {
@@ -35,8 +36,10 @@ using OutputId = uint32_t;
 struct GpuRigLimits {
     uint32_t framesInFlight = 2;  ///< ring of frame-parameter slots
     uint32_t maxOutputs = 4;      ///< outputs that may be registered
-    /// Vertices each deform invocation handles; 0: 8 on CPU devices (lavapipe), else 1.
+    /// Vertices each deform invocation handles and invocations per workgroup; 0: chosen
+    /// from the device (chooseDispatchShape, facedrive/vulkan/dispatch_shape.h).
     uint32_t verticesPerInvocation = 0;
+    uint32_t workgroupSize = 0;
 };
 
 /// A rig's tables on the device, its pipelines and its frame ring.
@@ -74,6 +77,8 @@ public:
     void recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId output, VkBuffer positions) const;
 
     uint32_t vertexCount() const { return m_vertexCount; }
+    /// The workgroup size and vertices per invocation in use.
+    DispatchShape dispatchShape() const { return m_shape; }
     uint32_t framesInFlight() const { return m_limits.framesInFlight; }
 
     ~GpuRig();
@@ -88,7 +93,8 @@ private:
     Functions m_vk;
     DeviceContext m_ctx;
     GpuRigLimits m_limits;
-    uint32_t m_vertexCount = 0, m_featureCount = 0, m_grbfKernel = 0, m_verticesPerInvocation = 1;
+    uint32_t m_vertexCount = 0, m_featureCount = 0, m_grbfKernel = 0;
+    DispatchShape m_shape;
     GpuBuffer m_tables, m_staging, m_frames, m_kernels, m_deformed;
     Range m_ranges[8];               // the rig tables inside m_tables, by binding (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp)
     VkDeviceSize m_frameStride = 0;  // bytes per slot in m_frames (uniform)

@@ -17,6 +17,7 @@ namespace fd::vk {
 #define FD_VK_INSTANCE_FUNCTIONS(X) \
     X(vkGetDeviceProcAddr)          \
     X(vkGetPhysicalDeviceProperties) \
+    X(vkGetPhysicalDeviceProperties2) \
     X(vkGetPhysicalDeviceMemoryProperties)
 
 #define FD_VK_DEVICE_FUNCTIONS(X)   \
