@@ -5,7 +5,7 @@ layout(std430, set = 0, binding = FD_BINDING_PBW_WEIGHT) readonly buffer PbwWeig
 layout(std430, set = 0, binding = FD_BINDING_GRBF_DISTANCE) readonly buffer GrbfDistance { float grbfDistance[]; };
 layout(std430, set = 0, binding = FD_BINDING_FAN_OFFSETS) readonly buffer FanOffsets { int fanOffsets[]; };
 layout(std430, set = 0, binding = FD_BINDING_FAN_RING) readonly buffer FanRing { int fanRing[]; };
-layout(std430, set = 0, binding = FD_BINDING_BIHARMONIC_FEATURE) readonly buffer BiharmonicFeature { ivec4 biharmonicFeature[]; };  // 4 of a vertex's slots each
+layout(std430, set = 0, binding = FD_BINDING_BIHARMONIC_FEATURE) readonly buffer BiharmonicFeature { uvec4 biharmonicFeature[]; };  // 4 of a vertex's slots each (compact: packed)
 layout(std430, set = 0, binding = FD_BINDING_BIHARMONIC_WEIGHT) readonly buffer BiharmonicWeight { vec4 biharmonicWeight[]; };
 layout(std140, set = 0, binding = FD_BINDING_FRAME) uniform Frame { vec4 frameData[2 * FD_MAX_FEATURES]; };
 layout(std140, set = 0, binding = FD_BINDING_KERNEL) uniform Kernel {

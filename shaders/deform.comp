@@ -18,6 +18,7 @@ layout(local_size_x = FD_WORKGROUP_SIZE, local_size_x_id = 3) in;
 layout(constant_id = 0) const uint VERTICES_PER_INVOCATION = 1;
 layout(constant_id = 1) const uint METHOD = FD_METHOD_HYBRID;
 layout(constant_id = 2) const uint GRBF_KERNEL = FD_KERNEL_MULTIQUADRIC;
+layout(constant_id = 4) const bool COMPACT_BIHARMONIC = false;  // 16-bit slots (facedrive/deform/rig_tables.h)
 
 // Eq. 8, branch-free as in the CPU evaluator: an unused slot (-1) reads feature 0 with
 // weight 0, and a vertex on its feature (d -> 0) gets q = w / 1e-30, which outweighs the
@@ -40,11 +41,14 @@ vec3 localDisplacement(uint p, vec3 P) {
 
 // Read four slots per load: llvmpipe loads storage buffers lane by lane, so fewer and
 // wider loads are what makes this pass cheaper there (and on GPUs, 16-byte loads).
+// Compact slots hold the feature in the low 16 bits and the weight's steps, signed, in the
+// high 16: half the bytes per vertex.
 vec3 biharmonicDisplacement(uint p) {
     vec3 sum = vec3(0.0);
     for (uint k = 0u; k < FD_BIHARMONIC_WEIGHTS / 4u; ++k) {
-        const vec4 w = biharmonicWeight[p * (FD_BIHARMONIC_WEIGHTS / 4u) + k];
-        const ivec4 f = biharmonicFeature[p * (FD_BIHARMONIC_WEIGHTS / 4u) + k] + int(pc.featureCount);
+        const uvec4 slots = biharmonicFeature[p * (FD_BIHARMONIC_WEIGHTS / 4u) + k];
+        const vec4 w = COMPACT_BIHARMONIC ? vec4(ivec4(slots) >> 16) * pc.biharmonicScale : biharmonicWeight[p * (FD_BIHARMONIC_WEIGHTS / 4u) + k];
+        const ivec4 f = ivec4(COMPACT_BIHARMONIC ? slots & 0xFFFFu : slots) + int(pc.featureCount);
         sum += w.x * frameData[f.x].xyz + w.y * frameData[f.y].xyz + w.z * frameData[f.z].xyz + w.w * frameData[f.w].xyz;
     }
     return sum;

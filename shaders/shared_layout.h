@@ -40,8 +40,8 @@ typedef std::uint32_t uint;
 #define FD_BINDING_GRBF_DISTANCE 3   /* float[V n], geodesic G(p, j) */
 #define FD_BINDING_FAN_OFFSETS 4     /* int[V+1], into the fan ring */
 #define FD_BINDING_FAN_RING 5        /* int[], one-ring fans (facedrive/mesh/vertex_normals.h) */
-#define FD_BINDING_BIHARMONIC_FEATURE 6  /* int[V FD_BIHARMONIC_WEIGHTS] */
-#define FD_BINDING_BIHARMONIC_WEIGHT 7   /* float[V FD_BIHARMONIC_WEIGHTS] */
+#define FD_BINDING_BIHARMONIC_FEATURE 6  /* int[V FD_BIHARMONIC_WEIGHTS]; compact: uint[V FD_BIHARMONIC_WEIGHTS], feature | weight steps << 16 */
+#define FD_BINDING_BIHARMONIC_WEIGHT 7   /* float[V FD_BIHARMONIC_WEIGHTS]; compact: unused */
 /* Per frame slot, uniform: vec4[2n] = featurePosition.xyz + present, then displacement
  * (FD_FRAME_BLOCK_FLOATS). Uniform, not storage: llvmpipe loads storage buffers lane by
  * lane but gathers uniform data with vector loads, and the PBW and biharmonic passes
@@ -73,6 +73,7 @@ struct FdPushConstants {
     uint outPosition;     /* float offset of the position inside a vertex */
     uint outNormal;       /* float offset of the normal, or FD_NO_NORMALS */
     uint outBase;         /* floats from the bound descriptor offset to vertex 0 */
+    float biharmonicScale; /* compact biharmonic tables: the weight of one step */
 };
 #define FD_NO_NORMALS 0xFFFFFFFFu
 

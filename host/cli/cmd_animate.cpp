@@ -34,6 +34,7 @@ struct AnimateArgs {
     double maxDisplacement = 0.25;  // of the face's size
     double maxJump = 0.1;           // of the face's size, per frame
     bool strict = false;
+    bool compactTables = false;
     GltfExportOptions gltf;  // --targets, --max-targets, --no-normal-targets (.glb); rate and units set when run
     bool quiet = false;
     bool json = false;
@@ -58,6 +59,8 @@ int runAnimate(const AnimateArgs& args) {
     auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {method});
     if (!loaded) return reportError(loaded.error());
     const RigFile* rigFile = &loaded->file;
+    if (args.compactTables)
+        if (auto compacted = compactBiharmonicTables(loaded->runtime.tables); !compacted) return reportError(compacted.error());
     const RigRuntime* rig = &loaded->runtime;
     std::vector<std::string> unmatched;
     auto match = matchMarkersToFeatures(*rig, *capture, args.mocap, &unmatched);
@@ -174,6 +177,7 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_option("--max-jump", a->maxJump, "A marker jumps when it moves further than this fraction of the face's size between frames")
         ->check(CLI::PositiveNumber)->capture_default_str();
     app->add_flag("--strict", a->strict, "Implausible frames and marker jumps are errors: nothing is written");
+    app->add_flag("--compact-tables", a->compactTables, "biharmonic: 16-bit weights and indices, half the table (64 bytes per vertex)");
     addGltfOptions(app, a->gltf);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     app->add_flag("--json", a->json, "Print a JSON summary instead of the report");

@@ -32,6 +32,7 @@ struct BenchArgs {
     int frames = 50;
     int threads = 0;  // 0: OpenMP's default
     bool noNormals = false;
+    bool compactTables = false;
     std::string rig, mesh;  // bench a real rig instead of procedural faces
     bool json = false;
 };
@@ -139,6 +140,9 @@ int runBench(const BenchArgs& args) {
                 rigs.emplace_back("procedural face", LoadedRig{{}, std::move(rig->runtime), rig->timings, std::nullopt, rig->timings.total()});
             }
     }
+    if (args.compactTables)
+        for (auto& [label, loaded] : rigs)
+            if (auto compacted = compactBiharmonicTables(loaded.runtime.tables); !compacted) return reportError(compacted.error());
     const MachineRates machine = measureMachineRates(threads);
     if (!args.json)
         std::printf("machine (measured now, %d threads, %s): %.1f GFLOP/s FMA, %.2f Gsqrt/s, %.1f GB/s memory (triad)\n\n", threads,
@@ -238,6 +242,7 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_option("--threads", a->threads, "CPU threads (default: OpenMP's, the core count)")->check(CLI::PositiveNumber);
     addRigInputOptions(app, a->rig, a->mesh, /*optional=*/true);
     app->add_flag("--no-normals", a->noNormals, "Positions only (default: positions and normals, as a renderer needs)");
+    app->add_flag("--compact-tables", a->compactTables, "biharmonic: 16-bit weights and indices (64 bytes per vertex instead of 128)");
     app->add_flag("--json", a->json, "One JSON object per configuration and line");
     return {app, [a] { return runBench(*a); }};
 }

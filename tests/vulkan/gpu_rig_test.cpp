@@ -109,6 +109,21 @@ TEST_P(GpuMatchesCpu, WithEveryDispatchShape) {
     expectNoValidationMessages();
 }
 
+// Compact biharmonic tables on the device read what the CPU reads of them.
+TEST(GpuRig, CompactBiharmonicTablesMatchCpu) {
+    FD_REQUIRE_VULKAN();
+    const DemoFace face = makeDemoFace(37);
+    RigRuntime rig = buildRuntime(face.mesh, face.features);
+    ASSERT_TRUE(compactBiharmonicTables(rig.tables).ok());
+    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    const FrameParams frame = randomFrame(rig, DeformationMethod::Biharmonic, 8, {3, 17});
+    std::vector<float> positions(3 * face.mesh.vertexCount()), normals(3 * face.mesh.vertexCount());
+    ASSERT_TRUE((*gpu)->evaluate(frame, positions.data(), normals.data()).ok());
+    expectMatchesCpu(rig, frame, positions.data(), normals.data());
+    expectNoValidationMessages();
+}
+
 TEST(DispatchShape, FollowsTheDeviceTypeAndSubgroupSize) {
     const auto shape = [](VkPhysicalDeviceType type, uint32_t subgroup, uint32_t limit) {
         const vk::DispatchShape s = vk::chooseDispatchShape(type, subgroup, limit);

@@ -88,6 +88,15 @@ Eigen::Vector3f grbfDisplacement(const RigTables& rig, const FrameParams& frame,
 Eigen::Vector3f biharmonicDisplacement(const RigTables& rig, const FrameParams& frame, int p) {
     const size_t first = static_cast<size_t>(p) * kBiharmonicWeightsPerVertex;
     float sum[3] = {0.f, 0.f, 0.f};
+    if (!rig.biharmonicCompact.empty()) {
+        for (int k = 0; k < kBiharmonicWeightsPerVertex; ++k) {
+            const uint32_t slot = rig.biharmonicCompact[first + k];
+            const float w = compactBiharmonicWeight(slot, rig.biharmonicWeightScale);
+            const float* s = &frame.displacement[3 * static_cast<size_t>(slot & 0xFFFFu)];
+            sum[0] += w * s[0], sum[1] += w * s[1], sum[2] += w * s[2];
+        }
+        return {sum[0], sum[1], sum[2]};
+    }
     for (int k = 0; k < kBiharmonicWeightsPerVertex; ++k) {
         const float w = rig.biharmonicWeight[first + k];
         const float* s = &frame.displacement[3 * static_cast<size_t>(rig.biharmonicFeature[first + k])];

@@ -11,7 +11,7 @@ int RigRuntime::featureIndex(const std::string& name) const {
 bool RigRuntime::supports(DeformationMethod method) const {
     switch (method) {
         case DeformationMethod::Grbf: return grbf.has_value() && !tables.grbfDistance.empty();
-        case DeformationMethod::Biharmonic: return biharmonicEnergy.has_value() && !tables.biharmonicWeight.empty();
+        case DeformationMethod::Biharmonic: return biharmonicEnergy.has_value() && (!tables.biharmonicWeight.empty() || !tables.biharmonicCompact.empty());
         default: return true;
     }
 }

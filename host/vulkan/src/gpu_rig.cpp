@@ -82,12 +82,20 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
                                                      std::to_string(std::min(props.limits.maxComputeWorkGroupSize[0], props.limits.maxComputeWorkGroupInvocations)));
 
     // Rig tables, one after the other in one buffer, each at an aligned offset.
-    const std::pair<const void*, size_t> tables[FD_TABLE_BINDING_COUNT] = {
+    std::pair<const void*, size_t> tables[FD_TABLE_BINDING_COUNT] = {
         {rig.restPositions.data(), rig.restPositions.size() * 4}, {rig.pbwFeature.data(), rig.pbwFeature.size() * 4},
         {rig.pbwWeight.data(), rig.pbwWeight.size() * 4},         {rig.grbfDistance.data(), rig.grbfDistance.size() * 4},
         {rig.vertexFans.offsets.data(), rig.vertexFans.offsets.size() * 4}, {rig.vertexFans.ring.data(), rig.vertexFans.ring.size() * 4},
         {rig.biharmonicFeature.data(), rig.biharmonicFeature.size() * 4}, {rig.biharmonicWeight.data(), rig.biharmonicWeight.size() * 4},
     };
+    // Compact biharmonic tables take the feature binding, packed, and leave the weights' empty.
+    const bool compact = !rig.biharmonicCompact.empty();
+    if (compact) {
+        tables[FD_BINDING_BIHARMONIC_FEATURE] = {rig.biharmonicCompact.data(), rig.biharmonicCompact.size() * 4};
+        tables[FD_BINDING_BIHARMONIC_WEIGHT] = {nullptr, 0};
+    }
+    g->m_compactBiharmonic = compact;
+    g->m_biharmonicScale = rig.biharmonicWeightScale;
     VkDeviceSize total = 0;
     for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) {
         g->m_ranges[b].offset = total;
@@ -133,7 +141,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     }
     g->m_grbfRadiusSquared = rig.grbfRadiusSquared;
     g->m_hasGrbf = !rig.grbfDistance.empty();
-    g->m_hasBiharmonic = !rig.biharmonicWeight.empty();
+    g->m_hasBiharmonic = !rig.biharmonicWeight.empty() || compact;
 
     VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
     for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b)
@@ -156,11 +164,13 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     // specialised in (shaders/deform.comp says why), and the normals pipeline.
     struct DeformConstants {
         uint32_t verticesPerInvocation, method, grbfKernel, workgroupSize;
+        VkBool32 compactBiharmonic;
     };
-    const VkSpecializationMapEntry entries[4] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
+    const VkSpecializationMapEntry entries[5] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
                                                  {1, offsetof(DeformConstants, method), sizeof(uint32_t)},
                                                  {2, offsetof(DeformConstants, grbfKernel), sizeof(uint32_t)},
-                                                 {3, offsetof(DeformConstants, workgroupSize), sizeof(uint32_t)}};
+                                                 {3, offsetof(DeformConstants, workgroupSize), sizeof(uint32_t)},
+                                                 {4, offsetof(DeformConstants, compactBiharmonic), sizeof(VkBool32)}};
     const VkSpecializationMapEntry normalsEntry{0, 0, sizeof(uint32_t)};  // the workgroup size
     const VkSpecializationInfo normalsSpecialisation{1, &normalsEntry, sizeof(uint32_t), &g->m_shape.workgroupSize};
     DeformConstants constants[FD_METHOD_COUNT];
@@ -187,8 +197,9 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     if (r == VK_SUCCESS) {
         for (uint32_t method : {FD_METHOD_HYBRID, FD_METHOD_PBW, FD_METHOD_RBF, FD_METHOD_GRBF, FD_METHOD_BIHARMONIC}) {
             if ((method == FD_METHOD_GRBF && !g->m_hasGrbf) || (method == FD_METHOD_BIHARMONIC && !g->m_hasBiharmonic)) continue;
-            constants[method] = {g->m_shape.verticesPerInvocation, method, g->m_grbfKernel, g->m_shape.workgroupSize};
-            specialisations[method] = {4, entries, sizeof(DeformConstants), &constants[method]};
+            constants[method] = {g->m_shape.verticesPerInvocation, method, g->m_grbfKernel, g->m_shape.workgroupSize,
+                                 g->m_compactBiharmonic ? VK_TRUE : VK_FALSE};
+            specialisations[method] = {5, entries, sizeof(DeformConstants), &constants[method]};
             addPipeline(modules[0], &specialisations[method], &g->m_deform[method]);
         }
         addPipeline(modules[1], &normalsSpecialisation, &g->m_normals);
@@ -321,6 +332,7 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     const auto [method, alpha] = m_slotMethod[slot];
     gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
     pc.alpha = alpha;
+    pc.biharmonicScale = m_biharmonicScale;
     const uint32_t perGroup = m_shape.workgroupSize * m_shape.verticesPerInvocation;
     const uint32_t groups = (m_vertexCount + m_shape.workgroupSize - 1) / m_shape.workgroupSize;
     vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);

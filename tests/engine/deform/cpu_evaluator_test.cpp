@@ -1,9 +1,10 @@
-// The CPU evaluator: interpolation at features, rest pose, blend limits, lips.
+// The CPU evaluator: interpolation at features, rest pose, blend limits, lips, compact tables.
 #include <facedrive/core/missing_samples.h>
 #include <facedrive/deform/cpu_evaluator.h>
 
 #include <gtest/gtest.h>
 
+#include <facedrive/toolkit/demo_face.h>
 #include "support/test_rigs.h"
 
 namespace fd {
@@ -111,6 +112,53 @@ TEST(CpuEvaluator, MissingFeatureTakesNoPart) {
         evaluateOnCpu(rig.tables, *frame, out.data());
         for (size_t k = 0; k < out.size(); ++k) ASSERT_NEAR(out[k], rig.tables.restPositions[k], 1e-6) << methodName(m);
     }
+}
+
+}  // namespace
+}  // namespace fd
+
+namespace fd {
+namespace {
+
+// Compact biharmonic tables: each weight is off by at most half a step, so each coordinate
+// of a vertex by at most 16 half-steps times the largest displacement.
+TEST(CompactBiharmonic, StaysWithinItsQuantisationBoundAndHalvesTheTable) {
+    const DemoFace face = makeDemoFace(30);
+    const RigRuntime full = buildRuntime(face.mesh, face.features);
+    RigRuntime compact = full;
+    ASSERT_TRUE(compactBiharmonicTables(compact.tables).ok());
+    const int nv = face.mesh.vertexCount();
+    EXPECT_EQ(compact.tables.biharmonicCompact.size() * sizeof(uint32_t), 64u * nv);  // 64 bytes per vertex, against 128
+    EXPECT_EQ((full.tables.biharmonicFeature.size() + full.tables.biharmonicWeight.size()) * 4, 128u * nv);
+    Eigen::MatrixX3d target = full.featureRest + 0.8 * Eigen::MatrixX3d::Random(full.featureCount(), 3);
+    target.row(4).setConstant(kMissing);
+    auto frame = prepareFrame(full, target, DeformationMethod::Biharmonic, 0.5);
+    ASSERT_TRUE(frame.ok());
+    std::vector<float> a(3 * nv), b(3 * nv);
+    evaluateOnCpu(full.tables, *frame, a.data());
+    evaluateOnCpu(compact.tables, *frame, b.data());
+    float largest = 0;
+    for (float s : frame->displacement) largest = std::max(largest, std::abs(s));
+    const double bound = kBiharmonicWeightsPerVertex * 0.5 * compact.tables.biharmonicWeightScale * largest + 1e-5;
+    double worst = 0;
+    for (int i = 0; i < 3 * nv; ++i) worst = std::max(worst, std::abs(double(a[i]) - b[i]));
+    EXPECT_LE(worst, bound);
+    EXPECT_GT(worst, 0.0);  // it is a different table
+}
+
+TEST(CompactBiharmonic, NeedsTheTablesAnd16BitFeatureIndices) {
+    const Mesh mesh = makeCurvedPatch(8);
+    RigOptions options;
+    options.buildBiharmonic = false;
+    RigRuntime bare = buildRuntime(mesh, scatteredFeatures(mesh, 5), options);
+    EXPECT_FALSE(compactBiharmonicTables(bare.tables).ok());
+    RigTables many;
+    many.featureCount = 70000;
+    many.biharmonicWeight.assign(kBiharmonicWeightsPerVertex, 0.5f);
+    many.biharmonicFeature.assign(kBiharmonicWeightsPerVertex, 0);
+    auto refused = compactBiharmonicTables(many);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("70000 features do not fit 16-bit indices"), std::string::npos) << refused.error().message;
 }
 
 }  // namespace

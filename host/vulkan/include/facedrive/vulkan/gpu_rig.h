@@ -102,7 +102,8 @@ private:
     VkDeviceSize m_deformedStride = 0;  // bytes per slot in m_deformed (storage, device-local)
     std::vector<float> m_globalCentres;  // n x 4: m_j, r_j^2 of the global multiquadric
     std::vector<float> m_grbfRadiusSquared;
-    bool m_hasGrbf = false, m_hasBiharmonic = false;
+    bool m_hasGrbf = false, m_hasBiharmonic = false, m_compactBiharmonic = false;
+    float m_biharmonicScale = 0.0f;  // one step of the compact weights
     VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
     VkPipelineLayout m_pipelineLayout = VK_NULL_HANDLE;
     VkPipeline m_deform[5] = {};  // by FD_METHOD_* code (FD_METHOD_COUNT, checked in gpu_rig.cpp); none for a method without its table
