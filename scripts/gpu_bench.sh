@@ -26,3 +26,4 @@ run "rbf, positions" --vertices 100000,1000000 --method rbf --no-normals
 run "hybrid, positions" --vertices 100000,1000000 --method hybrid --no-normals
 run "hybrid, with normals" --vertices 100000,1000000 --method hybrid
 run "biharmonic, positions" --vertices 100000 --method biharmonic --no-normals
+run "biharmonic, compact tables, positions" --vertices 100000 --method biharmonic --no-normals --compact-tables
