@@ -144,7 +144,8 @@ double normalAngleP95(const Eigen::MatrixXd& weights, const Eigen::MatrixXd* nor
                 const Eigen::Vector3d base(rest[v], rest[v + 1], rest[v + 2]);
                 const Eigen::Vector3d truth = base + change.row(r).segment<3>(v).transpose();
                 const Eigen::Vector3d file = (base + played.row(r).segment<3>(v).transpose()).normalized();
-                const double angle = std::acos(std::clamp(truth.normalized().dot(file), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+                const double cosine = truth.normalized().dot(file);  // NaN where the file's normal vanishes: the worst
+                const double angle = std::isnan(cosine) ? 180.0 : std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi;
                 ++histogram[static_cast<size_t>(std::lround(angle * kBinsPerDegree))];
                 ++total;
             }
