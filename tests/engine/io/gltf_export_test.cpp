@@ -210,7 +210,8 @@ TEST(GltfExport, NormalTargetsLightTheMovingFaceWithItsOwnNormals) {
     GltfExportReport bare;
     auto without = formatGlb(mesh, frames, options, "face.glb", &bare);
     ASSERT_TRUE(without.ok());
-    for (const auto& target : parseGlb(*without).json["meshes"][0]["primitives"][0]["targets"]) EXPECT_FALSE(target.contains("NORMAL"));
+    const Glb bareGlb = parseGlb(*without);  // kept alive: the loop walks into it
+    for (const auto& target : bareGlb.json["meshes"][0]["primitives"][0]["targets"]) EXPECT_FALSE(target.contains("NORMAL"));
     EXPECT_FALSE(bare.normalTargets);
     EXPECT_EQ(bare.normalAngleP95, bare.restNormalAngleP95);
     EXPECT_NEAR(bare.restNormalAngleP95, report.restNormalAngleP95, 1e-9);
@@ -222,7 +223,8 @@ TEST(GltfExport, NormalTargetsLightTheMovingFaceWithItsOwnNormals) {
     auto large = formatGlb(mesh, threeModeAnimation(mesh, 50, 0.5), options, "face.glb", &folded);
     ASSERT_TRUE(large.ok());
     EXPECT_FALSE(folded.normalTargets);
-    for (const auto& target : parseGlb(*large).json["meshes"][0]["primitives"][0]["targets"]) EXPECT_FALSE(target.contains("NORMAL"));
+    const Glb foldedGlb = parseGlb(*large);
+    for (const auto& target : foldedGlb.json["meshes"][0]["primitives"][0]["targets"]) EXPECT_FALSE(target.contains("NORMAL"));
 }
 
 TEST(GltfExport, BadOptionsWriteNothing) {
