@@ -10,6 +10,7 @@
 #include <facedrive/deform/cpu_evaluator.h>
 #include <facedrive/toolkit/fidelity.h>
 #include <facedrive/capture/mocap_reader.h>
+#include <facedrive/core/quoted_text.h>
 #include "rig_input.h"
 #include "commands.h"
 #include "deformation_options.h"
@@ -94,7 +95,7 @@ int runEval(const EvalArgs& args) {
                         r.all.unexplainedMotion, r.all.meanError, r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError,
                         r.moving.p95Error, r.moving.maxError);
             for (int k = 0; k < std::min<int>(3, static_cast<int>(order.size())); ++k)
-                std::printf(" %s %.3f", rig->features[order[k]].name.c_str(), cellError[order[k]]);
+                std::printf(" %s %.3f", printable(rig->features[order[k]].name).c_str(), cellError[order[k]]);
             std::printf("\n");
         }
     }

@@ -2,6 +2,8 @@
 
 #include <sstream>
 
+#include <facedrive/core/quoted_text.h>
+
 namespace fd::cli {
 
 void addRigInputOptions(CLI::App* app, std::string& rig, std::string& mesh, bool optional) {
@@ -33,7 +35,7 @@ std::string rigSourceText(const LoadedRig& rig) {
         out << "precompute: geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s";
         if (t.biharmonic > 0) out << ", biharmonic " << t.biharmonic << " s";
     } else {
-        out << "baked rig:  loaded in " << 1e3 * rig.loadSeconds << " ms (" << *rig.bakedWith << ")";
+        out << "baked rig:  loaded in " << 1e3 * rig.loadSeconds << " ms (" << printable(*rig.bakedWith) << ")";  // the file's text, escaped
     }
     return out.str();
 }

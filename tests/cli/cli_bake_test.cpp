@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include <facedrive/io/baked_rig.h>
 #include "cli/cli_runner.h"
 
 namespace fd::test {
@@ -116,6 +117,17 @@ TEST_F(CliBake, ABakedRigRefusesWhatItCannotDoAndWritesNothing) {
     expectRefused("bake --rig " + dir + "/face.fdrig --out " + dir + "/out.pc2", "is baked already");
     expectRefused("bake --rig " + dir + "/rig.json --method hybrid,nope --out " + dir + "/out.pc2", "--method: 'nope' is not a method");
     expectRefused("bake --rig " + dir + "/rig.json --out " + dir + "/no/such/folder/face.fdrig", "no/such/folder");
+}
+
+// The texts a baked rig carries reach the terminal escaped, like any input.
+TEST_F(CliBake, ItsTextsAreEscapedOnTheTerminal) {
+    auto baked = readBakedRig(dir + "/face.fdrig");
+    ASSERT_TRUE(baked.ok()) << baked.error().message;
+    writeText(dir + "/loud.fdrig", formatBakedRig(baked->file, baked->runtime, "geodesics \x1b[31mred\x1b[0m"));
+    const auto run = runFacedrive("animate --rig " + dir + "/loud.fdrig --mocap " + dir + "/capture.csv --out " + dir + "/loud.pc2");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_EQ(run.output.find('\x1b'), std::string::npos);
+    EXPECT_NE(run.output.find("geodesics \\x1B[31mred"), std::string::npos) << run.output;
 }
 
 }  // namespace

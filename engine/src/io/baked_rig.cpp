@@ -318,6 +318,7 @@ Result<BakedRig> parseBakedRig(std::string_view bytes, const std::string& name) 
     if (n > kMaxGpuFeatures) return r.fail(std::to_string(n) + " features, over the " + std::to_string(kMaxGpuFeatures) + " the GPU evaluator takes");
     std::set<std::string> distinct(names.begin(), names.end());
     if (static_cast<int64_t>(distinct.size()) != n) return r.fail("feature names repeat");
+    if (distinct.count("")) return r.fail("a feature has an empty name");
     FD_TRY_ASSIGN(positions, r.take<double>("mesh.positions", -1, ""));
     if (positions.size() % 3 != 0 || positions.size() < 9) return r.fail("section 'mesh.positions' holds " + std::to_string(positions.size()) + " values, not 3 per vertex");
     const int64_t nv = static_cast<int64_t>(positions.size() / 3);
