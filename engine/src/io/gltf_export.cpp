@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <optional>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
@@ -129,31 +131,37 @@ Eigen::MatrixXd fitNormalTargets(const Eigen::MatrixXd& weights, const std::vect
     return gram.ldlt().solve(right);
 }
 
-/// 95th percentile, in degrees, of the angle between every frame's normals and the
-/// file's (rest + weighted normal targets, normalised; the rest alone without targets).
-double normalAngleP95(const Eigen::MatrixXd& weights, const Eigen::MatrixXd* normalTargets, const std::vector<std::vector<float>>& frames,
-                      const VertexFanTable& fans, const std::vector<float>& rest) {
+/// 95th percentile, in degrees, of the angle between every frame's normals and the rest
+/// normals (first), and the file's: rest + weighted normal targets, normalised (second;
+/// the same as the first without targets). One pass over the frames for both.
+std::pair<double, double> normalAnglesP95(const Eigen::MatrixXd& weights, const Eigen::MatrixXd* normalTargets, const std::vector<std::vector<float>>& frames,
+                                          const VertexFanTable& fans, const std::vector<float>& rest) {
     constexpr int kBinsPerDegree = 20;
-    std::vector<long> histogram(180 * kBinsPerDegree + 1, 0);
-    long total = 0;
+    const auto degrees = [](double cosine) {  // NaN where a normal vanishes: the worst
+        return std::isnan(cosine) ? 180.0 : std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi;
+    };
+    std::vector<long> restHistogram(180 * kBinsPerDegree + 1, 0), fileHistogram(restHistogram.size(), 0);
     forNormalChanges(frames, fans, rest, [&](int first, int rows, const Eigen::MatrixXd& change) {
-        const Eigen::MatrixXd played = normalTargets ? Eigen::MatrixXd(weights.middleRows(first, rows) * *normalTargets)
-                                                     : Eigen::MatrixXd::Zero(rows, change.cols());
+        const Eigen::MatrixXd played = normalTargets ? Eigen::MatrixXd(weights.middleRows(first, rows) * *normalTargets) : Eigen::MatrixXd();
         for (int r = 0; r < rows; ++r)
             for (Eigen::Index v = 0; v < change.cols(); v += 3) {
                 const Eigen::Vector3d base(rest[v], rest[v + 1], rest[v + 2]);
-                const Eigen::Vector3d truth = base + change.row(r).segment<3>(v).transpose();
-                const Eigen::Vector3d file = (base + played.row(r).segment<3>(v).transpose()).normalized();
-                const double cosine = truth.normalized().dot(file);  // NaN where the file's normal vanishes: the worst
-                const double angle = std::isnan(cosine) ? 180.0 : std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / std::numbers::pi;
-                ++histogram[static_cast<size_t>(std::lround(angle * kBinsPerDegree))];
-                ++total;
+                const Eigen::Vector3d truth = (base + change.row(r).segment<3>(v).transpose()).normalized();
+                const double restAngle = degrees(truth.dot(base));
+                ++restHistogram[static_cast<size_t>(std::lround(restAngle * kBinsPerDegree))];
+                const double fileAngle =
+                    normalTargets ? degrees(truth.dot((base + played.row(r).segment<3>(v).transpose()).normalized())) : restAngle;
+                ++fileHistogram[static_cast<size_t>(std::lround(fileAngle * kBinsPerDegree))];
             }
     });
-    long seen = 0;
-    for (size_t bin = 0; bin < histogram.size(); ++bin)
-        if ((seen += histogram[bin]) >= 0.95 * total) return double(bin) / kBinsPerDegree;
-    return 180.0;
+    const auto p95 = [&](const std::vector<long>& histogram) {
+        long total = 0, seen = 0;
+        for (long count : histogram) total += count;
+        for (size_t bin = 0; bin < histogram.size(); ++bin)
+            if ((seen += histogram[bin]) >= 0.95 * total) return double(bin) / kBinsPerDegree;
+        return 180.0;
+    };
+    return {p95(restHistogram), p95(fileHistogram)};
 }
 
 }  // namespace
@@ -212,17 +220,16 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
     for (size_t k = 0; k < weights.size(); ++k)
         for (int t = 0; t < frameCount; ++t) played(t, static_cast<Eigen::Index>(k)) = weights[k][t];
     GltfExportReport summary;
-    summary.restNormalAngleP95 = summary.normalAngleP95 = normalAngleP95(played, nullptr, frames, fans, normals);
-    if (options.normalTargets && !weights.empty()) {
-        const Eigen::MatrixXd normalTargets = fitNormalTargets(played, frames, fans, normals);
-        const double fitted = normalAngleP95(played, &normalTargets, frames, fans, normals);
-        if (fitted <= 0.5 * summary.restNormalAngleP95) {
-            summary.normalAngleP95 = fitted;
-            summary.normalTargets = true;
-            for (size_t k = 0; k < weights.size(); ++k) {
-                const Eigen::VectorXf delta = normalTargets.row(static_cast<Eigen::Index>(k)).transpose().cast<float>();
-                primitive["targets"][k]["NORMAL"] = glb.addFloats(std::vector<float>(delta.data(), delta.data() + delta.size()), "VEC3", 3, kArrayBuffer, false);
-            }
+    std::optional<Eigen::MatrixXd> normalTargets;
+    if (options.normalTargets && !weights.empty()) normalTargets = fitNormalTargets(played, frames, fans, normals);
+    const auto [restAngle, fileAngle] = normalAnglesP95(played, normalTargets ? &*normalTargets : nullptr, frames, fans, normals);
+    summary.restNormalAngleP95 = summary.normalAngleP95 = restAngle;
+    if (normalTargets && fileAngle <= 0.5 * restAngle) {
+        summary.normalAngleP95 = fileAngle;
+        summary.normalTargets = true;
+        for (size_t k = 0; k < weights.size(); ++k) {
+            const Eigen::VectorXf delta = normalTargets->row(static_cast<Eigen::Index>(k)).transpose().cast<float>();
+            primitive["targets"][k]["NORMAL"] = glb.addFloats(std::vector<float>(delta.data(), delta.data() + delta.size()), "VEC3", 3, kArrayBuffer, false);
         }
     }
     nlohmann::json gltfMesh = {{"primitives", nlohmann::json::array({primitive})}};
