@@ -268,7 +268,6 @@ std::string formatBakedRig(const RigFile& file, const RigRuntime& rt, const std:
         for (int c = 0; c < 3; ++c) triangles.push_back(rt.mesh.triangles(f, c));
     w.add("mesh.triangles", triangles);
     w.add("rest.positions", t.restPositions);
-    w.add("rest.features", t.featureRest);
     w.add("fans.offsets", t.vertexFans.offsets);
     w.add("fans.ring", t.vertexFans.ring);
     w.add("pbw.feature", t.pbwFeature);
@@ -346,11 +345,11 @@ Result<BakedRig> parseBakedRig(std::string_view bytes, const std::string& name) 
     t.featureCount = static_cast<int>(n);
     const std::string perVertex3 = "3 x the " + std::to_string(nv) + " vertices", perFeature = "the " + std::to_string(n) + " features";
     FD_TRY_ASSIGN(rest, r.take<float>("rest.positions", 3 * nv, perVertex3));
-    FD_TRY_ASSIGN(restFeatures, r.take<float>("rest.features", 3 * n, "3 x " + perFeature));
-    if (!allFinite(rest) || !allFinite(restFeatures)) return r.fail("rest positions are not all finite");
+    if (!allFinite(rest)) return r.fail("rest positions are not all finite");
     t.restPositions = std::move(rest);
-    t.featureRest = std::move(restFeatures);
     fillPaddedRest(t);
+    for (Eigen::Index i = 0; i < rt.featureRest.rows(); ++i)  // as the precompute makes it: its float copy
+        for (int c = 0; c < 3; ++c) t.featureRest.push_back(static_cast<float>(rt.featureRest(i, c)));
     FD_TRY_ASSIGN(offsets, r.take<int32_t>("fans.offsets", nv + 1, "the vertices + 1"));
     FD_TRY_ASSIGN(ring, r.take<int32_t>("fans.ring", -1, ""));
     if (offsets.front() != 0 || offsets.back() != static_cast<int32_t>(ring.size()) || !std::is_sorted(offsets.begin(), offsets.end()))

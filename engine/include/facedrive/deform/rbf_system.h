@@ -17,7 +17,8 @@ namespace fd {
 /// The global deformation (Euclidean D, paper eq. 10) and GRBF (geodesic D) are both this.
 class RbfSystem {
 public:
-    /// Builds and factorises; fails if K is singular or ill-conditioned beyond use.
+    /// Builds K and checks its LU factorisation; fails if K is singular or ill-conditioned
+    /// beyond use (the solves factorise again, per set of present centres).
     static Result<RbfSystem> create(const Eigen::MatrixXd& distances, const Eigen::VectorXd& radii, RadialKernel kernel);
 
     /// Coefficients using only the centres whose values are not missing (NaN rows; the
