@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <memory>
 
-#include <facedrive/core/file_reading.h>
 #include <facedrive/core/atomic_file.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
@@ -36,11 +35,10 @@ Result<std::vector<DeformationMethod>> parseMethods(const std::string& text) {
 int runBake(const BakeArgs& args) {
     auto methods = parseMethods(args.methods);
     if (!methods) return reportError(methods.error());
-    auto bytes = readWholeFile(args.rig, "a rig file");
-    if (!bytes) return reportError(bytes.error());
-    if (looksLikeBakedRig(*bytes)) return reportError(makeError(ErrorCode::InvalidInput, args.rig + " is baked already (bake takes a rig file, JSON)"));
-    auto file = parseRigFile(*bytes, args.rig);
-    if (!file) return reportError(file.error());
+    auto read = readRigOrBakedRig(args.rig);
+    if (!read) return reportError(read.error());
+    RigFile* file = std::get_if<RigFile>(&*read);
+    if (!file) return reportError(makeError(ErrorCode::InvalidInput, args.rig + " is baked already (bake takes a rig file, JSON)"));
     if (!args.mesh.empty()) file->meshPath = args.mesh;
     auto rig = buildRigFromFile(*file, rigOptionsFrom(args.deformation, *methods));
     if (!rig) return reportError(rig.error());

@@ -30,29 +30,35 @@ Result<void> checkSameMesh(const RigRuntime& runtime, const Mesh& mesh, const st
     return {};
 }
 
-Result<std::pair<RigFile, Mesh>> loadRigMesh(const std::string& path) {
+Result<std::variant<RigFile, BakedRig>> readRigOrBakedRig(const std::string& path) {
     auto bytes = readWholeFile(path, "a rig file");
     if (!bytes) return bytes.error();
     if (looksLikeBakedRig(*bytes)) {
         auto baked = parseBakedRig(*bytes, path);
         if (!baked) return baked.error();
-        return std::pair{std::move(baked->file), std::move(baked->runtime.mesh)};
+        return std::variant<RigFile, BakedRig>(std::move(*baked));
     }
     auto file = parseRigFile(*bytes, path);
     if (!file) return file.error();
-    auto mesh = loadMesh(file->meshPath);
+    return std::variant<RigFile, BakedRig>(std::move(*file));
+}
+
+Result<std::pair<RigFile, Mesh>> loadRigMesh(const std::string& path) {
+    auto read = readRigOrBakedRig(path);
+    if (!read) return read.error();
+    if (auto* baked = std::get_if<BakedRig>(&*read)) return std::pair{std::move(baked->file), std::move(baked->runtime.mesh)};
+    RigFile& file = std::get<RigFile>(*read);
+    auto mesh = loadMesh(file.meshPath);
     if (!mesh) return mesh.error();
-    return std::pair{std::move(*file), std::move(*mesh)};
+    return std::pair{std::move(file), std::move(*mesh)};
 }
 
 Result<LoadedRig> loadRig(const std::string& path, const RigOptions& options, const std::string& meshPath) {
     const auto start = std::chrono::steady_clock::now();
-    auto bytes = readWholeFile(path, "a rig file");
-    if (!bytes) return bytes.error();
+    auto read = readRigOrBakedRig(path);
+    if (!read) return read.error();
     LoadedRig loaded;
-    if (looksLikeBakedRig(*bytes)) {
-        auto baked = parseBakedRig(*bytes, path);
-        if (!baked) return baked.error();
+    if (auto* baked = std::get_if<BakedRig>(&*read)) {
         if (!meshPath.empty()) {
             auto mesh = loadMesh(meshPath);
             if (!mesh) return mesh.error();
@@ -62,12 +68,11 @@ Result<LoadedRig> loadRig(const std::string& path, const RigOptions& options, co
         loaded.runtime = std::move(baked->runtime);
         loaded.bakedWith = std::move(baked->precompute);
     } else {
-        auto file = parseRigFile(*bytes, path);
-        if (!file) return file.error();
-        if (!meshPath.empty()) file->meshPath = meshPath;
-        auto rig = buildRigFromFile(*file, options);
+        RigFile& file = std::get<RigFile>(*read);
+        if (!meshPath.empty()) file.meshPath = meshPath;
+        auto rig = buildRigFromFile(file, options);
         if (!rig) return rig.error();
-        loaded.file = std::move(*file);
+        loaded.file = std::move(file);
         loaded.runtime = std::move(rig->runtime);
         loaded.precompute = rig->timings;
     }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <variant>
 
 #include <facedrive/core/result.h>
 #include <facedrive/deform/rig.h>
@@ -14,6 +15,9 @@
 #include <facedrive/io/rig_file.h>
 
 namespace fd {
+
+/// The file at `path` as it is: a baked rig (told by its magic number) or a rig file.
+Result<std::variant<RigFile, BakedRig>> readRigOrBakedRig(const std::string& path);
 
 /// Loads and checks the rig file's mesh, then builds the rig from its features.
 Result<Rig> buildRigFromFile(const RigFile& file, const RigOptions& options);
