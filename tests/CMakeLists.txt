@@ -14,6 +14,7 @@ target_link_libraries(facedrive_test_support PUBLIC facedrive::engine facedrive:
 
 add_executable(facedrive_engine_tests
   engine/fuzz_regressions_test.cpp
+  engine/core/atomic_folder_test.cpp
   engine/core/quoted_text_test.cpp
   engine/capture/capture_to_features_test.cpp
   engine/capture/marker_filters_test.cpp

@@ -1,11 +1,8 @@
 // `facedrive view`: a self-contained web page that plays a .glb (the viewer's files and
 // three.js embedded at build time, host/viewer/).
-#include <unistd.h>
-
 #include <cstdio>
 #include <cstdint>
 #include <cstring>
-#include <filesystem>
 #include <memory>
 
 #include <facedrive/core/atomic_file.h>
@@ -18,8 +15,6 @@
 
 namespace fd::cli {
 namespace {
-
-namespace fs = std::filesystem;
 
 struct ViewArgs {
     std::string glb, out;
@@ -48,31 +43,13 @@ int runView(const ViewArgs& args) {
     auto glb = readWholeFile(args.glb, "a glTF binary");
     if (!glb) return reportError(glb.error());
     if (auto valid = checkGlb(*glb, args.glb); !valid) return reportError(valid.error());
-    std::error_code ec;
-    const fs::path out(args.out);
-    if (fs::exists(out, ec) && !(fs::is_directory(out, ec) && fs::is_empty(out, ec)))
-        return reportError(makeError(ErrorCode::InvalidInput, "--out " + quote(args.out) + ": exists and is not an empty folder"));
-    // Written beside it, then renamed: the folder appears whole or not at all.
-    const fs::path temporary = out.string() + ".tmp-" + std::to_string(::getpid());
-    fs::remove_all(temporary, ec);
-    auto write = [&](const std::string& path, std::string_view bytes) -> Result<void> {
-        const fs::path target = temporary / path;
-        fs::create_directories(target.parent_path(), ec);
-        if (ec) return makeError(ErrorCode::IoError, target.parent_path().string() + ": cannot create the folder (" + ec.message() + ")");
-        return writeFileAtomically(target.string(), bytes);
-    };
-    Result<void> written = write("face.glb", *glb);
+    auto folder = AtomicFolderWriter::open(args.out, "a web page");
+    if (!folder) return reportError(folder.error());
+    Result<void> written = folder->write("face.glb", *glb);
     for (const viewer::Asset& asset : viewer::assets())
-        if (written) written = write(asset.path, asset.bytes());
-    if (written && fs::exists(out, ec)) fs::remove(out, ec);  // the empty folder it replaces
-    if (written) {
-        fs::rename(temporary, out, ec);
-        if (ec) written = makeError(ErrorCode::IoError, args.out + ": cannot create (" + ec.message() + ")");
-    }
-    if (!written) {
-        fs::remove_all(temporary, ec);
-        return reportError(written.error());
-    }
+        if (written) written = folder->write(asset.path, asset.bytes());
+    if (written) written = folder->commit();
+    if (!written) return reportError(written.error());
     if (!args.quiet)
         std::printf("facedrive view: wrote %s/index.html, face.glb and three.js %s\n"
                     "  browsers load modules only over HTTP: serve the folder (python3 -m http.server -d %s) and open http://localhost:8000/\n",

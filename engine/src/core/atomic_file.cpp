@@ -51,4 +51,52 @@ Result<void> writeFileAtomically(const std::string& path, std::string_view bytes
     return writer->commit();
 }
 
+AtomicFolderWriter::AtomicFolderWriter(std::string folder, std::string tempFolder) : m_folder(std::move(folder)), m_tempFolder(std::move(tempFolder)) {}
+
+AtomicFolderWriter::AtomicFolderWriter(AtomicFolderWriter&& other) noexcept
+    : m_folder(std::move(other.m_folder)), m_tempFolder(std::move(other.m_tempFolder)), m_committed(other.m_committed) {
+    other.m_committed = true;
+}
+
+Result<AtomicFolderWriter> AtomicFolderWriter::open(const std::string& folder, const std::string& what) {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::exists(folder, ec) && !(fs::is_directory(folder, ec) && fs::is_empty(folder, ec)))
+        return makeError(ErrorCode::IoError, folder + ": exists and is not an empty folder (" + what + " needs a new or empty one)");
+    std::string trimmed = folder;  // "out/" must not put the temporary inside "out"
+    while (trimmed.size() > 1 && trimmed.back() == '/') trimmed.pop_back();
+    AtomicFolderWriter writer(trimmed, trimmed + ".tmp-" + std::to_string(::getpid()));
+    fs::remove_all(writer.m_tempFolder, ec);  // left by a killed run of this process id
+    if (!fs::create_directories(writer.m_tempFolder, ec) || ec) {
+        writer.m_committed = true;
+        return makeError(ErrorCode::IoError, folder + ": cannot create a folder beside it for writing");
+    }
+    return writer;
+}
+
+Result<void> AtomicFolderWriter::write(const std::string& relativePath, std::string_view bytes) {
+    namespace fs = std::filesystem;
+    const fs::path target = fs::path(m_tempFolder) / relativePath;
+    std::error_code ec;
+    fs::create_directories(target.parent_path(), ec);
+    if (ec) return makeError(ErrorCode::IoError, m_folder + ": cannot create the folder for " + relativePath + " (" + ec.message() + ")");
+    return writeFileAtomically(target.string(), bytes);
+}
+
+Result<void> AtomicFolderWriter::commit() {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    fs::remove(m_folder, ec);  // an empty folder given by the user is replaced
+    fs::rename(m_tempFolder, m_folder, ec);
+    if (ec) return makeError(ErrorCode::IoError, m_folder + ": cannot move the finished folder into place: " + ec.message());
+    m_committed = true;
+    return {};
+}
+
+AtomicFolderWriter::~AtomicFolderWriter() {
+    if (m_committed) return;
+    std::error_code ec;
+    std::filesystem::remove_all(m_tempFolder, ec);
+}
+
 }  // namespace fd

@@ -38,4 +38,29 @@ private:
 /// Writes `bytes` to `path` atomically.
 Result<void> writeFileAtomically(const std::string& path, std::string_view bytes);
 
+/// A folder that appears whole or not at all: its files go into `<folder>.tmp-<pid>`
+/// beside it, which commit() renames into place; destroyed without a commit, it removes
+/// the temporary. `folder` must not exist or be an empty folder (which is replaced).
+class AtomicFolderWriter {
+public:
+    /// Creates the temporary; `what` names the contents in the error for a folder in use.
+    static Result<AtomicFolderWriter> open(const std::string& folder, const std::string& what);
+
+    /// Writes `bytes` to `relativePath` inside the folder (its subfolders made as needed).
+    Result<void> write(const std::string& relativePath, std::string_view bytes);
+
+    /// Moves the finished folder into place.
+    Result<void> commit();
+
+    AtomicFolderWriter(AtomicFolderWriter&& other) noexcept;
+    AtomicFolderWriter& operator=(AtomicFolderWriter&&) = delete;
+    ~AtomicFolderWriter();
+
+private:
+    AtomicFolderWriter(std::string folder, std::string tempFolder);
+    std::string m_folder;
+    std::string m_tempFolder;
+    bool m_committed = false;
+};
+
 }  // namespace fd
