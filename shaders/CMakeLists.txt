@@ -1,10 +1,16 @@
 # Compiles the GLSL shaders (compute, and the preview renderer's vertex and fragment
 # stages) with glslang into SPIR-V (.spv, checked by spirv-val in the tests) and C
-# headers (embedded in the library), both in the build tree.
+# headers (embedded in the library), both in the build tree. The batch passes read
+# through buffer device addresses, Vulkan 1.2; the rest needs 1.1.
 find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
 set(shader_headers)
 set(spirv_files)
-foreach(file deform.comp normals.comp preview.vert preview.frag)
+file(GLOB shader_includes ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+foreach(file deform.comp normals.comp deform_batch.comp normals_batch.comp preview.vert preview.frag)
+  set(target_env vulkan1.1)
+  if(file MATCHES "_batch")
+    set(target_env vulkan1.2)
+  endif()
   string(REPLACE "." "_" name ${file})
   string(REPLACE "_comp" "" name ${name})
   set(src ${CMAKE_CURRENT_SOURCE_DIR}/${file})
@@ -12,9 +18,9 @@ foreach(file deform.comp normals.comp preview.vert preview.frag)
   set(hdr ${CMAKE_CURRENT_BINARY_DIR}/${name}_spv.h)
   add_custom_command(
     OUTPUT ${spv} ${hdr}
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_CURRENT_SOURCE_DIR} -o ${spv} ${src}
-    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.1 -I${CMAKE_CURRENT_SOURCE_DIR} --vn fd_spirv_${name} -o ${hdr} ${src}
-    DEPENDS ${src} ${CMAKE_CURRENT_SOURCE_DIR}/shared_layout.h ${CMAKE_CURRENT_SOURCE_DIR}/bindings.glsl
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env ${target_env} -I${CMAKE_CURRENT_SOURCE_DIR} -o ${spv} ${src}
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env ${target_env} -I${CMAKE_CURRENT_SOURCE_DIR} --vn fd_spirv_${name} -o ${hdr} ${src}
+    DEPENDS ${src} ${shader_includes}
     COMMENT "glslang: ${file}"
     VERBATIM)
   list(APPEND shader_headers ${hdr})

@@ -77,6 +77,38 @@ struct FdPushConstants {
 };
 #define FD_NO_NORMALS 0xFFFFFFFFu
 
+/* A batch (facedrive/vulkan/gpu_batch.h): one record per face, in a storage buffer read
+ * through its device address. Addresses are (low, high) 32-bit halves. */
+#define FD_ADDRESS_REST_POSITIONS 0  /* the rig tables, by FD_BINDING_* (0 .. 7) */
+#define FD_ADDRESS_FRAME 8           /* the face's frame block of this slot */
+#define FD_ADDRESS_KERNEL 9          /* the face's kernel block of this slot */
+#define FD_ADDRESS_OUTPUT 10         /* the output's vertex 0 */
+#define FD_ADDRESS_DEFORMED 11       /* the packed positions of this slot */
+#define FD_ADDRESS_COUNT 12
+struct FdFaceRecord {
+    uint firstDeformGroup;   /* the face's first workgroup in the deform dispatch */
+    uint firstNormalsGroup;  /* and in the normals dispatch */
+    uint vertexCount;
+    uint featureCount;
+    uint method;             /* FD_METHOD_* */
+    uint grbfKernel;         /* FD_KERNEL_* */
+    uint compactBiharmonic;  /* 1: 16-bit slots */
+    float alpha;
+    float biharmonicScale;
+    uint outStride;
+    uint outPosition;
+    uint outNormal;          /* or FD_NO_NORMALS */
+    uint address[2 * FD_ADDRESS_COUNT];
+    uint pad[4];             /* 160 bytes: a multiple of 16 */
+};
+
+/* Push constants of the batch passes. */
+struct FdBatchPushConstants {
+    uint recordsLow, recordsHigh;  /* the device address of the slot's FdFaceRecord[] */
+    uint faceCount;
+    uint pad;
+};
+
 #ifdef __cplusplus
 }  // namespace fd::gpu
 #endif

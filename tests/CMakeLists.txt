@@ -76,10 +76,12 @@ endif()
 
 # Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
 add_executable(facedrive_vulkan_tests
+  vulkan/gpu_batch_test.cpp
   vulkan/gpu_failure_test.cpp
   vulkan/gpu_rig_test.cpp
   preview/preview_renderer_test.cpp
   support/vulkan_environment.cpp
+  support/gpu_checks.cpp
 )
 target_link_libraries(facedrive_vulkan_tests PRIVATE facedrive_test_support facedrive::standalone facedrive::preview
                                                      facedrive_shader_headers GTest::gtest_main)
@@ -92,7 +94,11 @@ add_test(NAME facedrive_vulkan_tests COMMAND facedrive_vulkan_tests)
 find_program(SPIRV_VAL spirv-val REQUIRED)
 foreach(spv ${FACEDRIVE_SPIRV_FILES})
   get_filename_component(name ${spv} NAME_WE)
-  add_test(NAME spirv_val_${name} COMMAND ${SPIRV_VAL} --target-env vulkan1.1 ${spv})
+  set(target_env vulkan1.1)
+  if(name MATCHES "_batch")
+    set(target_env vulkan1.2)  # buffer device addresses
+  endif()
+  add_test(NAME spirv_val_${name} COMMAND ${SPIRV_VAL} --target-env ${target_env} ${spv})
 endforeach()
 
 # Each installed header compiles on its own (one translation unit per header).

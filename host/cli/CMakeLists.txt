@@ -4,6 +4,7 @@ find_package(PNG REQUIRED)
 add_executable(facedrive
   main.cpp
   backend.cpp
+  bench_faces.cpp
   cmd_animate.cpp
   cmd_bake.cpp
   cmd_bench.cpp

@@ -11,6 +11,7 @@
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/core/text_parse.h>
+#include "bench_faces.h"
 #include "commands.h"
 #include "deformation_options.h"
 #include "frame_work.h"
@@ -35,6 +36,7 @@ struct BenchArgs {
     bool compactTables = false;
     std::string rig, mesh;  // bench a real rig instead of procedural faces
     bool json = false;
+    std::string faces;  // many faces per frame (bench_faces.h)
 };
 
 struct Timing {
@@ -64,13 +66,15 @@ Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, cons
     const vk::DeviceContext ctx = device.context();
     auto functions = vk::loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
     if (!functions) return functions.error();
-    auto gpu = vk::GpuRig::create(ctx, rig.tables, {1, 1});
+    auto evaluator = vk::DeviceEvaluator::create(ctx);
+    if (!evaluator) return evaluator.error();
+    auto gpu = vk::GpuRig::create(**evaluator, rig.tables, {1, 1});
     if (!gpu) return gpu.error();
     shape = (*gpu)->dispatchShape();
     auto out = vk::createBuffer(*functions, ctx, 24ull * rig.mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
                                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!out) return out.error();
-    vk::OutputBinding binding{out->buffer, 0, 6, 0, normals ? 3 : -1};
+    vk::OutputBinding binding{out->buffer, out->size, 0, 6, 0, normals ? 3 : -1};
     auto id = (*gpu)->registerOutput(binding);
     VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
@@ -113,6 +117,20 @@ Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, cons
 }
 
 int runBench(const BenchArgs& args) {
+    if (!args.faces.empty()) {
+        FacesBenchArgs faces;
+        faces.faces = args.faces;
+        int vertices = 0;
+        if (!parseInt(args.vertices, vertices) || vertices <= 0)
+            return reportError(makeError(ErrorCode::InvalidInput, "--faces takes one --vertices count (the size of every face), not " + quote(args.vertices)));
+        faces.vertices = vertices;
+        if (!parseInt(args.features, faces.features) || faces.features <= 1)
+            return reportError(makeError(ErrorCode::InvalidInput, "--faces takes one --features count, not " + quote(args.features)));
+        faces.method = args.method, faces.backend = args.backend, faces.frames = args.frames;
+        faces.normals = !args.noNormals, faces.json = args.json;
+        if (args.threads > 0) omp_set_num_threads(args.threads);
+        return runFacesBench(faces);
+    }
     auto sizes = parseList(args.vertices, "--vertices");
     if (!sizes) return reportError(sizes.error());
     auto counts = parseList(args.features, "--features");
@@ -244,6 +262,9 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_flag("--no-normals", a->noNormals, "Positions only (default: positions and normals, as a renderer needs)");
     app->add_flag("--compact-tables", a->compactTables, "biharmonic: 16-bit weights and indices (64 bytes per vertex instead of 128)");
     app->add_flag("--json", a->json, "One JSON object per configuration and line");
+    app->add_option("--faces", a->faces,
+                    "Face counts, comma-separated: that many faces of --vertices each per frame, batched against recorded one by one")
+        ->excludes("--rig");
     return {app, [a] { return runBench(*a); }};
 }
 

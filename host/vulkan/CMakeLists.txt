@@ -1,6 +1,8 @@
 # facedrive::vulkan: the embeddable Vulkan compute evaluator. Takes borrowed handles and
 # loads its own function table, so it links no Vulkan loader and defines no global symbols.
 add_library(facedrive_vulkan STATIC
+  src/device_evaluator.cpp
+  src/gpu_batch.cpp
   src/gpu_buffer.cpp
   src/dispatch_shape.cpp
   src/gpu_rig.cpp

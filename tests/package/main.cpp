@@ -69,7 +69,7 @@ int main() {
     std::printf("facedrive %s\n", FACEDRIVE_VERSION_STRING);
     // --- the renderer's own Vulkan objects ---
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
-    app.apiVersion = VK_API_VERSION_1_1;
+    app.apiVersion = VK_API_VERSION_1_2;
     const char* layer = "VK_LAYER_KHRONOS_validation";
     const char* extension = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
@@ -110,7 +110,10 @@ int main() {
     queueInfo.queueFamilyIndex = family;
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
+    VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    features12.bufferDeviceAddress = VK_TRUE;  // what a batch of faces needs
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    deviceInfo.pNext = &features12;
     deviceInfo.queueCreateInfoCount = 1;
     deviceInfo.pQueueCreateInfos = &queueInfo;
     VkDevice device = VK_NULL_HANDLE;
@@ -138,10 +141,12 @@ int main() {
     if (!rig) return std::fprintf(stderr, "could not load %s\n", bakedPath.c_str()), 1;
     const int nv = rig->mesh.vertexCount();
 
-    // The renderer's vertex buffer: 8 floats per vertex, host-visible so this test can read it.
+    // The renderer's vertex buffer: two faces of 8 floats per vertex, host-visible so this
+    // test can read it.
+    constexpr int kFaces = 2;
     VkBufferCreateInfo bufferInfo{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
-    bufferInfo.size = 32ull * nv;
-    bufferInfo.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT;
+    bufferInfo.size = 32ull * nv * kFaces;
+    bufferInfo.usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT;
     VkBuffer vertexBuffer = VK_NULL_HANDLE;
     CHECK_VK(vkCreateBuffer(device, &bufferInfo, nullptr, &vertexBuffer));
     VkMemoryRequirements requirements;
@@ -153,7 +158,10 @@ int main() {
     while (type < memory.memoryTypeCount &&
            !((requirements.memoryTypeBits & (1u << type)) && (memory.memoryTypes[type].propertyFlags & wanted) == wanted))
         ++type;
+    VkMemoryAllocateFlagsInfo allocationFlags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+    allocationFlags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
     VkMemoryAllocateInfo allocation{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    allocation.pNext = &allocationFlags;
     allocation.allocationSize = requirements.size;
     allocation.memoryTypeIndex = type;
     VkDeviceMemory vertexMemory = VK_NULL_HANDLE;
@@ -182,20 +190,26 @@ int main() {
     const VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
 
     // --- the README's code ---
-    const fd::vk::DeviceContext ctx{instance, physical, device, family, vkGetInstanceProcAddr, nullptr};
-    fd::vk::OutputId output = 0;
+    fd::vk::DeviceContext ctx{instance, physical, device, family, vkGetInstanceProcAddr, nullptr};
+    ctx.bufferDeviceAddress = true;
+    std::optional<Crowd> crowd = setUpCrowd(ctx);
+    if (!crowd) return std::fprintf(stderr, "no crowd\n"), 1;
+    std::unique_ptr<fd::vk::GpuRig> faces[kFaces];
     vkBeginCommandBuffer(cmd, &begin);
-    std::unique_ptr<fd::vk::GpuRig> gpu = setUpFace(ctx, *rig, vertexBuffer, cmd, output);
+    for (int f = 0; f < kFaces; ++f) faces[f] = addFace(*crowd, *rig, vertexBuffer, bufferInfo.size, 32ull * nv * f, cmd);
     vkEndCommandBuffer(cmd);
-    if (!gpu || !submitAndWait()) return 1;
-    gpu->releaseUploadBuffers();
+    if (!faces[0] || !faces[1] || !submitAndWait()) return 1;
+    for (auto& face : faces) face->releaseUploadBuffers();
 
-    // A frame: features pushed out of the sheet, the middle row lifted more.
-    Eigen::MatrixX3d target = rig->featureRest;
-    for (int i = 0; i < target.rows(); ++i) target(i, 2) += 0.02 * (1 + i % 5) + (i / 5 == 2 ? 0.03 : 0.0);
+    // A frame: features pushed out of the sheet, the middle row lifted more; the second
+    // face lifted twice as far.
+    Eigen::MatrixX3d targets[kFaces] = {rig->featureRest, rig->featureRest};
+    for (int f = 0; f < kFaces; ++f)
+        for (int i = 0; i < targets[f].rows(); ++i) targets[f](i, 2) += (1 + f) * (0.02 * (1 + i % 5) + (i / 5 == 2 ? 0.03 : 0.0));
     vkResetCommandBuffer(cmd, 0);
     vkBeginCommandBuffer(cmd, &begin);
-    animateFace(*gpu, *rig, target, 0, cmd, output);
+    for (int f = 0; f < kFaces; ++f) animateFace(*faces[f], *rig, targets[f], 0);
+    recordCrowd(*crowd, 0, cmd);
     VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     toHost.srcAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT;
     toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
@@ -203,25 +217,29 @@ int main() {
     vkEndCommandBuffer(cmd);
     if (!submitAndWait()) return 1;
 
-    auto frame = fd::prepareFrame(*rig, target, fd::kDefaultMethod, 0.5);
-    std::vector<float> positions(3 * nv);
-    fd::evaluateOnCpu(rig->tables, *frame, positions.data());
-    const float* out = static_cast<const float*>(mapped);
     double worst = 0, moved = 0;
-    for (int v = 0; v < nv; ++v)
-        for (int c = 0; c < 3; ++c) {
-            worst = std::max(worst, std::abs(double(out[8 * v + c]) - positions[3 * v + c]));
-            moved = std::max(moved, std::abs(double(out[8 * v + c]) - rig->mesh.vertices(v, c)));
-        }
+    for (int f = 0; f < kFaces; ++f) {
+        auto frame = fd::prepareFrame(*rig, targets[f], fd::kDefaultMethod, 0.5);
+        std::vector<float> positions(3 * nv);
+        fd::evaluateOnCpu(rig->tables, *frame, positions.data());
+        const float* out = static_cast<const float*>(mapped) + 8 * nv * f;
+        for (int v = 0; v < nv; ++v)
+            for (int c = 0; c < 3; ++c) {
+                worst = std::max(worst, std::abs(double(out[8 * v + c]) - positions[3 * v + c]));
+                moved = std::max(moved, std::abs(double(out[8 * v + c]) - rig->mesh.vertices(v, c)));
+            }
+    }
 
-    gpu.reset();
+    crowd->batch.reset();
+    for (auto& face : faces) face.reset();
+    crowd->evaluator.reset();
     vkDestroyCommandPool(device, pool, nullptr);
     vkDestroyBuffer(device, vertexBuffer, nullptr);
     vkFreeMemory(device, vertexMemory, nullptr);
     vkDestroyDevice(device, nullptr);
     destroyMessenger(instance, messenger, nullptr);
     vkDestroyInstance(instance, nullptr);
-    std::printf("consumer on %s: %d vertices, max |gpu - cpu| = %g, largest motion %g, %d validation messages\n",
-                properties.deviceName, nv, worst, moved, g_validationMessages);
+    std::printf("consumer on %s: %d faces of %d vertices, max |gpu - cpu| = %g, largest motion %g, %d validation messages\n",
+                properties.deviceName, kFaces, nv, worst, moved, g_validationMessages);
     return worst < 1e-4 && moved > 0.01 && g_validationMessages == 0 ? 0 : 1;
 }

@@ -12,6 +12,11 @@ std::unique_ptr<vk::StandaloneDevice>& device() {
     return d;
 }
 
+std::unique_ptr<vk::DeviceEvaluator>& evaluator() {
+    static std::unique_ptr<vk::DeviceEvaluator> e;
+    return e;
+}
+
 bool inCi() {
     const char* ci = std::getenv("CI");
     return ci && (std::strcmp(ci, "true") == 0 || std::strcmp(ci, "1") == 0);
@@ -30,10 +35,15 @@ public:
             return;
         }
         device() = std::move(*created);
-        std::cerr << "[ vulkan ] device: " << device()->deviceName() << ", validation layer on\n";
+        auto made = vk::DeviceEvaluator::create(device()->context());
+        if (!made) FAIL() << "DeviceEvaluator on " << device()->deviceName() << ": " << made.error().message;
+        evaluator() = std::move(*made);
+        std::cerr << "[ vulkan ] device: " << device()->deviceName() << ", validation layer on"
+                  << (evaluator()->supportsBatches() ? ", batches" : ", no batches (no buffer device addresses)") << '\n';
     }
     void TearDown() override {
         if (!device()) return;
+        evaluator().reset();
         // Includes what destroying the device reports: objects a test left alive.
         for (const auto& m : device()->shutdown()) ADD_FAILURE() << "validation: " << m;
         device().reset();
@@ -45,6 +55,8 @@ const auto* const registered = ::testing::AddGlobalTestEnvironment(new VulkanEnv
 }  // namespace
 
 vk::StandaloneDevice* vulkanDevice() { return device().get(); }
+
+vk::DeviceEvaluator& vulkanEvaluator() { return *evaluator(); }
 
 void expectNoValidationMessages() {
     if (!device()) return;

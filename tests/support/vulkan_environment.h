@@ -3,12 +3,16 @@
 #include <gtest/gtest.h>
 
 #include <facedrive/standalone/standalone_device.h>
+#include <facedrive/vulkan/device_evaluator.h>
 
 namespace fd::test {
 
 /// The shared device, or null when none could be created (the test then skips
 /// locally; under CI=true the environment has already failed the run).
 vk::StandaloneDevice* vulkanDevice();
+
+/// The shared device's evaluator (pipelines compiled once); only with a device.
+vk::DeviceEvaluator& vulkanEvaluator();
 
 /// Skips (locally) or fails (CI=true) the current test when there is no device.
 #define FD_REQUIRE_VULKAN()                                                              \

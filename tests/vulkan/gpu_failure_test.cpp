@@ -1,8 +1,8 @@
-// GpuRig's failure paths on the real device: every object-creating call in turn fails
+// The failure paths of DeviceEvaluator, GpuRig and GpuBatch on the real device: every object-creating call in turn fails
 // (out of device memory, or out of host memory for the host-side calls), through an
 // interposed vkGetInstanceProcAddr, the way a layer would. Each failure must give an
 // error, leave no object alive and keep the validation layer silent.
-#include <facedrive/vulkan/gpu_rig.h>
+#include <facedrive/vulkan/gpu_batch.h>
 
 #include <gtest/gtest.h>
 
@@ -21,6 +21,7 @@ struct FailureInjector {
     int calls = 0;
     int failAt = -1;  ///< -1: never
     int alive = 0;
+    int pipelines = 0;  ///< pipelines compiled
     bool fail() { return calls++ == failAt; }
 } injector;
 
@@ -75,7 +76,7 @@ VKAPI_ATTR VkResult VKAPI_CALL createComputePipelines(VkDevice device, VkPipelin
         return VK_ERROR_OUT_OF_DEVICE_MEMORY;
     }
     const VkResult r = real<PFN_vkCreateComputePipelines, kCreateComputePipelines>(device)(device, cache, count, infos, a, out);
-    if (r == VK_SUCCESS) injector.alive += static_cast<int>(count);
+    if (r == VK_SUCCESS) injector.alive += static_cast<int>(count), injector.pipelines += static_cast<int>(count);
     return r;
 }
 VKAPI_ATTR VkResult VKAPI_CALL allocateSets(VkDevice device, const VkDescriptorSetAllocateInfo* info, VkDescriptorSet* out) {
@@ -123,6 +124,28 @@ vk::DeviceContext injectedContext() {
     return context;
 }
 
+/// An evaluator, a face against it and, where the device has batches, a batch.
+struct Chain {
+    std::unique_ptr<vk::DeviceEvaluator> evaluator;
+    std::unique_ptr<vk::GpuRig> rig;
+    std::unique_ptr<vk::GpuBatch> batch;
+};
+
+Result<Chain> makeChain(const vk::DeviceContext& context, const RigTables& tables) {
+    Chain chain;
+    auto evaluator = vk::DeviceEvaluator::create(context);
+    if (!evaluator) return evaluator.error();
+    chain.evaluator = std::move(*evaluator);
+    auto rig = vk::GpuRig::create(*chain.evaluator, tables);
+    if (!rig) return rig.error();
+    chain.rig = std::move(*rig);
+    if (!chain.evaluator->supportsBatches()) return chain;
+    auto batch = vk::GpuBatch::create(*chain.evaluator);
+    if (!batch) return batch.error();
+    chain.batch = std::move(*batch);
+    return chain;
+}
+
 TEST(GpuRigFailure, EveryFailingCallDuringCreationLeavesNothingAlive) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(12);
@@ -132,23 +155,47 @@ TEST(GpuRigFailure, EveryFailingCallDuringCreationLeavesNothingAlive) {
     for (;; ++failAt) {
         injector = FailureInjector{0, failAt, 0};
         {
-            auto gpu = vk::GpuRig::create(context, rig.runtime.tables);
+            auto chain = makeChain(context, rig.runtime.tables);
             if (injector.calls <= failAt) {  // not reached: every call has failed once
-                EXPECT_TRUE(gpu.ok()) << gpu.error().message;
+                EXPECT_TRUE(chain.ok()) << chain.error().message;
                 break;
             }
-            ASSERT_FALSE(gpu.ok()) << "call " << failAt << " failed, yet creation succeeded";
-            EXPECT_NE(gpu.error().message.find("VK_ERROR_"), std::string::npos) << gpu.error().message;  // says what failed
+            ASSERT_FALSE(chain.ok()) << "call " << failAt << " failed, yet creation succeeded";
+            EXPECT_NE(chain.error().message.find("VK_ERROR_"), std::string::npos) << chain.error().message;  // says what failed
             // and keeps the VkResult, so an embedder can tell lost devices from full memory
-            EXPECT_EQ(gpu.error().code, ErrorCode::Device);
-            EXPECT_TRUE(gpu.error().vkResult == VK_ERROR_OUT_OF_DEVICE_MEMORY || gpu.error().vkResult == VK_ERROR_OUT_OF_HOST_MEMORY ||
-                        gpu.error().vkResult == VK_ERROR_MEMORY_MAP_FAILED || gpu.error().vkResult == VK_ERROR_OUT_OF_POOL_MEMORY)
-                << gpu.error().vkResult << ": " << gpu.error().message;
-            EXPECT_EQ(injector.alive, 0) << "call " << failAt << " failed (" << gpu.error().message << ")";
+            EXPECT_EQ(chain.error().code, ErrorCode::Device);
+            EXPECT_TRUE(chain.error().vkResult == VK_ERROR_OUT_OF_DEVICE_MEMORY || chain.error().vkResult == VK_ERROR_OUT_OF_HOST_MEMORY ||
+                        chain.error().vkResult == VK_ERROR_MEMORY_MAP_FAILED || chain.error().vkResult == VK_ERROR_OUT_OF_POOL_MEMORY)
+                << chain.error().vkResult << ": " << chain.error().message;
+            EXPECT_EQ(injector.alive, 0) << "call " << failAt << " failed (" << chain.error().message << ")";
         }
     }
-    EXPECT_EQ(injector.alive, 0) << "the destructor of a whole GpuRig";
-    EXPECT_GE(failAt, 12);  // buffers, memory, binds, maps, shaders, layouts, pipelines, pool were all reached
+    EXPECT_EQ(injector.alive, 0) << "the destructors of a whole chain";
+    EXPECT_GE(failAt, 16);  // buffers, memory, binds, maps, shaders, layouts, pipelines, pool, batch records were all reached
+    test::expectNoValidationMessages();
+}
+
+// The device's pipelines are compiled once: the second and the fortieth face compile nothing.
+TEST(GpuRigFailure, FacesMadeAgainstAnEvaluatorCompileNothing) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(8);
+    const Rig rig = test::buildRig(mesh, test::scatteredFeatures(mesh, 6));
+    const vk::DeviceContext context = injectedContext();
+    injector = FailureInjector{};
+    {
+        auto evaluator = vk::DeviceEvaluator::create(context);
+        ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
+        EXPECT_GE(injector.pipelines, 8);  // seven deform variants and the normals pass (and the batch passes)
+        const int compiled = injector.pipelines;
+        std::vector<std::unique_ptr<vk::GpuRig>> faces;
+        for (int k = 0; k < 40; ++k) {
+            auto face = vk::GpuRig::create(**evaluator, rig.runtime.tables);
+            ASSERT_TRUE(face.ok()) << face.error().message;
+            faces.push_back(std::move(*face));
+        }
+        EXPECT_EQ(injector.pipelines, compiled) << "faces compiled pipelines";
+    }
+    EXPECT_EQ(injector.alive, 0);
     test::expectNoValidationMessages();
 }
 
@@ -163,19 +210,21 @@ TEST(GpuRigFailure, FailedOutputRegistrationLeavesTheRigUsable) {
     {
         vk::GpuRigLimits limits;
         limits.maxOutputs = 1;
-        auto gpu = vk::GpuRig::create(context, rig.runtime.tables, limits);
+        auto evaluator = vk::DeviceEvaluator::create(context);
+        ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
+        auto gpu = vk::GpuRig::create(**evaluator, rig.runtime.tables, limits);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
         auto buffer = vk::createBuffer(*vkf, context, 12ull * mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         ASSERT_TRUE(buffer.ok());
         const int alive = injector.alive;
         injector.failAt = injector.calls;  // the next call: the descriptor set allocation
-        auto failed = (*gpu)->registerOutput({buffer->buffer});
+        auto failed = (*gpu)->registerOutput({buffer->buffer, buffer->size});
         ASSERT_FALSE(failed.ok());
         EXPECT_NE(failed.error().message.find("vkAllocateDescriptorSets"), std::string::npos) << failed.error().message;
         EXPECT_EQ(failed.error().vkResult, VK_ERROR_OUT_OF_POOL_MEMORY);
         EXPECT_EQ(injector.alive, alive);
         injector.failAt = -1;
-        auto registered = (*gpu)->registerOutput({buffer->buffer});  // the failure did not use up the one slot
+        auto registered = (*gpu)->registerOutput({buffer->buffer, buffer->size});  // the failure did not use up the one slot
         EXPECT_TRUE(registered.ok()) << registered.error().message;
         vk::destroyBuffer(*vkf, context, *buffer);
     }

@@ -19,6 +19,7 @@
 #include <facedrive/deform/cpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/standalone/gpu_evaluator.h>
+#include "support/gpu_checks.h"
 #include "support/test_rigs.h"
 #include "support/vulkan_environment.h"
 
@@ -27,44 +28,12 @@ namespace {
 
 using test::expectNoValidationMessages;
 using test::vulkanDevice;
+using test::vulkanEvaluator;
 
 using test::buildRuntime;
-
-FrameParams randomFrame(const RigRuntime& rig, DeformationMethod method, unsigned seed, const std::vector<int>& missing = {}) {
-    std::srand(seed);
-    const double scale = 0.03 * boundingBoxDiagonal(rig.mesh.vertices);
-    Eigen::MatrixX3d positions = rig.featureRest + scale * Eigen::MatrixX3d::Random(rig.featureCount(), 3);
-    for (int i : missing) positions.row(i).setConstant(kMissing);
-    auto frame = prepareFrame(rig, positions, method, 0.35);
-    EXPECT_TRUE(frame.ok());
-    return *frame;
-}
-
-/// Compares positions with the CPU evaluator's (tolerance relative to the bounding-box
-/// diagonal), and normals with the CPU normals of the GPU's own positions (so that the
-/// normals pass is checked on its own, not through the rounding of the positions).
-void expectMatchesCpu(const RigRuntime& rig, const FrameParams& frame, const float* gpuPositions, const float* gpuNormals, size_t strideFloats = 3,
-                      size_t normalOffset = 0) {
-    const int nv = rig.mesh.vertexCount();
-    std::vector<float> positions(3 * nv), packed(3 * nv), normals(3 * nv);
-    evaluateOnCpu(rig.tables, frame, positions.data());
-    for (int v = 0; v < nv; ++v)
-        for (int c = 0; c < 3; ++c) packed[3 * v + c] = gpuPositions[strideFloats * v + c];
-    computeVertexNormals(packed.data(), rig.tables.vertexFans, nv, normals.data());
-    const double tolerance = 1e-5 * boundingBoxDiagonal(rig.mesh.vertices);
-    double worstP = 0, worstN = 0;
-    int worstPVertex = -1, worstNVertex = -1;
-    for (int v = 0; v < nv; ++v)
-        for (int c = 0; c < 3; ++c) {
-            const double dp = std::abs(double(packed[3 * v + c]) - positions[3 * v + c]);
-            if (!(dp <= worstP)) worstP = std::isnan(dp) ? std::numeric_limits<double>::infinity() : dp, worstPVertex = v;
-            if (!gpuNormals) continue;
-            const double dn = std::abs(double(gpuNormals[strideFloats * v + normalOffset + c]) - normals[3 * v + c]);
-            if (!(dn <= worstN)) worstN = std::isnan(dn) ? std::numeric_limits<double>::infinity() : dn, worstNVertex = v;
-        }
-    EXPECT_LE(worstP, tolerance) << methodName(frame.method) << ": worst position at vertex " << worstPVertex;
-    EXPECT_LE(worstN, 1e-4) << methodName(frame.method) << ": worst normal at vertex " << worstNVertex;
-}
+using test::expectMatchesCpu;
+using test::randomFrame;
+using test::Renderer;
 
 class GpuMatchesCpu : public ::testing::TestWithParam<DeformationMethod> {};
 
@@ -293,53 +262,6 @@ TEST(GpuRig, MissingFeaturesMatchCpu) {
     expectNoValidationMessages();
 }
 
-/// Plays a renderer: its own interleaved vertex buffer and its own command buffer.
-class Renderer {
-public:
-    explicit Renderer(vk::StandaloneDevice& device) : m_device(device), m_ctx(device.context()) {
-        m_vk = *vk::loadFunctions(m_ctx.instance, m_ctx.device, m_ctx.getInstanceProcAddr);
-        VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
-        poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;  // re-recorded every frame
-        poolInfo.queueFamilyIndex = m_ctx.queueFamily;
-        vkCreateCommandPool(m_ctx.device, &poolInfo, nullptr, &m_pool);
-        VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
-        alloc.commandPool = m_pool;
-        alloc.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
-        alloc.commandBufferCount = 1;
-        vkAllocateCommandBuffers(m_ctx.device, &alloc, &m_cmd);
-    }
-    ~Renderer() {
-        vk::destroyBuffer(m_vk, m_ctx, m_vertices);
-        vkDestroyCommandPool(m_ctx.device, m_pool, nullptr);
-    }
-    float* makeVertexBuffer(VkDeviceSize bytes) {
-        m_vertices = *vk::createBuffer(m_vk, m_ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-        return static_cast<float*>(m_vertices.mapped);
-    }
-    VkBuffer vertexBuffer() const { return m_vertices.buffer; }
-    template <class Record>
-    void submit(Record record) {
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        vkBeginCommandBuffer(m_cmd, &begin);
-        record(m_cmd);
-        // The frame's end: make the vertex writes visible to the host for the checks.
-        VkMemoryBarrier toHost{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
-        toHost.srcAccessMask = VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT;
-        toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
-        vkCmdPipelineBarrier(m_cmd, VK_PIPELINE_STAGE_VERTEX_INPUT_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr, 0, nullptr);
-        vkEndCommandBuffer(m_cmd);
-        ASSERT_TRUE(m_device.submitAndWait(m_cmd).ok());
-    }
-
-private:
-    vk::StandaloneDevice& m_device;
-    vk::DeviceContext m_ctx;
-    vk::Functions m_vk;
-    VkCommandPool m_pool = VK_NULL_HANDLE;
-    VkCommandBuffer m_cmd = VK_NULL_HANDLE;
-    vk::GpuBuffer m_vertices;
-};
 
 TEST(GpuRigEmbedding, WritesPositionAndNormalIntoTheCallersInterleavedBuffer) {
     FD_REQUIRE_VULKAN();
@@ -353,10 +275,11 @@ TEST(GpuRigEmbedding, WritesPositionAndNormalIntoTheCallersInterleavedBuffer) {
     const size_t first = offset / 4, total = first + 8 * nv;
     for (size_t i = 0; i < total; ++i) vertices[i] = -7.25f;  // everything not ours must stay so
 
-    auto gpu = vk::GpuRig::create(vulkanDevice()->context(), rig.tables, {2, 1});
+    auto gpu = vk::GpuRig::create(vulkanEvaluator(), rig.tables, {2, 1});
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     vk::OutputBinding binding;
     binding.buffer = renderer.vertexBuffer();
+    binding.bufferSize = offset + 32ull * nv;  // exactly what the vertices take
     binding.offsetBytes = offset;
     binding.strideFloats = 8;
     binding.positionOffsetFloats = 2;
@@ -390,9 +313,10 @@ TEST(GpuRigEmbedding, TwoRigsInOneCommandBuffer) {
     Renderer renderer(*vulkanDevice());
     const int na = a.mesh.vertexCount(), nb = b.mesh.vertexCount();
     float* vertices = renderer.makeVertexBuffer(24ull * (na + nb));
-    auto ga = vk::GpuRig::create(vulkanDevice()->context(), a.tables), gb = vk::GpuRig::create(vulkanDevice()->context(), b.tables);
+    auto ga = vk::GpuRig::create(vulkanEvaluator(), a.tables), gb = vk::GpuRig::create(vulkanEvaluator(), b.tables);
     ASSERT_TRUE(ga.ok() && gb.ok());
-    vk::OutputBinding oa{renderer.vertexBuffer(), 0, 6, 0, 3}, ob{renderer.vertexBuffer(), 24ull * na, 6, 0, 3};
+    const VkDeviceSize size = 24ull * (na + nb);
+    vk::OutputBinding oa{renderer.vertexBuffer(), size, 0, 6, 0, 3}, ob{renderer.vertexBuffer(), size, 24ull * na, 6, 0, 3};
     auto ia = (*ga)->registerOutput(oa), ib = (*gb)->registerOutput(ob);
     ASSERT_TRUE(ia.ok() && ib.ok());
     renderer.submit([&](VkCommandBuffer cmd) {
@@ -417,7 +341,7 @@ TEST(GpuRig, RejectsBadOutputsAndFrames) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(8);
     const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 5));
-    auto gpu = vk::GpuRig::create(vulkanDevice()->context(), rig.tables, {1, 1});
+    auto gpu = vk::GpuRig::create(vulkanEvaluator(), rig.tables, {1, 1});
     ASSERT_TRUE(gpu.ok());
     vk::OutputBinding unaligned;
     unaligned.buffer = reinterpret_cast<VkBuffer>(1);  // never used: rejected before any Vulkan call
@@ -428,6 +352,12 @@ TEST(GpuRig, RejectsBadOutputsAndFrames) {
     tooNarrow.strideFloats = 4;
     tooNarrow.normalOffsetFloats = 2;
     EXPECT_FALSE((*gpu)->registerOutput(tooNarrow).ok());
+    vk::OutputBinding tooSmall = unaligned;  // the last vertex's last float is one past the buffer
+    tooSmall.offsetBytes = 4;
+    tooSmall.bufferSize = 4 + 12ull * mesh.vertexCount() - 4;
+    auto refused = (*gpu)->registerOutput(tooSmall);
+    ASSERT_FALSE(refused.ok());
+    EXPECT_NE(refused.error().message.find("past its buffer"), std::string::npos) << refused.error().message;
     FrameParams wrong;
     EXPECT_FALSE((*gpu)->update(0, wrong).ok());
     EXPECT_FALSE((*gpu)->update(5, randomFrame(rig, DeformationMethod::Rbf, 1)).ok());
@@ -474,13 +404,16 @@ TEST(GpuRig, FailedCreateLeavesNothingAllocated) {
     for (long k = 0; k < 200; ++k) {
         counter.calls = 0;
         counter.failAt = k;
-        auto gpu = vk::GpuRig::create(ctx, rig.tables);
+        auto evaluator = vk::DeviceEvaluator::create(ctx);
+        auto gpu = evaluator.ok() ? vk::GpuRig::create(**evaluator, rig.tables) : Result<std::unique_ptr<vk::GpuRig>>(evaluator.error());
         if (gpu.ok()) {
             gpu->reset();
+            evaluator->reset();
             break;
         }
         ++failures;
         EXPECT_EQ(gpu.error().code, ErrorCode::Device);
+        if (evaluator.ok()) evaluator->reset();
         EXPECT_EQ(counter.live, 0) << "allocation " << k << " failed and " << counter.live << " allocations stayed alive";
     }
     EXPECT_GT(failures, 3);  // create really passed through allocation failures
@@ -492,7 +425,7 @@ TEST(GpuRig, TooManyFeaturesIsAnError) {
     FD_REQUIRE_VULKAN();
     RigTables tables;
     tables.featureCount = FD_MAX_FEATURES + 1;
-    auto gpu = vk::GpuRig::create(vulkanDevice()->context(), tables);
+    auto gpu = vk::GpuRig::create(vulkanEvaluator(), tables);
     ASSERT_FALSE(gpu.ok());
     EXPECT_NE(gpu.error().message.find("at most 512"), std::string::npos) << gpu.error().message;
     expectNoValidationMessages();

@@ -105,21 +105,31 @@ Eigen::Vector3f biharmonicDisplacement(const RigTables& rig, const FrameParams& 
     return {sum[0], sum[1], sum[2]};
 }
 
-}  // namespace
+/// One face's frame, ready for its blocks of vertices to be evaluated on any thread.
+struct FaceJob {
+    const RigTables& rig;
+    const FrameParams& frame;
+    float* positions;
+    KernelTerms terms;
+    bool global, local;
 
-void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals) {
-    const int n = rig.featureCount;
-    const bool global = frame.method == DeformationMethod::Hybrid || frame.method == DeformationMethod::Rbf;
-    const bool local = frame.method == DeformationMethod::Hybrid || frame.method == DeformationMethod::Pbw;
-    KernelTerms terms(static_cast<size_t>(global ? n : 0));
-    for (int j = 0; global && j < n; ++j) {
-        terms.mx[j] = rig.featureRest[3 * j], terms.my[j] = rig.featureRest[3 * j + 1], terms.mz[j] = rig.featureRest[3 * j + 2];
-        terms.r2[j] = rig.globalRadiusSquared[j];
-        terms.cx[j] = frame.globalCoeff[3 * j], terms.cy[j] = frame.globalCoeff[3 * j + 1], terms.cz[j] = frame.globalCoeff[3 * j + 2];
+    FaceJob(const RigTables& r, const FrameParams& f, float* p)
+        : rig(r), frame(f), positions(p), terms(0),
+          global(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Rbf),
+          local(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Pbw) {
+        const int n = global ? r.featureCount : 0;
+        terms = KernelTerms(static_cast<size_t>(n));
+        for (int j = 0; j < n; ++j) {
+            terms.mx[j] = r.featureRest[3 * j], terms.my[j] = r.featureRest[3 * j + 1], terms.mz[j] = r.featureRest[3 * j + 2];
+            terms.r2[j] = r.globalRadiusSquared[j];
+            terms.cx[j] = f.globalCoeff[3 * j], terms.cy[j] = f.globalCoeff[3 * j + 1], terms.cz[j] = f.globalCoeff[3 * j + 2];
+        }
     }
-    const int blocks = (rig.vertexCount + kBlock - 1) / kBlock;
-#pragma omp parallel for schedule(static)
-    for (int b = 0; b < blocks; ++b) {
+    int blocks() const { return (rig.vertexCount + kBlock - 1) / kBlock; }
+
+    /// The positions of block `b`'s vertices.
+    void evaluateBlock(int b) const {
+        const int n = rig.featureCount;
         const int first = b * kBlock;
         const int count = std::min(kBlock, rig.vertexCount - first);
         float gx[kBlock] = {}, gy[kBlock] = {}, gz[kBlock] = {}, lx[kBlock] = {}, ly[kBlock] = {}, lz[kBlock] = {};
@@ -137,7 +147,50 @@ void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positi
             for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
         }
     }
+};
+
+/// Vertices per unit of the batch's normals loop.
+constexpr int kNormalsChunk = 256;
+
+}  // namespace
+
+void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals) {
+    const FaceJob job(rig, frame, positions);
+    const int blocks = job.blocks();
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b < blocks; ++b) job.evaluateBlock(b);
     if (normals) computeVertexNormals(positions, rig.vertexFans, rig.vertexCount, normals);
+}
+
+void evaluateBatchOnCpu(const std::vector<CpuBatchFace>& faces) {
+    // One parallel loop over every face's blocks (prefix sums say whose block is whose),
+    // so that small faces do not each pay for a parallel region and threads stay busy.
+    std::vector<FaceJob> jobs;
+    jobs.reserve(faces.size());
+    std::vector<int> firstBlock(1, 0), firstChunk(1, 0);
+    for (const CpuBatchFace& f : faces) {
+        jobs.emplace_back(*f.rig, *f.frame, f.positions);
+        firstBlock.push_back(firstBlock.back() + jobs.back().blocks());
+        firstChunk.push_back(firstChunk.back() + (f.normals ? (f.rig->vertexCount + kNormalsChunk - 1) / kNormalsChunk : 0));
+    }
+    const auto owner = [](const std::vector<int>& first, int unit) {
+        return static_cast<size_t>(std::upper_bound(first.begin(), first.end(), unit) - first.begin() - 1);
+    };
+#pragma omp parallel
+    {
+#pragma omp for schedule(static)
+        for (int b = 0; b < firstBlock.back(); ++b) {
+            const size_t face = owner(firstBlock, b);
+            jobs[face].evaluateBlock(b - firstBlock[face]);
+        }
+#pragma omp for schedule(static)
+        for (int c = 0; c < firstChunk.back(); ++c) {
+            const size_t face = owner(firstChunk, c);
+            const CpuBatchFace& f = faces[face];
+            const int first = (c - firstChunk[face]) * kNormalsChunk;
+            computeVertexNormalRange(f.positions, f.rig->vertexFans, first, std::min(first + kNormalsChunk, f.rig->vertexCount), f.normals);
+        }
+    }
 }
 
 Result<void> CpuEvaluator::evaluate(const FrameParams& frame, float* positions, float* normals) {

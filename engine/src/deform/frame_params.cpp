@@ -2,6 +2,8 @@
 #include <facedrive/core/missing_samples.h>
 #include <facedrive/core/quoted_text.h>
 
+#include <optional>
+
 namespace fd {
 namespace {
 
@@ -53,6 +55,26 @@ Result<FrameParams> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& 
         frame.displacement = toFloats(*completed);
     }
     return frame;
+}
+
+Result<void> prepareFrames(const std::vector<FrameRequest>& requests, std::vector<FrameParams>& frames) {
+    const int count = static_cast<int>(requests.size());
+    frames.resize(requests.size());
+    std::vector<std::optional<Error>> errors(requests.size());
+#pragma omp parallel for schedule(dynamic)
+    for (int i = 0; i < count; ++i) {
+        const FrameRequest& r = requests[i];
+        auto frame = prepareFrame(*r.rig, *r.featurePositions, r.method, r.alpha);
+        if (frame) frames[i] = std::move(*frame);
+        else errors[i] = frame.error();
+    }
+    for (int i = 0; i < count; ++i)
+        if (errors[i]) {
+            Error e = *errors[i];
+            e.message = "face " + std::to_string(i) + ": " + e.message;
+            return e;
+        }
+    return {};
 }
 
 }  // namespace fd

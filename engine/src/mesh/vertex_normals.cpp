@@ -1,5 +1,6 @@
 #include <facedrive/mesh/vertex_normals.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace fd {
@@ -61,9 +62,8 @@ VertexFanTable buildVertexFanTable(const Eigen::MatrixX3i& triangles, int vertex
     return fans;
 }
 
-void computeVertexNormals(const float* positions, const VertexFanTable& fans, int vertexCount, float* normals) {
-#pragma omp parallel for schedule(static)
-    for (int v = 0; v < vertexCount; ++v) {
+void computeVertexNormalRange(const float* positions, const VertexFanTable& fans, int first, int end, float* normals) {
+    for (int v = first; v < end; ++v) {
         const float* P = positions + 3 * v;
         float n[3] = {0.f, 0.f, 0.f};
         int previous = -1;
@@ -85,6 +85,13 @@ void computeVertexNormals(const float* positions, const VertexFanTable& fans, in
         const float inv = len > 0.f ? 1.f / len : 0.f;
         for (int c = 0; c < 3; ++c) normals[3 * v + c] = n[c] * inv;
     }
+}
+
+void computeVertexNormals(const float* positions, const VertexFanTable& fans, int vertexCount, float* normals) {
+    constexpr int kChunk = 256;
+    const int chunks = (vertexCount + kChunk - 1) / kChunk;
+#pragma omp parallel for schedule(static)
+    for (int c = 0; c < chunks; ++c) computeVertexNormalRange(positions, fans, c * kChunk, std::min(vertexCount, (c + 1) * kChunk), normals);
 }
 
 }  // namespace fd

@@ -12,7 +12,13 @@ Result<std::unique_ptr<GpuEvaluator>> GpuEvaluator::create(StandaloneDevice& dev
     auto functions = loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
     if (!functions) return functions.error();
     e->m_vk = *functions;
-    auto gpuRig = GpuRig::create(ctx, rig, {1, 1, shape.verticesPerInvocation, shape.workgroupSize});
+    DeviceEvaluatorOptions options;
+    options.verticesPerInvocation = shape.verticesPerInvocation;
+    options.workgroupSize = shape.workgroupSize;
+    auto evaluator = DeviceEvaluator::create(ctx, options);
+    if (!evaluator) return evaluator.error();
+    e->m_evaluator = std::move(*evaluator);
+    auto gpuRig = GpuRig::create(*e->m_evaluator, rig, {1, 1});
     if (!gpuRig) return gpuRig.error();
     e->m_rig = std::move(*gpuRig);
     auto output = createBuffer(e->m_vk, ctx, std::max<VkDeviceSize>(16, 24ull * rig.vertexCount), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -21,6 +27,7 @@ Result<std::unique_ptr<GpuEvaluator>> GpuEvaluator::create(StandaloneDevice& dev
     e->m_output = *output;
     OutputBinding binding;
     binding.buffer = e->m_output.buffer;
+    binding.bufferSize = e->m_output.size;
     binding.strideFloats = 6;
     binding.positionOffsetFloats = 0;
     binding.normalOffsetFloats = 3;
@@ -96,7 +103,8 @@ std::string GpuEvaluator::description() const {
 }
 
 GpuEvaluator::~GpuEvaluator() {
-    if (m_rig) m_rig.reset();
+    m_rig.reset();
+    m_evaluator.reset();
     destroyBuffer(m_vk, m_device.context(), m_output);
     destroyBuffer(m_vk, m_device.context(), m_positions);
 }

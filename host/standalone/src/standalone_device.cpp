@@ -46,7 +46,7 @@ bool hasLayer(const char* name) {
 Result<VkInstance> createInstance(bool validation) {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "facedrive";
-    app.apiVersion = VK_API_VERSION_1_1;
+    app.apiVersion = VK_API_VERSION_1_2;  // the highest facedrive uses (batches); a 1.1 device still works
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     info.pApplicationInfo = &app;
     const char* layer = "VK_LAYER_KHRONOS_validation";
@@ -140,7 +140,17 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
     queueInfo.queueFamilyIndex = s->m_queueFamily;
     queueInfo.queueCount = 1;
     queueInfo.pQueuePriorities = &priority;
+    // Buffer device addresses where the device has them: what GpuBatch reads through.
+    VkPhysicalDeviceVulkan12Features features12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    if (props.apiVersion >= VK_API_VERSION_1_2) {
+        VkPhysicalDeviceFeatures2 supported{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &features12};
+        vkGetPhysicalDeviceFeatures2(s->m_physical, &supported);
+    }
+    s->m_bufferDeviceAddress = features12.bufferDeviceAddress == VK_TRUE;
+    VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
+    enabled12.bufferDeviceAddress = features12.bufferDeviceAddress;
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
+    if (s->m_bufferDeviceAddress) deviceInfo.pNext = &enabled12;
     deviceInfo.queueCreateInfoCount = 1;
     deviceInfo.pQueueCreateInfos = &queueInfo;
     if (VkResult r = vkCreateDevice(s->m_physical, &deviceInfo, nullptr, &s->m_device); r != VK_SUCCESS) return vulkanError("vkCreateDevice", r);
@@ -162,6 +172,7 @@ DeviceContext StandaloneDevice::context() const {
     c.device = m_device;
     c.queueFamily = m_queueFamily;
     c.getInstanceProcAddr = vkGetInstanceProcAddr;
+    c.bufferDeviceAddress = m_bufferDeviceAddress;
     return c;
 }
 

@@ -19,7 +19,7 @@ Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, Vk
     b.size = size;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;
-    info.usage = usage;
+    info.usage = usage | (ctx.bufferDeviceAddress ? VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT : 0);
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
     if (VkResult r = vk.vkCreateBuffer(ctx.device, &info, ctx.allocator, &b.buffer); r != VK_SUCCESS)
         return vulkanError("vkCreateBuffer", r);
@@ -36,6 +36,9 @@ Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, Vk
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = static_cast<uint32_t>(type);
+    VkMemoryAllocateFlagsInfo flags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
+    flags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
+    if (ctx.bufferDeviceAddress) alloc.pNext = &flags;
     if (VkResult r = vk.vkAllocateMemory(ctx.device, &alloc, ctx.allocator, &b.memory); r != VK_SUCCESS) {
         destroyBuffer(vk, ctx, b);
         return vulkanError("vkAllocateMemory of " + std::to_string(req.size) + " bytes", r);
@@ -43,6 +46,11 @@ Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, Vk
     if (VkResult r = vk.vkBindBufferMemory(ctx.device, b.buffer, b.memory, 0); r != VK_SUCCESS) {
         destroyBuffer(vk, ctx, b);
         return vulkanError("vkBindBufferMemory", r);
+    }
+    if (ctx.bufferDeviceAddress && vk.vkGetBufferDeviceAddress) {
+        VkBufferDeviceAddressInfo addressInfo{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+        addressInfo.buffer = b.buffer;
+        b.address = vk.vkGetBufferDeviceAddress(ctx.device, &addressInfo);
     }
     if (props.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) {
         if (VkResult r = vk.vkMapMemory(ctx.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped); r != VK_SUCCESS) {

@@ -4,8 +4,6 @@
 #include <cstring>
 #include <string>
 
-#include "deform_spv.h"
-#include "normals_spv.h"
 #include "shared_layout.h"
 
 #include <facedrive/deform/rig_runtime.h>
@@ -14,7 +12,6 @@ static_assert(fd::kMaxGpuFeatures == FD_MAX_FEATURES, "the engine states the sha
 
 static_assert(FD_BIHARMONIC_WEIGHTS == fd::kBiharmonicWeightsPerVertex, "shaders/shared_layout.h and facedrive/deform/biharmonic_weights.h disagree");
 static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::m_ranges holds one range per rig table");
-static_assert(FD_METHOD_COUNT == 5, "GpuRig::m_deform holds one pipeline per method");
 
 namespace fd::vk {
 namespace {
@@ -52,34 +49,25 @@ uint32_t methodCode(DeformationMethod m) {
 
 }  // namespace
 
-Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, const RigTables& rig, const GpuRigLimits& limits) {
-    auto functions = loadFunctions(context.instance, context.device, context.getInstanceProcAddr);
-    if (!functions) return functions.error();
-    if (limits.framesInFlight == 0 || limits.maxOutputs == 0) return makeError(ErrorCode::InvalidInput, "GpuRig: framesInFlight and maxOutputs must be at least 1");
-    std::unique_ptr<GpuRig> g(new GpuRig());  // its destructor frees whatever was made if a step fails
-    g->m_vk = *functions;
-    g->m_ctx = context;
-    g->m_limits = limits;
-    g->m_vertexCount = static_cast<uint32_t>(rig.vertexCount);
-    g->m_featureCount = static_cast<uint32_t>(rig.featureCount);
-    g->m_grbfKernel = rig.grbfKernel == RadialKernel::InverseMultiquadric ? FD_KERNEL_INVERSE_MULTIQUADRIC : FD_KERNEL_MULTIQUADRIC;
-    const Functions& vk = g->m_vk;
+VkDeviceSize outputEnd(const OutputBinding& o, uint32_t vertexCount) {
+    const uint32_t last = std::max<uint32_t>(o.positionOffsetFloats + 3, o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) + 3 : 0);
+    return o.offsetBytes + 4ull * (static_cast<VkDeviceSize>(std::max<uint32_t>(vertexCount, 1) - 1) * o.strideFloats + last);
+}
 
+Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator, const RigTables& rig, const GpuRigLimits& limits) {
+    if (limits.framesInFlight == 0 || limits.maxOutputs == 0) return makeError(ErrorCode::InvalidInput, "GpuRig: framesInFlight and maxOutputs must be at least 1");
     if (rig.featureCount > FD_MAX_FEATURES)
         return makeError(ErrorCode::Unsupported, "GpuRig: " + std::to_string(rig.featureCount) + " features, the GPU evaluator takes at most " +
                                                      std::to_string(FD_MAX_FEATURES));
-    VkPhysicalDeviceProperties props;
-    vk.vkGetPhysicalDeviceProperties(context.physicalDevice, &props);
-    const VkDeviceSize align = std::max<VkDeviceSize>(16, props.limits.minStorageBufferOffsetAlignment);
-    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
-    VkPhysicalDeviceProperties2 props2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
-    vk.vkGetPhysicalDeviceProperties2(context.physicalDevice, &props2);
-    g->m_shape = chooseDispatchShape(props.deviceType, subgroup.subgroupSize, props.limits.maxComputeWorkGroupSize[0]);
-    if (limits.verticesPerInvocation) g->m_shape.verticesPerInvocation = limits.verticesPerInvocation;
-    if (limits.workgroupSize) g->m_shape.workgroupSize = limits.workgroupSize;
-    if (g->m_shape.workgroupSize > props.limits.maxComputeWorkGroupSize[0] || g->m_shape.workgroupSize > props.limits.maxComputeWorkGroupInvocations)
-        return makeError(ErrorCode::Unsupported, "GpuRig: workgroups of " + std::to_string(g->m_shape.workgroupSize) + ", the device takes at most " +
-                                                     std::to_string(std::min(props.limits.maxComputeWorkGroupSize[0], props.limits.maxComputeWorkGroupInvocations)));
+    std::unique_ptr<GpuRig> g(new GpuRig(evaluator));  // its destructor frees whatever was made if a step fails
+    const DeviceContext& context = g->m_ctx;
+    const Functions& vk = g->m_vk;
+    g->m_limits = limits;
+    g->m_vertexCount = static_cast<uint32_t>(rig.vertexCount);
+    g->m_featureCount = static_cast<uint32_t>(rig.featureCount);
+    g->m_grbfKernel = rig.grbfKernel;
+    const VkPhysicalDeviceLimits& deviceLimits = evaluator.limits();
+    const VkDeviceSize align = std::max<VkDeviceSize>(16, deviceLimits.minStorageBufferOffsetAlignment);
 
     // Rig tables, one after the other in one buffer, each at an aligned offset.
     std::pair<const void*, size_t> tables[FD_TABLE_BINDING_COUNT] = {
@@ -113,7 +101,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     g->m_tables = *device;
 
     // Frame ring: per slot the frame block and the kernel block (both uniform).
-    const VkDeviceSize uniformAlign = std::max<VkDeviceSize>(16, props.limits.minUniformBufferOffsetAlignment);
+    const VkDeviceSize uniformAlign = std::max<VkDeviceSize>(16, deviceLimits.minUniformBufferOffsetAlignment);
     g->m_frameStride = alignUp(FD_FRAME_BLOCK_FLOATS * 4, uniformAlign);
     auto frames = createBuffer(vk, context, g->m_frameStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
@@ -134,6 +122,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     g->m_frameScratch.resize(static_cast<size_t>(rig.featureCount) * 8);
     g->m_kernelScratch.assign(FD_KERNEL_BLOCK_FLOATS, 0.0f);
     g->m_slotMethod.assign(limits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
+    g->m_slotUpdate.assign(limits.framesInFlight, 0);
     g->m_globalCentres.resize(static_cast<size_t>(rig.featureCount) * 4);
     for (int j = 0; j < rig.featureCount; ++j) {
         for (int c = 0; c < 3; ++c) g->m_globalCentres[4 * j + c] = rig.featureRest[3 * j + c];
@@ -143,73 +132,6 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceContext& context, con
     g->m_hasGrbf = !rig.grbfDistance.empty();
     g->m_hasBiharmonic = !rig.biharmonicWeight.empty() || compact;
 
-    VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
-    for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b)
-        bindings[b] = {b, descriptorType(b), 1,
-                       VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = FD_BINDING_COUNT;
-    setInfo.pBindings = bindings;
-    if (VkResult r = vk.vkCreateDescriptorSetLayout(context.device, &setInfo, context.allocator, &g->m_setLayout); r != VK_SUCCESS)
-        return vulkanError("vkCreateDescriptorSetLayout", r);
-    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FdPushConstants)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &g->m_setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
-    if (VkResult r = vk.vkCreatePipelineLayout(context.device, &layoutInfo, context.allocator, &g->m_pipelineLayout); r != VK_SUCCESS)
-        return vulkanError("vkCreatePipelineLayout", r);
-    // One deform pipeline per method the tables allow, the method and the GRBF kernel
-    // specialised in (shaders/deform.comp says why), and the normals pipeline.
-    struct DeformConstants {
-        uint32_t verticesPerInvocation, method, grbfKernel, workgroupSize;
-        VkBool32 compactBiharmonic;
-    };
-    const VkSpecializationMapEntry entries[5] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
-                                                 {1, offsetof(DeformConstants, method), sizeof(uint32_t)},
-                                                 {2, offsetof(DeformConstants, grbfKernel), sizeof(uint32_t)},
-                                                 {3, offsetof(DeformConstants, workgroupSize), sizeof(uint32_t)},
-                                                 {4, offsetof(DeformConstants, compactBiharmonic), sizeof(VkBool32)}};
-    const VkSpecializationMapEntry normalsEntry{0, 0, sizeof(uint32_t)};  // the workgroup size
-    const VkSpecializationInfo normalsSpecialisation{1, &normalsEntry, sizeof(uint32_t), &g->m_shape.workgroupSize};
-    DeformConstants constants[FD_METHOD_COUNT];
-    VkSpecializationInfo specialisations[FD_METHOD_COUNT];
-    VkComputePipelineCreateInfo pipelineInfos[FD_METHOD_COUNT + 1];  // and the normals pass
-    VkPipeline* targets[FD_METHOD_COUNT + 1];
-    uint32_t pipelineCount = 0;
-    const auto addPipeline = [&](VkShaderModule module, const VkSpecializationInfo* specialisation, VkPipeline* target) {
-        VkComputePipelineCreateInfo& info = pipelineInfos[pipelineCount];
-        info = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-        info.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", specialisation};
-        info.layout = g->m_pipelineLayout;
-        targets[pipelineCount++] = target;
-    };
-    VkShaderModule modules[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
-    const std::pair<const uint32_t*, size_t> code[2] = {{fd_spirv_deform, sizeof(fd_spirv_deform)}, {fd_spirv_normals, sizeof(fd_spirv_normals)}};
-    VkResult r = VK_SUCCESS;
-    for (int m = 0; m < 2 && r == VK_SUCCESS; ++m) {
-        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
-        moduleInfo.codeSize = code[m].second;
-        moduleInfo.pCode = code[m].first;
-        r = vk.vkCreateShaderModule(context.device, &moduleInfo, context.allocator, &modules[m]);
-    }
-    if (r == VK_SUCCESS) {
-        for (uint32_t method : {FD_METHOD_HYBRID, FD_METHOD_PBW, FD_METHOD_RBF, FD_METHOD_GRBF, FD_METHOD_BIHARMONIC}) {
-            if ((method == FD_METHOD_GRBF && !g->m_hasGrbf) || (method == FD_METHOD_BIHARMONIC && !g->m_hasBiharmonic)) continue;
-            constants[method] = {g->m_shape.verticesPerInvocation, method, g->m_grbfKernel, g->m_shape.workgroupSize,
-                                 g->m_compactBiharmonic ? VK_TRUE : VK_FALSE};
-            specialisations[method] = {5, entries, sizeof(DeformConstants), &constants[method]};
-            addPipeline(modules[0], &specialisations[method], &g->m_deform[method]);
-        }
-        addPipeline(modules[1], &normalsSpecialisation, &g->m_normals);
-        VkPipeline made[FD_METHOD_COUNT + 1] = {};
-        r = vk.vkCreateComputePipelines(context.device, VK_NULL_HANDLE, pipelineCount, pipelineInfos, context.allocator, made);
-        for (uint32_t i = 0; i < pipelineCount; ++i) *targets[i] = made[i];  // on failure, those made are destroyed with g
-    }
-    for (VkShaderModule module : modules)
-        if (module) vk.vkDestroyShaderModule(context.device, module, context.allocator);
-    if (r != VK_SUCCESS) return vulkanError(modules[1] ? "vkCreateComputePipelines" : "vkCreateShaderModule", r);
     const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
     const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 2)},  // all but the frame and kernel blocks
                                                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets * 2}};
@@ -245,15 +167,17 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
         (output.normalOffsetFloats >= 0 && static_cast<uint32_t>(output.normalOffsetFloats) + 3 > output.strideFloats))
         return makeError(ErrorCode::InvalidInput, "GpuRig: output binding has a null buffer, an offset that is not a multiple of 4, "
                                                   "or position/normal offsets that do not fit in the stride");
-    VkPhysicalDeviceProperties props;
-    m_vk.vkGetPhysicalDeviceProperties(m_ctx.physicalDevice, &props);
-    const VkDeviceSize align = props.limits.minStorageBufferOffsetAlignment;
+    if (outputEnd(output, m_vertexCount) > output.bufferSize)
+        return makeError(ErrorCode::InvalidInput, "GpuRig: the output's " + std::to_string(m_vertexCount) + " vertices end at byte " +
+                                                      std::to_string(outputEnd(output, m_vertexCount)) + ", past its buffer's " +
+                                                      std::to_string(output.bufferSize) + " bytes");
+    const VkDeviceSize align = m_evaluator.limits().minStorageBufferOffsetAlignment;
     Output out;
     out.binding = output;
     const VkDeviceSize boundOffset = output.offsetBytes / align * align;
     out.baseFloats = static_cast<uint32_t>((output.offsetBytes - boundOffset) / 4);
 
-    std::vector<VkDescriptorSetLayout> layouts(m_limits.framesInFlight, m_setLayout);
+    std::vector<VkDescriptorSetLayout> layouts(m_limits.framesInFlight, m_evaluator.setLayout());
     out.sets.resize(m_limits.framesInFlight);
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
     alloc.descriptorPool = m_pool;
@@ -312,7 +236,20 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
     }
     std::memcpy(static_cast<char*>(m_kernels.mapped) + slot * m_kernelStride, m_kernelScratch.data(), m_kernelScratch.size() * sizeof(float));
     m_slotMethod[slot] = {methodCode(frame.method), frame.alpha};
+    m_slotUpdate[slot] = ++m_updates;
+    m_latestSlot = slot;
     return {};
+}
+
+bool GpuRig::carryLatestInto(uint32_t slot) {
+    if (m_updates == 0) return false;
+    if (m_slotUpdate[slot] == m_updates) return true;
+    // The scratch blocks still hold what the latest update() wrote.
+    std::memcpy(static_cast<char*>(m_frames.mapped) + slot * m_frameStride, m_frameScratch.data(), m_frameScratch.size() * sizeof(float));
+    std::memcpy(static_cast<char*>(m_kernels.mapped) + slot * m_kernelStride, m_kernelScratch.data(), m_kernelScratch.size() * sizeof(float));
+    m_slotMethod[slot] = m_slotMethod[m_latestSlot];
+    m_slotUpdate[slot] = m_updates;
+    return true;
 }
 
 void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
@@ -333,11 +270,13 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
     pc.alpha = alpha;
     pc.biharmonicScale = m_biharmonicScale;
-    const uint32_t perGroup = m_shape.workgroupSize * m_shape.verticesPerInvocation;
-    const uint32_t groups = (m_vertexCount + m_shape.workgroupSize - 1) / m_shape.workgroupSize;
-    vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
-    vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
-    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_deform[method]);
+    const DispatchShape shape = m_evaluator.dispatchShape();
+    const uint32_t perGroup = shape.workgroupSize * shape.verticesPerInvocation;
+    const uint32_t groups = (m_vertexCount + shape.workgroupSize - 1) / shape.workgroupSize;
+    const VkPipelineLayout layout = m_evaluator.pipelineLayout();
+    vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &out.sets[slot], 0, nullptr);
+    vk.vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
+    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.deformPipeline(method, m_grbfKernel, m_compactBiharmonic));
     vk.vkCmdDispatch(cmd, (m_vertexCount + perGroup - 1) / perGroup, 1, 1);
     if (o.normalOffsetFloats >= 0) {
         VkBufferMemoryBarrier packed = barrier;
@@ -347,7 +286,7 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
         packed.offset = slot * m_deformedStride;
         packed.size = m_deformedStride;
         vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &packed, 0, nullptr);
-        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_normals);
+        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.normalsPipeline());
         vk.vkCmdDispatch(cmd, groups, 1, 1);
     }
     barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
@@ -369,10 +308,12 @@ void GpuRig::recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId id, Vk
     barriers[1].buffer = o.buffer, barriers[1].offset = o.offsetBytes, barriers[1].size = VK_WHOLE_SIZE;
     m_vk.vkCmdPipelineBarrier(cmd, o.consumerStage, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
     const gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
-    m_vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_pipelineLayout, 0, 1, &out.sets[slot], 0, nullptr);
-    m_vk.vkCmdPushConstants(cmd, m_pipelineLayout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
-    m_vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_normals);
-    m_vk.vkCmdDispatch(cmd, (m_vertexCount + m_shape.workgroupSize - 1) / m_shape.workgroupSize, 1, 1);
+    const VkPipelineLayout layout = m_evaluator.pipelineLayout();
+    m_vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &out.sets[slot], 0, nullptr);
+    m_vk.vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
+    m_vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.normalsPipeline());
+    const uint32_t workgroupSize = m_evaluator.dispatchShape().workgroupSize;
+    m_vk.vkCmdDispatch(cmd, (m_vertexCount + workgroupSize - 1) / workgroupSize, 1, 1);
     barriers[1].srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT, barriers[1].dstAccessMask = o.consumerAccess;
     m_vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, o.consumerStage, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
 }
@@ -381,11 +322,6 @@ GpuRig::~GpuRig() {
     const VkDevice d = m_ctx.device;
     if (!d) return;
     if (m_pool) m_vk.vkDestroyDescriptorPool(d, m_pool, m_ctx.allocator);
-    for (VkPipeline p : m_deform)
-        if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
-    if (m_normals) m_vk.vkDestroyPipeline(d, m_normals, m_ctx.allocator);
-    if (m_pipelineLayout) m_vk.vkDestroyPipelineLayout(d, m_pipelineLayout, m_ctx.allocator);
-    if (m_setLayout) m_vk.vkDestroyDescriptorSetLayout(d, m_setLayout, m_ctx.allocator);
     destroyBuffer(m_vk, m_ctx, m_frames);
     destroyBuffer(m_vk, m_ctx, m_kernels);
     destroyBuffer(m_vk, m_ctx, m_deformed);

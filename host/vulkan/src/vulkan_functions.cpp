@@ -17,6 +17,9 @@ Result<Functions> loadFunctions(VkInstance instance, VkDevice device, PFN_vkGetI
     if (!f.name) return makeError(ErrorCode::Device, "Vulkan entry point " #name " not available");
     FD_VK_DEVICE_FUNCTIONS(FD_VK_LOAD_DEVICE)
 #undef FD_VK_LOAD_DEVICE
+#define FD_VK_LOAD_OPTIONAL(name) f.name = reinterpret_cast<PFN_##name>(f.vkGetDeviceProcAddr(device, #name));
+    FD_VK_OPTIONAL_DEVICE_FUNCTIONS(FD_VK_LOAD_OPTIONAL)
+#undef FD_VK_LOAD_OPTIONAL
     return f;
 }
 

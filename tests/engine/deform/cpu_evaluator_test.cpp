@@ -4,6 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <limits>
+
 #include <facedrive/toolkit/demo_face.h>
 #include "support/test_rigs.h"
 
@@ -159,6 +162,62 @@ TEST(CompactBiharmonic, NeedsTheTablesAnd16BitFeatureIndices) {
     auto refused = compactBiharmonicTables(many);
     ASSERT_FALSE(refused.ok());
     EXPECT_NE(refused.error().message.find("70000 features do not fit 16-bit indices"), std::string::npos) << refused.error().message;
+}
+
+// A batch of faces (every method, mixed sizes and feature counts, one face without normals,
+// one rig shared by two faces) computes what each face's own evaluation computes, to the bit.
+TEST(CpuBatch, EqualsEachFacesOwnEvaluationBitForBit) {
+    const Mesh small = makeCurvedPatch(9), large = makeCurvedPatch(31);
+    const DemoFace face = makeDemoFace(30);
+    const std::vector<RigRuntime> rigs = {buildRuntime(small, scatteredFeatures(small, 5)), buildRuntime(large, scatteredFeatures(large, 17)),
+                                          buildRuntime(face.mesh, face.features)};
+    const DeformationMethod methods[] = {DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
+                                         DeformationMethod::Biharmonic, DeformationMethod::Hybrid};
+    std::vector<Eigen::MatrixX3d> targets;
+    std::vector<FrameRequest> requests;
+    for (size_t i = 0; i < std::size(methods); ++i) {
+        const RigRuntime& rig = rigs[i % rigs.size()];
+        targets.push_back(rig.featureRest + randomMotion(rig.featureCount(), 0.03, static_cast<unsigned>(i + 1)));
+        if (i == 4) targets.back().row(1).setConstant(kMissing);
+    }
+    for (size_t i = 0; i < targets.size(); ++i) requests.push_back({&rigs[i % rigs.size()], &targets[i], methods[i], 0.4});
+    std::vector<FrameParams> frames;
+    ASSERT_TRUE(prepareFrames(requests, frames).ok());
+    ASSERT_EQ(frames.size(), requests.size());
+    std::vector<std::vector<float>> positions(frames.size()), normals(frames.size());
+    std::vector<CpuBatchFace> batch;
+    for (size_t i = 0; i < frames.size(); ++i) {
+        const RigRuntime& rig = rigs[i % rigs.size()];
+        positions[i].assign(3 * static_cast<size_t>(rig.mesh.vertexCount()), 0.f);
+        normals[i].assign(positions[i].size(), 0.f);
+        batch.push_back({&rig.tables, &frames[i], positions[i].data(), i == 1 ? nullptr : normals[i].data()});
+    }
+    evaluateBatchOnCpu(batch);
+    for (size_t i = 0; i < frames.size(); ++i) {
+        SCOPED_TRACE("face " + std::to_string(i) + ", " + methodName(methods[i]));
+        const RigRuntime& rig = rigs[i % rigs.size()];
+        auto alone = prepareFrame(rig, targets[i], methods[i], 0.4);
+        ASSERT_TRUE(alone.ok());
+        EXPECT_EQ(alone->globalCoeff, frames[i].globalCoeff);
+        EXPECT_EQ(alone->displacement, frames[i].displacement);
+        std::vector<float> p(positions[i].size()), n(positions[i].size());
+        evaluateOnCpu(rig.tables, *alone, p.data(), n.data());
+        EXPECT_EQ(p, positions[i]);
+        if (i != 1) EXPECT_EQ(n, normals[i]);
+        else EXPECT_TRUE(std::all_of(normals[i].begin(), normals[i].end(), [](float x) { return x == 0.f; }));
+    }
+}
+
+TEST(CpuBatch, PrepareFramesNamesTheFaceThatFails) {
+    const Mesh mesh = makeCurvedPatch(9);
+    const RigRuntime rig = buildRuntime(mesh, scatteredFeatures(mesh, 5));
+    Eigen::MatrixX3d good = rig.featureRest, bad = rig.featureRest;
+    bad(2, 1) = std::numeric_limits<double>::infinity();
+    std::vector<FrameParams> frames;
+    auto result = prepareFrames({{&rig, &good, DeformationMethod::Rbf, 0.5}, {&rig, &bad, DeformationMethod::Rbf, 0.5}}, frames);
+    ASSERT_FALSE(result.ok());
+    EXPECT_NE(result.error().message.find("face 1: "), std::string::npos) << result.error().message;
+    EXPECT_NE(result.error().message.find("infinite"), std::string::npos) << result.error().message;
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 /// PBW local displacement (eq. 8), multiquadric global displacement (eq. 10), blend
 /// (eq. 11) or GRBF, then area-weighted normals. The GPU evaluator is tested against it.
 
+#include <vector>
+
 #include <facedrive/deform/evaluator.h>
 #include <facedrive/deform/frame_params.h>
 #include <facedrive/deform/rig_tables.h>
@@ -13,6 +15,20 @@ namespace fd {
 /// Writes #V x 3 deformed positions (rest + displacement) and, when `normals` is not
 /// null, #V x 3 unit vertex normals of the deformed mesh. Both row-major, packed.
 void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals = nullptr);
+
+/// One face of a CPU batch: its tables, its frame and where its vertices go (as for
+/// evaluateOnCpu; `normals` null: positions only).
+struct CpuBatchFace {
+    const RigTables* rig = nullptr;
+    const FrameParams* frame = nullptr;
+    float* positions = nullptr;
+    float* normals = nullptr;
+};
+
+/// evaluateOnCpu of many faces at once: every face's vertices shared out over the
+/// threads in one parallel loop (then their normals in another), so that a crowd of small
+/// faces keeps the threads as busy as one large face does. Results equal evaluateOnCpu's.
+void evaluateBatchOnCpu(const std::vector<CpuBatchFace>& faces);
 
 /// The CPU backend as an Evaluator (holds a reference to the rig's tables).
 class CpuEvaluator final : public Evaluator {

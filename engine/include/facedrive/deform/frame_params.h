@@ -31,4 +31,17 @@ struct FrameParams {
 /// cached per missing set) and out of PBW. An infinite coordinate is an error.
 Result<FrameParams> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha);
 
+/// One face's input to prepareFrames.
+struct FrameRequest {
+    const RigRuntime* rig = nullptr;
+    const Eigen::MatrixX3d* featurePositions = nullptr;
+    DeformationMethod method = DeformationMethod::Hybrid;
+    double alpha = 0.5;
+};
+
+/// prepareFrame of many faces at once, the faces shared out over the threads (faces may
+/// share a rig: its caches are thread-safe). `frames` gets one entry per request; the
+/// first failure is returned, naming the face's index.
+Result<void> prepareFrames(const std::vector<FrameRequest>& requests, std::vector<FrameParams>& frames);
+
 }  // namespace fd

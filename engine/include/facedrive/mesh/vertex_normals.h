@@ -26,6 +26,10 @@ VertexFanTable buildVertexFanTable(const Eigen::MatrixX3i& triangles, int vertex
 /// the sum is 0). positions and normals are #V x 3 float, row-major, tightly packed.
 void computeVertexNormals(const float* positions, const VertexFanTable& fans, int vertexCount, float* normals);
 
+/// The same for vertices [first, end) only, on the calling thread (batches share the
+/// threads out themselves).
+void computeVertexNormalRange(const float* positions, const VertexFanTable& fans, int first, int end, float* normals);
+
 /// CSR list of the triangles around each vertex: faces[offsets[v] .. offsets[v+1]).
 struct VertexFaceTable {
     std::vector<int> offsets;  ///< #V + 1

@@ -15,9 +15,9 @@ namespace fd::vk {
 /// Evaluates frames of one rig on a StandaloneDevice and copies the result to the host.
 class GpuEvaluator final : public Evaluator {
 public:
-    /// Creates the GpuRig, uploads its tables (waiting for the upload) and a
-    /// host-visible output of 6 floats per vertex (position, normal). `shape` overrides the
-    /// dispatch shape the device would get (0: its choice).
+    /// Creates its DeviceEvaluator and GpuRig, uploads the tables (waiting for the upload)
+    /// and a host-visible output of 6 floats per vertex (position, normal). `shape`
+    /// overrides the dispatch shape the device would get (0: its choice).
     static Result<std::unique_ptr<GpuEvaluator>> create(StandaloneDevice& device, const RigTables& rig, DispatchShape shape = {0, 0});
 
     Result<void> evaluate(const FrameParams& frame, float* positions, float* normals) override;
@@ -37,6 +37,7 @@ public:
 private:
     GpuEvaluator(StandaloneDevice& device) : m_device(device) {}
     StandaloneDevice& m_device;
+    std::unique_ptr<DeviceEvaluator> m_evaluator;
     std::unique_ptr<GpuRig> m_rig;
     GpuBuffer m_output;
     GpuBuffer m_positions;  ///< normalsOf's upload (#V vec4), made on first use

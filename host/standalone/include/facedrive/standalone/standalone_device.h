@@ -28,7 +28,8 @@ struct PhysicalDeviceInfo {
     uint32_t apiVersion = 0;
 };
 
-/// An instance, a device with one compute-capable queue, a command pool, and a fence.
+/// An instance, a device with one compute-capable queue (and buffer device addresses
+/// where it has them), a command pool, and a fence.
 class StandaloneDevice {
 public:
     static Result<std::unique_ptr<StandaloneDevice>> create(const StandaloneDeviceOptions& options = {});
@@ -75,6 +76,7 @@ private:
     VkFence m_fence = VK_NULL_HANDLE;
     std::string m_deviceName;
     bool m_isCpu = false;
+    bool m_bufferDeviceAddress = false;  // enabled on the device (Vulkan 1.2): batches
     std::vector<std::string> m_messages;
 };
 

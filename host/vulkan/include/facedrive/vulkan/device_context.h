@@ -7,7 +7,8 @@
 namespace fd::vk {
 
 /// Borrowed handles: facedrive never creates or destroys any of them. Vulkan 1.1 core
-/// is all it needs (storage buffers, compute pipelines, push constants).
+/// is all one face needs (storage buffers, compute pipelines, push constants); a batch of
+/// faces (GpuBatch) needs Vulkan 1.2's bufferDeviceAddress feature enabled on the device.
 struct DeviceContext {
     VkInstance instance = VK_NULL_HANDLE;
     VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
@@ -15,6 +16,9 @@ struct DeviceContext {
     uint32_t queueFamily = 0;  ///< the family whose queues will run facedrive's commands
     PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
     const VkAllocationCallbacks* allocator = nullptr;  ///< passed to every create/destroy
+    /// The device was created with VkPhysicalDeviceVulkan12Features::bufferDeviceAddress:
+    /// facedrive's buffers then carry device addresses and GpuBatch can be made.
+    bool bufferDeviceAddress = false;
 };
 
 }  // namespace fd::vk

@@ -12,11 +12,13 @@ struct GpuBuffer {
     VkDeviceMemory memory = VK_NULL_HANDLE;
     VkDeviceSize size = 0;
     void* mapped = nullptr;
+    VkDeviceAddress address = 0;  ///< where the device has addresses (DeviceContext), else 0
 };
 
 /// Creates a buffer in the first memory type with `required` properties (and
-/// `preferred` ones when such a type exists); maps it when host-visible. On failure
-/// nothing stays allocated.
+/// `preferred` ones when such a type exists); maps it when host-visible. Where the
+/// context has buffer device addresses, the buffer gets one. On failure nothing stays
+/// allocated.
 Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
                                VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0);
 

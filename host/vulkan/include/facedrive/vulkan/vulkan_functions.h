@@ -48,11 +48,16 @@ namespace fd::vk {
     X(vkCmdPipelineBarrier)         \
     X(vkCmdCopyBuffer)
 
+/// Vulkan 1.2 entry points, null on a 1.1 device: only batches call them.
+#define FD_VK_OPTIONAL_DEVICE_FUNCTIONS(X) \
+    X(vkGetBufferDeviceAddress)
+
 /// Function pointers for one VkInstance/VkDevice pair.
 struct Functions {
 #define FD_VK_DECLARE(name) PFN_##name name = nullptr;
     FD_VK_INSTANCE_FUNCTIONS(FD_VK_DECLARE)
     FD_VK_DEVICE_FUNCTIONS(FD_VK_DECLARE)
+    FD_VK_OPTIONAL_DEVICE_FUNCTIONS(FD_VK_DECLARE)
 #undef FD_VK_DECLARE
 };
 

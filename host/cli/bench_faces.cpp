@@ -1,0 +1,257 @@
+// `facedrive bench --faces N`: N procedural faces (one rig, each face its own device tables,
+// frame parameters and motion) per frame. CPU: each face evaluated on its own against the
+// batch (fd::evaluateBatchOnCpu), beside one face alone for the per-vertex rate. Vulkan:
+// faces recorded one by one (GpuRig::record) against one GpuBatch, each with the time it
+// took to create the N faces on the device.
+#include "bench_faces.h"
+
+#include <volk.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <omp.h>
+
+#include <facedrive/core/text_parse.h>
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/standalone/standalone_device.h>
+#include <facedrive/toolkit/demo_face.h>
+#include <facedrive/vulkan/gpu_batch.h>
+#include "commands.h"
+#include "deformation_options.h"
+#include "json_text.h"
+
+namespace fd::cli {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) { return std::chrono::duration<double, std::milli>(Clock::now() - t0).count(); }
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0 : v[v.size() / 2];
+}
+
+/// One timed row.
+struct Row {
+    std::string backend, device, mode;
+    int faces = 0;
+    double createMs = -1, frameMs = 0, prepareMs = 0, deviceMs = -1;
+};
+
+/// Per face and frame, the feature positions: the rest moved at random.
+struct Motion {
+    std::vector<std::vector<Eigen::MatrixX3d>> targets;  // [frame][face]
+    Motion(const RigRuntime& rig, int faces, int frames) : targets(frames) {
+        std::srand(1);
+        const double scale = 0.02 * boundingBoxDiagonal(rig.mesh.vertices);
+        for (auto& frame : targets)
+            for (int f = 0; f < faces; ++f) frame.push_back(rig.featureRest + scale * Eigen::MatrixX3d::Random(rig.featureCount(), 3));
+    }
+    std::vector<FrameRequest> requests(const RigRuntime& rig, int frame, DeformationMethod method) const {
+        std::vector<FrameRequest> r;
+        for (const auto& t : targets[frame]) r.push_back({&rig, &t, method, 0.5});
+        return r;
+    }
+};
+
+constexpr int kWarmup = 3;
+
+Result<std::vector<Row>> benchCpu(const RigRuntime& rig, int faces, const Motion& motion, DeformationMethod method, bool normals) {
+    const size_t nv = static_cast<size_t>(rig.mesh.vertexCount());
+    std::vector<std::vector<float>> positions(faces, std::vector<float>(3 * nv)), normalOut(faces, std::vector<float>(3 * nv));
+    std::vector<FrameParams> frames;
+    std::vector<Row> rows;
+    const std::string device = "cpu (" + std::to_string(omp_get_max_threads()) + " threads)";
+    for (const char* mode : {"single", "separate", "batched"}) {
+        const bool single = mode == std::string("single");
+        std::vector<double> total, prepare;
+        for (int k = 0; k < static_cast<int>(motion.targets.size()) + kWarmup; ++k) {
+            const int frame = k % static_cast<int>(motion.targets.size());
+            const auto t0 = Clock::now();
+            std::vector<FrameRequest> requests = motion.requests(rig, frame, method);
+            if (single) requests.resize(1);
+            if (auto ok = prepareFrames(requests, frames); !ok) return ok.error();
+            const double prepared = msSince(t0);
+            if (mode == std::string("batched")) {
+                std::vector<CpuBatchFace> batch;
+                for (int f = 0; f < faces; ++f) batch.push_back({&rig.tables, &frames[f], positions[f].data(), normals ? normalOut[f].data() : nullptr});
+                evaluateBatchOnCpu(batch);
+            } else {
+                for (size_t f = 0; f < frames.size(); ++f) evaluateOnCpu(rig.tables, frames[f], positions[f].data(), normals ? normalOut[f].data() : nullptr);
+            }
+            if (k < kWarmup) continue;
+            total.push_back(msSince(t0));
+            prepare.push_back(prepared);
+        }
+        rows.push_back({"cpu", device, mode, single ? 1 : faces, -1, median(total), median(prepare), -1});
+    }
+    return rows;
+}
+
+/// The faces on the device: one evaluator, N rigs writing into one vertex buffer, and
+/// (batched) the batch. Timed from the evaluator's creation to the tables' upload done.
+struct DeviceFaces {
+    const vk::Functions* vk = nullptr;
+    vk::DeviceContext ctx;
+    std::unique_ptr<vk::DeviceEvaluator> evaluator;
+    std::vector<std::unique_ptr<vk::GpuRig>> rigs;
+    std::vector<vk::OutputId> outputs;
+    std::unique_ptr<vk::GpuBatch> batch;
+    vk::GpuBuffer vertices;
+    ~DeviceFaces() {
+        batch.reset();
+        rigs.clear();
+        if (vk) vk::destroyBuffer(*vk, ctx, vertices);
+    }
+};
+
+Result<void> createFaces(vk::StandaloneDevice& device, const RigRuntime& rig, int faces, bool batched, bool normals, VkCommandBuffer cmd, DeviceFaces& d) {
+    d.ctx = device.context();
+    auto evaluator = vk::DeviceEvaluator::create(d.ctx);
+    if (!evaluator) return evaluator.error();
+    d.evaluator = std::move(*evaluator);
+    d.vk = &d.evaluator->functions();
+    if (batched) {
+        auto batch = vk::GpuBatch::create(*d.evaluator, {1, static_cast<uint32_t>(faces)});
+        if (!batch) return batch.error();
+        d.batch = std::move(*batch);
+    }
+    const VkDeviceSize perFace = 24ull * rig.mesh.vertexCount();
+    auto vertices = vk::createBuffer(*d.vk, d.ctx, perFace * faces, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
+                                     VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!vertices) return vertices.error();
+    d.vertices = *vertices;
+    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    vkResetCommandBuffer(cmd, 0);
+    vkBeginCommandBuffer(cmd, &begin);
+    for (int f = 0; f < faces; ++f) {
+        auto gpu = vk::GpuRig::create(*d.evaluator, rig.tables, {1, 1});
+        if (!gpu) return gpu.error();
+        auto output = (*gpu)->registerOutput({d.vertices.buffer, d.vertices.size, perFace * f, 6, 0, normals ? 3 : -1});
+        if (!output) return output.error();
+        if (batched)
+            if (auto added = d.batch->add(**gpu, *output); !added) return added.error();
+        (*gpu)->recordUpload(cmd);
+        d.rigs.push_back(std::move(*gpu));
+        d.outputs.push_back(*output);
+    }
+    vkEndCommandBuffer(cmd);
+    if (auto done = device.submitAndWait(cmd); !done) return done.error();
+    for (auto& gpu : d.rigs) gpu->releaseUploadBuffers();
+    return {};
+}
+
+Result<std::vector<Row>> benchVulkan(vk::StandaloneDevice& device, const RigRuntime& rig, int faces, const Motion& motion, DeformationMethod method,
+                                     bool normals) {
+    auto cmd = device.allocateCommandBuffer();
+    if (!cmd) return cmd.error();
+    const VkDevice vkDevice = device.device();
+    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    queryInfo.queryCount = 2;
+    VkQueryPool pool = VK_NULL_HANDLE;
+    if (VkResult r = vkCreateQueryPool(vkDevice, &queryInfo, nullptr, &pool); r != VK_SUCCESS) return vk::vulkanError("vkCreateQueryPool", r);
+    VkPhysicalDeviceProperties props;
+    vkGetPhysicalDeviceProperties(device.context().physicalDevice, &props);
+    const std::string name = device.deviceName() + (device.isCpu() ? " [CPU]" : "");
+    std::vector<Row> rows;
+    std::vector<FrameParams> frames;
+    for (const bool batched : {false, true}) {
+        DeviceFaces d;
+        const auto t0 = Clock::now();
+        if (auto made = createFaces(device, rig, faces, batched, normals, *cmd, d); !made) {
+            vkDestroyQueryPool(vkDevice, pool, nullptr);
+            return made.error();
+        }
+        const double createMs = msSince(t0);
+        std::vector<double> total, prepare, onDevice;
+        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+        for (int k = 0; k < static_cast<int>(motion.targets.size()) + kWarmup; ++k) {
+            const auto f0 = Clock::now();
+            if (auto ok = prepareFrames(motion.requests(rig, k % static_cast<int>(motion.targets.size()), method), frames); !ok) return ok.error();
+            const double prepared = msSince(f0);
+            for (int f = 0; f < faces; ++f)
+                if (auto updated = d.rigs[f]->update(0, frames[f]); !updated) return updated.error();
+            vkResetCommandBuffer(*cmd, 0);
+            vkBeginCommandBuffer(*cmd, &begin);
+            vkCmdResetQueryPool(*cmd, pool, 0, 2);
+            vkCmdWriteTimestamp(*cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, pool, 0);
+            if (batched) d.batch->record(*cmd, 0);
+            else
+                for (int f = 0; f < faces; ++f) d.rigs[f]->record(*cmd, 0, d.outputs[f]);
+            vkCmdWriteTimestamp(*cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool, 1);
+            vkEndCommandBuffer(*cmd);
+            if (auto done = device.submitAndWait(*cmd); !done) return done.error();
+            const double host = msSince(f0);
+            uint64_t stamps[2] = {0, 0};
+            vkGetQueryPoolResults(vkDevice, pool, 0, 2, sizeof(stamps), stamps, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
+            if (k < kWarmup) continue;
+            total.push_back(host);
+            prepare.push_back(prepared);
+            onDevice.push_back(double(stamps[1] - stamps[0]) * props.limits.timestampPeriod * 1e-6);
+        }
+        rows.push_back({"vulkan", name, batched ? "batched" : "separate", faces, createMs, median(total), median(prepare), median(onDevice)});
+    }
+    vkDestroyQueryPool(vkDevice, pool, nullptr);
+    return rows;
+}
+
+}  // namespace
+
+int runFacesBench(const FacesBenchArgs& args) {
+    std::vector<int> counts;
+    for (auto field : splitFields(args.faces, ',')) {
+        int v = 0;
+        if (!parseInt(trim(field), v) || v <= 0 || v > 4096) return reportError(makeError(ErrorCode::InvalidInput, "--faces: " + quote(field) + " is not a face count from 1 to 4096"));
+        counts.push_back(v);
+    }
+    const DeformationMethod method = *parseMethod(args.method);
+    const DemoFace face = makeDemoFaceOfSize(args.vertices);
+    auto built = Rig::build(face.mesh, spreadFeatures(face.mesh, args.features), rigOptionsFrom(DeformationArgs{}, {method}));
+    if (!built) return reportError(built.error());
+    const RigRuntime& rig = built->runtime;
+    std::unique_ptr<vk::StandaloneDevice> device;
+    if (args.backend != "cpu") {
+        auto created = vk::StandaloneDevice::create();
+        if (!created) return reportError(created.error());
+        device = std::move(*created);
+    }
+    if (!args.json)
+        std::printf("faces of %d vertices x %d features, %s, %s; per frame: prepare (parallel), update, record, submit, wait\n\n"
+                    "%-7s %-40s %-9s %6s %10s %10s %10s %10s %12s\n",
+                    rig.mesh.vertexCount(), rig.featureCount(), methodName(method), args.normals ? "with normals" : "positions only",
+                    "backend", "device", "mode", "faces", "create_ms", "frame_ms", "prepare_ms", "device_ms", "ns/vertex");
+    for (int faces : counts) {
+        const Motion motion(rig, faces, args.frames);
+        std::vector<Row> rows;
+        if (args.backend != "vulkan") {
+            auto cpu = benchCpu(rig, faces, motion, method, args.normals);
+            if (!cpu) return reportError(cpu.error());
+            rows.insert(rows.end(), cpu->begin(), cpu->end());
+        }
+        if (device) {
+            auto gpu = benchVulkan(*device, rig, faces, motion, method, args.normals);
+            if (!gpu) return reportError(gpu.error());
+            rows.insert(rows.end(), gpu->begin(), gpu->end());
+        }
+        for (const Row& r : rows) {
+            const double perVertex = 1e6 * (r.frameMs - r.prepareMs) / (static_cast<double>(r.faces) * rig.mesh.vertexCount());
+            if (args.json)
+                std::printf("{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"faces\":%d,\"mode\":\"%s\",\"vertices\":%d,\"features\":%d,\"frames\":%d,"
+                            "\"frame_ms_median\":%.4f,\"prepare_ms_median\":%.4f%s%s,\"ns_per_vertex\":%.3f}\n",
+                            r.backend.c_str(), jsonString(r.device).c_str(), methodName(method), r.faces, r.mode.c_str(), rig.mesh.vertexCount(),
+                            rig.featureCount(), args.frames, r.frameMs, r.prepareMs,
+                            r.createMs >= 0 ? (",\"create_ms\":" + std::to_string(r.createMs)).c_str() : "",
+                            r.deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(r.deviceMs)).c_str() : "", perVertex);
+            else
+                std::printf("%-7s %-40s %-9s %6d %10s %10.3f %10.3f %10s %12.3f\n", r.backend.c_str(), r.device.substr(0, 40).c_str(), r.mode.c_str(), r.faces,
+                            r.createMs >= 0 ? std::to_string(r.createMs).substr(0, 8).c_str() : "-", r.frameMs, r.prepareMs,
+                            r.deviceMs >= 0 ? std::to_string(r.deviceMs).substr(0, 8).c_str() : "-", perVertex);
+            std::fflush(stdout);
+        }
+    }
+    return 0;
+}
+
+}  // namespace fd::cli

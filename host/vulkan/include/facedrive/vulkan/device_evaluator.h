@@ -1,0 +1,72 @@
+#pragma once
+/// \file device_evaluator.h
+/// What facedrive's compute evaluation owns per VkDevice: the function table, the
+/// descriptor and pipeline layouts and every pipeline, compiled once when it is made.
+/// Faces (GpuRig) and batches (GpuBatch) are made against it and compile nothing.
+
+#include <cstdint>
+#include <memory>
+
+#include <facedrive/deform/rbf_kernels.h>
+#include <facedrive/vulkan/device_context.h>
+#include <facedrive/vulkan/dispatch_shape.h>
+
+namespace fd::vk {
+
+struct DeviceEvaluatorOptions {
+    /// A pipeline cache the caller owns (and saves between runs); VK_NULL_HANDLE: none.
+    VkPipelineCache pipelineCache = VK_NULL_HANDLE;
+    /// Vertices each deform invocation handles and invocations per workgroup; 0: chosen
+    /// from the device (chooseDispatchShape, facedrive/vulkan/dispatch_shape.h).
+    uint32_t verticesPerInvocation = 0;
+    uint32_t workgroupSize = 0;
+};
+
+/// The device's layouts and pipelines: one deform pipeline per method variant (the
+/// method, GRBF kernel and biharmonic table format specialised in), the normals pipeline,
+/// and, where the device has buffer device addresses (DeviceContext), the batch passes.
+/// Outlives every GpuRig and GpuBatch made against it.
+class DeviceEvaluator {
+public:
+    /// On failure returns an error and leaves nothing alive.
+    static Result<std::unique_ptr<DeviceEvaluator>> create(const DeviceContext& context, const DeviceEvaluatorOptions& options = {});
+
+    const Functions& functions() const { return m_vk; }
+    const DeviceContext& context() const { return m_ctx; }
+    const VkPhysicalDeviceLimits& limits() const { return m_limits; }
+    /// The workgroup size and vertices per invocation in use.
+    DispatchShape dispatchShape() const { return m_shape; }
+    /// Whether GpuBatch can be made (the device has buffer device addresses enabled).
+    bool supportsBatches() const { return m_batchDeform != VK_NULL_HANDLE; }
+
+    /// The one-face passes' layouts and pipelines (GpuRig's).
+    VkDescriptorSetLayout setLayout() const { return m_setLayout; }
+    VkPipelineLayout pipelineLayout() const { return m_pipelineLayout; }
+    /// The deform pipeline of an FD_METHOD_* code (shaders/shared_layout.h).
+    VkPipeline deformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const;
+    VkPipeline normalsPipeline() const { return m_normals; }
+    /// The batch passes (GpuBatch's): push constants only, everything else by address.
+    VkPipelineLayout batchPipelineLayout() const { return m_batchLayout; }
+    VkPipeline batchDeformPipeline() const { return m_batchDeform; }
+    VkPipeline batchNormalsPipeline() const { return m_batchNormals; }
+
+    ~DeviceEvaluator();
+    DeviceEvaluator(const DeviceEvaluator&) = delete;
+    DeviceEvaluator& operator=(const DeviceEvaluator&) = delete;
+
+private:
+    DeviceEvaluator() = default;
+    Result<void> createPipelines(VkPipelineCache cache);
+    Functions m_vk;
+    DeviceContext m_ctx;
+    VkPhysicalDeviceLimits m_limits{};
+    DispatchShape m_shape;
+    VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
+    VkPipelineLayout m_pipelineLayout = VK_NULL_HANDLE, m_batchLayout = VK_NULL_HANDLE;
+    // Hybrid, PBW, RBF; GRBF with each kernel; biharmonic with each table format.
+    enum Variant { kHybrid, kPbw, kRbf, kGrbfMultiquadric, kGrbfInverse, kBiharmonic, kBiharmonicCompact, kVariantCount };
+    VkPipeline m_deform[kVariantCount] = {};
+    VkPipeline m_normals = VK_NULL_HANDLE, m_batchDeform = VK_NULL_HANDLE, m_batchNormals = VK_NULL_HANDLE;
+};
+
+}  // namespace fd::vk

@@ -1,0 +1,169 @@
+#include <facedrive/vulkan/device_evaluator.h>
+
+#include <algorithm>
+#include <cstddef>
+#include <string>
+
+#include "deform_batch_spv.h"
+#include "deform_spv.h"
+#include "normals_batch_spv.h"
+#include "normals_spv.h"
+#include "shared_layout.h"
+
+static_assert(FD_METHOD_COUNT == 5, "DeviceEvaluator has a pipeline variant per method");
+static_assert(sizeof(fd::gpu::FdFaceRecord) % 16 == 0, "face records stay 16-byte aligned in their array");
+
+namespace fd::vk {
+namespace {
+
+/// The per-frame blocks are uniform buffers, everything else storage.
+VkDescriptorType descriptorType(uint32_t binding) {
+    return binding == FD_BINDING_FRAME || binding == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+}
+
+/// The deform pass's specialisation constants (shaders/deform.comp).
+struct DeformConstants {
+    uint32_t verticesPerInvocation, method, grbfKernel, workgroupSize;
+    VkBool32 compactBiharmonic;
+};
+
+}  // namespace
+
+Result<std::unique_ptr<DeviceEvaluator>> DeviceEvaluator::create(const DeviceContext& context, const DeviceEvaluatorOptions& options) {
+    auto functions = loadFunctions(context.instance, context.device, context.getInstanceProcAddr);
+    if (!functions) return functions.error();
+    if (context.bufferDeviceAddress && !functions->vkGetBufferDeviceAddress)
+        return makeError(ErrorCode::Device, "DeviceContext says the device has buffer device addresses, but vkGetBufferDeviceAddress is not available (Vulkan 1.2)");
+    std::unique_ptr<DeviceEvaluator> e(new DeviceEvaluator());  // its destructor frees whatever was made if a step fails
+    e->m_vk = *functions;
+    e->m_ctx = context;
+    const Functions& vk = e->m_vk;
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
+    VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
+    vk.vkGetPhysicalDeviceProperties2(context.physicalDevice, &props);
+    e->m_limits = props.properties.limits;
+    e->m_shape = chooseDispatchShape(props.properties.deviceType, subgroup.subgroupSize, e->m_limits.maxComputeWorkGroupSize[0]);
+    if (options.verticesPerInvocation) e->m_shape.verticesPerInvocation = options.verticesPerInvocation;
+    if (options.workgroupSize) e->m_shape.workgroupSize = options.workgroupSize;
+    const uint32_t maxGroup = std::min(e->m_limits.maxComputeWorkGroupSize[0], e->m_limits.maxComputeWorkGroupInvocations);
+    if (e->m_shape.workgroupSize > maxGroup)
+        return makeError(ErrorCode::Unsupported, "DeviceEvaluator: workgroups of " + std::to_string(e->m_shape.workgroupSize) + ", the device takes at most " +
+                                                     std::to_string(maxGroup));
+
+    VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
+    for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b) bindings[b] = {b, descriptorType(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = FD_BINDING_COUNT;
+    setInfo.pBindings = bindings;
+    if (VkResult r = vk.vkCreateDescriptorSetLayout(context.device, &setInfo, context.allocator, &e->m_setLayout); r != VK_SUCCESS)
+        return vulkanError("vkCreateDescriptorSetLayout", r);
+    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FdPushConstants)};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &e->m_setLayout;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &push;
+    if (VkResult r = vk.vkCreatePipelineLayout(context.device, &layoutInfo, context.allocator, &e->m_pipelineLayout); r != VK_SUCCESS)
+        return vulkanError("vkCreatePipelineLayout", r);
+    if (context.bufferDeviceAddress) {
+        VkPushConstantRange batchPush{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FdBatchPushConstants)};
+        VkPipelineLayoutCreateInfo batchInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+        batchInfo.pushConstantRangeCount = 1;
+        batchInfo.pPushConstantRanges = &batchPush;
+        if (VkResult r = vk.vkCreatePipelineLayout(context.device, &batchInfo, context.allocator, &e->m_batchLayout); r != VK_SUCCESS)
+            return vulkanError("vkCreatePipelineLayout", r);
+    }
+    if (auto made = e->createPipelines(options.pipelineCache); !made) return made.error();
+    return e;
+}
+
+/// Every pipeline in one vkCreateComputePipelines call (drivers may compile them in parallel).
+Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
+    const Functions& vk = m_vk;
+    const VkSpecializationMapEntry entries[5] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
+                                                 {1, offsetof(DeformConstants, method), sizeof(uint32_t)},
+                                                 {2, offsetof(DeformConstants, grbfKernel), sizeof(uint32_t)},
+                                                 {3, offsetof(DeformConstants, workgroupSize), sizeof(uint32_t)},
+                                                 {4, offsetof(DeformConstants, compactBiharmonic), sizeof(VkBool32)}};
+    const VkSpecializationMapEntry sizeEntry{0, 0, sizeof(uint32_t)};  // the normals passes: the workgroup size
+    const VkSpecializationInfo normalsSpecialisation{1, &sizeEntry, sizeof(uint32_t), &m_shape.workgroupSize};
+    const uint32_t batchConstants[2] = {m_shape.verticesPerInvocation, m_shape.workgroupSize};
+    const VkSpecializationMapEntry batchEntries[2] = {{0, 0, sizeof(uint32_t)}, {3, sizeof(uint32_t), sizeof(uint32_t)}};
+    const VkSpecializationInfo batchSpecialisation{2, batchEntries, sizeof(batchConstants), batchConstants};
+    const DeformConstants variants[kVariantCount] = {
+        {m_shape.verticesPerInvocation, FD_METHOD_HYBRID, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
+        {m_shape.verticesPerInvocation, FD_METHOD_PBW, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
+        {m_shape.verticesPerInvocation, FD_METHOD_RBF, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
+        {m_shape.verticesPerInvocation, FD_METHOD_GRBF, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
+        {m_shape.verticesPerInvocation, FD_METHOD_GRBF, FD_KERNEL_INVERSE_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
+        {m_shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
+        {m_shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_TRUE},
+    };
+    VkSpecializationInfo specialisations[kVariantCount];
+    VkComputePipelineCreateInfo infos[kVariantCount + 3];
+    VkPipeline* targets[kVariantCount + 3];
+    uint32_t count = 0;
+    const auto add = [&](VkShaderModule module, const VkSpecializationInfo* specialisation, VkPipelineLayout layout, VkPipeline* target) {
+        infos[count] = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+        infos[count].stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", specialisation};
+        infos[count].layout = layout;
+        targets[count++] = target;
+    };
+    const bool batches = m_batchLayout != VK_NULL_HANDLE;
+    const std::pair<const uint32_t*, size_t> code[4] = {{fd_spirv_deform, sizeof(fd_spirv_deform)},
+                                                        {fd_spirv_normals, sizeof(fd_spirv_normals)},
+                                                        {fd_spirv_deform_batch, sizeof(fd_spirv_deform_batch)},
+                                                        {fd_spirv_normals_batch, sizeof(fd_spirv_normals_batch)}};
+    VkShaderModule modules[4] = {};
+    VkResult r = VK_SUCCESS;
+    const char* failed = "vkCreateShaderModule";
+    for (int m = 0; m < (batches ? 4 : 2) && r == VK_SUCCESS; ++m) {
+        VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
+        moduleInfo.codeSize = code[m].second;
+        moduleInfo.pCode = code[m].first;
+        r = vk.vkCreateShaderModule(m_ctx.device, &moduleInfo, m_ctx.allocator, &modules[m]);
+    }
+    if (r == VK_SUCCESS) {
+        for (int v = 0; v < kVariantCount; ++v) {
+            specialisations[v] = {5, entries, sizeof(DeformConstants), &variants[v]};
+            add(modules[0], &specialisations[v], m_pipelineLayout, &m_deform[v]);
+        }
+        add(modules[1], &normalsSpecialisation, m_pipelineLayout, &m_normals);
+        if (batches) {
+            add(modules[2], &batchSpecialisation, m_batchLayout, &m_batchDeform);
+            add(modules[3], &normalsSpecialisation, m_batchLayout, &m_batchNormals);
+        }
+        VkPipeline made[kVariantCount + 3] = {};
+        r = vk.vkCreateComputePipelines(m_ctx.device, cache, count, infos, m_ctx.allocator, made);
+        for (uint32_t i = 0; i < count; ++i) *targets[i] = made[i];  // on failure, those made are destroyed with the evaluator
+        failed = "vkCreateComputePipelines";
+    }
+    for (VkShaderModule module : modules)
+        if (module) vk.vkDestroyShaderModule(m_ctx.device, module, m_ctx.allocator);
+    if (r != VK_SUCCESS) return vulkanError(failed, r);
+    return {};
+}
+
+VkPipeline DeviceEvaluator::deformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const {
+    switch (methodCode) {
+        case FD_METHOD_PBW: return m_deform[kPbw];
+        case FD_METHOD_RBF: return m_deform[kRbf];
+        case FD_METHOD_GRBF: return m_deform[grbfKernel == RadialKernel::InverseMultiquadric ? kGrbfInverse : kGrbfMultiquadric];
+        case FD_METHOD_BIHARMONIC: return m_deform[compactBiharmonic ? kBiharmonicCompact : kBiharmonic];
+        default: return m_deform[kHybrid];
+    }
+}
+
+DeviceEvaluator::~DeviceEvaluator() {
+    const VkDevice d = m_ctx.device;
+    if (!d) return;
+    for (VkPipeline p : m_deform)
+        if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
+    for (VkPipeline p : {m_normals, m_batchDeform, m_batchNormals})
+        if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
+    for (VkPipelineLayout l : {m_pipelineLayout, m_batchLayout})
+        if (l) m_vk.vkDestroyPipelineLayout(d, l, m_ctx.allocator);
+    if (m_setLayout) m_vk.vkDestroyDescriptorSetLayout(d, m_setLayout, m_ctx.allocator);
+}
+
+}  // namespace fd::vk

@@ -1,0 +1,132 @@
+#include <facedrive/vulkan/gpu_batch.h>
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+
+#include "shared_layout.h"
+
+namespace fd::vk {
+namespace {
+
+void setAddress(gpu::FdFaceRecord& record, uint32_t which, VkDeviceAddress address) {
+    record.address[2 * which] = static_cast<uint32_t>(address);
+    record.address[2 * which + 1] = static_cast<uint32_t>(address >> 32);
+}
+
+}  // namespace
+
+Result<std::unique_ptr<GpuBatch>> GpuBatch::create(const DeviceEvaluator& evaluator, const GpuBatchLimits& limits) {
+    if (!evaluator.supportsBatches())
+        return makeError(ErrorCode::Unsupported, "GpuBatch: the device has no buffer device addresses (enable Vulkan 1.2's bufferDeviceAddress "
+                                                 "feature and say so in DeviceContext::bufferDeviceAddress)");
+    if (limits.framesInFlight == 0 || limits.maxFaces == 0) return makeError(ErrorCode::InvalidInput, "GpuBatch: framesInFlight and maxFaces must be at least 1");
+    std::unique_ptr<GpuBatch> b(new GpuBatch(evaluator));
+    b->m_limits = limits;
+    b->m_faces.reserve(limits.maxFaces);
+    b->m_recordStride = sizeof(gpu::FdFaceRecord) * static_cast<VkDeviceSize>(limits.maxFaces);
+    auto records = createBuffer(evaluator.functions(), evaluator.context(), b->m_recordStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!records) return records.error();
+    b->m_records = *records;
+    return b;
+}
+
+Result<void> GpuBatch::add(GpuRig& rig, OutputId output) {
+    if (&rig.m_evaluator != &m_evaluator) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the rig was made against another DeviceEvaluator");
+    if (output >= rig.outputCount()) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: output " + std::to_string(output) + " is not registered with the rig");
+    if (rig.framesInFlight() < m_limits.framesInFlight)
+        return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the rig has " + std::to_string(rig.framesInFlight()) + " frame slots, the batch " +
+                                                      std::to_string(m_limits.framesInFlight));
+    if (m_faces.size() >= m_limits.maxFaces)
+        return makeError(ErrorCode::InvalidInput, "GpuBatch::add: all " + std::to_string(m_limits.maxFaces) + " faces are in the batch (raise GpuBatchLimits::maxFaces)");
+    const OutputBinding& o = rig.output(output);
+    const VkDeviceSize begin = o.offsetBytes, end = outputEnd(o, rig.vertexCount());
+    for (size_t i = 0; i < m_faces.size(); ++i) {
+        const Face& f = m_faces[i];
+        if (f.rig == &rig && f.output == output) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the face is in the batch already");
+        const OutputBinding& other = f.rig->output(f.output);
+        if (other.buffer == o.buffer && begin < outputEnd(other, f.rig->vertexCount()) && other.offsetBytes < end)
+            return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the output (bytes " + std::to_string(begin) + " to " + std::to_string(end) +
+                                                          ") overlaps that of face " + std::to_string(i) + " (bytes " + std::to_string(other.offsetBytes) +
+                                                          " to " + std::to_string(outputEnd(other, f.rig->vertexCount())) + ") in the same buffer");
+    }
+    VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
+    info.buffer = o.buffer;
+    const VkDeviceAddress address = m_evaluator.functions().vkGetBufferDeviceAddress(m_evaluator.context().device, &info);
+    if (address == 0) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the output buffer has no device address (create it with SHADER_DEVICE_ADDRESS usage)");
+    m_faces.push_back({&rig, output, address + o.offsetBytes});
+    return {};
+}
+
+bool GpuBatch::remove(const GpuRig& rig, OutputId output) {
+    const auto it = std::find_if(m_faces.begin(), m_faces.end(), [&](const Face& f) { return f.rig == &rig && f.output == output; });
+    if (it == m_faces.end()) return false;
+    m_faces.erase(it);
+    return true;
+}
+
+void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
+    const Functions& vk = m_evaluator.functions();
+    const DispatchShape shape = m_evaluator.dispatchShape();
+    const uint32_t perDeformGroup = shape.workgroupSize * shape.verticesPerInvocation;
+    auto* records = reinterpret_cast<gpu::FdFaceRecord*>(static_cast<char*>(m_records.mapped) + slot * m_recordStride);
+    uint32_t count = 0, deformGroups = 0, normalsGroups = 0;
+    VkPipelineStageFlags consumerStages = 0;
+    VkAccessFlags consumerAccess = 0;
+    for (const Face& f : m_faces) {
+        GpuRig& rig = *f.rig;
+        if (!rig.carryLatestInto(slot)) continue;
+        const OutputBinding& o = rig.output(f.output);
+        gpu::FdFaceRecord r{};
+        r.firstDeformGroup = deformGroups;
+        r.firstNormalsGroup = normalsGroups;
+        r.vertexCount = rig.m_vertexCount;
+        r.featureCount = rig.m_featureCount;
+        r.method = rig.m_slotMethod[slot].first;
+        r.alpha = rig.m_slotMethod[slot].second;
+        r.grbfKernel = rig.m_grbfKernel == RadialKernel::InverseMultiquadric ? FD_KERNEL_INVERSE_MULTIQUADRIC : FD_KERNEL_MULTIQUADRIC;
+        r.compactBiharmonic = rig.m_compactBiharmonic ? 1u : 0u;
+        r.biharmonicScale = rig.m_biharmonicScale;
+        r.outStride = o.strideFloats;
+        r.outPosition = o.positionOffsetFloats;
+        r.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
+        for (uint32_t t = 0; t < FD_TABLE_BINDING_COUNT; ++t) setAddress(r, t, rig.m_tables.address + rig.m_ranges[t].offset);
+        setAddress(r, FD_ADDRESS_FRAME, rig.m_frames.address + slot * rig.m_frameStride);
+        setAddress(r, FD_ADDRESS_KERNEL, rig.m_kernels.address + slot * rig.m_kernelStride);
+        setAddress(r, FD_ADDRESS_OUTPUT, f.outputAddress);
+        setAddress(r, FD_ADDRESS_DEFORMED, rig.m_deformed.address + slot * rig.m_deformedStride);
+        records[count++] = r;
+        deformGroups += (r.vertexCount + perDeformGroup - 1) / perDeformGroup;
+        if (r.outNormal != FD_NO_NORMALS) normalsGroups += (r.vertexCount + shape.workgroupSize - 1) / shape.workgroupSize;
+        consumerStages |= o.consumerStage;
+        consumerAccess |= o.consumerAccess;
+    }
+    if (count == 0) return;
+    VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+    // The consumers of the previous frame must be done before the writes (write after read).
+    barrier.srcAccessMask = consumerAccess;
+    barrier.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
+    vk.vkCmdPipelineBarrier(cmd, consumerStages, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+    const VkDeviceAddress recordsAddress = m_records.address + slot * m_recordStride;
+    const gpu::FdBatchPushConstants pc{static_cast<uint32_t>(recordsAddress), static_cast<uint32_t>(recordsAddress >> 32), count, 0};
+    const VkPipelineLayout layout = m_evaluator.batchPipelineLayout();
+    vk.vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
+    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.batchDeformPipeline());
+    vk.vkCmdDispatch(cmd, deformGroups, 1, 1);
+    if (normalsGroups > 0) {
+        VkMemoryBarrier packed{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
+        packed.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+        packed.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
+        vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &packed, 0, nullptr, 0, nullptr);
+        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.batchNormalsPipeline());
+        vk.vkCmdDispatch(cmd, normalsGroups, 1, 1);
+    }
+    barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
+    barrier.dstAccessMask = consumerAccess;
+    vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, consumerStages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+}
+
+GpuBatch::~GpuBatch() { destroyBuffer(m_evaluator.functions(), m_evaluator.context(), m_records); }
+
+}  // namespace fd::vk
