@@ -1,13 +1,18 @@
 #version 450
 // The deform pass of a batch of faces in one dispatch: each workgroup finds its face's
-// record and runs deform_vertex.glsl on it. The method is the face's (a workgroup-uniform
-// branch), so faces of every method share the dispatch.
+// record and runs deform_vertex.glsl on it. The method, GRBF kernel and biharmonic table
+// format are specialised as in deform.comp: a runtime branch on the face's method, though
+// uniform in each workgroup, made llvmpipe's frame 1.5 - 1.8x slower (docs/BENCHMARKS.md),
+// so a batch records one dispatch per method its faces use.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_layout.h"
 #include "batch_layout.glsl"
 
 layout(local_size_x = FD_WORKGROUP_SIZE, local_size_x_id = 3) in;
 layout(constant_id = 0) const uint VERTICES_PER_INVOCATION = 1;
+layout(constant_id = 1) const uint METHOD = FD_METHOD_HYBRID;
+layout(constant_id = 2) const uint GRBF_KERNEL = FD_KERNEL_MULTIQUADRIC;
+layout(constant_id = 4) const bool COMPACT_BIHARMONIC = false;
 
 Floats gRest, gPbwWeight, gGrbfDistance;
 Ints gPbwFeature;
@@ -22,9 +27,14 @@ float fdPbwWeight(uint i) { return gPbwWeight.v[i]; }
 float fdGrbfDistance(uint i) { return gGrbfDistance.v[i]; }
 uvec4 fdBiharmonicSlots(uint i) { return gBiharmonicSlots.v[i]; }
 vec4 fdBiharmonicWeights(uint i) { return gBiharmonicWeights.v[i]; }
-vec4 fdFrame(uint i) { return gFrame.v[i]; }
-vec4 fdCentre(uint j) { return gKernel.v[j]; }
-vec4 fdCoeff(uint j) { return gKernel.v[FD_MAX_FEATURES + j]; }
+// The face's frame block (gathered at each vertex's features by PBW and the biharmonic
+// sum) and kernel block (read by every lane at once in the RBF sums): copied into shared
+// memory once per workgroup, because llvmpipe loads through an address lane by lane.
+shared vec4 sFrame[2 * FD_MAX_FEATURES];
+shared vec4 sKernel[2 * FD_MAX_FEATURES];
+vec4 fdFrame(uint i) { return sFrame[i]; }
+vec4 fdCentre(uint j) { return sKernel[j]; }
+vec4 fdCoeff(uint j) { return sKernel[FD_MAX_FEATURES + j]; }
 void fdWriteOutput(uint p, vec3 q) {
     const uint o = p * fdFace.outStride + fdFace.outPosition;
     gOutput.v[o] = q.x;
@@ -35,9 +45,9 @@ void fdWriteDeformed(uint p, vec4 q) { gDeformed.v[p] = q; }
 #define fdVertexCount fdFace.vertexCount
 #define fdFeatureCount fdFace.featureCount
 #define fdAlpha fdFace.alpha
-#define fdMethod fdFace.method
-#define fdGrbfKernel fdFace.grbfKernel
-#define fdCompact (fdFace.compactBiharmonic != 0u)
+#define fdMethod METHOD
+#define fdGrbfKernel GRBF_KERNEL
+#define fdCompact COMPACT_BIHARMONIC
 #define fdBiharmonicScale fdFace.biharmonicScale
 #define fdWritesNormals (fdFace.outNormal != FD_NO_NORMALS)
 #include "deform_vertex.glsl"
@@ -54,5 +64,14 @@ void main() {
     gKernel = Vec4s(fdAddress(FD_ADDRESS_KERNEL));
     gOutput = OutputFloats(fdAddress(FD_ADDRESS_OUTPUT));
     gDeformed = DeformedVec4s(fdAddress(FD_ADDRESS_DEFORMED));
+    const uint n = fdFace.featureCount;
+    if (METHOD == FD_METHOD_HYBRID || METHOD == FD_METHOD_PBW || METHOD == FD_METHOD_BIHARMONIC)
+        for (uint i = gl_LocalInvocationID.x; i < 2u * n; i += gl_WorkGroupSize.x) sFrame[i] = gFrame.v[i];
+    if (METHOD == FD_METHOD_HYBRID || METHOD == FD_METHOD_RBF || METHOD == FD_METHOD_GRBF)
+        for (uint i = gl_LocalInvocationID.x; i < 2u * n; i += gl_WorkGroupSize.x) {
+            const uint at = i < n ? i : FD_MAX_FEATURES + i - n;  // centres, then coefficients
+            sKernel[at] = gKernel.v[at];
+        }
+    barrier();
     deformGroup(gl_WorkGroupID.x - fdFace.firstDeformGroup);
 }

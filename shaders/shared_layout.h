@@ -90,7 +90,7 @@ struct FdFaceRecord {
     uint firstNormalsGroup;  /* and in the normals dispatch */
     uint vertexCount;
     uint featureCount;
-    uint method;             /* FD_METHOD_* */
+    uint method;             /* FD_METHOD_*, GRBF kernel and table format: the pipeline's; here for debugging */
     uint grbfKernel;         /* FD_KERNEL_* */
     uint compactBiharmonic;  /* 1: 16-bit slots */
     float alpha;
@@ -104,8 +104,8 @@ struct FdFaceRecord {
 
 /* Push constants of the batch passes. */
 struct FdBatchPushConstants {
-    uint recordsLow, recordsHigh;  /* the device address of the slot's FdFaceRecord[] */
-    uint faceCount;
+    uint recordsLow, recordsHigh;  /* the device address of the dispatch's first FdFaceRecord */
+    uint faceCount;                /* records of the dispatch's faces */
     uint pad;
 };
 

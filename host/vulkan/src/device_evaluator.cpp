@@ -87,9 +87,9 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
                                                  {4, offsetof(DeformConstants, compactBiharmonic), sizeof(VkBool32)}};
     const VkSpecializationMapEntry sizeEntry{0, 0, sizeof(uint32_t)};  // the normals passes: the workgroup size
     const VkSpecializationInfo normalsSpecialisation{1, &sizeEntry, sizeof(uint32_t), &m_shape.workgroupSize};
-    const uint32_t batchConstants[2] = {m_shape.verticesPerInvocation, m_shape.workgroupSize};
-    const VkSpecializationMapEntry batchEntries[2] = {{0, 0, sizeof(uint32_t)}, {3, sizeof(uint32_t), sizeof(uint32_t)}};
-    const VkSpecializationInfo batchSpecialisation{2, batchEntries, sizeof(batchConstants), batchConstants};
+    const uint32_t batchNormalsConstants[2] = {m_shape.workgroupSize, m_shape.verticesPerInvocation};
+    const VkSpecializationMapEntry batchNormalsEntries[2] = {{0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}};
+    const VkSpecializationInfo batchNormalsSpecialisation{2, batchNormalsEntries, sizeof(batchNormalsConstants), batchNormalsConstants};
     const DeformConstants variants[kVariantCount] = {
         {m_shape.verticesPerInvocation, FD_METHOD_HYBRID, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
         {m_shape.verticesPerInvocation, FD_METHOD_PBW, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
@@ -100,8 +100,8 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
         {m_shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_TRUE},
     };
     VkSpecializationInfo specialisations[kVariantCount];
-    VkComputePipelineCreateInfo infos[kVariantCount + 3];
-    VkPipeline* targets[kVariantCount + 3];
+    VkComputePipelineCreateInfo infos[2 * kVariantCount + 2];
+    VkPipeline* targets[2 * kVariantCount + 2];
     uint32_t count = 0;
     const auto add = [&](VkShaderModule module, const VkSpecializationInfo* specialisation, VkPipelineLayout layout, VkPipeline* target) {
         infos[count] = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
@@ -130,10 +130,10 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
         }
         add(modules[1], &normalsSpecialisation, m_pipelineLayout, &m_normals);
         if (batches) {
-            add(modules[2], &batchSpecialisation, m_batchLayout, &m_batchDeform);
-            add(modules[3], &normalsSpecialisation, m_batchLayout, &m_batchNormals);
+            for (int v = 0; v < kVariantCount; ++v) add(modules[2], &specialisations[v], m_batchLayout, &m_batchDeform[v]);
+            add(modules[3], &batchNormalsSpecialisation, m_batchLayout, &m_batchNormals);
         }
-        VkPipeline made[kVariantCount + 3] = {};
+        VkPipeline made[2 * kVariantCount + 2] = {};
         r = vk.vkCreateComputePipelines(m_ctx.device, cache, count, infos, m_ctx.allocator, made);
         for (uint32_t i = 0; i < count; ++i) *targets[i] = made[i];  // on failure, those made are destroyed with the evaluator
         failed = "vkCreateComputePipelines";
@@ -144,22 +144,31 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
     return {};
 }
 
-VkPipeline DeviceEvaluator::deformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const {
+uint32_t DeviceEvaluator::deformVariant(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) {
     switch (methodCode) {
-        case FD_METHOD_PBW: return m_deform[kPbw];
-        case FD_METHOD_RBF: return m_deform[kRbf];
-        case FD_METHOD_GRBF: return m_deform[grbfKernel == RadialKernel::InverseMultiquadric ? kGrbfInverse : kGrbfMultiquadric];
-        case FD_METHOD_BIHARMONIC: return m_deform[compactBiharmonic ? kBiharmonicCompact : kBiharmonic];
-        default: return m_deform[kHybrid];
+        case FD_METHOD_PBW: return kPbw;
+        case FD_METHOD_RBF: return kRbf;
+        case FD_METHOD_GRBF: return grbfKernel == RadialKernel::InverseMultiquadric ? kGrbfInverse : kGrbfMultiquadric;
+        case FD_METHOD_BIHARMONIC: return compactBiharmonic ? kBiharmonicCompact : kBiharmonic;
+        default: return kHybrid;
     }
+}
+
+VkPipeline DeviceEvaluator::deformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const {
+    return m_deform[deformVariant(methodCode, grbfKernel, compactBiharmonic)];
+}
+
+VkPipeline DeviceEvaluator::batchDeformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const {
+    return m_batchDeform[deformVariant(methodCode, grbfKernel, compactBiharmonic)];
 }
 
 DeviceEvaluator::~DeviceEvaluator() {
     const VkDevice d = m_ctx.device;
     if (!d) return;
-    for (VkPipeline p : m_deform)
-        if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
-    for (VkPipeline p : {m_normals, m_batchDeform, m_batchNormals})
+    for (int v = 0; v < kVariantCount; ++v)
+        for (VkPipeline p : {m_deform[v], m_batchDeform[v]})
+            if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
+    for (VkPipeline p : {m_normals, m_batchNormals})
         if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
     for (VkPipelineLayout l : {m_pipelineLayout, m_batchLayout})
         if (l) m_vk.vkDestroyPipelineLayout(d, l, m_ctx.allocator);

@@ -71,54 +71,76 @@ void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
     const DispatchShape shape = m_evaluator.dispatchShape();
     const uint32_t perDeformGroup = shape.workgroupSize * shape.verticesPerInvocation;
     auto* records = reinterpret_cast<gpu::FdFaceRecord*>(static_cast<char*>(m_records.mapped) + slot * m_recordStride);
-    uint32_t count = 0, deformGroups = 0, normalsGroups = 0;
+    // The records grouped by deform variant (the pipeline's specialisation), a dispatch each.
+    constexpr uint32_t kVariants = DeviceEvaluator::deformVariants();
+    uint32_t firstRecord[kVariants + 1] = {}, deformGroups[kVariants] = {};
+    uint32_t count = 0, normalsGroups = 0;
     VkPipelineStageFlags consumerStages = 0;
     VkAccessFlags consumerAccess = 0;
-    for (const Face& f : m_faces) {
-        GpuRig& rig = *f.rig;
-        if (!rig.carryLatestInto(slot)) continue;
-        const OutputBinding& o = rig.output(f.output);
-        gpu::FdFaceRecord r{};
-        r.firstDeformGroup = deformGroups;
-        r.firstNormalsGroup = normalsGroups;
-        r.vertexCount = rig.m_vertexCount;
-        r.featureCount = rig.m_featureCount;
-        r.method = rig.m_slotMethod[slot].first;
-        r.alpha = rig.m_slotMethod[slot].second;
-        r.grbfKernel = rig.m_grbfKernel == RadialKernel::InverseMultiquadric ? FD_KERNEL_INVERSE_MULTIQUADRIC : FD_KERNEL_MULTIQUADRIC;
-        r.compactBiharmonic = rig.m_compactBiharmonic ? 1u : 0u;
-        r.biharmonicScale = rig.m_biharmonicScale;
-        r.outStride = o.strideFloats;
-        r.outPosition = o.positionOffsetFloats;
-        r.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
-        for (uint32_t t = 0; t < FD_TABLE_BINDING_COUNT; ++t) setAddress(r, t, rig.m_tables.address + rig.m_ranges[t].offset);
-        setAddress(r, FD_ADDRESS_FRAME, rig.m_frames.address + slot * rig.m_frameStride);
-        setAddress(r, FD_ADDRESS_KERNEL, rig.m_kernels.address + slot * rig.m_kernelStride);
-        setAddress(r, FD_ADDRESS_OUTPUT, f.outputAddress);
-        setAddress(r, FD_ADDRESS_DEFORMED, rig.m_deformed.address + slot * rig.m_deformedStride);
-        records[count++] = r;
-        deformGroups += (r.vertexCount + perDeformGroup - 1) / perDeformGroup;
-        if (r.outNormal != FD_NO_NORMALS) normalsGroups += (r.vertexCount + shape.workgroupSize - 1) / shape.workgroupSize;
-        consumerStages |= o.consumerStage;
-        consumerAccess |= o.consumerAccess;
+    for (uint32_t variant = 0; variant < kVariants; ++variant) {
+        firstRecord[variant] = count;
+        for (const Face& f : m_faces) {
+            GpuRig& rig = *f.rig;
+            const uint32_t method = rig.m_slotMethod[rig.m_latestSlot].first;
+            if (rig.m_updates == 0 || DeviceEvaluator::deformVariant(method, rig.m_grbfKernel, rig.m_compactBiharmonic) != variant) continue;
+            rig.carryLatestInto(slot);
+            const OutputBinding& o = rig.output(f.output);
+            gpu::FdFaceRecord r{};
+            r.firstDeformGroup = deformGroups[variant];
+            r.firstNormalsGroup = normalsGroups;
+            r.vertexCount = rig.m_vertexCount;
+            r.featureCount = rig.m_featureCount;
+            r.method = method;
+            r.alpha = rig.m_slotMethod[slot].second;
+            r.grbfKernel = rig.m_grbfKernel == RadialKernel::InverseMultiquadric ? FD_KERNEL_INVERSE_MULTIQUADRIC : FD_KERNEL_MULTIQUADRIC;
+            r.compactBiharmonic = rig.m_compactBiharmonic ? 1u : 0u;
+            r.biharmonicScale = rig.m_biharmonicScale;
+            r.outStride = o.strideFloats;
+            r.outPosition = o.positionOffsetFloats;
+            r.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;
+            for (uint32_t t = 0; t < FD_TABLE_BINDING_COUNT; ++t) setAddress(r, t, rig.m_tables.address + rig.m_ranges[t].offset);
+            setAddress(r, FD_ADDRESS_FRAME, rig.m_frames.address + slot * rig.m_frameStride);
+            setAddress(r, FD_ADDRESS_KERNEL, rig.m_kernels.address + slot * rig.m_kernelStride);
+            setAddress(r, FD_ADDRESS_OUTPUT, f.outputAddress);
+            setAddress(r, FD_ADDRESS_DEFORMED, rig.m_deformed.address + slot * rig.m_deformedStride);
+            records[count++] = r;
+            deformGroups[variant] += (r.vertexCount + perDeformGroup - 1) / perDeformGroup;
+            if (r.outNormal != FD_NO_NORMALS) normalsGroups += (r.vertexCount + perDeformGroup - 1) / perDeformGroup;  // as many vertices per lane
+            consumerStages |= o.consumerStage;
+            consumerAccess |= o.consumerAccess;
+        }
     }
+    firstRecord[kVariants] = count;
     if (count == 0) return;
     VkMemoryBarrier barrier{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     // The consumers of the previous frame must be done before the writes (write after read).
     barrier.srcAccessMask = consumerAccess;
     barrier.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
     vk.vkCmdPipelineBarrier(cmd, consumerStages, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
-    const VkDeviceAddress recordsAddress = m_records.address + slot * m_recordStride;
-    const gpu::FdBatchPushConstants pc{static_cast<uint32_t>(recordsAddress), static_cast<uint32_t>(recordsAddress >> 32), count, 0};
     const VkPipelineLayout layout = m_evaluator.batchPipelineLayout();
-    vk.vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
-    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.batchDeformPipeline());
-    vk.vkCmdDispatch(cmd, deformGroups, 1, 1);
+    const VkDeviceAddress recordsAddress = m_records.address + slot * m_recordStride;
+    const auto push = [&](uint32_t first, uint32_t faces) {
+        const VkDeviceAddress address = recordsAddress + sizeof(gpu::FdFaceRecord) * static_cast<VkDeviceAddress>(first);
+        const gpu::FdBatchPushConstants pc{static_cast<uint32_t>(address), static_cast<uint32_t>(address >> 32), faces, 0};
+        vk.vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
+    };
+    for (uint32_t variant = 0; variant < kVariants; ++variant) {
+        const uint32_t faces = firstRecord[variant + 1] - firstRecord[variant];
+        if (faces == 0) continue;
+        const gpu::FdFaceRecord& first = records[firstRecord[variant]];
+        push(firstRecord[variant], faces);
+        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
+                             m_evaluator.batchDeformPipeline(first.method, first.grbfKernel == FD_KERNEL_INVERSE_MULTIQUADRIC ? RadialKernel::InverseMultiquadric
+                                                                                                                              : RadialKernel::Multiquadric,
+                                                             first.compactBiharmonic != 0));
+        vk.vkCmdDispatch(cmd, deformGroups[variant], 1, 1);
+    }
     if (normalsGroups > 0) {
         VkMemoryBarrier packed{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
         packed.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
         packed.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
         vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &packed, 0, nullptr, 0, nullptr);
+        push(0, count);
         vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.batchNormalsPipeline());
         vk.vkCmdDispatch(cmd, normalsGroups, 1, 1);
     }

@@ -24,9 +24,12 @@ struct DeviceEvaluatorOptions {
 
 /// The device's layouts and pipelines: one deform pipeline per method variant (the
 /// method, GRBF kernel and biharmonic table format specialised in), the normals pipeline,
-/// and, where the device has buffer device addresses (DeviceContext), the batch passes.
+/// and, where the device has buffer device addresses (DeviceContext), the same for batches.
 /// Outlives every GpuRig and GpuBatch made against it.
 class DeviceEvaluator {
+    // Hybrid, PBW, RBF; GRBF with each kernel; biharmonic with each table format.
+    enum Variant : uint32_t { kHybrid, kPbw, kRbf, kGrbfMultiquadric, kGrbfInverse, kBiharmonic, kBiharmonicCompact, kVariantCount };
+
 public:
     /// On failure returns an error and leaves nothing alive.
     static Result<std::unique_ptr<DeviceEvaluator>> create(const DeviceContext& context, const DeviceEvaluatorOptions& options = {});
@@ -37,7 +40,7 @@ public:
     /// The workgroup size and vertices per invocation in use.
     DispatchShape dispatchShape() const { return m_shape; }
     /// Whether GpuBatch can be made (the device has buffer device addresses enabled).
-    bool supportsBatches() const { return m_batchDeform != VK_NULL_HANDLE; }
+    bool supportsBatches() const { return m_batchNormals != VK_NULL_HANDLE; }
 
     /// The one-face passes' layouts and pipelines (GpuRig's).
     VkDescriptorSetLayout setLayout() const { return m_setLayout; }
@@ -47,8 +50,11 @@ public:
     VkPipeline normalsPipeline() const { return m_normals; }
     /// The batch passes (GpuBatch's): push constants only, everything else by address.
     VkPipelineLayout batchPipelineLayout() const { return m_batchLayout; }
-    VkPipeline batchDeformPipeline() const { return m_batchDeform; }
+    VkPipeline batchDeformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const;
     VkPipeline batchNormalsPipeline() const { return m_batchNormals; }
+    /// Which of the deform variants a face's frame takes (0 .. deformVariants() - 1).
+    static uint32_t deformVariant(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic);
+    static constexpr uint32_t deformVariants() { return kVariantCount; }
 
     ~DeviceEvaluator();
     DeviceEvaluator(const DeviceEvaluator&) = delete;
@@ -63,10 +69,8 @@ private:
     DispatchShape m_shape;
     VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
     VkPipelineLayout m_pipelineLayout = VK_NULL_HANDLE, m_batchLayout = VK_NULL_HANDLE;
-    // Hybrid, PBW, RBF; GRBF with each kernel; biharmonic with each table format.
-    enum Variant { kHybrid, kPbw, kRbf, kGrbfMultiquadric, kGrbfInverse, kBiharmonic, kBiharmonicCompact, kVariantCount };
-    VkPipeline m_deform[kVariantCount] = {};
-    VkPipeline m_normals = VK_NULL_HANDLE, m_batchDeform = VK_NULL_HANDLE, m_batchNormals = VK_NULL_HANDLE;
+    VkPipeline m_deform[kVariantCount] = {}, m_batchDeform[kVariantCount] = {};
+    VkPipeline m_normals = VK_NULL_HANDLE, m_batchNormals = VK_NULL_HANDLE;
 };
 
 }  // namespace fd::vk

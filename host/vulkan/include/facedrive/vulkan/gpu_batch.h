@@ -1,8 +1,9 @@
 #pragma once
 /// \file gpu_batch.h
-/// Many faces recorded together: one deform dispatch and one normals dispatch for the
-/// whole batch, one barrier before them and one after, whatever the faces' meshes,
-/// feature counts and methods. Each face writes into its own output.
+/// Many faces recorded together: one deform dispatch per method the faces use (one for a
+/// crowd of one method) and one normals dispatch for the whole batch, one barrier before
+/// them and one after, whatever the faces' meshes and feature counts. Each face writes
+/// into its own output.
 
 #include <cstdint>
 #include <memory>
@@ -38,7 +39,8 @@ public:
     bool remove(const GpuRig& rig, OutputId output);
 
     /// Contract: records into `cmd` the batch's frame of slot `slot`: a barrier from the
-    /// outputs' consumers to compute, the deform dispatch of every face, a compute-to-
+    /// outputs' consumers to compute, the deform dispatches (one per method variant in
+    /// use: the method, GRBF kernel and biharmonic table format), a compute-to-
     /// compute barrier and the normals dispatch (when a face has normals), a barrier from
     /// compute to the consumers. Each face evaluates the latest parameters its rig was
     /// given (GpuRig::update; a face not updated this frame keeps its pose); a face never
