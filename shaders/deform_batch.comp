@@ -14,12 +14,15 @@ layout(constant_id = 1) const uint METHOD = FD_METHOD_HYBRID;
 layout(constant_id = 2) const uint GRBF_KERNEL = FD_KERNEL_MULTIQUADRIC;
 layout(constant_id = 4) const bool COMPACT_BIHARMONIC = false;
 
+FdFaceRecord fdFace;  // this workgroup's face, read once for VERTICES_PER_INVOCATION vertices per lane
+
+uvec2 fdAddress(uint which) { return uvec2(fdFace.address[2u * which], fdFace.address[2u * which + 1u]); }
+
 Floats gRest, gPbwWeight, gGrbfDistance;
 Ints gPbwFeature;
 UVec4s gBiharmonicSlots;
 Vec4s gBiharmonicWeights, gFrame, gKernel;
 OutputFloats gOutput;
-DeformedVec4s gDeformed;
 
 vec3 fdRest(uint p) { return vec3(gRest.v[3u * p], gRest.v[3u * p + 1u], gRest.v[3u * p + 2u]); }
 int fdPbwFeature(uint i) { return gPbwFeature.v[i]; }
@@ -41,7 +44,7 @@ void fdWriteOutput(uint p, vec3 q) {
     gOutput.v[o + 1u] = q.y;
     gOutput.v[o + 2u] = q.z;
 }
-void fdWriteDeformed(uint p, vec4 q) { gDeformed.v[p] = q; }
+void fdWriteDeformed(uint p, vec4 q) { batchDeformed[fdFace.vertexBase + p] = q; }
 #define fdVertexCount fdFace.vertexCount
 #define fdFeatureCount fdFace.featureCount
 #define fdAlpha fdFace.alpha
@@ -53,7 +56,7 @@ void fdWriteDeformed(uint p, vec4 q) { gDeformed.v[p] = q; }
 #include "deform_vertex.glsl"
 
 void main() {
-    findFace(gl_WorkGroupID.x, false);
+    fdFace = fdRecords().face[findFaceIndex(gl_WorkGroupID.x, false)];
     gRest = Floats(fdAddress(FD_BINDING_REST_POSITIONS));
     gPbwFeature = Ints(fdAddress(FD_BINDING_PBW_FEATURE));
     gPbwWeight = Floats(fdAddress(FD_BINDING_PBW_WEIGHT));
@@ -63,7 +66,6 @@ void main() {
     gFrame = Vec4s(fdAddress(FD_ADDRESS_FRAME));
     gKernel = Vec4s(fdAddress(FD_ADDRESS_KERNEL));
     gOutput = OutputFloats(fdAddress(FD_ADDRESS_OUTPUT));
-    gDeformed = DeformedVec4s(fdAddress(FD_ADDRESS_DEFORMED));
     const uint n = fdFace.featureCount;
     if (METHOD == FD_METHOD_HYBRID || METHOD == FD_METHOD_PBW || METHOD == FD_METHOD_BIHARMONIC)
         for (uint i = gl_LocalInvocationID.x; i < 2u * n; i += gl_WorkGroupSize.x) sFrame[i] = gFrame.v[i];

@@ -83,8 +83,14 @@ struct FdPushConstants {
 #define FD_ADDRESS_FRAME 8           /* the face's frame block of this slot */
 #define FD_ADDRESS_KERNEL 9          /* the face's kernel block of this slot */
 #define FD_ADDRESS_OUTPUT 10         /* the output's vertex 0 */
-#define FD_ADDRESS_DEFORMED 11       /* the packed positions of this slot */
-#define FD_ADDRESS_COUNT 12
+#define FD_ADDRESS_COUNT 11
+/* The batch's own buffers of a slot, set 0 of the batch passes: every face's packed
+ * positions and fan tables one after the other, read by the normals pass through
+ * descriptors (llvmpipe loads through an address at half the speed). */
+#define FD_BATCH_BINDING_FAN_OFFSETS 0  /* int[], each face's fan offsets (its own ring's indices) */
+#define FD_BATCH_BINDING_FAN_RING 1     /* int[], each face's fan ring (its own vertex indices) */
+#define FD_BATCH_BINDING_DEFORMED 2     /* vec4[], each face's deformed positions */
+#define FD_BATCH_BINDING_COUNT 3
 struct FdFaceRecord {
     uint firstDeformGroup;   /* the face's first workgroup in the deform dispatch */
     uint firstNormalsGroup;  /* and in the normals dispatch */
@@ -99,7 +105,10 @@ struct FdFaceRecord {
     uint outPosition;
     uint outNormal;          /* or FD_NO_NORMALS */
     uint address[2 * FD_ADDRESS_COUNT];
-    uint pad[4];             /* 160 bytes: a multiple of 16 */
+    uint vertexBase;         /* the face's first vertex in FD_BATCH_BINDING_DEFORMED */
+    uint fanOffsetBase;      /* and first entry in FD_BATCH_BINDING_FAN_OFFSETS */
+    uint fanRingBase;        /* and FD_BATCH_BINDING_FAN_RING */
+    uint pad[3];             /* 160 bytes: a multiple of 16 */
 };
 
 /* Push constants of the batch passes. */

@@ -113,7 +113,9 @@ Result<void> createFaces(vk::StandaloneDevice& device, const RigRuntime& rig, in
     d.evaluator = std::move(*evaluator);
     d.vk = &d.evaluator->functions();
     if (batched) {
-        auto batch = vk::GpuBatch::create(*d.evaluator, {1, static_cast<uint32_t>(faces)});
+        const uint32_t n = static_cast<uint32_t>(faces);
+        auto batch = vk::GpuBatch::create(*d.evaluator, {1, n, n * static_cast<uint32_t>(rig.mesh.vertexCount()),
+                                                         n * static_cast<uint32_t>(rig.tables.vertexFans.ring.size())});
         if (!batch) return batch.error();
         d.batch = std::move(*batch);
     }

@@ -66,8 +66,17 @@ Result<std::unique_ptr<DeviceEvaluator>> DeviceEvaluator::create(const DeviceCon
     if (VkResult r = vk.vkCreatePipelineLayout(context.device, &layoutInfo, context.allocator, &e->m_pipelineLayout); r != VK_SUCCESS)
         return vulkanError("vkCreatePipelineLayout", r);
     if (context.bufferDeviceAddress) {
+        VkDescriptorSetLayoutBinding batchBindings[FD_BATCH_BINDING_COUNT];
+        for (uint32_t b = 0; b < FD_BATCH_BINDING_COUNT; ++b) batchBindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+        VkDescriptorSetLayoutCreateInfo batchSetInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+        batchSetInfo.bindingCount = FD_BATCH_BINDING_COUNT;
+        batchSetInfo.pBindings = batchBindings;
+        if (VkResult r = vk.vkCreateDescriptorSetLayout(context.device, &batchSetInfo, context.allocator, &e->m_batchSetLayout); r != VK_SUCCESS)
+            return vulkanError("vkCreateDescriptorSetLayout", r);
         VkPushConstantRange batchPush{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FdBatchPushConstants)};
         VkPipelineLayoutCreateInfo batchInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+        batchInfo.setLayoutCount = 1;
+        batchInfo.pSetLayouts = &e->m_batchSetLayout;
         batchInfo.pushConstantRangeCount = 1;
         batchInfo.pPushConstantRanges = &batchPush;
         if (VkResult r = vk.vkCreatePipelineLayout(context.device, &batchInfo, context.allocator, &e->m_batchLayout); r != VK_SUCCESS)
@@ -87,9 +96,6 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
                                                  {4, offsetof(DeformConstants, compactBiharmonic), sizeof(VkBool32)}};
     const VkSpecializationMapEntry sizeEntry{0, 0, sizeof(uint32_t)};  // the normals passes: the workgroup size
     const VkSpecializationInfo normalsSpecialisation{1, &sizeEntry, sizeof(uint32_t), &m_shape.workgroupSize};
-    const uint32_t batchNormalsConstants[2] = {m_shape.workgroupSize, m_shape.verticesPerInvocation};
-    const VkSpecializationMapEntry batchNormalsEntries[2] = {{0, 0, sizeof(uint32_t)}, {1, sizeof(uint32_t), sizeof(uint32_t)}};
-    const VkSpecializationInfo batchNormalsSpecialisation{2, batchNormalsEntries, sizeof(batchNormalsConstants), batchNormalsConstants};
     const DeformConstants variants[kVariantCount] = {
         {m_shape.verticesPerInvocation, FD_METHOD_HYBRID, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
         {m_shape.verticesPerInvocation, FD_METHOD_PBW, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
@@ -131,7 +137,7 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
         add(modules[1], &normalsSpecialisation, m_pipelineLayout, &m_normals);
         if (batches) {
             for (int v = 0; v < kVariantCount; ++v) add(modules[2], &specialisations[v], m_batchLayout, &m_batchDeform[v]);
-            add(modules[3], &batchNormalsSpecialisation, m_batchLayout, &m_batchNormals);
+            add(modules[3], &normalsSpecialisation, m_batchLayout, &m_batchNormals);
         }
         VkPipeline made[2 * kVariantCount + 2] = {};
         r = vk.vkCreateComputePipelines(m_ctx.device, cache, count, infos, m_ctx.allocator, made);
@@ -172,7 +178,8 @@ DeviceEvaluator::~DeviceEvaluator() {
         if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
     for (VkPipelineLayout l : {m_pipelineLayout, m_batchLayout})
         if (l) m_vk.vkDestroyPipelineLayout(d, l, m_ctx.allocator);
-    if (m_setLayout) m_vk.vkDestroyDescriptorSetLayout(d, m_setLayout, m_ctx.allocator);
+    for (VkDescriptorSetLayout l : {m_setLayout, m_batchSetLayout})
+        if (l) m_vk.vkDestroyDescriptorSetLayout(d, l, m_ctx.allocator);
 }
 
 }  // namespace fd::vk

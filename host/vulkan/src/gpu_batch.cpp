@@ -25,11 +25,67 @@ Result<std::unique_ptr<GpuBatch>> GpuBatch::create(const DeviceEvaluator& evalua
     b->m_limits = limits;
     b->m_faces.reserve(limits.maxFaces);
     b->m_recordStride = sizeof(gpu::FdFaceRecord) * static_cast<VkDeviceSize>(limits.maxFaces);
-    auto records = createBuffer(evaluator.functions(), evaluator.context(), b->m_recordStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    const Functions& vk = evaluator.functions();
+    const DeviceContext& ctx = evaluator.context();
+    const uint32_t slots = limits.framesInFlight;
+    auto records = createBuffer(vk, ctx, b->m_recordStride * slots, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!records) return records.error();
     b->m_records = *records;
+    // The normals pass's inputs, per slot at aligned offsets of three buffers.
+    const VkDeviceSize align = std::max<VkDeviceSize>(16, evaluator.limits().minStorageBufferOffsetAlignment);
+    const auto alignUp = [&](VkDeviceSize bytes) { return (bytes + align - 1) / align * align; };
+    b->m_fanOffsetsStride = alignUp(4ull * (static_cast<VkDeviceSize>(limits.maxVertices) + limits.maxFaces));
+    b->m_fanRingStride = alignUp(4ull * std::max<uint32_t>(limits.maxFanEntries, 1));
+    b->m_deformedStride = alignUp(16ull * std::max<uint32_t>(limits.maxVertices, 1));
+    const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
+    for (auto [buffer, stride] : {std::pair{&b->m_fanOffsets, b->m_fanOffsetsStride}, std::pair{&b->m_fanRing, b->m_fanRingStride},
+                                  std::pair{&b->m_deformed, b->m_deformedStride}}) {
+        auto made = createBuffer(vk, ctx, stride * slots, usage, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        if (!made) return made.error();
+        *buffer = *made;
+    }
+    const VkDescriptorPoolSize poolSize{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, slots * FD_BATCH_BINDING_COUNT};
+    VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    poolInfo.maxSets = slots;
+    poolInfo.poolSizeCount = 1;
+    poolInfo.pPoolSizes = &poolSize;
+    if (VkResult r = vk.vkCreateDescriptorPool(ctx.device, &poolInfo, ctx.allocator, &b->m_pool); r != VK_SUCCESS) return vulkanError("vkCreateDescriptorPool", r);
+    const std::vector<VkDescriptorSetLayout> layouts(slots, evaluator.batchSetLayout());
+    b->m_sets.resize(slots);
+    VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+    alloc.descriptorPool = b->m_pool;
+    alloc.descriptorSetCount = slots;
+    alloc.pSetLayouts = layouts.data();
+    if (VkResult r = vk.vkAllocateDescriptorSets(ctx.device, &alloc, b->m_sets.data()); r != VK_SUCCESS) return vulkanError("vkAllocateDescriptorSets", r);
+    for (uint32_t slot = 0; slot < slots; ++slot) {
+        const VkDescriptorBufferInfo infos[FD_BATCH_BINDING_COUNT] = {{b->m_fanOffsets.buffer, slot * b->m_fanOffsetsStride, b->m_fanOffsetsStride},
+                                                                      {b->m_fanRing.buffer, slot * b->m_fanRingStride, b->m_fanRingStride},
+                                                                      {b->m_deformed.buffer, slot * b->m_deformedStride, b->m_deformedStride}};
+        VkWriteDescriptorSet writes[FD_BATCH_BINDING_COUNT];
+        for (uint32_t k = 0; k < FD_BATCH_BINDING_COUNT; ++k) {
+            writes[k] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+            writes[k].dstSet = b->m_sets[slot];
+            writes[k].dstBinding = k;
+            writes[k].descriptorCount = 1;
+            writes[k].descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+            writes[k].pBufferInfo = &infos[k];
+        }
+        vk.vkUpdateDescriptorSets(ctx.device, FD_BATCH_BINDING_COUNT, writes, 0, nullptr);
+    }
+    b->m_slotLayout.assign(slots, 0);
     return b;
+}
+
+void GpuBatch::layOut() {
+    uint32_t vertices = 0, offsets = 0, ring = 0;
+    for (Face& f : m_faces) {
+        f.vertexBase = vertices, f.fanOffsetBase = offsets, f.fanRingBase = ring;
+        vertices += f.rig->vertexCount();
+        offsets += f.rig->vertexCount() + 1;
+        ring += f.rig->m_fanRingEntries;
+    }
+    ++m_layout;
 }
 
 Result<void> GpuBatch::add(GpuRig& rig, OutputId output) {
@@ -40,6 +96,12 @@ Result<void> GpuBatch::add(GpuRig& rig, OutputId output) {
                                                       std::to_string(m_limits.framesInFlight));
     if (m_faces.size() >= m_limits.maxFaces)
         return makeError(ErrorCode::InvalidInput, "GpuBatch::add: all " + std::to_string(m_limits.maxFaces) + " faces are in the batch (raise GpuBatchLimits::maxFaces)");
+    uint64_t vertices = rig.vertexCount(), ring = rig.m_fanRingEntries;
+    for (const Face& f : m_faces) vertices += f.rig->vertexCount(), ring += f.rig->m_fanRingEntries;
+    if (vertices > m_limits.maxVertices || ring > m_limits.maxFanEntries)
+        return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the faces would have " + std::to_string(vertices) + " vertices and " + std::to_string(ring) +
+                                                      " fan entries, the batch holds " + std::to_string(m_limits.maxVertices) + " and " +
+                                                      std::to_string(m_limits.maxFanEntries) + " (raise GpuBatchLimits::maxVertices and maxFanEntries)");
     const OutputBinding& o = rig.output(output);
     const VkDeviceSize begin = o.offsetBytes, end = outputEnd(o, rig.vertexCount());
     for (size_t i = 0; i < m_faces.size(); ++i) {
@@ -56,6 +118,7 @@ Result<void> GpuBatch::add(GpuRig& rig, OutputId output) {
     const VkDeviceAddress address = m_evaluator.functions().vkGetBufferDeviceAddress(m_evaluator.context().device, &info);
     if (address == 0) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the output buffer has no device address (create it with SHADER_DEVICE_ADDRESS usage)");
     m_faces.push_back({&rig, output, address + o.offsetBytes});
+    layOut();
     return {};
 }
 
@@ -63,6 +126,7 @@ bool GpuBatch::remove(const GpuRig& rig, OutputId output) {
     const auto it = std::find_if(m_faces.begin(), m_faces.end(), [&](const Face& f) { return f.rig == &rig && f.output == output; });
     if (it == m_faces.end()) return false;
     m_faces.erase(it);
+    layOut();
     return true;
 }
 
@@ -102,10 +166,10 @@ void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
             setAddress(r, FD_ADDRESS_FRAME, rig.m_frames.address + slot * rig.m_frameStride);
             setAddress(r, FD_ADDRESS_KERNEL, rig.m_kernels.address + slot * rig.m_kernelStride);
             setAddress(r, FD_ADDRESS_OUTPUT, f.outputAddress);
-            setAddress(r, FD_ADDRESS_DEFORMED, rig.m_deformed.address + slot * rig.m_deformedStride);
+            r.vertexBase = f.vertexBase, r.fanOffsetBase = f.fanOffsetBase, r.fanRingBase = f.fanRingBase;
             records[count++] = r;
             deformGroups[variant] += (r.vertexCount + perDeformGroup - 1) / perDeformGroup;
-            if (r.outNormal != FD_NO_NORMALS) normalsGroups += (r.vertexCount + perDeformGroup - 1) / perDeformGroup;  // as many vertices per lane
+            if (r.outNormal != FD_NO_NORMALS) normalsGroups += (r.vertexCount + shape.workgroupSize - 1) / shape.workgroupSize;
             consumerStages |= o.consumerStage;
             consumerAccess |= o.consumerAccess;
         }
@@ -116,8 +180,24 @@ void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
     // The consumers of the previous frame must be done before the writes (write after read).
     barrier.srcAccessMask = consumerAccess;
     barrier.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
+    if (m_slotLayout[slot] != m_layout) {
+        // Faces came or went: the slot's fan buffers get every face's fans, then the barrier
+        // covers the copies too.
+        for (const Face& f : m_faces) {
+            const GpuRig& rig = *f.rig;
+            const VkBufferCopy offsets{rig.m_ranges[FD_BINDING_FAN_OFFSETS].offset, slot * m_fanOffsetsStride + 4ull * f.fanOffsetBase, 4ull * (rig.m_vertexCount + 1)};
+            const VkBufferCopy ring{rig.m_ranges[FD_BINDING_FAN_RING].offset, slot * m_fanRingStride + 4ull * f.fanRingBase, 4ull * rig.m_fanRingEntries};
+            vk.vkCmdCopyBuffer(cmd, rig.m_tables.buffer, m_fanOffsets.buffer, 1, &offsets);
+            if (ring.size) vk.vkCmdCopyBuffer(cmd, rig.m_tables.buffer, m_fanRing.buffer, 1, &ring);
+        }
+        m_slotLayout[slot] = m_layout;
+        consumerStages |= VK_PIPELINE_STAGE_TRANSFER_BIT;
+        barrier.srcAccessMask |= VK_ACCESS_TRANSFER_WRITE_BIT;
+    }
     vk.vkCmdPipelineBarrier(cmd, consumerStages, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 1, &barrier, 0, nullptr, 0, nullptr);
+    consumerStages &= ~VK_PIPELINE_STAGE_TRANSFER_BIT;
     const VkPipelineLayout layout = m_evaluator.batchPipelineLayout();
+    vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &m_sets[slot], 0, nullptr);
     const VkDeviceAddress recordsAddress = m_records.address + slot * m_recordStride;
     const auto push = [&](uint32_t first, uint32_t faces) {
         const VkDeviceAddress address = recordsAddress + sizeof(gpu::FdFaceRecord) * static_cast<VkDeviceAddress>(first);
@@ -149,6 +229,11 @@ void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
     vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, consumerStages, 0, 1, &barrier, 0, nullptr, 0, nullptr);
 }
 
-GpuBatch::~GpuBatch() { destroyBuffer(m_evaluator.functions(), m_evaluator.context(), m_records); }
+GpuBatch::~GpuBatch() {
+    const Functions& vk = m_evaluator.functions();
+    const DeviceContext& ctx = m_evaluator.context();
+    if (m_pool) vk.vkDestroyDescriptorPool(ctx.device, m_pool, ctx.allocator);
+    for (GpuBuffer* b : {&m_records, &m_fanOffsets, &m_fanRing, &m_deformed}) destroyBuffer(vk, ctx, *b);
+}
 
 }  // namespace fd::vk

@@ -83,6 +83,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
         tables[FD_BINDING_BIHARMONIC_WEIGHT] = {nullptr, 0};
     }
     g->m_compactBiharmonic = compact;
+    g->m_fanRingEntries = static_cast<uint32_t>(rig.vertexFans.ring.size());
     g->m_biharmonicScale = rig.biharmonicWeightScale;
     VkDeviceSize total = 0;
     for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) {
@@ -95,7 +96,8 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
     g->m_staging = *staging;
     for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b)
         if (tables[b].second) std::memcpy(static_cast<char*>(g->m_staging.mapped) + g->m_ranges[b].offset, tables[b].first, tables[b].second);
-    auto device = createBuffer(vk, context, total, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, 0,
+    // TRANSFER_SRC: a batch copies the fan tables into its own buffers.
+    auto device = createBuffer(vk, context, total, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, 0,
                                VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!device) return device.error();
     g->m_tables = *device;

@@ -48,7 +48,9 @@ public:
     /// The deform pipeline of an FD_METHOD_* code (shaders/shared_layout.h).
     VkPipeline deformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const;
     VkPipeline normalsPipeline() const { return m_normals; }
-    /// The batch passes (GpuBatch's): push constants only, everything else by address.
+    /// The batch passes (GpuBatch's): push constants, the batch's three buffers of the
+    /// normals pass as set 0 (FD_BATCH_BINDING_*), everything else by address.
+    VkDescriptorSetLayout batchSetLayout() const { return m_batchSetLayout; }
     VkPipelineLayout batchPipelineLayout() const { return m_batchLayout; }
     VkPipeline batchDeformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const;
     VkPipeline batchNormalsPipeline() const { return m_batchNormals; }
@@ -67,7 +69,7 @@ private:
     DeviceContext m_ctx;
     VkPhysicalDeviceLimits m_limits{};
     DispatchShape m_shape;
-    VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE;
+    VkDescriptorSetLayout m_setLayout = VK_NULL_HANDLE, m_batchSetLayout = VK_NULL_HANDLE;
     VkPipelineLayout m_pipelineLayout = VK_NULL_HANDLE, m_batchLayout = VK_NULL_HANDLE;
     VkPipeline m_deform[kVariantCount] = {}, m_batchDeform[kVariantCount] = {};
     VkPipeline m_normals = VK_NULL_HANDLE, m_batchNormals = VK_NULL_HANDLE;

@@ -105,7 +105,7 @@ private:
     const Functions& m_vk;
     DeviceContext m_ctx;
     GpuRigLimits m_limits;
-    uint32_t m_vertexCount = 0, m_featureCount = 0;
+    uint32_t m_vertexCount = 0, m_featureCount = 0, m_fanRingEntries = 0;
     RadialKernel m_grbfKernel = RadialKernel::Multiquadric;
     GpuBuffer m_tables, m_staging, m_frames, m_kernels, m_deformed;
     Range m_ranges[8];               // the rig tables inside m_tables, by binding (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp)
