@@ -34,6 +34,7 @@ add_library(facedrive_engine STATIC
   src/deform/rig.cpp
   src/deform/rig_runtime.cpp
   src/deform/rig_tables.cpp
+  src/capture/capture_stream.cpp
   src/capture/capture_to_features.cpp
   src/capture/gap_filling.cpp
   src/capture/marker_filters.cpp

@@ -7,6 +7,11 @@ foreach(harness c3d trc csv obj rig_json pc2 baked_rig)
   target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
+# The live protocol's datagram decoder (host/live).
+add_executable(fuzz_osc_frame fuzz_osc_frame.cpp)
+target_link_libraries(fuzz_osc_frame PRIVATE facedrive::live)
+target_link_options(fuzz_osc_frame PRIVATE -fsanitize=fuzzer)
+
 add_executable(fuzz_make_seeds make_seeds.cpp)
 target_include_directories(fuzz_make_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(fuzz_make_seeds PRIVATE facedrive::engine facedrive::toolkit)
+target_link_libraries(fuzz_make_seeds PRIVATE facedrive::engine facedrive::toolkit facedrive::live)

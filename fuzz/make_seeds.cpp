@@ -13,7 +13,10 @@
 #include <facedrive/io/point_cache.h>
 #include <facedrive/toolkit/procedural_mesh.h>
 #include <facedrive/deform/rig.h>
+#include <cmath>
+
 #include <facedrive/io/baked_rig.h>
+#include <facedrive/live/osc_frames.h>
 #include <facedrive/io/rig_file.h>
 #include "support/c3d_writer.h"
 
@@ -71,6 +74,14 @@ int main(int argc, char** argv) {
         save(out / "baked_rig", bare, formatBakedRig(rig, built->runtime, "seed"));
     }
 
+    {  // the live protocol: a frame as `facedrive stream` sends it, and one with a lost marker
+        fd::live::LiveFrame frame{12, {{"Nose", 1.5f, -2.f, 30.f}, {"LipUpper", 0.f, 1.f, 2.f}}, 0};
+        const auto bytes = fd::live::encodeFrame(frame);
+        save(out / "osc_frame", 0, std::string(bytes.begin(), bytes.end()));
+        frame.markers[1].y = std::nanf("");
+        const auto lost = fd::live::encodeFrame(frame);
+        save(out / "osc_frame", 1, std::string(lost.begin(), lost.end()));
+    }
     const fs::path pc2 = out / "pc2" / "seed_0";
     fs::create_directories(pc2.parent_path());
     auto cache = PointCacheWriter::open(pc2.string(), 5, 3);

@@ -4,6 +4,7 @@
 #   preview     the headless preview renderer (a graphics pipeline to PNG)
 #   toolkit     what the programs share beyond the library: the demo face, procedural
 #               meshes, fidelity measures, allocator tuning
+#   live        the live path's network side: the OSC frame protocol (liblo), UDP sockets
 #   viewer      the web page of `facedrive view`, three.js embedded at build time
 #   cli         the facedrive command line
 add_subdirectory(vulkan)
@@ -11,6 +12,7 @@ if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS)
   add_subdirectory(toolkit)
   add_subdirectory(standalone)
   add_subdirectory(preview)
+  add_subdirectory(live)
 endif()
 if(FACEDRIVE_BUILD_TOOLS)
   add_subdirectory(viewer)

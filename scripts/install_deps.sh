@@ -10,7 +10,7 @@ packages=(
   libeigen3-dev libnanoflann-dev
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-tools
   mesa-vulkan-drivers vulkan-validationlayers
-  libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev
+  libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev liblo-dev
 )
 tests=false
 for mode in "$@"; do

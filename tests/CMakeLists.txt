@@ -59,17 +59,22 @@ if(TARGET facedrive)
     cli/cli_bad_input_test.cpp
     cli/cli_export_test.cpp
     cli/cli_geodesics_test.cpp
+    cli/cli_live_test.cpp
     cli/cli_new_user_test.cpp
     cli/cli_render_test.cpp
     cli/cli_runner.cpp
     cli/cli_view_test.cpp
     cli/png_file.cpp
+    live/osc_frames_test.cpp
   )
   target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>"
                                                     FACEDRIVE_VERSION_TEXT="${PROJECT_VERSION}"
                                                     FACEDRIVE_GLTF_VALIDATOR="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.mjs"
                                                     FACEDRIVE_BLENDER_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/blender/import_glb.py")
-  target_link_libraries(facedrive_cli_tests PRIVATE facedrive_test_support GTest::gtest_main PNG::PNG nlohmann_json::nlohmann_json)
+  target_link_libraries(facedrive_cli_tests PRIVATE facedrive_test_support facedrive::live GTest::gtest_main PNG::PNG nlohmann_json::nlohmann_json)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(LIBLO_TESTS REQUIRED IMPORTED_TARGET liblo)  # the tests build bad bundles with it
+  target_link_libraries(facedrive_cli_tests PRIVATE PkgConfig::LIBLO_TESTS)
   add_dependencies(facedrive_cli_tests facedrive)
   gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
 endif()

@@ -14,7 +14,9 @@ add_executable(facedrive
   cmd_export.cpp
   cmd_geodesics.cpp
   cmd_info.cpp
+  cmd_live.cpp
   cmd_render.cpp
+  cmd_stream.cpp
   cmd_rig.cpp
   cmd_view.cpp
   deformation_options.cpp
@@ -24,9 +26,10 @@ add_executable(facedrive
   preview_colors.cpp
   preview_image.cpp
   rig_input.cpp
+  stop_signal.cpp
   video_writer.cpp
 )
-target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::toolkit facedrive::standalone facedrive::preview
+target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::live facedrive::toolkit facedrive::standalone facedrive::preview
                                         CLI11::CLI11 OpenMP::OpenMP_CXX PNG::PNG)
 target_compile_options(facedrive PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 if(TARGET facedrive_viewer_assets)

@@ -27,6 +27,8 @@ Command addEvalCommand(CLI::App& parent);
 Command addExportCommand(CLI::App& parent);
 Command addGeodesicsCommand(CLI::App& parent);
 Command addInfoCommand(CLI::App& parent);
+Command addLiveCommand(CLI::App& parent);
+Command addStreamCommand(CLI::App& parent);
 Command addRenderCommand(CLI::App& parent);
 Command addViewCommand(CLI::App& parent);
 

@@ -34,6 +34,8 @@ int main(int argc, char** argv) {
         fd::cli::addViewCommand(app),
         fd::cli::addRigCommand(app),
         fd::cli::addConvertCommand(app),
+        fd::cli::addStreamCommand(app),
+        fd::cli::addLiveCommand(app),
         fd::cli::addBenchCommand(app),
         fd::cli::addGeodesicsCommand(app),
         fd::cli::addInfoCommand(app),

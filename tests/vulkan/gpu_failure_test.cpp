@@ -5,6 +5,7 @@
 #include <facedrive/vulkan/gpu_batch.h>
 
 #include <gtest/gtest.h>
+#include <volk.h>
 
 #include <string>
 #include <utility>
@@ -22,6 +23,7 @@ struct FailureInjector {
     int failAt = -1;  ///< -1: never
     int alive = 0;
     int pipelines = 0;  ///< pipelines compiled
+    VkPipelineCache lastCache = VK_NULL_HANDLE;  ///< the cache the last compile went through
     bool fail() { return calls++ == failAt; }
 } injector;
 
@@ -75,6 +77,7 @@ VKAPI_ATTR VkResult VKAPI_CALL createComputePipelines(VkDevice device, VkPipelin
         for (uint32_t i = 0; i < count; ++i) out[i] = VK_NULL_HANDLE;  // as the spec requires of a failed create
         return VK_ERROR_OUT_OF_DEVICE_MEMORY;
     }
+    injector.lastCache = cache;
     const VkResult r = real<PFN_vkCreateComputePipelines, kCreateComputePipelines>(device)(device, cache, count, infos, a, out);
     if (r == VK_SUCCESS) injector.alive += static_cast<int>(count), injector.pipelines += static_cast<int>(count);
     return r;
@@ -195,6 +198,27 @@ TEST(GpuRigFailure, FacesMadeAgainstAnEvaluatorCompileNothing) {
         }
         EXPECT_EQ(injector.pipelines, compiled) << "faces compiled pipelines";
     }
+    EXPECT_EQ(injector.alive, 0);
+    test::expectNoValidationMessages();
+}
+
+// The caller's pipeline cache is the one every pipeline is created through.
+TEST(GpuRigFailure, PipelinesGoThroughTheCallersCache) {
+    FD_REQUIRE_VULKAN();
+    const vk::DeviceContext context = injectedContext();
+    injector = FailureInjector{};
+    VkPipelineCacheCreateInfo info{VK_STRUCTURE_TYPE_PIPELINE_CACHE_CREATE_INFO};
+    VkPipelineCache cache = VK_NULL_HANDLE;
+    ASSERT_EQ(vkCreatePipelineCache(context.device, &info, nullptr, &cache), VK_SUCCESS);
+    {
+        vk::DeviceEvaluatorOptions options;
+        options.pipelineCache = cache;
+        auto evaluator = vk::DeviceEvaluator::create(context, options);
+        ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
+        EXPECT_GT(injector.pipelines, 0);
+        EXPECT_EQ(injector.lastCache, cache);
+    }
+    vkDestroyPipelineCache(context.device, cache, nullptr);
     EXPECT_EQ(injector.alive, 0);
     test::expectNoValidationMessages();
 }

@@ -1,5 +1,7 @@
 #include <facedrive/io/point_cache.h>
 
+#include <algorithm>
+
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -56,6 +58,9 @@ Result<PointCache> readPointCache(const std::string& path) {
     return parsePointCache(*bytes, path);
 }
 
+/// Where the header's sample count is: after the magic, version, points, start and rate.
+constexpr std::streamoff kSampleCountOffset = 12 + 4 + 4 + 4 + 4;
+
 PointCacheWriter::PointCacheWriter(AtomicFileWriter file, int pointCount, int sampleCount)
     : m_file(std::move(file)), m_pointCount(pointCount), m_sampleCount(sampleCount) {}
 
@@ -68,7 +73,7 @@ Result<PointCacheWriter> PointCacheWriter::open(const std::string& path, int poi
     put<std::int32_t>(out, pointCount);
     put<float>(out, 0.0f);  // start frame
     put<float>(out, 1.0f);  // one frame per sample (not Hz)
-    put<std::int32_t>(out, sampleCount);
+    put<std::int32_t>(out, std::max(sampleCount, 0));  // unknown: patched by finish()
     return PointCacheWriter(std::move(*file), pointCount, sampleCount);
 }
 
@@ -78,6 +83,13 @@ void PointCacheWriter::write(const float* points) {
 }
 
 Result<void> PointCacheWriter::finish() {
+    if (m_sampleCount < 0) {
+        std::ostream& out = m_file.stream();
+        out.seekp(kSampleCountOffset);
+        put<std::int32_t>(out, m_written);
+        out.seekp(0, std::ios::end);
+        m_sampleCount = m_written;
+    }
     if (m_written != m_sampleCount)
         return makeError(ErrorCode::InvalidInput, "point cache: " + std::to_string(m_written) + " samples written, header announced " +
                                                       std::to_string(m_sampleCount));

@@ -30,7 +30,8 @@ Result<PointCache> parsePointCache(const std::string& bytes, const std::string& 
 /// Streams samples into a PC2 file that appears only when finish() succeeds.
 class PointCacheWriter {
 public:
-    /// Opens a temporary beside `path` for `sampleCount` samples of `pointCount` points.
+    /// Opens a temporary beside `path` for `sampleCount` samples of `pointCount` points;
+    /// a negative `sampleCount`: as many as are written (a live recording).
     static Result<PointCacheWriter> open(const std::string& path, int pointCount, int sampleCount);
 
     /// Appends one sample (pointCount x 3 floats).

@@ -1,0 +1,249 @@
+// `facedrive live`: markers in over OSC (facedrive's live protocol), the face deformed as
+// each frame arrives, recorded into a PC2 one sample per applied frame; a report of what
+// came, what was applied and how long it took.
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <optional>
+
+#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/capture/marker_filters.h>
+#include <facedrive/capture/mocap_reader.h>
+#include <facedrive/core/quoted_text.h>
+#include <facedrive/core/text_parse.h>
+#include <facedrive/io/animation.h>
+#include <facedrive/io/point_cache.h>
+#include <facedrive/live/live_markers.h>
+#include <facedrive/live/udp_socket.h>
+#include "backend.h"
+#include "commands.h"
+#include "deformation_options.h"
+#include "json_text.h"
+#include "rig_input.h"
+#include "stop_signal.h"
+
+namespace fd::cli {
+namespace {
+
+struct LiveArgs {
+    std::string rig, mesh, listen, out;
+    int frames = 0;        // 0: until stopped
+    double timeout = 10;   // seconds without data
+    std::string backend = "cpu";
+    std::string method = methodName(kDefaultMethod);
+    double alpha = -1.0;
+    DeformationArgs deformation;
+    std::string neutral, labelMap;
+    bool json = false, quiet = false;
+};
+
+using Clock = std::chrono::steady_clock;
+
+double percentile(std::vector<double> v, double p) {
+    if (v.empty()) return 0;
+    std::sort(v.begin(), v.end());
+    return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
+}
+
+/// The stream's columns: the rig's features, then the stabilisation markers that are
+/// not features, from --stabilize (labels or none; default the rig's list).
+Result<live::LiveMarkersOptions> columnsFrom(const LiveArgs& args, const RigRuntime& rig, const RigFile& file) {
+    live::LiveMarkersOptions o;
+    for (const FeaturePoint& f : rig.features) o.columns.push_back(f.name);
+    std::vector<std::string> stabilize = file.stabilize;
+    if (args.deformation.stabilize == "none") stabilize.clear();
+    else if (args.deformation.stabilize == "auto")
+        return makeError(ErrorCode::Unsupported, "--stabilize auto needs a whole take to search; live takes the labels (or the rig's list)");
+    else if (!args.deformation.stabilize.empty()) {
+        stabilize.clear();
+        for (auto field : splitFields(args.deformation.stabilize, ',')) stabilize.emplace_back(trim(field));
+    }
+    for (const std::string& label : stabilize) {
+        auto at = std::find(o.columns.begin(), o.columns.end(), label);
+        o.stabilizers.push_back(static_cast<int>(at - o.columns.begin()));
+        if (at == o.columns.end()) o.columns.push_back(label);
+    }
+    o.maxGapFrames = args.deformation.maxGapFrames;
+    o.retarget.mode = args.deformation.retarget == "none" ? RetargetMode::None : args.deformation.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
+    o.retarget.radius = args.deformation.retargetRadius == "paper-row" ? RetargetRadius::PaperPerRow : RetargetRadius::PerCentre;
+    return o;
+}
+
+int runLive(const LiveArgs& args) {
+    const DeformationMethod method = *parseMethod(args.method);
+    auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {method});
+    if (!loaded) return reportError(loaded.error());
+    const RigRuntime& rig = loaded->runtime;
+    auto options = columnsFrom(args, rig, loaded->file);
+    if (!options) return reportError(options.error());
+    std::string units = args.deformation.mocapUnits.empty() ? loaded->file.units : args.deformation.mocapUnits;
+    std::map<std::string, std::string> labelMap;
+    if (!args.labelMap.empty()) {
+        auto map = readLabelMap(args.labelMap);
+        if (!map) return reportError(map.error());
+        labelMap = *map;
+    }
+    if (!args.neutral.empty()) {  // the neutral frame from a capture of its own
+        auto capture = readMocap(args.neutral);
+        if (!capture) return reportError(capture.error());
+        if (auto renamed = renameMarkers(*capture, labelMap, args.neutral); !renamed) return reportError(renamed.error());
+        units = captureUnits(args.deformation.mocapUnits, *capture, loaded->file.units);
+        const int k = args.deformation.neutralFrame;
+        if (k < 0 || k >= capture->frameCount())
+            return reportError(makeError(ErrorCode::InvalidInput, args.neutral + ": neutral frame " + std::to_string(k) + " out of range"));
+        const double scale = *metresPerUnit(units) / *metresPerUnit(loaded->file.units);
+        FrameMarkers neutral(static_cast<Eigen::Index>(options->columns.size()), 3);
+        for (size_t i = 0; i < options->columns.size(); ++i) {
+            const int m = capture->markerIndex(options->columns[i]);
+            if (m < 0) return reportError(makeError(ErrorCode::InvalidInput, args.neutral + ": no marker labelled " + quote(options->columns[i])));
+            neutral.row(static_cast<Eigen::Index>(i)) = scale * capture->positions.block<1, 3>(k, 3 * m);
+        }
+        options->neutral = neutral;
+    }
+    if (!metresPerUnit(units)) return reportError(makeError(ErrorCode::InvalidInput, "--mocap-units: " + quote(units) + " is not mm, cm or m"));
+    options->unitScale = *metresPerUnit(units) / *metresPerUnit(loaded->file.units);
+    // A label map renames what the tracker sends: its labels join the columns' names.
+    live::LiveMarkersOptions columns = *options;
+    live::LiveMarkers markers(rig, columns);
+    std::optional<live::LiveMarkers> renamed;
+    if (!labelMap.empty()) {
+        for (const auto& [from, to] : labelMap) {
+            auto at = std::find(columns.columns.begin(), columns.columns.end(), to);
+            if (at != columns.columns.end()) *at = from;
+        }
+        renamed.emplace(rig, columns);
+    }
+    live::LiveMarkers& chain = renamed ? *renamed : markers;
+    const double alpha = args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5);
+    auto backend = makeBackend(args.backend, rig.tables);
+    if (!backend) return reportError(backend.error());
+    auto address = live::parseUdpUrl(args.listen, "--listen");
+    if (!address) return reportError(address.error());
+    auto receiver = live::UdpReceiver::bind(*address);
+    if (!receiver) return reportError(receiver.error());
+    std::optional<PointCacheWriter> out;
+    if (!args.out.empty()) {
+        if (!hasExtension(args.out, ".pc2")) return reportError(makeError(ErrorCode::InvalidInput, "--out: live records a .pc2 point cache"));
+        auto writer = PointCacheWriter::open(args.out, rig.mesh.vertexCount(), -1);
+        if (!writer) return reportError(writer.error());
+        out.emplace(std::move(*writer));
+    }
+    watchStopSignals();
+    const bool chatty = !args.quiet && !args.json;
+    if (chatty) {
+        std::cout << "facedrive live: listening on " << live::udpUrl(receiver->boundAddress()) << ", " << rig.mesh.vertexCount() << " vertices, "
+                  << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description() << std::endl;
+    }
+
+    std::vector<uint8_t> datagram;
+    std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
+    std::vector<double> latencies;
+    long received = 0, applied = 0, dropped = 0, duplicated = 0, malformed = 0, skipped = 0, waiting = 0, rejected = 0;
+    std::string lastRejection;
+    std::optional<int32_t> lastApplied;
+    auto lastData = Clock::now();
+    bool silent = false;
+    std::string stopped = "signal";
+    while (true) {
+        if (stopRequested()) break;
+        auto got = receiver->receive(datagram, 5);
+        if (!got) return reportError(got.error());
+        const auto arrival = Clock::now();
+        if (!*got) {
+            const double quiet = std::chrono::duration<double>(arrival - lastData).count();
+            if (quiet > args.timeout) {
+                stopped = "timeout";
+                break;
+            }
+            if (quiet > 1.0 && !silent && applied > 0) {
+                silent = true;
+                if (chatty) std::cout << "no markers for 1 s: keeping the last pose" << std::endl;
+            }
+            continue;
+        }
+        lastData = arrival;
+        silent = false;
+        ++received;
+        auto frame = live::decodeFrame(datagram.data(), datagram.size());
+        if (!frame) {
+            ++malformed;
+            continue;
+        }
+        skipped += frame->skippedMessages;
+        if (lastApplied && frame->number < *lastApplied) {
+            ++dropped;
+            continue;
+        }
+        if (lastApplied && frame->number == *lastApplied) {
+            ++duplicated;
+            continue;
+        }
+        auto target = chain.apply(*frame);
+        if (!target) {
+            ++rejected;  // this frame only: the last good pose stays
+            lastRejection = target.error().message;
+            continue;
+        }
+        if (!*target) {
+            ++waiting;
+            continue;
+        }
+        auto params = prepareFrame(rig, **target, method, alpha);
+        if (!params) {
+            ++rejected;
+            lastRejection = params.error().message;
+            continue;
+        }
+        if (auto done = backend->evaluator->evaluate(*params, positions.data(), nullptr); !done) return reportError(done.error());
+        latencies.push_back(std::chrono::duration<double, std::milli>(Clock::now() - arrival).count());
+        if (out) out->write(positions.data());
+        ++applied;
+        lastApplied = frame->number;
+        if (args.frames > 0 && applied >= args.frames) {
+            stopped = "frames";
+            break;
+        }
+    }
+    if (out)
+        if (auto finished = out->finish(); !finished) return reportError(finished.error());
+    const double p50 = percentile(latencies, 0.5), p99 = percentile(latencies, 0.99);
+    if (args.json) {
+        std::printf("{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"
+                    "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
+                    "\"latency_ms_p99\":%.4f,\"stopped\":\"%s\",\"backend\":%s}\n",
+                    received, applied, dropped, duplicated, malformed, skipped, chain.unknownLabels(), chain.heldSamples(), waiting, rejected, p50, p99,
+                    stopped.c_str(), jsonString(backend->evaluator->description()).c_str());
+    } else if (chatty) {
+        std::cout << "facedrive live: stopped (" << stopped << "): " << received << " datagrams, " << applied << " frames applied, " << dropped
+                  << " dropped late, " << duplicated << " duplicated, " << malformed << " malformed, " << skipped << " messages skipped, "
+                  << chain.unknownLabels() << " unknown labels, " << waiting << " before the neutral frame, " << rejected << " rejected\n"
+                  << "  latency (arrival to vertices written): p50 " << p50 << " ms, p99 " << p99 << " ms\n";
+        if (!lastRejection.empty()) std::cout << "  last rejection: " << printable(lastRejection) << '\n';
+        if (out) std::cout << "  wrote " << args.out << " (PC2, one sample per applied frame)\n";
+    }
+    return 0;
+}
+
+}  // namespace
+
+Command addLiveCommand(CLI::App& parent) {
+    auto a = std::make_shared<LiveArgs>();
+    CLI::App* app = parent.add_subcommand("live", "Deform a face from markers arriving over OSC (UDP) as they come");
+    addRigInputOptions(app, a->rig, a->mesh);
+    app->add_option("--listen", a->listen, "Where to listen: udp://HOST:PORT (port 0: any free one, printed)")->required();
+    app->add_option("--out", a->out, "Record OUT.pc2, one sample per applied frame, in the order applied");
+    app->add_option("--frames", a->frames, "Stop after this many applied frames (0: until stopped)")->check(CLI::NonNegativeNumber);
+    app->add_option("--timeout", a->timeout, "Stop after this many seconds without data")->check(CLI::PositiveNumber)->capture_default_str();
+    addBackendOption(app, a->backend);
+    app->add_option("--method", a->method, "Deformation: biharmonic (default), hybrid, pbw, rbf, grbf")->check(CLI::IsMember(methodNames()));
+    app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
+    addDeformationOptions(app, a->deformation);
+    app->add_option("--neutral", a->neutral, "A capture holding the neutral face (its --neutral-frame); default: the first complete frame received");
+    app->add_option("--label-map", a->labelMap, "JSON object renaming the tracker's labels to rig feature names");
+    app->add_flag("--json", a->json, "Print one JSON summary object at the end");
+    app->add_flag("--quiet", a->quiet, "Print nothing but errors");
+    return {app, [a] { return runLive(*a); }};
+}
+
+}  // namespace fd::cli

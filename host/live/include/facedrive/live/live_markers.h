@@ -1,0 +1,56 @@
+#pragma once
+/// \file live_markers.h
+/// Received frames to target feature positions, causally (no future frames): labels to
+/// columns, units, short gaps held, the neutral frame taken as it comes, then the
+/// capture chain's per-frame part (facedrive/capture/capture_stream.h).
+
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include <facedrive/capture/capture_stream.h>
+#include <facedrive/live/osc_frames.h>
+
+namespace fd::live {
+
+struct LiveMarkersOptions {
+    /// The stream's columns by label: the rig's features in rig order, then the
+    /// stabilisation markers that are not features (labels after any label map).
+    std::vector<std::string> columns;
+    std::vector<int> stabilizers;  ///< rows of `columns` that stabilise
+    double unitScale = 1.0;        ///< capture units -> rig units
+    /// A marker lost for up to this many frames keeps its last position; longer, it is
+    /// left out (the offline chain interpolates instead: it has the future).
+    int maxGapFrames = 10;
+    RetargetOptions retarget;
+    /// The neutral frame's markers (in `columns`, rig units); none: the first frame
+    /// with every column present.
+    std::optional<FrameMarkers> neutral;
+};
+
+class LiveMarkers {
+public:
+    LiveMarkers(const RigRuntime& rig, LiveMarkersOptions options);
+
+    /// The frame's target feature positions (n x 3, NaN rows for features left out), or
+    /// nothing while no neutral frame has come yet. Markers with labels outside the
+    /// columns are counted in unknownLabels().
+    Result<std::optional<Eigen::MatrixX3d>> apply(const LiveFrame& frame);
+
+    long unknownLabels() const { return m_unknownLabels; }
+    long heldSamples() const { return m_held; }
+    bool hasNeutral() const { return m_stream.has_value(); }
+
+private:
+    const RigRuntime& m_rig;
+    LiveMarkersOptions m_options;
+    std::unordered_map<std::string, int> m_column;
+    std::optional<CaptureStream> m_stream;
+    FrameMarkers m_markers, m_last;      // this frame's and each column's last seen
+    std::vector<int32_t> m_lastSeen;     // frame number of m_last's rows
+    std::vector<bool> m_seenOnce;
+    long m_unknownLabels = 0, m_held = 0;
+};
+
+}  // namespace fd::live

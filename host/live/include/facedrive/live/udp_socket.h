@@ -1,0 +1,64 @@
+#pragma once
+/// \file udp_socket.h
+/// Plain UDP datagrams for the live path: a non-blocking receiver bound to one address
+/// and a sender, addressed as `udp://HOST:PORT` (a numeric IPv4 host or `localhost`).
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <facedrive/core/result.h>
+
+namespace fd::live {
+
+struct UdpAddress {
+    std::string host;  ///< dotted IPv4
+    uint16_t port = 0;
+};
+
+/// Parses `udp://HOST:PORT`; the error names the option and what is wrong.
+Result<UdpAddress> parseUdpUrl(const std::string& url, const std::string& option);
+
+/// "udp://127.0.0.1:9000".
+std::string udpUrl(const UdpAddress& address);
+
+/// Datagrams larger than this are truncated by the receiver (and then fail to decode).
+constexpr size_t kMaxDatagramBytes = 65536;
+
+class UdpReceiver {
+public:
+    /// Binds `address` (port 0: one the system chooses, see boundAddress()).
+    static Result<UdpReceiver> bind(const UdpAddress& address);
+
+    /// Waits up to `timeoutMs` (0: not at all) for a datagram and copies it into `buffer`
+    /// (resized to the datagram, at most kMaxDatagramBytes); false when none came.
+    Result<bool> receive(std::vector<uint8_t>& buffer, int timeoutMs);
+
+    UdpAddress boundAddress() const { return m_bound; }
+
+    UdpReceiver(UdpReceiver&& other) noexcept;
+    UdpReceiver& operator=(UdpReceiver&&) = delete;
+    ~UdpReceiver();
+
+private:
+    UdpReceiver(int fd, UdpAddress bound) : m_fd(fd), m_bound(std::move(bound)) {}
+    int m_fd = -1;
+    UdpAddress m_bound;
+};
+
+class UdpSender {
+public:
+    static Result<UdpSender> connect(const UdpAddress& address);
+    /// Sends one datagram; a refused or full socket is an error (the caller may go on).
+    Result<void> send(const std::vector<uint8_t>& datagram);
+
+    UdpSender(UdpSender&& other) noexcept;
+    UdpSender& operator=(UdpSender&&) = delete;
+    ~UdpSender();
+
+private:
+    explicit UdpSender(int fd) : m_fd(fd) {}
+    int m_fd = -1;
+};
+
+}  // namespace fd::live

@@ -1,0 +1,51 @@
+#include <facedrive/live/live_markers.h>
+
+#include <facedrive/core/missing_samples.h>
+
+namespace fd::live {
+
+LiveMarkers::LiveMarkers(const RigRuntime& rig, LiveMarkersOptions options) : m_rig(rig), m_options(std::move(options)) {
+    const int columns = static_cast<int>(m_options.columns.size());
+    for (int i = 0; i < columns; ++i) m_column.emplace(m_options.columns[i], i);
+    m_markers.resize(columns, 3);
+    m_last.resize(columns, 3);
+    m_lastSeen.assign(columns, 0);
+    m_seenOnce.assign(columns, false);
+}
+
+Result<std::optional<Eigen::MatrixX3d>> LiveMarkers::apply(const LiveFrame& frame) {
+    m_markers.setConstant(kMissing);
+    for (const LiveMarker& m : frame.markers) {
+        const auto it = m_column.find(m.label);
+        if (it == m_column.end()) {
+            ++m_unknownLabels;
+            continue;
+        }
+        m_markers.row(it->second) << m.x, m.y, m.z;  // float to double, then scaled: as the capture readers do
+        m_markers.row(it->second) *= m_options.unitScale;
+    }
+    // Hold each lost marker at its last position for up to maxGapFrames frames.
+    for (Eigen::Index i = 0; i < m_markers.rows(); ++i) {
+        if (!m_markers.row(i).hasNaN()) {
+            m_last.row(i) = m_markers.row(i);
+            m_lastSeen[i] = frame.number;
+            m_seenOnce[i] = true;
+        } else if (m_seenOnce[i] && static_cast<int64_t>(frame.number) - m_lastSeen[i] <= m_options.maxGapFrames) {
+            m_markers.row(i) = m_last.row(i);
+            ++m_held;
+        }
+    }
+    if (!m_stream) {
+        const FrameMarkers* neutral = m_options.neutral ? &*m_options.neutral : nullptr;
+        if (!neutral && m_markers.hasNaN()) return std::optional<Eigen::MatrixX3d>();  // wait for a complete frame
+        auto stream = CaptureStream::create(m_rig, neutral ? *neutral : m_markers, m_options.stabilizers, m_options.retarget,
+                                            neutral ? "the neutral capture's frame" : "the neutral frame (" + std::to_string(frame.number) + ", the first complete one)");
+        if (!stream) return stream.error();
+        m_stream = std::move(*stream);
+    }
+    auto target = m_stream->apply(m_markers);
+    if (!target) return makeError(target.error().code, "frame " + std::to_string(frame.number) + ": " + target.error().message);
+    return std::optional<Eigen::MatrixX3d>(std::move(*target));
+}
+
+}  // namespace fd::live

@@ -1,0 +1,185 @@
+// `facedrive stream` into `facedrive live` on the loopback: real UDP sockets, both real
+// processes. The recording equals `animate` of the same capture; lost and late frames are
+// reported and the applied ones still equal animate's; garbage does not stop the show.
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <random>
+#include <thread>
+
+#include <facedrive/io/point_cache.h>
+#include <facedrive/live/osc_frames.h>
+#include <facedrive/live/udp_socket.h>
+#include <facedrive/mesh/mesh.h>
+#include <facedrive/mesh/obj_reader.h>
+#include "cli/cli_runner.h"
+
+namespace fd::test {
+namespace {
+
+namespace fs = std::filesystem;
+constexpr int kFrames = 40;
+
+/// A free loopback port: bound by the system, then released for `live`.
+uint16_t freePort() {
+    auto probe = live::UdpReceiver::bind({"127.0.0.1", 0});
+    return probe.ok() ? probe->boundAddress().port : 0;
+}
+
+/// Waits until something listens on `port` (binding it fails), up to 30 s.
+bool waitUntilBound(uint16_t port) {
+    for (int i = 0; i < 3000; ++i) {
+        if (!live::UdpReceiver::bind({"127.0.0.1", port}).ok()) return true;
+        std::this_thread::sleep_for(std::chrono::milliseconds(10));
+    }
+    return false;
+}
+
+class CliLive : public ::testing::Test {
+protected:
+    void SetUp() override {
+        dir = makeTempDir(std::string("live_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        ASSERT_EQ(runFacedrive("demo --quiet --frames " + std::to_string(kFrames) + " --out " + dir).exitCode, 0);
+        const auto animate = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/animate.pc2 --quiet");
+        ASSERT_EQ(animate.exitCode, 0) << animate.output;
+        auto cache = readPointCache(dir + "/animate.pc2");
+        ASSERT_TRUE(cache.ok());
+        reference = *cache;
+        auto mesh = readObj(dir + "/face.obj");
+        ASSERT_TRUE(mesh.ok());
+        tolerance = 1e-5 * boundingBoxDiagonal(mesh->mesh.vertices);
+        port = freePort();
+        ASSERT_NE(port, 0);
+        url = "udp://127.0.0.1:" + std::to_string(port);
+    }
+    void TearDown() override { fs::remove_all(dir); }
+
+    /// Runs `live` with `options` in the background, then `during` once it listens.
+    CliRun runLive(const std::string& options, const std::function<void()>& during) {
+        CliRun run;
+        std::thread live([&] { run = runFacedrive("live --rig " + dir + "/rig.json --listen " + url + " --out " + dir + "/live.pc2 --json " + options); });
+        EXPECT_TRUE(waitUntilBound(port)) << "live never listened on " << url;
+        during();
+        live.join();
+        return run;
+    }
+    nlohmann::json summary(const CliRun& run) {
+        const size_t at = run.output.rfind("{\"received\"");
+        EXPECT_NE(at, std::string::npos) << run.output;
+        return at == std::string::npos ? nlohmann::json::object() : nlohmann::json::parse(run.output.substr(at));
+    }
+    /// The worst difference between a recorded sample and animate's frame `k`.
+    double difference(const std::vector<float>& sample, int k) const {
+        double worst = 0;
+        for (size_t i = 0; i < sample.size(); ++i) worst = std::max(worst, double(std::abs(sample[i] - reference.samples[k][i])));
+        return worst;
+    }
+    std::string dir, url;
+    uint16_t port = 0;
+    PointCache reference;
+    double tolerance = 0;
+};
+
+TEST_F(CliLive, StreamedWithoutLossTheRecordingEqualsAnimate) {
+    CliRun stream;
+    const CliRun live = runLive("--frames " + std::to_string(kFrames) + " --timeout 30",
+                                [&] { stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120"); });
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    ASSERT_EQ(stream.exitCode, 0) << stream.output;
+    const auto s = summary(live);
+    EXPECT_EQ(s["received"], kFrames);
+    EXPECT_EQ(s["applied"], kFrames);
+    EXPECT_EQ(s["dropped"], 0);
+    EXPECT_EQ(s["malformed"], 0);
+    EXPECT_EQ(s["stopped"], "frames");
+    EXPECT_GT(s["latency_ms_p99"].get<double>(), 0.0);
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+    ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
+    for (int k = 0; k < kFrames; ++k) ASSERT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k;
+}
+
+// Lost and delayed frames: the late ones are dropped, and each applied frame is animate's
+// frame of the same number (the neutral is the capture's frame 0, as for animate, even if
+// frame 0 was lost). Frames are identified by matching: applied in increasing order.
+TEST_F(CliLive, LossAndJitterAreReportedAndTheAppliedFramesEqualAnimates) {
+    CliRun stream;
+    const CliRun live = runLive("--timeout 2 --neutral " + dir + "/capture.csv", [&] {
+        stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120 --drop 0.2 --jitter 20 --seed 5");
+    });
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    ASSERT_EQ(stream.exitCode, 0) << stream.output;
+    const auto s = summary(live);
+    const size_t at = stream.output.find(" dropped on purpose");
+    ASSERT_NE(at, std::string::npos) << stream.output;
+    const int lost = std::stoi(stream.output.substr(stream.output.rfind(", ", at) + 2));
+    EXPECT_GT(lost, 0);
+    EXPECT_EQ(s["received"], kFrames - lost);
+    EXPECT_EQ(s["applied"].get<int>() + s["dropped"].get<int>() + s["duplicated"].get<int>(), kFrames - lost);
+    EXPECT_GT(s["dropped"].get<int>(), 0) << "20 ms of jitter at 120 Hz reorders some frames\n" << stream.output << live.output;
+    EXPECT_EQ(s["stopped"], "timeout");
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok());
+    ASSERT_EQ(recorded->samples.size(), s["applied"].get<size_t>());
+    int previous = -1;  // the animate frame the last sample was
+    for (size_t j = 0; j < recorded->samples.size(); ++j) {
+        int k = previous + 1;
+        while (k < kFrames && difference(recorded->samples[j], k) > tolerance) ++k;
+        ASSERT_LT(k, kFrames) << "applied frame " << j << " is none of animate's frames after " << previous;
+        previous = k;
+    }
+}
+
+// Garbage between good frames: every kind is counted, none stops live or changes a frame.
+TEST_F(CliLive, MalformedDatagramsAreCountedAndTheShowGoesOn) {
+    CliRun stream;
+    const CliRun live = runLive("--frames " + std::to_string(kFrames) + " --timeout 30", [&] {
+        auto sender = live::UdpSender::connect({"127.0.0.1", port});
+        ASSERT_TRUE(sender.ok());
+        std::mt19937 random(9);
+        std::vector<std::vector<uint8_t>> garbage;
+        for (int i = 0; i < 20; ++i) {
+            std::vector<uint8_t> bytes(1 + random() % 600);
+            for (auto& b : bytes) b = static_cast<uint8_t>(random());
+            garbage.push_back(bytes);
+        }
+        const std::vector<uint8_t> good = live::encodeFrame({0, {{"ForeHead_M", 1, 2, 3}}, 0});
+        garbage.emplace_back(good.begin(), good.begin() + good.size() / 2);  // truncated
+        std::vector<uint8_t> lying = good;
+        lying[16] = 0x40;  // an element size that lies
+        garbage.push_back(lying);
+        garbage.push_back(std::vector<uint8_t>(60000, 0x23));  // huge, starts with '#'
+        live::LiveFrame longLabel{-5, {{std::string(10000, 'L'), 1, 2, 3}}, 0};  // an old frame with an over-long label
+        garbage.push_back(live::encodeFrame(longLabel));
+        for (const auto& g : garbage) EXPECT_TRUE(sender->send(g).ok());
+        stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120");
+    });
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    ASSERT_EQ(stream.exitCode, 0) << stream.output;
+    const auto s = summary(live);
+    EXPECT_EQ(s["applied"], kFrames);
+    EXPECT_GE(s["malformed"].get<int>(), 23);  // the random ones (all but a lucky few), truncated, lying, huge
+    EXPECT_GE(s["skipped_messages"].get<int>() + s["waiting_for_neutral"].get<int>(), 1);  // the long label
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok());
+    ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
+    for (int k = 0; k < kFrames; ++k) ASSERT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k;
+}
+
+TEST_F(CliLive, BadAddressesAreErrorsThatNameTheOption) {
+    auto run = runFacedrive("live --rig " + dir + "/rig.json --listen udp://nowhere:9 --timeout 1");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("--listen: "), std::string::npos) << run.output;
+    run = runFacedrive("stream " + dir + "/capture.csv --to tcp://127.0.0.1:9");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("--to: "), std::string::npos) << run.output;
+    run = runFacedrive("live --rig " + dir + "/rig.json --listen " + url + " --out " + dir + "/x.mdd --timeout 1");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_FALSE(fs::exists(dir + "/x.mdd"));
+}
+
+}  // namespace
+}  // namespace fd::test
