@@ -40,6 +40,7 @@ add_library(facedrive_engine STATIC
   src/capture/marker_filters.cpp
   src/capture/marker_set.cpp
   src/capture/mocap_c3d.cpp
+  src/capture/one_euro_filter.cpp
   src/capture/mocap_csv.cpp
   src/capture/mocap_reader.cpp
   src/capture/mocap_trc.cpp

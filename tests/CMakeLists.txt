@@ -19,6 +19,7 @@ add_executable(facedrive_engine_tests
   engine/capture/capture_to_features_test.cpp
   engine/capture/marker_filters_test.cpp
   engine/capture/mocap_c3d_test.cpp
+  engine/capture/one_euro_filter_test.cpp
   engine/capture/mocap_csv_test.cpp
   engine/capture/mocap_trc_test.cpp
   engine/capture/retarget_test.cpp

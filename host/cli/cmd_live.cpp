@@ -3,6 +3,7 @@
 // came, what was applied and how long it took.
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -35,6 +36,8 @@ struct LiveArgs {
     double alpha = -1.0;
     DeformationArgs deformation;
     std::string neutral, labelMap;
+    std::string oneEuro;  // MIN_CUTOFF,BETA[,D_CUTOFF]
+    double rate = 60;
     bool json = false, quiet = false;
 };
 
@@ -65,6 +68,19 @@ Result<live::LiveMarkersOptions> columnsFrom(const LiveArgs& args, const RigRunt
         if (at == o.columns.end()) o.columns.push_back(label);
     }
     o.maxGapFrames = args.deformation.maxGapFrames;
+    o.rateHz = args.rate;
+    if (!args.oneEuro.empty()) {
+        std::vector<double> values;
+        for (auto field : splitFields(args.oneEuro, ',')) {
+            double v = 0;
+            if (!parseDouble(trim(field), v) || !(v >= 0) || !std::isfinite(v))
+                return makeError(ErrorCode::InvalidInput, "--one-euro: " + quote(field) + " is not a non-negative number");
+            values.push_back(v);
+        }
+        if (values.size() < 2 || values.size() > 3 || values[0] <= 0 || (values.size() == 3 && values[2] <= 0))
+            return makeError(ErrorCode::InvalidInput, "--one-euro takes MIN_CUTOFF_HZ,BETA[,DERIVATIVE_CUTOFF_HZ], the cutoffs above 0");
+        o.oneEuro = OneEuroParameters{values[0], values[1], values.size() == 3 ? values[2] : 1.0};
+    }
     o.retarget.mode = args.deformation.retarget == "none" ? RetargetMode::None : args.deformation.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
     o.retarget.radius = args.deformation.retargetRadius == "paper-row" ? RetargetRadius::PaperPerRow : RetargetRadius::PerCentre;
     return o;
@@ -241,6 +257,9 @@ Command addLiveCommand(CLI::App& parent) {
     addDeformationOptions(app, a->deformation);
     app->add_option("--neutral", a->neutral, "A capture holding the neutral face (its --neutral-frame); default: the first complete frame received");
     app->add_option("--label-map", a->labelMap, "JSON object renaming the tracker's labels to rig feature names");
+    app->add_option("--one-euro", a->oneEuro,
+                    "Jitter filter on the markers (Casiez et al. 2012): MIN_CUTOFF_HZ,BETA[,DERIVATIVE_CUTOFF_HZ], e.g. 1,0.5 (default: off)");
+    app->add_option("--rate", a->rate, "The tracker's frame rate, for --one-euro's time steps")->check(CLI::PositiveNumber)->capture_default_str();
     app->add_flag("--json", a->json, "Print one JSON summary object at the end");
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runLive(*a); }};

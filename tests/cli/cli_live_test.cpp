@@ -169,6 +169,27 @@ TEST_F(CliLive, MalformedDatagramsAreCountedAndTheShowGoesOn) {
     for (int k = 0; k < kFrames; ++k) ASSERT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k;
 }
 
+// The jitter filter is on only when asked for, and then it smooths: frames lag behind
+// animate's, by less than the motion itself.
+TEST_F(CliLive, TheOneEuroFilterSmoothsWhenAskedFor) {
+    CliRun stream;
+    const CliRun live = runLive("--frames " + std::to_string(kFrames) + " --timeout 30 --one-euro 1,0 --rate 120",
+                                [&] { stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120"); });
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok());
+    ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
+    double worst = 0, motion = 0;
+    for (int k = 0; k < kFrames; ++k) {
+        worst = std::max(worst, difference(recorded->samples[k], k));
+        for (size_t i = 0; i < reference.samples[k].size(); ++i)
+            motion = std::max(motion, double(std::abs(reference.samples[k][i] - reference.samples[0][i])));
+    }
+    EXPECT_GT(worst, 100 * tolerance) << "the filter changed nothing";
+    EXPECT_LT(worst, motion) << "the filter lags by more than the whole motion";
+    EXPECT_LE(difference(recorded->samples[0], 0), tolerance) << "the first frame passes as it is";
+}
+
 TEST_F(CliLive, BadAddressesAreErrorsThatNameTheOption) {
     auto run = runFacedrive("live --rig " + dir + "/rig.json --listen udp://nowhere:9 --timeout 1");
     EXPECT_EQ(run.exitCode, 1);
@@ -176,6 +197,9 @@ TEST_F(CliLive, BadAddressesAreErrorsThatNameTheOption) {
     run = runFacedrive("stream " + dir + "/capture.csv --to tcp://127.0.0.1:9");
     EXPECT_EQ(run.exitCode, 1);
     EXPECT_NE(run.output.find("--to: "), std::string::npos) << run.output;
+    run = runFacedrive("live --rig " + dir + "/rig.json --listen " + url + " --one-euro 0,1 --timeout 1");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("--one-euro"), std::string::npos) << run.output;
     run = runFacedrive("live --rig " + dir + "/rig.json --listen " + url + " --out " + dir + "/x.mdd --timeout 1");
     EXPECT_EQ(run.exitCode, 1);
     EXPECT_FALSE(fs::exists(dir + "/x.mdd"));

@@ -1,5 +1,7 @@
 #include <facedrive/live/live_markers.h>
 
+#include <algorithm>
+
 #include <facedrive/core/missing_samples.h>
 
 namespace fd::live {
@@ -11,6 +13,7 @@ LiveMarkers::LiveMarkers(const RigRuntime& rig, LiveMarkersOptions options) : m_
     m_last.resize(columns, 3);
     m_lastSeen.assign(columns, 0);
     m_seenOnce.assign(columns, false);
+    if (m_options.oneEuro) m_filter.emplace(columns, *m_options.oneEuro);
 }
 
 Result<std::optional<Eigen::MatrixX3d>> LiveMarkers::apply(const LiveFrame& frame) {
@@ -35,6 +38,11 @@ Result<std::optional<Eigen::MatrixX3d>> LiveMarkers::apply(const LiveFrame& fram
             ++m_held;
         }
     }
+    if (m_filter) {
+        const int32_t steps = m_lastNumber ? std::max<int32_t>(1, frame.number - *m_lastNumber) : 1;
+        m_filter->apply(m_markers, steps / m_options.rateHz);
+    }
+    m_lastNumber = frame.number;
     if (!m_stream) {
         const FrameMarkers* neutral = m_options.neutral ? &*m_options.neutral : nullptr;
         if (!neutral && m_markers.hasNaN()) return std::optional<Eigen::MatrixX3d>();  // wait for a complete frame

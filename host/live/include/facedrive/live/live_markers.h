@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <facedrive/capture/capture_stream.h>
+#include <facedrive/capture/one_euro_filter.h>
 #include <facedrive/live/osc_frames.h>
 
 namespace fd::live {
@@ -27,6 +28,9 @@ struct LiveMarkersOptions {
     /// The neutral frame's markers (in `columns`, rig units); none: the first frame
     /// with every column present.
     std::optional<FrameMarkers> neutral;
+    /// Jitter filter on the markers (after holding, before stabilisation); none: off.
+    std::optional<OneEuroParameters> oneEuro;
+    double rateHz = 60;  ///< the tracker's frame rate: frame numbers to seconds for the filter
 };
 
 class LiveMarkers {
@@ -47,6 +51,8 @@ private:
     LiveMarkersOptions m_options;
     std::unordered_map<std::string, int> m_column;
     std::optional<CaptureStream> m_stream;
+    std::optional<OneEuroFilter> m_filter;
+    std::optional<int32_t> m_lastNumber;  // the previous frame's, for the filter's time step
     FrameMarkers m_markers, m_last;      // this frame's and each column's last seen
     std::vector<int32_t> m_lastSeen;     // frame number of m_last's rows
     std::vector<bool> m_seenOnce;
