@@ -23,6 +23,16 @@ struct MessageDeleter {
 
 Error malformed(const std::string& what) { return makeError(ErrorCode::InvalidInput, "malformed datagram: " + what); }
 
+// liblo's arguments are 4-byte aligned in the message, its lo_arg union wants 8: read
+// them as bytes, not through the union.
+template <class T>
+T argument(lo_arg* arg) {
+    T value;
+    std::memcpy(&value, static_cast<const void*>(arg), sizeof value);
+    return value;
+}
+const char* stringArgument(lo_arg* arg) { return static_cast<const char*>(static_cast<const void*>(arg)); }
+
 }  // namespace
 
 std::vector<uint8_t> encodeFrame(const LiveFrame& frame) {
@@ -73,11 +83,11 @@ Result<LiveFrame> decodeFrame(const uint8_t* data, size_t size) {
         lo_arg** argv = lo_message_get_argv(message.get());
         if (std::strcmp(path, kFrameAddress) == 0 && types && std::strcmp(types, "i") == 0) {
             if (haveNumber) return malformed("two frame messages in one bundle");
-            frame.number = argv[0]->i;
+            frame.number = argument<int32_t>(argv[0]);
             haveNumber = true;
         } else if (std::strcmp(path, kMarkerAddress) == 0 && types && std::strcmp(types, "sfff") == 0 &&
-                   std::strlen(&argv[0]->s) <= kMaxLabelBytes) {
-            frame.markers.push_back({std::string(&argv[0]->s), argv[1]->f, argv[2]->f, argv[3]->f});
+                   std::strlen(stringArgument(argv[0])) <= kMaxLabelBytes) {
+            frame.markers.push_back({stringArgument(argv[0]), argument<float>(argv[1]), argument<float>(argv[2]), argument<float>(argv[3])});
         } else {
             ++frame.skippedMessages;
         }

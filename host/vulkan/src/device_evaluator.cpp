@@ -12,13 +12,31 @@
 
 static_assert(FD_METHOD_COUNT == 5, "DeviceEvaluator has a pipeline variant per method");
 static_assert(sizeof(fd::gpu::FdFaceRecord) % 16 == 0, "face records stay 16-byte aligned in their array");
+static_assert(FD_BATCH_BINDING_COUNT <= FD_BINDING_COUNT, "createLayouts has room for either set");
 
 namespace fd::vk {
 namespace {
 
-/// The per-frame blocks are uniform buffers, everything else storage.
-VkDescriptorType descriptorType(uint32_t binding) {
-    return binding == FD_BINDING_FRAME || binding == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
+/// A descriptor set layout of `count` compute bindings and a pipeline layout of it and
+/// `pushBytes` of push constants.
+Result<void> createLayouts(const Functions& vk, const DeviceContext& ctx, uint32_t count, VkDescriptorType (*typeOf)(uint32_t), uint32_t pushBytes,
+                           VkDescriptorSetLayout& setLayout, VkPipelineLayout& pipelineLayout) {
+    VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
+    for (uint32_t b = 0; b < count; ++b) bindings[b] = {b, typeOf(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    setInfo.bindingCount = count;
+    setInfo.pBindings = bindings;
+    if (VkResult r = vk.vkCreateDescriptorSetLayout(ctx.device, &setInfo, ctx.allocator, &setLayout); r != VK_SUCCESS)
+        return vulkanError("vkCreateDescriptorSetLayout", r);
+    const VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, pushBytes};
+    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
+    layoutInfo.setLayoutCount = 1;
+    layoutInfo.pSetLayouts = &setLayout;
+    layoutInfo.pushConstantRangeCount = 1;
+    layoutInfo.pPushConstantRanges = &push;
+    if (VkResult r = vk.vkCreatePipelineLayout(ctx.device, &layoutInfo, ctx.allocator, &pipelineLayout); r != VK_SUCCESS)
+        return vulkanError("vkCreatePipelineLayout", r);
+    return {};
 }
 
 /// The deform pass's specialisation constants (shaders/deform.comp).
@@ -50,38 +68,14 @@ Result<std::unique_ptr<DeviceEvaluator>> DeviceEvaluator::create(const DeviceCon
         return makeError(ErrorCode::Unsupported, "DeviceEvaluator: workgroups of " + std::to_string(e->m_shape.workgroupSize) + ", the device takes at most " +
                                                      std::to_string(maxGroup));
 
-    VkDescriptorSetLayoutBinding bindings[FD_BINDING_COUNT];
-    for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b) bindings[b] = {b, descriptorType(b), 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo setInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    setInfo.bindingCount = FD_BINDING_COUNT;
-    setInfo.pBindings = bindings;
-    if (VkResult r = vk.vkCreateDescriptorSetLayout(context.device, &setInfo, context.allocator, &e->m_setLayout); r != VK_SUCCESS)
-        return vulkanError("vkCreateDescriptorSetLayout", r);
-    VkPushConstantRange push{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FdPushConstants)};
-    VkPipelineLayoutCreateInfo layoutInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-    layoutInfo.setLayoutCount = 1;
-    layoutInfo.pSetLayouts = &e->m_setLayout;
-    layoutInfo.pushConstantRangeCount = 1;
-    layoutInfo.pPushConstantRanges = &push;
-    if (VkResult r = vk.vkCreatePipelineLayout(context.device, &layoutInfo, context.allocator, &e->m_pipelineLayout); r != VK_SUCCESS)
-        return vulkanError("vkCreatePipelineLayout", r);
-    if (context.bufferDeviceAddress) {
-        VkDescriptorSetLayoutBinding batchBindings[FD_BATCH_BINDING_COUNT];
-        for (uint32_t b = 0; b < FD_BATCH_BINDING_COUNT; ++b) batchBindings[b] = {b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr};
-        VkDescriptorSetLayoutCreateInfo batchSetInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-        batchSetInfo.bindingCount = FD_BATCH_BINDING_COUNT;
-        batchSetInfo.pBindings = batchBindings;
-        if (VkResult r = vk.vkCreateDescriptorSetLayout(context.device, &batchSetInfo, context.allocator, &e->m_batchSetLayout); r != VK_SUCCESS)
-            return vulkanError("vkCreateDescriptorSetLayout", r);
-        VkPushConstantRange batchPush{VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(gpu::FdBatchPushConstants)};
-        VkPipelineLayoutCreateInfo batchInfo{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
-        batchInfo.setLayoutCount = 1;
-        batchInfo.pSetLayouts = &e->m_batchSetLayout;
-        batchInfo.pushConstantRangeCount = 1;
-        batchInfo.pPushConstantRanges = &batchPush;
-        if (VkResult r = vk.vkCreatePipelineLayout(context.device, &batchInfo, context.allocator, &e->m_batchLayout); r != VK_SUCCESS)
-            return vulkanError("vkCreatePipelineLayout", r);
-    }
+    if (auto made = createLayouts(vk, context, FD_BINDING_COUNT, &DeviceEvaluator::descriptorType, sizeof(gpu::FdPushConstants), e->m_setLayout, e->m_pipelineLayout); !made)
+        return made.error();
+    if (context.bufferDeviceAddress)
+        if (auto made = createLayouts(
+                vk, context, FD_BATCH_BINDING_COUNT, [](uint32_t) { return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER; }, sizeof(gpu::FdBatchPushConstants),
+                e->m_batchSetLayout, e->m_batchLayout);
+            !made)
+            return made.error();
     if (auto made = e->createPipelines(options.pipelineCache); !made) return made.error();
     return e;
 }
@@ -130,13 +124,13 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
         r = vk.vkCreateShaderModule(m_ctx.device, &moduleInfo, m_ctx.allocator, &modules[m]);
     }
     if (r == VK_SUCCESS) {
-        for (int v = 0; v < kVariantCount; ++v) {
+        for (uint32_t v = 0; v < kVariantCount; ++v) {
             specialisations[v] = {5, entries, sizeof(DeformConstants), &variants[v]};
             add(modules[0], &specialisations[v], m_pipelineLayout, &m_deform[v]);
         }
         add(modules[1], &normalsSpecialisation, m_pipelineLayout, &m_normals);
         if (batches) {
-            for (int v = 0; v < kVariantCount; ++v) add(modules[2], &specialisations[v], m_batchLayout, &m_batchDeform[v]);
+            for (uint32_t v = 0; v < kVariantCount; ++v) add(modules[2], &specialisations[v], m_batchLayout, &m_batchDeform[v]);
             add(modules[3], &normalsSpecialisation, m_batchLayout, &m_batchNormals);
         }
         VkPipeline made[2 * kVariantCount + 2] = {};
@@ -148,6 +142,10 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
         if (module) vk.vkDestroyShaderModule(m_ctx.device, module, m_ctx.allocator);
     if (r != VK_SUCCESS) return vulkanError(failed, r);
     return {};
+}
+
+VkDescriptorType DeviceEvaluator::descriptorType(uint32_t binding) {
+    return binding == FD_BINDING_FRAME || binding == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
 
 uint32_t DeviceEvaluator::deformVariant(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) {
@@ -171,7 +169,7 @@ VkPipeline DeviceEvaluator::batchDeformPipeline(uint32_t methodCode, RadialKerne
 DeviceEvaluator::~DeviceEvaluator() {
     const VkDevice d = m_ctx.device;
     if (!d) return;
-    for (int v = 0; v < kVariantCount; ++v)
+    for (uint32_t v = 0; v < kVariantCount; ++v)
         for (VkPipeline p : {m_deform[v], m_batchDeform[v]})
             if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
     for (VkPipeline p : {m_normals, m_batchNormals})

@@ -31,11 +31,6 @@ gpu::FdPushConstants outputConstants(uint32_t vertexCount, uint32_t featureCount
     return pc;
 }
 
-/// The per-frame blocks are uniform buffers, everything else storage.
-VkDescriptorType descriptorType(uint32_t binding) {
-    return binding == FD_BINDING_FRAME || binding == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-}
-
 uint32_t methodCode(DeformationMethod m) {
     switch (m) {
         case DeformationMethod::Pbw: return FD_METHOD_PBW;
@@ -200,7 +195,7 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
             writes[b].dstSet = out.sets[slot];
             writes[b].dstBinding = b;
             writes[b].descriptorCount = 1;
-            writes[b].descriptorType = descriptorType(b);
+            writes[b].descriptorType = DeviceEvaluator::descriptorType(b);
             writes[b].pBufferInfo = &infos[b];
         }
         m_vk.vkUpdateDescriptorSets(m_ctx.device, FD_BINDING_COUNT, writes, 0, nullptr);

@@ -44,6 +44,9 @@ public:
 
     /// The one-face passes' layouts and pipelines (GpuRig's).
     VkDescriptorSetLayout setLayout() const { return m_setLayout; }
+    /// The type of binding `binding` of setLayout(): the per-frame blocks are uniform
+    /// buffers, everything else storage.
+    static VkDescriptorType descriptorType(uint32_t binding);
     VkPipelineLayout pipelineLayout() const { return m_pipelineLayout; }
     /// The deform pipeline of an FD_METHOD_* code (shaders/shared_layout.h).
     VkPipeline deformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const;
