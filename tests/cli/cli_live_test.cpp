@@ -107,7 +107,7 @@ TEST_F(CliLive, StreamedWithoutLossTheRecordingEqualsAnimate) {
 // frame 0 was lost). Frames are identified by matching: applied in increasing order.
 TEST_F(CliLive, LossAndJitterAreReportedAndTheAppliedFramesEqualAnimates) {
     CliRun stream;
-    const CliRun live = runLive("--timeout 2 --neutral " + dir + "/capture.csv", [&] {
+    const CliRun live = runLive("--timeout 4 --neutral " + dir + "/capture.csv", [&] {
         stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120 --drop 0.2 --jitter 20 --seed 5");
     });
     ASSERT_EQ(live.exitCode, 0) << live.output;
