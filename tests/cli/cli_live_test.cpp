@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 #include <random>
@@ -98,6 +99,28 @@ TEST_F(CliLive, StreamedWithoutLossTheRecordingEqualsAnimate) {
     EXPECT_GT(s["latency_ms_p99"].get<double>(), 0.0);
     auto recorded = readPointCache(dir + "/live.pc2");
     ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+    ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
+    for (int k = 0; k < kFrames; ++k) ASSERT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k;
+}
+
+// The same on the Vulkan evaluator, against animate on it.
+TEST_F(CliLive, OnVulkanTheRecordingEqualsAnimateOnVulkan) {
+    const auto devices = runFacedrive("info --vulkan");
+    const char* ci = std::getenv("CI");
+    if ((devices.exitCode != 0 || devices.output.find("no Vulkan devices") != std::string::npos) && !(ci && std::string(ci) == "true"))
+        GTEST_SKIP() << "no Vulkan device: " << devices.output;
+    const auto animate = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/animate_vk.pc2 --quiet --backend vulkan");
+    ASSERT_EQ(animate.exitCode, 0) << animate.output;
+    auto onDevice = readPointCache(dir + "/animate_vk.pc2");
+    ASSERT_TRUE(onDevice.ok());
+    reference = *onDevice;
+    CliRun stream;
+    const CliRun live = runLive("--frames " + std::to_string(kFrames) + " --timeout 30 --backend vulkan",
+                                [&] { stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120"); });
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    EXPECT_NE(summary(live)["backend"].get<std::string>().find("vulkan"), std::string::npos);
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok());
     ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
     for (int k = 0; k < kFrames; ++k) ASSERT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k;
 }

@@ -98,6 +98,13 @@ Result<void> GpuBatch::add(GpuRig& rig, OutputId output) {
         return makeError(ErrorCode::InvalidInput, "GpuBatch::add: all " + std::to_string(m_limits.maxFaces) + " faces are in the batch (raise GpuBatchLimits::maxFaces)");
     uint64_t vertices = rig.vertexCount(), ring = rig.m_fanRingEntries;
     for (const Face& f : m_faces) vertices += f.rig->vertexCount(), ring += f.rig->m_fanRingEntries;
+    // Every face in one dispatch: their workgroups together within the device's limit.
+    const DispatchShape shape = m_evaluator.dispatchShape();
+    const uint64_t groups = (vertices + shape.workgroupSize - 1) / shape.workgroupSize + m_faces.size() + 1;
+    if (groups > m_evaluator.limits().maxComputeWorkGroupCount[0])
+        return makeError(ErrorCode::Unsupported, "GpuBatch::add: " + std::to_string(vertices) + " vertices need up to " + std::to_string(groups) +
+                                                     " workgroups in one dispatch, the device takes " +
+                                                     std::to_string(m_evaluator.limits().maxComputeWorkGroupCount[0]) + " (use two batches)");
     if (vertices > m_limits.maxVertices || ring > m_limits.maxFanEntries)
         return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the faces would have " + std::to_string(vertices) + " vertices and " + std::to_string(ring) +
                                                       " fan entries, the batch holds " + std::to_string(m_limits.maxVertices) + " and " +
