@@ -52,7 +52,8 @@ public:
     static Result<std::unique_ptr<GpuRig>> create(const DeviceEvaluator& evaluator, const RigTables& rig, const GpuRigLimits& limits = {});
 
     /// Contract: records the one-time copy of the rig tables (transfer, then a barrier
-    /// to compute reads) into `cmd`; call once, before the first record().
+    /// to compute reads and to a batch's copies) into `cmd`; call once, before the first
+    /// record() or batch record().
     void recordUpload(VkCommandBuffer cmd) const;
 
     /// Frees the staging memory; call once the upload's submission has completed.
