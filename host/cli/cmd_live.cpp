@@ -119,18 +119,12 @@ int runLive(const LiveArgs& args) {
     }
     if (!metresPerUnit(units)) return reportError(makeError(ErrorCode::InvalidInput, "--mocap-units: " + quote(units) + " is not mm, cm or m"));
     options->unitScale = *metresPerUnit(units) / *metresPerUnit(loaded->file.units);
-    // A label map renames what the tracker sends: its labels join the columns' names.
-    live::LiveMarkersOptions columns = *options;
-    live::LiveMarkers markers(rig, columns);
-    std::optional<live::LiveMarkers> renamed;
-    if (!labelMap.empty()) {
-        for (const auto& [from, to] : labelMap) {
-            auto at = std::find(columns.columns.begin(), columns.columns.end(), to);
-            if (at != columns.columns.end()) *at = from;
-        }
-        renamed.emplace(rig, columns);
+    // A label map renames what the tracker sends: the columns answer to its labels.
+    for (const auto& [from, to] : labelMap) {
+        auto at = std::find(options->columns.begin(), options->columns.end(), to);
+        if (at != options->columns.end()) *at = from;
     }
-    live::LiveMarkers& chain = renamed ? *renamed : markers;
+    live::LiveMarkers chain(rig, *options);
     const double alpha = args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5);
     auto backend = makeBackend(args.backend, rig.tables);
     if (!backend) return reportError(backend.error());

@@ -213,6 +213,29 @@ TEST_F(CliLive, TheOneEuroFilterSmoothsWhenAskedFor) {
     EXPECT_LE(difference(recorded->samples[0], 0), tolerance) << "the first frame passes as it is";
 }
 
+// A tracker with its own label: `stream --label-map` renames it on the way out, `live
+// --label-map` back; without live's map the feature is unknown and no frame is complete.
+TEST_F(CliLive, ALabelMapRenamesWhatTheTrackerSends) {
+    const std::string feature = "NoseTip";  // a feature of the demo's rig
+    ASSERT_NE(readText(dir + "/rig.json").find("\"" + feature + "\""), std::string::npos);
+    writeText(dir + "/out.json", "{\"" + feature + "\": \"Tracker_1\"}");
+    writeText(dir + "/in.json", "{\"Tracker_1\": \"" + feature + "\"}");
+    const std::string send = "stream " + dir + "/capture.csv --to " + url + " --rate 120 --label-map " + dir + "/out.json";
+    CliRun stream;
+    CliRun live = runLive("--frames " + std::to_string(kFrames) + " --timeout 30 --label-map " + dir + "/in.json", [&] { stream = runFacedrive(send); });
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok());
+    ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
+    for (int k = 0; k < kFrames; ++k) ASSERT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k;
+    live = runLive("--timeout 2", [&] { stream = runFacedrive(send); });
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    const auto s = summary(live);
+    EXPECT_EQ(s["applied"], 0);
+    EXPECT_EQ(s["waiting_for_neutral"], kFrames);
+    EXPECT_EQ(s["unknown_labels"], kFrames);
+}
+
 TEST_F(CliLive, BadAddressesAreErrorsThatNameTheOption) {
     auto run = runFacedrive("live --rig " + dir + "/rig.json --listen udp://nowhere:9 --timeout 1");
     EXPECT_EQ(run.exitCode, 1);

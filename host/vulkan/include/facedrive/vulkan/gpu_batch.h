@@ -19,7 +19,7 @@ struct GpuBatchLimits {
     uint32_t maxFaces = 256;
     /// Vertices of all faces together, and entries of their fan tables (about 8 per
     /// vertex): the batch gathers each face's packed positions and fans for the normals
-    /// pass into buffers of its own, per slot (about 56 bytes per vertex and slot).
+    /// pass into buffers of its own, per slot (52 bytes per vertex and slot).
     uint32_t maxVertices = 1u << 18;
     uint32_t maxFanEntries = 8u << 18;
 };
