@@ -11,6 +11,8 @@
 #include <random>
 #include <thread>
 
+#include <signal.h>
+
 #include <facedrive/io/point_cache.h>
 #include <facedrive/live/osc_frames.h>
 #include <facedrive/live/udp_socket.h>
@@ -234,6 +236,30 @@ TEST_F(CliLive, ALabelMapRenamesWhatTheTrackerSends) {
     EXPECT_EQ(s["applied"], 0);
     EXPECT_EQ(s["waiting_for_neutral"], kFrames);
     EXPECT_EQ(s["unknown_labels"], kFrames);
+}
+
+// Ctrl-C (SIGINT) stops live cleanly: exit 0, the summary printed, the recording complete.
+TEST_F(CliLive, ASignalStopsItWithTheRecordingComplete) {
+    const std::string pidFile = dir + "/live.pid";
+    CliRun live;
+    std::thread background([&] {
+        live = runCommand(std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " + url + " --out " + dir +
+                          "/live.pc2 --json --timeout 60 & echo $! > " + pidFile + "; wait $!");
+    });
+    ASSERT_TRUE(waitUntilBound(port));
+    const CliRun stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120");
+    ASSERT_EQ(stream.exitCode, 0) << stream.output;
+    std::this_thread::sleep_for(std::chrono::milliseconds(1000));  // most datagrams applied (a loaded machine may lag)
+    const int pid = std::stoi(readText(pidFile));
+    ASSERT_EQ(::kill(pid, SIGINT), 0);
+    background.join();
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    const auto s = summary(live);
+    EXPECT_EQ(s["stopped"], "signal");
+    EXPECT_GT(s["applied"].get<int>(), 0);
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+    EXPECT_EQ(recorded->samples.size(), s["applied"].get<size_t>());  // every applied frame, and the header says so
 }
 
 TEST_F(CliLive, BadAddressesAreErrorsThatNameTheOption) {
