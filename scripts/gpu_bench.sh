@@ -2,7 +2,9 @@
 # Everything a short call on a machine with a real GPU should measure, in one go (a few
 # minutes): the Vulkan tests on the first GPU the loader offers (validation layer on),
 # then `facedrive bench` for every method, CPU against that device, at 100k and 1M
-# vertices (biharmonic at 100k only: its precompute is minutes at 1M). Builds first when
+# vertices (biharmonic at 100k only: its precompute is minutes at 1M), and a batch of
+# faces against the same faces recorded one by one (issue "Many faces per frame": on
+# lavapipe the batch pays for its loads through buffer addresses). Builds first when
 # build/facedrive is missing (the GPU machine may have no network: carry build/ there).
 # Prints the device names and the tables, and keeps them in $OUT (or ./gpu_bench).
 set -euo pipefail
@@ -27,3 +29,5 @@ run "hybrid, positions" --vertices 100000,1000000 --method hybrid --no-normals
 run "hybrid, with normals" --vertices 100000,1000000 --method hybrid
 run "biharmonic, positions" --vertices 100000 --method biharmonic --no-normals
 run "biharmonic, compact tables, positions" --vertices 100000 --method biharmonic --no-normals --compact-tables
+run "many faces: 200 x 2k, batched against separate" --faces 200 --vertices 2000 --frames 20
+run "many faces: 40 x 15k, batched against separate" --faces 40 --vertices 15000 --frames 20
