@@ -29,5 +29,5 @@ run "hybrid, positions" --vertices 100000,1000000 --method hybrid --no-normals
 run "hybrid, with normals" --vertices 100000,1000000 --method hybrid
 run "biharmonic, positions" --vertices 100000 --method biharmonic --no-normals
 run "biharmonic, compact tables, positions" --vertices 100000 --method biharmonic --no-normals --compact-tables
-run "many faces: 200 x 2k, batched against separate" --faces 200 --vertices 2000 --frames 20
-run "many faces: 40 x 15k, batched against separate" --faces 40 --vertices 15000 --frames 20
+run "many faces: 200 x 2k, batched against separate" --faces 200 --vertices 2000
+run "many faces: 40 x 15k, batched against separate" --faces 40 --vertices 15000
