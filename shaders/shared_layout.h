@@ -95,10 +95,7 @@ struct FdFaceRecord {
     uint firstDeformGroup;   /* the face's first workgroup in the deform dispatch */
     uint firstNormalsGroup;  /* and in the normals dispatch */
     uint vertexCount;
-    uint featureCount;
-    uint method;             /* FD_METHOD_*, GRBF kernel and table format: the pipeline's; here for debugging */
-    uint grbfKernel;         /* FD_KERNEL_* */
-    uint compactBiharmonic;  /* 1: 16-bit slots */
+    uint featureCount;       /* the method, GRBF kernel and table format are the pipeline's */
     float alpha;
     float biharmonicScale;
     uint outStride;
@@ -108,7 +105,7 @@ struct FdFaceRecord {
     uint vertexBase;         /* the face's first vertex in FD_BATCH_BINDING_DEFORMED */
     uint fanOffsetBase;      /* and first entry in FD_BATCH_BINDING_FAN_OFFSETS */
     uint fanRingBase;        /* and FD_BATCH_BINDING_FAN_RING */
-    uint pad[3];             /* 160 bytes: a multiple of 16 */
+    uint pad[6];             /* 160 bytes: a multiple of 16 */
 };
 
 /* Push constants of the batch passes. */

@@ -141,12 +141,10 @@ int runLive(const LiveArgs& args) {
     }
     watchStopSignals();
     const bool chatty = !args.quiet && !args.json;
-    if (chatty) {
-        std::cout << "facedrive live: listening on " << live::udpUrl(receiver->boundAddress()) << ", " << rig.mesh.vertexCount() << " vertices, "
+    if (!args.quiet)  // on stderr: with --json, stdout holds the summary alone
+        std::cerr << "facedrive live: listening on " << live::udpUrl(receiver->boundAddress()) << ", " << rig.mesh.vertexCount() << " vertices, "
                   << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description() << std::endl;
-    }
 
-    std::vector<uint8_t> datagram;
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
     std::vector<double> latencies;
     long received = 0, applied = 0, dropped = 0, duplicated = 0, malformed = 0, skipped = 0, waiting = 0, rejected = 0;
@@ -157,7 +155,7 @@ int runLive(const LiveArgs& args) {
     std::string stopped = "signal";
     while (true) {
         if (stopRequested()) break;
-        auto got = receiver->receive(datagram, 5);
+        auto got = receiver->receive(5);
         if (!got) return reportError(got.error());
         const auto arrival = Clock::now();
         if (!*got) {
@@ -175,7 +173,7 @@ int runLive(const LiveArgs& args) {
         lastData = arrival;
         silent = false;
         ++received;
-        auto frame = live::decodeFrame(datagram.data(), datagram.size());
+        auto frame = live::decodeFrame((*got)->data(), (*got)->size());
         if (!frame) {
             ++malformed;
             continue;

@@ -118,12 +118,14 @@ TEST(Udp, ADatagramCrossesTheLoopback) {
     ASSERT_NE(receiver->boundAddress().port, 0);
     auto sender = UdpSender::connect(receiver->boundAddress());
     ASSERT_TRUE(sender.ok()) << sender.error().message;
-    std::vector<uint8_t> buffer;
-    EXPECT_FALSE(*receiver->receive(buffer, 0));  // nothing yet: no wait
+    auto none = receiver->receive(0);  // nothing yet: no wait
+    ASSERT_TRUE(none.ok());
+    EXPECT_FALSE(none->has_value());
     const std::vector<uint8_t> bytes = encodeFrame(sample());
     ASSERT_TRUE(sender->send(bytes).ok());
-    ASSERT_TRUE(*receiver->receive(buffer, 2000));
-    EXPECT_EQ(buffer, bytes);
+    auto got = receiver->receive(2000);
+    ASSERT_TRUE(got.ok() && got->has_value());
+    EXPECT_EQ(std::vector<uint8_t>((*got)->begin(), (*got)->end()), bytes);
 }
 
 }  // namespace

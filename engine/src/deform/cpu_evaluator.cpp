@@ -110,16 +110,13 @@ struct FaceJob {
     const RigTables& rig;
     const FrameParams& frame;
     float* positions;
-    KernelTerms terms;
     bool global, local;
+    KernelTerms terms;  // of the global sum, when the method has one
 
     FaceJob(const RigTables& r, const FrameParams& f, float* p)
-        : rig(r), frame(f), positions(p), terms(0),
-          global(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Rbf),
-          local(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Pbw) {
-        const int n = global ? r.featureCount : 0;
-        terms = KernelTerms(static_cast<size_t>(n));
-        for (int j = 0; j < n; ++j) {
+        : rig(r), frame(f), positions(p), global(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Rbf),
+          local(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Pbw), terms(static_cast<size_t>(global ? r.featureCount : 0)) {
+        for (size_t j = 0; j < terms.mx.size(); ++j) {
             terms.mx[j] = r.featureRest[3 * j], terms.my[j] = r.featureRest[3 * j + 1], terms.mz[j] = r.featureRest[3 * j + 2];
             terms.r2[j] = r.globalRadiusSquared[j];
             terms.cx[j] = f.globalCoeff[3 * j], terms.cy[j] = f.globalCoeff[3 * j + 1], terms.cz[j] = f.globalCoeff[3 * j + 2];

@@ -10,9 +10,8 @@ LiveMarkers::LiveMarkers(const RigRuntime& rig, LiveMarkersOptions options) : m_
     const int columns = static_cast<int>(m_options.columns.size());
     for (int i = 0; i < columns; ++i) m_column.emplace(m_options.columns[i], i);
     m_markers.resize(columns, 3);
-    m_last.resize(columns, 3);
+    m_last = FrameMarkers::Constant(columns, 3, kMissing);  // NaN: never seen
     m_lastSeen.assign(columns, 0);
-    m_seenOnce.assign(columns, false);
     if (m_options.oneEuro) m_filter.emplace(columns, *m_options.oneEuro);
 }
 
@@ -24,16 +23,15 @@ Result<std::optional<Eigen::MatrixX3d>> LiveMarkers::apply(const LiveFrame& fram
             ++m_unknownLabels;
             continue;
         }
-        m_markers.row(it->second) << m.x, m.y, m.z;  // float to double, then scaled: as the capture readers do
-        m_markers.row(it->second) *= m_options.unitScale;
+        m_markers.row(it->second) << m.x, m.y, m.z;
+        m_markers.row(it->second) *= m_options.unitScale;  // into the rig's units
     }
     // Hold each lost marker at its last position for up to maxGapFrames frames.
     for (Eigen::Index i = 0; i < m_markers.rows(); ++i) {
         if (!m_markers.row(i).hasNaN()) {
             m_last.row(i) = m_markers.row(i);
             m_lastSeen[i] = frame.number;
-            m_seenOnce[i] = true;
-        } else if (m_seenOnce[i] && static_cast<int64_t>(frame.number) - m_lastSeen[i] <= m_options.maxGapFrames) {
+        } else if (!m_last.row(i).hasNaN() && static_cast<int64_t>(frame.number) - m_lastSeen[i] <= m_options.maxGapFrames) {
             m_markers.row(i) = m_last.row(i);
             ++m_held;
         }

@@ -62,23 +62,23 @@ Result<UdpReceiver> UdpReceiver::bind(const UdpAddress& address) {
     return UdpReceiver(fd, UdpAddress{address.host, ntohs(bound.sin_port)});
 }
 
-Result<bool> UdpReceiver::receive(std::vector<uint8_t>& buffer, int timeoutMs) {
+Result<std::optional<std::span<const uint8_t>>> UdpReceiver::receive(int timeoutMs) {
+    using Received = std::optional<std::span<const uint8_t>>;
     pollfd p{m_fd, POLLIN, 0};
     const int ready = ::poll(&p, 1, timeoutMs);
-    if (ready < 0) return errno == EINTR ? Result<bool>(false) : Result<bool>(socketError("poll"));
-    if (ready == 0) return false;
-    buffer.resize(kMaxDatagramBytes);
-    const ssize_t got = ::recv(m_fd, buffer.data(), buffer.size(), 0);
+    if (ready < 0) return errno == EINTR ? Result<Received>(Received()) : Result<Received>(socketError("poll"));
+    if (ready == 0) return Received();
+    const ssize_t got = ::recv(m_fd, m_buffer.data(), m_buffer.size(), 0);
     if (got < 0) {
-        buffer.clear();
-        if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR || errno == ECONNREFUSED) return false;
+        if (errno == EAGAIN || errno == EWOULDBLOCK || errno == EINTR || errno == ECONNREFUSED) return Received();
         return socketError("recv");
     }
-    buffer.resize(static_cast<size_t>(got));
-    return true;
+    return Received(std::span<const uint8_t>(m_buffer.data(), static_cast<size_t>(got)));
 }
 
-UdpReceiver::UdpReceiver(UdpReceiver&& other) noexcept : m_fd(other.m_fd), m_bound(std::move(other.m_bound)) { other.m_fd = -1; }
+UdpReceiver::UdpReceiver(UdpReceiver&& other) noexcept : m_fd(other.m_fd), m_bound(std::move(other.m_bound)), m_buffer(std::move(other.m_buffer)) {
+    other.m_fd = -1;
+}
 UdpReceiver::~UdpReceiver() {
     if (m_fd >= 0) ::close(m_fd);
 }

@@ -162,10 +162,6 @@ VkPipeline DeviceEvaluator::deformPipeline(uint32_t methodCode, RadialKernel grb
     return m_deform[deformVariant(methodCode, grbfKernel, compactBiharmonic)];
 }
 
-VkPipeline DeviceEvaluator::batchDeformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const {
-    return m_batchDeform[deformVariant(methodCode, grbfKernel, compactBiharmonic)];
-}
-
 DeviceEvaluator::~DeviceEvaluator() {
     const VkDevice d = m_ctx.device;
     if (!d) return;

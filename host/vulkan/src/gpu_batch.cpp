@@ -161,10 +161,7 @@ void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
             r.firstNormalsGroup = normalsGroups;
             r.vertexCount = rig.m_vertexCount;
             r.featureCount = rig.m_featureCount;
-            r.method = method;
             r.alpha = rig.m_slotMethod[slot].second;
-            r.grbfKernel = rig.m_grbfKernel == RadialKernel::InverseMultiquadric ? FD_KERNEL_INVERSE_MULTIQUADRIC : FD_KERNEL_MULTIQUADRIC;
-            r.compactBiharmonic = rig.m_compactBiharmonic ? 1u : 0u;
             r.biharmonicScale = rig.m_biharmonicScale;
             r.outStride = o.strideFloats;
             r.outPosition = o.positionOffsetFloats;
@@ -214,12 +211,8 @@ void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
     for (uint32_t variant = 0; variant < kVariants; ++variant) {
         const uint32_t faces = firstRecord[variant + 1] - firstRecord[variant];
         if (faces == 0) continue;
-        const gpu::FdFaceRecord& first = records[firstRecord[variant]];
         push(firstRecord[variant], faces);
-        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE,
-                             m_evaluator.batchDeformPipeline(first.method, first.grbfKernel == FD_KERNEL_INVERSE_MULTIQUADRIC ? RadialKernel::InverseMultiquadric
-                                                                                                                              : RadialKernel::Multiquadric,
-                                                             first.compactBiharmonic != 0));
+        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.batchDeformPipeline(variant));
         vk.vkCmdDispatch(cmd, deformGroups[variant], 1, 1);
     }
     if (normalsGroups > 0) {

@@ -239,15 +239,13 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
     return {};
 }
 
-bool GpuRig::carryLatestInto(uint32_t slot) {
-    if (m_updates == 0) return false;
-    if (m_slotUpdate[slot] == m_updates) return true;
+void GpuRig::carryLatestInto(uint32_t slot) {
+    if (m_updates == 0 || m_slotUpdate[slot] == m_updates) return;
     // The scratch blocks still hold what the latest update() wrote.
     std::memcpy(static_cast<char*>(m_frames.mapped) + slot * m_frameStride, m_frameScratch.data(), m_frameScratch.size() * sizeof(float));
     std::memcpy(static_cast<char*>(m_kernels.mapped) + slot * m_kernelStride, m_kernelScratch.data(), m_kernelScratch.size() * sizeof(float));
     m_slotMethod[slot] = m_slotMethod[m_latestSlot];
     m_slotUpdate[slot] = m_updates;
-    return true;
 }
 
 void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {

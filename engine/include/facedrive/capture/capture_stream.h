@@ -35,16 +35,20 @@ public:
     Result<Eigen::MatrixX3d> apply(const FrameMarkers& markers) const;
 
 private:
-    CaptureStream(const RigRuntime& rig, Retargeter retargeter) : m_rig(&rig), m_retargeter(std::move(retargeter)) {}
-    /// The frame's markers rigidly aligned to the reference (features only from there on).
-    Result<Eigen::MatrixX3d> stabilise(const FrameMarkers& markers) const;
+    /// The rigid alignment of the stabilisers to `reference` (no stabilisers: as it is).
+    struct Stabiliser {
+        std::vector<int> rows;     // of the stabilisation markers
+        FrameMarkers reference;    // what they are aligned to
+        bool toRestPose = false;   // the reference is the rig's rest pose
+        /// The frame's features, aligned; fails on fewer than 3 usable or degenerate markers.
+        Result<Eigen::MatrixX3d> apply(const FrameMarkers& markers, int featureCount) const;
+    };
+    CaptureStream(const RigRuntime& rig, Stabiliser stabiliser, Retargeter retargeter, Eigen::MatrixX3d neutral)
+        : m_rig(&rig), m_stabiliser(std::move(stabiliser)), m_retargeter(std::move(retargeter)), m_neutral(std::move(neutral)) {}
     const RigRuntime* m_rig;
+    Stabiliser m_stabiliser;
     Retargeter m_retargeter;
-    std::vector<int> m_stabilizers;
-    FrameMarkers m_reference;        // what the stabilisers are aligned to
-    bool m_toRestPose = false;       // the reference is the rig's rest pose
-    bool m_retargets = true;
-    Eigen::MatrixX3d m_neutral;      // the stabilised neutral features: where a missing one is parked
+    Eigen::MatrixX3d m_neutral;  // the stabilised neutral features: where a missing one is parked
 };
 
 }  // namespace fd

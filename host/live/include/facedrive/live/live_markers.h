@@ -44,7 +44,6 @@ public:
 
     long unknownLabels() const { return m_unknownLabels; }
     long heldSamples() const { return m_held; }
-    bool hasNeutral() const { return m_stream.has_value(); }
 
 private:
     const RigRuntime& m_rig;
@@ -55,7 +54,6 @@ private:
     std::optional<int32_t> m_lastNumber;  // the previous frame's, for the filter's time step
     FrameMarkers m_markers, m_last;      // this frame's and each column's last seen
     std::vector<int32_t> m_lastSeen;     // frame number of m_last's rows
-    std::vector<bool> m_seenOnce;
     long m_unknownLabels = 0, m_held = 0;
 };
 

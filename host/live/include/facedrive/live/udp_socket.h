@@ -4,6 +4,8 @@
 /// and a sender, addressed as `udp://HOST:PORT` (a numeric IPv4 host or `localhost`).
 
 #include <cstdint>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -30,9 +32,9 @@ public:
     /// Binds `address` (port 0: one the system chooses, see boundAddress()).
     static Result<UdpReceiver> bind(const UdpAddress& address);
 
-    /// Waits up to `timeoutMs` (0: not at all) for a datagram and copies it into `buffer`
-    /// (resized to the datagram, at most kMaxDatagramBytes); false when none came.
-    Result<bool> receive(std::vector<uint8_t>& buffer, int timeoutMs);
+    /// Waits up to `timeoutMs` (0: not at all) for a datagram; nothing when none came.
+    /// The bytes (at most kMaxDatagramBytes) live in the receiver until the next call.
+    Result<std::optional<std::span<const uint8_t>>> receive(int timeoutMs);
 
     UdpAddress boundAddress() const { return m_bound; }
 
@@ -41,9 +43,10 @@ public:
     ~UdpReceiver();
 
 private:
-    UdpReceiver(int fd, UdpAddress bound) : m_fd(fd), m_bound(std::move(bound)) {}
+    UdpReceiver(int fd, UdpAddress bound) : m_fd(fd), m_bound(std::move(bound)), m_buffer(kMaxDatagramBytes) {}
     int m_fd = -1;
     UdpAddress m_bound;
+    std::vector<uint8_t> m_buffer;  // allocated once: receiving allocates nothing
 };
 
 class UdpSender {

@@ -55,7 +55,8 @@ public:
     /// normals pass as set 0 (FD_BATCH_BINDING_*), everything else by address.
     VkDescriptorSetLayout batchSetLayout() const { return m_batchSetLayout; }
     VkPipelineLayout batchPipelineLayout() const { return m_batchLayout; }
-    VkPipeline batchDeformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const;
+    /// The batch deform pipeline of a variant (deformVariant()).
+    VkPipeline batchDeformPipeline(uint32_t variant) const { return m_batchDeform[variant]; }
     VkPipeline batchNormalsPipeline() const { return m_batchNormals; }
     /// Which of the deform variants a face's frame takes (0 .. deformVariants() - 1).
     static uint32_t deformVariant(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic);

@@ -97,8 +97,8 @@ private:
     friend class GpuBatch;  // reads the tables' addresses and the slots' state
     explicit GpuRig(const DeviceEvaluator& evaluator) : m_evaluator(evaluator), m_vk(evaluator.functions()), m_ctx(evaluator.context()) {}
     /// Makes slot `slot` hold the latest parameters (a batch records every face each frame,
-    /// updated or not); false when no parameters were given yet.
-    bool carryLatestInto(uint32_t slot);
+    /// updated or not). Only after a first update().
+    void carryLatestInto(uint32_t slot);
     struct Range {
         VkDeviceSize offset = 0, size = 0;
     };
