@@ -1,7 +1,8 @@
 # Everything that talks to a device or a person, above the CPU engine:
 #   vulkan      facedrive::vulkan, the embeddable compute runtime (installed)
 #   standalone  facedrive's own instance and device through volk, and an Evaluator on it
-#   preview     the headless preview renderer (a graphics pipeline to PNG)
+#   preview     the preview shading, and the headless renderer (a graphics pipeline to PNG)
+#   window      a real window showing the live face through the embeddable runtime (GLFW)
 #   toolkit     what the programs share beyond the library: the demo face, procedural
 #               meshes, fidelity measures, allocator tuning
 #   live        the live path's network side: the OSC frame protocol (liblo), UDP sockets
@@ -12,6 +13,7 @@ if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS)
   add_subdirectory(toolkit)
   add_subdirectory(standalone)
   add_subdirectory(preview)
+  add_subdirectory(window)
   add_subdirectory(live)
 endif()
 if(FACEDRIVE_BUILD_TOOLS)

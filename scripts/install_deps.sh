@@ -2,7 +2,8 @@
 # Installs facedrive's build dependencies from Debian 12 packages and the web viewer's
 # three.js from npm (embedded in the binary for `facedrive view`). `install_deps.sh tests`
 # adds what the tests run beside facedrive: the Khronos glTF Validator (npm), headless
-# Chromium and python3 (the viewer's test), Blender (the glTF import test);
+# Chromium and python3 (the viewer's test), Blender (the glTF import test), Xvfb (the live
+# window's tests);
 # `install_deps.sh fuzz` adds clang and its fuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 packages=(
@@ -10,13 +11,13 @@ packages=(
   libeigen3-dev libnanoflann-dev
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-tools
   mesa-vulkan-drivers vulkan-validationlayers
-  libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev liblo-dev
+  libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev liblo-dev libglfw3-dev
 )
 tests=false
 for mode in "$@"; do
   case "$mode" in
     fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
-    tests) tests=true; packages+=(chromium python3 blender python3-numpy) ;;
+    tests) tests=true; packages+=(chromium python3 blender python3-numpy xvfb xauth) ;;
     *) echo "usage: install_deps.sh [tests] [fuzz]" >&2; exit 2 ;;
   esac
 done

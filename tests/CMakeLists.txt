@@ -1,5 +1,5 @@
 # Tests mirror the layout: engine/<area>/ for facedrive::engine, vulkan/ for the embeddable
-# runtime, preview/ for the renderer, cli/ for the binary end to end, package/ for the
+# runtime, preview/ for the renderer, window/ for the live window, cli/ for the binary end to end, package/ for the
 # installed CMake package, layout/ for the include graph; support/ holds shared helpers.
 find_package(GTest REQUIRED)
 include(GoogleTest)
@@ -95,6 +95,17 @@ target_compile_options(facedrive_vulkan_tests PRIVATE -Wno-missing-field-initial
 target_compile_definitions(facedrive_vulkan_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 # One process for the whole binary: the device is shared, as in a renderer.
 add_test(NAME facedrive_vulkan_tests COMMAND facedrive_vulkan_tests)
+
+# The live window: a real display (Xvfb where xvfb-run is installed), a real swapchain.
+add_executable(facedrive_window_tests window/face_window_test.cpp support/gpu_checks.cpp)
+target_link_libraries(facedrive_window_tests PRIVATE facedrive_test_support facedrive::window GTest::gtest_main)
+target_compile_options(facedrive_window_tests PRIVATE -Wno-missing-field-initializers)
+find_program(XVFB_RUN xvfb-run)
+if(XVFB_RUN)
+  add_test(NAME facedrive_window_tests COMMAND ${XVFB_RUN} -a -s "-screen 0 1024x768x24" $<TARGET_FILE:facedrive_window_tests>)
+else()
+  add_test(NAME facedrive_window_tests COMMAND facedrive_window_tests)  # skips without a display (fails under CI=true)
+endif()
 
 # Every SPIR-V module passes spirv-val.
 find_program(SPIRV_VAL spirv-val REQUIRED)

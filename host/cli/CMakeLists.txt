@@ -29,7 +29,7 @@ add_executable(facedrive
   stop_signal.cpp
   video_writer.cpp
 )
-target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::live facedrive::toolkit facedrive::standalone facedrive::preview
+target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::live facedrive::toolkit facedrive::standalone facedrive::preview facedrive::window
                                         CLI11::CLI11 OpenMP::OpenMP_CXX PNG::PNG)
 target_compile_options(facedrive PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 if(TARGET facedrive_viewer_assets)

@@ -25,6 +25,7 @@ struct DemoArgs {
     std::string out = "facedrive_demo";
     std::string backend = "cpu";
     int frames = 120;
+    int vertices = 0;  // 0: the 80-row face
     int previewSize = 320;
     bool quiet = false;
 };
@@ -36,7 +37,7 @@ int runDemo(const DemoArgs& args) {
     if (ec || !fs::is_directory(args.out)) return reportError(makeError(ErrorCode::IoError, args.out + ": cannot create output directory"));
     const std::string dir = args.out + "/";
 
-    const DemoFace face = makeDemoFace();
+    const DemoFace face = args.vertices > 0 ? makeDemoFaceOfSize(args.vertices) : makeDemoFace();
     const MarkerSet capture = makeDemoCapture(face, args.frames);
     RigFile rigFile;
     rigFile.path = dir + "rig.json";
@@ -132,6 +133,8 @@ Command addDemoCommand(CLI::App& parent) {
     app->add_option("--out", a->out, "Output directory")->capture_default_str();
     addBackendOption(app, a->backend);
     app->add_option("--frames", a->frames, "Frames of the built-in performance")->check(CLI::Range(1, 100000))->capture_default_str();
+    app->add_option("--vertices", a->vertices, "The built-in face at about this many vertices (default: 5,379), e.g. for latency at scale")
+        ->check(CLI::Range(100, 2000000));
     app->add_option("--preview-size", a->previewSize, "Pixels per frame of preview.png")->check(CLI::Range(16, 4096))->capture_default_str();
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runDemo(*a); }};

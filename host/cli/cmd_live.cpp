@@ -17,10 +17,13 @@
 #include <facedrive/io/point_cache.h>
 #include <facedrive/live/live_markers.h>
 #include <facedrive/live/udp_socket.h>
+#include <facedrive/window/face_window.h>
 #include "backend.h"
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
+#include "preview_colors.h"
+#include "preview_image.h"
 #include "rig_input.h"
 #include "stop_signal.h"
 
@@ -39,6 +42,8 @@ struct LiveArgs {
     std::string oneEuro;  // MIN_CUTOFF,BETA[,D_CUTOFF]
     double rate = 60;
     bool json = false, quiet = false;
+    bool window = false;
+    std::string windowSize = "720x720", windowCapture;
 };
 
 using Clock = std::chrono::steady_clock;
@@ -84,6 +89,23 @@ Result<live::LiveMarkersOptions> columnsFrom(const LiveArgs& args, const RigRunt
     o.retarget.mode = args.deformation.retarget == "none" ? RetargetMode::None : args.deformation.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
     o.retarget.radius = args.deformation.retargetRadius == "paper-row" ? RetargetRadius::PaperPerRow : RetargetRadius::PerCentre;
     return o;
+}
+
+/// --window: the face in a window of its own, drawn from the GPU runtime's vertex buffer,
+/// skin-coloured and framed from the front as `render` frames the rest pose.
+Result<std::unique_ptr<vk::FaceWindow>> openWindow(const LiveArgs& args, const RigRuntime& rig, std::vector<double>& latencies) {
+    vk::FaceWindowOptions options;
+    if (std::sscanf(args.windowSize.c_str(), "%dx%d", &options.width, &options.height) != 2 || options.width < 16 || options.height < 16 ||
+        options.width > 8192 || options.height > 8192)
+        return makeError(ErrorCode::InvalidInput, "--window-size: " + quote(args.windowSize) + " is not WIDTHxHEIGHT (16 to 8192 each)");
+    options.title = "facedrive live";
+    options.readBack = !args.windowCapture.empty();
+    options.onVerticesWritten = [&latencies](double ms) { latencies.push_back(ms); };
+    const Eigen::Vector3f lower = rig.mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig.mesh.vertices.colwise().maxCoeff().cast<float>();
+    std::vector<float> colours;
+    for (int v = 0; v < rig.mesh.vertexCount(); ++v) colours.insert(colours.end(), {kSkin.x(), kSkin.y(), kSkin.z()});
+    return vk::FaceWindow::create(rig.tables, rig.mesh.triangles, colours, framedCamera("front", lower, upper, options.width, options.height),
+                                  kPreviewBackground, options);
 }
 
 int runLive(const LiveArgs& args) {
@@ -139,22 +161,38 @@ int runLive(const LiveArgs& args) {
         if (!writer) return reportError(writer.error());
         out.emplace(std::move(*writer));
     }
+    if (!args.windowCapture.empty() && !args.window) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture needs --window"));
+    if (!args.windowCapture.empty() && !hasExtension(args.windowCapture, ".png"))
+        return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: the window is captured as a .png"));
+    std::vector<double> windowLatencies;
+    std::unique_ptr<vk::FaceWindow> window;
+    if (args.window) {
+        auto opened = openWindow(args, rig, windowLatencies);
+        if (!opened) return reportError(opened.error());
+        window = std::move(*opened);
+    }
     watchStopSignals();
     const bool chatty = !args.quiet && !args.json;
     if (!args.quiet)  // on stderr: with --json, stdout holds the summary alone
         std::cerr << "facedrive live: listening on " << live::udpUrl(receiver->boundAddress()) << ", " << rig.mesh.vertexCount() << " vertices, "
-                  << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description() << std::endl;
+                  << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description()
+                  << (window ? ", a window on " + window->deviceName() : std::string()) << std::endl;
 
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
     std::vector<double> latencies;
     long received = 0, applied = 0, dropped = 0, duplicated = 0, malformed = 0, skipped = 0, waiting = 0, rejected = 0;
     std::string lastRejection;
     std::optional<int32_t> lastApplied;
+    std::optional<FrameParams> lastPose;  // what the window shows
     auto lastData = Clock::now();
     bool silent = false;
     std::string stopped = "signal";
     while (true) {
         if (stopRequested()) break;
+        if (window && window->pollClosed()) {
+            stopped = "window closed";
+            break;
+        }
         auto got = receiver->receive(5);
         if (!got) return reportError(got.error());
         const auto arrival = Clock::now();
@@ -206,6 +244,10 @@ int runLive(const LiveArgs& args) {
         if (auto done = backend->evaluator->evaluate(*params, positions.data(), nullptr); !done) return reportError(done.error());
         latencies.push_back(std::chrono::duration<double, std::milli>(Clock::now() - arrival).count());
         if (out) out->write(positions.data());
+        if (window) {
+            if (auto drawn = window->draw(*params, arrival); !drawn) return reportError(drawn.error());
+            lastPose = std::move(*params);
+        }
         ++applied;
         lastApplied = frame->number;
         if (args.frames > 0 && applied >= args.frames) {
@@ -215,18 +257,35 @@ int runLive(const LiveArgs& args) {
     }
     if (out)
         if (auto finished = out->finish(); !finished) return reportError(finished.error());
+    if (window && !args.windowCapture.empty()) {  // the last pose once more, read back from the swapchain
+        if (!lastPose) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: no frame was applied, nothing to capture"));
+        auto shown = window->drawAndReadBack(*lastPose, Clock::now());
+        if (!shown) return reportError(shown.error());
+        if (auto written = writePng(args.windowCapture, *shown); !written) return reportError(written.error());
+    }
+    if (window)
+        if (auto finished = window->finish(); !finished) return reportError(finished.error());
     const double p50 = percentile(latencies, 0.5), p99 = percentile(latencies, 0.99);
+    const double w50 = percentile(windowLatencies, 0.5), w99 = percentile(windowLatencies, 0.99);
+    const std::string windowClock = window ? (window->calibratedLatency() ? "calibrated device timestamps" : "host to submission + device timestamps") : "";
     if (args.json) {
         std::printf("{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"
                     "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
-                    "\"latency_ms_p99\":%.4f,\"stopped\":\"%s\",\"backend\":%s}\n",
+                    "\"latency_ms_p99\":%.4f,\"stopped\":\"%s\",\"backend\":%s",
                     received, applied, dropped, duplicated, malformed, skipped, chain.unknownLabels(), chain.heldSamples(), waiting, rejected, p50, p99,
                     stopped.c_str(), jsonString(backend->evaluator->description()).c_str());
+        if (window)
+            std::printf(",\"window_device\":%s,\"window_frames\":%zu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
+                        jsonString(window->deviceName()).c_str(), windowLatencies.size(), w50, w99, windowClock.c_str());
+        std::printf("}\n");
     } else if (chatty) {
         std::cout << "facedrive live: stopped (" << stopped << "): " << received << " datagrams, " << applied << " frames applied, " << dropped
                   << " dropped late, " << duplicated << " duplicated, " << malformed << " malformed, " << skipped << " messages skipped, "
                   << chain.unknownLabels() << " unknown labels, " << waiting << " before the neutral frame, " << rejected << " rejected\n"
                   << "  latency (arrival to vertices written): p50 " << p50 << " ms, p99 " << p99 << " ms\n";
+        if (window)
+            std::cout << "  window (" << window->deviceName() << "): " << windowLatencies.size() << " frames drawn, arrival to vertices written p50 " << w50
+                      << " ms, p99 " << w99 << " ms (" << windowClock << ")\n";
         if (!lastRejection.empty()) std::cout << "  last rejection: " << printable(lastRejection) << '\n';
         if (out) std::cout << "  wrote " << args.out << " (PC2, one sample per applied frame)\n";
     }
@@ -252,6 +311,10 @@ Command addLiveCommand(CLI::App& parent) {
     app->add_option("--one-euro", a->oneEuro,
                     "Jitter filter on the markers (Casiez et al. 2012): MIN_CUTOFF_HZ,BETA[,DERIVATIVE_CUTOFF_HZ], e.g. 1,0.5 (default: off)");
     app->add_option("--rate", a->rate, "The tracker's frame rate, for --one-euro's time steps")->check(CLI::PositiveNumber)->capture_default_str();
+    app->add_flag("--window", a->window,
+                  "Show the face in a window (a Vulkan swapchain; needs a display, e.g. xvfb-run), deformed by the GPU runtime into its vertex buffer");
+    app->add_option("--window-size", a->windowSize, "WIDTHxHEIGHT of the window")->capture_default_str();
+    app->add_option("--window-capture", a->windowCapture, "At the end, draw the last pose once more and write the swapchain image, read back, as PNG");
     app->add_flag("--json", a->json, "Print one JSON summary object at the end");
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runLive(*a); }};

@@ -19,6 +19,7 @@
 #include <facedrive/mesh/mesh.h>
 #include <facedrive/mesh/obj_reader.h>
 #include "cli/cli_runner.h"
+#include "cli/png_file.h"
 
 namespace fd::test {
 namespace {
@@ -260,6 +261,66 @@ TEST_F(CliLive, ASignalStopsItWithTheRecordingComplete) {
     auto recorded = readPointCache(dir + "/live.pc2");
     ASSERT_TRUE(recorded.ok()) << recorded.error().message;
     EXPECT_EQ(recorded->samples.size(), s["applied"].get<size_t>());  // every applied frame, and the header says so
+}
+
+/// Pixels of a picture that are not the previews' background.
+std::vector<bool> silhouette(const Png& image, int top) {
+    std::vector<bool> mask;
+    for (int y = top; y < image.height; ++y)
+        for (int x = 0; x < image.width; ++x) {
+            const uint8_t* p = image.at(x, y);
+            mask.push_back(std::abs(p[0] - 41) + std::abs(p[1] - 43) + std::abs(p[2] - 48) > 6);  // kPreviewBackground
+        }
+    return mask;
+}
+
+double intersectionOverUnion(const std::vector<bool>& a, const std::vector<bool>& b) {
+    size_t both = 0, either = 0;
+    for (size_t i = 0; i < a.size(); ++i) both += a[i] && b[i], either += a[i] || b[i];
+    return either ? double(both) / double(either) : 0.0;
+}
+
+// --window under Xvfb: the swapchain image read back shows the face, its silhouette that
+// of `render`'s picture of the same pose (frame 10, the mouth wide open), not the rest pose's.
+TEST_F(CliLive, AWindowShowsTheFaceAsTheOfflineRendererDrawsIt) {
+    if (runCommand("command -v xvfb-run").exitCode != 0) {
+        const char* ci = std::getenv("CI");
+        if (ci && std::string(ci) == "true") FAIL() << "xvfb-run is missing (apt package xvfb)";
+        GTEST_SKIP() << "xvfb-run is not installed (apt package xvfb)";
+    }
+    const int frames = 11;
+    CliRun live, stream;
+    std::thread background([&] {
+        live = runCommand("xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " + url +
+                          " --out " + dir + "/live.pc2 --json --timeout 30 --frames " + std::to_string(frames) + " --window --window-size 480x480 --window-capture " +
+                          dir + "/shown.png");
+    });
+    EXPECT_TRUE(waitUntilBound(port)) << "live never listened on " << url;
+    stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 60");
+    background.join();
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    ASSERT_EQ(stream.exitCode, 0) << stream.output;
+    const auto s = summary(live);
+    EXPECT_EQ(s["applied"], frames);
+    EXPECT_EQ(s["window_frames"], frames + 1);  // and the capture's redraw
+    EXPECT_GT(s["window_latency_ms_p50"].get<double>(), 0.0);
+    const Png shown = readPng(dir + "/shown.png");
+    ASSERT_EQ(shown.width, 480);
+    ASSERT_EQ(shown.height, 480);
+    for (const auto& [frame, pose] : {std::pair{frames - 1, "posed"}, std::pair{0, "rest"}}) {
+        const auto render = runFacedrive("render --rig " + dir + "/rig.json --anim " + dir + "/live.pc2 --frames " + std::to_string(frame) + " --size 480x480 --out " +
+                                         dir + "/" + pose);
+        ASSERT_EQ(render.exitCode, 0) << render.output;
+        char name[32];
+        std::snprintf(name, sizeof name, "/frame_%04d.png", frame);
+        const Png offline = readPng(dir + "/" + pose + name);
+        ASSERT_EQ(offline.width, 480);
+        ASSERT_GE(offline.height, 480);
+        // render labels each panel in a strip above it: the picture is its bottom 480 rows.
+        const double iou = intersectionOverUnion(silhouette(shown, 0), silhouette(offline, offline.height - 480));
+        if (frame == frames - 1) EXPECT_GT(iou, 0.995) << "the window against the offline picture of its pose";
+        else EXPECT_LT(iou, 0.99) << "the rest pose looks different: the comparison can fail";
+    }
 }
 
 TEST_F(CliLive, BadAddressesAreErrorsThatNameTheOption) {

@@ -43,24 +43,36 @@ bool hasLayer(const char* name) {
     return std::any_of(layers.begin(), layers.end(), [&](const VkLayerProperties& l) { return std::string(l.layerName) == name; });
 }
 
-Result<VkInstance> createInstance(bool validation) {
+bool hasDeviceExtension(VkPhysicalDevice device, const char* name) {
+    uint32_t count = 0;
+    vkEnumerateDeviceExtensionProperties(device, nullptr, &count, nullptr);
+    std::vector<VkExtensionProperties> extensions(count);
+    vkEnumerateDeviceExtensionProperties(device, nullptr, &count, extensions.data());
+    return std::any_of(extensions.begin(), extensions.end(), [&](const VkExtensionProperties& e) { return std::string(e.extensionName) == name; });
+}
+
+Result<VkInstance> createInstance(bool validation, const std::vector<std::string>& extraExtensions = {}) {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "facedrive";
     app.apiVersion = VK_API_VERSION_1_2;  // the highest facedrive uses (batches); a 1.1 device still works
     VkInstanceCreateInfo info{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     info.pApplicationInfo = &app;
     const char* layer = "VK_LAYER_KHRONOS_validation";
-    const char* extension = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
+    std::vector<const char*> extensions;
+    for (const std::string& e : extraExtensions) extensions.push_back(e.c_str());
     if (validation) {
         if (!hasLayer(layer)) return makeError(ErrorCode::Device, "validation requested but VK_LAYER_KHRONOS_validation is not installed (vulkan-validationlayers)");
         info.enabledLayerCount = 1;
         info.ppEnabledLayerNames = &layer;
-        info.enabledExtensionCount = 1;
-        info.ppEnabledExtensionNames = &extension;
+        extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    info.ppEnabledExtensionNames = extensions.data();
     VkInstance instance = VK_NULL_HANDLE;
     if (VkResult r = vkCreateInstance(&info, nullptr, &instance); r != VK_SUCCESS) return vulkanError("vkCreateInstance", r);
-    volkLoadInstanceOnly(instance);
+    // Every core entry point through the loader's trampolines, which dispatch on the
+    // handle: a process may hold several StandaloneDevices (a window's and a renderer's).
+    volkLoadInstance(instance);
     return instance;
 }
 
@@ -87,7 +99,7 @@ Result<std::vector<PhysicalDeviceInfo>> StandaloneDevice::listDevices() {
 Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const StandaloneDeviceOptions& options) {
     if (auto ok = initialiseLoader(); !ok) return ok.error();
     std::unique_ptr<StandaloneDevice> s(new StandaloneDevice());  // the destructor undoes a partial create
-    auto instance = createInstance(options.validation);
+    auto instance = createInstance(options.validation, options.instanceExtensions);
     if (!instance) return instance.error();
     s->m_instance = *instance;
     if (options.validation) {
@@ -97,7 +109,11 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
                            VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
         info.pfnUserCallback = &StandaloneDevice::onMessage;
         info.pUserData = s.get();
-        if (VkResult r = vkCreateDebugUtilsMessengerEXT(s->m_instance, &info, nullptr, &s->m_messenger); r != VK_SUCCESS)
+        // Extension entry points from this instance: volk's globals follow the newest instance.
+        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(s->m_instance, "vkCreateDebugUtilsMessengerEXT"));
+        s->m_destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(s->m_instance, "vkDestroyDebugUtilsMessengerEXT"));
+        if (!create || !s->m_destroyMessenger) return makeError(ErrorCode::Device, "the validation layer has no VK_EXT_debug_utils");
+        if (VkResult r = create(s->m_instance, &info, nullptr, &s->m_messenger); r != VK_SUCCESS)
             return vulkanError("vkCreateDebugUtilsMessengerEXT", r);
     }
     uint32_t count = 0;
@@ -128,12 +144,16 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
     vkGetPhysicalDeviceQueueFamilyProperties(s->m_physical, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
     vkGetPhysicalDeviceQueueFamilyProperties(s->m_physical, &count, families.data());
+    const bool window = static_cast<bool>(options.canPresent);
+    auto presents = [&](uint32_t i) { return !window || options.canPresent(s->m_instance, s->m_physical, i); };
     int family = -1;
     for (uint32_t i = 0; i < count && family < 0; ++i)  // graphics + compute, so vertex-input barriers are legal
-        if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) && (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT)) family = static_cast<int>(i);
-    for (uint32_t i = 0; i < count && family < 0; ++i)
+        if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) && (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && presents(i)) family = static_cast<int>(i);
+    for (uint32_t i = 0; i < count && family < 0 && !window; ++i)
         if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) family = static_cast<int>(i);
-    if (family < 0) return makeError(ErrorCode::Device, s->m_deviceName + " has no compute queue");
+    if (family < 0) return makeError(ErrorCode::Device, s->m_deviceName + (window ? " has no queue that computes, draws and presents to the window" : " has no compute queue"));
+    if (window && !hasDeviceExtension(s->m_physical, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
+        return makeError(ErrorCode::Device, s->m_deviceName + " cannot present to a window (no VK_KHR_swapchain)");
     s->m_queueFamily = static_cast<uint32_t>(family);
     const float priority = 1.0f;
     VkDeviceQueueCreateInfo queueInfo{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};
@@ -149,12 +169,17 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
     s->m_bufferDeviceAddress = features12.bufferDeviceAddress == VK_TRUE;
     VkPhysicalDeviceVulkan12Features enabled12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES};
     enabled12.bufferDeviceAddress = features12.bufferDeviceAddress;
+    std::vector<const char*> extensions;
+    if (window) extensions.push_back(VK_KHR_SWAPCHAIN_EXTENSION_NAME);
+    s->m_calibratedTimestamps = hasDeviceExtension(s->m_physical, VK_EXT_CALIBRATED_TIMESTAMPS_EXTENSION_NAME);
+    if (s->m_calibratedTimestamps) extensions.push_back(VK_EXT_CALIBRATED_TIMESTAMPS_EXTENSION_NAME);
     VkDeviceCreateInfo deviceInfo{VK_STRUCTURE_TYPE_DEVICE_CREATE_INFO};
     if (s->m_bufferDeviceAddress) deviceInfo.pNext = &enabled12;
+    deviceInfo.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
+    deviceInfo.ppEnabledExtensionNames = extensions.data();
     deviceInfo.queueCreateInfoCount = 1;
     deviceInfo.pQueueCreateInfos = &queueInfo;
     if (VkResult r = vkCreateDevice(s->m_physical, &deviceInfo, nullptr, &s->m_device); r != VK_SUCCESS) return vulkanError("vkCreateDevice", r);
-    volkLoadDevice(s->m_device);
     vkGetDeviceQueue(s->m_device, s->m_queueFamily, 0, &s->m_queue);
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -209,7 +234,7 @@ std::vector<std::string> StandaloneDevice::shutdown() {
         if (m_pool) vkDestroyCommandPool(m_device, m_pool, nullptr);
         vkDestroyDevice(m_device, nullptr);
     }
-    if (m_messenger) vkDestroyDebugUtilsMessengerEXT(m_instance, m_messenger, nullptr);
+    if (m_messenger) m_destroyMessenger(m_instance, m_messenger, nullptr);
     if (m_instance) vkDestroyInstance(m_instance, nullptr);
     m_device = VK_NULL_HANDLE;
     m_fence = VK_NULL_HANDLE;

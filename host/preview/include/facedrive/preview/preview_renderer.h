@@ -1,7 +1,7 @@
 #pragma once
 /// \file preview_renderer.h
-/// Headless previews: a depth-tested, lit Vulkan graphics pipeline drawing one mesh
-/// into an offscreen image that is read back as RGBA8. Runs on a StandaloneDevice
+/// Headless previews: the preview pipeline (preview_pipeline.h) drawing one mesh into an
+/// offscreen image that is read back as RGBA8. Runs on a StandaloneDevice
 /// (lavapipe here, any GPU elsewhere); the command line's `render` builds on it.
 
 #include <cstdint>
@@ -12,6 +12,8 @@
 #include <Eigen/Geometry>
 
 #include <facedrive/vulkan/gpu_buffer.h>
+#include <facedrive/preview/device_image.h>
+#include <facedrive/preview/preview_pipeline.h>
 #include <facedrive/standalone/standalone_device.h>
 
 namespace fd::vk {
@@ -52,20 +54,15 @@ public:
 private:
     explicit PreviewRenderer(StandaloneDevice& device) : m_device(device) {}
     Result<void> createTargets();
-    Result<void> createPipeline();
 
     StandaloneDevice& m_device;
     Functions m_vk;
     int m_width = 0, m_height = 0, m_vertexCount = 0;
     uint32_t m_indexCount = 0;
     GpuBuffer m_vertices, m_indices, m_readback;
-    VkImage m_color = VK_NULL_HANDLE, m_depth = VK_NULL_HANDLE;
-    VkDeviceMemory m_colorMemory = VK_NULL_HANDLE, m_depthMemory = VK_NULL_HANDLE;
-    VkImageView m_colorView = VK_NULL_HANDLE, m_depthView = VK_NULL_HANDLE;
-    VkRenderPass m_renderPass = VK_NULL_HANDLE;
+    DeviceImage m_color, m_depth;
+    std::unique_ptr<PreviewPipeline> m_pipeline;
     VkFramebuffer m_framebuffer = VK_NULL_HANDLE;
-    VkPipelineLayout m_layout = VK_NULL_HANDLE;
-    VkPipeline m_pipeline = VK_NULL_HANDLE;
     VkCommandBuffer m_cmd = VK_NULL_HANDLE;
 };
 

@@ -2,8 +2,11 @@
 /// \file standalone_device.h
 /// facedrive's own Vulkan instance and device, for the command line, benchmarks and
 /// tests (an embedding renderer brings its own and uses DeviceContext directly). Loads
-/// Vulkan through volk, so it owns the process-wide function pointers.
+/// Vulkan through volk: the process-wide core function pointers are the loader's, valid
+/// for every device, so several StandaloneDevices can live side by side (extension entry
+/// points are each instance's own: fetch them from it).
 
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -19,6 +22,11 @@ struct StandaloneDeviceOptions {
     /// integrated GPU, else the first device (lavapipe on a machine without a GPU).
     std::string deviceName;
     bool validation = false;  ///< enable VK_LAYER_KHRONOS_validation and count its messages
+    /// Instance extensions to enable besides facedrive's own (a window system's surface ones).
+    std::vector<std::string> instanceExtensions;
+    /// For a window: the queue family must also pass this test (it can present to the
+    /// window system), and VK_KHR_swapchain is enabled.
+    std::function<bool(VkInstance, VkPhysicalDevice, uint32_t family)> canPresent;
 };
 
 /// One physical device as listed by `facedrive info --vulkan`.
@@ -28,8 +36,8 @@ struct PhysicalDeviceInfo {
     uint32_t apiVersion = 0;
 };
 
-/// An instance, a device with one compute-capable queue (and buffer device addresses
-/// where it has them), a command pool, and a fence.
+/// An instance, a device with one compute-capable queue (and buffer device addresses and
+/// calibrated timestamps where it has them), a command pool, and a fence.
 class StandaloneDevice {
 public:
     static Result<std::unique_ptr<StandaloneDevice>> create(const StandaloneDeviceOptions& options = {});
@@ -43,6 +51,8 @@ public:
     VkQueue queue() const { return m_queue; }
     const std::string& deviceName() const { return m_deviceName; }
     bool isCpu() const { return m_isCpu; }
+    /// VK_EXT_calibrated_timestamps is enabled: device timestamps can be put on the host's clock.
+    bool calibratedTimestamps() const { return m_calibratedTimestamps; }
 
     /// A primary command buffer from the device's pool (freed with the device).
     Result<VkCommandBuffer> allocateCommandBuffer();
@@ -68,6 +78,7 @@ private:
                                                      const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
     VkInstance m_instance = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT m_messenger = VK_NULL_HANDLE;
+    PFN_vkDestroyDebugUtilsMessengerEXT m_destroyMessenger = nullptr;
     VkPhysicalDevice m_physical = VK_NULL_HANDLE;
     VkDevice m_device = VK_NULL_HANDLE;
     VkQueue m_queue = VK_NULL_HANDLE;
@@ -77,6 +88,7 @@ private:
     std::string m_deviceName;
     bool m_isCpu = false;
     bool m_bufferDeviceAddress = false;  // enabled on the device (Vulkan 1.2): batches
+    bool m_calibratedTimestamps = false;
     std::vector<std::string> m_messages;
 };
 

@@ -1,0 +1,121 @@
+// The live window on a real display (Xvfb in CI: ctest runs this binary under xvfb-run)
+// and the real device (lavapipe), validation layer on: what the swapchain presents is the
+// offline preview renderer's picture of the CPU evaluator's pose, frame after frame.
+#include <facedrive/window/face_window.h>
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/mesh/vertex_normals.h>
+#include "support/gpu_checks.h"
+#include "support/test_rigs.h"
+
+namespace fd {
+namespace {
+
+const Eigen::Vector3f kBackground(0.1f, 0.12f, 0.15f);
+
+bool inCi() {
+    const char* ci = std::getenv("CI");
+    return ci && std::string(ci) == "true";
+}
+
+/// Pixels whose colour differs from the other picture's by more than 3 levels.
+size_t differingPixels(const vk::RgbaImage& a, const vk::RgbaImage& b) {
+    size_t n = 0;
+    for (size_t p = 0; p < a.pixels.size(); p += 4)
+        for (int c = 0; c < 3; ++c)
+            if (std::abs(int(a.pixels[p + c]) - int(b.pixels[p + c])) > 3) {
+                ++n;
+                break;
+            }
+    return n;
+}
+
+size_t coveredPixels(const vk::RgbaImage& image) {
+    size_t n = 0;
+    for (size_t p = 0; p < image.pixels.size(); p += 4)
+        n += std::abs(int(image.pixels[p]) - int(std::lround(255 * kBackground.x()))) > 3;
+    return n;
+}
+
+TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
+    if (!std::getenv("DISPLAY")) {
+        if (inCi()) FAIL() << "no DISPLAY: CI runs this test under xvfb-run (apt package xvfb)";
+        GTEST_SKIP() << "no display (run under xvfb-run)";
+    }
+    const Mesh mesh = test::makeCurvedPatch(40);
+    const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 16));
+    const int width = 200, height = 150;  // not square: rows and columns cannot be swapped unseen
+    const vk::PreviewCamera camera = vk::lookAt({0.3f, -0.4f, 3.2f}, {0, 0, 0}, 0.9f, float(width) / height, 0.1f, 20.0f);
+    const std::vector<float> colours(3 * static_cast<size_t>(mesh.vertexCount()), 0.8f);
+    int reported = 0;
+    vk::FaceWindowOptions options;
+    options.width = width, options.height = height;
+    options.validation = true;
+    options.readBack = true;
+    options.onVerticesWritten = [&](double ms) {
+        ++reported;
+        EXPECT_GT(ms, 0.0);
+    };
+    auto window = vk::FaceWindow::create(rig.tables, mesh.triangles, colours, camera, kBackground, options);
+    ASSERT_TRUE(window.ok()) << window.error().message;
+
+    auto device = vk::StandaloneDevice::create();  // the offline renderer's own
+    ASSERT_TRUE(device.ok()) << device.error().message;
+    auto renderer = vk::PreviewRenderer::create(**device, width, height, mesh.triangles, mesh.vertexCount());
+    ASSERT_TRUE(renderer.ok()) << renderer.error().message;
+    const int nv = mesh.vertexCount();
+    std::vector<float> positions(3 * nv), normals(3 * nv);
+    const int frames = 6;
+    for (int k = 0; k < frames; ++k) {
+        const FrameParams pose = test::randomFrame(rig, k % 2 ? DeformationMethod::Hybrid : DeformationMethod::Biharmonic, 40 + k);
+        if (k % 2 == 0) {  // every other frame is read back; the others just go on screen, two in flight
+            ASSERT_TRUE((*window)->draw(pose, vk::LatencyClock::now()).ok());
+            continue;
+        }
+        auto shown = (*window)->drawAndReadBack(pose, vk::LatencyClock::now());
+        ASSERT_TRUE(shown.ok()) << shown.error().message;
+        ASSERT_EQ(shown->width, width);
+        ASSERT_EQ(shown->height, height);
+        evaluateOnCpu(rig.tables, pose, positions.data());
+        computeVertexNormals(positions.data(), rig.tables.vertexFans, nv, normals.data());
+        auto offline = (*renderer)->render(positions.data(), normals.data(), colours.data(), camera, kBackground);
+        ASSERT_TRUE(offline.ok()) << offline.error().message;
+        EXPECT_GT(coveredPixels(*offline), size_t(width * height / 4)) << "the patch should fill much of the frame";
+        // GPU and CPU positions differ by rounding: a few edge pixels may flip.
+        EXPECT_LE(differingPixels(*shown, *offline), size_t(width * height / 500)) << "frame " << k;
+        // ...while the rest pose shows as a different picture: the comparison can fail.
+        if (k == 1) {
+            auto rest = (*renderer)->render(rig.tables.restPositions.data(), normals.data(), colours.data(), camera, kBackground);
+            ASSERT_TRUE(rest.ok());
+            EXPECT_GT(differingPixels(*shown, *rest), size_t(width * height / 100));
+        }
+    }
+    ASSERT_TRUE((*window)->finish().ok());
+    EXPECT_EQ(reported, frames) << "every drawn frame reports its latency";
+    EXPECT_FALSE((*window)->pollClosed());
+    const auto messages = (*window)->validationMessages();
+    EXPECT_TRUE(messages.empty()) << messages.size() << " validation messages, the first: " << (messages.empty() ? "" : messages.front());
+    EXPECT_TRUE((*device)->validationMessages().empty());
+}
+
+TEST(FaceWindow, WithoutADisplayItSaysSo) {
+    const char* display = std::getenv("DISPLAY");
+    const std::string saved = display ? display : "";
+    unsetenv("DISPLAY");
+    unsetenv("WAYLAND_DISPLAY");
+    const Mesh mesh = test::makeCurvedPatch(4);
+    const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 4));
+    auto window = vk::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * mesh.vertexCount(), 0.5f), vk::PreviewCamera{},
+                                         kBackground, {});
+    if (display) setenv("DISPLAY", saved.c_str(), 1);
+    ASSERT_FALSE(window.ok());
+    EXPECT_NE(window.error().message.find("no display"), std::string::npos) << window.error().message;
+}
+
+}  // namespace
+}  // namespace fd
