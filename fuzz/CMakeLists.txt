@@ -7,9 +7,11 @@ foreach(harness c3d trc csv obj rig_json pc2 baked_rig)
   target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)
 endforeach()
 
-# The live protocol's datagram decoder (host/live).
+# The live protocol's datagram decoder (host/live), against liblo's message decoder.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBLO_FUZZ REQUIRED IMPORTED_TARGET liblo)
 add_executable(fuzz_osc_frame fuzz_osc_frame.cpp)
-target_link_libraries(fuzz_osc_frame PRIVATE facedrive::live)
+target_link_libraries(fuzz_osc_frame PRIVATE facedrive::live PkgConfig::LIBLO_FUZZ)
 target_link_options(fuzz_osc_frame PRIVATE -fsanitize=fuzzer)
 
 add_executable(fuzz_make_seeds make_seeds.cpp)

@@ -96,9 +96,18 @@ target_compile_definitions(facedrive_vulkan_tests PRIVATE FACEDRIVE_SHARED_DATA=
 # One process for the whole binary: the device is shared, as in a renderer.
 add_test(NAME facedrive_vulkan_tests COMMAND facedrive_vulkan_tests)
 
+# The live path's allocation counts: malloc, calloc and realloc wrapped at link time
+# (support/allocation_counter.h), in the two binaries that count.
+set(allocation_counting -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+add_executable(facedrive_live_allocation_tests live/live_session_allocations_test.cpp support/allocation_counter.cpp)
+target_link_libraries(facedrive_live_allocation_tests PRIVATE facedrive_test_support facedrive::live GTest::gtest_main)
+target_link_options(facedrive_live_allocation_tests PRIVATE ${allocation_counting})
+gtest_discover_tests(facedrive_live_allocation_tests DISCOVERY_TIMEOUT 60)
+
 # The live window: a real display (Xvfb where xvfb-run is installed), a real swapchain.
-add_executable(facedrive_window_tests window/face_window_test.cpp support/gpu_checks.cpp)
+add_executable(facedrive_window_tests window/face_window_test.cpp support/gpu_checks.cpp support/allocation_counter.cpp)
 target_link_libraries(facedrive_window_tests PRIVATE facedrive_test_support facedrive::window GTest::gtest_main)
+target_link_options(facedrive_window_tests PRIVATE ${allocation_counting})
 target_compile_options(facedrive_window_tests PRIVATE -Wno-missing-field-initializers)
 find_program(XVFB_RUN xvfb-run)
 if(XVFB_RUN)

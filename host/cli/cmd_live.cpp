@@ -15,7 +15,8 @@
 #include <facedrive/core/text_parse.h>
 #include <facedrive/io/animation.h>
 #include <facedrive/io/point_cache.h>
-#include <facedrive/live/live_markers.h>
+#include <facedrive/live/latency_samples.h>
+#include <facedrive/live/live_session.h>
 #include <facedrive/live/udp_socket.h>
 #include <facedrive/window/face_window.h>
 #include "backend.h"
@@ -47,12 +48,6 @@ struct LiveArgs {
 };
 
 using Clock = std::chrono::steady_clock;
-
-double percentile(std::vector<double> v, double p) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[std::min(v.size() - 1, static_cast<size_t>(p * static_cast<double>(v.size())))];
-}
 
 /// The stream's columns: the rig's features, then the stabilisation markers that are
 /// not features, from --stabilize (labels or none; default the rig's list).
@@ -93,14 +88,14 @@ Result<live::LiveMarkersOptions> columnsFrom(const LiveArgs& args, const RigRunt
 
 /// --window: the face in a window of its own, drawn from the GPU runtime's vertex buffer,
 /// skin-coloured and framed from the front as `render` frames the rest pose.
-Result<std::unique_ptr<vk::FaceWindow>> openWindow(const LiveArgs& args, const RigRuntime& rig, std::vector<double>& latencies) {
+Result<std::unique_ptr<vk::FaceWindow>> openWindow(const LiveArgs& args, const RigRuntime& rig, live::LatencySamples& latencies) {
     vk::FaceWindowOptions options;
     if (std::sscanf(args.windowSize.c_str(), "%dx%d", &options.width, &options.height) != 2 || options.width < 16 || options.height < 16 ||
         options.width > 8192 || options.height > 8192)
         return makeError(ErrorCode::InvalidInput, "--window-size: " + quote(args.windowSize) + " is not WIDTHxHEIGHT (16 to 8192 each)");
     options.title = "facedrive live";
     options.readBack = !args.windowCapture.empty();
-    options.onVerticesWritten = [&latencies](double ms) { latencies.push_back(ms); };
+    options.onVerticesWritten = [&latencies](double ms) { latencies.add(ms); };
     const Eigen::Vector3f lower = rig.mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig.mesh.vertices.colwise().maxCoeff().cast<float>();
     std::vector<float> colours;
     for (int v = 0; v < rig.mesh.vertexCount(); ++v) colours.insert(colours.end(), {kSkin.x(), kSkin.y(), kSkin.z()});
@@ -146,8 +141,8 @@ int runLive(const LiveArgs& args) {
         auto at = std::find(options->columns.begin(), options->columns.end(), to);
         if (at != options->columns.end()) *at = from;
     }
-    live::LiveMarkers chain(rig, *options);
     const double alpha = args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5);
+    live::LiveSession session(rig, *options, method, alpha);
     auto backend = makeBackend(args.backend, rig.tables);
     if (!backend) return reportError(backend.error());
     auto address = live::parseUdpUrl(args.listen, "--listen");
@@ -164,7 +159,7 @@ int runLive(const LiveArgs& args) {
     if (!args.windowCapture.empty() && !args.window) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture needs --window"));
     if (!args.windowCapture.empty() && !hasExtension(args.windowCapture, ".png"))
         return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: the window is captured as a .png"));
-    std::vector<double> windowLatencies;
+    live::LatencySamples windowLatencies;
     std::unique_ptr<vk::FaceWindow> window;
     if (args.window) {
         auto opened = openWindow(args, rig, windowLatencies);
@@ -178,12 +173,10 @@ int runLive(const LiveArgs& args) {
                   << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description()
                   << (window ? ", a window on " + window->deviceName() : std::string()) << std::endl;
 
+    // Everything the loop touches is made here: a frame allocates nothing.
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
-    std::vector<double> latencies;
-    long received = 0, applied = 0, dropped = 0, duplicated = 0, malformed = 0, skipped = 0, waiting = 0, rejected = 0;
-    std::string lastRejection;
-    std::optional<int32_t> lastApplied;
-    std::optional<FrameParams> lastPose;  // what the window shows
+    live::LatencySamples latencies;
+    FrameParams lastPose = session.params();  // what the window shows, kept apart from frames the chain rejects
     auto lastData = Clock::now();
     bool silent = false;
     std::string stopped = "signal";
@@ -202,7 +195,7 @@ int runLive(const LiveArgs& args) {
                 stopped = "timeout";
                 break;
             }
-            if (quiet > 1.0 && !silent && applied > 0) {
+            if (quiet > 1.0 && !silent && session.counts().applied > 0) {
                 silent = true;
                 if (chatty) std::cout << "no markers for 1 s: keeping the last pose" << std::endl;
             }
@@ -210,47 +203,15 @@ int runLive(const LiveArgs& args) {
         }
         lastData = arrival;
         silent = false;
-        ++received;
-        auto frame = live::decodeFrame((*got)->data(), (*got)->size());
-        if (!frame) {
-            ++malformed;
-            continue;
-        }
-        skipped += frame->skippedMessages;
-        if (lastApplied && frame->number < *lastApplied) {
-            ++dropped;
-            continue;
-        }
-        if (lastApplied && frame->number == *lastApplied) {
-            ++duplicated;
-            continue;
-        }
-        auto target = chain.apply(*frame);
-        if (!target) {
-            ++rejected;  // this frame only: the last good pose stays
-            lastRejection = target.error().message;
-            continue;
-        }
-        if (!*target) {
-            ++waiting;
-            continue;
-        }
-        auto params = prepareFrame(rig, **target, method, alpha);
-        if (!params) {
-            ++rejected;
-            lastRejection = params.error().message;
-            continue;
-        }
-        if (auto done = backend->evaluator->evaluate(*params, positions.data(), nullptr); !done) return reportError(done.error());
-        latencies.push_back(std::chrono::duration<double, std::milli>(Clock::now() - arrival).count());
+        if (session.accept((*got)->data(), (*got)->size()) != live::Outcome::Applied) continue;
+        if (auto done = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !done) return reportError(done.error());
+        latencies.add(std::chrono::duration<double, std::milli>(Clock::now() - arrival).count());
         if (out) out->write(positions.data());
         if (window) {
-            if (auto drawn = window->draw(*params, arrival); !drawn) return reportError(drawn.error());
-            lastPose = std::move(*params);
+            if (auto drawn = window->draw(session.params(), arrival); !drawn) return reportError(drawn.error());
+            lastPose = session.params();  // same sizes: a copy without allocation
         }
-        ++applied;
-        lastApplied = frame->number;
-        if (args.frames > 0 && applied >= args.frames) {
+        if (args.frames > 0 && session.counts().applied >= args.frames) {
             stopped = "frames";
             break;
         }
@@ -258,35 +219,37 @@ int runLive(const LiveArgs& args) {
     if (out)
         if (auto finished = out->finish(); !finished) return reportError(finished.error());
     if (window && !args.windowCapture.empty()) {  // the last pose once more, read back from the swapchain
-        if (!lastPose) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: no frame was applied, nothing to capture"));
-        auto shown = window->drawAndReadBack(*lastPose, Clock::now());
+        if (session.counts().applied == 0) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: no frame was applied, nothing to capture"));
+        auto shown = window->drawAndReadBack(lastPose, Clock::now());
         if (!shown) return reportError(shown.error());
         if (auto written = writePng(args.windowCapture, *shown); !written) return reportError(written.error());
     }
     if (window)
         if (auto finished = window->finish(); !finished) return reportError(finished.error());
-    const double p50 = percentile(latencies, 0.5), p99 = percentile(latencies, 0.99);
-    const double w50 = percentile(windowLatencies, 0.5), w99 = percentile(windowLatencies, 0.99);
+    const double p50 = latencies.percentile(0.5), p99 = latencies.percentile(0.99);
+    const double w50 = windowLatencies.percentile(0.5), w99 = windowLatencies.percentile(0.99);
+    const live::LiveCounts& c = session.counts();
     const std::string windowClock = window ? (window->calibratedLatency() ? "calibrated device timestamps" : "host to submission + device timestamps") : "";
     if (args.json) {
         std::printf("{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"
                     "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
                     "\"latency_ms_p99\":%.4f,\"stopped\":\"%s\",\"backend\":%s",
-                    received, applied, dropped, duplicated, malformed, skipped, chain.unknownLabels(), chain.heldSamples(), waiting, rejected, p50, p99,
+                    c.received, c.applied, c.dropped, c.duplicated, c.malformed, c.skippedMessages, session.unknownLabels(), session.heldSamples(), c.waiting,
+                    c.rejected, p50, p99,
                     stopped.c_str(), jsonString(backend->evaluator->description()).c_str());
         if (window)
-            std::printf(",\"window_device\":%s,\"window_frames\":%zu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
-                        jsonString(window->deviceName()).c_str(), windowLatencies.size(), w50, w99, windowClock.c_str());
+            std::printf(",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
+                        jsonString(window->deviceName()).c_str(), static_cast<unsigned long long>(windowLatencies.count()), w50, w99, windowClock.c_str());
         std::printf("}\n");
     } else if (chatty) {
-        std::cout << "facedrive live: stopped (" << stopped << "): " << received << " datagrams, " << applied << " frames applied, " << dropped
-                  << " dropped late, " << duplicated << " duplicated, " << malformed << " malformed, " << skipped << " messages skipped, "
-                  << chain.unknownLabels() << " unknown labels, " << waiting << " before the neutral frame, " << rejected << " rejected\n"
+        std::cout << "facedrive live: stopped (" << stopped << "): " << c.received << " datagrams, " << c.applied << " frames applied, " << c.dropped
+                  << " dropped late, " << c.duplicated << " duplicated, " << c.malformed << " malformed, " << c.skippedMessages << " messages skipped, "
+                  << session.unknownLabels() << " unknown labels, " << c.waiting << " before the neutral frame, " << c.rejected << " rejected\n"
                   << "  latency (arrival to vertices written): p50 " << p50 << " ms, p99 " << p99 << " ms\n";
         if (window)
-            std::cout << "  window (" << window->deviceName() << "): " << windowLatencies.size() << " frames drawn, arrival to vertices written p50 " << w50
+            std::cout << "  window (" << window->deviceName() << "): " << windowLatencies.count() << " frames drawn, arrival to vertices written p50 " << w50
                       << " ms, p99 " << w99 << " ms (" << windowClock << ")\n";
-        if (!lastRejection.empty()) std::cout << "  last rejection: " << printable(lastRejection) << '\n';
+        if (!session.lastRejection().empty()) std::cout << "  last rejection: " << printable(session.lastRejection()) << '\n';
         if (out) std::cout << "  wrote " << args.out << " (PC2, one sample per applied frame)\n";
     }
     return 0;

@@ -10,6 +10,7 @@
 
 #include <facedrive/deform/cpu_evaluator.h>
 #include <facedrive/mesh/vertex_normals.h>
+#include "support/allocation_counter.h"
 #include "support/gpu_checks.h"
 #include "support/test_rigs.h"
 
@@ -101,6 +102,36 @@ TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
     const auto messages = (*window)->validationMessages();
     EXPECT_TRUE(messages.empty()) << messages.size() << " validation messages, the first: " << (messages.empty() ? "" : messages.front());
     EXPECT_TRUE((*device)->validationMessages().empty());
+}
+
+// A frame on screen allocates nothing in facedrive's code (the rig's update and record,
+// the window's draw): counted without the validation layer, whose C++ would be counted
+// too. The driver's and the window system's own allocations (C, in their libraries) are
+// not counted: see docs/BENCHMARKS.md for the whole process.
+TEST(FaceWindow, DrawingAFrameAllocatesNothingInFacedrive) {
+    if (!std::getenv("DISPLAY")) {
+        if (inCi()) FAIL() << "no DISPLAY: CI runs this test under xvfb-run (apt package xvfb)";
+        GTEST_SKIP() << "no display (run under xvfb-run)";
+    }
+    const Mesh mesh = test::makeCurvedPatch(20);
+    const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 12));
+    long reported = 0;
+    vk::FaceWindowOptions options;
+    options.width = options.height = 64;
+    options.onVerticesWritten = [&](double) { ++reported; };
+    auto window = vk::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * static_cast<size_t>(mesh.vertexCount()), 0.8f),
+                                         vk::lookAt({0, 0, 3}, {0, 0, 0}, 0.9f, 1.0f, 0.1f, 20.0f), kBackground, options);
+    ASSERT_TRUE(window.ok()) << window.error().message;
+    const FrameParams a = test::randomFrame(rig, DeformationMethod::Hybrid, 7), b = test::randomFrame(rig, DeformationMethod::Hybrid, 8);
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE((*window)->draw(k % 2 ? a : b, vk::LatencyClock::now()).ok());  // the first frames settle
+    const long before = test::allocationsSoFar();
+    bool drawn = true;
+    for (int k = 0; k < 20; ++k) drawn = drawn && (*window)->draw(k % 2 ? a : b, vk::LatencyClock::now()).ok() && !(*window)->pollClosed();
+    const long made = test::allocationsSoFar() - before;
+    ASSERT_TRUE(drawn);
+    EXPECT_EQ(made, 0) << "allocations in 20 frames";
+    ASSERT_TRUE((*window)->finish().ok());
+    EXPECT_EQ(reported, 23);
 }
 
 TEST(FaceWindow, WithoutADisplayItSaysSo) {

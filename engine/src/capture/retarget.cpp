@@ -59,9 +59,9 @@ Result<Retargeter> Retargeter::create(const Eigen::MatrixX3d& sourceNeutral, con
     return r;
 }
 
-Eigen::MatrixXd Retargeter::frameKernel(const Eigen::MatrixX3d& F) const {
+void Retargeter::frameKernel(const Eigen::MatrixX3d& F, Eigen::MatrixXd& k) const {
     const Eigen::Index n = F.rows();
-    Eigen::MatrixXd k(n, n);
+    k.resize(n, n);
     for (Eigen::Index i = 0; i < n; ++i) {
         double rowRadius = 0.0;
         if (m_options.radius == RetargetRadius::PaperPerRow) {
@@ -77,18 +77,26 @@ Eigen::MatrixXd Retargeter::frameKernel(const Eigen::MatrixX3d& F) const {
             k(i, j) = inverseMultiquadric(d, m_options.radius == RetargetRadius::PaperPerRow ? rowRadius : m_radius[j]);
         }
     }
-    return k;
 }
 
 Eigen::MatrixX3d Retargeter::apply(const Eigen::MatrixX3d& F) const {
-    if (m_options.mode == RetargetMode::None) return F;
-    Eigen::MatrixX3d out = frameKernel(F) * m_weights;
-    if (m_options.mode == RetargetMode::Spatial) {
-        Eigen::MatrixXd P(F.rows(), 4);
-        P << F, Eigen::VectorXd::Ones(F.rows());
-        out += P * m_affine;
-    }
+    Eigen::MatrixX3d out;
+    Eigen::MatrixXd kernel;
+    apply(F, out, kernel);
     return out;
+}
+
+void Retargeter::apply(const Eigen::MatrixX3d& F, Eigen::MatrixX3d& out, Eigen::MatrixXd& kernel) const {
+    if (m_options.mode == RetargetMode::None) {
+        out = F;
+        return;
+    }
+    frameKernel(F, kernel);
+    out.noalias() = kernel * m_weights;
+    if (m_options.mode == RetargetMode::Spatial) {  // + [F 1] [A^T; b^T]
+        out.noalias() += F * m_affine.topRows<3>();
+        out.rowwise() += m_affine.row(3);
+    }
 }
 
 }  // namespace fd

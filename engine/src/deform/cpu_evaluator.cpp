@@ -20,10 +20,20 @@ namespace {
 /// Vertices per SIMD block (RigTables pads its x, y, z arrays to a multiple of this).
 constexpr int kBlock = 16;
 
-/// The centres and coefficients of one frame's sum, as separate arrays.
+/// The centres and coefficients of one frame's global sum, as separate arrays: views into
+/// storage the caller keeps (an evaluator's, reused: a frame allocates nothing).
 struct KernelTerms {
-    std::vector<float> mx, my, mz, r2, cx, cy, cz;
-    explicit KernelTerms(size_t n) : mx(n), my(n), mz(n), r2(n), cx(n), cy(n), cz(n) {}
+    const float *mx = nullptr, *my = nullptr, *mz = nullptr, *r2 = nullptr, *cx = nullptr, *cy = nullptr, *cz = nullptr;
+    KernelTerms(const RigTables& r, const FrameParams& f, size_t n, std::vector<float>& storage) {
+        storage.resize(7 * n);
+        float* s = storage.data();
+        for (size_t j = 0; j < n; ++j) {
+            s[j] = r.featureRest[3 * j], s[n + j] = r.featureRest[3 * j + 1], s[2 * n + j] = r.featureRest[3 * j + 2];
+            s[3 * n + j] = r.globalRadiusSquared[j];
+            s[4 * n + j] = f.globalCoeff[3 * j], s[5 * n + j] = f.globalCoeff[3 * j + 1], s[6 * n + j] = f.globalCoeff[3 * j + 2];
+        }
+        mx = s, my = s + n, mz = s + 2 * n, r2 = s + 3 * n, cx = s + 4 * n, cy = s + 5 * n, cz = s + 6 * n;
+    }
 };
 
 /// Eq. 10 for kBlock vertices: sum_j c_j sqrt(|P - m_j|^2 + r_j^2), vectorised across vertices.
@@ -113,15 +123,10 @@ struct FaceJob {
     bool global, local;
     KernelTerms terms;  // of the global sum, when the method has one
 
-    FaceJob(const RigTables& r, const FrameParams& f, float* p)
+    FaceJob(const RigTables& r, const FrameParams& f, float* p, std::vector<float>& termStorage)
         : rig(r), frame(f), positions(p), global(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Rbf),
-          local(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Pbw), terms(static_cast<size_t>(global ? r.featureCount : 0)) {
-        for (size_t j = 0; j < terms.mx.size(); ++j) {
-            terms.mx[j] = r.featureRest[3 * j], terms.my[j] = r.featureRest[3 * j + 1], terms.mz[j] = r.featureRest[3 * j + 2];
-            terms.r2[j] = r.globalRadiusSquared[j];
-            terms.cx[j] = f.globalCoeff[3 * j], terms.cy[j] = f.globalCoeff[3 * j + 1], terms.cz[j] = f.globalCoeff[3 * j + 2];
-        }
-    }
+          local(f.method == DeformationMethod::Hybrid || f.method == DeformationMethod::Pbw),
+          terms(r, f, static_cast<size_t>(global ? r.featureCount : 0), termStorage) {}
     int blocks() const { return (rig.vertexCount + kBlock - 1) / kBlock; }
 
     /// The positions of block `b`'s vertices.
@@ -151,12 +156,21 @@ constexpr int kNormalsChunk = 256;
 
 }  // namespace
 
-void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals) {
-    const FaceJob job(rig, frame, positions);
+namespace {
+
+void evaluateFace(const RigTables& rig, const FrameParams& frame, float* positions, float* normals, std::vector<float>& termStorage) {
+    const FaceJob job(rig, frame, positions, termStorage);
     const int blocks = job.blocks();
 #pragma omp parallel for schedule(static)
     for (int b = 0; b < blocks; ++b) job.evaluateBlock(b);
     if (normals) computeVertexNormals(positions, rig.vertexFans, rig.vertexCount, normals);
+}
+
+}  // namespace
+
+void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals) {
+    std::vector<float> termStorage;
+    evaluateFace(rig, frame, positions, normals, termStorage);
 }
 
 void evaluateBatchOnCpu(const std::vector<CpuBatchFace>& faces) {
@@ -164,9 +178,10 @@ void evaluateBatchOnCpu(const std::vector<CpuBatchFace>& faces) {
     // so that small faces do not each pay for a parallel region and threads stay busy.
     std::vector<FaceJob> jobs;
     jobs.reserve(faces.size());
+    std::vector<std::vector<float>> termStorage(faces.size());
     std::vector<int> firstBlock(1, 0), firstChunk(1, 0);
     for (const CpuBatchFace& f : faces) {
-        jobs.emplace_back(*f.rig, *f.frame, f.positions);
+        jobs.emplace_back(*f.rig, *f.frame, f.positions, termStorage[jobs.size()]);
         firstBlock.push_back(firstBlock.back() + jobs.back().blocks());
         firstChunk.push_back(firstChunk.back() + (f.normals ? (f.rig->vertexCount + kNormalsChunk - 1) / kNormalsChunk : 0));
     }
@@ -191,7 +206,7 @@ void evaluateBatchOnCpu(const std::vector<CpuBatchFace>& faces) {
 }
 
 Result<void> CpuEvaluator::evaluate(const FrameParams& frame, float* positions, float* normals) {
-    evaluateOnCpu(m_rig, frame, positions, normals);
+    evaluateFace(m_rig, frame, positions, normals, m_termStorage);
     return {};
 }
 

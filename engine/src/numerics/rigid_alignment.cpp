@@ -18,12 +18,12 @@ Result<SimilarityTransform> umeyama(const Eigen::MatrixX3d& from, const Eigen::M
     return t;
 }
 
-Result<RigidTransform> kabsch(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to) {
+Result<RigidTransform> kabsch(const Eigen::Ref<const Eigen::MatrixX3d>& from, const Eigen::Ref<const Eigen::MatrixX3d>& to) {
     if (from.rows() < 3 || from.rows() != to.rows())
         return makeError(ErrorCode::InvalidInput, "rigid alignment needs at least 3 corresponding points, got " + std::to_string(from.rows()));
     const Eigen::RowVector3d cf = from.colwise().mean(), ct = to.colwise().mean();
-    const Eigen::MatrixX3d a = from.rowwise() - cf, b = to.rowwise() - ct;
-    const Eigen::Matrix3d H = a.transpose() * b;
+    Eigen::Matrix3d H = Eigen::Matrix3d::Zero();  // sum of (from_i - cf)^T (to_i - ct), without temporaries
+    for (Eigen::Index i = 0; i < from.rows(); ++i) H.noalias() += (from.row(i) - cf).transpose() * (to.row(i) - ct);
     Eigen::JacobiSVD<Eigen::Matrix3d> svd(H, Eigen::ComputeFullU | Eigen::ComputeFullV);
     const Eigen::Vector3d s = svd.singularValues();
     if (!(s[1] > 1e-9 * std::max(1.0, s[0]))) return makeError(ErrorCode::InvalidInput, "rigid alignment: the points are (nearly) collinear");

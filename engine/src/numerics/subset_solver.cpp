@@ -19,49 +19,89 @@ SubsetSolver::SubsetSolver(Eigen::MatrixXd matrix) : m_matrix(std::move(matrix))
 
 namespace {
 
-void splitRows(const std::vector<bool>& present, std::vector<Eigen::Index>& kept, std::vector<Eigen::Index>& missing) {
-    for (Eigen::Index i = 0; i < static_cast<Eigen::Index>(present.size()); ++i) (present[i] ? kept : missing).push_back(i);
+/// The present rows of `values` and the two index lists, into the scratch's buffers.
+void splitRows(const Eigen::MatrixX3d& values, SubsetSolver::Scratch& scratch) {
+    const Eigen::Index n = values.rows();
+    scratch.present.resize(static_cast<size_t>(n));
+    scratch.kept.clear(), scratch.missing.clear();
+    scratch.kept.reserve(static_cast<size_t>(n)), scratch.missing.reserve(static_cast<size_t>(n));
+    for (Eigen::Index i = 0; i < n; ++i) {
+        scratch.present[i] = !isMissing(values.row(i));
+        (scratch.present[i] ? scratch.kept : scratch.missing).push_back(i);
+    }
+    for (Eigen::MatrixX3d* m : {&scratch.gathered, &scratch.rhs, &scratch.solved}) m->resize(n, 3);  // no-ops after the first frame
+}
+
+Error sizeMismatch(Eigen::Index size, Eigen::Index rows) {
+    return makeError(ErrorCode::InvalidInput, "system of " + std::to_string(size) + " rows given " + std::to_string(rows) + " values");
 }
 
 }  // namespace
 
 Result<Eigen::MatrixX3d> SubsetSolver::solvePresent(const Eigen::MatrixX3d& values) const {
-    if (values.rows() != size()) return makeError(ErrorCode::InvalidInput, "system of " + std::to_string(size()) + " rows given " + std::to_string(values.rows()) + " values");
-    const std::vector<bool> present = presentRows(values);
-    std::vector<Eigen::Index> kept, missing;
-    splitRows(present, kept, missing);
-    Eigen::MatrixX3d result = Eigen::MatrixX3d::Zero(values.rows(), 3);
-    if (kept.empty()) return result;
-    auto lu = m_caches->present.get(present, [&]() -> Result<Eigen::PartialPivLU<Eigen::MatrixXd>> {
+    Scratch scratch;
+    Eigen::MatrixX3d out;
+    if (auto solved = solvePresent(values, out, scratch); !solved) return solved.error();
+    return out;
+}
+
+Result<void> SubsetSolver::solvePresent(const Eigen::MatrixX3d& values, Eigen::MatrixX3d& out, Scratch& scratch) const {
+    if (values.rows() != size()) return sizeMismatch(size(), values.rows());
+    splitRows(values, scratch);
+    const auto& kept = scratch.kept;
+    out.setZero(values.rows(), 3);
+    if (kept.empty()) return {};
+    auto lu = m_caches->present.get(scratch.present, [&]() -> Result<Eigen::PartialPivLU<Eigen::MatrixXd>> {
         Eigen::PartialPivLU<Eigen::MatrixXd> factorised(m_matrix(kept, kept));
         if (!(factorised.rcond() > 1e-14))
-            return makeError(ErrorCode::Singular, missing.empty() ? "RBF matrix is singular" : "RBF matrix restricted to the present features is singular");
+            return makeError(ErrorCode::Singular, scratch.missing.empty() ? "RBF matrix is singular" : "RBF matrix restricted to the present features is singular");
         return factorised;
     });
     if (!lu) return lu.error();
-    const Eigen::MatrixX3d c = (*lu)->solve(values(kept, Eigen::placeholders::all));
-    result(kept, Eigen::placeholders::all) = c;
-    return result;
+    const auto k = static_cast<Eigen::Index>(kept.size());
+    auto rhs = scratch.gathered.topRows(k);
+    for (Eigen::Index r = 0; r < k; ++r) rhs.row(r) = values.row(kept[r]);
+    auto c = scratch.solved.topRows(k);
+    c = (*lu)->solve(rhs);
+    for (Eigen::Index r = 0; r < k; ++r) out.row(kept[r]) = c.row(r);
+    return {};
 }
 
 Result<Eigen::MatrixX3d> SubsetSolver::completeMissing(const Eigen::MatrixX3d& values) const {
-    if (values.rows() != size()) return makeError(ErrorCode::InvalidInput, "system of " + std::to_string(size()) + " rows given " + std::to_string(values.rows()) + " values");
-    const std::vector<bool> present = presentRows(values);
-    std::vector<Eigen::Index> kept, missing;
-    splitRows(present, kept, missing);
-    if (missing.empty()) return values;
-    if (kept.empty()) return Eigen::MatrixX3d(Eigen::MatrixX3d::Zero(values.rows(), 3));
-    auto ldlt = m_caches->missing.get(present, [&]() -> Result<Eigen::LDLT<Eigen::MatrixXd>> {
+    Scratch scratch;
+    Eigen::MatrixX3d out;
+    if (auto completed = completeMissing(values, out, scratch); !completed) return completed.error();
+    return out;
+}
+
+Result<void> SubsetSolver::completeMissing(const Eigen::MatrixX3d& values, Eigen::MatrixX3d& out, Scratch& scratch) const {
+    if (values.rows() != size()) return sizeMismatch(size(), values.rows());
+    splitRows(values, scratch);
+    const auto& kept = scratch.kept;
+    const auto& missing = scratch.missing;
+    out = values;
+    if (missing.empty()) return {};
+    if (kept.empty()) {
+        out.setZero();
+        return {};
+    }
+    auto ldlt = m_caches->missing.get(scratch.present, [&]() -> Result<Eigen::LDLT<Eigen::MatrixXd>> {
         Eigen::LDLT<Eigen::MatrixXd> factorised(m_matrix(missing, missing));
         if (factorised.info() != Eigen::Success || !factorised.isPositive())
             return makeError(ErrorCode::Singular, "biharmonic energy restricted to the missing features is not positive definite");
         return factorised;
     });
     if (!ldlt) return ldlt.error();
-    const Eigen::MatrixX3d keptValues = values(kept, Eigen::placeholders::all);
-    Eigen::MatrixX3d out = values;
-    out(missing, Eigen::placeholders::all) = -(*ldlt)->solve(m_matrix(missing, kept) * keptValues);
-    return out;
+    // K_mm v_m = -K_mp v_p, the product gathered row by row (no temporaries).
+    const auto m = static_cast<Eigen::Index>(missing.size());
+    auto rhs = scratch.rhs.topRows(m);
+    rhs.setZero();
+    for (Eigen::Index r = 0; r < m; ++r)
+        for (Eigen::Index j : kept) rhs.row(r) -= m_matrix(missing[r], j) * values.row(j);
+    auto v = scratch.solved.topRows(m);
+    v = (*ldlt)->solve(rhs);
+    for (Eigen::Index r = 0; r < m; ++r) out.row(missing[r]) = v.row(r);
+    return {};
 }
 
 }  // namespace fd

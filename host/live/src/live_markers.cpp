@@ -16,6 +16,14 @@ LiveMarkers::LiveMarkers(const RigRuntime& rig, LiveMarkersOptions options) : m_
 }
 
 Result<std::optional<Eigen::MatrixX3d>> LiveMarkers::apply(const LiveFrame& frame) {
+    Eigen::MatrixX3d target;
+    auto applied = apply(frame, target);
+    if (!applied) return applied.error();
+    if (!*applied) return std::optional<Eigen::MatrixX3d>();
+    return std::optional<Eigen::MatrixX3d>(std::move(target));
+}
+
+Result<bool> LiveMarkers::apply(const LiveFrame& frame, Eigen::MatrixX3d& target) {
     m_markers.setConstant(kMissing);
     for (const LiveMarker& m : frame.markers) {
         const auto it = m_column.find(m.label);
@@ -43,15 +51,15 @@ Result<std::optional<Eigen::MatrixX3d>> LiveMarkers::apply(const LiveFrame& fram
     m_lastNumber = frame.number;
     if (!m_stream) {
         const FrameMarkers* neutral = m_options.neutral ? &*m_options.neutral : nullptr;
-        if (!neutral && m_markers.hasNaN()) return std::optional<Eigen::MatrixX3d>();  // wait for a complete frame
+        if (!neutral && m_markers.hasNaN()) return false;  // wait for a complete frame
         auto stream = CaptureStream::create(m_rig, neutral ? *neutral : m_markers, m_options.stabilizers, m_options.retarget,
                                             neutral ? "the neutral capture's frame" : "the neutral frame (" + std::to_string(frame.number) + ", the first complete one)");
         if (!stream) return stream.error();
         m_stream = std::move(*stream);
     }
-    auto target = m_stream->apply(m_markers);
-    if (!target) return makeError(target.error().code, "frame " + std::to_string(frame.number) + ": " + target.error().message);
-    return std::optional<Eigen::MatrixX3d>(std::move(*target));
+    if (auto applied = m_stream->apply(m_markers, target, m_scratch); !applied)
+        return makeError(applied.error().code, "frame " + std::to_string(frame.number) + ": " + applied.error().message);
+    return true;
 }
 
 }  // namespace fd::live

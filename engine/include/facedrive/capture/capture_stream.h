@@ -34,14 +34,24 @@ public:
     /// degenerate.
     Result<Eigen::MatrixX3d> apply(const FrameMarkers& markers) const;
 
+    /// What apply() reuses from frame to frame.
+    struct Scratch {
+        Eigen::MatrixX3d aligned, from, to;
+        std::vector<int> usable;
+        Eigen::MatrixXd kernel;
+    };
+    /// apply() into `target`: from the second frame on, it allocates nothing.
+    Result<void> apply(const FrameMarkers& markers, Eigen::MatrixX3d& target, Scratch& scratch) const;
+
 private:
     /// The rigid alignment of the stabilisers to `reference` (no stabilisers: as it is).
     struct Stabiliser {
         std::vector<int> rows;     // of the stabilisation markers
         FrameMarkers reference;    // what they are aligned to
         bool toRestPose = false;   // the reference is the rig's rest pose
-        /// The frame's features, aligned; fails on fewer than 3 usable or degenerate markers.
-        Result<Eigen::MatrixX3d> apply(const FrameMarkers& markers, int featureCount) const;
+        /// The frame's features, aligned, into scratch.aligned; fails on fewer than 3 usable
+        /// or degenerate markers.
+        Result<void> apply(const FrameMarkers& markers, int featureCount, Scratch& scratch) const;
     };
     CaptureStream(const RigRuntime& rig, Stabiliser stabiliser, Retargeter retargeter, Eigen::MatrixX3d neutral)
         : m_rig(&rig), m_stabiliser(std::move(stabiliser)), m_retargeter(std::move(retargeter)), m_neutral(std::move(neutral)) {}

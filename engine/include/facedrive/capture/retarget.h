@@ -41,10 +41,14 @@ public:
     /// Target feature positions (n x 3) for one frame of source markers (n x 3).
     Eigen::MatrixX3d apply(const Eigen::MatrixX3d& sourceFrame) const;
 
+    /// apply() into `out`, the frame's kernel matrix in `kernel` (both reused: from the
+    /// second frame on, nothing is allocated). `out` must not be `sourceFrame`.
+    void apply(const Eigen::MatrixX3d& sourceFrame, Eigen::MatrixX3d& out, Eigen::MatrixXd& kernel) const;
+
 private:
     Retargeter() = default;
-    /// Kernel matrix of frame markers against the neutral centres.
-    Eigen::MatrixXd frameKernel(const Eigen::MatrixX3d& sourceFrame) const;
+    /// Kernel matrix of frame markers against the neutral centres, into `k` (n x n).
+    void frameKernel(const Eigen::MatrixX3d& sourceFrame, Eigen::MatrixXd& k) const;
 
     RetargetOptions m_options;
     Eigen::MatrixX3d m_neutral;     // F^0

@@ -39,6 +39,7 @@ public:
 
 private:
     const RigTables& m_rig;
+    std::vector<float> m_termStorage;  // the global sum's terms, reused: a frame allocates nothing
 };
 
 }  // namespace fd

@@ -31,6 +31,18 @@ struct FrameParams {
 /// cached per missing set) and out of PBW. An infinite coordinate is an error.
 Result<FrameParams> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha);
 
+/// Buffers prepareFrame reuses from frame to frame (a live loop's): with them and the
+/// same FrameParams, a frame whose set of present features has been seen before
+/// allocates nothing.
+struct FrameScratch {
+    Eigen::MatrixX3d s, known, solved;
+    SubsetSolver::Scratch solve;
+};
+
+/// prepareFrame into `frame` (its vectors keep their capacity), with `scratch`.
+Result<void> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha, FrameParams& frame,
+                          FrameScratch& scratch);
+
 /// One face's input to prepareFrames.
 struct FrameRequest {
     const RigRuntime* rig = nullptr;

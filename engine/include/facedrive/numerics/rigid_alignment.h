@@ -31,6 +31,7 @@ Result<SimilarityTransform> umeyama(const Eigen::MatrixX3d& from, const Eigen::M
 /// The proper rotation and translation minimising sum_i |R from_i + t - to_i|^2 over
 /// corresponding rows (k x 3 each). Fails with fewer than 3 points or when they are
 /// (nearly) collinear, where the rotation about their line is undetermined.
-Result<RigidTransform> kabsch(const Eigen::MatrixX3d& from, const Eigen::MatrixX3d& to);
+/// Allocates nothing (takes blocks of larger matrices too).
+Result<RigidTransform> kabsch(const Eigen::Ref<const Eigen::MatrixX3d>& from, const Eigen::Ref<const Eigen::MatrixX3d>& to);
 
 }  // namespace fd

@@ -16,6 +16,14 @@ namespace fd {
 
 class SubsetSolver {
 public:
+    /// Buffers a solve reuses: frame after frame with the same set of present rows (its
+    /// factorisation cached), the solves below allocate nothing.
+    struct Scratch {
+        std::vector<bool> present;
+        std::vector<Eigen::Index> kept, missing;
+        Eigen::MatrixX3d gathered, rhs, solved;  // n x 3 each, their top rows in use
+    };
+
     /// An empty (0 x 0) system.
     SubsetSolver();
     explicit SubsetSolver(Eigen::MatrixXd matrix);
@@ -28,11 +36,13 @@ public:
     /// pivoting (multiquadric matrices are not positive definite); fails when the
     /// restricted matrix is singular.
     Result<Eigen::MatrixX3d> solvePresent(const Eigen::MatrixX3d& values) const;
+    Result<void> solvePresent(const Eigen::MatrixX3d& values, Eigen::MatrixX3d& out, Scratch& scratch) const;
 
     /// `values` with the missing (NaN) rows replaced by the minimiser of the quadratic
     /// form v^T K v given the present rows: K_mm v_m = -K_mp v_p (LDLT; K symmetric).
     /// All missing: zero. Fails when K_mm is not positive definite.
     Result<Eigen::MatrixX3d> completeMissing(const Eigen::MatrixX3d& values) const;
+    Result<void> completeMissing(const Eigen::MatrixX3d& values, Eigen::MatrixX3d& out, Scratch& scratch) const;
 
 private:
     struct Caches;

@@ -42,6 +42,10 @@ public:
     /// columns are counted in unknownLabels().
     Result<std::optional<Eigen::MatrixX3d>> apply(const LiveFrame& frame);
 
+    /// apply() into `target`: false while no neutral frame has come. From the second frame
+    /// on it allocates nothing.
+    Result<bool> apply(const LiveFrame& frame, Eigen::MatrixX3d& target);
+
     long unknownLabels() const { return m_unknownLabels; }
     long heldSamples() const { return m_held; }
 
@@ -53,6 +57,7 @@ private:
     std::optional<OneEuroFilter> m_filter;
     std::optional<int32_t> m_lastNumber;  // the previous frame's, for the filter's time step
     FrameMarkers m_markers, m_last;      // this frame's and each column's last seen
+    CaptureStream::Scratch m_scratch;
     std::vector<int32_t> m_lastSeen;     // frame number of m_last's rows
     long m_unknownLabels = 0, m_held = 0;
 };

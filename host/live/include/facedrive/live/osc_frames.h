@@ -3,6 +3,8 @@
 /// facedrive's live protocol, OSC 1.0 over UDP (README "Live"): one bundle per capture
 /// frame, holding `/facedrive/frame` (int32 frame number) and one `/facedrive/marker` per
 /// marker (type tags `sfff`: label, x, y, z in the capture's units; NaN for a lost one).
+/// Frames are encoded with liblo; received ones are parsed here, bounds-checked, without
+/// allocating (liblo's decoder allocates each message), and tested against liblo's.
 
 #include <cstdint>
 #include <string>
@@ -35,5 +37,10 @@ std::vector<uint8_t> encodeFrame(const LiveFrame& frame);
 /// message or two. Messages with an unknown address or type tags, undecodable messages
 /// and over-long labels are skipped and counted in `skippedMessages`.
 Result<LiveFrame> decodeFrame(const uint8_t* data, size_t size);
+
+/// decodeFrame into `frame`, reusing its markers: frame after frame with as many markers
+/// and labels of up to 15 bytes (std::string's own storage), it allocates nothing. On an
+/// error `frame` holds nothing of use.
+Result<void> decodeFrame(const uint8_t* data, size_t size, LiveFrame& frame);
 
 }  // namespace fd::live

@@ -1,0 +1,54 @@
+#pragma once
+/// \file live_session.h
+/// What `facedrive live` does with each datagram before deforming: decode it (facedrive's
+/// OSC frames), drop late and duplicate frames, turn the markers into target features
+/// (LiveMarkers) and solve the frame (prepareFrame), counting every outcome. Its buffers
+/// are reused: a steady stream allocates nothing per frame.
+
+#include <cstdint>
+#include <string>
+
+#include <facedrive/deform/frame_params.h>
+#include <facedrive/live/live_markers.h>
+#include <facedrive/live/osc_frames.h>
+
+namespace fd::live {
+
+/// What became of one datagram.
+enum class Outcome { Applied, Malformed, Late, Duplicate, WaitingForNeutral, Rejected };
+
+struct LiveCounts {
+    long received = 0, applied = 0, dropped = 0, duplicated = 0, malformed = 0, skippedMessages = 0, waiting = 0, rejected = 0;
+};
+
+class LiveSession {
+public:
+    LiveSession(const RigRuntime& rig, LiveMarkersOptions options, DeformationMethod method, double alpha);
+
+    /// One datagram. Applied: params() holds the frame to deform. Rejected: the chain
+    /// refused this frame (lastRejection() says why); the last good pose stays.
+    Outcome accept(const uint8_t* data, size_t size);
+
+    const FrameParams& params() const { return m_params; }
+    int32_t frameNumber() const { return m_frame.number; }
+    const LiveCounts& counts() const { return m_counts; }
+    const std::string& lastRejection() const { return m_lastRejection; }
+    long unknownLabels() const { return m_markers.unknownLabels(); }
+    long heldSamples() const { return m_markers.heldSamples(); }
+
+private:
+    const RigRuntime& m_rig;
+    LiveMarkers m_markers;
+    DeformationMethod m_method;
+    double m_alpha;
+    LiveFrame m_frame;
+    Eigen::MatrixX3d m_target;
+    FrameParams m_params;
+    FrameScratch m_scratch;
+    bool m_anyApplied = false;
+    int32_t m_lastApplied = 0;
+    LiveCounts m_counts;
+    std::string m_lastRejection;
+};
+
+}  // namespace fd::live

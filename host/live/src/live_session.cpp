@@ -1,0 +1,40 @@
+#include <facedrive/live/live_session.h>
+
+namespace fd::live {
+
+LiveSession::LiveSession(const RigRuntime& rig, LiveMarkersOptions options, DeformationMethod method, double alpha)
+    : m_rig(rig), m_markers(rig, std::move(options)), m_method(method), m_alpha(alpha) {}
+
+Outcome LiveSession::accept(const uint8_t* data, size_t size) {
+    ++m_counts.received;
+    if (!decodeFrame(data, size, m_frame)) {
+        ++m_counts.malformed;
+        return Outcome::Malformed;
+    }
+    m_counts.skippedMessages += m_frame.skippedMessages;
+    if (m_anyApplied && m_frame.number < m_lastApplied) {
+        ++m_counts.dropped;
+        return Outcome::Late;
+    }
+    if (m_anyApplied && m_frame.number == m_lastApplied) {
+        ++m_counts.duplicated;
+        return Outcome::Duplicate;
+    }
+    auto target = m_markers.apply(m_frame, m_target);
+    if (target && !*target) {
+        ++m_counts.waiting;
+        return Outcome::WaitingForNeutral;
+    }
+    Result<void> prepared = target ? prepareFrame(m_rig, m_target, m_method, m_alpha, m_params, m_scratch) : Result<void>(target.error());
+    if (!prepared) {
+        ++m_counts.rejected;  // this frame only
+        m_lastRejection = prepared.error().message;
+        return Outcome::Rejected;
+    }
+    ++m_counts.applied;
+    m_anyApplied = true;
+    m_lastApplied = m_frame.number;
+    return Outcome::Applied;
+}
+
+}  // namespace fd::live

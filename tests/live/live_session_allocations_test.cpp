@@ -1,0 +1,121 @@
+// The live path's promise: a steady stream allocates nothing per frame. This binary counts
+// every allocation its own code makes (support/allocation_counter.h) while the real
+// per-datagram path runs: decode, order,
+// markers to target features, frame solve (LiveSession), and the CPU evaluator. Its result
+// is checked against the offline chain (captureToFeatures) frame by frame.
+#include <facedrive/live/live_session.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+
+#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/core/missing_samples.h>
+#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/deform/rig.h>
+#include <facedrive/toolkit/demo_face.h>
+#include "support/allocation_counter.h"
+
+namespace fd {
+namespace {
+
+struct Stream {
+    DemoFace face = makeDemoFace(40);
+    MarkerSet capture = makeDemoCapture(face, 60);
+    std::vector<std::vector<uint8_t>> datagrams;
+
+    /// Frame k as its datagram; `lost` markers sent as NaN.
+    std::vector<uint8_t> datagram(int k, const std::vector<int>& lost = {}) const {
+        live::LiveFrame frame;
+        frame.number = k;
+        for (int m = 0; m < capture.markerCount(); ++m) {
+            const bool gone = std::find(lost.begin(), lost.end(), m) != lost.end();
+            const float nan = std::nanf("");
+            frame.markers.push_back({capture.labels[m], gone ? nan : float(capture.positions(k, 3 * m)), gone ? nan : float(capture.positions(k, 3 * m + 1)),
+                                     gone ? nan : float(capture.positions(k, 3 * m + 2))});
+        }
+        return live::encodeFrame(frame);
+    }
+};
+
+live::LiveMarkersOptions optionsFor(const RigRuntime& rig, const DemoFace& face) {
+    live::LiveMarkersOptions o;
+    for (const FeaturePoint& f : rig.features) o.columns.push_back(f.name);
+    for (const std::string& s : face.stabilize)
+        o.stabilizers.push_back(static_cast<int>(std::find(o.columns.begin(), o.columns.end(), s) - o.columns.begin()));
+    o.maxGapFrames = 0;  // a lost marker is left out at once: a new set of present features
+    return o;
+}
+
+class LiveSessionAllocations : public ::testing::TestWithParam<DeformationMethod> {};
+
+TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
+    static const Stream stream;
+    static const auto built = Rig::build(stream.face.mesh, stream.face.features);  // every method's tables, once
+    ASSERT_TRUE(built.ok()) << built.error().message;
+    const RigRuntime& rig = built->runtime;
+    live::LiveSession session(rig, optionsFor(rig, stream.face), GetParam(), 0.5);
+    CpuEvaluator evaluator(rig.tables);
+    std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
+    const int frames = stream.capture.frameCount(), lostFrom = 30;
+    const int lostMarker = stream.capture.markerIndex(rig.features[5].name);
+    std::vector<std::vector<uint8_t>> datagrams;
+    for (int k = 0; k < frames; ++k) datagrams.push_back(k < lostFrom ? stream.datagram(k) : stream.datagram(k, {lostMarker}));
+
+    // The offline chain on the same capture as sent (float32, the lost marker lost there too).
+    MarkerSet offline = stream.capture;
+    offline.positions = offline.positions.cast<float>().cast<double>();
+    for (int k = lostFrom; k < frames; ++k) offline.positions.block<1, 3>(k, 3 * lostMarker).setConstant(kMissing);
+    std::vector<int> match;
+    for (const FeaturePoint& f : rig.features) match.push_back(offline.markerIndex(f.name));
+    CaptureOptions captureOptions;
+    for (const std::string& s : stream.face.stabilize) captureOptions.stabilizeMarkers.push_back(offline.markerIndex(s));
+    captureOptions.maxGapFrames = 0;
+    auto expected = captureToFeatures(rig, offline, match, captureOptions, "offline");
+    ASSERT_TRUE(expected.ok()) << expected.error().message;
+
+    long counted = 0, sizing = 0, newSet = 0;
+    std::vector<int> allocatingFrames;
+    for (int k = 0; k < frames; ++k) {
+        const long before = test::allocationsSoFar();
+        const live::Outcome outcome = session.accept(datagrams[k].data(), datagrams[k].size());
+        const bool evaluated = outcome == live::Outcome::Applied && evaluator.evaluate(session.params(), positions.data(), nullptr).ok();
+        const long made = test::allocationsSoFar() - before;
+        ASSERT_TRUE(evaluated) << "frame " << k << ": " << session.lastRejection();
+        // Frames 0 and 1 size the buffers; the first frame without the marker factorises
+        // its new set (and caches it): those may allocate, no other may.
+        if (k > 1 && k != lostFrom) counted += made;
+        if (k == 0) sizing = made;
+        if (k == lostFrom) newSet = made;
+        if (made > 0 && k > 1 && k != lostFrom) allocatingFrames.push_back(k);
+        auto wanted = prepareFrame(rig, expected->positions[k], GetParam(), 0.5);
+        ASSERT_TRUE(wanted.ok());
+        for (size_t i = 0; i < wanted->displacement.size(); ++i)
+            ASSERT_NEAR(session.params().displacement[i], wanted->displacement[i], 1e-5f) << "frame " << k;
+    }
+    EXPECT_EQ(counted, 0) << "allocations in frames that should make none; the first: " << (allocatingFrames.empty() ? -1 : allocatingFrames[0]);
+    // The counter sees this path: the first frame sizes its buffers, a new set of present
+    // features its factorisation (the biharmonic completion's; hybrid's and GRBF's solves).
+    EXPECT_GT(sizing, 0);
+    EXPECT_GT(newSet, 0);
+    EXPECT_EQ(session.counts().applied, frames);
+}
+
+INSTANTIATE_TEST_SUITE_P(Methods, LiveSessionAllocations,
+                         ::testing::Values(DeformationMethod::Biharmonic, DeformationMethod::Hybrid, DeformationMethod::Grbf),
+                         [](const auto& info) { return std::string(methodName(info.param)); });
+
+// The counter sees what it should: a vector made between two readings is counted.
+TEST(AllocationCounter, CountsWhatTheCodeAllocates) {
+    const long before = test::allocationsSoFar();
+    std::vector<double>* v = new std::vector<double>(1000, 1.0);
+    Eigen::MatrixXd m = Eigen::MatrixXd::Ones(50, 50);
+    const long made = test::allocationsSoFar() - before;
+    EXPECT_GE(made, 3) << "the vector object, its storage, and the Eigen matrix's (through malloc)";
+    delete v;
+    EXPECT_EQ(m.sum(), 2500.0);
+}
+
+}  // namespace
+}  // namespace fd
