@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Live latency from a datagram's arrival to the vertices written (docs/BENCHMARKS.md): the
-# demo face and a 100k-vertex face, CPU and Vulkan backends, 60 and 120 Hz, `stream` into
-# `live` on the loopback. Faces are made once into DIR (default build/live_latency):
+# demo face and a 100k-vertex face, the CPU backend on every core and on one (`--threads 1`),
+# the Vulkan backend, 60 and 120 Hz, `stream` into `live` on the loopback. Faces are made once into DIR (default build/live_latency):
 #   ./scripts/live_latency.sh [DIR]          FRAMES=N frames per run (default 200)
 # Run it on a quiet machine: the two processes share its cores.
 set -euo pipefail
@@ -18,21 +18,24 @@ make_face demo
 make_face large --vertices 100000
 field() { grep -o "\"$1\":[^,}]*" "$2" | cut -d: -f2; }
 port=47300
-echo "face vertices backend rate_hz applied p50_ms p99_ms"
+echo "face vertices backend threads rate_hz applied p50_ms p99_ms"
 for face in demo large; do
   vertices=$(grep -c '^v ' "$dir/$face/face.obj")
-  for backend in cpu vulkan; do
+  for setup in cpu:all cpu:1 vulkan:all; do
+    backend=${setup%:*} threads=${setup#*:}
+    threadOption=()
+    [ "$threads" = all ] || threadOption=(--threads "$threads")
     for rate in 60 120; do
       port=$((port + 1))
       "$bin" live --rig "$dir/$face/face.fdrig" --listen "udp://127.0.0.1:$port" --frames "$frames" --timeout 20 --backend "$backend" \
-        --json --quiet > "$dir/run.json" &
+        "${threadOption[@]}" --json --quiet > "$dir/run.json" &
       live=$!
       sleep 2  # the baked rig loads, the device starts
       "$bin" stream "$dir/$face/capture.csv" --to "udp://127.0.0.1:$port" --rate "$rate" --loop > /dev/null &
       stream=$!
       wait "$live"
       kill "$stream" 2> /dev/null; wait "$stream" 2> /dev/null || true
-      echo "$face $vertices $backend $rate $(field applied "$dir/run.json") $(field latency_ms_p50 "$dir/run.json") $(field latency_ms_p99 "$dir/run.json")"
+      echo "$face $vertices $backend $threads $rate $(field applied "$dir/run.json") $(field latency_ms_p50 "$dir/run.json") $(field latency_ms_p99 "$dir/run.json")"
     done
   done
 done

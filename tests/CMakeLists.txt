@@ -100,7 +100,7 @@ add_test(NAME facedrive_vulkan_tests COMMAND facedrive_vulkan_tests)
 # (support/allocation_counter.h), in the two binaries that count.
 set(allocation_counting -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 add_executable(facedrive_live_allocation_tests live/live_session_allocations_test.cpp support/allocation_counter.cpp)
-target_link_libraries(facedrive_live_allocation_tests PRIVATE facedrive_test_support facedrive::live GTest::gtest_main)
+target_link_libraries(facedrive_live_allocation_tests PRIVATE facedrive_test_support facedrive::live facedrive::standalone GTest::gtest_main)
 target_link_options(facedrive_live_allocation_tests PRIVATE ${allocation_counting})
 gtest_discover_tests(facedrive_live_allocation_tests DISCOVERY_TIMEOUT 60)
 

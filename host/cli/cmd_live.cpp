@@ -8,6 +8,8 @@
 #include <iostream>
 #include <optional>
 
+#include <omp.h>
+
 #include <facedrive/capture/capture_to_features.h>
 #include <facedrive/capture/marker_filters.h>
 #include <facedrive/capture/mocap_reader.h>
@@ -42,6 +44,7 @@ struct LiveArgs {
     std::string neutral, labelMap;
     std::string oneEuro;  // MIN_CUTOFF,BETA[,D_CUTOFF]
     double rate = 60;
+    int threads = 0;  // 0: OpenMP's default
     bool json = false, quiet = false;
     bool window = false;
     std::string windowSize = "720x720", windowCapture;
@@ -143,6 +146,7 @@ int runLive(const LiveArgs& args) {
     }
     const double alpha = args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5);
     live::LiveSession session(rig, *options, method, alpha);
+    if (args.threads > 0) omp_set_num_threads(args.threads);
     auto backend = makeBackend(args.backend, rig.tables);
     if (!backend) return reportError(backend.error());
     auto address = live::parseUdpUrl(args.listen, "--listen");
@@ -266,6 +270,9 @@ Command addLiveCommand(CLI::App& parent) {
     app->add_option("--frames", a->frames, "Stop after this many applied frames (0: until stopped)")->check(CLI::NonNegativeNumber);
     app->add_option("--timeout", a->timeout, "Stop after this many seconds without data")->check(CLI::PositiveNumber)->capture_default_str();
     addBackendOption(app, a->backend);
+    app->add_option("--threads", a->threads,
+                    "CPU threads deforming each frame (default: the core count); 1 spares waking the others, which on some machines costs more than it saves")
+        ->check(CLI::PositiveNumber);
     app->add_option("--method", a->method, "Deformation: biharmonic (default), hybrid, pbw, rbf, grbf")->check(CLI::IsMember(methodNames()));
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     addDeformationOptions(app, a->deformation);

@@ -14,6 +14,7 @@
 #include <facedrive/core/missing_samples.h>
 #include <facedrive/deform/cpu_evaluator.h>
 #include <facedrive/deform/rig.h>
+#include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
 #include "support/allocation_counter.h"
 
@@ -105,6 +106,33 @@ TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
 INSTANTIATE_TEST_SUITE_P(Methods, LiveSessionAllocations,
                          ::testing::Values(DeformationMethod::Biharmonic, DeformationMethod::Hybrid, DeformationMethod::Grbf),
                          [](const auto& info) { return std::string(methodName(info.param)); });
+
+// `live --backend vulkan`: a frame through the GPU evaluator allocates nothing in
+// facedrive's code (the driver's own allocations, in C, are not counted).
+TEST(GpuEvaluatorAllocations, AFrameAllocatesNothingInFacedrive) {
+    auto device = vk::StandaloneDevice::create();
+    if (!device) {
+        const char* ci = std::getenv("CI");
+        if (ci && std::string(ci) == "true") FAIL() << device.error().message;
+        GTEST_SKIP() << device.error().message;
+    }
+    const DemoFace face = makeDemoFace(30);
+    auto built = Rig::build(face.mesh, face.features);
+    ASSERT_TRUE(built.ok());
+    const RigRuntime& rig = built->runtime;
+    auto evaluator = vk::GpuEvaluator::create(**device, rig.tables);
+    ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
+    auto frame = prepareFrame(rig, rig.featureRest, DeformationMethod::Biharmonic, 0.5);
+    ASSERT_TRUE(frame.ok());
+    std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
+    ASSERT_TRUE((*evaluator)->evaluate(*frame, positions.data(), nullptr).ok());
+    const long before = test::allocationsSoFar();
+    bool ok = true;
+    for (int k = 0; k < 20; ++k) ok = ok && (*evaluator)->evaluate(*frame, positions.data(), nullptr).ok();
+    const long made = test::allocationsSoFar() - before;
+    ASSERT_TRUE(ok);
+    EXPECT_EQ(made, 0) << "allocations in 20 frames";
+}
 
 // The counter sees what it should: a vector made between two readings is counted.
 TEST(AllocationCounter, CountsWhatTheCodeAllocates) {
