@@ -107,6 +107,9 @@ Result<std::unique_ptr<vk::FaceWindow>> openWindow(const LiveArgs& args, const R
 }
 
 int runLive(const LiveArgs& args) {
+    if (!args.windowCapture.empty() && !args.window) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture needs --window"));
+    if (!args.windowCapture.empty() && !hasExtension(args.windowCapture, ".png"))
+        return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: the window is captured as a .png"));
     const DeformationMethod method = *parseMethod(args.method);
     auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {method});
     if (!loaded) return reportError(loaded.error());
@@ -160,9 +163,6 @@ int runLive(const LiveArgs& args) {
         if (!writer) return reportError(writer.error());
         out.emplace(std::move(*writer));
     }
-    if (!args.windowCapture.empty() && !args.window) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture needs --window"));
-    if (!args.windowCapture.empty() && !hasExtension(args.windowCapture, ".png"))
-        return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: the window is captured as a .png"));
     live::LatencySamples windowLatencies;
     std::unique_ptr<vk::FaceWindow> window;
     if (args.window) {

@@ -323,6 +323,20 @@ TEST_F(CliLive, AWindowShowsTheFaceAsTheOfflineRendererDrawsIt) {
     }
 }
 
+TEST_F(CliLive, WindowOptionsAreCheckedAndAMissingDisplayIsNamed) {
+    const std::string live = "live --rig " + dir + "/rig.json --listen " + url + " --timeout 1 --out " + dir + "/w.pc2 ";
+    auto run = runFacedrive(live + "--window-capture " + dir + "/shown.png");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("--window-capture needs --window"), std::string::npos) << run.output;
+    run = runFacedrive(live + "--window --window-size 10x10");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("--window-size"), std::string::npos) << run.output;
+    run = runCommand("env -u DISPLAY -u WAYLAND_DISPLAY " + std::string(FACEDRIVE_CLI_PATH) + " " + live + "--window");
+    EXPECT_EQ(run.exitCode, 1);
+    EXPECT_NE(run.output.find("no display"), std::string::npos) << run.output;
+    EXPECT_FALSE(fs::exists(dir + "/w.pc2")) << "no half-written recording";
+}
+
 TEST_F(CliLive, BadAddressesAreErrorsThatNameTheOption) {
     auto run = runFacedrive("live --rig " + dir + "/rig.json --listen udp://nowhere:9 --timeout 1");
     EXPECT_EQ(run.exitCode, 1);

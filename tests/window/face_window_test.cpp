@@ -24,6 +24,14 @@ bool inCi() {
     return ci && std::string(ci) == "true";
 }
 
+/// Skips (locally) or fails (CI=true: ctest runs this binary under xvfb-run) without a display.
+#define FD_REQUIRE_DISPLAY()                                                                           \
+    do {                                                                                               \
+        if (std::getenv("DISPLAY")) break;                                                             \
+        if (inCi()) FAIL() << "no DISPLAY: CI runs this test under xvfb-run (apt package xvfb)";       \
+        GTEST_SKIP() << "no display (run under xvfb-run)";                                             \
+    } while (0)
+
 /// Pixels whose colour differs from the other picture's by more than 3 levels.
 size_t differingPixels(const vk::RgbaImage& a, const vk::RgbaImage& b) {
     size_t n = 0;
@@ -44,10 +52,7 @@ size_t coveredPixels(const vk::RgbaImage& image) {
 }
 
 TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
-    if (!std::getenv("DISPLAY")) {
-        if (inCi()) FAIL() << "no DISPLAY: CI runs this test under xvfb-run (apt package xvfb)";
-        GTEST_SKIP() << "no display (run under xvfb-run)";
-    }
+    FD_REQUIRE_DISPLAY();
     const Mesh mesh = test::makeCurvedPatch(40);
     const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 16));
     const int width = 200, height = 150;  // not square: rows and columns cannot be swapped unseen
@@ -109,10 +114,7 @@ TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
 // too. The driver's and the window system's own allocations (C, in their libraries) are
 // not counted: see docs/BENCHMARKS.md for the whole process.
 TEST(FaceWindow, DrawingAFrameAllocatesNothingInFacedrive) {
-    if (!std::getenv("DISPLAY")) {
-        if (inCi()) FAIL() << "no DISPLAY: CI runs this test under xvfb-run (apt package xvfb)";
-        GTEST_SKIP() << "no display (run under xvfb-run)";
-    }
+    FD_REQUIRE_DISPLAY();
     const Mesh mesh = test::makeCurvedPatch(20);
     const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 12));
     long reported = 0;
