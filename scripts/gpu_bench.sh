@@ -4,7 +4,8 @@
 # then `facedrive bench` for every method, CPU against that device, at 100k and 1M
 # vertices (biharmonic at 100k only: its precompute is minutes at 1M), and a batch of
 # faces against the same faces recorded one by one (issue "Many faces per frame": on
-# lavapipe the batch pays for its loads through buffer addresses). Builds first when
+# lavapipe the batch pays for its loads through buffer addresses), and the live latency
+# table (scripts/live_latency.sh: its vulkan rows on the GPU). Builds first when
 # build/facedrive is missing (the GPU machine may have no network: carry build/ there).
 # Prints the device names and the tables, and keeps them in $OUT (or ./gpu_bench).
 set -euo pipefail
@@ -31,3 +32,5 @@ run "biharmonic, positions" --vertices 100000 --method biharmonic --no-normals
 run "biharmonic, compact tables, positions" --vertices 100000 --method biharmonic --no-normals --compact-tables
 run "many faces: 200 x 2k, batched against separate" --faces 200 --vertices 2000
 run "many faces: 40 x 15k, batched against separate" --faces 40 --vertices 15000
+echo "== live latency: scripts/live_latency.sh" | tee "$out/live_latency.txt"
+./scripts/live_latency.sh | tee -a "$out/live_latency.txt"  # its faces in build/live_latency

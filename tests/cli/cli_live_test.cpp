@@ -291,7 +291,7 @@ TEST_F(CliLive, AWindowShowsTheFaceAsTheOfflineRendererDrawsIt) {
     const int frames = 11;
     CliRun live, stream;
     std::thread background([&] {
-        live = runCommand("xvfb-run -a -s '-screen 0 1024x768x24' " + std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " + url +
+        live = runCommand("xvfb-run -a -n 171 -s '-screen 0 1024x768x24' " + std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " + url +
                           " --out " + dir + "/live.pc2 --json --timeout 30 --frames " + std::to_string(frames) + " --window --window-size 480x480 --window-capture " +
                           dir + "/shown.png");
     });
