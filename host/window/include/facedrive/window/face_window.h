@@ -5,7 +5,8 @@
 /// its own command buffers, depth buffer and vertex buffer; the face's GpuRig (the
 /// embeddable runtime) records the deformation into the window's command buffer and
 /// writes positions and normals into the vertex buffer that the preview pipeline
-/// (facedrive/preview/preview_pipeline.h) then draws. Two frames in flight.
+/// (facedrive/preview/preview_pipeline.h) then draws. Two frames in flight. One window
+/// per process at a time (it initialises and terminates GLFW).
 
 #include <chrono>
 #include <functional>
