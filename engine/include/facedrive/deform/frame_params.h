@@ -10,6 +10,7 @@
 #include <facedrive/deform/deformation_method.h>
 #include <facedrive/core/result.h>
 #include <facedrive/deform/rig_runtime.h>
+#include <facedrive/numerics/subset_solver.h>
 
 namespace fd {
 
