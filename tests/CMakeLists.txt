@@ -82,6 +82,7 @@ endif()
 
 # Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
 add_executable(facedrive_vulkan_tests
+  vulkan/device_clock_test.cpp
   vulkan/gpu_batch_test.cpp
   vulkan/gpu_failure_test.cpp
   vulkan/gpu_rig_test.cpp

@@ -20,6 +20,7 @@
 #include <facedrive/live/latency_samples.h>
 #include <facedrive/live/live_session.h>
 #include <facedrive/live/udp_socket.h>
+#include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/window/face_window.h>
 #include "backend.h"
 #include "commands.h"
@@ -177,6 +178,9 @@ int runLive(const LiveArgs& args) {
                   << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description()
                   << (window ? ", a window on " + window->deviceName() : std::string()) << std::endl;
 
+    // On Vulkan the vertices are written when the device's timestamp says (where it
+    // calibrates against the host's clock), not when the read-back is done.
+    const auto* onDevice = dynamic_cast<const vk::GpuEvaluator*>(backend->evaluator.get());
     // Everything the loop touches is made here: a frame allocates nothing.
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
     live::LatencySamples latencies;
@@ -209,7 +213,8 @@ int runLive(const LiveArgs& args) {
         silent = false;
         if (session.accept((*got)->data(), (*got)->size()) != live::Outcome::Applied) continue;
         if (auto done = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !done) return reportError(done.error());
-        latencies.add(std::chrono::duration<double, std::milli>(Clock::now() - arrival).count());
+        const auto written = onDevice && onDevice->verticesWritten() ? *onDevice->verticesWritten() : Clock::now();
+        latencies.add(std::chrono::duration<double, std::milli>(written - arrival).count());
         if (out) out->write(positions.data());
         if (window) {
             if (auto drawn = window->draw(session.params(), arrival); !drawn) return reportError(drawn.error());
@@ -233,14 +238,14 @@ int runLive(const LiveArgs& args) {
     const double p50 = latencies.percentile(0.5), p99 = latencies.percentile(0.99);
     const double w50 = windowLatencies.percentile(0.5), w99 = windowLatencies.percentile(0.99);
     const live::LiveCounts& c = session.counts();
+    const char* latencyClock = onDevice && onDevice->verticesWritten() ? "calibrated device timestamps" : "host";
     const std::string windowClock = window ? (window->calibratedLatency() ? "calibrated device timestamps" : "host to submission + device timestamps") : "";
     if (args.json) {
         std::printf("{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"
                     "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
-                    "\"latency_ms_p99\":%.4f,\"stopped\":\"%s\",\"backend\":%s",
+                    "\"latency_ms_p99\":%.4f,\"latency_clock\":\"%s\",\"stopped\":\"%s\",\"backend\":%s",
                     c.received, c.applied, c.dropped, c.duplicated, c.malformed, c.skippedMessages, session.unknownLabels(), session.heldSamples(), c.waiting,
-                    c.rejected, p50, p99,
-                    stopped.c_str(), jsonString(backend->evaluator->description()).c_str());
+                    c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str());
         if (window)
             std::printf(",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
                         jsonString(window->deviceName()).c_str(), static_cast<unsigned long long>(windowLatencies.count()), w50, w99, windowClock.c_str());
@@ -249,7 +254,7 @@ int runLive(const LiveArgs& args) {
         std::cout << "facedrive live: stopped (" << stopped << "): " << c.received << " datagrams, " << c.applied << " frames applied, " << c.dropped
                   << " dropped late, " << c.duplicated << " duplicated, " << c.malformed << " malformed, " << c.skippedMessages << " messages skipped, "
                   << session.unknownLabels() << " unknown labels, " << c.waiting << " before the neutral frame, " << c.rejected << " rejected\n"
-                  << "  latency (arrival to vertices written): p50 " << p50 << " ms, p99 " << p99 << " ms\n";
+                  << "  latency (arrival to vertices written): p50 " << p50 << " ms, p99 " << p99 << " ms (" << latencyClock << ")\n";
         if (window)
             std::cout << "  window (" << window->deviceName() << "): " << windowLatencies.count() << " frames drawn, arrival to vertices written p50 " << w50
                       << " ms, p99 " << w99 << " ms (" << windowClock << ")\n";

@@ -4,6 +4,7 @@
 # embedder brings their own device.
 find_package(Volk REQUIRED)
 add_library(facedrive_standalone STATIC
+  src/device_clock.cpp
   src/gpu_evaluator.cpp
   src/standalone_device.cpp
   ${VOLK_SOURCE}

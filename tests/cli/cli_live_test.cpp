@@ -121,7 +121,10 @@ TEST_F(CliLive, OnVulkanTheRecordingEqualsAnimateOnVulkan) {
     const CliRun live = runLive("--frames " + std::to_string(kFrames) + " --timeout 30 --backend vulkan",
                                 [&] { stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120"); });
     ASSERT_EQ(live.exitCode, 0) << live.output;
-    EXPECT_NE(summary(live)["backend"].get<std::string>().find("vulkan"), std::string::npos);
+    const auto s = summary(live);
+    EXPECT_NE(s["backend"].get<std::string>().find("vulkan"), std::string::npos);
+    EXPECT_TRUE(s["latency_clock"] == "calibrated device timestamps" || s["latency_clock"] == "host") << s["latency_clock"];
+    EXPECT_GT(s["latency_ms_p50"].get<double>(), 0.0);
     auto recorded = readPointCache(dir + "/live.pc2");
     ASSERT_TRUE(recorded.ok());
     ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));

@@ -47,6 +47,13 @@ Result<std::unique_ptr<GpuEvaluator>> GpuEvaluator::create(StandaloneDevice& dev
     vkEndCommandBuffer(e->m_cmd);
     if (auto done = device.submitAndWait(e->m_cmd); !done) return done.error();
     e->m_rig->releaseUploadBuffers();
+    if (auto clock = DeviceClock::of(device); clock && clock->calibrated()) {
+        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+        info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+        info.queryCount = 1;
+        if (VkResult r = vkCreateQueryPool(ctx.device, &info, nullptr, &e->m_query); r != VK_SUCCESS) return vulkanError("vkCreateQueryPool", r);
+        e->m_clock = clock;
+    }
     return e;
 }
 
@@ -61,9 +68,20 @@ Result<void> GpuEvaluator::evaluate(const FrameParams& frame, float* positions, 
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vkBeginCommandBuffer(m_cmd, &begin);
+    if (m_query) vkCmdResetQueryPool(m_cmd, m_query, 0, 1);
     m_rig->record(m_cmd, 0, m_outputId);
+    if (m_query) vkCmdWriteTimestamp(m_cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, m_query, 0);
     vkEndCommandBuffer(m_cmd);
     if (auto done = m_device.submitAndWait(m_cmd); !done) return done.error();
+    m_written.reset();
+    if (m_query) {
+        uint64_t ticks = 0;
+        if (VkResult r = vkGetQueryPoolResults(m_device.device(), m_query, 0, 1, sizeof ticks, &ticks, sizeof ticks, VK_QUERY_RESULT_64_BIT); r != VK_SUCCESS)
+            return vulkanError("vkGetQueryPoolResults", r);
+        auto written = m_clock->toHost(ticks);
+        if (!written) return written.error();
+        m_written = *written;
+    }
     const float* out = mappedOutput();
     for (uint32_t v = 0; v < m_rig->vertexCount(); ++v)
         for (int c = 0; c < 3; ++c) {
@@ -103,6 +121,7 @@ std::string GpuEvaluator::description() const {
 }
 
 GpuEvaluator::~GpuEvaluator() {
+    if (m_query) vkDestroyQueryPool(m_device.device(), m_query, nullptr);
     m_rig.reset();
     m_evaluator.reset();
     destroyBuffer(m_vk, m_device.context(), m_output);

@@ -6,10 +6,11 @@
 
 #include <algorithm>
 #include <cstring>
-#include <ctime>
+#include <optional>
 
 #include <facedrive/preview/device_image.h>
 #include <facedrive/preview/preview_pipeline.h>
+#include <facedrive/standalone/device_clock.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/vulkan/device_evaluator.h>
 #include <facedrive/vulkan/gpu_rig.h>
@@ -19,7 +20,7 @@ namespace {
 
 constexpr uint32_t kFramesInFlight = 2;
 
-// The window system's and the clocks' entry points, fetched from this window's instance
+// The window system's entry points, fetched from this window's instance
 // and device (volk's globals follow the newest instance, which may not have enabled them).
 struct WsiFunctions {
     PFN_vkGetPhysicalDeviceSurfaceSupportKHR vkGetPhysicalDeviceSurfaceSupportKHR = nullptr;
@@ -32,8 +33,6 @@ struct WsiFunctions {
     PFN_vkGetSwapchainImagesKHR vkGetSwapchainImagesKHR = nullptr;
     PFN_vkAcquireNextImageKHR vkAcquireNextImageKHR = nullptr;
     PFN_vkQueuePresentKHR vkQueuePresentKHR = nullptr;
-    PFN_vkGetPhysicalDeviceCalibrateableTimeDomainsEXT vkGetPhysicalDeviceCalibrateableTimeDomainsEXT = nullptr;  // null without the extension
-    PFN_vkGetCalibratedTimestampsEXT vkGetCalibratedTimestampsEXT = nullptr;
 
     bool load(VkInstance instance, VkDevice device) {
 #define FD_INSTANCE(f) f = reinterpret_cast<PFN_##f>(vkGetInstanceProcAddr(instance, #f))
@@ -43,13 +42,11 @@ struct WsiFunctions {
         FD_INSTANCE(vkGetPhysicalDeviceSurfaceFormatsKHR);
         FD_INSTANCE(vkGetPhysicalDeviceSurfacePresentModesKHR);
         FD_INSTANCE(vkDestroySurfaceKHR);
-        FD_INSTANCE(vkGetPhysicalDeviceCalibrateableTimeDomainsEXT);
         FD_DEVICE(vkCreateSwapchainKHR);
         FD_DEVICE(vkDestroySwapchainKHR);
         FD_DEVICE(vkGetSwapchainImagesKHR);
         FD_DEVICE(vkAcquireNextImageKHR);
         FD_DEVICE(vkQueuePresentKHR);
-        FD_DEVICE(vkGetCalibratedTimestampsEXT);
 #undef FD_INSTANCE
 #undef FD_DEVICE
         return vkGetPhysicalDeviceSurfaceSupportKHR && vkGetPhysicalDeviceSurfaceCapabilitiesKHR && vkGetPhysicalDeviceSurfaceFormatsKHR &&
@@ -94,9 +91,7 @@ struct FaceWindow::State {
     Slot slots[kFramesInFlight];
     uint32_t next = 0;
     VkQueryPool queries = VK_NULL_HANDLE;  // per slot: the frame's first command, the vertices written
-    double nsPerTick = 0;
-    uint64_t tickMask = 0;   // 0: the queue has no timestamps
-    bool calibrated = false; // device and host steady clock can be read together
+    std::optional<DeviceClock> clock;      // none: the queue has no timestamps
     VkSurfaceFormatKHR format{};
     VkSwapchainKHR swapchain = VK_NULL_HANDLE;
     VkExtent2D extent{};
@@ -211,24 +206,17 @@ void FaceWindow::State::destroySwapchainTargets() {
 Result<void> FaceWindow::State::report(Slot& slot) {
     if (!slot.pending) return {};
     slot.pending = false;
-    if (!tickMask || !options.onVerticesWritten) return {};
+    if (!clock || !options.onVerticesWritten) return {};
     const uint32_t first = 2 * static_cast<uint32_t>(&slot - slots);
     uint64_t ticks[2] = {0, 0};
     if (VkResult r = vkGetQueryPoolResults(ctx.device, queries, first, 2, sizeof ticks, ticks, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
         r != VK_SUCCESS)
         return vulkanError("vkGetQueryPoolResults", r);
-    const double deviceMs = static_cast<double>((ticks[1] - ticks[0]) & tickMask) * nsPerTick * 1e-6;
-    double latency = std::chrono::duration<double, std::milli>(slot.submitted - slot.arrival).count() + deviceMs;
-    if (calibrated) {  // both ends on the host's steady clock (CLOCK_MONOTONIC)
-        VkCalibratedTimestampInfoEXT domains[2] = {{VK_STRUCTURE_TYPE_CALIBRATED_TIMESTAMP_INFO_EXT}, {VK_STRUCTURE_TYPE_CALIBRATED_TIMESTAMP_INFO_EXT}};
-        domains[0].timeDomain = VK_TIME_DOMAIN_DEVICE_EXT;
-        domains[1].timeDomain = VK_TIME_DOMAIN_CLOCK_MONOTONIC_EXT;
-        uint64_t now[2] = {0, 0}, deviation = 0;
-        if (VkResult r = wsi.vkGetCalibratedTimestampsEXT(ctx.device, 2, domains, now, &deviation); r != VK_SUCCESS)
-            return vulkanError("vkGetCalibratedTimestampsEXT", r);
-        const double writtenNs = static_cast<double>(now[1]) - static_cast<double>((now[0] - ticks[1]) & tickMask) * nsPerTick;
-        const double arrivalNs = static_cast<double>(std::chrono::duration_cast<std::chrono::nanoseconds>(slot.arrival.time_since_epoch()).count());
-        latency = (writtenNs - arrivalNs) * 1e-6;
+    double latency = std::chrono::duration<double, std::milli>(slot.submitted - slot.arrival).count() + clock->millisecondsBetween(ticks[0], ticks[1]);
+    if (clock->calibrated()) {  // both ends on the host's steady clock
+        auto written = clock->toHost(ticks[1]);
+        if (!written) return written.error();
+        latency = std::chrono::duration<double, std::milli>(*written - slot.arrival).count();
     }
     options.onVerticesWritten(latency);
     return {};
@@ -387,29 +375,13 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
     if (!done) return done.error();
     m->rig->releaseUploadBuffers();
 
-    // Timestamps: the queue's valid bits, and whether the host's clock can be read with the device's.
-    uint32_t familyCount = 0;
-    vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &familyCount, nullptr);
-    std::vector<VkQueueFamilyProperties> families(familyCount);
-    vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &familyCount, families.data());
-    const uint32_t validBits = families[ctx.queueFamily].timestampValidBits;
-    VkPhysicalDeviceProperties properties;
-    vkGetPhysicalDeviceProperties(ctx.physicalDevice, &properties);
-    if (validBits > 0) {
-        m->tickMask = validBits >= 64 ? ~0ull : (1ull << validBits) - 1;
-        m->nsPerTick = properties.limits.timestampPeriod;
+    // Timestamps where the queue has them, on the host's clock where they calibrate.
+    m->clock = DeviceClock::of(*m->device);
+    if (m->clock) {
         VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
         info.queryType = VK_QUERY_TYPE_TIMESTAMP;
         info.queryCount = 2 * kFramesInFlight;
         if (VkResult r = vkCreateQueryPool(ctx.device, &info, nullptr, &m->queries); r != VK_SUCCESS) return vulkanError("vkCreateQueryPool", r);
-    }
-    if (m->device->calibratedTimestamps() && m->wsi.vkGetPhysicalDeviceCalibrateableTimeDomainsEXT && m->wsi.vkGetCalibratedTimestampsEXT) {
-        uint32_t domainCount = 0;
-        m->wsi.vkGetPhysicalDeviceCalibrateableTimeDomainsEXT(ctx.physicalDevice, &domainCount, nullptr);
-        std::vector<VkTimeDomainEXT> domains(domainCount);
-        m->wsi.vkGetPhysicalDeviceCalibrateableTimeDomainsEXT(ctx.physicalDevice, &domainCount, domains.data());
-        auto has = [&](VkTimeDomainEXT d) { return std::find(domains.begin(), domains.end(), d) != domains.end(); };
-        m->calibrated = has(VK_TIME_DOMAIN_DEVICE_EXT) && has(VK_TIME_DOMAIN_CLOCK_MONOTONIC_EXT);
     }
 
     // The swapchain in an 8-bit UNORM format where there is one: the offline renderer's colours.
@@ -546,7 +518,7 @@ Result<void> FaceWindow::finish() {
 }
 
 const std::string& FaceWindow::deviceName() const { return m->device->deviceName(); }
-bool FaceWindow::calibratedLatency() const { return m->calibrated; }
+bool FaceWindow::calibratedLatency() const { return m->clock && m->clock->calibrated(); }
 std::vector<std::string> FaceWindow::validationMessages() const { return m->device->validationMessages(); }
 
 }  // namespace fd::vk

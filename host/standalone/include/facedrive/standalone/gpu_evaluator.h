@@ -3,11 +3,14 @@
 /// The Vulkan evaluator as an fd::Evaluator with host read-back: what the command line
 /// and the tests use. A renderer uses GpuRig directly and never reads back.
 
+#include <chrono>
 #include <memory>
+#include <optional>
 
 #include <facedrive/deform/evaluator.h>
 #include <facedrive/deform/rig_tables.h>
 #include <facedrive/vulkan/gpu_rig.h>
+#include <facedrive/standalone/device_clock.h>
 #include <facedrive/standalone/standalone_device.h>
 
 namespace fd::vk {
@@ -27,6 +30,11 @@ public:
     Result<void> normalsOf(const float* positions, float* normals);
     std::string description() const override;
 
+    /// When the device wrote the last evaluation's vertices, on the host's steady clock
+    /// (a timestamp after its dispatches); nothing where the device cannot calibrate its
+    /// timestamps against the host's clock.
+    std::optional<std::chrono::steady_clock::time_point> verticesWritten() const { return m_written; }
+
     /// The raw output of the last evaluation (#V x 6), before de-interleaving.
     const float* mappedOutput() const { return static_cast<const float*>(m_output.mapped); }
     /// Fills the output with `value` (tests poison it to catch unwritten vertices).
@@ -44,6 +52,9 @@ private:
     OutputId m_outputId = 0;
     VkCommandBuffer m_cmd = VK_NULL_HANDLE;
     Functions m_vk;
+    std::optional<DeviceClock> m_clock;        // calibrated only
+    VkQueryPool m_query = VK_NULL_HANDLE;      // one timestamp: the vertices written
+    std::optional<std::chrono::steady_clock::time_point> m_written;
 };
 
 }  // namespace fd::vk
