@@ -20,8 +20,8 @@ namespace {
 
 constexpr uint32_t kFramesInFlight = 2;
 
-// The window system's entry points, fetched from this window's instance
-// and device (volk's globals follow the newest instance, which may not have enabled them).
+// The window system's entry points, fetched from this window's instance and device
+// (volk's globals follow the newest instance, which may not have enabled them).
 struct WsiFunctions {
     PFN_vkGetPhysicalDeviceSurfaceSupportKHR vkGetPhysicalDeviceSurfaceSupportKHR = nullptr;
     PFN_vkGetPhysicalDeviceSurfaceCapabilitiesKHR vkGetPhysicalDeviceSurfaceCapabilitiesKHR = nullptr;
