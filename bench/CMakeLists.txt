@@ -7,3 +7,6 @@ target_link_libraries(facedrive_soak PRIVATE facedrive::engine facedrive::toolki
 
 add_executable(facedrive_bake_bench bake_bench.cpp)
 target_link_libraries(facedrive_bake_bench PRIVATE facedrive::engine facedrive::toolkit)
+
+# scripts/live_allocations.sh: a whole process's allocations, preloaded.
+add_library(facedrive_malloc_counter SHARED malloc_counter.c)

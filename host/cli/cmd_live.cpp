@@ -94,9 +94,7 @@ Result<live::LiveMarkersOptions> columnsFrom(const LiveArgs& args, const RigRunt
 /// skin-coloured and framed from the front as `render` frames the rest pose.
 Result<std::unique_ptr<vk::FaceWindow>> openWindow(const LiveArgs& args, const RigRuntime& rig, live::LatencySamples& latencies) {
     vk::FaceWindowOptions options;
-    if (std::sscanf(args.windowSize.c_str(), "%dx%d", &options.width, &options.height) != 2 || options.width < 16 || options.height < 16 ||
-        options.width > 8192 || options.height > 8192)
-        return makeError(ErrorCode::InvalidInput, "--window-size: " + quote(args.windowSize) + " is not WIDTHxHEIGHT (16 to 8192 each)");
+    if (auto size = parsePictureSize(args.windowSize, "--window-size", options.width, options.height); !size) return size.error();
     options.title = "facedrive live";
     options.readBack = !args.windowCapture.empty();
     options.onVerticesWritten = [&latencies](double ms) { latencies.add(ms); };
@@ -180,7 +178,9 @@ int runLive(const LiveArgs& args) {
 
     // On Vulkan the vertices are written when the device's timestamp says (where it
     // calibrates against the host's clock), not when the read-back is done.
-    const auto* onDevice = dynamic_cast<const vk::GpuEvaluator*>(backend->evaluator.get());
+    auto* onDevice = dynamic_cast<vk::GpuEvaluator*>(backend->evaluator.get());
+    if (onDevice)
+        if (auto timed = onDevice->timeVertexWrites(); !timed) return reportError(timed.error());
     // Everything the loop touches is made here: a frame allocates nothing.
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
     live::LatencySamples latencies;
@@ -238,7 +238,7 @@ int runLive(const LiveArgs& args) {
     const double p50 = latencies.percentile(0.5), p99 = latencies.percentile(0.99);
     const double w50 = windowLatencies.percentile(0.5), w99 = windowLatencies.percentile(0.99);
     const live::LiveCounts& c = session.counts();
-    const char* latencyClock = onDevice && onDevice->verticesWritten() ? "calibrated device timestamps" : "host";
+    const char* latencyClock = onDevice && onDevice->verticesWritten() ? "calibrated device timestamps" : "host";  // as the last frame was timed
     const std::string windowClock = window ? (window->calibratedLatency() ? "calibrated device timestamps" : "host to submission + device timestamps") : "";
     if (args.json) {
         std::printf("{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"

@@ -66,8 +66,7 @@ Result<PointCache> readCacheFor(const std::string& path, const RigRuntime& rig) 
 
 int runRender(const RenderArgs& args) {
     int width = 0, height = 0;
-    if (std::sscanf(args.size.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 || height > 8192)
-        return reportError(makeError(ErrorCode::InvalidInput, "--size: " + quote(args.size) + " is not WIDTHxHEIGHT (16 to 8192 each)"));
+    if (auto size = parsePictureSize(args.size, "--size", width, height); !size) return reportError(size.error());
     if (args.anim.empty() && args.compare.empty()) return reportError(makeError(ErrorCode::InvalidInput, "give --anim or --compare"));
     const PreviewColouring colouring = args.color == "displacement" ? PreviewColouring::Displacement
                                        : args.color == "error"      ? PreviewColouring::Error

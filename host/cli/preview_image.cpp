@@ -5,8 +5,10 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
+#include <cstdio>
 
 #include <facedrive/core/atomic_file.h>
+#include <facedrive/core/quoted_text.h>
 
 namespace fd::cli {
 namespace {
@@ -123,6 +125,12 @@ vk::RgbaImage grid(const std::vector<vk::RgbaImage>& images, int columns, const 
     vk::RgbaImage out = blankImage(cellW * std::min<int>(columns, static_cast<int>(images.size())), cellH * rows, background);
     for (size_t k = 0; k < images.size(); ++k) blit(out, images[k], static_cast<int>(k % columns) * cellW, static_cast<int>(k / columns) * cellH);
     return out;
+}
+
+Result<void> parsePictureSize(const std::string& text, const std::string& option, int& width, int& height) {
+    if (std::sscanf(text.c_str(), "%dx%d", &width, &height) != 2 || width < 16 || height < 16 || width > 8192 || height > 8192)
+        return makeError(ErrorCode::InvalidInput, option + ": " + quote(text) + " is not WIDTHxHEIGHT (16 to 8192 each)");
+    return {};
 }
 
 Result<void> writePng(const std::string& path, const vk::RgbaImage& image) {

@@ -35,6 +35,9 @@ vk::RgbaImage sideBySide(const std::vector<vk::RgbaImage>& panels, const std::ve
 /// Images in a grid of `columns`, in order, on `background`.
 vk::RgbaImage grid(const std::vector<vk::RgbaImage>& images, int columns, const Rgb& background);
 
+/// WIDTHxHEIGHT of a picture (16 to 8192 each), from `option`'s text.
+Result<void> parsePictureSize(const std::string& text, const std::string& option, int& width, int& height);
+
 /// Writes an 8-bit RGB PNG (temporary file, then rename: never half-written).
 Result<void> writePng(const std::string& path, const vk::RgbaImage& image);
 

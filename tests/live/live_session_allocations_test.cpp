@@ -24,7 +24,6 @@ namespace {
 struct Stream {
     DemoFace face = makeDemoFace(40);
     MarkerSet capture = makeDemoCapture(face, 60);
-    std::vector<std::vector<uint8_t>> datagrams;
 
     /// Frame k as its datagram; `lost` markers sent as NaN.
     std::vector<uint8_t> datagram(int k, const std::vector<int>& lost = {}) const {
@@ -122,6 +121,7 @@ TEST(GpuEvaluatorAllocations, AFrameAllocatesNothingInFacedrive) {
     const RigRuntime& rig = built->runtime;
     auto evaluator = vk::GpuEvaluator::create(**device, rig.tables);
     ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
+    ASSERT_TRUE((*evaluator)->timeVertexWrites().ok());  // as `live` runs it
     auto frame = prepareFrame(rig, rig.featureRest, DeformationMethod::Biharmonic, 0.5);
     ASSERT_TRUE(frame.ok());
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));

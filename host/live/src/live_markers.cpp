@@ -15,14 +15,6 @@ LiveMarkers::LiveMarkers(const RigRuntime& rig, LiveMarkersOptions options) : m_
     if (m_options.oneEuro) m_filter.emplace(columns, *m_options.oneEuro);
 }
 
-Result<std::optional<Eigen::MatrixX3d>> LiveMarkers::apply(const LiveFrame& frame) {
-    Eigen::MatrixX3d target;
-    auto applied = apply(frame, target);
-    if (!applied) return applied.error();
-    if (!*applied) return std::optional<Eigen::MatrixX3d>();
-    return std::optional<Eigen::MatrixX3d>(std::move(target));
-}
-
 Result<bool> LiveMarkers::apply(const LiveFrame& frame, Eigen::MatrixX3d& target) {
     m_markers.setConstant(kMissing);
     for (const LiveMarker& m : frame.markers) {

@@ -47,14 +47,19 @@ Result<std::unique_ptr<GpuEvaluator>> GpuEvaluator::create(StandaloneDevice& dev
     vkEndCommandBuffer(e->m_cmd);
     if (auto done = device.submitAndWait(e->m_cmd); !done) return done.error();
     e->m_rig->releaseUploadBuffers();
-    if (auto clock = DeviceClock::of(device); clock && clock->calibrated()) {
-        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-        info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        info.queryCount = 1;
-        if (VkResult r = vkCreateQueryPool(ctx.device, &info, nullptr, &e->m_query); r != VK_SUCCESS) return vulkanError("vkCreateQueryPool", r);
-        e->m_clock = clock;
-    }
     return e;
+}
+
+Result<bool> GpuEvaluator::timeVertexWrites() {
+    if (m_query) return true;
+    auto clock = DeviceClock::of(m_device);
+    if (!clock || !clock->calibrated()) return false;
+    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
+    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
+    info.queryCount = 1;
+    if (VkResult r = vkCreateQueryPool(m_device.device(), &info, nullptr, &m_query); r != VK_SUCCESS) return vulkanError("vkCreateQueryPool", r);
+    m_clock = clock;
+    return true;
 }
 
 void GpuEvaluator::fillOutput(float value) {

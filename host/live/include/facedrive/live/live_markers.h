@@ -37,13 +37,9 @@ class LiveMarkers {
 public:
     LiveMarkers(const RigRuntime& rig, LiveMarkersOptions options);
 
-    /// The frame's target feature positions (n x 3, NaN rows for features left out), or
-    /// nothing while no neutral frame has come yet. Markers with labels outside the
-    /// columns are counted in unknownLabels().
-    Result<std::optional<Eigen::MatrixX3d>> apply(const LiveFrame& frame);
-
-    /// apply() into `target`: false while no neutral frame has come. From the second frame
-    /// on it allocates nothing.
+    /// The frame's target feature positions (n x 3, NaN rows for features left out) into
+    /// `target`; false while no neutral frame has come yet. Markers with labels outside the
+    /// columns are counted in unknownLabels(). From the second frame on it allocates nothing.
     Result<bool> apply(const LiveFrame& frame, Eigen::MatrixX3d& target);
 
     long unknownLabels() const { return m_unknownLabels; }

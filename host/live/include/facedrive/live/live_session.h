@@ -30,7 +30,6 @@ public:
     Outcome accept(const uint8_t* data, size_t size);
 
     const FrameParams& params() const { return m_params; }
-    int32_t frameNumber() const { return m_frame.number; }
     const LiveCounts& counts() const { return m_counts; }
     const std::string& lastRejection() const { return m_lastRejection; }
     long unknownLabels() const { return m_markers.unknownLabels(); }

@@ -30,9 +30,11 @@ public:
     Result<void> normalsOf(const float* positions, float* normals);
     std::string description() const override;
 
-    /// When the device wrote the last evaluation's vertices, on the host's steady clock
-    /// (a timestamp after its dispatches); nothing where the device cannot calibrate its
-    /// timestamps against the host's clock.
+    /// From now on, times each evaluation's vertex writes (verticesWritten()): a timestamp
+    /// after its dispatches, put on the host's steady clock. False, and nothing timed,
+    /// where the device cannot calibrate its timestamps against the host's clock.
+    Result<bool> timeVertexWrites();
+    /// When the device wrote the last evaluation's vertices, where they are timed.
     std::optional<std::chrono::steady_clock::time_point> verticesWritten() const { return m_written; }
 
     /// The raw output of the last evaluation (#V x 6), before de-interleaving.
@@ -52,7 +54,7 @@ private:
     OutputId m_outputId = 0;
     VkCommandBuffer m_cmd = VK_NULL_HANDLE;
     Functions m_vk;
-    std::optional<DeviceClock> m_clock;        // calibrated only
+    std::optional<DeviceClock> m_clock;        // with timeVertexWrites(): calibrated
     VkQueryPool m_query = VK_NULL_HANDLE;      // one timestamp: the vertices written
     std::optional<std::chrono::steady_clock::time_point> m_written;
 };
