@@ -67,7 +67,8 @@ configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/include/facedrive/ve
 target_include_directories(facedrive_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # the engine's private headers (src/core/simd_clones.h)
 # nlohmann_json and nanoflann are header-only and used inside the sources alone: not part
 # of the package's interface.
 target_link_libraries(facedrive_engine PUBLIC Eigen3::Eigen

@@ -6,13 +6,7 @@
 
 #include <omp.h>
 
-// The RBF sums are the per-frame hot loop: compile them for AVX-512 and AVX2 as well and
-// let the loader pick by CPU (GCC function multi-versioning), keeping one portable binary.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define FD_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define FD_SIMD_CLONES
-#endif
+#include "core/simd_clones.h"
 
 namespace fd {
 namespace {
@@ -151,19 +145,21 @@ struct FaceJob {
     }
 };
 
-/// Vertices per unit of the batch's normals loop.
+/// Vertices per unit of the normals loops.
 constexpr int kNormalsChunk = 256;
-
-}  // namespace
-
-namespace {
 
 void evaluateFace(const RigTables& rig, const FrameParams& frame, float* positions, float* normals, std::vector<float>& termStorage) {
     const FaceJob job(rig, frame, positions, termStorage);
     const int blocks = job.blocks();
-#pragma omp parallel for schedule(static)
-    for (int b = 0; b < blocks; ++b) job.evaluateBlock(b);
-    if (normals) computeVertexNormals(positions, rig.vertexFans, rig.vertexCount, normals);
+    const int chunks = normals ? (rig.vertexCount + kNormalsChunk - 1) / kNormalsChunk : 0;
+#pragma omp parallel  // one region for both loops: the threads wake once
+    {
+#pragma omp for schedule(static)
+        for (int b = 0; b < blocks; ++b) job.evaluateBlock(b);
+#pragma omp for schedule(static)
+        for (int c = 0; c < chunks; ++c)
+            computeVertexNormalRange(positions, rig.vertexFans, c * kNormalsChunk, std::min(rig.vertexCount, (c + 1) * kNormalsChunk), normals);
+    }
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+
+#include "core/simd_clones.h"
 
 namespace fd {
 
@@ -62,28 +65,45 @@ VertexFanTable buildVertexFanTable(const Eigen::MatrixX3i& triangles, int vertex
     return fans;
 }
 
-void computeVertexNormalRange(const float* positions, const VertexFanTable& fans, int first, int end, float* normals) {
+namespace {
+
+/// Four floats in one SIMD register (SSE, NEON, ...): GCC's and Clang's vector extension.
+typedef float Float4 __attribute__((vector_size(16)));
+
+/// Vertex r's (x, y, z) in lanes 1 .. 3: the 16 bytes that end with its z, which lie
+/// inside the #V x 3 array for every vertex but the first (`firstVertex`: its copy). One
+/// unaligned load instead of three, without a packed copy of the positions.
+Float4 loadVertex(const float* positions, const Float4& firstVertex, int r) {
+    const float* from = r > 0 ? positions + 3 * r - 1 : reinterpret_cast<const float*>(&firstVertex);
+    Float4 a;
+    std::memcpy(&a, from, sizeof a);
+    return a;
+}
+
+/// (x, y, z) -> (y, z, x) in lanes 1 .. 3.
+Float4 rotated(Float4 a) { return __builtin_shufflevector(a, a, 0, 2, 3, 1); }
+
+}  // namespace
+
+FD_SIMD_CLONES void computeVertexNormalRange(const float* positions, const VertexFanTable& fans, int first, int end, float* normals) {
+    // a x b = rotated(a * rotated(b) - rotated(a) * b): the products are summed unrotated
+    // and rotated once. A fan separator (-1) reads the vertex itself: a zero edge, so the
+    // triangles on either side of it vanish without a branch.
+    if (first >= end) return;
+    const Float4 firstVertex = {0.f, positions[0], positions[1], positions[2]};
     for (int v = first; v < end; ++v) {
-        const float* P = positions + 3 * v;
-        float n[3] = {0.f, 0.f, 0.f};
-        int previous = -1;
-        float e1[3] = {0.f, 0.f, 0.f};
+        const Float4 p = loadVertex(positions, firstVertex, v);
+        Float4 sum{}, e1{}, r1{};
         for (int k = fans.offsets[v]; k < fans.offsets[v + 1]; ++k) {
             const int r = fans.ring[k];
-            if (r < 0) { previous = -1; continue; }
-            const float* Q = positions + 3 * r;
-            const float e2[3] = {Q[0] - P[0], Q[1] - P[1], Q[2] - P[2]};
-            if (previous >= 0) {
-                n[0] += e1[1] * e2[2] - e1[2] * e2[1];
-                n[1] += e1[2] * e2[0] - e1[0] * e2[2];
-                n[2] += e1[0] * e2[1] - e1[1] * e2[0];
-            }
-            previous = r;
-            for (int c = 0; c < 3; ++c) e1[c] = e2[c];
+            const Float4 e2 = loadVertex(positions, firstVertex, r < 0 ? v : r) - p, r2 = rotated(e2);
+            sum += e1 * r2 - r1 * e2;
+            e1 = e2, r1 = r2;
         }
-        const float len = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+        const Float4 n = rotated(sum);
+        const float len = std::sqrt(n[1] * n[1] + n[2] * n[2] + n[3] * n[3]);
         const float inv = len > 0.f ? 1.f / len : 0.f;
-        for (int c = 0; c < 3; ++c) normals[3 * v + c] = n[c] * inv;
+        for (int c = 0; c < 3; ++c) normals[3 * v + c] = n[c + 1] * inv;
     }
 }
 

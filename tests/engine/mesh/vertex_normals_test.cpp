@@ -2,6 +2,9 @@
 #include <facedrive/mesh/vertex_normals.h>
 #include <Eigen/Geometry>
 
+#include <limits>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <facedrive/toolkit/demo_face.h>
@@ -58,6 +61,25 @@ TEST(VertexNormals, PinchedVertexGetsTwoFans) {
     EXPECT_EQ(fans.offsets[1] - fans.offsets[0], 5);  // r, r, -1, r, r
     EXPECT_EQ(std::count(fans.ring.begin(), fans.ring.begin() + fans.offsets[1], -1), 1);
     expectFanNormalsMatch(mesh);
+}
+
+TEST(VertexNormals, ReadNothingOutsideThePositions) {
+    // The kernel loads 16 bytes per neighbour (the 4 bytes before its x, then x, y, z):
+    // with NaN on either side of the array, a load that strays shows as a NaN normal. The
+    // grid's first and last vertices are corners, neighbours of the vertices it reads most.
+    const Mesh mesh = makeGrid(3, 3, 1.0, 1.0);
+    const int nv = mesh.vertexCount();
+    const float nan = std::numeric_limits<float>::quiet_NaN();
+    std::vector<float> guarded(3 * static_cast<size_t>(nv) + 8, nan);
+    float* positions = guarded.data() + 4;
+    for (int v = 0; v < nv; ++v)
+        for (int c = 0; c < 3; ++c) positions[3 * v + c] = static_cast<float>(mesh.vertices(v, c)) + (c == 2 ? 0.1f * static_cast<float>(v % 3) : 0.f);
+    Mesh bent = mesh;
+    for (int v = 0; v < nv; ++v) bent.vertices(v, 2) = positions[3 * v + 2];
+    std::vector<float> normals(3 * static_cast<size_t>(nv));
+    computeVertexNormals(positions, buildVertexFanTable(mesh.triangles, nv), nv, normals.data());
+    const std::vector<float> reference = faceNormals(bent);
+    for (size_t i = 0; i < normals.size(); ++i) ASSERT_NEAR(normals[i], reference[i], 1e-5) << "vertex " << i / 3;
 }
 
 }  // namespace
