@@ -145,9 +145,6 @@ struct FaceJob {
     }
 };
 
-/// Vertices per unit of the normals loops.
-constexpr int kNormalsChunk = 256;
-
 void evaluateFace(const RigTables& rig, const FrameParams& frame, float* positions, float* normals, std::vector<float>& termStorage) {
     const FaceJob job(rig, frame, positions, termStorage);
     const int blocks = job.blocks();

@@ -108,10 +108,10 @@ FD_SIMD_CLONES void computeVertexNormalRange(const float* positions, const Verte
 }
 
 void computeVertexNormals(const float* positions, const VertexFanTable& fans, int vertexCount, float* normals) {
-    constexpr int kChunk = 256;
-    const int chunks = (vertexCount + kChunk - 1) / kChunk;
+    const int chunks = (vertexCount + kNormalsChunk - 1) / kNormalsChunk;
 #pragma omp parallel for schedule(static)
-    for (int c = 0; c < chunks; ++c) computeVertexNormalRange(positions, fans, c * kChunk, std::min(vertexCount, (c + 1) * kChunk), normals);
+    for (int c = 0; c < chunks; ++c)
+        computeVertexNormalRange(positions, fans, c * kNormalsChunk, std::min(vertexCount, (c + 1) * kNormalsChunk), normals);
 }
 
 }  // namespace fd

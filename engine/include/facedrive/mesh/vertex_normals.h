@@ -26,9 +26,12 @@ VertexFanTable buildVertexFanTable(const Eigen::MatrixX3i& triangles, int vertex
 /// the sum is 0). positions and normals are #V x 3 float, row-major, tightly packed.
 void computeVertexNormals(const float* positions, const VertexFanTable& fans, int vertexCount, float* normals);
 
-/// The same for vertices [first, end) only, on the calling thread (batches share the
-/// threads out themselves).
+/// The same for vertices [first, end) only, on the calling thread (evaluators share the
+/// threads out themselves, kNormalsChunk vertices at a time).
 void computeVertexNormalRange(const float* positions, const VertexFanTable& fans, int first, int end, float* normals);
+
+/// Vertices per unit of work when normals are shared out over threads.
+inline constexpr int kNormalsChunk = 256;
 
 /// CSR list of the triangles around each vertex: faces[offsets[v] .. offsets[v+1]).
 struct VertexFaceTable {
