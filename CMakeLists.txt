@@ -41,7 +41,7 @@ if(FACEDRIVE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# The CMake package: find_package(facedrive 0.2) gives facedrive::engine and facedrive::vulkan.
+# The CMake package: find_package(facedrive 0.2) gives facedrive::runtime, facedrive::engine and facedrive::vulkan.
 include(CMakePackageConfigHelpers)
 set(FACEDRIVE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/facedrive)
 install(EXPORT facedriveTargets NAMESPACE facedrive:: DESTINATION ${FACEDRIVE_CMAKE_DIR})

@@ -11,10 +11,10 @@
 #include <unistd.h>
 
 #include <facedrive/core/file_reading.h>
-#include <facedrive/deform/cpu_evaluator.h>
-#include <facedrive/deform/frame_params.h>
-#include <facedrive/deform/rig.h>
-#include <facedrive/io/baked_rig.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/runtime/frame_params.h>
+#include <facedrive/precompute/rig.h>
+#include <facedrive/runtime/baked_rig.h>
 #include <facedrive/toolkit/demo_face.h>
 
 using namespace fd;

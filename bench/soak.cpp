@@ -10,9 +10,9 @@
 #include <unistd.h>
 
 #include <facedrive/core/missing_samples.h>
-#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/precompute/rig.h>
 #include <facedrive/standalone/gpu_evaluator.h>
 
 using namespace fd;

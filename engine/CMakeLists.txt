@@ -1,55 +1,48 @@
-# facedrive::engine: the CPU library (Eigen, no Vulkan). Public headers live in
-# include/facedrive/<area>/, sources in src/<area>/, one folder per area:
-#   core       results and errors, text parsing and quoting, whole-file and atomic I/O
-#   numerics   sparse Cholesky, dense subset solves, rigid and similarity alignment, nearest-point index
-#   mesh       the mesh, OBJ reader, checks, seams, normals, cotan operators
+# The CPU libraries (Eigen, no Vulkan), in two: facedrive::runtime (runtime/: what runs
+# every frame) and facedrive::engine above it (the precompute, capture processing, file
+# formats). Public headers live in include/facedrive/<area>/, sources in src/<area>/:
+#   runtime/   core (results, text, file I/O, units) and runtime (the rig's runtime)
+#   numerics   sparse Cholesky, rigid and similarity alignment, nearest-point index
+#   mesh       OBJ reader, checks, seams, topology, cotan operators
 #   geodesics  marching (exact unfolding) and heat-method distances
-#   deform     PBW, RBF systems, biharmonic weights, the rig precompute and its runtime, frame solve, CPU evaluator
+#   precompute PBW, RBF systems, biharmonic weights, the rig precompute that makes a runtime
 #   capture    capture readers, gaps, filters, stabilisation, retargeting, rig fitting
-#   io         point caches, rig files, baked rigs, OBJ frames, glTF, whole-animation writing
+#   io         point caches, rig files, OBJ frames, glTF, whole-animation writing
+add_subdirectory(runtime)
+
 add_library(facedrive_engine STATIC
-  src/core/atomic_file.cpp
-  src/core/file_reading.cpp
-  src/core/quoted_text.cpp
-  src/core/text_parse.cpp
   src/numerics/point_index.cpp
   src/numerics/rigid_alignment.cpp
   src/numerics/sparse_cholesky.cpp
-  src/numerics/subset_solver.cpp
   src/mesh/cotan_operators.cpp
-  src/mesh/mesh.cpp
   src/mesh/mesh_check.cpp
+  src/mesh/mesh_topology.cpp
   src/mesh/obj_reader.cpp
   src/mesh/seams.cpp
-  src/mesh/vertex_normals.cpp
   src/geodesics/geodesics.cpp
   src/geodesics/heat_geodesics.cpp
   src/geodesics/marching_geodesics.cpp
-  src/deform/biharmonic_weights.cpp
-  src/deform/cpu_evaluator.cpp
-  src/deform/frame_params.cpp
-  src/deform/pbw_weights.cpp
-  src/deform/rbf_kernels.cpp
-  src/deform/rbf_system.cpp
-  src/deform/rig.cpp
-  src/deform/rig_runtime.cpp
-  src/deform/rig_tables.cpp
+  src/precompute/biharmonic_weights.cpp
+  src/precompute/pbw_weights.cpp
+  src/precompute/rbf_system.cpp
+  src/precompute/rig.cpp
+  src/capture/capture_plan.cpp
   src/capture/capture_stream.cpp
   src/capture/capture_to_features.cpp
   src/capture/gap_filling.cpp
+  src/capture/live_capture.cpp
   src/capture/marker_filters.cpp
   src/capture/marker_set.cpp
   src/capture/mocap_c3d.cpp
-  src/capture/one_euro_filter.cpp
   src/capture/mocap_csv.cpp
   src/capture/mocap_reader.cpp
   src/capture/mocap_trc.cpp
+  src/capture/one_euro_filter.cpp
   src/capture/plausibility.cpp
   src/capture/retarget.cpp
   src/capture/rig_fitting.cpp
   src/capture/rigid_markers.cpp
   src/io/animation.cpp
-  src/io/baked_rig.cpp
   src/io/gltf_export.cpp
   src/io/mdd_cache.cpp
   src/io/morph_targets.cpp
@@ -61,17 +54,12 @@ add_library(facedrive_engine STATIC
 add_library(facedrive::engine ALIAS facedrive_engine)
 set_target_properties(facedrive_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME facedrive_engine)
 
-# The version, from the one place it is set (the project() call), as a header.
-configure_file(version.h.in ${PROJECT_BINARY_DIR}/generated/include/facedrive/version.h @ONLY)
-
 target_include_directories(facedrive_engine PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/generated/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
-  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # the engine's private headers (src/core/simd_clones.h)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # nlohmann_json and nanoflann are header-only and used inside the sources alone: not part
 # of the package's interface.
-target_link_libraries(facedrive_engine PUBLIC Eigen3::Eigen
+target_link_libraries(facedrive_engine PUBLIC facedrive::runtime
   PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:nanoflann::nanoflann> OpenMP::OpenMP_CXX ZLIB::ZLIB)
 # -fno-math-errno lets sqrt vectorise (facedrive never reads errno).
 target_compile_options(facedrive_engine PRIVATE -Wall -Wextra -fno-math-errno)
@@ -92,4 +80,3 @@ endif()
 
 install(TARGETS facedrive_engine EXPORT facedriveTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/facedrive DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${PROJECT_BINARY_DIR}/generated/include/facedrive/version.h DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/facedrive)

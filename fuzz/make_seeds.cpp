@@ -12,10 +12,10 @@
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/toolkit/procedural_mesh.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/precompute/rig.h>
 #include <cmath>
 
-#include <facedrive/io/baked_rig.h>
+#include <facedrive/runtime/baked_rig.h>
 #include <facedrive/live/osc_frames.h>
 #include <facedrive/io/rig_file.h>
 #include "support/c3d_writer.h"

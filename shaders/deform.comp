@@ -14,7 +14,7 @@ layout(local_size_x = FD_WORKGROUP_SIZE, local_size_x_id = 3) in;
 layout(constant_id = 0) const uint VERTICES_PER_INVOCATION = 1;
 layout(constant_id = 1) const uint METHOD = FD_METHOD_HYBRID;
 layout(constant_id = 2) const uint GRBF_KERNEL = FD_KERNEL_MULTIQUADRIC;
-layout(constant_id = 4) const bool COMPACT_BIHARMONIC = false;  // 16-bit slots (facedrive/deform/rig_tables.h)
+layout(constant_id = 4) const bool COMPACT_BIHARMONIC = false;  // 16-bit slots (facedrive/runtime/rig_tables.h)
 
 vec3 fdRest(uint p) { return vec3(restPositions[3u * p], restPositions[3u * p + 1u], restPositions[3u * p + 2u]); }
 int fdPbwFeature(uint i) { return pbwFeature[i]; }

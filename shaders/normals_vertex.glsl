@@ -1,5 +1,5 @@
 // Area-weighted unit vertex normals of the deformed mesh: each vertex walks its fans of
-// triangles (facedrive/mesh/vertex_normals.h: one neighbour load per triangle), no atomics.
+// triangles (facedrive/runtime/vertex_normals.h: one neighbour load per triangle), no atomics.
 // Shared by normals.comp (one face) and normals_batch.comp; the includer defines
 // fdFanOffset, fdFanRing, fdDeformed and fdWriteNormal.
 vec3 vertexNormal(uint v) {

@@ -39,7 +39,7 @@ typedef std::uint32_t uint;
 #define FD_BINDING_PBW_WEIGHT 2      /* float[3V] */
 #define FD_BINDING_GRBF_DISTANCE 3   /* float[V n], geodesic G(p, j) */
 #define FD_BINDING_FAN_OFFSETS 4     /* int[V+1], into the fan ring */
-#define FD_BINDING_FAN_RING 5        /* int[], one-ring fans (facedrive/mesh/vertex_normals.h) */
+#define FD_BINDING_FAN_RING 5        /* int[], one-ring fans (facedrive/runtime/vertex_normals.h) */
 #define FD_BINDING_BIHARMONIC_FEATURE 6  /* int[V FD_BIHARMONIC_WEIGHTS]; compact: uint[V FD_BIHARMONIC_WEIGHTS], feature | weight steps << 16 */
 #define FD_BINDING_BIHARMONIC_WEIGHT 7   /* float[V FD_BIHARMONIC_WEIGHTS]; compact: unused */
 /* Per frame slot, uniform: vec4[2n] = featurePosition.xyz + present, then displacement

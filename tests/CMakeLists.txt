@@ -14,8 +14,12 @@ target_link_libraries(facedrive_test_support PUBLIC facedrive::engine facedrive:
 
 add_executable(facedrive_engine_tests
   engine/fuzz_regressions_test.cpp
-  engine/core/atomic_folder_test.cpp
-  engine/core/quoted_text_test.cpp
+  engine/runtime/baked_rig_test.cpp
+  engine/runtime/cpu_evaluator_test.cpp
+  engine/runtime/subset_cache_test.cpp
+  engine/runtime/vertex_normals_test.cpp
+  engine/runtime/core/atomic_folder_test.cpp
+  engine/runtime/core/quoted_text_test.cpp
   engine/capture/capture_to_features_test.cpp
   engine/capture/marker_filters_test.cpp
   engine/capture/mocap_c3d_test.cpp
@@ -25,14 +29,12 @@ add_executable(facedrive_engine_tests
   engine/capture/retarget_test.cpp
   engine/capture/rig_fitting_test.cpp
   engine/capture/rigid_markers_test.cpp
-  engine/deform/biharmonic_weights_test.cpp
-  engine/deform/cpu_evaluator_test.cpp
-  engine/deform/pbw_weights_test.cpp
-  engine/deform/rbf_system_test.cpp
-  engine/deform/rig_test.cpp
+  engine/precompute/biharmonic_weights_test.cpp
+  engine/precompute/pbw_weights_test.cpp
+  engine/precompute/rbf_system_test.cpp
+  engine/precompute/rig_test.cpp
   engine/geodesics/heat_geodesics_test.cpp
   engine/geodesics/marching_geodesics_test.cpp
-  engine/io/baked_rig_test.cpp
   engine/io/gltf_export_test.cpp
   engine/io/mdd_cache_test.cpp
   engine/io/point_cache_test.cpp
@@ -40,9 +42,7 @@ add_executable(facedrive_engine_tests
   engine/mesh/mesh_check_test.cpp
   engine/mesh/obj_reader_test.cpp
   engine/mesh/seams_test.cpp
-  engine/mesh/vertex_normals_test.cpp
   engine/numerics/rigid_alignment_test.cpp
-  engine/numerics/subset_cache_test.cpp
 )
 # Real sample files beside the clone; their tests skip where the folder is absent.
 target_compile_definitions(facedrive_engine_tests PRIVATE FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
@@ -131,7 +131,8 @@ endforeach()
 
 # Each installed header compiles on its own (one translation unit per header).
 file(GLOB_RECURSE public_headers RELATIVE ${PROJECT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/engine/include/facedrive/*.h ${PROJECT_SOURCE_DIR}/host/vulkan/include/facedrive/*.h)
+  ${PROJECT_SOURCE_DIR}/engine/include/facedrive/*.h ${PROJECT_SOURCE_DIR}/engine/runtime/include/facedrive/*.h
+  ${PROJECT_SOURCE_DIR}/host/vulkan/include/facedrive/*.h)
 set(header_units)
 foreach(header ${public_headers})
   string(REGEX REPLACE "^.*/include/" "" include_path ${header})
@@ -149,28 +150,37 @@ add_test(NAME layout_include_graph
 
 # What an embedder of baked rigs includes reads none of the precompute's headers.
 get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
-set(runtime_includes ${PROJECT_SOURCE_DIR}/engine/include ${PROJECT_BINARY_DIR}/generated/include ${PROJECT_SOURCE_DIR}/host/vulkan/include
+set(runtime_includes ${PROJECT_SOURCE_DIR}/engine/runtime/include ${PROJECT_BINARY_DIR}/generated/include ${PROJECT_SOURCE_DIR}/host/vulkan/include
                      ${eigen_includes} ${Vulkan_INCLUDE_DIRS})
 add_test(NAME layout_runtime_headers
-  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DINCLUDES=${runtime_includes}" -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+  COMMAND ${CMAKE_COMMAND} -DCXX=${CMAKE_CXX_COMPILER} "-DINCLUDES=${runtime_includes}" -DRUNTIME_INCLUDE=${PROJECT_SOURCE_DIR}/engine/runtime/include
+          -DVULKAN_INCLUDE=${PROJECT_SOURCE_DIR}/host/vulkan/include -DOUT=${CMAKE_CURRENT_BINARY_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_runtime_headers.cmake)
 
-# The installed package: install into the build tree, then configure, build and run a
-# separate consumer project (the README's embed snippet) with find_package.
-add_test(NAME package_install
-  COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${CMAKE_CURRENT_BINARY_DIR}/package_prefix)
-set_tests_properties(package_install PROPERTIES FIXTURES_SETUP installed_package)
-add_test(NAME package_consumer
-  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package ${CMAKE_CURRENT_BINARY_DIR}/package_consumer
-          --build-generator ${CMAKE_GENERATOR}
-          --build-options -DCMAKE_PREFIX_PATH=${CMAKE_CURRENT_BINARY_DIR}/package_prefix -DCMAKE_BUILD_TYPE=Release
-                          -DFACEDRIVE_README=${PROJECT_SOURCE_DIR}/README.md
-          --test-command facedrive_consumer)
-set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED installed_package ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)
-# The same consumer with add_subdirectory of the source tree (its own full build).
-add_test(NAME subdirectory_consumer
-  COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package ${CMAKE_CURRENT_BINARY_DIR}/subdirectory_consumer
-          --build-generator ${CMAKE_GENERATOR}
-          --build-options -DFACEDRIVE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
-          --test-command facedrive_consumer)
-set_tests_properties(subdirectory_consumer PROPERTIES ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)
+# The consumers animate a baked rig that the command line made: the demo's face, baked.
+if(TARGET facedrive)
+  set(package_rig ${CMAKE_CURRENT_BINARY_DIR}/package_rig)
+  add_test(NAME package_baked_rig
+    COMMAND sh -c "$<TARGET_FILE:facedrive> demo --out ${package_rig} --frames 2 --preview-size 16 --quiet && $<TARGET_FILE:facedrive> bake --rig ${package_rig}/rig.json --out ${package_rig}/face.fdrig --quiet")
+  set_tests_properties(package_baked_rig PROPERTIES FIXTURES_SETUP baked_package_rig)
+
+  # The installed package: install into the build tree, then configure, build and run a
+  # separate consumer project (the README's embed snippet) with find_package.
+  add_test(NAME package_install
+    COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${CMAKE_CURRENT_BINARY_DIR}/package_prefix)
+  set_tests_properties(package_install PROPERTIES FIXTURES_SETUP installed_package)
+  add_test(NAME package_consumer
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package ${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+            --build-generator ${CMAKE_GENERATOR}
+            --build-options -DCMAKE_PREFIX_PATH=${CMAKE_CURRENT_BINARY_DIR}/package_prefix -DCMAKE_BUILD_TYPE=Release
+                            -DFACEDRIVE_README=${PROJECT_SOURCE_DIR}/README.md
+            --test-command facedrive_consumer ${package_rig}/face.fdrig)
+  set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED "installed_package;baked_package_rig" ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)
+  # The same consumer with add_subdirectory of the source tree (its own build of what it links).
+  add_test(NAME subdirectory_consumer
+    COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package ${CMAKE_CURRENT_BINARY_DIR}/subdirectory_consumer
+            --build-generator ${CMAKE_GENERATOR}
+            --build-options -DFACEDRIVE_SOURCE_DIR=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release
+            --test-command facedrive_consumer ${package_rig}/face.fdrig)
+  set_tests_properties(subdirectory_consumer PROPERTIES FIXTURES_REQUIRED baked_package_rig ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)
+endif()

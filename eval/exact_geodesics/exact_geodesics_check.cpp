@@ -13,6 +13,7 @@
 #include <facedrive/geodesics/heat_geodesics.h>
 #include <facedrive/geodesics/marching_geodesics.h>
 #include <facedrive/mesh/obj_reader.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;

@@ -1,6 +1,6 @@
 #include "backend.h"
 
-#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/standalone/gpu_evaluator.h>
 
 namespace fd::cli {
@@ -12,10 +12,10 @@ Result<Backend> makeBackend(const std::string& name, const RigTables& rig) {
         return b;
     }
     auto device = vk::StandaloneDevice::create();
-    if (!device) return makeError(device.error().code, "--backend vulkan: " + device.error().message);
+    if (!device) return prefixed(device.error(), "--backend vulkan: ");
     b.device = std::move(*device);
     auto evaluator = vk::GpuEvaluator::create(*b.device, rig);
-    if (!evaluator) return makeError(evaluator.error().code, "--backend vulkan: " + evaluator.error().message);
+    if (!evaluator) return prefixed(evaluator.error(), "--backend vulkan: ");
     b.evaluator = std::move(*evaluator);
     return b;
 }

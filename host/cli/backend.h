@@ -7,8 +7,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include <facedrive/deform/evaluator.h>
-#include <facedrive/deform/rig_tables.h>
+#include <facedrive/runtime/evaluator.h>
+#include <facedrive/runtime/rig_tables.h>
 #include <facedrive/standalone/standalone_device.h>
 
 namespace fd::cli {

@@ -14,10 +14,11 @@
 #include <omp.h>
 
 #include <facedrive/core/text_parse.h>
-#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/vulkan/gpu_batch.h>
+#include <facedrive/mesh/mesh_topology.h>
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"

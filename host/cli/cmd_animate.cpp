@@ -7,8 +7,7 @@
 #include <memory>
 
 #include <facedrive/io/animation.h>
-#include <facedrive/capture/capture_to_features.h>
-#include <facedrive/capture/plausibility.h>
+#include <facedrive/capture/capture_plan.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/capture/marker_filters.h>
 #include <facedrive/capture/mocap_reader.h>
@@ -42,19 +41,15 @@ struct AnimateArgs {
 
 int runAnimate(const AnimateArgs& args) {
     const bool chatty = !args.quiet && !args.json;
+    // The inputs that are quick to read first: a bad capture fails before the precompute.
     auto capture = readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
-    if (!args.quiet)
-        for (const auto& w : capture->warnings) reportWarning(args.mocap + ": " + w);
+    CapturePlanOptions options = capturePlanOptions(args.deformation);
     if (!args.labelMap.empty()) {
         auto map = readLabelMap(args.labelMap);
         if (!map) return reportError(map.error());
-        if (auto renamed = renameMarkers(*capture, *map, args.mocap); !renamed) return reportError(renamed.error());
+        options.labelMap = std::move(*map);
     }
-    if (args.fps > 0 && !(capture->rateHz > 0))
-        return reportError(makeError(ErrorCode::InvalidInput, args.mocap + ": --fps needs the capture's rate, and the file gives none (add a time_s column)"));
-    smoothMarkers(*capture, args.smooth);
-
     const DeformationMethod method = *parseMethod(args.method);
     auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {method});
     if (!loaded) return reportError(loaded.error());
@@ -62,44 +57,25 @@ int runAnimate(const AnimateArgs& args) {
     if (args.compactTables)
         if (auto compacted = compactBiharmonicTables(loaded->runtime.tables); !compacted) return reportError(compacted.error());
     const RigRuntime* rig = &loaded->runtime;
-    std::vector<std::string> unmatched;
-    auto match = matchMarkersToFeatures(*rig, *capture, args.mocap, &unmatched);
-    if (!match) return reportError(match.error());
-    StabilizationChoice stabilization;
-    auto options = captureOptionsFrom(args.deformation, *rigFile, *capture, args.mocap, stabilization);
-    if (!options) return reportError(options.error());
-    if (!unmatched.empty() && !args.quiet) {
-        std::string list;
-        for (const auto& label : unmatched)
-            if (std::find(stabilization.labels.begin(), stabilization.labels.end(), label) == stabilization.labels.end()) list += " " + quote(label);
-        if (!list.empty()) reportWarning("marker(s) of " + args.mocap + " that match no rig feature and do not stabilise:" + list);
-    }
-    if (!stabilization.warning.empty() && !args.quiet) reportWarning(stabilization.warning + "; not stabilised");
-    auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
-    if (!frames) return reportError(frames.error());
-    if (frames->gaps.missingSamples > 0 && !args.quiet)
-        reportWarning(std::to_string(frames->gaps.missingSamples) + " missing samples in gaps longer than " + std::to_string(options->maxGapFrames) +
-                      " frames: those features are left out of those frames");
-    // Guard rails, stated against the face's size.
-    const double size = faceSize(*rig);
-    const std::vector<MarkerJump> jumps = findMarkerJumps(*frames, args.maxJump * size);
-    if (!jumps.empty()) {
-        std::string text = std::to_string(jumps.size()) + " marker jump(s) over " + std::to_string(args.maxJump * size) + " " + rigFile->units +
-                           " (--max-jump " + std::to_string(args.maxJump) + " of the face's size) between frames:";
-        for (size_t j = 0; j < std::min<size_t>(jumps.size(), 10); ++j)
-            text += " " + quote(rig->features[jumps[j].feature].name) + " at frame " + std::to_string(jumps[j].frame);
-        if (jumps.size() > 10) text += " ...";
-        if (args.strict) return reportError(makeError(ErrorCode::InvalidInput, args.mocap + ": " + text + " (--strict)"));
-        if (!args.quiet) reportWarning(args.mocap + ": " + text);
-    }
-    const double outputHz = args.fps > 0 ? args.fps : capture->rateHz;
+    options.smoothFrames = args.smooth;
+    options.resampleHz = args.fps;
+    options.maxJump = args.maxJump;
+    options.maxDisplacement = args.maxDisplacement;
+    options.strict = args.strict;
+    options.solve = {method, args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5)};
+    auto plan = CapturePlan::create(*rig, *rigFile, std::move(options));
+    if (!plan) return reportError(plan.error());
+    auto take = plan->take(std::move(*capture), args.mocap);
+    if (!take) return reportError(take.error());
+    if (!args.quiet)
+        for (const CaptureNotice& notice : take->notices) reportWarning(notice.message, notice.option);
+    const double outputHz = take->rateHz;
     const bool gltf = hasExtension(args.out, ".glb"), mdd = hasExtension(args.out, ".mdd");
     if ((gltf || mdd) && !(outputHz > 0))
         return reportError(makeError(ErrorCode::InvalidInput, args.mocap + ": a " + (gltf ? ".glb" : ".mdd") +
                                                                   " plays at the capture's rate, and the file gives none (add a time_s column or give --fps)"));
-    if (args.fps > 0) *frames = resampleFeatureFrames(*frames, capture->rateHz, args.fps);
-
-    const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
+    const FeatureFrames* frames = &take->frames;
+    const double alpha = plan->options().solve.alpha;
     auto backend = makeBackend(args.backend, rig->tables);
     if (!backend) return reportError(backend.error());
     Evaluator& evaluator = *backend->evaluator;
@@ -109,11 +85,12 @@ int runAnimate(const AnimateArgs& args) {
         progress = [](int done, int total) {
             if (done % 10 == 0 || done == total) std::fprintf(stderr, "\rframe %d / %d%s", done, total, done == total ? "\n" : "");
         };
-    PlausibilityLimits limits{args.maxDisplacement * size, args.strict};
+    const PlausibilityLimits& limits = take->limits;
     GltfExportOptions gltfOptions = args.gltf;
     gltfOptions.rateHz = outputHz;
     gltfOptions.metresPerUnit = *metresPerUnit(rigFile->units);
-    auto stats = writeAnimation(*rig, evaluator, *frames, method, alpha, args.out, progress, limits, gltfOptions);
+    FrameSolver solver = plan->solver();
+    auto stats = writeAnimation(solver, evaluator, *frames, args.out, progress, limits, gltfOptions);
     if (!stats) return reportError(stats.error());
     if (!stats->implausible.empty() && !args.quiet) {
         std::string text = std::to_string(stats->implausible.size()) + " implausible frame(s), a vertex displaced more than " +
@@ -130,8 +107,8 @@ int runAnimate(const AnimateArgs& args) {
                     "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu}\n",
                     jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha, jsonString(evaluator.description()).c_str(),
                     outputHz, loaded->loadSeconds, 1e3 * stats->prepareSeconds / std::max(1, stats->frames), 1e3 * stats->evaluateSeconds / std::max(1, stats->frames),
-                    frames->gaps.filledSamples, frames->gaps.missingSamples, options->stabilizeMarkers.size(), stats->maxDisplacement,
-                    stats->implausible.size(), jumps.size());
+                    frames->gaps.filledSamples, frames->gaps.missingSamples, take->stabilization.markers.size(), stats->maxDisplacement,
+                    stats->implausible.size(), take->jumps.size());
     } else if (chatty) {
         std::cout << "facedrive animate: " << stats->frames << " frames, " << rig->mesh.vertexCount() << " vertices, " << rig->featureCount()
                   << " features, method " << methodName(method) << " (alpha " << alpha << "), " << evaluator.description() << '\n'
@@ -140,7 +117,7 @@ int runAnimate(const AnimateArgs& args) {
                   << 1e3 * stats->evaluateSeconds / std::max(1, stats->frames) << " ms\n"
                   << "  capture:    " << frames->gaps.filledSamples << " samples filled in short gaps, " << frames->gaps.missingSamples
                   << " left missing\n"
-                  << "  stabilised: " << stabilizationText(stabilization) << '\n'
+                  << "  stabilised: " << take->stabilization.text() << '\n'
                   << "  wrote " << args.out;
         if (hasExtension(args.out, ".pc2"))
             std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";

@@ -6,7 +6,7 @@
 #include <facedrive/core/atomic_file.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
-#include <facedrive/io/baked_rig.h>
+#include <facedrive/runtime/baked_rig.h>
 #include <facedrive/io/rig_loading.h>
 #include "commands.h"
 #include "deformation_options.h"

@@ -7,7 +7,7 @@
 #include <memory>
 #include <omp.h>
 
-#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/core/text_parse.h>
@@ -21,6 +21,7 @@
 #include <facedrive/vulkan/gpu_rig.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd::cli {
 namespace {

@@ -6,13 +6,13 @@
 
 #include <facedrive/io/animation.h>
 #include <facedrive/core/atomic_file.h>
-#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/capture/capture_plan.h>
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/capture/mocap_csv.h>
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/io/obj_sequence.h>
 #include <facedrive/io/point_cache.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/precompute/rig.h>
 #include <facedrive/io/rig_file.h>
 #include "backend.h"
 #include "commands.h"
@@ -53,12 +53,13 @@ int runDemo(const DemoArgs& args) {
     auto built = Rig::build(face.mesh, face.features);
     if (!built) return reportError(built.error());
     const RigRuntime* rig = &built->runtime;
-    auto match = matchMarkersToFeatures(*rig, capture, "built-in capture");
-    if (!match) return reportError(match.error());
-    CaptureOptions options;  // spatial retargeting from the actor's neutral frame 0, stabilised
-    for (const auto& name : face.stabilize) options.stabilizeMarkers.push_back(capture.markerIndex(name));
-    auto frames = captureToFeatures(*rig, capture, *match, options, "built-in capture");
-    if (!frames) return reportError(frames.error());
+    // The default plan: spatial retargeting from the actor's neutral frame 0, stabilised on
+    // the rig's list, the default method.
+    auto plan = CapturePlan::create(*rig, rigFile, {});
+    if (!plan) return reportError(plan.error());
+    auto take = plan->take(capture, "built-in capture");
+    if (!take) return reportError(take.error());
+    const FeatureFrames* frames = &take->frames;
 
     // The performance is known in target space, so the retargeting can be checked.
     double retargetError = 0.0, motion = 0.0;
@@ -81,7 +82,8 @@ int runDemo(const DemoArgs& args) {
     std::vector<std::pair<int, std::vector<float>>> previewFrames;
     const int last = frames->frameCount() - 1;
     int frameIndex = 0;
-    auto stats = evaluateAnimation(*rig, evaluator, *frames, kDefaultMethod, 0.5, [&](const std::vector<float>& p) {
+    FrameSolver solver = plan->solver();
+    auto stats = evaluateAnimation(solver, evaluator, *frames, [&](const std::vector<float>& p) {
         cache->write(p.data());
         if (written) written = objs->write(p.data(), rig->mesh.vertexCount());
         for (int q = 0; q < 4; ++q)
@@ -116,7 +118,7 @@ int runDemo(const DemoArgs& args) {
            << " s (geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s, biharmonic " << t.biharmonic << " s)\n"
            << "  capture:     " << capture.markerCount() << " markers, " << capture.frameCount() << " frames at " << capture.rateHz
            << " Hz, actor 8% larger and elsewhere in the volume, head motion up to 5 degrees\n"
-           << "  retargeting: stabilised on " << options.stabilizeMarkers.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
+           << "  retargeting: stabilised on " << take->stabilization.markers.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
            << "  deformation: " << methodName(kDefaultMethod) << ", " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
            << " ms per frame; largest vertex displacement " << stats->maxDisplacement << " cm\n"
            << "  wrote:       " << dir << "demo.pc2 (PC2), frames/frame_0000.obj ..., face.obj, rig.json, capture.csv, report.txt, " << preview << "\n";

@@ -6,8 +6,8 @@
 #include <numeric>
 
 #include <facedrive/io/animation.h>
-#include <facedrive/capture/capture_to_features.h>
-#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/capture/capture_plan.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/toolkit/fidelity.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/quoted_text.h>
@@ -49,14 +49,14 @@ int runEval(const EvalArgs& args) {
     if (static_cast<int>(truth->samples.size()) != capture->frameCount())
         return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->samples.size()) + " samples, " + args.mocap +
                                                                   " has " + std::to_string(capture->frameCount()) + " frames"));
-    auto match = matchMarkersToFeatures(*rig, *capture, args.mocap);
-    if (!match) return reportError(match.error());
-    StabilizationChoice stabilization;
-    auto options = captureOptionsFrom(args.deformation, *rigFile, *capture, args.mocap, stabilization);
-    if (!options) return reportError(options.error());
-    auto frames = captureToFeatures(*rig, *capture, *match, *options, args.mocap);
-    if (!frames) return reportError(frames.error());
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
+    CapturePlanOptions options = capturePlanOptions(args.deformation);
+    options.solve = {methods.front(), alpha};
+    auto plan = CapturePlan::create(*rig, *rigFile, std::move(options));
+    if (!plan) return reportError(plan.error());
+    auto take = plan->take(*capture, args.mocap);
+    if (!take) return reportError(take.error());
+    const FeatureFrames* frames = &take->frames;
     std::vector<int> dominant(static_cast<size_t>(rig->mesh.vertexCount()));  // PBW's slot 0: the vertex's geodesic cell
     for (size_t v = 0; v < dominant.size(); ++v) dominant[v] = rig->tables.pbwFeature[3 * v];
 
@@ -66,7 +66,8 @@ int runEval(const EvalArgs& args) {
     CpuEvaluator evaluator(rig->tables);
     for (DeformationMethod method : methods) {
         std::vector<std::vector<float>> predicted;
-        auto stats = evaluateAnimation(*rig, evaluator, *frames, method, alpha, [&](const std::vector<float>& p) { predicted.push_back(p); });
+        FrameSolver solver(*rig, {method, alpha});
+        auto stats = evaluateAnimation(solver, evaluator, *frames, [&](const std::vector<float>& p) { predicted.push_back(p); });
         if (!stats) return reportError(stats.error());
         const FidelityReport r = compareWithTruth(predicted, *truth, rig->tables.restPositions, args.movingThreshold);
         // Mean per-vertex RMS error of each feature's cell, worst first.

@@ -10,6 +10,7 @@
 #include "commands.h"
 #include "json_text.h"
 #include <facedrive/standalone/standalone_device.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd::cli {
 namespace {

@@ -10,7 +10,7 @@
 
 #include <omp.h>
 
-#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/capture/capture_plan.h>
 #include <facedrive/capture/marker_filters.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/quoted_text.h>
@@ -53,41 +53,18 @@ struct LiveArgs {
 
 using Clock = std::chrono::steady_clock;
 
-/// The stream's columns: the rig's features, then the stabilisation markers that are
-/// not features, from --stabilize (labels or none; default the rig's list).
-Result<live::LiveMarkersOptions> columnsFrom(const LiveArgs& args, const RigRuntime& rig, const RigFile& file) {
-    live::LiveMarkersOptions o;
-    for (const FeaturePoint& f : rig.features) o.columns.push_back(f.name);
-    std::vector<std::string> stabilize = file.stabilize;
-    if (args.deformation.stabilize == "none") stabilize.clear();
-    else if (args.deformation.stabilize == "auto")
-        return makeError(ErrorCode::Unsupported, "--stabilize auto needs a whole take to search; live takes the labels (or the rig's list)");
-    else if (!args.deformation.stabilize.empty()) {
-        stabilize.clear();
-        for (auto field : splitFields(args.deformation.stabilize, ',')) stabilize.emplace_back(trim(field));
+/// --one-euro MIN_CUTOFF,BETA[,D_CUTOFF].
+Result<OneEuroParameters> parseOneEuro(const std::string& text) {
+    std::vector<double> values;
+    for (auto field : splitFields(text, ',')) {
+        double v = 0;
+        if (!parseDouble(trim(field), v) || !(v >= 0) || !std::isfinite(v))
+            return makeError(ErrorCode::InvalidInput, "--one-euro: " + quote(field) + " is not a non-negative number");
+        values.push_back(v);
     }
-    for (const std::string& label : stabilize) {
-        auto at = std::find(o.columns.begin(), o.columns.end(), label);
-        o.stabilizers.push_back(static_cast<int>(at - o.columns.begin()));
-        if (at == o.columns.end()) o.columns.push_back(label);
-    }
-    o.maxGapFrames = args.deformation.maxGapFrames;
-    o.rateHz = args.rate;
-    if (!args.oneEuro.empty()) {
-        std::vector<double> values;
-        for (auto field : splitFields(args.oneEuro, ',')) {
-            double v = 0;
-            if (!parseDouble(trim(field), v) || !(v >= 0) || !std::isfinite(v))
-                return makeError(ErrorCode::InvalidInput, "--one-euro: " + quote(field) + " is not a non-negative number");
-            values.push_back(v);
-        }
-        if (values.size() < 2 || values.size() > 3 || values[0] <= 0 || (values.size() == 3 && values[2] <= 0))
-            return makeError(ErrorCode::InvalidInput, "--one-euro takes MIN_CUTOFF_HZ,BETA[,DERIVATIVE_CUTOFF_HZ], the cutoffs above 0");
-        o.oneEuro = OneEuroParameters{values[0], values[1], values.size() == 3 ? values[2] : 1.0};
-    }
-    o.retarget.mode = args.deformation.retarget == "none" ? RetargetMode::None : args.deformation.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
-    o.retarget.radius = args.deformation.retargetRadius == "paper-row" ? RetargetRadius::PaperPerRow : RetargetRadius::PerCentre;
-    return o;
+    if (values.size() < 2 || values.size() > 3 || values[0] <= 0 || (values.size() == 3 && values[2] <= 0))
+        return makeError(ErrorCode::InvalidInput, "--one-euro takes MIN_CUTOFF_HZ,BETA[,DERIVATIVE_CUTOFF_HZ], the cutoffs above 0");
+    return OneEuroParameters{values[0], values[1], values.size() == 3 ? values[2] : 1.0};
 }
 
 /// --window: the face in a window of its own, drawn from the GPU runtime's vertex buffer,
@@ -113,41 +90,30 @@ int runLive(const LiveArgs& args) {
     auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {method});
     if (!loaded) return reportError(loaded.error());
     const RigRuntime& rig = loaded->runtime;
-    auto options = columnsFrom(args, rig, loaded->file);
-    if (!options) return reportError(options.error());
-    std::string units = args.deformation.mocapUnits.empty() ? loaded->file.units : args.deformation.mocapUnits;
-    std::map<std::string, std::string> labelMap;
+    CapturePlanOptions options = capturePlanOptions(args.deformation);
     if (!args.labelMap.empty()) {
         auto map = readLabelMap(args.labelMap);
         if (!map) return reportError(map.error());
-        labelMap = *map;
+        options.labelMap = std::move(*map);
     }
-    if (!args.neutral.empty()) {  // the neutral frame from a capture of its own
+    if (!args.oneEuro.empty()) {
+        auto filter = parseOneEuro(args.oneEuro);
+        if (!filter) return reportError(filter.error());
+        options.oneEuro = *filter;
+    }
+    options.streamRateHz = args.rate;
+    options.solve = {method, args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5)};
+    auto plan = CapturePlan::create(rig, loaded->file, std::move(options));
+    if (!plan) return reportError(plan.error());
+    std::optional<MarkerSet> neutral;  // the neutral frame from a capture of its own
+    if (!args.neutral.empty()) {
         auto capture = readMocap(args.neutral);
         if (!capture) return reportError(capture.error());
-        if (auto renamed = renameMarkers(*capture, labelMap, args.neutral); !renamed) return reportError(renamed.error());
-        units = captureUnits(args.deformation.mocapUnits, *capture, loaded->file.units);
-        const int k = args.deformation.neutralFrame;
-        if (k < 0 || k >= capture->frameCount())
-            return reportError(makeError(ErrorCode::InvalidInput, args.neutral + ": neutral frame " + std::to_string(k) + " out of range"));
-        const double scale = *metresPerUnit(units) / *metresPerUnit(loaded->file.units);
-        FrameMarkers neutral(static_cast<Eigen::Index>(options->columns.size()), 3);
-        for (size_t i = 0; i < options->columns.size(); ++i) {
-            const int m = capture->markerIndex(options->columns[i]);
-            if (m < 0) return reportError(makeError(ErrorCode::InvalidInput, args.neutral + ": no marker labelled " + quote(options->columns[i])));
-            neutral.row(static_cast<Eigen::Index>(i)) = scale * capture->positions.block<1, 3>(k, 3 * m);
-        }
-        options->neutral = neutral;
+        neutral = std::move(*capture);
     }
-    if (!metresPerUnit(units)) return reportError(makeError(ErrorCode::InvalidInput, "--mocap-units: " + quote(units) + " is not mm, cm or m"));
-    options->unitScale = *metresPerUnit(units) / *metresPerUnit(loaded->file.units);
-    // A label map renames what the tracker sends: the columns answer to its labels.
-    for (const auto& [from, to] : labelMap) {
-        auto at = std::find(options->columns.begin(), options->columns.end(), to);
-        if (at != options->columns.end()) *at = from;
-    }
-    const double alpha = args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5);
-    live::LiveSession session(rig, *options, method, alpha);
+    auto capture = plan->live(neutral ? &*neutral : nullptr, args.neutral);
+    if (!capture) return reportError(capture.error());
+    live::LiveSession session(std::move(*capture), plan->solver());
     if (args.threads > 0) omp_set_num_threads(args.threads);
     auto backend = makeBackend(args.backend, rig.tables);
     if (!backend) return reportError(backend.error());

@@ -75,7 +75,7 @@ int runRig(const RigArgs& args) {
         for (const auto& w : capture->warnings) reportWarning(args.mocap + ": " + w);
     auto landmarks = parseLandmarks(args.landmarks);
     if (!landmarks) return reportError(landmarks.error());
-    const std::string captureUnits = cli::captureUnits(args.capture.mocapUnits, *capture, args.units);
+    const std::string captureUnits = !args.capture.mocapUnits.empty() ? args.capture.mocapUnits : !capture->units.empty() ? capture->units : args.units;
     RigFitOptions options;
     options.frame = args.frame;
     options.unitScale = *metresPerUnit(captureUnits) / *metresPerUnit(args.units);
@@ -87,10 +87,9 @@ int runRig(const RigArgs& args) {
     RigFile rig;
     rig.units = args.units;
     rig.features = fit->features;
-    StabilizationChoice stabilization;
-    auto stabilizers = stabilizationMarkers(args.capture, {}, *capture, args.mocap, captureUnits, stabilization);
-    if (!stabilizers) return reportError(stabilizers.error());
-    rig.stabilize = stabilization.labels;
+    auto stabilization = chooseStabilizers(capturePlanOptions(args.capture).stabilize, {}, *capture, args.mocap, captureUnits);
+    if (!stabilization) return reportError(stabilization.error());
+    rig.stabilize = stabilization->labels;
     rig.alpha = 0.5;
     namespace fs = std::filesystem;
     const fs::path outDir = fs::absolute(args.out).parent_path();
@@ -112,8 +111,8 @@ int runRig(const RigArgs& args) {
             std::printf("    %-24s vertex %6d  %.3f\n", printable(fit->features[i].name).c_str(), fit->features[i].vertex, fit->residuals[i] / fit->markerSpacing);
         for (size_t i = 0; i < fit->offSkin.size(); ++i)
             std::printf("    %-24s off the skin %.3f: not a feature\n", printable(fit->offSkin[i]).c_str(), fit->offSkinResiduals[i] / fit->markerSpacing);
-        std::printf("  stabilise:  %s\n", stabilizationText(stabilization).c_str());
-        if (!stabilization.warning.empty()) reportWarning(stabilization.warning);
+        std::printf("  stabilise:  %s\n", stabilization->text().c_str());
+        if (!stabilization->warning.empty()) reportWarning(stabilization->warning, "stabilize");
         std::printf("wrote %s\n", printable(args.out).c_str());
     }
     return 0;

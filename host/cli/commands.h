@@ -32,12 +32,16 @@ Command addStreamCommand(CLI::App& parent);
 Command addRenderCommand(CLI::App& parent);
 Command addViewCommand(CLI::App& parent);
 
-/// Prints "facedrive: error: <message>" to stderr and returns exit code 1. Like every
-/// message below, the text is made printable first (fd::printable): input quoted in it
-/// cannot reach the terminal raw.
+/// The flag that sets the library option `option` (Error::option, "neutralFrame" ->
+/// "--neutral-frame"); empty for one the command line does not set.
+std::string flagOf(const std::string& option);
+
+/// Prints "facedrive: error: <message>" to stderr, "--flag: <message>" where the error is
+/// about an option's value, and returns exit code 1. Like every message below, the text is
+/// made printable first (fd::printable): input quoted in it cannot reach the terminal raw.
 int reportError(const Error& error);
 
-/// Prints "facedrive: warning: <message>" to stderr.
-void reportWarning(const std::string& message);
+/// Prints "facedrive: warning: <message>" to stderr ("--flag: <message>" as reportError).
+void reportWarning(const std::string& message, const std::string& option = "");
 
 }  // namespace fd::cli

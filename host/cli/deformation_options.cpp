@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cstdio>
 
-#include <facedrive/capture/rigid_markers.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
 
@@ -77,68 +76,14 @@ std::string precomputeText(const DeformationArgs& a, const std::vector<Deformati
     return text;
 }
 
-std::string captureUnits(const std::string& mocapUnitsOption, const MarkerSet& capture, const std::string& fallback) {
-    return !mocapUnitsOption.empty() ? mocapUnitsOption : !capture.units.empty() ? capture.units : fallback;
-}
-
-Result<std::vector<int>> stabilizationMarkers(const DeformationArgs& a, const std::vector<std::string>& rigList, const MarkerSet& capture,
-                                              const std::string& captureName, const std::string& units, StabilizationChoice& choice) {
-    std::vector<std::string> names;
-    if (a.stabilize == "none") {
-        choice.how = "off (--stabilize none)";
-        return std::vector<int>{};
-    }
-    if (a.stabilize.empty() && !rigList.empty()) {
-        names = rigList;
-        choice.how = "the rig's list";
-    } else if (!a.stabilize.empty() && a.stabilize != "auto") {
-        for (auto field : splitFields(a.stabilize, ',')) names.emplace_back(trim(field));
-        choice.how = "--stabilize";
-    }
-    std::vector<int> markers;
-    if (names.empty()) {  // auto
-        RigidSetOptions rigid;
-        rigid.tolerance = a.rigidToleranceMm * 0.001 / *metresPerUnit(units);
-        auto found = findRigidMarkers(capture, rigid, captureName);
-        if (!found) {
-            if (a.stabilize == "auto") return found.error();
-            choice.how = "off";
-            choice.warning = found.error().message;
-            return markers;
-        }
-        char how[96];
-        std::snprintf(how, sizeof how, "found: distances constant within %.3g mm over the take", found->spread * *metresPerUnit(units) * 1000);
-        choice.how = how;
-        markers = found->markers;
-    } else {
-        for (const auto& name : names) {
-            const int m = capture.markerIndex(name);
-            if (m < 0) return makeError(ErrorCode::InvalidInput, "--stabilize: " + quote(name) + " is not a marker of " + captureName);
-            markers.push_back(m);
-        }
-    }
-    for (int m : markers) choice.labels.push_back(capture.labels[m]);
-    return markers;
-}
-
-std::string stabilizationText(const StabilizationChoice& choice) {
-    std::string text;
-    for (const auto& label : choice.labels) text += (text.empty() ? "" : ", ") + printable(label);
-    return (text.empty() ? "no markers" : text) + " (" + choice.how + ")";
-}
-
-Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& a, const RigFile& rigFile, const MarkerSet& capture, const std::string& captureName,
-                                          StabilizationChoice& choice) {
-    CaptureOptions o;
-    const std::string units = captureUnits(a.mocapUnits, capture, rigFile.units);
-    o.unitScale = *metresPerUnit(units) / *metresPerUnit(rigFile.units);
-    auto stabilizers = stabilizationMarkers(a, rigFile.stabilize, capture, captureName, units, choice);
-    if (!stabilizers) return stabilizers.error();
-    o.stabilizeMarkers = *stabilizers;
-    o.maxGapFrames = a.maxGapFrames;
-    o.retarget.mode = a.retarget == "none" ? RetargetMode::None : a.retarget == "paper" ? RetargetMode::Paper : RetargetMode::Spatial;
-    o.retarget.radius = a.retargetRadius == "paper-row" ? RetargetRadius::PaperPerRow : RetargetRadius::PerCentre;
+CapturePlanOptions capturePlanOptions(const DeformationArgs& a) {
+    CapturePlanOptions o;
+    o.captureUnits = a.mocapUnits;
     o.neutralFrame = a.neutralFrame;
+    o.maxGapFrames = a.maxGapFrames;
+    o.stabilize = parseStabilization(a.stabilize, a.rigidToleranceMm * 0.001);
+    o.retarget.mode = *parseRetargetMode(a.retarget);  // the option's check allows no other
+    o.retarget.radius = *parseRetargetRadius(a.retargetRadius);
     return o;
 }
 

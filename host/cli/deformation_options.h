@@ -1,7 +1,7 @@
 #pragma once
 /// \file deformation_options.h
-/// Command-line options shared by `animate` and `eval`: precompute readings and
-/// retargeting choices.
+/// Command-line options shared by the commands that run a rig: precompute readings and
+/// the capture plan's retargeting, stabilisation and units.
 
 #include <optional>
 #include <string>
@@ -9,11 +9,10 @@
 
 #include <CLI/CLI.hpp>
 
-#include <facedrive/capture/capture_to_features.h>
-#include <facedrive/deform/deformation_method.h>
+#include <facedrive/capture/capture_plan.h>
+#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/core/result.h>
-#include <facedrive/capture/marker_set.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/precompute/rig.h>
 #include <facedrive/io/rig_file.h>
 
 namespace fd::cli {
@@ -53,29 +52,9 @@ std::string precomputeText(const DeformationArgs& args, const std::vector<Deform
 /// Every method's name, for --method checks.
 std::vector<std::string> methodNames();
 
-/// How the stabilisation markers were chosen, for the report.
-struct StabilizationChoice {
-    std::vector<std::string> labels;
-    std::string how;      ///< e.g. "the rig's list", "found: distances within 0.4 mm"
-    std::string warning;  ///< set when an implicit auto search found no rigid set
-};
-
-/// Units of a capture: --mocap-units, else what the file says (C3D POINT:UNITS, TRC
-/// header), else `fallback`.
-std::string captureUnits(const std::string& mocapUnitsOption, const MarkerSet& capture, const std::string& fallback);
-
-/// The stabilisation markers (capture columns) --stabilize selects: named labels, the
-/// rig's list when none are given, else the most rigid set of the take (`auto`, the
-/// default; an explicit `auto` that finds none is an error, the implicit one a warning),
-/// or none. Fails on a label that is not in the capture.
-Result<std::vector<int>> stabilizationMarkers(const DeformationArgs& args, const std::vector<std::string>& rigList, const MarkerSet& capture,
-                                              const std::string& captureName, const std::string& captureUnits, StabilizationChoice& choice);
-
-/// "A, B, C (how)" for the report.
-std::string stabilizationText(const StabilizationChoice& choice);
-
-/// The capture options the arguments select for `animate` and `eval`.
-Result<CaptureOptions> captureOptionsFrom(const DeformationArgs& args, const RigFile& rigFile, const MarkerSet& capture, const std::string& captureName,
-                                          StabilizationChoice& choice);
+/// The capture plan's options these arguments give (retargeting, neutral frame,
+/// stabilisation, units, gaps); the commands add their own (label map, smoothing, guard
+/// rails, the method).
+CapturePlanOptions capturePlanOptions(const DeformationArgs& args);
 
 }  // namespace fd::cli

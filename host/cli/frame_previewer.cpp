@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include <facedrive/deform/pbw_weights.h>
+#include <facedrive/precompute/pbw_weights.h>
 #include "preview_colors.h"
 
 namespace fd::cli {

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include <facedrive/deform/deformation_method.h>
-#include <facedrive/deform/rig_runtime.h>
+#include <facedrive/runtime/deformation_method.h>
+#include <facedrive/runtime/rig_runtime.h>
 #include "preview_image.h"
 #include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/preview/preview_renderer.h>

@@ -5,8 +5,8 @@
 /// features: rest position read and position written (24 bytes); the method's tables;
 /// flops as the loops do them (FMA counted as 2, a division as 1).
 
-#include <facedrive/deform/deformation_method.h>
-#include <facedrive/deform/rig_tables.h>
+#include <facedrive/runtime/deformation_method.h>
+#include <facedrive/runtime/rig_tables.h>
 
 namespace fd::cli {
 

@@ -1,5 +1,6 @@
 // facedrive: animate a face mesh from sparse motion-capture markers.
 #include <iostream>
+#include <map>
 #include <vector>
 
 #include <facedrive/core/quoted_text.h>
@@ -9,12 +10,31 @@
 
 namespace fd::cli {
 
+std::string flagOf(const std::string& option) {
+    static const std::map<std::string, std::string> flags = {
+        {"labelMap", "--label-map"},   {"captureUnits", "--mocap-units"}, {"neutralFrame", "--neutral-frame"}, {"smoothFrames", "--smooth"},
+        {"maxGapFrames", "--max-gap"}, {"stabilize", "--stabilize"},      {"resampleHz", "--fps"},             {"maxJump", "--max-jump"},
+        {"maxDisplacement", "--max-displacement"}, {"strict", "--strict"}, {"landmarks", "--landmarks"},       {"method", "--method"},
+        {"streamRateHz", "--rate"}};
+    const auto at = flags.find(option);
+    return at == flags.end() ? "" : at->second;
+}
+
+namespace {
+std::string withFlag(const std::string& message, const std::string& option) {
+    const std::string flag = flagOf(option);
+    return flag.empty() ? message : flag + ": " + message;
+}
+}  // namespace
+
 int reportError(const Error& error) {
-    std::cerr << "facedrive: error: " << printable(error.message) << '\n';
+    std::cerr << "facedrive: error: " << printable(withFlag(error.message, error.option)) << '\n';
     return 1;
 }
 
-void reportWarning(const std::string& message) { std::cerr << "facedrive: warning: " << printable(message) << '\n'; }
+void reportWarning(const std::string& message, const std::string& option) {
+    std::cerr << "facedrive: warning: " << printable(withFlag(message, option)) << '\n';
+}
 
 }  // namespace fd::cli
 

@@ -8,7 +8,7 @@
 
 #include <CLI/CLI.hpp>
 
-#include <facedrive/deform/deformation_method.h>
+#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/io/rig_loading.h>
 #include "deformation_options.h"
 

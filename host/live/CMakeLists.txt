@@ -3,7 +3,6 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LIBLO REQUIRED IMPORTED_TARGET liblo)
 add_library(facedrive_live STATIC
   src/latency_samples.cpp
-  src/live_markers.cpp
   src/live_session.cpp
   src/osc_frames.cpp
   src/udp_socket.cpp

@@ -16,7 +16,7 @@ target_include_directories(facedrive_vulkan PUBLIC
 # No prototypes inside the library: every call goes through its own function table.
 target_compile_definitions(facedrive_vulkan PRIVATE VK_NO_PROTOTYPES)
 # The SPIR-V is compiled into the library: its headers are needed only while building it.
-target_link_libraries(facedrive_vulkan PUBLIC facedrive::engine Vulkan::Headers PRIVATE $<BUILD_INTERFACE:facedrive_shader_headers>)
+target_link_libraries(facedrive_vulkan PUBLIC facedrive::runtime Vulkan::Headers PRIVATE $<BUILD_INTERFACE:facedrive_shader_headers>)
 # {sType} initialisers zero the rest of a Vulkan struct on purpose.
 target_compile_options(facedrive_vulkan PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 

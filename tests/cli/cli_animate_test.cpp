@@ -4,10 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include <facedrive/deform/deformation_method.h>
+#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/capture/mocap_csv.h>
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/io/point_cache.h>
+#include <facedrive/mesh/mesh_topology.h>
 #include "cli/cli_runner.h"
 
 namespace fd::test {

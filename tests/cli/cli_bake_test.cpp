@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
-#include <facedrive/io/baked_rig.h>
+#include <facedrive/runtime/baked_rig.h>
 #include "cli/cli_runner.h"
 
 namespace fd::test {

@@ -5,6 +5,7 @@
 
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/toolkit/procedural_mesh.h>
+#include <facedrive/mesh/mesh_topology.h>
 #include "cli/cli_runner.h"
 
 namespace fd::test {

@@ -16,7 +16,7 @@
 #include <facedrive/io/point_cache.h>
 #include <facedrive/live/osc_frames.h>
 #include <facedrive/live/udp_socket.h>
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
 #include "cli/cli_runner.h"
 #include "cli/png_file.h"

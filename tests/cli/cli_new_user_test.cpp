@@ -3,15 +3,15 @@
 // `facedrive rig` then `facedrive animate`, against the same capture rigged by hand.
 #include <gtest/gtest.h>
 
-#include <facedrive/deform/rig.h>
+#include <facedrive/precompute/rig.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 
 #include <facedrive/capture/mocap_csv.h>
-#include <facedrive/deform/cpu_evaluator.h>
-#include <facedrive/deform/frame_params.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/runtime/frame_params.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/mesh/obj_reader.h>
 #include "cli/cli_runner.h"

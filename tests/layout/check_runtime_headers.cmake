@@ -1,13 +1,14 @@
-# Checks that the headers an embedder of baked rigs includes pull in none of the
-# precompute: no Eigen sparse or Cholesky module, no geodesic solver, no precompute stage
-# (run by ctest: cmake -DCXX=<compiler> -DINCLUDES=<dirs> -DOUT=<dir> -P check_runtime_headers.cmake).
+# Checks that every header of facedrive::runtime and facedrive::vulkan (what an embedder of
+# baked rigs includes) pulls in none of the precompute: no Eigen module beyond Core, no
+# geodesic solver, no precompute stage (run by ctest: cmake -DCXX=<compiler>
+# -DINCLUDES=<dirs> -DRUNTIME_INCLUDE=<dir> -DVULKAN_INCLUDE=<dir> -DOUT=<dir> -P check_runtime_headers.cmake).
 # The compiler lists every header the translation unit reads (-M).
-set(runtime_headers facedrive/io/baked_rig.h facedrive/deform/rig_runtime.h facedrive/deform/frame_params.h
-                    facedrive/deform/cpu_evaluator.h facedrive/vulkan/gpu_rig.h)
+file(GLOB runtime_headers RELATIVE ${RUNTIME_INCLUDE} ${RUNTIME_INCLUDE}/facedrive/runtime/*.h ${RUNTIME_INCLUDE}/facedrive/core/*.h)
+file(GLOB vulkan_headers RELATIVE ${VULKAN_INCLUDE} ${VULKAN_INCLUDE}/facedrive/vulkan/*.h)
+list(APPEND runtime_headers ${vulkan_headers})
 set(forbidden Eigen/src/SparseCore Eigen/src/SparseCholesky Eigen/src/Cholesky Eigen/src/OrderingMethods Eigen/src/SparseLU
-              Eigen/src/IterativeLinearSolvers facedrive/geodesics/ facedrive/deform/rig.h facedrive/deform/rbf_system.h
-              facedrive/deform/pbw_weights.h facedrive/deform/biharmonic_weights.h facedrive/numerics/sparse_cholesky.h
-              facedrive/mesh/cotan_operators.h)
+              Eigen/src/LU Eigen/src/QR Eigen/src/SVD Eigen/src/IterativeLinearSolvers facedrive/numerics/ facedrive/mesh/
+              facedrive/geodesics/ facedrive/precompute/ facedrive/capture/ facedrive/io/)
 set(unit "")
 foreach(header ${runtime_headers})
   string(APPEND unit "#include <${header}>\n")

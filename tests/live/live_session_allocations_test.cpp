@@ -2,7 +2,7 @@
 // every allocation its own code makes (support/allocation_counter.h) while the real
 // per-datagram path runs: decode, order,
 // markers to target features, frame solve (LiveSession), and the CPU evaluator. Its result
-// is checked against the offline chain (captureToFeatures) frame by frame.
+// is checked against the offline chain of the same capture plan frame by frame.
 #include <facedrive/live/live_session.h>
 
 #include <gtest/gtest.h>
@@ -10,10 +10,10 @@
 #include <cmath>
 #include <cstdlib>
 
-#include <facedrive/capture/capture_to_features.h>
+#include <facedrive/capture/capture_plan.h>
 #include <facedrive/core/missing_samples.h>
-#include <facedrive/deform/cpu_evaluator.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/precompute/rig.h>
 #include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
 #include "support/allocation_counter.h"
@@ -39,12 +39,14 @@ struct Stream {
     }
 };
 
-live::LiveMarkersOptions optionsFor(const RigRuntime& rig, const DemoFace& face) {
-    live::LiveMarkersOptions o;
-    for (const FeaturePoint& f : rig.features) o.columns.push_back(f.name);
-    for (const std::string& s : face.stabilize)
-        o.stabilizers.push_back(static_cast<int>(std::find(o.columns.begin(), o.columns.end(), s) - o.columns.begin()));
-    o.maxGapFrames = 0;  // a lost marker is left out at once: a new set of present features
+/// The plan both chains run: stabilised on the face's list, a lost marker left out at
+/// once (a new set of present features).
+CapturePlanOptions planOptions(const DemoFace& face, DeformationMethod method) {
+    CapturePlanOptions o;
+    o.stabilize.mode = StabilizationOptions::Mode::Labels;
+    o.stabilize.labels = face.stabilize;
+    o.maxGapFrames = 0;
+    o.solve = {method, 0.5};
     return o;
 }
 
@@ -55,7 +57,12 @@ TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
     static const auto built = Rig::build(stream.face.mesh, stream.face.features);  // every method's tables, once
     ASSERT_TRUE(built.ok()) << built.error().message;
     const RigRuntime& rig = built->runtime;
-    live::LiveSession session(rig, optionsFor(rig, stream.face), GetParam(), 0.5);
+    RigFile rigFile;  // what the plan reads of one: the units
+    auto plan = CapturePlan::create(rig, rigFile, planOptions(stream.face, GetParam()));
+    ASSERT_TRUE(plan.ok()) << plan.error().message;
+    auto liveCapture = plan->live();
+    ASSERT_TRUE(liveCapture.ok()) << liveCapture.error().message;
+    live::LiveSession session(std::move(*liveCapture), plan->solver());
     CpuEvaluator evaluator(rig.tables);
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
     const int frames = stream.capture.frameCount(), lostFrom = 30;
@@ -67,13 +74,9 @@ TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
     MarkerSet offline = stream.capture;
     offline.positions = offline.positions.cast<float>().cast<double>();
     for (int k = lostFrom; k < frames; ++k) offline.positions.block<1, 3>(k, 3 * lostMarker).setConstant(kMissing);
-    std::vector<int> match;
-    for (const FeaturePoint& f : rig.features) match.push_back(offline.markerIndex(f.name));
-    CaptureOptions captureOptions;
-    for (const std::string& s : stream.face.stabilize) captureOptions.stabilizeMarkers.push_back(offline.markerIndex(s));
-    captureOptions.maxGapFrames = 0;
-    auto expected = captureToFeatures(rig, offline, match, captureOptions, "offline");
-    ASSERT_TRUE(expected.ok()) << expected.error().message;
+    auto take = plan->take(offline, "offline");
+    ASSERT_TRUE(take.ok()) << take.error().message;
+    const FeatureFrames* expected = &take->frames;
 
     long counted = 0, sizing = 0, newSet = 0;
     std::vector<int> allocatingFrames;

@@ -1,8 +1,9 @@
 // Runs the README's embed snippet the way a renderer would: the renderer (this file)
 // creates its own instance, device, vertex buffer and command buffers with the system's
-// Vulkan loader and the validation layer, hands the handles to facedrive, and checks the
-// vertices written against facedrive's CPU evaluator. Any validation message fails it.
-// Exit 0 on success.
+// Vulkan loader and the validation layer, loads the baked rig given as its argument
+// (made by `facedrive bake`), hands the handles to facedrive, and checks the vertices
+// written against facedrive's CPU evaluator. It links facedrive::vulkan, and so the
+// runtime, alone: no precompute. Any validation message fails it. Exit 0 on success.
 #include <vulkan/vulkan.h>
 
 #include <cmath>
@@ -10,14 +11,10 @@
 #include <cstring>
 #include <vector>
 
-#include <unistd.h>
-
-#include <filesystem>
 #include <optional>
 #include <string>
 
-#include <facedrive/deform/cpu_evaluator.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/version.h>
 #include "readme_embed_snippet.h"
 
@@ -32,29 +29,6 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFl
     return VK_FALSE;
 }
 
-// A gently curved 40 x 40 sheet with a slit "mouth", and features on a 5 x 5 grid.
-void makeSheet(fd::Mesh& mesh, std::vector<fd::FeaturePoint>& features) {
-    const int n = 40;
-    mesh.vertices.resize(n * n, 3);
-    for (int y = 0; y < n; ++y)
-        for (int x = 0; x < n; ++x) {
-            const double u = x / double(n - 1) - 0.5, v = y / double(n - 1) - 0.5;
-            mesh.vertices.row(y * n + x) << u, v, 0.3 * (u * u + v * v);
-        }
-    std::vector<Eigen::Vector3i> triangles;
-    for (int y = 0; y + 1 < n; ++y)
-        for (int x = 0; x + 1 < n; ++x) {
-            if (y == n / 2 && x > n / 3 && x < 2 * n / 3) continue;  // the slit
-            const int a = y * n + x, b = a + 1, c = a + n, d = c + 1;
-            triangles.push_back({a, b, d});
-            triangles.push_back({a, d, c});
-        }
-    mesh.triangles.resize(static_cast<int>(triangles.size()), 3);
-    for (int t = 0; t < static_cast<int>(triangles.size()); ++t) mesh.triangles.row(t) = triangles[t];
-    for (int i = 0; i < 5; ++i)
-        for (int j = 0; j < 5; ++j) features.push_back({"f" + std::to_string(5 * i + j), (4 + 8 * i) * n + 4 + 8 * j});
-}
-
 #define CHECK_VK(call)                                                          \
     do {                                                                        \
         if (VkResult r_ = (call); r_ != VK_SUCCESS) {                           \
@@ -65,7 +39,8 @@ void makeSheet(fd::Mesh& mesh, std::vector<fd::FeaturePoint>& features) {
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+    if (argc != 2) return std::fprintf(stderr, "usage: facedrive_consumer BAKED_RIG.fdrig\n"), 2;
     std::printf("facedrive %s\n", FACEDRIVE_VERSION_STRING);
     // --- the renderer's own Vulkan objects ---
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
@@ -121,24 +96,8 @@ int main() {
     VkQueue queue = VK_NULL_HANDLE;
     vkGetDeviceQueue(device, family, 0, &queue);
 
-    fd::Mesh mesh;
-    std::vector<fd::FeaturePoint> features;
-    makeSheet(mesh, features);
-    // The face's rig, precomputed and baked as `facedrive bake` does, then loaded as the
-    // README's renderer loads it.
-    auto built = fd::Rig::build(mesh, features);
-    if (!built) {
-        std::fprintf(stderr, "rig: %s\n", built.error().message.c_str());
-        return 1;
-    }
-    const std::string bakedPath = (std::filesystem::temp_directory_path() / ("facedrive_package_" + std::to_string(::getpid()) + ".fdrig")).string();
-    if (auto written = fd::writeBakedRig(bakedPath, {}, built->runtime, "package test"); !written) {
-        std::fprintf(stderr, "bake: %s\n", written.error().message.c_str());
-        return 1;
-    }
-    std::optional<fd::RigRuntime> rig = loadFace(bakedPath);
-    std::filesystem::remove(bakedPath);
-    if (!rig) return std::fprintf(stderr, "could not load %s\n", bakedPath.c_str()), 1;
+    std::optional<fd::RigRuntime> rig = loadFace(argv[1]);
+    if (!rig) return std::fprintf(stderr, "could not load %s\n", argv[1]), 1;
     const int nv = rig->mesh.vertexCount();
 
     // The renderer's vertex buffer: two faces of 8 floats per vertex, host-visible so this

@@ -9,7 +9,7 @@
 #include <numbers>
 
 #include <facedrive/toolkit/procedural_mesh.h>
-#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/runtime/vertex_normals.h>
 #include "support/vulkan_environment.h"
 
 namespace fd {

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd::test {
 

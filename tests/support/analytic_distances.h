@@ -4,7 +4,7 @@
 #include <functional>
 #include <vector>
 
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 
 namespace fd::test {
 

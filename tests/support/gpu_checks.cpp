@@ -5,9 +5,9 @@
 #include <limits>
 
 #include <facedrive/core/missing_samples.h>
-#include <facedrive/deform/cpu_evaluator.h>
-#include <facedrive/mesh/mesh.h>
-#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/runtime/vertex_normals.h>
 
 namespace fd::test {
 

@@ -6,7 +6,7 @@
 
 #include <vector>
 
-#include <facedrive/deform/frame_params.h>
+#include <facedrive/runtime/frame_params.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/vulkan/gpu_buffer.h>
 

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include <facedrive/capture/marker_set.h>
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 #include <facedrive/numerics/rigid_alignment.h>
 #include <facedrive/toolkit/demo_face.h>
 

@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include <facedrive/mesh/mesh.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/runtime/mesh.h>
+#include <facedrive/precompute/rig.h>
 
 namespace fd::test {
 

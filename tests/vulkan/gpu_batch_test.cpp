@@ -10,7 +10,7 @@
 #include <memory>
 #include <vector>
 
-#include <facedrive/deform/rig_tables.h>
+#include <facedrive/runtime/rig_tables.h>
 #include <facedrive/toolkit/demo_face.h>
 #include "support/gpu_checks.h"
 #include "support/test_rigs.h"

@@ -16,7 +16,7 @@
 
 #include "shared_layout.h"
 
-#include <facedrive/deform/cpu_evaluator.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/standalone/gpu_evaluator.h>
 #include "support/gpu_checks.h"

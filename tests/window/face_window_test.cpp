@@ -8,8 +8,8 @@
 #include <cstdlib>
 #include <string>
 
-#include <facedrive/deform/cpu_evaluator.h>
-#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/runtime/vertex_normals.h>
 #include "support/allocation_counter.h"
 #include "support/gpu_checks.h"
 #include "support/test_rigs.h"

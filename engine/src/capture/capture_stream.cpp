@@ -23,12 +23,13 @@ Result<CaptureStream> CaptureStream::create(const RigRuntime& rig, const FrameMa
     stabiliser.toRestPose = toRest && std::all_of(stabilizers.begin(), stabilizers.end(), [&](int i) { return i < n; });
     if (stabiliser.toRestPose) stabiliser.reference.topRows(n) = rig.featureRest;
     Scratch scratch;
-    if (auto aligned = stabiliser.apply(neutral, n, scratch); !aligned) return makeError(aligned.error().code, neutralName + ": " + aligned.error().message);
+    if (auto aligned = stabiliser.apply(neutral, n, scratch); !aligned) return prefixed(aligned.error(), neutralName + ": ");
     if (!toRest)
         for (int i = 0; i < n; ++i)
             if (missingRow(neutral, i))
-                return makeError(ErrorCode::InvalidInput, "marker " + quote(rig.features[i].name) + " is missing in " + neutralName +
-                                                              " (retargeting trains on it; choose another with --neutral-frame)");
+                return makeOptionError(ErrorCode::InvalidInput, "neutralFrame",
+                                       "marker " + quote(rig.features[i].name) + " is missing in " + neutralName +
+                                           " (retargeting trains on it; choose another neutral frame)");
     const Eigen::MatrixX3d& source = toRest ? rig.featureRest : scratch.aligned;
     auto retargeter = Retargeter::create(source, rig.featureRest, rig.featureGeodesics, retarget);
     if (!retargeter) return retargeter.error();
@@ -47,7 +48,7 @@ Result<void> CaptureStream::Stabiliser::apply(const FrameMarkers& markers, int f
     scratch.from.resize(static_cast<Eigen::Index>(rows.size()), 3), scratch.to.resize(scratch.from.rows(), 3);
     for (Eigen::Index u = 0; u < k; ++u) scratch.from.row(u) = markers.row(scratch.usable[u]), scratch.to.row(u) = reference.row(scratch.usable[u]);
     auto pose = kabsch(scratch.from.topRows(k), scratch.to.topRows(k));
-    if (!pose) return makeError(pose.error().code, "stabilisation markers: " + pose.error().message);
+    if (!pose) return prefixed(pose.error(), "stabilisation markers: ");
     for (Eigen::Index i = 0; i < aligned.rows(); ++i) aligned.row(i) = pose->apply(aligned.row(i));
     return {};
 }

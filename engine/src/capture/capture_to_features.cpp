@@ -55,10 +55,10 @@ Result<FeatureFrames> captureToFeatures(const RigRuntime& rig, const MarkerSet& 
     };
     auto stream = CaptureStream::create(rig, frameMarkers(options.neutralFrame), stabilizers, options.retarget,
                                         "the neutral frame " + std::to_string(options.neutralFrame));
-    if (!stream) return makeError(stream.error().code, captureName + ": " + stream.error().message);
+    if (!stream) return prefixed(stream.error(), captureName + ": ");
     for (int k = 0; k < frames; ++k) {
         auto target = stream->apply(frameMarkers(k));
-        if (!target) return makeError(target.error().code, captureName + ": frame " + std::to_string(k) + ": " + target.error().message);
+        if (!target) return prefixed(target.error(), captureName + ": frame " + std::to_string(k) + ": ");
         out.positions.push_back(std::move(*target));
     }
     return out;

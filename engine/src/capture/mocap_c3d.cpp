@@ -176,7 +176,7 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
     if (const auto units = strings("POINT:UNITS"); !units.empty()) {
         const std::string u = units[0];
         m.units = u == "mm" || u == "cm" || u == "m" ? u : "";
-        if (m.units.empty() && !u.empty()) m.warnings.push_back("unknown POINT:UNITS " + quote(u) + "; give --mocap-units");
+        if (m.units.empty() && !u.empty()) m.warnings.push_back("unknown POINT:UNITS " + quote(u) + "; give the capture's units");
     }
     // Up: POINT:Y_SCREEN where the file says (the axis a viewer draws upwards), else
     // the Z-up convention of motion-capture labs.

@@ -1,4 +1,5 @@
 #include <facedrive/capture/plausibility.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd {
 

@@ -2,7 +2,7 @@
 
 #include <limits>
 
-#include <facedrive/deform/rbf_kernels.h>
+#include <facedrive/runtime/rbf_kernels.h>
 
 namespace fd {
 

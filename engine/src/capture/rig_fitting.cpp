@@ -10,9 +10,10 @@
 #include <Eigen/Geometry>
 
 #include <facedrive/mesh/seams.h>
-#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/runtime/vertex_normals.h>
 #include <facedrive/numerics/point_index.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd {
 namespace {
@@ -335,22 +336,23 @@ Result<RigFit> fitMarkersToMesh(const Mesh& mesh, const MarkerSet& capture, cons
     RigFit fit;
     Candidate best;
     if (!options.landmarks.empty()) {
-        if (options.landmarks.size() < 3) return makeError(ErrorCode::InvalidInput, "--landmarks: at least 3 are needed");
+        if (options.landmarks.size() < 3) return makeOptionError(ErrorCode::InvalidInput, "landmarks", "at least 3 landmarks are needed");
         Eigen::MatrixX3d from(static_cast<Eigen::Index>(options.landmarks.size()), 3), to(from.rows(), 3);
         for (size_t k = 0; k < options.landmarks.size(); ++k) {
             const Landmark& l = options.landmarks[k];
             const int m = capture.markerIndex(l.label);
             if (m < 0 || capture.missing(options.frame, m))
-                return makeError(ErrorCode::InvalidInput, "--landmarks: no marker " + quote(l.label) + " in frame " + std::to_string(options.frame));
+                return makeOptionError(ErrorCode::InvalidInput, "landmarks", "no marker " + quote(l.label) + " in frame " + std::to_string(options.frame));
             if (!l.point && (l.vertex < 0 || l.vertex >= mesh.vertexCount()))
-                return makeError(ErrorCode::InvalidInput, "--landmarks: vertex " + std::to_string(l.vertex) + " out of range (the mesh has " +
+                return makeOptionError(ErrorCode::InvalidInput, "landmarks", "vertex " + std::to_string(l.vertex) + " out of range (the mesh has " +
                                                               std::to_string(mesh.vertexCount()) + " vertices, 0-based)");
-            if (l.point && !l.point->allFinite()) return makeError(ErrorCode::InvalidInput, "--landmarks: the point of " + quote(l.label) + " is not finite");
+            if (l.point && !l.point->allFinite())
+                return makeOptionError(ErrorCode::InvalidInput, "landmarks", "the point of " + quote(l.label) + " is not finite");
             from.row(k) = options.unitScale * capture.positions.block<1, 3>(options.frame, 3 * m);
             to.row(k) = l.point ? surface.closest(*l.point).transpose() : Eigen::RowVector3d(mesh.vertices.row(l.vertex));
         }
         auto initial = umeyama(from, to);
-        if (!initial) return makeError(initial.error().code, "--landmarks: " + initial.error().message);
+        if (!initial) return makeOptionError(initial.error().code, "landmarks", initial.error().message);
         best = refine(surface, cloud, front, spacing, *initial, options.iterations, 0.5 * initial->scale, 2.0 * initial->scale);
     } else {
         auto [found, starts] = searchAlignment(surface, cloud, spacing, options.captureUp, options.iterations);
@@ -373,10 +375,10 @@ Result<RigFit> fitMarkersToMesh(const Mesh& mesh, const MarkerSet& capture, cons
     std::sort(onSkin.begin(), onSkin.end());
     const double median = onSkin.empty() ? std::numeric_limits<double>::infinity() : onSkin[onSkin.size() / 2];
     if (2 * onSkin.size() < static_cast<size_t>(cloud.rows()) || !(median <= options.poorFitSpacing))
-        return makeError(ErrorCode::InvalidInput,
-                         captureName + ": the markers of frame " + std::to_string(options.frame) + " do not fit the mesh (" + std::to_string(onSkin.size()) +
-                             " of " + std::to_string(cloud.rows()) + " on the skin, median distance " + spacings(median) +
-                             " marker spacings from the surface after the best alignment); give three or more --landmarks LABEL:VERTEX or LABEL:x,y,z");
+        return makeOptionError(ErrorCode::InvalidInput, "landmarks",
+                               captureName + ": the markers of frame " + std::to_string(options.frame) + " do not fit the mesh (" + std::to_string(onSkin.size()) +
+                                   " of " + std::to_string(cloud.rows()) + " on the skin, median distance " + spacings(median) +
+                                   " marker spacings from the surface after the best alignment); place three or more markers by hand");
     std::map<int, std::string> onPoint;
     for (Eigen::Index i = 0; i < cloud.rows(); ++i) {
         const std::string& label = capture.labels[markers[i]];
@@ -387,9 +389,10 @@ Result<RigFit> fitMarkersToMesh(const Mesh& mesh, const MarkerSet& capture, cons
         }
         const int point = surface.index.nearest(onSurface[i]);
         if (auto [it, inserted] = onPoint.emplace(point, label); !inserted)
-            return makeError(ErrorCode::InvalidInput, captureName + ": markers " + quote(it->second) + " and " + quote(label) + " both land on vertex " +
-                                                          std::to_string(surface.points.vertexOfPoint[point]) +
-                                                          " (the mesh is too coarse there, or the alignment failed: give --landmarks)");
+            return makeOptionError(ErrorCode::InvalidInput, "landmarks",
+                                   captureName + ": markers " + quote(it->second) + " and " + quote(label) + " both land on vertex " +
+                                       std::to_string(surface.points.vertexOfPoint[point]) +
+                                       " (the mesh is too coarse there, or the alignment failed: place markers by hand)");
         fit.features.push_back({label, surface.points.vertexOfPoint[point]});
         fit.residuals.push_back(residual[i]);
     }

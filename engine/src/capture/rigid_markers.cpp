@@ -85,7 +85,7 @@ Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOption
         char text[160];
         std::snprintf(text, sizeof text, ": no three markers keep their distances within %g over the take (the most rigid three vary by %g)",
                       options.tolerance, tightest);
-        return makeError(ErrorCode::InvalidInput, captureName + text + "; name the rigid markers with --stabilize A,B,C or turn it off with --stabilize none");
+        return makeOptionError(ErrorCode::InvalidInput, "stabilize", captureName + text + "; name the markers that move with the skull, or turn stabilisation off");
     }
     // A member much less rigid than the rest (a marker that moves a little, just within
     // tolerance) tilts every pose it takes part in: drop such members while more than

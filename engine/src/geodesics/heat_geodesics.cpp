@@ -7,6 +7,7 @@
 
 #include <facedrive/mesh/cotan_operators.h>
 #include <facedrive/numerics/sparse_cholesky.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd {
 namespace {
@@ -95,9 +96,9 @@ Result<HeatGeodesicSolver> HeatGeodesicSolver::create(const Mesh& mesh, const He
 #pragma omp section
         poisson.emplace(SparseCholesky::factorise(shifted));
     }
-    if (!neumann->ok()) return makeError(neumann->error().code, "heat method: " + neumann->error().message);
-    if (dirichlet && !dirichlet->ok()) return makeError(dirichlet->error().code, "heat method (Dirichlet): " + dirichlet->error().message);
-    if (!poisson->ok()) return makeError(poisson->error().code, "heat method (Poisson): " + poisson->error().message);
+    if (!neumann->ok()) return prefixed(neumann->error(), "heat method: ");
+    if (dirichlet && !dirichlet->ok()) return prefixed(dirichlet->error(), "heat method (Dirichlet): ");
+    if (!poisson->ok()) return prefixed(poisson->error(), "heat method (Poisson): ");
     impl->heatNeumann.emplace(std::move(neumann->value()));
     if (dirichlet) impl->heatDirichlet.emplace(std::move(dirichlet->value()));
     impl->poisson.emplace(std::move(poisson->value()));

@@ -4,7 +4,7 @@
 #include <limits>
 #include <queue>
 
-#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/runtime/vertex_normals.h>
 
 namespace fd {
 namespace {

@@ -4,25 +4,26 @@
 #include <chrono>
 #include <cmath>
 
-#include <facedrive/deform/frame_params.h>
+#include <facedrive/runtime/frame_params.h>
 #include <facedrive/io/mdd_cache.h>
 #include <facedrive/io/obj_sequence.h>
 #include <facedrive/io/point_cache.h>
 
 namespace fd {
 
-Result<AnimationStats> evaluateAnimation(const RigRuntime& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                         double alpha, const FrameSink& sink, const Progress& progress, const PlausibilityLimits& limits) {
+Result<AnimationStats> evaluateAnimation(FrameSolver& solver, Evaluator& evaluator, const FeatureFrames& featureFrames, const FrameSink& sink,
+                                         const Progress& progress, const PlausibilityLimits& limits) {
     using Clock = std::chrono::steady_clock;
+    const RigRuntime& rig = solver.rig();
     AnimationStats stats;
+    FrameParams frame;
     std::vector<float> positions(static_cast<size_t>(rig.mesh.vertexCount()) * 3);
     for (int k = 0; k < featureFrames.frameCount(); ++k) {
         const auto t0 = Clock::now();
-        auto frame = prepareFrame(rig, featureFrames.positions[k], method, alpha);
-        if (!frame) return makeError(frame.error().code, "frame " + std::to_string(k) + ": " + frame.error().message);
+        if (auto solved = solver.solve(featureFrames.positions[k], frame); !solved) return prefixed(solved.error(), "frame " + std::to_string(k) + ": ");
         const auto t1 = Clock::now();
-        if (auto done = evaluator.evaluate(*frame, positions.data(), nullptr); !done)
-            return makeError(done.error().code, "frame " + std::to_string(k) + ": " + done.error().message);
+        if (auto done = evaluator.evaluate(frame, positions.data(), nullptr); !done)
+            return prefixed(done.error(), "frame " + std::to_string(k) + ": ");
         const auto t2 = Clock::now();
         stats.prepareSeconds += std::chrono::duration<double>(t1 - t0).count();
         stats.evaluateSeconds += std::chrono::duration<double>(t2 - t1).count();
@@ -35,9 +36,10 @@ Result<AnimationStats> evaluateAnimation(const RigRuntime& rig, Evaluator& evalu
         stats.maxDisplacement = std::max(stats.maxDisplacement, furthest.displacement);
         if (furthest.displacement > limits.maxDisplacement) {
             if (limits.strict)
-                return makeError(ErrorCode::InvalidInput, "frame " + std::to_string(k) + ": vertex " + std::to_string(furthest.vertex) + " moved " +
-                                                              std::to_string(furthest.displacement) + ", more than the plausible " +
-                                                              std::to_string(limits.maxDisplacement) + " (--strict)");
+                return makeOptionError(ErrorCode::InvalidInput, "strict",
+                                       "frame " + std::to_string(k) + ": vertex " + std::to_string(furthest.vertex) + " moved " +
+                                           std::to_string(furthest.displacement) + ", more than the plausible " + std::to_string(limits.maxDisplacement) +
+                                           " (strict: implausible frames are errors)");
             stats.implausible.push_back(furthest);
         }
         sink(positions);
@@ -54,10 +56,10 @@ bool hasExtension(const std::string& path, const std::string& extension) {
     return true;
 }
 
-Result<AnimationStats> writeAnimation(const RigRuntime& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                      double alpha, const std::string& path, const Progress& progress, const PlausibilityLimits& limits,
-                                      const GltfExportOptions& gltf) {
-    const auto evaluateInto = [&](const FrameSink& sink) { return evaluateAnimation(rig, evaluator, featureFrames, method, alpha, sink, progress, limits); };
+Result<AnimationStats> writeAnimation(FrameSolver& solver, Evaluator& evaluator, const FeatureFrames& featureFrames, const std::string& path,
+                                      const Progress& progress, const PlausibilityLimits& limits, const GltfExportOptions& gltf) {
+    const RigRuntime& rig = solver.rig();
+    const auto evaluateInto = [&](const FrameSink& sink) { return evaluateAnimation(solver, evaluator, featureFrames, sink, progress, limits); };
     // A point cache (PC2, MDD) streams frame by frame and appears on finish().
     const auto streamInto = [&](auto writer) -> Result<AnimationStats> {
         if (!writer) return writer.error();

@@ -14,7 +14,7 @@
 
 #include <facedrive/core/atomic_file.h>
 #include <facedrive/mesh/seams.h>
-#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/runtime/vertex_normals.h>
 #include <facedrive/version.h>
 
 namespace fd {

@@ -18,13 +18,6 @@ Error rigError(const std::string& path, const std::string& problem) { return mak
 
 }  // namespace
 
-std::optional<double> metresPerUnit(const std::string& units) {
-    if (units == "mm") return 0.001;
-    if (units == "cm") return 0.01;
-    if (units == "m") return 1.0;
-    return std::nullopt;
-}
-
 Result<RigFile> parseRigFile(const std::string& text, const std::string& path) {
     nlohmann::ordered_json json;
     // JSON parsers keep one of two equal keys silently; a rig names each feature once.

@@ -11,7 +11,7 @@ Result<Rig> buildRigFromFile(const RigFile& file, const RigOptions& options) {
     auto mesh = loadMesh(file.meshPath);
     if (!mesh) return mesh.error();
     auto rig = Rig::build(*mesh, file.features, options);
-    if (!rig) return makeError(rig.error().code, file.path + ": " + rig.error().message);
+    if (!rig) return prefixed(rig.error(), file.path + ": ");
     return rig;
 }
 

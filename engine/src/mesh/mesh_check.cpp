@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include <facedrive/core/text_parse.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd {
 namespace {

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <facedrive/numerics/point_index.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd {
 

@@ -2,9 +2,6 @@
 
 namespace fd::live {
 
-LiveSession::LiveSession(const RigRuntime& rig, LiveMarkersOptions options, DeformationMethod method, double alpha)
-    : m_rig(rig), m_markers(rig, std::move(options)), m_method(method), m_alpha(alpha) {}
-
 Outcome LiveSession::accept(const uint8_t* data, size_t size) {
     ++m_counts.received;
     if (!decodeFrame(data, size, m_frame)) {
@@ -20,12 +17,12 @@ Outcome LiveSession::accept(const uint8_t* data, size_t size) {
         ++m_counts.duplicated;
         return Outcome::Duplicate;
     }
-    auto target = m_markers.apply(m_frame, m_target);
+    auto target = m_capture.apply(m_frame, m_target);
     if (target && !*target) {
         ++m_counts.waiting;
         return Outcome::WaitingForNeutral;
     }
-    Result<void> prepared = target ? prepareFrame(m_rig, m_target, m_method, m_alpha, m_params, m_scratch) : Result<void>(target.error());
+    Result<void> prepared = target ? m_solver.solve(m_target, m_params) : Result<void>(target.error());
     if (!prepared) {
         ++m_counts.rejected;  // this frame only
         m_lastRejection = prepared.error().message;

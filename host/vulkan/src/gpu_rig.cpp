@@ -6,11 +6,11 @@
 
 #include "shared_layout.h"
 
-#include <facedrive/deform/rig_runtime.h>
+#include <facedrive/runtime/rig_runtime.h>
 
 static_assert(fd::kMaxGpuFeatures == FD_MAX_FEATURES, "the engine states the shaders' feature limit");
 
-static_assert(FD_BIHARMONIC_WEIGHTS == fd::kBiharmonicWeightsPerVertex, "shaders/shared_layout.h and facedrive/deform/biharmonic_weights.h disagree");
+static_assert(FD_BIHARMONIC_WEIGHTS == fd::kBiharmonicWeightsPerVertex, "shaders/shared_layout.h and facedrive/precompute/biharmonic_weights.h disagree");
 static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::m_ranges holds one range per rig table");
 
 namespace fd::vk {

@@ -10,7 +10,7 @@
 
 #include <facedrive/toolkit/demo_face.h>
 #include <facedrive/capture/gap_filling.h>
-#include <facedrive/deform/rig.h>
+#include <facedrive/precompute/rig.h>
 #include <facedrive/numerics/rigid_alignment.h>
 
 namespace fd {

@@ -3,7 +3,7 @@
 
 #include <gtest/gtest.h>
 
-#include <facedrive/deform/rbf_kernels.h>
+#include <facedrive/runtime/rbf_kernels.h>
 
 namespace fd {
 namespace {

@@ -76,7 +76,7 @@ TEST(RigFitting, RefusesACloudThatIsNoFace) {
     auto fit = fitMarkersToMesh(face.mesh, capture, {}, "random.csv");
     ASSERT_FALSE(fit.ok()) << fit->features.size() << " features";
     EXPECT_NE(fit.error().message.find("random.csv: the markers of frame 0 do not fit the mesh"), std::string::npos) << fit.error().message;
-    EXPECT_NE(fit.error().message.find("--landmarks"), std::string::npos);
+    EXPECT_EQ(fit.error().option, "landmarks");  // the option to give: the command line says --landmarks
 }
 
 TEST(RigFitting, LandmarkPointsAreSnappedToTheSurface) {

@@ -44,7 +44,7 @@ TEST(RigidMarkers, NoRigidTripleIsAnErrorThatSaysWhatToDo) {
     auto set = findRigidMarkers(capture, options, "drift.csv");
     ASSERT_FALSE(set.ok());
     EXPECT_NE(set.error().message.find("drift.csv: no three markers keep their distances within 1"), std::string::npos) << set.error().message;
-    EXPECT_NE(set.error().message.find("--stabilize"), std::string::npos);
+    EXPECT_EQ(set.error().option, "stabilize");  // the option to change: the command line says --stabilize
 }
 
 }  // namespace

@@ -12,7 +12,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 
-#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/runtime/vertex_normals.h>
 #include <facedrive/toolkit/procedural_mesh.h>
 
 namespace fd {

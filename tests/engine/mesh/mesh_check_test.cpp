@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <facedrive/toolkit/procedural_mesh.h>
+#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd {
 namespace {

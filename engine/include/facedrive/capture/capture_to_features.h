@@ -12,7 +12,7 @@
 #include <facedrive/capture/marker_set.h>
 #include <facedrive/core/result.h>
 #include <facedrive/capture/retarget.h>
-#include <facedrive/deform/rig_runtime.h>
+#include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
 

@@ -12,8 +12,8 @@
 
 #include <facedrive/capture/marker_set.h>
 #include <facedrive/core/result.h>
-#include <facedrive/deform/rig_runtime.h>
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/rig_runtime.h>
+#include <facedrive/runtime/mesh.h>
 #include <facedrive/numerics/rigid_alignment.h>
 
 namespace fd {

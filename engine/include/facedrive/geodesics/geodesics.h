@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include <facedrive/geodesics/heat_geodesics.h>
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 #include <facedrive/core/result.h>
 
 namespace fd {

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 #include <facedrive/core/result.h>
 
 namespace fd {

@@ -13,7 +13,7 @@
 
 #include <Eigen/Core>
 
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 
 namespace fd {
 

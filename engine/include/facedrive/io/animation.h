@@ -10,27 +10,14 @@
 #include <Eigen/Core>
 
 #include <facedrive/capture/capture_to_features.h>
-#include <facedrive/deform/deformation_method.h>
-#include <facedrive/deform/evaluator.h>
+#include <facedrive/capture/plausibility.h>
+#include <facedrive/runtime/evaluator.h>
+#include <facedrive/runtime/frame_solver.h>
 #include <facedrive/core/result.h>
-#include <facedrive/deform/rig_runtime.h>
+#include <facedrive/runtime/rig_runtime.h>
 #include <facedrive/io/gltf_export.h>
 
 namespace fd {
-
-/// A frame whose deformation is implausible: a vertex moved further than the limit.
-struct ImplausibleFrame {
-    int frame = 0;
-    int vertex = 0;             ///< the vertex that moved furthest
-    double displacement = 0.0;  ///< how far, rig units
-};
-
-/// Guard rails: a vertex displaced further than this (rig units) marks its frame
-/// implausible; with `strict` the first such frame is an error and nothing is written.
-struct PlausibilityLimits {
-    double maxDisplacement = std::numeric_limits<double>::infinity();
-    bool strict = false;
-};
 
 /// What evaluating an animation took.
 struct AnimationStats {
@@ -48,19 +35,18 @@ using FrameSink = std::function<void(const std::vector<float>& positions)>;
 /// Called after each frame with (frames done, frames in all); may be empty.
 using Progress = std::function<void(int done, int total)>;
 
-/// Prepares and evaluates every frame (features missing in a frame are left out of it)
+/// Solves (with `solver`, the rig's) and evaluates every frame (features missing in a frame are left out of it)
 /// and hands the positions to `sink`. Stops at the first failing frame, naming it.
-Result<AnimationStats> evaluateAnimation(const RigRuntime& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                         double alpha, const FrameSink& sink, const Progress& progress = {}, const PlausibilityLimits& limits = {});
+Result<AnimationStats> evaluateAnimation(FrameSolver& solver, Evaluator& evaluator, const FeatureFrames& featureFrames, const FrameSink& sink,
+                                         const Progress& progress = {}, const PlausibilityLimits& limits = {});
 
 /// evaluateAnimation into `path`: a PC2 point cache when it ends in .pc2, an MDD point
 /// cache at `gltf.rateHz` when it ends in .mdd, a glTF file with morph targets when it
 /// ends in .glb (`gltf` says its rate, units and targets; the frames are held in memory
 /// until then), else a folder of OBJ frames (frame_0000.obj, ...). Each appears only if
 /// every frame succeeded.
-Result<AnimationStats> writeAnimation(const RigRuntime& rig, Evaluator& evaluator, const FeatureFrames& featureFrames, DeformationMethod method,
-                                      double alpha, const std::string& path, const Progress& progress = {}, const PlausibilityLimits& limits = {},
-                                      const GltfExportOptions& gltf = {});
+Result<AnimationStats> writeAnimation(FrameSolver& solver, Evaluator& evaluator, const FeatureFrames& featureFrames, const std::string& path,
+                                      const Progress& progress = {}, const PlausibilityLimits& limits = {}, const GltfExportOptions& gltf = {});
 
 /// True when `path` ends in `extension` (".pc2"), ignoring case.
 bool hasExtension(const std::string& path, const std::string& extension);

@@ -11,7 +11,7 @@
 
 #include <facedrive/core/result.h>
 #include <facedrive/io/morph_targets.h>
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 
 namespace fd {
 

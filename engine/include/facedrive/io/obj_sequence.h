@@ -5,7 +5,7 @@
 #include <string>
 
 #include <facedrive/core/atomic_file.h>
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 #include <facedrive/core/result.h>
 
 namespace fd {

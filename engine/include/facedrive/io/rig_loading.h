@@ -2,7 +2,7 @@
 /// \file rig_loading.h
 /// A rig to run from a path: a rig file (JSON) whose precompute runs now, or a baked rig
 /// (.fdrig) loaded as it is. The tools' one way in; an embedder that ships baked rigs
-/// needs only facedrive/io/baked_rig.h.
+/// needs only facedrive/runtime/baked_rig.h.
 
 #include <optional>
 #include <string>
@@ -10,8 +10,8 @@
 #include <variant>
 
 #include <facedrive/core/result.h>
-#include <facedrive/deform/rig.h>
-#include <facedrive/io/baked_rig.h>
+#include <facedrive/precompute/rig.h>
+#include <facedrive/runtime/baked_rig.h>
 #include <facedrive/io/rig_file.h>
 
 namespace fd {

@@ -6,7 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
 
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 
 namespace fd {
 

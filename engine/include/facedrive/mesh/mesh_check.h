@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/core/result.h>
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 #include <facedrive/core/result.h>
 
 namespace fd {

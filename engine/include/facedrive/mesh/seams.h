@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include <facedrive/mesh/mesh.h>
-#include <facedrive/mesh/vertex_normals.h>
+#include <facedrive/runtime/mesh.h>
+#include <facedrive/runtime/vertex_normals.h>
 
 namespace fd {
 

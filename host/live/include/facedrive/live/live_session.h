@@ -2,15 +2,15 @@
 /// \file live_session.h
 /// What `facedrive live` does with each datagram before deforming: decode it (facedrive's
 /// OSC frames), drop late and duplicate frames, turn the markers into target features
-/// (LiveMarkers) and solve the frame (prepareFrame), counting every outcome. Its buffers
-/// are reused: a steady stream allocates nothing per frame.
+/// (the capture plan's LiveCapture) and solve the frame (its FrameSolver), counting every
+/// outcome. Its buffers are reused: a steady stream allocates nothing per frame.
 
 #include <cstdint>
 #include <string>
 
-#include <facedrive/deform/frame_params.h>
-#include <facedrive/live/live_markers.h>
+#include <facedrive/capture/live_capture.h>
 #include <facedrive/live/osc_frames.h>
+#include <facedrive/runtime/frame_solver.h>
 
 namespace fd::live {
 
@@ -23,7 +23,7 @@ struct LiveCounts {
 
 class LiveSession {
 public:
-    LiveSession(const RigRuntime& rig, LiveMarkersOptions options, DeformationMethod method, double alpha);
+    LiveSession(LiveCapture capture, FrameSolver solver) : m_capture(std::move(capture)), m_solver(std::move(solver)) {}
 
     /// One datagram. Applied: params() holds the frame to deform. Rejected: the chain
     /// refused this frame (lastRejection() says why); the last good pose stays.
@@ -32,18 +32,15 @@ public:
     const FrameParams& params() const { return m_params; }
     const LiveCounts& counts() const { return m_counts; }
     const std::string& lastRejection() const { return m_lastRejection; }
-    long unknownLabels() const { return m_markers.unknownLabels(); }
-    long heldSamples() const { return m_markers.heldSamples(); }
+    long unknownLabels() const { return m_capture.unknownLabels(); }
+    long heldSamples() const { return m_capture.heldSamples(); }
 
 private:
-    const RigRuntime& m_rig;
-    LiveMarkers m_markers;
-    DeformationMethod m_method;
-    double m_alpha;
+    LiveCapture m_capture;
+    FrameSolver m_solver;
     LiveFrame m_frame;
     Eigen::MatrixX3d m_target;
     FrameParams m_params;
-    FrameScratch m_scratch;
     bool m_anyApplied = false;
     int32_t m_lastApplied = 0;
     LiveCounts m_counts;

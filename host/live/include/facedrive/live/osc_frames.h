@@ -10,19 +10,15 @@
 #include <string>
 #include <vector>
 
+#include <facedrive/capture/marker_frame.h>
 #include <facedrive/core/result.h>
 
 namespace fd::live {
 
-struct LiveMarker {
-    std::string label;
-    float x = 0, y = 0, z = 0;
-};
+using LiveMarker = LabelledMarker;
 
 /// One capture frame as sent or received.
-struct LiveFrame {
-    int32_t number = 0;
-    std::vector<LiveMarker> markers;
+struct LiveFrame : MarkerFrame {
     int skippedMessages = 0;  ///< received: messages of the bundle with an unknown address or type tags
 };
 

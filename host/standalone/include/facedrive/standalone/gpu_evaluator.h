@@ -7,8 +7,8 @@
 #include <memory>
 #include <optional>
 
-#include <facedrive/deform/evaluator.h>
-#include <facedrive/deform/rig_tables.h>
+#include <facedrive/runtime/evaluator.h>
+#include <facedrive/runtime/rig_tables.h>
 #include <facedrive/vulkan/gpu_rig.h>
 #include <facedrive/standalone/device_clock.h>
 #include <facedrive/standalone/standalone_device.h>

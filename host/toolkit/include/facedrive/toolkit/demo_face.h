@@ -9,8 +9,8 @@
 #include <vector>
 
 #include <facedrive/capture/marker_set.h>
-#include <facedrive/mesh/mesh.h>
-#include <facedrive/deform/rig_runtime.h>
+#include <facedrive/runtime/mesh.h>
+#include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
 

@@ -2,7 +2,7 @@
 /// \file procedural_mesh.h
 /// Meshes with known geodesics, for tests and benchmarks.
 
-#include <facedrive/mesh/mesh.h>
+#include <facedrive/runtime/mesh.h>
 
 namespace fd {
 

@@ -7,7 +7,7 @@
 #include <cstdint>
 #include <memory>
 
-#include <facedrive/deform/rbf_kernels.h>
+#include <facedrive/runtime/rbf_kernels.h>
 #include <facedrive/vulkan/device_context.h>
 #include <facedrive/vulkan/dispatch_shape.h>
 

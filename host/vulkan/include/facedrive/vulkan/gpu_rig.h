@@ -10,8 +10,8 @@
 #include <memory>
 #include <vector>
 
-#include <facedrive/deform/frame_params.h>
-#include <facedrive/deform/rig_tables.h>
+#include <facedrive/runtime/frame_params.h>
+#include <facedrive/runtime/rig_tables.h>
 #include <facedrive/vulkan/device_evaluator.h>
 #include <facedrive/vulkan/gpu_buffer.h>
 

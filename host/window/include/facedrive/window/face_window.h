@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include <facedrive/deform/frame_params.h>
-#include <facedrive/deform/rig_tables.h>
+#include <facedrive/runtime/frame_params.h>
+#include <facedrive/runtime/rig_tables.h>
 #include <facedrive/preview/preview_renderer.h>
 
 namespace fd::vk {

@@ -1,0 +1,120 @@
+#include <facedrive/precompute/biharmonic_weights.h>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include <Eigen/SparseCore>
+
+#include <facedrive/mesh/cotan_operators.h>
+#include <facedrive/runtime/rbf_kernels.h>
+#include <facedrive/numerics/sparse_cholesky.h>
+#include <facedrive/mesh/mesh_topology.h>
+
+namespace fd {
+namespace {
+
+/// Weight columns solved per pass: enough for the solver's threads, few enough that a
+/// million-vertex mesh needs only #V x 16 doubles at a time.
+constexpr Eigen::Index kColumnsPerPass = 16;
+
+double meanNearestFeatureDistance(const Mesh& mesh, const std::vector<int>& featureVertices) {
+    Eigen::MatrixX3d points(static_cast<Eigen::Index>(featureVertices.size()), 3);
+    for (size_t i = 0; i < featureVertices.size(); ++i) points.row(static_cast<Eigen::Index>(i)) = mesh.vertices.row(featureVertices[i]);
+    return nearestNeighbourRadii(pairwiseDistances(points)).mean();
+}
+
+/// Keeps the K weights of largest magnitude seen so far for one vertex.
+void offerWeight(int* feature, double* weight, int candidate, double value) {
+    int smallest = 0;
+    for (int k = 1; k < kBiharmonicWeightsPerVertex; ++k)
+        if (std::abs(weight[k]) < std::abs(weight[smallest])) smallest = k;
+    if (std::abs(value) > std::abs(weight[smallest])) feature[smallest] = candidate, weight[smallest] = value;
+}
+
+}  // namespace
+
+Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std::vector<int>& featureVertices, const BiharmonicOptions& options) {
+    const int nv = mesh.vertexCount();
+    const Eigen::Index n = static_cast<Eigen::Index>(featureVertices.size());
+    if (n == 0) return makeError(ErrorCode::InvalidInput, "biharmonic weights need at least one feature point");
+    BiharmonicWeights w;
+    // The automatic length needs two features; one alone gets the size of the mesh.
+    w.m_length = options.screeningLength > 0 ? options.screeningLength
+                 : n > 1                     ? meanNearestFeatureDistance(mesh, featureVertices)
+                                             : boundingBoxDiagonal(mesh.vertices);
+    if (!(w.m_length > 0)) return makeError(ErrorCode::InvalidInput, "biharmonic screening length must be positive");
+
+    if (!std::isfinite(w.m_length)) {  // unscreened, a component without features has no unique minimiser
+        std::vector<int> component;
+        std::vector<bool> anchored(static_cast<size_t>(connectedComponents(mesh, component)), false);
+        for (int v : featureVertices) anchored[component[v]] = true;
+        for (size_t c = 0; c < anchored.size(); ++c)
+            if (!anchored[c])
+                return makeError(ErrorCode::InvalidInput, "biharmonic weights: connected component " + std::to_string(c) +
+                                                              " has no feature points (its motion is undetermined without a finite screening length)");
+    }
+
+    const Eigen::SparseMatrix<double> L = cotanLaplacian(mesh);
+    const Eigen::VectorXd mass = lumpedMass(mesh);
+    Eigen::SparseMatrix<double> Q = L * mass.cwiseInverse().asDiagonal() * L;
+    if (std::isfinite(w.m_length)) {
+        const double screening = 1.0 / std::pow(w.m_length, 4);
+        for (int p = 0; p < nv; ++p) Q.coeffRef(p, p) += screening * mass[p];
+    }
+
+    // Split the vertices into features (constrained, c) and the rest (free, f).
+    std::vector<int> freeIndex(static_cast<size_t>(nv), -1), featureIndex(static_cast<size_t>(nv), -1);
+    for (Eigen::Index i = 0; i < n; ++i) featureIndex[featureVertices[i]] = static_cast<int>(i);
+    std::vector<int> freeVertices;
+    for (int p = 0; p < nv; ++p)
+        if (featureIndex[p] < 0) freeIndex[p] = static_cast<int>(freeVertices.size()), freeVertices.push_back(p);
+    const Eigen::Index nf = static_cast<Eigen::Index>(freeVertices.size());
+    std::vector<Eigen::Triplet<double>> ff, fc;
+    Eigen::MatrixXd Qcc = Eigen::MatrixXd::Zero(n, n);
+    for (int col = 0; col < Q.outerSize(); ++col)
+        for (Eigen::SparseMatrix<double>::InnerIterator it(Q, col); it; ++it) {
+            const int row = static_cast<int>(it.row());
+            if (freeIndex[row] >= 0 && freeIndex[col] >= 0) ff.emplace_back(freeIndex[row], freeIndex[col], it.value());
+            else if (freeIndex[row] >= 0) fc.emplace_back(freeIndex[row], featureIndex[col], it.value());
+            else if (freeIndex[col] < 0) Qcc(featureIndex[row], featureIndex[col]) = it.value();
+        }
+    Eigen::SparseMatrix<double> Qff(nf, nf), Qfc(nf, n);
+    Qff.setFromTriplets(ff.begin(), ff.end());
+    Qfc.setFromTriplets(fc.begin(), fc.end());
+
+    w.m_feature.assign(static_cast<size_t>(nv) * kBiharmonicWeightsPerVertex, 0);
+    w.m_weight.assign(static_cast<size_t>(nv) * kBiharmonicWeightsPerVertex, 0.0);
+    for (Eigen::Index i = 0; i < n; ++i) {  // a feature vertex follows its feature exactly
+        w.m_feature[static_cast<size_t>(featureVertices[i]) * kBiharmonicWeightsPerVertex] = static_cast<int>(i);
+        w.m_weight[static_cast<size_t>(featureVertices[i]) * kBiharmonicWeightsPerVertex] = 1.0;
+    }
+    // E(s) = s^T (Qcc + Qcf Wf) s for the minimiser Wf = -Qff^-1 Qfc.
+    Eigen::MatrixXd energy = Qcc;
+    if (nf > 0) {
+        auto factor = SparseCholesky::factorise(Qff);
+        if (!factor)
+            return makeError(ErrorCode::Singular, "biharmonic weights: the energy matrix is not positive definite (degenerate triangles?)");
+        const Eigen::SparseMatrix<double> Qcf = Qfc.transpose();
+        for (Eigen::Index first = 0; first < n; first += kColumnsPerPass) {
+            const Eigen::Index width = std::min(kColumnsPerPass, n - first);
+            const Eigen::MatrixXd columns = factor->solve(-Eigen::MatrixXd(Qfc.middleCols(first, width)));
+            if (!columns.allFinite()) return makeError(ErrorCode::Singular, "biharmonic weights: the solve produced non-finite weights");
+            energy.middleCols(first, width) += Qcf * columns;
+            for (Eigen::Index r = 0; r < nf; ++r) {
+                const size_t slot = static_cast<size_t>(freeVertices[r]) * kBiharmonicWeightsPerVertex;
+                for (Eigen::Index c = 0; c < width; ++c)
+                    offerWeight(&w.m_feature[slot], &w.m_weight[slot], static_cast<int>(first + c), columns(r, c));
+            }
+        }
+    }
+    w.m_energy = SubsetSolver(0.5 * (energy + energy.transpose()));  // symmetric up to rounding
+    return w;
+}
+
+void BiharmonicWeights::spreadToVertices(const SurfacePoints& points) {
+    m_feature = fd::spreadToVertices(m_feature, points, kBiharmonicWeightsPerVertex);
+    m_weight = fd::spreadToVertices(m_weight, points, kBiharmonicWeightsPerVertex);
+}
+
+}  // namespace fd

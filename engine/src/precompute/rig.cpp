@@ -1,0 +1,173 @@
+#include <facedrive/precompute/rig.h>
+
+#include <algorithm>
+#include <chrono>
+#include <unordered_map>
+
+#include <facedrive/precompute/rbf_system.h>
+#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/core/quoted_text.h>
+#include <facedrive/mesh/mesh_topology.h>
+
+namespace fd {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start) { return std::chrono::duration<double>(Clock::now() - start).count(); }
+
+Result<void> validateFeatures(const Mesh& mesh, const std::vector<FeaturePoint>& features) {
+    if (features.size() < 2) return makeError(ErrorCode::InvalidInput, "a rig needs at least 2 feature points, got " + std::to_string(features.size()));
+    std::unordered_map<int, const FeaturePoint*> byVertex;
+    std::unordered_map<std::string, int> byName;
+    for (const FeaturePoint& f : features) {
+        if (f.vertex < 0 || f.vertex >= mesh.vertexCount())
+            return makeError(ErrorCode::InvalidInput, "feature " + quote(f.name) + ": vertex " + std::to_string(f.vertex) +
+                                                          " out of range (mesh has " + std::to_string(mesh.vertexCount()) + " vertices, 0-based)");
+        if (!byName.emplace(f.name, f.vertex).second) return makeError(ErrorCode::InvalidInput, "feature " + quote(f.name) + " is defined twice");
+        if (auto [it, inserted] = byVertex.emplace(f.vertex, &f); !inserted)
+            return makeError(ErrorCode::InvalidInput, "features " + quote(it->second->name) + " and " + quote(f.name) + " are both on vertex " +
+                                                          std::to_string(f.vertex) + " (duplicate feature points)");
+    }
+    const double tolerance = 1e-9 * boundingBoxDiagonal(mesh.vertices);
+    for (size_t i = 0; i < features.size(); ++i)
+        for (size_t j = i + 1; j < features.size(); ++j)
+            if ((mesh.vertices.row(features[i].vertex) - mesh.vertices.row(features[j].vertex)).norm() <= tolerance)
+                return makeError(ErrorCode::InvalidInput, "features " + quote(features[i].name) + " and '" + features[j].name +
+                                                              "' coincide in space (vertices " + std::to_string(features[i].vertex) + " and " +
+                                                              std::to_string(features[j].vertex) + ")");
+    return {};
+}
+
+template <class T, class Matrix>
+std::vector<T> flatten(const Matrix& m) {
+    std::vector<T> out(static_cast<size_t>(m.rows() * m.cols()));
+    for (Eigen::Index r = 0; r < m.rows(); ++r)
+        for (Eigen::Index c = 0; c < m.cols(); ++c) out[static_cast<size_t>(r * m.cols() + c)] = static_cast<T>(m(r, c));
+    return out;
+}
+
+// The #points x n geodesics of the surface, from the rig's per-vertex copy.
+Eigen::MatrixXd geodesicsOnSurface(const Rig& rig) {
+    Eigen::MatrixXd g(rig.surfacePoints.pointCount(), rig.geodesics.cols());
+    for (int p = 0; p < rig.surfacePoints.pointCount(); ++p) g.row(p) = rig.geodesics.row(rig.surfacePoints.vertexOfPoint[p]);
+    return g;
+}
+
+RigTables makeTables(const Rig& rig, const RbfSystem& global, const std::optional<RbfSystem>& grbf, const std::optional<BiharmonicWeights>& biharmonic) {
+    RigTables t;
+    t.vertexCount = rig.runtime.mesh.vertexCount();
+    t.featureCount = rig.runtime.featureCount();
+    t.restPositions = flatten<float>(rig.restPositions);
+    fillPaddedRest(t);
+    t.featureRest = flatten<float>(rig.runtime.featureRest);
+    t.pbwFeature.resize(static_cast<size_t>(t.vertexCount) * 3);
+    t.pbwWeight.resize(static_cast<size_t>(t.vertexCount) * 3);
+    for (int p = 0; p < t.vertexCount; ++p)
+        for (int k = 0; k < 3; ++k) {
+            t.pbwFeature[3 * p + k] = rig.pbw.feature[p][k];
+            t.pbwWeight[3 * p + k] = static_cast<float>(rig.pbw.weight[p][k]);
+        }
+    for (double r : global.radii()) t.globalRadiusSquared.push_back(static_cast<float>(r * r));
+    if (grbf) {
+        t.grbfDistance = flatten<float>(rig.geodesics);
+        for (double r : grbf->radii()) t.grbfRadiusSquared.push_back(static_cast<float>(r * r));
+        t.grbfKernel = grbf->kernel();
+    }
+    if (biharmonic) {
+        t.biharmonicFeature = biharmonic->feature();
+        t.biharmonicWeight.assign(biharmonic->weight().begin(), biharmonic->weight().end());
+    }
+    t.vertexFans = buildWeldedVertexFans(rig.runtime.mesh, rig.surfacePoints);
+    return t;
+}
+
+}  // namespace
+
+Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options) {
+    if (auto valid = validateFeatures(mesh, features); !valid) return valid.error();
+    Rig rig;
+    RigRuntime& runtime = rig.runtime;
+    runtime.mesh = mesh;
+    runtime.features = features;
+    rig.options = options;
+    // The precompute runs on the surface (seams welded); its per-point results are spread
+    // back to the file's vertices.
+    rig.surfacePoints = findSurfacePoints(mesh);
+    const SurfacePoints& points = rig.surfacePoints;
+    const Mesh surface = weldSeams(mesh, points);
+    if (points.hasSeams())
+        if (auto welded = checkMesh(surface); !welded)
+            return prefixed(welded.error(), "the mesh with its " + std::to_string(points.seamPoints) + " seam points welded: ");
+    rig.restPositions.resize(mesh.vertexCount(), 3);
+    for (int v = 0; v < mesh.vertexCount(); ++v) rig.restPositions.row(v) = surface.vertices.row(points.pointOfVertex[v]);
+    const int n = runtime.featureCount();
+    std::vector<int> vertices;  // the features' surface points
+    runtime.featureRest.resize(n, 3);
+    for (int i = 0; i < n; ++i) {
+        vertices.push_back(points.pointOfVertex[features[i].vertex]);
+        runtime.featureRest.row(i) = surface.vertices.row(vertices.back());
+    }
+
+    auto start = Clock::now();
+    auto geodesics = computeGeodesics(surface, vertices, options.geodesics);
+    if (!geodesics) return geodesics.error();
+    runtime.featureGeodesics.resize(n, n);
+    for (int i = 0; i < n; ++i) runtime.featureGeodesics.row(i) = geodesics->row(vertices[i]);
+    if (points.hasSeams()) {
+        rig.geodesics.resize(mesh.vertexCount(), n);
+        for (int v = 0; v < mesh.vertexCount(); ++v) rig.geodesics.row(v) = geodesics->row(points.pointOfVertex[v]);
+    } else {
+        rig.geodesics = std::move(*geodesics);
+    }
+    rig.timings.geodesics = secondsSince(start);
+
+    start = Clock::now();
+    if (points.hasSeams()) {
+        const PbwTable perPoint = computePbwWeights(surface, vertices, geodesicsOnSurface(rig), options.pbw);
+        for (int point : points.pointOfVertex) {
+            rig.pbw.feature.push_back(perPoint.feature[point]);
+            rig.pbw.weight.push_back(perPoint.weight[point]);
+        }
+    } else {
+        rig.pbw = computePbwWeights(surface, vertices, rig.geodesics, options.pbw);
+    }
+    rig.timings.pbw = secondsSince(start);
+
+    start = Clock::now();
+    const Eigen::MatrixXd euclidean = pairwiseDistances(runtime.featureRest);
+    auto global = RbfSystem::create(euclidean, nearestNeighbourRadii(euclidean), RadialKernel::Multiquadric);
+    if (!global) return prefixed(global.error(), "global multiquadric RBF: ");
+    runtime.global = global->solver();
+    std::optional<RbfSystem> grbf;
+    if (options.buildGrbf) {
+        if (!runtime.featureGeodesics.allFinite())
+            return makeError(ErrorCode::InvalidInput, "GRBF: some feature points lie on different connected components of the mesh");
+        // Not symmetrised: the rows must be exactly what the evaluator reads at the
+        // feature vertices, so that GRBF interpolates the features exactly.
+        const Eigen::MatrixXd& g = runtime.featureGeodesics;
+        auto system = RbfSystem::create(g, nearestNeighbourRadii(g), options.grbfKernel);
+        if (!system) return prefixed(system.error(), "GRBF: ");
+        runtime.grbf = system->solver();
+        grbf.emplace(std::move(*system));
+    }
+    rig.timings.rbf = secondsSince(start);
+
+    std::optional<BiharmonicWeights> biharmonic;
+    if (options.buildBiharmonic) {
+        start = Clock::now();
+        auto weights = BiharmonicWeights::compute(surface, vertices, options.biharmonic);
+        if (!weights) return weights.error();
+        if (points.hasSeams()) weights->spreadToVertices(points);
+        runtime.biharmonicEnergy = weights->energy();
+        rig.biharmonicScreeningLength = weights->screeningLength();
+        biharmonic.emplace(std::move(*weights));
+        rig.timings.biharmonic = secondsSince(start);
+    }
+
+    start = Clock::now();
+    runtime.tables = makeTables(rig, *global, grbf, biharmonic);
+    rig.timings.tables = secondsSince(start);
+    return rig;
+}
+
+}  // namespace fd
