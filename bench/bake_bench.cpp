@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: facedrive_bake_bench [VERTICES >= 100] [FEATURES 2..%d] [LOADS >= 1]\n", kMaxGpuFeatures);
         return 2;
     }
-    const DemoFace face = makeDemoFaceOfSize(vertices);
+    const toolkit::DemoFace face = toolkit::makeDemoFaceOfSize(vertices);
     const std::string path = (std::filesystem::temp_directory_path() / ("facedrive_bake_bench_" + std::to_string(::getpid()) + ".fdrig")).string();
     std::printf("procedural face: %d vertices, %d features; %d loads each (median), file in %s\n", face.mesh.vertexCount(), features, loads, path.c_str());
     std::printf("%-10s %14s %9s %10s %9s %11s %10s %10s\n", "method", "precompute_ms", "bake_ms", "file_MB", "load_ms", "load/prec.", "read_ms", "parse_ms");
@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
         options.buildGrbf = false;
         options.buildBiharmonic = method == DeformationMethod::Biharmonic;
         auto t0 = Clock::now();
-        auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, features), options);
+        auto rig = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, features), options);
         if (!rig) return std::fprintf(stderr, "%s\n", rig.error().message.c_str()), 1;
         const double precompute = msSince(t0);
         RigFile file;

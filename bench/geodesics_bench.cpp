@@ -24,7 +24,7 @@ double secondsSince(std::chrono::steady_clock::time_point start) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    fd::tuneAllocatorForLargeArrays();  // as the facedrive CLI does
+    fd::toolkit::tuneAllocatorForLargeArrays();  // as the facedrive CLI does
     std::vector<int> sizes = {10000, 100000, 1000000};
     int sourceCount = 60;
     if (argc > 1) {
@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
     std::printf("%-9s %10s %12s %12s %12s  %s\n", "method", "vertices", "prepare_s", "distances_s", "total_s", "mean relative error vs exact (plane)");
     for (int target : sizes) {
         const int side = static_cast<int>(std::lround(std::sqrt(static_cast<double>(target)))) - 1;
-        const fd::Mesh mesh = fd::makeGrid(side, side, 1.0, 1.0);
+        const fd::Mesh mesh = fd::toolkit::makeGrid(side, side, 1.0, 1.0);
         std::vector<int> sources;
         for (int s = 0; s < sourceCount; ++s) sources.push_back(static_cast<int>((static_cast<long long>(s) * 7919 * 7919) % mesh.vertexCount()));
         // On a plane the geodesic is the Euclidean distance: report the accuracy too.

@@ -26,7 +26,7 @@ double residentMegabytes() {
 }
 
 /// Runs `frames` frames through `evaluator`; returns false on the first error.
-bool soak(const char* backend, Evaluator& evaluator, const RigRuntime& rig, const DemoFace& face, long frames) {
+bool soak(const char* backend, Evaluator& evaluator, const RigRuntime& rig, const toolkit::DemoFace& face, long frames) {
     const int n = rig.featureCount();
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount())), normals(positions.size());
     std::printf("%-7s %s\n%-7s %10s %12s %14s\n", backend, evaluator.description().c_str(), "", "frame", "RSS (MB)", "frame (ms)");
@@ -36,7 +36,7 @@ bool soak(const char* backend, Evaluator& evaluator, const RigRuntime& rig, cons
     for (long k = 0; k < frames; ++k) {
         const DeformationMethod method = kAllMethods[k % std::size(kAllMethods)];
         // One frame in seven loses one to three features, from a rotating set of gap patterns.
-        Eigen::MatrixX3d positionsNow = rig.featureRest + demoFeatureMotion(face, (k % 240) / 239.0);
+        Eigen::MatrixX3d positionsNow = rig.featureRest + toolkit::demoFeatureMotion(face, (k % 240) / 239.0);
         if (k % 7 == 0)
             for (int g = 0; g <= static_cast<int>(k / 7 % 3); ++g) positionsNow.row((k / 7 * 5 + 11 * g) % n).setConstant(kMissing);
         auto frame = prepareFrame(rig, positionsNow, method, 0.5);
@@ -66,7 +66,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "usage: facedrive_soak [FRAMES >= 1000] [cpu|vulkan|all]\n");
         return 2;
     }
-    const DemoFace face = makeDemoFace();
+    const toolkit::DemoFace face = toolkit::makeDemoFace();
     auto built = Rig::build(face.mesh, face.features);
     if (!built) return std::fprintf(stderr, "%s\n", built.error().message.c_str()), 1;
     const RigRuntime* rig = &built->runtime;
@@ -77,9 +77,9 @@ int main(int argc, char** argv) {
         if (!soak("cpu", cpu, *rig, face, frames)) return 1;
     }
     if (which != "cpu") {
-        auto device = vk::StandaloneDevice::create();
+        auto device = standalone::StandaloneDevice::create();
         if (!device) return std::fprintf(stderr, "vulkan: %s\n", device.error().message.c_str()), 1;
-        auto gpu = vk::GpuEvaluator::create(**device, rig->tables);
+        auto gpu = standalone::GpuEvaluator::create(**device, rig->tables);
         if (!gpu) return std::fprintf(stderr, "vulkan: %s\n", gpu.error().message.c_str()), 1;
         if (!soak("vulkan", **gpu, *rig, face, frames)) return 1;
     }

@@ -53,7 +53,7 @@ int main(int argc, char** argv) {
     save(out / "csv", 0, formatMocapCsv(capture));
     save(out / "trc", 0, formatTrc(capture, "seed.trc"));
 
-    const Mesh grid = makeSlitGrid(6, 6, 1.0, 1.0, 2);
+    const Mesh grid = toolkit::makeSlitGrid(6, 6, 1.0, 1.0, 2);
     save(out / "obj", 0, formatObj(grid.vertices, grid.triangles));
     save(out / "obj", 1, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 4/1/1 3/1/1\nf -1 -2 -3\n");
 

@@ -1,6 +1,5 @@
 # The facedrive command line.
 find_package(CLI11 REQUIRED)
-find_package(PNG REQUIRED)
 add_executable(facedrive
   main.cpp
   backend.cpp
@@ -20,17 +19,13 @@ add_executable(facedrive
   cmd_rig.cpp
   cmd_view.cpp
   deformation_options.cpp
-  frame_previewer.cpp
   gltf_options.cpp
   machine_rates.cpp
-  preview_colors.cpp
-  preview_image.cpp
   rig_input.cpp
   stop_signal.cpp
-  video_writer.cpp
 )
 target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::live facedrive::toolkit facedrive::standalone facedrive::preview facedrive::window
-                                        CLI11::CLI11 OpenMP::OpenMP_CXX PNG::PNG)
+                                        CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_compile_options(facedrive PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 if(TARGET facedrive_viewer_assets)
   target_link_libraries(facedrive PRIVATE facedrive_viewer_assets)

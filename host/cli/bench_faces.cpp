@@ -1,11 +1,9 @@
 // `facedrive bench --faces N`: N procedural faces (one rig, each face its own device tables,
 // frame parameters and motion) per frame. CPU: each face evaluated on its own against the
-// batch (fd::evaluateBatchOnCpu), beside one face alone for the per-vertex rate. Vulkan:
-// faces recorded one by one (GpuRig::record) against one GpuBatch, each with the time it
-// took to create the N faces on the device.
+// batch (fd::evaluateBatchOnCpu), beside one face alone for the per-vertex rate. Vulkan
+// (facedrive/standalone/gpu_benchmarks.h): faces recorded one by one (GpuRig::record)
+// against one GpuBatch, each with the time it took to create the N faces on the device.
 #include "bench_faces.h"
-
-#include <volk.h>
 
 #include <algorithm>
 #include <chrono>
@@ -17,7 +15,7 @@
 #include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/toolkit/demo_face.h>
-#include <facedrive/vulkan/gpu_batch.h>
+#include <facedrive/standalone/gpu_benchmarks.h>
 #include <facedrive/mesh/mesh_topology.h>
 #include "commands.h"
 #include "deformation_options.h"
@@ -90,113 +88,17 @@ Result<std::vector<Row>> benchCpu(const RigRuntime& rig, int faces, const Motion
     return rows;
 }
 
-/// The faces on the device: one evaluator, N rigs writing into one vertex buffer, and
-/// (batched) the batch. Timed from the evaluator's creation to the tables' upload done.
-struct DeviceFaces {
-    const vk::Functions* vk = nullptr;
-    vk::DeviceContext ctx;
-    std::unique_ptr<vk::DeviceEvaluator> evaluator;
-    std::vector<std::unique_ptr<vk::GpuRig>> rigs;
-    std::vector<vk::OutputId> outputs;
-    std::unique_ptr<vk::GpuBatch> batch;
-    vk::GpuBuffer vertices;
-    ~DeviceFaces() {
-        batch.reset();
-        rigs.clear();
-        if (vk) vk::destroyBuffer(*vk, ctx, vertices);
-    }
-};
-
-Result<void> createFaces(vk::StandaloneDevice& device, const RigRuntime& rig, int faces, bool batched, bool normals, VkCommandBuffer cmd, DeviceFaces& d) {
-    d.ctx = device.context();
-    auto evaluator = vk::DeviceEvaluator::create(d.ctx);
-    if (!evaluator) return evaluator.error();
-    d.evaluator = std::move(*evaluator);
-    d.vk = &d.evaluator->functions();
-    if (batched) {
-        const uint32_t n = static_cast<uint32_t>(faces);
-        auto batch = vk::GpuBatch::create(*d.evaluator, {1, n, n * static_cast<uint32_t>(rig.mesh.vertexCount()),
-                                                         n * static_cast<uint32_t>(rig.tables.vertexFans.ring.size())});
-        if (!batch) return batch.error();
-        d.batch = std::move(*batch);
-    }
-    const VkDeviceSize perFace = 24ull * rig.mesh.vertexCount();
-    auto vertices = vk::createBuffer(*d.vk, d.ctx, perFace * faces, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
-                                     VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (!vertices) return vertices.error();
-    d.vertices = *vertices;
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    vkResetCommandBuffer(cmd, 0);
-    vkBeginCommandBuffer(cmd, &begin);
-    for (int f = 0; f < faces; ++f) {
-        auto gpu = vk::GpuRig::create(*d.evaluator, rig.tables, {1, 1});
-        if (!gpu) return gpu.error();
-        auto output = (*gpu)->registerOutput({d.vertices.buffer, d.vertices.size, perFace * f, 6, 0, normals ? 3 : -1});
-        if (!output) return output.error();
-        if (batched)
-            if (auto added = d.batch->add(**gpu, *output); !added) return added.error();
-        (*gpu)->recordUpload(cmd);
-        d.rigs.push_back(std::move(*gpu));
-        d.outputs.push_back(*output);
-    }
-    vkEndCommandBuffer(cmd);
-    if (auto done = device.submitAndWait(cmd); !done) return done.error();
-    for (auto& gpu : d.rigs) gpu->releaseUploadBuffers();
-    return {};
-}
-
-Result<std::vector<Row>> benchVulkan(vk::StandaloneDevice& device, const RigRuntime& rig, int faces, const Motion& motion, DeformationMethod method,
+Result<std::vector<Row>> benchVulkan(standalone::StandaloneDevice& device, const RigRuntime& rig, int faces, const Motion& motion, DeformationMethod method,
                                      bool normals) {
-    auto cmd = device.allocateCommandBuffer();
-    if (!cmd) return cmd.error();
-    const VkDevice vkDevice = device.device();
-    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    queryInfo.queryCount = 2;
-    VkQueryPool pool = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateQueryPool(vkDevice, &queryInfo, nullptr, &pool); r != VK_SUCCESS) return vk::vulkanError("vkCreateQueryPool", r);
-    VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(device.context().physicalDevice, &props);
     const std::string name = device.deviceName() + (device.isCpu() ? " [CPU]" : "");
+    const int frames = static_cast<int>(motion.targets.size());
     std::vector<Row> rows;
-    std::vector<FrameParams> frames;
     for (const bool batched : {false, true}) {
-        DeviceFaces d;
-        const auto t0 = Clock::now();
-        if (auto made = createFaces(device, rig, faces, batched, normals, *cmd, d); !made) {
-            vkDestroyQueryPool(vkDevice, pool, nullptr);
-            return made.error();
-        }
-        const double createMs = msSince(t0);
-        std::vector<double> total, prepare, onDevice;
-        VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-        for (int k = 0; k < static_cast<int>(motion.targets.size()) + kWarmup; ++k) {
-            const auto f0 = Clock::now();
-            if (auto ok = prepareFrames(motion.requests(rig, k % static_cast<int>(motion.targets.size()), method), frames); !ok) return ok.error();
-            const double prepared = msSince(f0);
-            for (int f = 0; f < faces; ++f)
-                if (auto updated = d.rigs[f]->update(0, frames[f]); !updated) return updated.error();
-            vkResetCommandBuffer(*cmd, 0);
-            vkBeginCommandBuffer(*cmd, &begin);
-            vkCmdResetQueryPool(*cmd, pool, 0, 2);
-            vkCmdWriteTimestamp(*cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, pool, 0);
-            if (batched) d.batch->record(*cmd, 0);
-            else
-                for (int f = 0; f < faces; ++f) d.rigs[f]->record(*cmd, 0, d.outputs[f]);
-            vkCmdWriteTimestamp(*cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool, 1);
-            vkEndCommandBuffer(*cmd);
-            if (auto done = device.submitAndWait(*cmd); !done) return done.error();
-            const double host = msSince(f0);
-            uint64_t stamps[2] = {0, 0};
-            vkGetQueryPoolResults(vkDevice, pool, 0, 2, sizeof(stamps), stamps, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-            if (k < kWarmup) continue;
-            total.push_back(host);
-            prepare.push_back(prepared);
-            onDevice.push_back(double(stamps[1] - stamps[0]) * props.limits.timestampPeriod * 1e-6);
-        }
-        rows.push_back({"vulkan", name, batched ? "batched" : "separate", faces, createMs, median(total), median(prepare), median(onDevice)});
+        auto t = standalone::benchmarkGpuFaces(device, rig, faces, batched, normals, [&](int k) { return motion.requests(rig, k % frames, method); },
+                                               frames, kWarmup);
+        if (!t) return t.error();
+        rows.push_back({"vulkan", name, batched ? "batched" : "separate", faces, t->createMs, median(t->host), median(t->prepare), median(t->device)});
     }
-    vkDestroyQueryPool(vkDevice, pool, nullptr);
     return rows;
 }
 
@@ -210,13 +112,13 @@ int runFacesBench(const FacesBenchArgs& args) {
         counts.push_back(v);
     }
     const DeformationMethod method = *parseMethod(args.method);
-    const DemoFace face = makeDemoFaceOfSize(args.vertices);
-    auto built = Rig::build(face.mesh, spreadFeatures(face.mesh, args.features), rigOptionsFrom(DeformationArgs{}, {method}));
+    const toolkit::DemoFace face = toolkit::makeDemoFaceOfSize(args.vertices);
+    auto built = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, args.features), rigOptionsFrom(DeformationArgs{}, {method}));
     if (!built) return reportError(built.error());
     const RigRuntime& rig = built->runtime;
-    std::unique_ptr<vk::StandaloneDevice> device;
+    std::unique_ptr<standalone::StandaloneDevice> device;
     if (args.backend != "cpu") {
-        auto created = vk::StandaloneDevice::create();
+        auto created = standalone::StandaloneDevice::create();
         if (!created) return reportError(created.error());
         device = std::move(*created);
     }

@@ -76,7 +76,7 @@ int runAnimate(const AnimateArgs& args) {
                                                                   " plays at the capture's rate, and the file gives none (add a time_s column or give --fps)"));
     const FeatureFrames* frames = &take->frames;
     const double alpha = plan->options().solve.alpha;
-    auto backend = makeBackend(args.backend, rig->tables);
+    auto backend = standalone::makeEvaluatorBackend(args.backend, rig->tables);
     if (!backend) return reportError(backend.error());
     Evaluator& evaluator = *backend->evaluator;
     // Progress on a terminal only, on one line.

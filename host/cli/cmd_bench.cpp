@@ -1,6 +1,4 @@
 // `facedrive bench`: per-frame evaluation time, CPU against Vulkan, over mesh sizes.
-#include <volk.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -18,7 +16,7 @@
 #include "json_text.h"
 #include "machine_rates.h"
 #include "rig_input.h"
-#include <facedrive/vulkan/gpu_rig.h>
+#include <facedrive/standalone/gpu_benchmarks.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/mesh/mesh_topology.h>
@@ -60,63 +58,6 @@ Result<std::vector<int>> parseList(const std::string& text, const char* option) 
     return values;
 }
 
-/// Device time (timestamps around the recorded work) and host time (update, submit, wait);
-/// `shape` gets the dispatch shape the device chose.
-Result<std::pair<Timing, Timing>> benchVulkan(vk::StandaloneDevice& device, const RigRuntime& rig, const std::vector<FrameParams>& frames, bool normals,
-                                              vk::DispatchShape& shape) {
-    const vk::DeviceContext ctx = device.context();
-    auto functions = vk::loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
-    if (!functions) return functions.error();
-    auto evaluator = vk::DeviceEvaluator::create(ctx);
-    if (!evaluator) return evaluator.error();
-    auto gpu = vk::GpuRig::create(**evaluator, rig.tables, {1, 1});
-    if (!gpu) return gpu.error();
-    shape = (*gpu)->dispatchShape();
-    auto out = vk::createBuffer(*functions, ctx, 24ull * rig.mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
-                                VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (!out) return out.error();
-    vk::OutputBinding binding{out->buffer, out->size, 0, 6, 0, normals ? 3 : -1};
-    auto id = (*gpu)->registerOutput(binding);
-    VkQueryPoolCreateInfo queryInfo{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    queryInfo.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    queryInfo.queryCount = 2;
-    VkQueryPool pool = VK_NULL_HANDLE;
-    vkCreateQueryPool(ctx.device, &queryInfo, nullptr, &pool);
-    VkPhysicalDeviceProperties props;
-    vkGetPhysicalDeviceProperties(ctx.physicalDevice, &props);
-    VkCommandBuffer cmd = *device.allocateCommandBuffer();
-    VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
-    vkBeginCommandBuffer(cmd, &begin);
-    (*gpu)->recordUpload(cmd);
-    vkEndCommandBuffer(cmd);
-    if (auto done = device.submitAndWait(cmd); !done) return done.error();
-    (*gpu)->releaseUploadBuffers();
-    std::vector<double> deviceMs, hostMs;
-    const int warmup = 3;
-    for (int k = 0; k < static_cast<int>(frames.size()) + warmup; ++k) {
-        const auto t0 = std::chrono::steady_clock::now();
-        if (auto updated = (*gpu)->update(0, frames[k % frames.size()]); !updated) return updated.error();
-        vkResetCommandBuffer(cmd, 0);
-        vkBeginCommandBuffer(cmd, &begin);
-        vkCmdResetQueryPool(cmd, pool, 0, 2);
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, pool, 0);
-        (*gpu)->record(cmd, 0, *id);
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_BOTTOM_OF_PIPE_BIT, pool, 1);
-        vkEndCommandBuffer(cmd);
-        if (auto done = device.submitAndWait(cmd); !done) return done.error();
-        const double host = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-        uint64_t stamps[2] = {0, 0};
-        vkGetQueryPoolResults(ctx.device, pool, 0, 2, sizeof(stamps), stamps, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT);
-        if (k < warmup) continue;
-        hostMs.push_back(host);
-        deviceMs.push_back(double(stamps[1] - stamps[0]) * props.limits.timestampPeriod * 1e-6);
-    }
-    vkDestroyQueryPool(ctx.device, pool, nullptr);
-    gpu->reset();
-    vk::destroyBuffer(*functions, ctx, *out);
-    return std::pair{summarise(deviceMs), summarise(hostMs)};
-}
-
 int runBench(const BenchArgs& args) {
     if (!args.faces.empty()) {
         FacesBenchArgs faces;
@@ -137,9 +78,9 @@ int runBench(const BenchArgs& args) {
     auto counts = parseList(args.features, "--features");
     if (!counts) return reportError(counts.error());
     const DeformationMethod method = *parseMethod(args.method);
-    std::unique_ptr<vk::StandaloneDevice> device;
+    std::unique_ptr<standalone::StandaloneDevice> device;
     if (args.backend != "cpu") {
-        auto created = vk::StandaloneDevice::create();
+        auto created = standalone::StandaloneDevice::create();
         if (!created) return reportError(created.error());
         device = std::move(*created);
     }
@@ -153,8 +94,8 @@ int runBench(const BenchArgs& args) {
     } else {
         for (int target : *sizes)
             for (int n : *counts) {
-                const DemoFace face = makeDemoFaceOfSize(target);
-                auto rig = Rig::build(face.mesh, spreadFeatures(face.mesh, n), rigOptionsFrom(DeformationArgs{}, {method}));
+                const toolkit::DemoFace face = toolkit::makeDemoFaceOfSize(target);
+                auto rig = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, n), rigOptionsFrom(DeformationArgs{}, {method}));
                 if (!rig) return reportError(rig.error());
                 rigs.emplace_back("procedural face", LoadedRig{{}, std::move(rig->runtime), rig->timings, std::nullopt, rig->timings.total()});
             }
@@ -234,11 +175,10 @@ int runBench(const BenchArgs& args) {
             print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarise(ms), -1);
         }
         if (device) {
-            vk::DispatchShape shape;
-            auto t = benchVulkan(*device, *rig, frames, !args.noNormals, shape);
+            auto t = standalone::benchmarkGpuRig(*device, rig->tables, frames, !args.noNormals, args.frames, 3);
             if (!t) return reportError(t.error());
-            print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : "") + " wg " + std::to_string(shape.workgroupSize) + "x" +
-                                std::to_string(shape.verticesPerInvocation), t->second, t->first.median);
+            print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : "") + " wg " + std::to_string(t->shape.workgroupSize) + "x" +
+                                std::to_string(t->shape.verticesPerInvocation), summarise(t->host), summarise(t->device).median);
         }
     }
     if (!args.json && !roofline.empty()) {

@@ -16,7 +16,7 @@
 #include <facedrive/io/rig_file.h>
 #include "backend.h"
 #include "commands.h"
-#include "frame_previewer.h"
+#include <facedrive/preview/frame_previewer.h>
 
 namespace fd::cli {
 namespace {
@@ -37,8 +37,8 @@ int runDemo(const DemoArgs& args) {
     if (ec || !fs::is_directory(args.out)) return reportError(makeError(ErrorCode::IoError, args.out + ": cannot create output directory"));
     const std::string dir = args.out + "/";
 
-    const DemoFace face = args.vertices > 0 ? makeDemoFaceOfSize(args.vertices) : makeDemoFace();
-    const MarkerSet capture = makeDemoCapture(face, args.frames);
+    const toolkit::DemoFace face = args.vertices > 0 ? toolkit::makeDemoFaceOfSize(args.vertices) : toolkit::makeDemoFace();
+    const MarkerSet capture = toolkit::makeDemoCapture(face, args.frames);
     RigFile rigFile;
     rigFile.path = dir + "rig.json";
     rigFile.meshPath = dir + "face.obj";
@@ -64,11 +64,11 @@ int runDemo(const DemoArgs& args) {
     // The performance is known in target space, so the retargeting can be checked.
     double retargetError = 0.0, motion = 0.0;
     for (int k = 0; k < args.frames; ++k) {
-        const Eigen::MatrixX3d ideal = rig->featureRest + demoFeatureMotion(face, args.frames > 1 ? k / double(args.frames - 1) : 0.0);
+        const Eigen::MatrixX3d ideal = rig->featureRest + toolkit::demoFeatureMotion(face, args.frames > 1 ? k / double(args.frames - 1) : 0.0);
         retargetError = std::max(retargetError, (frames->positions[k] - ideal).rowwise().norm().maxCoeff());
         motion = std::max(motion, (ideal - rig->featureRest).rowwise().norm().maxCoeff());
     }
-    auto backend = makeBackend(args.backend, rig->tables);
+    auto backend = standalone::makeEvaluatorBackend(args.backend, rig->tables);
     if (!backend) return reportError(backend.error());
     Evaluator& evaluator = *backend->evaluator;
     // One evaluation feeds both outputs: the point cache and the OBJ frames.
@@ -99,15 +99,15 @@ int runDemo(const DemoArgs& args) {
     for (const auto& f : previewFrames) preview += " " + std::to_string(f.first);
     preview += ")";
     {
-        std::unique_ptr<vk::StandaloneDevice> own;
-        vk::StandaloneDevice* device = backend->device.get();
+        std::unique_ptr<standalone::StandaloneDevice> own;
+        standalone::StandaloneDevice* device = backend->device.get();
         if (!device) {
-            auto created = vk::StandaloneDevice::create();
+            auto created = standalone::StandaloneDevice::create();
             if (created) own = std::move(*created), device = own.get();
             else preview = "no preview.png (" + created.error().message + ")";
         }
         if (device)
-            if (auto sheet = writeSkinSheet(*device, *rig, previewFrames, dir + "preview.png", args.previewSize); !sheet) return reportError(sheet.error());
+            if (auto sheet = preview::writeSkinSheet(*device, *rig, previewFrames, dir + "preview.png", args.previewSize); !sheet) return reportError(sheet.error());
     }
 
     std::ostringstream report;

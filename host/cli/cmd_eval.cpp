@@ -69,7 +69,7 @@ int runEval(const EvalArgs& args) {
         FrameSolver solver(*rig, {method, alpha});
         auto stats = evaluateAnimation(solver, evaluator, *frames, [&](const std::vector<float>& p) { predicted.push_back(p); });
         if (!stats) return reportError(stats.error());
-        const FidelityReport r = compareWithTruth(predicted, *truth, rig->tables.restPositions, args.movingThreshold);
+        const toolkit::FidelityReport r = toolkit::compareWithTruth(predicted, *truth, rig->tables.restPositions, args.movingThreshold);
         // Mean per-vertex RMS error of each feature's cell, worst first.
         std::vector<double> cellError(static_cast<size_t>(rig->featureCount()), 0.0);
         std::vector<int> cellSize(cellError.size(), 0);

@@ -16,7 +16,7 @@ namespace fd::cli {
 namespace {
 
 int listVulkanDevices() {
-    auto devices = vk::StandaloneDevice::listDevices();
+    auto devices = standalone::StandaloneDevice::listDevices();
     if (!devices) return reportError(devices.error());
     for (size_t i = 0; i < devices->size(); ++i) {
         const auto& d = (*devices)[i];

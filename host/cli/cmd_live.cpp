@@ -26,8 +26,8 @@
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
-#include "preview_colors.h"
-#include "preview_image.h"
+#include <facedrive/preview/preview_colors.h>
+#include <facedrive/preview/preview_image.h>
 #include "rig_input.h"
 #include "stop_signal.h"
 
@@ -69,17 +69,17 @@ Result<OneEuroParameters> parseOneEuro(const std::string& text) {
 
 /// --window: the face in a window of its own, drawn from the GPU runtime's vertex buffer,
 /// skin-coloured and framed from the front as `render` frames the rest pose.
-Result<std::unique_ptr<vk::FaceWindow>> openWindow(const LiveArgs& args, const RigRuntime& rig, live::LatencySamples& latencies) {
-    vk::FaceWindowOptions options;
-    if (auto size = parsePictureSize(args.windowSize, "--window-size", options.width, options.height); !size) return size.error();
+Result<std::unique_ptr<window::FaceWindow>> openWindow(const LiveArgs& args, const RigRuntime& rig, live::LatencySamples& latencies) {
+    window::FaceWindowOptions options;
+    if (auto size = preview::parsePictureSize(args.windowSize, "--window-size", options.width, options.height); !size) return size.error();
     options.title = "facedrive live";
     options.readBack = !args.windowCapture.empty();
     options.onVerticesWritten = [&latencies](double ms) { latencies.add(ms); };
     const Eigen::Vector3f lower = rig.mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig.mesh.vertices.colwise().maxCoeff().cast<float>();
     std::vector<float> colours;
-    for (int v = 0; v < rig.mesh.vertexCount(); ++v) colours.insert(colours.end(), {kSkin.x(), kSkin.y(), kSkin.z()});
-    return vk::FaceWindow::create(rig.tables, rig.mesh.triangles, colours, framedCamera("front", lower, upper, options.width, options.height),
-                                  kPreviewBackground, options);
+    for (int v = 0; v < rig.mesh.vertexCount(); ++v) colours.insert(colours.end(), {preview::kSkin.x(), preview::kSkin.y(), preview::kSkin.z()});
+    return window::FaceWindow::create(rig.tables, rig.mesh.triangles, colours, preview::framedCamera("front", lower, upper, options.width, options.height),
+                                  preview::kPreviewBackground, options);
 }
 
 int runLive(const LiveArgs& args) {
@@ -115,7 +115,7 @@ int runLive(const LiveArgs& args) {
     if (!capture) return reportError(capture.error());
     live::LiveSession session(std::move(*capture), plan->solver());
     if (args.threads > 0) omp_set_num_threads(args.threads);
-    auto backend = makeBackend(args.backend, rig.tables);
+    auto backend = standalone::makeEvaluatorBackend(args.backend, rig.tables);
     if (!backend) return reportError(backend.error());
     auto address = live::parseUdpUrl(args.listen, "--listen");
     if (!address) return reportError(address.error());
@@ -129,7 +129,7 @@ int runLive(const LiveArgs& args) {
         out.emplace(std::move(*writer));
     }
     live::LatencySamples windowLatencies;
-    std::unique_ptr<vk::FaceWindow> window;
+    std::unique_ptr<window::FaceWindow> window;
     if (args.window) {
         auto opened = openWindow(args, rig, windowLatencies);
         if (!opened) return reportError(opened.error());
@@ -144,7 +144,7 @@ int runLive(const LiveArgs& args) {
 
     // On Vulkan the vertices are written when the device's timestamp says (where it
     // calibrates against the host's clock), not when the read-back is done.
-    auto* onDevice = dynamic_cast<vk::GpuEvaluator*>(backend->evaluator.get());
+    auto* onDevice = dynamic_cast<standalone::GpuEvaluator*>(backend->evaluator.get());
     if (onDevice)
         if (auto timed = onDevice->timeVertexWrites(); !timed) return reportError(timed.error());
     // Everything the loop touches is made here: a frame allocates nothing.
@@ -197,7 +197,7 @@ int runLive(const LiveArgs& args) {
         if (session.counts().applied == 0) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: no frame was applied, nothing to capture"));
         auto shown = window->drawAndReadBack(lastPose, Clock::now());
         if (!shown) return reportError(shown.error());
-        if (auto written = writePng(args.windowCapture, *shown); !written) return reportError(written.error());
+        if (auto written = preview::writePng(args.windowCapture, *shown); !written) return reportError(written.error());
     }
     if (window)
         if (auto finished = window->finish(); !finished) return reportError(finished.error());

@@ -10,10 +10,10 @@
 #include <facedrive/core/text_parse.h>
 #include "commands.h"
 #include "deformation_options.h"
-#include "frame_previewer.h"
-#include "preview_colors.h"
-#include "preview_image.h"
-#include "video_writer.h"
+#include <facedrive/preview/frame_previewer.h>
+#include <facedrive/preview/preview_colors.h>
+#include <facedrive/preview/preview_image.h>
+#include <facedrive/preview/video_writer.h>
 #include <facedrive/core/quoted_text.h>
 
 namespace fd::cli {
@@ -66,21 +66,21 @@ Result<PointCache> readCacheFor(const std::string& path, const RigRuntime& rig) 
 
 int runRender(const RenderArgs& args) {
     int width = 0, height = 0;
-    if (auto size = parsePictureSize(args.size, "--size", width, height); !size) return reportError(size.error());
+    if (auto size = preview::parsePictureSize(args.size, "--size", width, height); !size) return reportError(size.error());
     if (args.anim.empty() && args.compare.empty()) return reportError(makeError(ErrorCode::InvalidInput, "give --anim or --compare"));
-    const PreviewColouring colouring = args.color == "displacement" ? PreviewColouring::Displacement
-                                       : args.color == "error"      ? PreviewColouring::Error
-                                       : args.color == "cells"      ? PreviewColouring::Cells
-                                       : args.color == "weights"    ? PreviewColouring::Weights
-                                                                    : PreviewColouring::Skin;
-    if (colouring == PreviewColouring::Error && args.truth.empty()) return reportError(makeError(ErrorCode::InvalidInput, "--color error needs --truth"));
-    if (colouring == PreviewColouring::Weights && args.feature.empty()) return reportError(makeError(ErrorCode::InvalidInput, "--color weights needs --feature"));
+    const preview::PreviewColouring colouring = args.color == "displacement" ? preview::PreviewColouring::Displacement
+                                       : args.color == "error"      ? preview::PreviewColouring::Error
+                                       : args.color == "cells"      ? preview::PreviewColouring::Cells
+                                       : args.color == "weights"    ? preview::PreviewColouring::Weights
+                                                                    : preview::PreviewColouring::Skin;
+    if (colouring == preview::PreviewColouring::Error && args.truth.empty()) return reportError(makeError(ErrorCode::InvalidInput, "--color error needs --truth"));
+    if (colouring == preview::PreviewColouring::Weights && args.feature.empty()) return reportError(makeError(ErrorCode::InvalidInput, "--color weights needs --feature"));
     if (!args.video.empty())
-        if (auto found = ffmpegAvailable(); !found) return reportError(found.error());
+        if (auto found = preview::ffmpegAvailable(); !found) return reportError(found.error());
 
     const DeformationMethod weightsOf = *parseMethod(args.method);  // CLI11 has checked the name
     std::vector<DeformationMethod> needs;  // the tables beyond PBW's that the picture shows
-    if (colouring == PreviewColouring::Weights && weightsOf == DeformationMethod::Biharmonic) needs.push_back(weightsOf);
+    if (colouring == preview::PreviewColouring::Weights && weightsOf == DeformationMethod::Biharmonic) needs.push_back(weightsOf);
     auto loaded = loadRigInput(args.rig, args.mesh, DeformationArgs{}, needs);
     if (!loaded) return reportError(loaded.error());
     const RigFile* rigFile = &loaded->file;
@@ -97,7 +97,7 @@ int runRender(const RenderArgs& args) {
     int available = static_cast<int>(shown[0].cache.samples.size());
     for (const auto& s : shown) available = std::min(available, static_cast<int>(s.cache.samples.size()));
     PointCache truth;
-    if (colouring == PreviewColouring::Error) {
+    if (colouring == preview::PreviewColouring::Error) {
         auto t = readCacheFor(args.truth, *rig);
         if (!t) return reportError(t.error());
         truth = std::move(*t);
@@ -106,22 +106,22 @@ int runRender(const RenderArgs& args) {
     auto frames = parseFrames(args.frames, available);
     if (!frames) return reportError(frames.error());
 
-    PreviewSettings settings;
+    preview::PreviewSettings settings;
     settings.width = width, settings.height = height, settings.view = args.view, settings.colouring = colouring;
     settings.units = rigFile->units;
     settings.weightsOf = weightsOf;
-    if (colouring == PreviewColouring::Weights && (settings.feature = rig->featureIndex(args.feature)) < 0)
+    if (colouring == preview::PreviewColouring::Weights && (settings.feature = rig->featureIndex(args.feature)) < 0)
         return reportError(makeError(ErrorCode::InvalidInput, "--feature: " + quote(args.feature) + " is not a feature of the rig"));
 
     // One box (the rest pose's: a method that explodes must not shrink the others) and
     // one heat-map top for every picture, so that they compare.
     const Eigen::Vector3f lower = rig->mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig->mesh.vertices.colwise().maxCoeff().cast<float>();
     float top = static_cast<float>(args.maxValue);
-    if (top <= 0 && (colouring == PreviewColouring::Displacement || colouring == PreviewColouring::Error)) {
+    if (top <= 0 && (colouring == preview::PreviewColouring::Displacement || colouring == preview::PreviewColouring::Error)) {
         std::vector<float> values;
         for (const auto& s : shown)
             for (int k : *frames) {
-                const auto d = vertexDistances(s.cache.samples[k], colouring == PreviewColouring::Error ? truth.samples[k] : rig->tables.restPositions);
+                const auto d = preview::vertexDistances(s.cache.samples[k], colouring == preview::PreviewColouring::Error ? truth.samples[k] : rig->tables.restPositions);
                 values.insert(values.end(), d.begin(), d.end());
             }
         // The 99th percentile: a few wild vertices should not wash out the map.
@@ -130,31 +130,31 @@ int runRender(const RenderArgs& args) {
     }
     if (!(top > 0)) top = 1.0f;  // nothing moves: the zero colour everywhere, legend 0 to 1
 
-    auto device = vk::StandaloneDevice::create();
+    auto device = standalone::StandaloneDevice::create();
     if (!device) return reportError(device.error());
-    auto previewer = FramePreviewer::create(**device, *rig, settings, lower, upper);
+    auto previewer = preview::FramePreviewer::create(**device, *rig, settings, lower, upper);
     if (!previewer) return reportError(previewer.error());
     std::error_code ec;
     fs::create_directories(args.out, ec);
     if (!fs::is_directory(args.out)) return reportError(makeError(ErrorCode::IoError, args.out + ": cannot create the output folder"));
-    std::unique_ptr<VideoWriter> video;
-    std::vector<vk::RgbaImage> pictures;
+    std::unique_ptr<preview::VideoWriter> video;
+    std::vector<preview::RgbaImage> pictures;
     for (int k : *frames) {
-        std::vector<vk::RgbaImage> panels;
+        std::vector<preview::RgbaImage> panels;
         std::vector<std::string> labels;
         for (const auto& s : shown) {
-            auto panel = (*previewer)->render(s.cache.samples[k], colouring == PreviewColouring::Error ? &truth.samples[k] : nullptr, top);
+            auto panel = (*previewer)->render(s.cache.samples[k], colouring == preview::PreviewColouring::Error ? &truth.samples[k] : nullptr, top);
             if (!panel) return reportError(panel.error());
             panels.push_back(std::move(*panel));
             labels.push_back(shown.size() > 1 ? s.label + " - frame " + std::to_string(k) : "frame " + std::to_string(k));
         }
-        vk::RgbaImage picture = sideBySide(panels, labels, kPreviewBackground);
+        preview::RgbaImage picture = preview::sideBySide(panels, labels, preview::kPreviewBackground);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", k);
-        if (auto written = writePng((fs::path(args.out) / name).string(), picture); !written) return reportError(written.error());
+        if (auto written = preview::writePng((fs::path(args.out) / name).string(), picture); !written) return reportError(written.error());
         if (!args.video.empty()) {
             if (!video) {
-                auto opened = VideoWriter::open(args.video, picture.width, picture.height, args.fps);
+                auto opened = preview::VideoWriter::open(args.video, picture.width, picture.height, args.fps);
                 if (!opened) return reportError(opened.error());
                 video = std::move(*opened);
             }
@@ -166,7 +166,7 @@ int runRender(const RenderArgs& args) {
         if (auto done = video->finish(); !done) return reportError(done.error());
     if (args.sheet) {
         const int columns = shown.size() > 1 ? 1 : static_cast<int>(std::ceil(std::sqrt(double(pictures.size()))));
-        if (auto written = writePng((fs::path(args.out) / "sheet.png").string(), grid(pictures, columns, kPreviewBackground)); !written)
+        if (auto written = preview::writePng((fs::path(args.out) / "sheet.png").string(), preview::grid(pictures, columns, preview::kPreviewBackground)); !written)
             return reportError(written.error());
     }
     std::printf("facedrive render: %zu frame(s) of %zu cache(s), %dx%d, %s view, %s, on %s -> %s%s%s\n", frames->size(), shown.size(), width, height,

@@ -15,7 +15,7 @@ std::string flagOf(const std::string& option) {
         {"labelMap", "--label-map"},   {"captureUnits", "--mocap-units"}, {"neutralFrame", "--neutral-frame"}, {"smoothFrames", "--smooth"},
         {"maxGapFrames", "--max-gap"}, {"stabilize", "--stabilize"},      {"resampleHz", "--fps"},             {"maxJump", "--max-jump"},
         {"maxDisplacement", "--max-displacement"}, {"strict", "--strict"}, {"landmarks", "--landmarks"},       {"method", "--method"},
-        {"streamRateHz", "--rate"}};
+        {"streamRateHz", "--rate"}, {"backend", "--backend"}};
     const auto at = flags.find(option);
     return at == flags.end() ? "" : at->second;
 }
@@ -39,7 +39,7 @@ void reportWarning(const std::string& message, const std::string& option) {
 }  // namespace fd::cli
 
 int main(int argc, char** argv) {
-    fd::tuneAllocatorForLargeArrays();
+    fd::toolkit::tuneAllocatorForLargeArrays();
     CLI::App app{"facedrive: drives a 3D face mesh from sparse facial motion-capture markers "
                  "(Li, Zhang, Zhou, Wei 2013, hybrid PBW + multiquadric RBF)."};
     app.set_version_flag("--version", "facedrive " FACEDRIVE_VERSION_STRING);

@@ -4,9 +4,13 @@
 # embedder brings their own device.
 find_package(Volk REQUIRED)
 add_library(facedrive_standalone STATIC
+  src/device_buffer.cpp
   src/device_clock.cpp
+  src/evaluator_backend.cpp
+  src/gpu_benchmarks.cpp
   src/gpu_evaluator.cpp
   src/standalone_device.cpp
+  src/timestamp_queries.cpp
   ${VOLK_SOURCE}
 )
 add_library(facedrive::standalone ALIAS facedrive_standalone)

@@ -17,7 +17,7 @@ class CliGeodesics : public ::testing::Test {
 protected:
     void SetUp() override {
         dir = makeTempDir(::testing::UnitTest::GetInstance()->current_test_info()->name());
-        const Mesh grid = makeGrid(10, 10, 1.0, 1.0);
+        const Mesh grid = toolkit::makeGrid(10, 10, 1.0, 1.0);
         writeText(dir + "/grid.obj", formatObj(grid.vertices, grid.triangles));
         out = dir + "/d.csv";
     }
@@ -34,7 +34,7 @@ TEST_F(CliGeodesics, WritesOneRowPerVertexAndOneColumnPerSource) {
 }
 
 TEST_F(CliGeodesics, InfoReportsBoundaryLoops) {
-    const Mesh slit = makeSlitGrid(10, 10, 1.0, 1.0, 4);
+    const Mesh slit = toolkit::makeSlitGrid(10, 10, 1.0, 1.0, 4);
     writeText(dir + "/slit.obj", formatObj(slit.vertices, slit.triangles));
     const auto run = runFacedrive("info " + dir + "/slit.obj");
     ASSERT_EQ(run.exitCode, 0) << run.output;

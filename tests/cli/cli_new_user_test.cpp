@@ -27,7 +27,7 @@ class CliNewUser : public ::testing::Test {
 protected:
     void SetUp() override {
         dir = makeTempDir(std::string("new_user_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
-        face = makeDemoFace(40);
+        face = toolkit::makeDemoFace(40);
         seamed = cutAlongSeam(face.mesh, copyOf);
         writeText(dir + "/head.obj", formatObj(seamed.vertices, seamed.triangles));
         capture = makeLabCapture(face, 200, 0.03, truth);  // 2 s at 100 Hz
@@ -50,7 +50,7 @@ protected:
     void TearDown() override { fs::remove_all(dir); }
 
     std::string dir;
-    DemoFace face;
+    toolkit::DemoFace face;
     std::vector<int> copyOf;
     Mesh seamed;
     LabCaptureTruth truth;
@@ -98,7 +98,7 @@ TEST_F(CliNewUser, RigAndAnimateWithoutLandmarksOrStabilisationEqualTheHandMadeR
     std::vector<float> expected(3 * static_cast<size_t>(seamed.vertexCount()));
     double autoError = 0, handError = 0, motion = 0;
     for (int k = 0; k < capture.frameCount(); ++k) {
-        const Eigen::MatrixX3d target = truthRig.featureRest + demoFeatureMotion(face, k / double(capture.frameCount() - 1));
+        const Eigen::MatrixX3d target = truthRig.featureRest + toolkit::demoFeatureMotion(face, k / double(capture.frameCount() - 1));
         evaluateOnCpu(truthRig.tables, *prepareFrame(truthRig, target, kDefaultMethod, 0.5), expected.data());
         for (size_t i = 0; i < expected.size(); ++i) {
             autoError = std::max(autoError, std::abs(double(a->samples[k][i]) - expected[i]));

@@ -22,8 +22,8 @@ namespace fd {
 namespace {
 
 struct Stream {
-    DemoFace face = makeDemoFace(40);
-    MarkerSet capture = makeDemoCapture(face, 60);
+    toolkit::DemoFace face = toolkit::makeDemoFace(40);
+    MarkerSet capture = toolkit::makeDemoCapture(face, 60);
 
     /// Frame k as its datagram; `lost` markers sent as NaN.
     std::vector<uint8_t> datagram(int k, const std::vector<int>& lost = {}) const {
@@ -41,7 +41,7 @@ struct Stream {
 
 /// The plan both chains run: stabilised on the face's list, a lost marker left out at
 /// once (a new set of present features).
-CapturePlanOptions planOptions(const DemoFace& face, DeformationMethod method) {
+CapturePlanOptions planOptions(const toolkit::DemoFace& face, DeformationMethod method) {
     CapturePlanOptions o;
     o.stabilize.mode = StabilizationOptions::Mode::Labels;
     o.stabilize.labels = face.stabilize;
@@ -112,17 +112,17 @@ INSTANTIATE_TEST_SUITE_P(Methods, LiveSessionAllocations,
 // `live --backend vulkan`: a frame through the GPU evaluator allocates nothing in
 // facedrive's code (the driver's own allocations, in C, are not counted).
 TEST(GpuEvaluatorAllocations, AFrameAllocatesNothingInFacedrive) {
-    auto device = vk::StandaloneDevice::create();
+    auto device = standalone::StandaloneDevice::create();
     if (!device) {
         const char* ci = std::getenv("CI");
         if (ci && std::string(ci) == "true") FAIL() << device.error().message;
         GTEST_SKIP() << device.error().message;
     }
-    const DemoFace face = makeDemoFace(30);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     auto built = Rig::build(face.mesh, face.features);
     ASSERT_TRUE(built.ok());
     const RigRuntime& rig = built->runtime;
-    auto evaluator = vk::GpuEvaluator::create(**device, rig.tables);
+    auto evaluator = standalone::GpuEvaluator::create(**device, rig.tables);
     ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
     ASSERT_TRUE((*evaluator)->timeVertexWrites().ok());  // as `live` runs it
     auto frame = prepareFrame(rig, rig.featureRest, DeformationMethod::Biharmonic, 0.5);

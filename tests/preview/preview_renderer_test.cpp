@@ -33,14 +33,14 @@ std::vector<float> normalsOf(const Mesh& mesh, const std::vector<float>& positio
     return normals;
 }
 
-bool isBackground(const vk::RgbaImage& image, size_t pixel) {
+bool isBackground(const preview::RgbaImage& image, size_t pixel) {
     for (int c = 0; c < 3; ++c)
         if (std::abs(image.pixels[4 * pixel + c] - std::lround(255 * kBackground[c])) > 1) return false;
     return true;
 }
 
-vk::RgbaImage render(const Mesh& mesh, const std::vector<float>& colors, const vk::PreviewCamera& camera, int size) {
-    auto renderer = vk::PreviewRenderer::create(*vulkanDevice(), size, size, mesh.triangles, mesh.vertexCount());
+preview::RgbaImage render(const Mesh& mesh, const std::vector<float>& colors, const preview::PreviewCamera& camera, int size) {
+    auto renderer = preview::PreviewRenderer::create(*vulkanDevice(), size, size, mesh.triangles, mesh.vertexCount());
     EXPECT_TRUE(renderer.ok()) << renderer.error().message;
     const std::vector<float> positions = floats(mesh.vertices);
     auto image = (*renderer)->render(positions.data(), normalsOf(mesh, positions).data(), colors.data(), camera, kBackground);
@@ -52,10 +52,10 @@ TEST(PreviewRenderer, SphereCoversItsAnalyticDisc) {
     FD_REQUIRE_VULKAN();
     const double radius = 1.0, distance = 5.0;
     const float fov = 0.6f;
-    const Mesh sphere = makeIcosphere(radius, 5);  // 10,242 vertices: the polygon's area is within 0.1% of the sphere's
+    const Mesh sphere = toolkit::makeIcosphere(radius, 5);  // 10,242 vertices: the polygon's area is within 0.1% of the sphere's
     const int size = 400;
-    const auto camera = vk::lookAt({0, 0, float(distance)}, {0, 0, 0}, fov, 1.0f, 0.1f, 20.0f);
-    const vk::RgbaImage image = render(sphere, std::vector<float>(3 * sphere.vertexCount(), 0.8f), camera, size);
+    const auto camera = preview::lookAt({0, 0, float(distance)}, {0, 0, 0}, fov, 1.0f, 0.1f, 20.0f);
+    const preview::RgbaImage image = render(sphere, std::vector<float>(3 * sphere.vertexCount(), 0.8f), camera, size);
     size_t covered = 0;
     for (size_t p = 0; p < static_cast<size_t>(size) * size; ++p) covered += !isBackground(image, p);
     // The silhouette cone has half-angle asin(r/d); on the image plane, radius f tan(that).
@@ -94,7 +94,7 @@ ColouredCube makeCube() {
     return cube;
 }
 
-int redPixels(const vk::RgbaImage& image) {
+int redPixels(const preview::RgbaImage& image) {
     int red = 0;
     for (size_t p = 0; p < image.pixels.size() / 4; ++p) red += image.pixels[4 * p] > 3 * image.pixels[4 * p + 1] + 20;
     return red;
@@ -103,7 +103,7 @@ int redPixels(const vk::RgbaImage& image) {
 TEST(PreviewRenderer, OneColouredSideShowsOnlyFromItsSide) {
     FD_REQUIRE_VULKAN();
     const ColouredCube cube = makeCube();
-    const auto seen = [&](const Eigen::Vector3f& eye) { return redPixels(render(cube.mesh, cube.colors, vk::lookAt(eye, {0, 0, 0}, 0.8f, 1.0f, 0.1f, 50.0f), 200)); };
+    const auto seen = [&](const Eigen::Vector3f& eye) { return redPixels(render(cube.mesh, cube.colors, preview::lookAt(eye, {0, 0, 0}, 0.8f, 1.0f, 0.1f, 50.0f), 200)); };
     EXPECT_GT(seen({8, 1, 2}), 2000);  // the red face, seen from its side
     EXPECT_EQ(seen({-8, 1, 2}), 0);    // behind the cube: depth testing hides it
     EXPECT_EQ(seen({0, 0, 8}), 0);     // edge-on
@@ -112,11 +112,11 @@ TEST(PreviewRenderer, OneColouredSideShowsOnlyFromItsSide) {
 
 TEST(PreviewRenderer, LightingScalesColoursWithoutChangingTheirHue) {
     FD_REQUIRE_VULKAN();
-    const Mesh sphere = makeIcosphere(1.0, 3);
+    const Mesh sphere = toolkit::makeIcosphere(1.0, 3);
     const Eigen::Vector3f albedo(0.2f, 0.4f, 0.8f);
     std::vector<float> colors;
     for (int p = 0; p < sphere.vertexCount(); ++p) colors.insert(colors.end(), {albedo.x(), albedo.y(), albedo.z()});
-    const vk::RgbaImage image = render(sphere, colors, vk::lookAt({1, 2, 4}, {0, 0, 0}, 0.8f, 1.0f, 0.1f, 20.0f), 160);
+    const preview::RgbaImage image = render(sphere, colors, preview::lookAt({1, 2, 4}, {0, 0, 0}, 0.8f, 1.0f, 0.1f, 20.0f), 160);
     int lit = 0;
     for (size_t p = 0; p < image.pixels.size() / 4; ++p) {
         if (isBackground(image, p)) continue;

@@ -8,7 +8,7 @@
 
 #include <facedrive/runtime/frame_params.h>
 #include <facedrive/standalone/standalone_device.h>
-#include <facedrive/vulkan/gpu_buffer.h>
+#include <facedrive/standalone/device_buffer.h>
 
 namespace fd::test {
 
@@ -25,8 +25,7 @@ void expectMatchesCpu(const RigRuntime& rig, const FrameParams& frame, const flo
 /// Plays a renderer: its own interleaved vertex buffer and its own command buffer.
 class Renderer {
 public:
-    explicit Renderer(vk::StandaloneDevice& device) : m_device(device), m_ctx(device.context()) {
-        m_vk = *vk::loadFunctions(m_ctx.instance, m_ctx.device, m_ctx.getInstanceProcAddr);
+    explicit Renderer(standalone::StandaloneDevice& device) : m_device(device), m_ctx(device.context()) {
         VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
         poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;  // re-recorded every frame
         poolInfo.queueFamilyIndex = m_ctx.queueFamily;
@@ -38,15 +37,16 @@ public:
         vkAllocateCommandBuffers(m_ctx.device, &alloc, &m_cmd);
     }
     ~Renderer() {
-        vk::destroyBuffer(m_vk, m_ctx, m_vertices);
+        m_vertices.reset();
         vkDestroyCommandPool(m_ctx.device, m_pool, nullptr);
     }
     float* makeVertexBuffer(VkDeviceSize bytes) {
-        m_vertices = *vk::createBuffer(m_vk, m_ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
-                                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-        return static_cast<float*>(m_vertices.mapped);
+        auto made = standalone::DeviceBuffer::create(m_device, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT,
+                                                     VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        m_vertices = std::move(*made);
+        return static_cast<float*>(m_vertices.mapped());
     }
-    VkBuffer vertexBuffer() const { return m_vertices.buffer; }
+    VkBuffer vertexBuffer() const { return m_vertices.buffer(); }
     template <class Record>
     void submit(Record record) {
         VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
@@ -62,12 +62,11 @@ public:
     }
 
 private:
-    vk::StandaloneDevice& m_device;
+    standalone::StandaloneDevice& m_device;
     vk::DeviceContext m_ctx;
-    vk::Functions m_vk;
     VkCommandPool m_pool = VK_NULL_HANDLE;
     VkCommandBuffer m_cmd = VK_NULL_HANDLE;
-    vk::GpuBuffer m_vertices;
+    standalone::DeviceBuffer m_vertices;
 };
 
 }  // namespace fd::test

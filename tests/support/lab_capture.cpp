@@ -9,7 +9,7 @@
 
 namespace fd::test {
 
-MarkerSet makeLabCapture(const DemoFace& face, int frames, double gapFraction, LabCaptureTruth& truth) {
+MarkerSet makeLabCapture(const toolkit::DemoFace& face, int frames, double gapFraction, LabCaptureTruth& truth) {
     const Eigen::Index n = static_cast<Eigen::Index>(face.features.size());
     Eigen::MatrixX3d rest(n + 4, 3);
     for (Eigen::Index i = 0; i < n; ++i) rest.row(i) = face.mesh.vertices.row(face.features[i].vertex);
@@ -37,7 +37,7 @@ MarkerSet makeLabCapture(const DemoFace& face, int frames, double gapFraction, L
     truth.headRotation.clear();
     for (int k = 0; k < frames; ++k) {
         const double t = frames > 1 ? k / double(frames - 1) : 0.0;
-        const Eigen::MatrixX3d s = demoFeatureMotion(face, t);
+        const Eigen::MatrixX3d s = toolkit::demoFeatureMotion(face, t);
         const double nod = 0.17 * std::sin(2 * std::numbers::pi * t), turn = 0.12 * std::sin(3 * std::numbers::pi * t);
         const Eigen::Matrix3d R = (Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(nod, Eigen::Vector3d::UnitX())).toRotationMatrix();
         const Eigen::RowVector3d move(3.0 * std::sin(2 * std::numbers::pi * t), 1.0 * std::sin(std::numbers::pi * t), -1.5 * std::sin(std::numbers::pi * t));

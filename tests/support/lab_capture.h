@@ -22,7 +22,7 @@ struct LabCaptureTruth {
 /// The demo performance seen in a lab: every feature a marker, plus four headband
 /// markers 1.5 cm in front of the forehead; the head nods and turns up to 10 degrees and
 /// moves up to 3 cm; `gapFraction` of the samples (never in frame 0) are missing.
-MarkerSet makeLabCapture(const DemoFace& face, int frames, double gapFraction, LabCaptureTruth& truth);
+MarkerSet makeLabCapture(const toolkit::DemoFace& face, int frames, double gapFraction, LabCaptureTruth& truth);
 
 /// `mesh` cut along x = 0 the way an exporter splits a UV seam: every vertex shared by
 /// triangles on both sides gets a copy (appended after the originals) that the triangles

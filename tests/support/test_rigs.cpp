@@ -26,7 +26,7 @@ int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p) {
 
 MouthPatch makeMouthPatch() {
     MouthPatch patch;
-    patch.mesh = makeSlitGrid(40, 40, 2.0, 2.0, 20);  // slit x in [-0.5, 0.5]
+    patch.mesh = toolkit::makeSlitGrid(40, 40, 2.0, 2.0, 20);  // slit x in [-0.5, 0.5]
     auto add = [&](const std::string& name, double x, double y) {
         patch.features.push_back({name, nearestVertex(patch.mesh, {x, y, 0})});
         return static_cast<int>(patch.features.size()) - 1;
@@ -47,7 +47,7 @@ MouthPatch makeMouthPatch() {
 }
 
 Mesh makeCurvedPatch(int n) {
-    Mesh mesh = makeGrid(n, n, 2.0, 2.0);
+    Mesh mesh = toolkit::makeGrid(n, n, 2.0, 2.0);
     for (int v = 0; v < mesh.vertexCount(); ++v) mesh.vertices(v, 2) = 0.2 * std::sin(mesh.vertices(v, 0)) * std::cos(mesh.vertices(v, 1));
     return mesh;
 }

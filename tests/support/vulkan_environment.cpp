@@ -7,8 +7,8 @@
 namespace fd::test {
 namespace {
 
-std::unique_ptr<vk::StandaloneDevice>& device() {
-    static std::unique_ptr<vk::StandaloneDevice> d;
+std::unique_ptr<standalone::StandaloneDevice>& device() {
+    static std::unique_ptr<standalone::StandaloneDevice> d;
     return d;
 }
 
@@ -25,9 +25,9 @@ bool inCi() {
 class VulkanEnvironment : public ::testing::Environment {
 public:
     void SetUp() override {
-        vk::StandaloneDeviceOptions options;
+        standalone::StandaloneDeviceOptions options;
         options.validation = true;
-        auto created = vk::StandaloneDevice::create(options);
+        auto created = standalone::StandaloneDevice::create(options);
         if (!created) {
             // Locally a missing driver is a skip; in CI it must never look green.
             if (inCi()) FAIL() << "CI=true but no Vulkan device with validation: " << created.error().message;
@@ -54,7 +54,7 @@ const auto* const registered = ::testing::AddGlobalTestEnvironment(new VulkanEnv
 
 }  // namespace
 
-vk::StandaloneDevice* vulkanDevice() { return device().get(); }
+standalone::StandaloneDevice* vulkanDevice() { return device().get(); }
 
 vk::DeviceEvaluator& vulkanEvaluator() { return *evaluator(); }
 

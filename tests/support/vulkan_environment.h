@@ -9,7 +9,7 @@ namespace fd::test {
 
 /// The shared device, or null when none could be created (the test then skips
 /// locally; under CI=true the environment has already failed the run).
-vk::StandaloneDevice* vulkanDevice();
+standalone::StandaloneDevice* vulkanDevice();
 
 /// The shared device's evaluator (pipelines compiled once); only with a device.
 vk::DeviceEvaluator& vulkanEvaluator();

@@ -15,8 +15,8 @@ namespace {
 
 TEST(DeviceClock, ATimestampFallsBetweenTheHostTimesAroundIt) {
     FD_REQUIRE_VULKAN();
-    vk::StandaloneDevice& device = *test::vulkanDevice();
-    auto clock = vk::DeviceClock::of(device);
+    standalone::StandaloneDevice& device = *test::vulkanDevice();
+    auto clock = standalone::DeviceClock::of(device);
     if (!clock || !clock->calibrated()) GTEST_SKIP() << device.deviceName() << " has no calibrated timestamps";
     VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
     info.queryType = VK_QUERY_TYPE_TIMESTAMP;

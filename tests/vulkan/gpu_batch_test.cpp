@@ -45,7 +45,7 @@ struct Face {
 
 std::vector<Face> makeFaces() {
     std::vector<Face> faces;
-    const DemoFace small = makeDemoFace(24), medium = makeDemoFace(30), large = makeDemoFace(37);
+    const toolkit::DemoFace small = toolkit::makeDemoFace(24), medium = toolkit::makeDemoFace(30), large = toolkit::makeDemoFace(37);
     const Mesh patch15 = test::makeCurvedPatch(15), patch20 = test::makeCurvedPatch(20), patch12 = test::makeCurvedPatch(12);
     faces.push_back({test::buildRuntime(medium.mesh, medium.features), DeformationMethod::Hybrid, 6, 0, 3});
     faces.push_back({test::buildRuntime(patch15, test::scatteredFeatures(patch15, 9)), DeformationMethod::Pbw, 3, 0, -1});

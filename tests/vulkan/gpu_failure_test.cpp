@@ -2,6 +2,7 @@
 // (out of device memory, or out of host memory for the host-side calls), through an
 // interposed vkGetInstanceProcAddr, the way a layer would. Each failure must give an
 // error, leave no object alive and keep the validation layer silent.
+#include <facedrive/standalone/device_buffer.h>
 #include <facedrive/vulkan/gpu_batch.h>
 
 #include <gtest/gtest.h>
@@ -229,8 +230,6 @@ TEST(GpuRigFailure, FailedOutputRegistrationLeavesTheRigUsable) {
     const Rig rig = test::buildRig(mesh, test::scatteredFeatures(mesh, 6));
     const vk::DeviceContext context = injectedContext();
     injector = FailureInjector{};
-    auto vkf = vk::loadFunctions(context.instance, context.device, context.getInstanceProcAddr);
-    ASSERT_TRUE(vkf.ok());
     {
         vk::GpuRigLimits limits;
         limits.maxOutputs = 1;
@@ -238,19 +237,20 @@ TEST(GpuRigFailure, FailedOutputRegistrationLeavesTheRigUsable) {
         ASSERT_TRUE(evaluator.ok()) << evaluator.error().message;
         auto gpu = vk::GpuRig::create(**evaluator, rig.runtime.tables, limits);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
-        auto buffer = vk::createBuffer(*vkf, context, 12ull * mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        // The caller's buffer, made outside facedrive (not counted by the injector).
+        auto buffer = standalone::DeviceBuffer::create(*test::vulkanDevice(), 12ull * mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                       VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         ASSERT_TRUE(buffer.ok());
         const int alive = injector.alive;
         injector.failAt = injector.calls;  // the next call: the descriptor set allocation
-        auto failed = (*gpu)->registerOutput({buffer->buffer, buffer->size});
+        auto failed = (*gpu)->registerOutput({buffer->buffer(), buffer->size()});
         ASSERT_FALSE(failed.ok());
         EXPECT_NE(failed.error().message.find("vkAllocateDescriptorSets"), std::string::npos) << failed.error().message;
         EXPECT_EQ(failed.error().vkResult, VK_ERROR_OUT_OF_POOL_MEMORY);
         EXPECT_EQ(injector.alive, alive);
         injector.failAt = -1;
-        auto registered = (*gpu)->registerOutput({buffer->buffer, buffer->size});  // the failure did not use up the one slot
+        auto registered = (*gpu)->registerOutput({buffer->buffer(), buffer->size()});  // the failure did not use up the one slot
         EXPECT_TRUE(registered.ok()) << registered.error().message;
-        vk::destroyBuffer(*vkf, context, *buffer);
     }
     EXPECT_EQ(injector.alive, 0);
     test::expectNoValidationMessages();

@@ -40,11 +40,11 @@ class GpuMatchesCpu : public ::testing::TestWithParam<DeformationMethod> {};
 TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
     FD_REQUIRE_VULKAN();
     const Mesh patch = test::makeCurvedPatch(18);  // 361 vertices
-    const DemoFace face = makeDemoFace(37);        // holes, ~1,100 vertices
+    const toolkit::DemoFace face = toolkit::makeDemoFace(37);        // holes, ~1,100 vertices
     for (const auto& [mesh, features] : {std::pair{patch, test::scatteredFeatures(patch, 13)}, std::pair{face.mesh, face.features}}) {
         ASSERT_NE(mesh.vertexCount() % 64, 0);
         const RigRuntime rig = buildRuntime(mesh, features);
-        auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+        auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
         for (unsigned seed : {1u, 2u}) {
             const FrameParams frame = randomFrame(rig, GetParam(), seed);
@@ -61,12 +61,12 @@ TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
 // ones, computes the same: sizes that do not divide the mesh, one vertex or many per lane.
 TEST_P(GpuMatchesCpu, WithEveryDispatchShape) {
     FD_REQUIRE_VULKAN();
-    const DemoFace face = makeDemoFace(37);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(37);
     const RigRuntime rig = buildRuntime(face.mesh, face.features);
     for (const vk::DispatchShape shape : {vk::DispatchShape{32, 1}, vk::DispatchShape{64, 1}, vk::DispatchShape{128, 1}, vk::DispatchShape{256, 8},
                                           vk::DispatchShape{48, 3}}) {
         SCOPED_TRACE("workgroups of " + std::to_string(shape.workgroupSize) + " x " + std::to_string(shape.verticesPerInvocation));
-        auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables, shape);
+        auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables, shape);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
         EXPECT_NE((*gpu)->description().find("workgroups of " + std::to_string(shape.workgroupSize) + " x"), std::string::npos) << (*gpu)->description();
         const FrameParams frame = randomFrame(rig, GetParam(), 3);
@@ -81,10 +81,10 @@ TEST_P(GpuMatchesCpu, WithEveryDispatchShape) {
 // Compact biharmonic tables on the device read what the CPU reads of them.
 TEST(GpuRig, CompactBiharmonicTablesMatchCpu) {
     FD_REQUIRE_VULKAN();
-    const DemoFace face = makeDemoFace(37);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(37);
     RigRuntime rig = buildRuntime(face.mesh, face.features);
     ASSERT_TRUE(compactBiharmonicTables(rig.tables).ok());
-    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     const FrameParams frame = randomFrame(rig, DeformationMethod::Biharmonic, 8, {3, 17});
     std::vector<float> positions(3 * face.mesh.vertexCount()), normals(3 * face.mesh.vertexCount());
@@ -118,12 +118,12 @@ INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu,
 // with a capture's range of motion (features moved by up to 2 cm).
 TEST_P(GpuMatchesCpu, OnAHeadInCentimetresAwayFromTheOrigin) {
     FD_REQUIRE_VULKAN();
-    DemoFace face = makeDemoFace(40);
+    toolkit::DemoFace face = toolkit::makeDemoFace(40);
     const Eigen::RowVector3d lo = face.mesh.vertices.colwise().minCoeff(), hi = face.mesh.vertices.colwise().maxCoeff();
     const double scale = 30.0 / (hi.y() - lo.y());
     face.mesh.vertices = ((face.mesh.vertices.rowwise() - lo) * scale).rowwise() + Eigen::RowVector3d(-10.0, 160.0, 5.0);
     const RigRuntime rig = buildRuntime(face.mesh, face.features);
-    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::srand(11);
     const Eigen::MatrixX3d positions = rig.featureRest + 2.0 * Eigen::MatrixX3d::Random(rig.featureCount(), 3);
@@ -150,7 +150,7 @@ TEST_P(GpuMatchesCpu, OnTheFaceCapPerformance) {
     ASSERT_TRUE(capture.ok()) << capture.error().message;
     auto match = matchMarkersToFeatures(*rig, *capture, "markers.csv");
     ASSERT_TRUE(match.ok()) << match.error().message;
-    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig->tables);
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig->tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::vector<float> out(3 * rig->mesh.vertexCount()), normals(out.size());
     for (int k = 0; k < capture->frameCount(); k += 67) {
@@ -180,7 +180,7 @@ TEST_P(GpuMatchesCpu, OnLeePerrySmithInCentimetres) {
         if (!seen && features.size() < 41) features.push_back(f);
     }
     const RigRuntime rig = buildRuntime(*mesh, features);
-    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::srand(12);
     const Eigen::MatrixX3d positions = rig.featureRest + Eigen::MatrixX3d::Random(rig.featureCount(), 3);
@@ -200,7 +200,7 @@ TEST(GpuRig, InverseMultiquadricGrbfMatchesCpu) {
     options.grbfKernel = RadialKernel::InverseMultiquadric;
     options.buildBiharmonic = false;
     const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 11), options);
-    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     const FrameParams frame = randomFrame(rig, DeformationMethod::Grbf, 5);
     std::vector<float> positions(3 * mesh.vertexCount()), normals(3 * mesh.vertexCount());
@@ -217,7 +217,7 @@ TEST(GpuRig, RefusesAMethodWhoseTableWasNotBuilt) {
     options.buildGrbf = false;
     options.buildBiharmonic = false;
     const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 8), options);
-    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::vector<float> positions(3 * mesh.vertexCount());
     for (DeformationMethod method : {DeformationMethod::Grbf, DeformationMethod::Biharmonic}) {
@@ -237,7 +237,7 @@ TEST(GpuRig, NormalsOfAGivenPoseMatchCpu) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(20);
     const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 12));
-    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     // A pose from the CPU evaluator, as a point cache would hold it.
     std::vector<float> positions(3 * mesh.vertexCount()), gpuNormals(positions.size()), cpuNormals(positions.size());
@@ -253,7 +253,7 @@ TEST(GpuRig, MissingFeaturesMatchCpu) {
     FD_REQUIRE_VULKAN();
     const Mesh mesh = test::makeCurvedPatch(20);
     const RigRuntime rig = buildRuntime(mesh, test::scatteredFeatures(mesh, 12));
-    auto gpu = vk::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok());
     const FrameParams frame = randomFrame(rig, DeformationMethod::Hybrid, 4, {2, 9});
     std::vector<float> positions(3 * mesh.vertexCount()), normals(3 * mesh.vertexCount());
@@ -265,7 +265,7 @@ TEST(GpuRig, MissingFeaturesMatchCpu) {
 
 TEST(GpuRigEmbedding, WritesPositionAndNormalIntoTheCallersInterleavedBuffer) {
     FD_REQUIRE_VULKAN();
-    const DemoFace face = makeDemoFace(30);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     const RigRuntime rig = buildRuntime(face.mesh, face.features);
     const int nv = rig.mesh.vertexCount();
     Renderer renderer(*vulkanDevice());
@@ -307,7 +307,7 @@ TEST(GpuRigEmbedding, WritesPositionAndNormalIntoTheCallersInterleavedBuffer) {
 
 TEST(GpuRigEmbedding, TwoRigsInOneCommandBuffer) {
     FD_REQUIRE_VULKAN();
-    const DemoFace face = makeDemoFace(24);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(24);
     const Mesh patch = test::makeCurvedPatch(15);
     const RigRuntime a = buildRuntime(face.mesh, face.features), b = buildRuntime(patch, test::scatteredFeatures(patch, 9));
     Renderer renderer(*vulkanDevice());

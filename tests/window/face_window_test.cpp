@@ -33,7 +33,7 @@ bool inCi() {
     } while (0)
 
 /// Pixels whose colour differs from the other picture's by more than 3 levels.
-size_t differingPixels(const vk::RgbaImage& a, const vk::RgbaImage& b) {
+size_t differingPixels(const preview::RgbaImage& a, const preview::RgbaImage& b) {
     size_t n = 0;
     for (size_t p = 0; p < a.pixels.size(); p += 4)
         for (int c = 0; c < 3; ++c)
@@ -44,7 +44,7 @@ size_t differingPixels(const vk::RgbaImage& a, const vk::RgbaImage& b) {
     return n;
 }
 
-size_t coveredPixels(const vk::RgbaImage& image) {
+size_t coveredPixels(const preview::RgbaImage& image) {
     size_t n = 0;
     for (size_t p = 0; p < image.pixels.size(); p += 4)
         n += std::abs(int(image.pixels[p]) - int(std::lround(255 * kBackground.x()))) > 3;
@@ -56,10 +56,10 @@ TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
     const Mesh mesh = test::makeCurvedPatch(40);
     const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 16));
     const int width = 200, height = 150;  // not square: rows and columns cannot be swapped unseen
-    const vk::PreviewCamera camera = vk::lookAt({0.3f, -0.4f, 3.2f}, {0, 0, 0}, 0.9f, float(width) / height, 0.1f, 20.0f);
+    const preview::PreviewCamera camera = preview::lookAt({0.3f, -0.4f, 3.2f}, {0, 0, 0}, 0.9f, float(width) / height, 0.1f, 20.0f);
     const std::vector<float> colours(3 * static_cast<size_t>(mesh.vertexCount()), 0.8f);
     int reported = 0;
-    vk::FaceWindowOptions options;
+    window::FaceWindowOptions options;
     options.width = width, options.height = height;
     options.validation = true;
     options.readBack = true;
@@ -67,12 +67,12 @@ TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
         ++reported;
         EXPECT_GT(ms, 0.0);
     };
-    auto window = vk::FaceWindow::create(rig.tables, mesh.triangles, colours, camera, kBackground, options);
+    auto window = window::FaceWindow::create(rig.tables, mesh.triangles, colours, camera, kBackground, options);
     ASSERT_TRUE(window.ok()) << window.error().message;
 
-    auto device = vk::StandaloneDevice::create();  // the offline renderer's own
+    auto device = standalone::StandaloneDevice::create();  // the offline renderer's own
     ASSERT_TRUE(device.ok()) << device.error().message;
-    auto renderer = vk::PreviewRenderer::create(**device, width, height, mesh.triangles, mesh.vertexCount());
+    auto renderer = preview::PreviewRenderer::create(**device, width, height, mesh.triangles, mesh.vertexCount());
     ASSERT_TRUE(renderer.ok()) << renderer.error().message;
     const int nv = mesh.vertexCount();
     std::vector<float> positions(3 * nv), normals(3 * nv);
@@ -80,10 +80,10 @@ TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
     for (int k = 0; k < frames; ++k) {
         const FrameParams pose = test::randomFrame(rig, k % 2 ? DeformationMethod::Hybrid : DeformationMethod::Biharmonic, 40 + k);
         if (k % 2 == 0) {  // every other frame is read back; the others just go on screen, two in flight
-            ASSERT_TRUE((*window)->draw(pose, vk::LatencyClock::now()).ok());
+            ASSERT_TRUE((*window)->draw(pose, window::LatencyClock::now()).ok());
             continue;
         }
-        auto shown = (*window)->drawAndReadBack(pose, vk::LatencyClock::now());
+        auto shown = (*window)->drawAndReadBack(pose, window::LatencyClock::now());
         ASSERT_TRUE(shown.ok()) << shown.error().message;
         ASSERT_EQ(shown->width, width);
         ASSERT_EQ(shown->height, height);
@@ -118,17 +118,17 @@ TEST(FaceWindow, DrawingAFrameAllocatesNothingInFacedrive) {
     const Mesh mesh = test::makeCurvedPatch(20);
     const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 12));
     long reported = 0;
-    vk::FaceWindowOptions options;
+    window::FaceWindowOptions options;
     options.width = options.height = 64;
     options.onVerticesWritten = [&](double) { ++reported; };
-    auto window = vk::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * static_cast<size_t>(mesh.vertexCount()), 0.8f),
-                                         vk::lookAt({0, 0, 3}, {0, 0, 0}, 0.9f, 1.0f, 0.1f, 20.0f), kBackground, options);
+    auto window = window::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * static_cast<size_t>(mesh.vertexCount()), 0.8f),
+                                         preview::lookAt({0, 0, 3}, {0, 0, 0}, 0.9f, 1.0f, 0.1f, 20.0f), kBackground, options);
     ASSERT_TRUE(window.ok()) << window.error().message;
     const FrameParams a = test::randomFrame(rig, DeformationMethod::Hybrid, 7), b = test::randomFrame(rig, DeformationMethod::Hybrid, 8);
-    for (int k = 0; k < 3; ++k) ASSERT_TRUE((*window)->draw(k % 2 ? a : b, vk::LatencyClock::now()).ok());  // the first frames settle
+    for (int k = 0; k < 3; ++k) ASSERT_TRUE((*window)->draw(k % 2 ? a : b, window::LatencyClock::now()).ok());  // the first frames settle
     const long before = test::allocationsSoFar();
     bool drawn = true;
-    for (int k = 0; k < 20; ++k) drawn = drawn && (*window)->draw(k % 2 ? a : b, vk::LatencyClock::now()).ok() && !(*window)->pollClosed();
+    for (int k = 0; k < 20; ++k) drawn = drawn && (*window)->draw(k % 2 ? a : b, window::LatencyClock::now()).ok() && !(*window)->pollClosed();
     const long made = test::allocationsSoFar() - before;
     ASSERT_TRUE(drawn);
     EXPECT_EQ(made, 0) << "allocations in 20 frames";
@@ -143,7 +143,7 @@ TEST(FaceWindow, WithoutADisplayItSaysSo) {
     unsetenv("WAYLAND_DISPLAY");
     const Mesh mesh = test::makeCurvedPatch(4);
     const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 4));
-    auto window = vk::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * mesh.vertexCount(), 0.5f), vk::PreviewCamera{},
+    auto window = window::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * mesh.vertexCount(), 0.5f), preview::PreviewCamera{},
                                          kBackground, {});
     if (display) setenv("DISPLAY", saved.c_str(), 1);
     ASSERT_FALSE(window.ok());

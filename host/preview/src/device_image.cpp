@@ -2,14 +2,16 @@
 
 #include <volk.h>
 
-namespace fd::vk {
+#include <facedrive/vulkan/vulkan_result.h>
 
-Result<DeviceImage> createDeviceImage(const DeviceContext& ctx, VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage,
+namespace fd::preview {
+
+Result<DeviceImage> createDeviceImage(const vk::DeviceContext& ctx, VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage,
                                       VkImageAspectFlags aspect) {
     DeviceImage made;
     auto fail = [&](const char* call, VkResult r) {
         destroyDeviceImage(ctx.device, made);
-        return vulkanError(call, r);
+        return vk::vulkanError(call, r);
     };
     VkImageCreateInfo info{VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO};
     info.imageType = VK_IMAGE_TYPE_2D;
@@ -50,4 +52,4 @@ void destroyDeviceImage(VkDevice device, DeviceImage& image) {
     image = {};
 }
 
-}  // namespace fd::vk
+}  // namespace fd::preview

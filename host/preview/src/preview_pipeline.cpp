@@ -2,13 +2,15 @@
 
 #include <volk.h>
 
+#include <facedrive/vulkan/vulkan_result.h>
+
 #include <cstring>
 
 #include <facedrive/preview/preview_renderer.h>
 #include "preview_frag_spv.h"
 #include "preview_vert_spv.h"
 
-namespace fd::vk {
+namespace fd::preview {
 namespace {
 
 struct PushConstants {
@@ -69,7 +71,7 @@ Result<void> PreviewPipeline::createRenderPass(VkFormat colourFormat, VkImageLay
     pass.pSubpasses = &subpass;
     pass.dependencyCount = 2;
     pass.pDependencies = dependencies;
-    if (VkResult r = vkCreateRenderPass(m_device, &pass, nullptr, &m_renderPass); r != VK_SUCCESS) return vulkanError("vkCreateRenderPass", r);
+    if (VkResult r = vkCreateRenderPass(m_device, &pass, nullptr, &m_renderPass); r != VK_SUCCESS) return vk::vulkanError("vkCreateRenderPass", r);
     return {};
 }
 
@@ -82,14 +84,14 @@ Result<void> PreviewPipeline::createPipeline() {
         VkShaderModuleCreateInfo info{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         info.codeSize = code[s].second;
         info.pCode = code[s].first;
-        if (VkResult r = vkCreateShaderModule(m_device, &info, nullptr, &modules[s]); r != VK_SUCCESS) result = vulkanError("vkCreateShaderModule", r);
+        if (VkResult r = vkCreateShaderModule(m_device, &info, nullptr, &modules[s]); r != VK_SUCCESS) result = vk::vulkanError("vkCreateShaderModule", r);
     }
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(PushConstants)};
     VkPipelineLayoutCreateInfo layout{VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO};
     layout.pushConstantRangeCount = 1;
     layout.pPushConstantRanges = &push;
     if (result)
-        if (VkResult r = vkCreatePipelineLayout(m_device, &layout, nullptr, &m_layout); r != VK_SUCCESS) result = vulkanError("vkCreatePipelineLayout", r);
+        if (VkResult r = vkCreatePipelineLayout(m_device, &layout, nullptr, &m_layout); r != VK_SUCCESS) result = vk::vulkanError("vkCreatePipelineLayout", r);
     if (result) {
         VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}, {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
         stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT, stages[0].module = modules[0], stages[0].pName = "main";
@@ -140,7 +142,7 @@ Result<void> PreviewPipeline::createPipeline() {
         info.layout = m_layout;
         info.renderPass = m_renderPass;
         if (VkResult r = vkCreateGraphicsPipelines(m_device, VK_NULL_HANDLE, 1, &info, nullptr, &m_pipeline); r != VK_SUCCESS)
-            result = vulkanError("vkCreateGraphicsPipelines", r);
+            result = vk::vulkanError("vkCreateGraphicsPipelines", r);
     }
     for (VkShaderModule m : modules) vkDestroyShaderModule(m_device, m, nullptr);
     return result;
@@ -181,4 +183,4 @@ PreviewPipeline::~PreviewPipeline() {
     if (m_renderPass) vkDestroyRenderPass(m_device, m_renderPass, nullptr);
 }
 
-}  // namespace fd::vk
+}  // namespace fd::preview

@@ -1,14 +1,16 @@
 #include <facedrive/standalone/device_clock.h>
 
-#include <volk.h>
+#include <facedrive/standalone/extension_functions.h>
+
+#include <facedrive/vulkan/vulkan_result.h>
 
 #include <algorithm>
 #include <vector>
 
-namespace fd::vk {
+namespace fd::standalone {
 
 std::optional<DeviceClock> DeviceClock::of(const StandaloneDevice& device) {
-    const DeviceContext ctx = device.context();
+    const vk::DeviceContext ctx = device.context();
     uint32_t count = 0;
     vkGetPhysicalDeviceQueueFamilyProperties(ctx.physicalDevice, &count, nullptr);
     std::vector<VkQueueFamilyProperties> families(count);
@@ -22,10 +24,8 @@ std::optional<DeviceClock> DeviceClock::of(const StandaloneDevice& device) {
     vkGetPhysicalDeviceProperties(ctx.physicalDevice, &properties);
     clock.m_nsPerTick = properties.limits.timestampPeriod;
     if (!device.calibratedTimestamps()) return clock;
-    // Extension entry points from this instance and device (volk's follow the newest instance).
-    auto domainsOf = reinterpret_cast<PFN_vkGetPhysicalDeviceCalibrateableTimeDomainsEXT>(
-        vkGetInstanceProcAddr(ctx.instance, "vkGetPhysicalDeviceCalibrateableTimeDomainsEXT"));
-    auto read = reinterpret_cast<PFN_vkGetCalibratedTimestampsEXT>(vkGetDeviceProcAddr(ctx.device, "vkGetCalibratedTimestampsEXT"));
+    auto domainsOf = instanceFunction<PFN_vkGetPhysicalDeviceCalibrateableTimeDomainsEXT>(ctx.instance, "vkGetPhysicalDeviceCalibrateableTimeDomainsEXT");
+    auto read = deviceFunction<PFN_vkGetCalibratedTimestampsEXT>(ctx.device, "vkGetCalibratedTimestampsEXT");
     if (!domainsOf || !read) return clock;
     domainsOf(ctx.physicalDevice, &count, nullptr);
     std::vector<VkTimeDomainEXT> domains(count);
@@ -45,9 +45,9 @@ Result<std::chrono::steady_clock::time_point> DeviceClock::toHost(uint64_t ticks
     domains[0].timeDomain = VK_TIME_DOMAIN_DEVICE_EXT;
     domains[1].timeDomain = VK_TIME_DOMAIN_CLOCK_MONOTONIC_EXT;
     uint64_t now[2] = {0, 0}, deviation = 0;
-    if (VkResult r = m_calibrated(m_device, 2, domains, now, &deviation); r != VK_SUCCESS) return vulkanError("vkGetCalibratedTimestampsEXT", r);
+    if (VkResult r = m_calibrated(m_device, 2, domains, now, &deviation); r != VK_SUCCESS) return vk::vulkanError("vkGetCalibratedTimestampsEXT", r);
     const auto ago = std::chrono::nanoseconds(static_cast<int64_t>(static_cast<double>((now[0] - ticks) & m_mask) * m_nsPerTick));
     return std::chrono::steady_clock::time_point(std::chrono::nanoseconds(static_cast<int64_t>(now[1]))) - ago;
 }
 
-}  // namespace fd::vk
+}  // namespace fd::standalone

@@ -2,32 +2,31 @@
 
 #include <volk.h>
 
+#include <facedrive/vulkan/vulkan_result.h>
+
 #include <algorithm>
 
-namespace fd::vk {
+namespace fd::standalone {
 
-Result<std::unique_ptr<GpuEvaluator>> GpuEvaluator::create(StandaloneDevice& device, const RigTables& rig, DispatchShape shape) {
+Result<std::unique_ptr<GpuEvaluator>> GpuEvaluator::create(StandaloneDevice& device, const RigTables& rig, vk::DispatchShape shape) {
     std::unique_ptr<GpuEvaluator> e(new GpuEvaluator(device));
-    const DeviceContext ctx = device.context();
-    auto functions = loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
-    if (!functions) return functions.error();
-    e->m_vk = *functions;
-    DeviceEvaluatorOptions options;
+    const vk::DeviceContext ctx = device.context();
+    vk::DeviceEvaluatorOptions options;
     options.verticesPerInvocation = shape.verticesPerInvocation;
     options.workgroupSize = shape.workgroupSize;
-    auto evaluator = DeviceEvaluator::create(ctx, options);
+    auto evaluator = vk::DeviceEvaluator::create(ctx, options);
     if (!evaluator) return evaluator.error();
     e->m_evaluator = std::move(*evaluator);
-    auto gpuRig = GpuRig::create(*e->m_evaluator, rig, {1, 1});
+    auto gpuRig = vk::GpuRig::create(*e->m_evaluator, rig, {1, 1});
     if (!gpuRig) return gpuRig.error();
     e->m_rig = std::move(*gpuRig);
-    auto output = createBuffer(e->m_vk, ctx, std::max<VkDeviceSize>(16, 24ull * rig.vertexCount), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
-                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
+    auto output = DeviceBuffer::create(device, std::max<VkDeviceSize>(16, 24ull * rig.vertexCount), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT, VK_MEMORY_PROPERTY_HOST_CACHED_BIT);
     if (!output) return output.error();
-    e->m_output = *output;
-    OutputBinding binding;
-    binding.buffer = e->m_output.buffer;
-    binding.bufferSize = e->m_output.size;
+    e->m_output = std::move(*output);
+    vk::OutputBinding binding;
+    binding.buffer = e->m_output.buffer();
+    binding.bufferSize = e->m_output.size();
     binding.strideFloats = 6;
     binding.positionOffsetFloats = 0;
     binding.normalOffsetFloats = 3;
@@ -54,17 +53,15 @@ Result<bool> GpuEvaluator::timeVertexWrites() {
     if (m_query) return true;
     auto clock = DeviceClock::of(m_device);
     if (!clock || !clock->calibrated()) return false;
-    VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-    info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-    info.queryCount = 1;
-    if (VkResult r = vkCreateQueryPool(m_device.device(), &info, nullptr, &m_query); r != VK_SUCCESS) return vulkanError("vkCreateQueryPool", r);
-    m_clock = clock;
+    auto queries = TimestampQueries::create(m_device, 1);
+    if (!queries) return queries.error();
+    m_query.emplace(std::move(*queries));
     return true;
 }
 
 void GpuEvaluator::fillOutput(float value) {
-    float* out = static_cast<float*>(m_output.mapped);
-    std::fill(out, out + m_output.size / sizeof(float), value);
+    float* out = static_cast<float*>(m_output.mapped());
+    std::fill(out, out + m_output.size() / sizeof(float), value);
 }
 
 Result<void> GpuEvaluator::evaluate(const FrameParams& frame, float* positions, float* normals) {
@@ -73,17 +70,16 @@ Result<void> GpuEvaluator::evaluate(const FrameParams& frame, float* positions, 
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vkBeginCommandBuffer(m_cmd, &begin);
-    if (m_query) vkCmdResetQueryPool(m_cmd, m_query, 0, 1);
+    if (m_query) m_query->reset(m_cmd, 0, 1);
     m_rig->record(m_cmd, 0, m_outputId);
-    if (m_query) vkCmdWriteTimestamp(m_cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, m_query, 0);
+    if (m_query) m_query->write(m_cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0);
     vkEndCommandBuffer(m_cmd);
     if (auto done = m_device.submitAndWait(m_cmd); !done) return done.error();
     m_written.reset();
     if (m_query) {
         uint64_t ticks = 0;
-        if (VkResult r = vkGetQueryPoolResults(m_device.device(), m_query, 0, 1, sizeof ticks, &ticks, sizeof ticks, VK_QUERY_RESULT_64_BIT); r != VK_SUCCESS)
-            return vulkanError("vkGetQueryPoolResults", r);
-        auto written = m_clock->toHost(ticks);
+        if (auto read = m_query->read(0, 1, &ticks, false); !read) return read.error();
+        auto written = m_query->clock().toHost(ticks);
         if (!written) return written.error();
         m_written = *written;
     }
@@ -98,19 +94,19 @@ Result<void> GpuEvaluator::evaluate(const FrameParams& frame, float* positions, 
 
 Result<void> GpuEvaluator::normalsOf(const float* positions, float* normals) {
     const uint32_t nv = m_rig->vertexCount();
-    if (!m_positions.buffer) {
-        auto buffer = createBuffer(m_vk, m_device.context(), std::max<VkDeviceSize>(16, 16ull * nv), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!m_positions.buffer()) {
+        auto buffer = DeviceBuffer::create(m_device, std::max<VkDeviceSize>(16, 16ull * nv), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                           VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
         if (!buffer) return buffer.error();
-        m_positions = *buffer;
+        m_positions = std::move(*buffer);
     }
-    auto* packed = static_cast<float*>(m_positions.mapped);
+    auto* packed = static_cast<float*>(m_positions.mapped());
     for (uint32_t v = 0; v < nv; ++v) packed[4 * v] = positions[3 * v], packed[4 * v + 1] = positions[3 * v + 1], packed[4 * v + 2] = positions[3 * v + 2];
     vkResetCommandBuffer(m_cmd, 0);
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vkBeginCommandBuffer(m_cmd, &begin);
-    m_rig->recordNormalsOf(m_cmd, 0, m_outputId, m_positions.buffer);
+    m_rig->recordNormalsOf(m_cmd, 0, m_outputId, m_positions.buffer());
     vkEndCommandBuffer(m_cmd);
     if (auto done = m_device.submitAndWait(m_cmd); !done) return done.error();
     const float* out = mappedOutput();
@@ -120,17 +116,14 @@ Result<void> GpuEvaluator::normalsOf(const float* positions, float* normals) {
 }
 
 std::string GpuEvaluator::description() const {
-    const DispatchShape shape = m_rig->dispatchShape();
+    const vk::DispatchShape shape = m_rig->dispatchShape();
     return "vulkan: " + m_device.deviceName() + (m_device.isCpu() ? " (a CPU device)" : "") + ", workgroups of " + std::to_string(shape.workgroupSize) +
            " x " + std::to_string(shape.verticesPerInvocation) + " vertices";
 }
 
 GpuEvaluator::~GpuEvaluator() {
-    if (m_query) vkDestroyQueryPool(m_device.device(), m_query, nullptr);
-    m_rig.reset();
+    m_rig.reset();  // before the evaluator it was made against
     m_evaluator.reset();
-    destroyBuffer(m_vk, m_device.context(), m_output);
-    destroyBuffer(m_vk, m_device.context(), m_positions);
 }
 
-}  // namespace fd::vk
+}  // namespace fd::standalone

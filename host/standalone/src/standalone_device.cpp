@@ -1,6 +1,8 @@
 #include <facedrive/standalone/standalone_device.h>
 
-#include <volk.h>
+#include <facedrive/standalone/extension_functions.h>
+
+#include <facedrive/vulkan/vulkan_result.h>
 
 #include <algorithm>
 #include <cctype>
@@ -8,7 +10,7 @@
 #include <mutex>
 #include <facedrive/core/quoted_text.h>
 
-namespace fd::vk {
+namespace fd::standalone {
 namespace {
 
 
@@ -69,7 +71,7 @@ Result<VkInstance> createInstance(bool validation, const std::vector<std::string
     info.enabledExtensionCount = static_cast<uint32_t>(extensions.size());
     info.ppEnabledExtensionNames = extensions.data();
     VkInstance instance = VK_NULL_HANDLE;
-    if (VkResult r = vkCreateInstance(&info, nullptr, &instance); r != VK_SUCCESS) return vulkanError("vkCreateInstance", r);
+    if (VkResult r = vkCreateInstance(&info, nullptr, &instance); r != VK_SUCCESS) return vk::vulkanError("vkCreateInstance", r);
     // Every core entry point through the loader's trampolines, which dispatch on the
     // handle: a process may hold several StandaloneDevices (a window's and a renderer's).
     volkLoadInstance(instance);
@@ -109,12 +111,11 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
                            VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
         info.pfnUserCallback = &StandaloneDevice::onMessage;
         info.pUserData = s.get();
-        // Extension entry points from this instance: volk's globals follow the newest instance.
-        auto create = reinterpret_cast<PFN_vkCreateDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(s->m_instance, "vkCreateDebugUtilsMessengerEXT"));
-        s->m_destroyMessenger = reinterpret_cast<PFN_vkDestroyDebugUtilsMessengerEXT>(vkGetInstanceProcAddr(s->m_instance, "vkDestroyDebugUtilsMessengerEXT"));
+        auto create = instanceFunction<PFN_vkCreateDebugUtilsMessengerEXT>(s->m_instance, "vkCreateDebugUtilsMessengerEXT");
+        s->m_destroyMessenger = instanceFunction<PFN_vkDestroyDebugUtilsMessengerEXT>(s->m_instance, "vkDestroyDebugUtilsMessengerEXT");
         if (!create || !s->m_destroyMessenger) return makeError(ErrorCode::Device, "the validation layer has no VK_EXT_debug_utils");
         if (VkResult r = create(s->m_instance, &info, nullptr, &s->m_messenger); r != VK_SUCCESS)
-            return vulkanError("vkCreateDebugUtilsMessengerEXT", r);
+            return vk::vulkanError("vkCreateDebugUtilsMessengerEXT", r);
     }
     uint32_t count = 0;
     vkEnumeratePhysicalDevices(s->m_instance, &count, nullptr);
@@ -179,19 +180,19 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
     deviceInfo.ppEnabledExtensionNames = extensions.data();
     deviceInfo.queueCreateInfoCount = 1;
     deviceInfo.pQueueCreateInfos = &queueInfo;
-    if (VkResult r = vkCreateDevice(s->m_physical, &deviceInfo, nullptr, &s->m_device); r != VK_SUCCESS) return vulkanError("vkCreateDevice", r);
+    if (VkResult r = vkCreateDevice(s->m_physical, &deviceInfo, nullptr, &s->m_device); r != VK_SUCCESS) return vk::vulkanError("vkCreateDevice", r);
     vkGetDeviceQueue(s->m_device, s->m_queueFamily, 0, &s->m_queue);
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = s->m_queueFamily;
-    if (VkResult r = vkCreateCommandPool(s->m_device, &poolInfo, nullptr, &s->m_pool); r != VK_SUCCESS) return vulkanError("vkCreateCommandPool", r);
+    if (VkResult r = vkCreateCommandPool(s->m_device, &poolInfo, nullptr, &s->m_pool); r != VK_SUCCESS) return vk::vulkanError("vkCreateCommandPool", r);
     VkFenceCreateInfo fenceInfo{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    if (VkResult r = vkCreateFence(s->m_device, &fenceInfo, nullptr, &s->m_fence); r != VK_SUCCESS) return vulkanError("vkCreateFence", r);
+    if (VkResult r = vkCreateFence(s->m_device, &fenceInfo, nullptr, &s->m_fence); r != VK_SUCCESS) return vk::vulkanError("vkCreateFence", r);
     return s;
 }
 
-DeviceContext StandaloneDevice::context() const {
-    DeviceContext c;
+vk::DeviceContext StandaloneDevice::context() const {
+    vk::DeviceContext c;
     c.instance = m_instance;
     c.physicalDevice = m_physical;
     c.device = m_device;
@@ -207,7 +208,7 @@ Result<VkCommandBuffer> StandaloneDevice::allocateCommandBuffer() {
     info.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
     info.commandBufferCount = 1;
     VkCommandBuffer cmd = VK_NULL_HANDLE;
-    if (VkResult r = vkAllocateCommandBuffers(m_device, &info, &cmd); r != VK_SUCCESS) return vulkanError("vkAllocateCommandBuffers", r);
+    if (VkResult r = vkAllocateCommandBuffers(m_device, &info, &cmd); r != VK_SUCCESS) return vk::vulkanError("vkAllocateCommandBuffers", r);
     return cmd;
 }
 
@@ -215,8 +216,8 @@ Result<void> StandaloneDevice::submitAndWait(VkCommandBuffer cmd) {
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     submit.commandBufferCount = 1;
     submit.pCommandBuffers = &cmd;
-    if (VkResult r = vkQueueSubmit(m_queue, 1, &submit, m_fence); r != VK_SUCCESS) return vulkanError("vkQueueSubmit", r);
-    if (VkResult r = vkWaitForFences(m_device, 1, &m_fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vulkanError("vkWaitForFences", r);
+    if (VkResult r = vkQueueSubmit(m_queue, 1, &submit, m_fence); r != VK_SUCCESS) return vk::vulkanError("vkQueueSubmit", r);
+    if (VkResult r = vkWaitForFences(m_device, 1, &m_fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vk::vulkanError("vkWaitForFences", r);
     vkResetFences(m_device, 1, &m_fence);
     return {};
 }
@@ -246,4 +247,4 @@ std::vector<std::string> StandaloneDevice::shutdown() {
 
 StandaloneDevice::~StandaloneDevice() { shutdown(); }
 
-}  // namespace fd::vk
+}  // namespace fd::standalone

@@ -4,7 +4,7 @@
 #include <malloc.h>
 #endif
 
-namespace fd {
+namespace fd::toolkit {
 
 void tuneAllocatorForLargeArrays() {
 #if defined(__GLIBC__)
@@ -14,4 +14,4 @@ void tuneAllocatorForLargeArrays() {
 #endif
 }
 
-}  // namespace fd
+}  // namespace fd::toolkit

@@ -6,7 +6,7 @@
 
 #include <Eigen/Geometry>
 
-namespace fd {
+namespace fd::toolkit {
 namespace {
 
 // Face parameter domain u in [-1, 1] (right to left), v in [-1.2, 1.2] (chin to forehead).
@@ -175,4 +175,4 @@ std::vector<FeaturePoint> spreadFeatures(const Mesh& mesh, int n) {
     return features;
 }
 
-}  // namespace fd
+}  // namespace fd::toolkit

@@ -4,7 +4,7 @@
 #include <cassert>
 #include <cmath>
 
-namespace fd {
+namespace fd::toolkit {
 namespace {
 
 ErrorFigures figures(const std::vector<std::vector<float>>& predicted, const PointCache& truth, const std::vector<float>& rest,
@@ -61,4 +61,4 @@ FidelityReport compareWithTruth(const std::vector<std::vector<float>>& predicted
     return report;
 }
 
-}  // namespace fd
+}  // namespace fd::toolkit

@@ -5,7 +5,7 @@
 #include <numbers>
 #include <vector>
 
-namespace fd {
+namespace fd::toolkit {
 namespace {
 
 Mesh fromLists(const std::vector<Eigen::Vector3d>& vertices, const std::vector<Eigen::Vector3i>& triangles) {
@@ -115,4 +115,4 @@ Mesh makeCylinder(double radius, double height, int angularSegments, int heightS
     return fromLists(v, t);
 }
 
-}  // namespace fd
+}  // namespace fd::toolkit

@@ -1,4 +1,4 @@
-#include <facedrive/vulkan/device_evaluator.h>
+#include "device_evaluator_state.h"
 
 #include <algorithm>
 #include <cstddef>
@@ -52,52 +52,57 @@ Result<std::unique_ptr<DeviceEvaluator>> DeviceEvaluator::create(const DeviceCon
     if (!functions) return functions.error();
     if (context.bufferDeviceAddress && !functions->vkGetBufferDeviceAddress)
         return makeError(ErrorCode::Device, "DeviceContext says the device has buffer device addresses, but vkGetBufferDeviceAddress is not available (Vulkan 1.2)");
-    std::unique_ptr<DeviceEvaluator> e(new DeviceEvaluator());  // its destructor frees whatever was made if a step fails
-    e->m_vk = *functions;
-    e->m_ctx = context;
-    const Functions& vk = e->m_vk;
+    std::unique_ptr<DeviceEvaluator> evaluator(new DeviceEvaluator());  // its destructor frees whatever was made if a step fails
+    State* e = evaluator->m_state.get();
+    e->vk = *functions;
+    e->ctx = context;
+    const Functions& vk = e->vk;
     VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES};
     VkPhysicalDeviceProperties2 props{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
     vk.vkGetPhysicalDeviceProperties2(context.physicalDevice, &props);
-    e->m_limits = props.properties.limits;
-    e->m_shape = chooseDispatchShape(props.properties.deviceType, subgroup.subgroupSize, e->m_limits.maxComputeWorkGroupSize[0]);
-    if (options.verticesPerInvocation) e->m_shape.verticesPerInvocation = options.verticesPerInvocation;
-    if (options.workgroupSize) e->m_shape.workgroupSize = options.workgroupSize;
-    const uint32_t maxGroup = std::min(e->m_limits.maxComputeWorkGroupSize[0], e->m_limits.maxComputeWorkGroupInvocations);
-    if (e->m_shape.workgroupSize > maxGroup)
-        return makeError(ErrorCode::Unsupported, "DeviceEvaluator: workgroups of " + std::to_string(e->m_shape.workgroupSize) + ", the device takes at most " +
+    e->limits = props.properties.limits;
+    e->shape = chooseDispatchShape(props.properties.deviceType, subgroup.subgroupSize, e->limits.maxComputeWorkGroupSize[0]);
+    if (options.verticesPerInvocation) e->shape.verticesPerInvocation = options.verticesPerInvocation;
+    if (options.workgroupSize) e->shape.workgroupSize = options.workgroupSize;
+    const uint32_t maxGroup = std::min(e->limits.maxComputeWorkGroupSize[0], e->limits.maxComputeWorkGroupInvocations);
+    if (e->shape.workgroupSize > maxGroup)
+        return makeError(ErrorCode::Unsupported, "DeviceEvaluator: workgroups of " + std::to_string(e->shape.workgroupSize) + ", the device takes at most " +
                                                      std::to_string(maxGroup));
 
-    if (auto made = createLayouts(vk, context, FD_BINDING_COUNT, &DeviceEvaluator::descriptorType, sizeof(gpu::FdPushConstants), e->m_setLayout, e->m_pipelineLayout); !made)
+    if (auto made = createLayouts(vk, context, FD_BINDING_COUNT, &State::descriptorType, sizeof(gpu::FdPushConstants), e->setLayout, e->pipelineLayout); !made)
         return made.error();
     if (context.bufferDeviceAddress)
         if (auto made = createLayouts(
                 vk, context, FD_BATCH_BINDING_COUNT, [](uint32_t) { return VK_DESCRIPTOR_TYPE_STORAGE_BUFFER; }, sizeof(gpu::FdBatchPushConstants),
-                e->m_batchSetLayout, e->m_batchLayout);
+                e->batchSetLayout, e->batchLayout);
             !made)
             return made.error();
     if (auto made = e->createPipelines(options.pipelineCache); !made) return made.error();
-    return e;
+    return evaluator;
 }
 
+DeviceEvaluator::DeviceEvaluator() : m_state(std::make_unique<State>()) {}
+DeviceEvaluator::~DeviceEvaluator() = default;
+DispatchShape DeviceEvaluator::dispatchShape() const { return m_state->shape; }
+bool DeviceEvaluator::supportsBatches() const { return m_state->supportsBatches(); }
+
 /// Every pipeline in one vkCreateComputePipelines call (drivers may compile them in parallel).
-Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
-    const Functions& vk = m_vk;
+Result<void> DeviceEvaluator::State::createPipelines(VkPipelineCache cache) {
     const VkSpecializationMapEntry entries[5] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},
                                                  {1, offsetof(DeformConstants, method), sizeof(uint32_t)},
                                                  {2, offsetof(DeformConstants, grbfKernel), sizeof(uint32_t)},
                                                  {3, offsetof(DeformConstants, workgroupSize), sizeof(uint32_t)},
                                                  {4, offsetof(DeformConstants, compactBiharmonic), sizeof(VkBool32)}};
     const VkSpecializationMapEntry sizeEntry{0, 0, sizeof(uint32_t)};  // the normals passes: the workgroup size
-    const VkSpecializationInfo normalsSpecialisation{1, &sizeEntry, sizeof(uint32_t), &m_shape.workgroupSize};
+    const VkSpecializationInfo normalsSpecialisation{1, &sizeEntry, sizeof(uint32_t), &shape.workgroupSize};
     const DeformConstants variants[kVariantCount] = {
-        {m_shape.verticesPerInvocation, FD_METHOD_HYBRID, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
-        {m_shape.verticesPerInvocation, FD_METHOD_PBW, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
-        {m_shape.verticesPerInvocation, FD_METHOD_RBF, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
-        {m_shape.verticesPerInvocation, FD_METHOD_GRBF, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
-        {m_shape.verticesPerInvocation, FD_METHOD_GRBF, FD_KERNEL_INVERSE_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
-        {m_shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_FALSE},
-        {m_shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, m_shape.workgroupSize, VK_TRUE},
+        {shape.verticesPerInvocation, FD_METHOD_HYBRID, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
+        {shape.verticesPerInvocation, FD_METHOD_PBW, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
+        {shape.verticesPerInvocation, FD_METHOD_RBF, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
+        {shape.verticesPerInvocation, FD_METHOD_GRBF, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
+        {shape.verticesPerInvocation, FD_METHOD_GRBF, FD_KERNEL_INVERSE_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
+        {shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
+        {shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_TRUE},
     };
     VkSpecializationInfo specialisations[kVariantCount];
     VkComputePipelineCreateInfo infos[2 * kVariantCount + 2];
@@ -109,7 +114,7 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
         infos[count].layout = layout;
         targets[count++] = target;
     };
-    const bool batches = m_batchLayout != VK_NULL_HANDLE;
+    const bool batches = batchLayout != VK_NULL_HANDLE;
     const std::pair<const uint32_t*, size_t> code[4] = {{fd_spirv_deform, sizeof(fd_spirv_deform)},
                                                         {fd_spirv_normals, sizeof(fd_spirv_normals)},
                                                         {fd_spirv_deform_batch, sizeof(fd_spirv_deform_batch)},
@@ -121,34 +126,34 @@ Result<void> DeviceEvaluator::createPipelines(VkPipelineCache cache) {
         VkShaderModuleCreateInfo moduleInfo{VK_STRUCTURE_TYPE_SHADER_MODULE_CREATE_INFO};
         moduleInfo.codeSize = code[m].second;
         moduleInfo.pCode = code[m].first;
-        r = vk.vkCreateShaderModule(m_ctx.device, &moduleInfo, m_ctx.allocator, &modules[m]);
+        r = vk.vkCreateShaderModule(ctx.device, &moduleInfo, ctx.allocator, &modules[m]);
     }
     if (r == VK_SUCCESS) {
         for (uint32_t v = 0; v < kVariantCount; ++v) {
             specialisations[v] = {5, entries, sizeof(DeformConstants), &variants[v]};
-            add(modules[0], &specialisations[v], m_pipelineLayout, &m_deform[v]);
+            add(modules[0], &specialisations[v], pipelineLayout, &deform[v]);
         }
-        add(modules[1], &normalsSpecialisation, m_pipelineLayout, &m_normals);
+        add(modules[1], &normalsSpecialisation, pipelineLayout, &normals);
         if (batches) {
-            for (uint32_t v = 0; v < kVariantCount; ++v) add(modules[2], &specialisations[v], m_batchLayout, &m_batchDeform[v]);
-            add(modules[3], &normalsSpecialisation, m_batchLayout, &m_batchNormals);
+            for (uint32_t v = 0; v < kVariantCount; ++v) add(modules[2], &specialisations[v], batchLayout, &batchDeform[v]);
+            add(modules[3], &normalsSpecialisation, batchLayout, &batchNormals);
         }
         VkPipeline made[2 * kVariantCount + 2] = {};
-        r = vk.vkCreateComputePipelines(m_ctx.device, cache, count, infos, m_ctx.allocator, made);
+        r = vk.vkCreateComputePipelines(ctx.device, cache, count, infos, ctx.allocator, made);
         for (uint32_t i = 0; i < count; ++i) *targets[i] = made[i];  // on failure, those made are destroyed with the evaluator
         failed = "vkCreateComputePipelines";
     }
     for (VkShaderModule module : modules)
-        if (module) vk.vkDestroyShaderModule(m_ctx.device, module, m_ctx.allocator);
+        if (module) vk.vkDestroyShaderModule(ctx.device, module, ctx.allocator);
     if (r != VK_SUCCESS) return vulkanError(failed, r);
     return {};
 }
 
-VkDescriptorType DeviceEvaluator::descriptorType(uint32_t binding) {
+VkDescriptorType DeviceEvaluator::State::descriptorType(uint32_t binding) {
     return binding == FD_BINDING_FRAME || binding == FD_BINDING_KERNEL ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
 }
 
-uint32_t DeviceEvaluator::deformVariant(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) {
+uint32_t DeviceEvaluator::State::deformVariant(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) {
     switch (methodCode) {
         case FD_METHOD_PBW: return kPbw;
         case FD_METHOD_RBF: return kRbf;
@@ -158,22 +163,18 @@ uint32_t DeviceEvaluator::deformVariant(uint32_t methodCode, RadialKernel grbfKe
     }
 }
 
-VkPipeline DeviceEvaluator::deformPipeline(uint32_t methodCode, RadialKernel grbfKernel, bool compactBiharmonic) const {
-    return m_deform[deformVariant(methodCode, grbfKernel, compactBiharmonic)];
-}
-
-DeviceEvaluator::~DeviceEvaluator() {
-    const VkDevice d = m_ctx.device;
+DeviceEvaluator::State::~State() {
+    const VkDevice d = ctx.device;
     if (!d) return;
     for (uint32_t v = 0; v < kVariantCount; ++v)
-        for (VkPipeline p : {m_deform[v], m_batchDeform[v]})
-            if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
-    for (VkPipeline p : {m_normals, m_batchNormals})
-        if (p) m_vk.vkDestroyPipeline(d, p, m_ctx.allocator);
-    for (VkPipelineLayout l : {m_pipelineLayout, m_batchLayout})
-        if (l) m_vk.vkDestroyPipelineLayout(d, l, m_ctx.allocator);
-    for (VkDescriptorSetLayout l : {m_setLayout, m_batchSetLayout})
-        if (l) m_vk.vkDestroyDescriptorSetLayout(d, l, m_ctx.allocator);
+        for (VkPipeline p : {deform[v], batchDeform[v]})
+            if (p) vk.vkDestroyPipeline(d, p, ctx.allocator);
+    for (VkPipeline p : {normals, batchNormals})
+        if (p) vk.vkDestroyPipeline(d, p, ctx.allocator);
+    for (VkPipelineLayout l : {pipelineLayout, batchLayout})
+        if (l) vk.vkDestroyPipelineLayout(d, l, ctx.allocator);
+    for (VkDescriptorSetLayout l : {setLayout, batchSetLayout})
+        if (l) vk.vkDestroyDescriptorSetLayout(d, l, ctx.allocator);
 }
 
 }  // namespace fd::vk

@@ -1,4 +1,4 @@
-#include <facedrive/vulkan/gpu_buffer.h>
+#include "gpu_buffer.h"
 
 #include <string>
 

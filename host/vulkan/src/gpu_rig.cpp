@@ -1,4 +1,4 @@
-#include <facedrive/vulkan/gpu_rig.h>
+#include "gpu_rig_state.h"
 
 #include <cstddef>
 #include <cstring>
@@ -11,7 +11,7 @@
 static_assert(fd::kMaxGpuFeatures == FD_MAX_FEATURES, "the engine states the shaders' feature limit");
 
 static_assert(FD_BIHARMONIC_WEIGHTS == fd::kBiharmonicWeightsPerVertex, "shaders/shared_layout.h and facedrive/precompute/biharmonic_weights.h disagree");
-static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::m_ranges holds one range per rig table");
+static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::State::ranges holds one range per rig table");
 
 namespace fd::vk {
 namespace {
@@ -54,14 +54,15 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
     if (rig.featureCount > FD_MAX_FEATURES)
         return makeError(ErrorCode::Unsupported, "GpuRig: " + std::to_string(rig.featureCount) + " features, the GPU evaluator takes at most " +
                                                      std::to_string(FD_MAX_FEATURES));
-    std::unique_ptr<GpuRig> g(new GpuRig(evaluator));  // its destructor frees whatever was made if a step fails
-    const DeviceContext& context = g->m_ctx;
-    const Functions& vk = g->m_vk;
-    g->m_limits = limits;
-    g->m_vertexCount = static_cast<uint32_t>(rig.vertexCount);
-    g->m_featureCount = static_cast<uint32_t>(rig.featureCount);
-    g->m_grbfKernel = rig.grbfKernel;
-    const VkPhysicalDeviceLimits& deviceLimits = evaluator.limits();
+    std::unique_ptr<GpuRig> rigOnDevice(new GpuRig(evaluator));  // its destructor frees whatever was made if a step fails
+    State* g = rigOnDevice->m_state.get();
+    const DeviceContext& context = g->ctx;
+    const Functions& vk = g->vk;
+    g->limits = limits;
+    g->vertexCount = static_cast<uint32_t>(rig.vertexCount);
+    g->featureCount = static_cast<uint32_t>(rig.featureCount);
+    g->grbfKernel = rig.grbfKernel;
+    const VkPhysicalDeviceLimits& deviceLimits = evaluator.state().limits;
     const VkDeviceSize align = std::max<VkDeviceSize>(16, deviceLimits.minStorageBufferOffsetAlignment);
 
     // Rig tables, one after the other in one buffer, each at an aligned offset.
@@ -77,57 +78,57 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
         tables[FD_BINDING_BIHARMONIC_FEATURE] = {rig.biharmonicCompact.data(), rig.biharmonicCompact.size() * 4};
         tables[FD_BINDING_BIHARMONIC_WEIGHT] = {nullptr, 0};
     }
-    g->m_compactBiharmonic = compact;
-    g->m_fanRingEntries = static_cast<uint32_t>(rig.vertexFans.ring.size());
-    g->m_biharmonicScale = rig.biharmonicWeightScale;
+    g->compactBiharmonic = compact;
+    g->fanRingEntries = static_cast<uint32_t>(rig.vertexFans.ring.size());
+    g->biharmonicScale = rig.biharmonicWeightScale;
     VkDeviceSize total = 0;
     for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) {
-        g->m_ranges[b].offset = total;
-        g->m_ranges[b].size = std::max<VkDeviceSize>(16, tables[b].second);  // an absent GRBF or biharmonic table still binds
-        total = alignUp(total + g->m_ranges[b].size, align);
+        g->ranges[b].offset = total;
+        g->ranges[b].size = std::max<VkDeviceSize>(16, tables[b].second);  // an absent GRBF or biharmonic table still binds
+        total = alignUp(total + g->ranges[b].size, align);
     }
     auto staging = createBuffer(vk, context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!staging) return staging.error();
-    g->m_staging = *staging;
+    g->staging = *staging;
     for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b)
-        if (tables[b].second) std::memcpy(static_cast<char*>(g->m_staging.mapped) + g->m_ranges[b].offset, tables[b].first, tables[b].second);
+        if (tables[b].second) std::memcpy(static_cast<char*>(g->staging.mapped) + g->ranges[b].offset, tables[b].first, tables[b].second);
     // TRANSFER_SRC: a batch copies the fan tables into its own buffers.
     auto device = createBuffer(vk, context, total, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT, 0,
                                VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!device) return device.error();
-    g->m_tables = *device;
+    g->tables = *device;
 
     // Frame ring: per slot the frame block and the kernel block (both uniform).
     const VkDeviceSize uniformAlign = std::max<VkDeviceSize>(16, deviceLimits.minUniformBufferOffsetAlignment);
-    g->m_frameStride = alignUp(FD_FRAME_BLOCK_FLOATS * 4, uniformAlign);
-    auto frames = createBuffer(vk, context, g->m_frameStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+    g->frameStride = alignUp(FD_FRAME_BLOCK_FLOATS * 4, uniformAlign);
+    auto frames = createBuffer(vk, context, g->frameStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!frames) return frames.error();
-    g->m_frames = *frames;
-    std::memset(g->m_frames.mapped, 0, g->m_frames.size);
-    g->m_kernelStride = alignUp(FD_KERNEL_BLOCK_FLOATS * 4, uniformAlign);
-    auto kernels = createBuffer(vk, context, g->m_kernelStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+    g->frames = *frames;
+    std::memset(g->frames.mapped, 0, g->frames.size);
+    g->kernelStride = alignUp(FD_KERNEL_BLOCK_FLOATS * 4, uniformAlign);
+    auto kernels = createBuffer(vk, context, g->kernelStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                 VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!kernels) return kernels.error();
-    g->m_kernels = *kernels;
-    std::memset(g->m_kernels.mapped, 0, g->m_kernels.size);
-    g->m_deformedStride = alignUp(16ull * rig.vertexCount, align);
-    auto deformed = createBuffer(vk, context, g->m_deformedStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, 0,
+    g->kernels = *kernels;
+    std::memset(g->kernels.mapped, 0, g->kernels.size);
+    g->deformedStride = alignUp(16ull * rig.vertexCount, align);
+    auto deformed = createBuffer(vk, context, g->deformedStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, 0,
                                  VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!deformed) return deformed.error();
-    g->m_deformed = *deformed;
-    g->m_frameScratch.resize(static_cast<size_t>(rig.featureCount) * 8);
-    g->m_kernelScratch.assign(FD_KERNEL_BLOCK_FLOATS, 0.0f);
-    g->m_slotMethod.assign(limits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
-    g->m_slotUpdate.assign(limits.framesInFlight, 0);
-    g->m_globalCentres.resize(static_cast<size_t>(rig.featureCount) * 4);
+    g->deformed = *deformed;
+    g->frameScratch.resize(static_cast<size_t>(rig.featureCount) * 8);
+    g->kernelScratch.assign(FD_KERNEL_BLOCK_FLOATS, 0.0f);
+    g->slotMethod.assign(limits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
+    g->slotUpdate.assign(limits.framesInFlight, 0);
+    g->globalCentres.resize(static_cast<size_t>(rig.featureCount) * 4);
     for (int j = 0; j < rig.featureCount; ++j) {
-        for (int c = 0; c < 3; ++c) g->m_globalCentres[4 * j + c] = rig.featureRest[3 * j + c];
-        g->m_globalCentres[4 * j + 3] = rig.globalRadiusSquared[j];
+        for (int c = 0; c < 3; ++c) g->globalCentres[4 * j + c] = rig.featureRest[3 * j + c];
+        g->globalCentres[4 * j + 3] = rig.globalRadiusSquared[j];
     }
-    g->m_grbfRadiusSquared = rig.grbfRadiusSquared;
-    g->m_hasGrbf = !rig.grbfDistance.empty();
-    g->m_hasBiharmonic = !rig.biharmonicWeight.empty() || compact;
+    g->grbfRadiusSquared = rig.grbfRadiusSquared;
+    g->hasGrbf = !rig.grbfDistance.empty();
+    g->hasBiharmonic = !rig.biharmonicWeight.empty() || compact;
 
     const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
     const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 2)},  // all but the frame and kernel blocks
@@ -136,84 +137,98 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
     poolInfo.maxSets = sets;
     poolInfo.poolSizeCount = 2;
     poolInfo.pPoolSizes = poolSizes;
-    if (VkResult r = vk.vkCreateDescriptorPool(context.device, &poolInfo, context.allocator, &g->m_pool); r != VK_SUCCESS)
+    if (VkResult r = vk.vkCreateDescriptorPool(context.device, &poolInfo, context.allocator, &g->pool); r != VK_SUCCESS)
         return vulkanError("vkCreateDescriptorPool", r);
-    return g;
+    return rigOnDevice;
 }
 
+GpuRig::GpuRig(const DeviceEvaluator& evaluator) : m_state(std::make_unique<State>(evaluator)) {}
+GpuRig::~GpuRig() = default;
+uint32_t GpuRig::vertexCount() const { return m_state->vertexCount; }
+uint32_t GpuRig::featureCount() const { return m_state->featureCount; }
+DispatchShape GpuRig::dispatchShape() const { return m_state->evaluator.shape; }
+uint32_t GpuRig::framesInFlight() const { return m_state->limits.framesInFlight; }
+const OutputBinding& GpuRig::output(OutputId id) const { return m_state->outputs[id].binding; }
+uint32_t GpuRig::outputCount() const { return static_cast<uint32_t>(m_state->outputs.size()); }
+
 void GpuRig::recordUpload(VkCommandBuffer cmd) const {
-    if (!m_staging.buffer) return;
-    VkBufferCopy copy{0, 0, m_tables.size};
-    m_vk.vkCmdCopyBuffer(cmd, m_staging.buffer, m_tables.buffer, 1, &copy);
+    const State& st = *m_state;
+    if (!st.staging.buffer) return;
+    VkBufferCopy copy{0, 0, st.tables.size};
+    st.vk.vkCmdCopyBuffer(cmd, st.staging.buffer, st.tables.buffer, 1, &copy);
     VkBufferMemoryBarrier barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
     barrier.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     barrier.dstAccessMask = VK_ACCESS_SHADER_READ_BIT | VK_ACCESS_TRANSFER_READ_BIT;  // and a batch's copies of the fans
     barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
-    barrier.buffer = m_tables.buffer;
+    barrier.buffer = st.tables.buffer;
     barrier.size = VK_WHOLE_SIZE;
-    m_vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 1,
+    st.vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 1,
                               &barrier, 0, nullptr);
 }
 
-void GpuRig::releaseUploadBuffers() { destroyBuffer(m_vk, m_ctx, m_staging); }
+void GpuRig::releaseUploadBuffers() {
+    destroyBuffer(m_state->vk, m_state->ctx, m_state->staging);
+}
 
 Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
-    if (m_outputs.size() >= m_limits.maxOutputs)
-        return makeError(ErrorCode::InvalidInput, "GpuRig: all " + std::to_string(m_limits.maxOutputs) + " outputs are registered (raise GpuRigLimits::maxOutputs)");
+    State& st = *m_state;
+    if (st.outputs.size() >= st.limits.maxOutputs)
+        return makeError(ErrorCode::InvalidInput, "GpuRig: all " + std::to_string(st.limits.maxOutputs) + " outputs are registered (raise GpuRigLimits::maxOutputs)");
     if (output.buffer == VK_NULL_HANDLE || output.offsetBytes % 4 != 0 || output.strideFloats < 3 ||
         output.positionOffsetFloats + 3 > output.strideFloats ||
         (output.normalOffsetFloats >= 0 && static_cast<uint32_t>(output.normalOffsetFloats) + 3 > output.strideFloats))
         return makeError(ErrorCode::InvalidInput, "GpuRig: output binding has a null buffer, an offset that is not a multiple of 4, "
                                                   "or position/normal offsets that do not fit in the stride");
-    if (outputEnd(output, m_vertexCount) > output.bufferSize)
-        return makeError(ErrorCode::InvalidInput, "GpuRig: the output's " + std::to_string(m_vertexCount) + " vertices end at byte " +
-                                                      std::to_string(outputEnd(output, m_vertexCount)) + ", past its buffer's " +
+    if (outputEnd(output, st.vertexCount) > output.bufferSize)
+        return makeError(ErrorCode::InvalidInput, "GpuRig: the output's " + std::to_string(st.vertexCount) + " vertices end at byte " +
+                                                      std::to_string(outputEnd(output, st.vertexCount)) + ", past its buffer's " +
                                                       std::to_string(output.bufferSize) + " bytes");
-    const VkDeviceSize align = m_evaluator.limits().minStorageBufferOffsetAlignment;
-    Output out;
+    const VkDeviceSize align = st.evaluator.limits.minStorageBufferOffsetAlignment;
+    State::Output out;
     out.binding = output;
     const VkDeviceSize boundOffset = output.offsetBytes / align * align;
     out.baseFloats = static_cast<uint32_t>((output.offsetBytes - boundOffset) / 4);
 
-    std::vector<VkDescriptorSetLayout> layouts(m_limits.framesInFlight, m_evaluator.setLayout());
-    out.sets.resize(m_limits.framesInFlight);
+    std::vector<VkDescriptorSetLayout> layouts(st.limits.framesInFlight, st.evaluator.setLayout);
+    out.sets.resize(st.limits.framesInFlight);
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-    alloc.descriptorPool = m_pool;
-    alloc.descriptorSetCount = m_limits.framesInFlight;
+    alloc.descriptorPool = st.pool;
+    alloc.descriptorSetCount = st.limits.framesInFlight;
     alloc.pSetLayouts = layouts.data();
-    if (VkResult r = m_vk.vkAllocateDescriptorSets(m_ctx.device, &alloc, out.sets.data()); r != VK_SUCCESS)
+    if (VkResult r = st.vk.vkAllocateDescriptorSets(st.ctx.device, &alloc, out.sets.data()); r != VK_SUCCESS)
         return vulkanError("vkAllocateDescriptorSets", r);
-    for (uint32_t slot = 0; slot < m_limits.framesInFlight; ++slot) {
+    for (uint32_t slot = 0; slot < st.limits.framesInFlight; ++slot) {
         VkDescriptorBufferInfo infos[FD_BINDING_COUNT];
-        for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) infos[b] = {m_tables.buffer, m_ranges[b].offset, m_ranges[b].size};
-        infos[FD_BINDING_FRAME] = {m_frames.buffer, slot * m_frameStride, FD_FRAME_BLOCK_FLOATS * 4};
-        infos[FD_BINDING_KERNEL] = {m_kernels.buffer, slot * m_kernelStride, FD_KERNEL_BLOCK_FLOATS * 4};
+        for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) infos[b] = {st.tables.buffer, st.ranges[b].offset, st.ranges[b].size};
+        infos[FD_BINDING_FRAME] = {st.frames.buffer, slot * st.frameStride, FD_FRAME_BLOCK_FLOATS * 4};
+        infos[FD_BINDING_KERNEL] = {st.kernels.buffer, slot * st.kernelStride, FD_KERNEL_BLOCK_FLOATS * 4};
         infos[FD_BINDING_OUTPUT] = {output.buffer, boundOffset, VK_WHOLE_SIZE};
-        infos[FD_BINDING_DEFORMED] = {m_deformed.buffer, slot * m_deformedStride, m_deformedStride};
+        infos[FD_BINDING_DEFORMED] = {st.deformed.buffer, slot * st.deformedStride, st.deformedStride};
         VkWriteDescriptorSet writes[FD_BINDING_COUNT];
         for (uint32_t b = 0; b < FD_BINDING_COUNT; ++b) {
             writes[b] = {VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
             writes[b].dstSet = out.sets[slot];
             writes[b].dstBinding = b;
             writes[b].descriptorCount = 1;
-            writes[b].descriptorType = DeviceEvaluator::descriptorType(b);
+            writes[b].descriptorType = DeviceEvaluator::State::descriptorType(b);
             writes[b].pBufferInfo = &infos[b];
         }
-        m_vk.vkUpdateDescriptorSets(m_ctx.device, FD_BINDING_COUNT, writes, 0, nullptr);
+        st.vk.vkUpdateDescriptorSets(st.ctx.device, FD_BINDING_COUNT, writes, 0, nullptr);
     }
-    m_outputs.push_back(std::move(out));
-    return static_cast<OutputId>(m_outputs.size() - 1);
+    st.outputs.push_back(std::move(out));
+    return static_cast<OutputId>(st.outputs.size() - 1);
 }
 
 Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
-    const size_t n = m_featureCount;
-    if (slot >= m_limits.framesInFlight) return makeError(ErrorCode::InvalidInput, "GpuRig::update: slot " + std::to_string(slot) + " out of range");
+    State& st = *m_state;
+    const size_t n = st.featureCount;
+    if (slot >= st.limits.framesInFlight) return makeError(ErrorCode::InvalidInput, "GpuRig::update: slot " + std::to_string(slot) + " out of range");
     if (frame.displacement.size() != 3 * n || frame.present.size() != n)
         return makeError(ErrorCode::InvalidInput, "GpuRig::update: frame parameters are for " + std::to_string(frame.present.size()) +
                                                       " features, the rig has " + std::to_string(n));
-    if ((frame.method == DeformationMethod::Grbf && !m_hasGrbf) || (frame.method == DeformationMethod::Biharmonic && !m_hasBiharmonic))
+    if ((frame.method == DeformationMethod::Grbf && !st.hasGrbf) || (frame.method == DeformationMethod::Biharmonic && !st.hasBiharmonic))
         return makeError(ErrorCode::Unsupported, std::string("GpuRig::update: the rig tables have no ") + methodName(frame.method) + " table");
-    float* f = m_frameScratch.data();
+    float* f = st.frameScratch.data();
     for (size_t i = 0; i < n; ++i) {
         for (int c = 0; c < 3; ++c) {
             f[4 * i + c] = frame.featurePosition[3 * i + c];
@@ -221,37 +236,38 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
         }
         f[4 * i + 3] = frame.present[i];
     }
-    std::memcpy(static_cast<char*>(m_frames.mapped) + slot * m_frameStride, f, m_frameScratch.size() * sizeof(float));
+    std::memcpy(static_cast<char*>(st.frames.mapped) + slot * st.frameStride, f, st.frameScratch.size() * sizeof(float));
     // The kernel block holds the sum the method needs: global multiquadric or GRBF.
     const bool grbf = frame.method == DeformationMethod::Grbf;
-    float* centre = m_kernelScratch.data();
+    float* centre = st.kernelScratch.data();
     float* coeff = centre + 4 * FD_MAX_FEATURES;
     const std::vector<float>& c = grbf ? frame.grbfCoeff : frame.globalCoeff;
     for (size_t j = 0; j < n; ++j) {
-        for (int k = 0; k < 4; ++k) centre[4 * j + k] = grbf ? 0.0f : m_globalCentres[4 * j + k];
-        if (grbf) centre[4 * j + 3] = j < m_grbfRadiusSquared.size() ? m_grbfRadiusSquared[j] : 0.0f;
+        for (int k = 0; k < 4; ++k) centre[4 * j + k] = grbf ? 0.0f : st.globalCentres[4 * j + k];
+        if (grbf) centre[4 * j + 3] = j < st.grbfRadiusSquared.size() ? st.grbfRadiusSquared[j] : 0.0f;
         for (int k = 0; k < 3; ++k) coeff[4 * j + k] = c[3 * j + k];
     }
-    std::memcpy(static_cast<char*>(m_kernels.mapped) + slot * m_kernelStride, m_kernelScratch.data(), m_kernelScratch.size() * sizeof(float));
-    m_slotMethod[slot] = {methodCode(frame.method), frame.alpha};
-    m_slotUpdate[slot] = ++m_updates;
-    m_latestSlot = slot;
+    std::memcpy(static_cast<char*>(st.kernels.mapped) + slot * st.kernelStride, st.kernelScratch.data(), st.kernelScratch.size() * sizeof(float));
+    st.slotMethod[slot] = {methodCode(frame.method), frame.alpha};
+    st.slotUpdate[slot] = ++st.updates;
+    st.latestSlot = slot;
     return {};
 }
 
-void GpuRig::carryLatestInto(uint32_t slot) {
-    if (m_updates == 0 || m_slotUpdate[slot] == m_updates) return;
+void GpuRig::State::carryLatestInto(uint32_t slot) {
+    if (updates == 0 || slotUpdate[slot] == updates) return;
     // The scratch blocks still hold what the latest update() wrote.
-    std::memcpy(static_cast<char*>(m_frames.mapped) + slot * m_frameStride, m_frameScratch.data(), m_frameScratch.size() * sizeof(float));
-    std::memcpy(static_cast<char*>(m_kernels.mapped) + slot * m_kernelStride, m_kernelScratch.data(), m_kernelScratch.size() * sizeof(float));
-    m_slotMethod[slot] = m_slotMethod[m_latestSlot];
-    m_slotUpdate[slot] = m_updates;
+    std::memcpy(static_cast<char*>(frames.mapped) + slot * frameStride, frameScratch.data(), frameScratch.size() * sizeof(float));
+    std::memcpy(static_cast<char*>(kernels.mapped) + slot * kernelStride, kernelScratch.data(), kernelScratch.size() * sizeof(float));
+    slotMethod[slot] = slotMethod[latestSlot];
+    slotUpdate[slot] = updates;
 }
 
 void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
-    const Output& out = m_outputs[id];
+    const State& st = *m_state;
+    const State::Output& out = st.outputs[id];
     const OutputBinding& o = out.binding;
-    const Functions& vk = m_vk;
+    const Functions& vk = st.vk;
     VkBufferMemoryBarrier barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
     barrier.srcQueueFamilyIndex = barrier.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barrier.buffer = o.buffer;
@@ -262,27 +278,27 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     barrier.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_SHADER_READ_BIT;
     vk.vkCmdPipelineBarrier(cmd, o.consumerStage, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barrier, 0, nullptr);
 
-    const auto [method, alpha] = m_slotMethod[slot];
-    gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
+    const auto [method, alpha] = st.slotMethod[slot];
+    gpu::FdPushConstants pc = outputConstants(st.vertexCount, st.featureCount, o, out.baseFloats);
     pc.alpha = alpha;
-    pc.biharmonicScale = m_biharmonicScale;
-    const DispatchShape shape = m_evaluator.dispatchShape();
+    pc.biharmonicScale = st.biharmonicScale;
+    const DispatchShape shape = st.evaluator.shape;
     const uint32_t perGroup = shape.workgroupSize * shape.verticesPerInvocation;
-    const uint32_t groups = (m_vertexCount + shape.workgroupSize - 1) / shape.workgroupSize;
-    const VkPipelineLayout layout = m_evaluator.pipelineLayout();
+    const uint32_t groups = (st.vertexCount + shape.workgroupSize - 1) / shape.workgroupSize;
+    const VkPipelineLayout layout = st.evaluator.pipelineLayout;
     vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &out.sets[slot], 0, nullptr);
     vk.vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
-    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.deformPipeline(method, m_grbfKernel, m_compactBiharmonic));
-    vk.vkCmdDispatch(cmd, (m_vertexCount + perGroup - 1) / perGroup, 1, 1);
+    vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, st.evaluator.deformPipeline(method, st.grbfKernel, st.compactBiharmonic));
+    vk.vkCmdDispatch(cmd, (st.vertexCount + perGroup - 1) / perGroup, 1, 1);
     if (o.normalOffsetFloats >= 0) {
         VkBufferMemoryBarrier packed = barrier;
         packed.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
         packed.dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-        packed.buffer = m_deformed.buffer;
-        packed.offset = slot * m_deformedStride;
-        packed.size = m_deformedStride;
+        packed.buffer = st.deformed.buffer;
+        packed.offset = slot * st.deformedStride;
+        packed.size = st.deformedStride;
         vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &packed, 0, nullptr);
-        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.normalsPipeline());
+        vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, st.evaluator.normals);
         vk.vkCmdDispatch(cmd, groups, 1, 1);
     }
     barrier.srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
@@ -291,38 +307,39 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
 }
 
 void GpuRig::recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId id, VkBuffer positions) const {
-    const Output& out = m_outputs[id];
+    const State& st = *m_state;
+    const State::Output& out = st.outputs[id];
     const OutputBinding& o = out.binding;
-    const VkBufferCopy copy{0, slot * m_deformedStride, 16ull * m_vertexCount};
-    m_vk.vkCmdCopyBuffer(cmd, positions, m_deformed.buffer, 1, &copy);
+    const VkBufferCopy copy{0, slot * st.deformedStride, 16ull * st.vertexCount};
+    st.vk.vkCmdCopyBuffer(cmd, positions, st.deformed.buffer, 1, &copy);
     VkBufferMemoryBarrier barriers[2] = {{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER}, {VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER}};
     for (auto& b : barriers) b.srcQueueFamilyIndex = b.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
     barriers[0].srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT, barriers[0].dstAccessMask = VK_ACCESS_SHADER_READ_BIT;
-    barriers[0].buffer = m_deformed.buffer, barriers[0].offset = copy.dstOffset, barriers[0].size = copy.size;
-    m_vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barriers[0], 0, nullptr);
+    barriers[0].buffer = st.deformed.buffer, barriers[0].offset = copy.dstOffset, barriers[0].size = copy.size;
+    st.vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barriers[0], 0, nullptr);
     barriers[1].srcAccessMask = o.consumerAccess, barriers[1].dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT;
     barriers[1].buffer = o.buffer, barriers[1].offset = o.offsetBytes, barriers[1].size = VK_WHOLE_SIZE;
-    m_vk.vkCmdPipelineBarrier(cmd, o.consumerStage, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
-    const gpu::FdPushConstants pc = outputConstants(m_vertexCount, m_featureCount, o, out.baseFloats);
-    const VkPipelineLayout layout = m_evaluator.pipelineLayout();
-    m_vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &out.sets[slot], 0, nullptr);
-    m_vk.vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
-    m_vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, m_evaluator.normalsPipeline());
-    const uint32_t workgroupSize = m_evaluator.dispatchShape().workgroupSize;
-    m_vk.vkCmdDispatch(cmd, (m_vertexCount + workgroupSize - 1) / workgroupSize, 1, 1);
+    st.vk.vkCmdPipelineBarrier(cmd, o.consumerStage, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
+    const gpu::FdPushConstants pc = outputConstants(st.vertexCount, st.featureCount, o, out.baseFloats);
+    const VkPipelineLayout layout = st.evaluator.pipelineLayout;
+    st.vk.vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, layout, 0, 1, &out.sets[slot], 0, nullptr);
+    st.vk.vkCmdPushConstants(cmd, layout, VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof(pc), &pc);
+    st.vk.vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, st.evaluator.normals);
+    const uint32_t workgroupSize = st.evaluator.shape.workgroupSize;
+    st.vk.vkCmdDispatch(cmd, (st.vertexCount + workgroupSize - 1) / workgroupSize, 1, 1);
     barriers[1].srcAccessMask = VK_ACCESS_SHADER_WRITE_BIT, barriers[1].dstAccessMask = o.consumerAccess;
-    m_vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, o.consumerStage, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
+    st.vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, o.consumerStage, 0, 0, nullptr, 1, &barriers[1], 0, nullptr);
 }
 
-GpuRig::~GpuRig() {
-    const VkDevice d = m_ctx.device;
+GpuRig::State::~State() {
+    const VkDevice d = ctx.device;
     if (!d) return;
-    if (m_pool) m_vk.vkDestroyDescriptorPool(d, m_pool, m_ctx.allocator);
-    destroyBuffer(m_vk, m_ctx, m_frames);
-    destroyBuffer(m_vk, m_ctx, m_kernels);
-    destroyBuffer(m_vk, m_ctx, m_deformed);
-    destroyBuffer(m_vk, m_ctx, m_tables);
-    destroyBuffer(m_vk, m_ctx, m_staging);
+    if (pool) vk.vkDestroyDescriptorPool(d, pool, ctx.allocator);
+    destroyBuffer(vk, ctx, frames);
+    destroyBuffer(vk, ctx, kernels);
+    destroyBuffer(vk, ctx, deformed);
+    destroyBuffer(vk, ctx, tables);
+    destroyBuffer(vk, ctx, staging);
 }
 
 }  // namespace fd::vk

@@ -1,4 +1,4 @@
-#include <facedrive/vulkan/vulkan_functions.h>
+#include "vulkan_functions.h"
 
 #include <string>
 

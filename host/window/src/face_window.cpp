@@ -10,18 +10,21 @@
 
 #include <facedrive/preview/device_image.h>
 #include <facedrive/preview/preview_pipeline.h>
-#include <facedrive/standalone/device_clock.h>
+#include <facedrive/standalone/device_buffer.h>
+#include <facedrive/standalone/extension_functions.h>
+#include <facedrive/standalone/timestamp_queries.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/vulkan/device_evaluator.h>
 #include <facedrive/vulkan/gpu_rig.h>
+#include <facedrive/vulkan/vulkan_result.h>
 
-namespace fd::vk {
+namespace fd::window {
 namespace {
 
 constexpr uint32_t kFramesInFlight = 2;
 
-// The window system's entry points, fetched from this window's instance and device
-// (volk's globals follow the newest instance, which may not have enabled them).
+// The window system's entry points: extensions of this window's instance and device
+// (facedrive/standalone/extension_functions.h).
 struct WsiFunctions {
     PFN_vkGetPhysicalDeviceSurfaceSupportKHR vkGetPhysicalDeviceSurfaceSupportKHR = nullptr;
     PFN_vkGetPhysicalDeviceSurfaceCapabilitiesKHR vkGetPhysicalDeviceSurfaceCapabilitiesKHR = nullptr;
@@ -35,8 +38,8 @@ struct WsiFunctions {
     PFN_vkQueuePresentKHR vkQueuePresentKHR = nullptr;
 
     bool load(VkInstance instance, VkDevice device) {
-#define FD_INSTANCE(f) f = reinterpret_cast<PFN_##f>(vkGetInstanceProcAddr(instance, #f))
-#define FD_DEVICE(f) f = reinterpret_cast<PFN_##f>(vkGetDeviceProcAddr(device, #f))
+#define FD_INSTANCE(f) f = standalone::instanceFunction<PFN_##f>(instance, #f)
+#define FD_DEVICE(f) f = standalone::deviceFunction<PFN_##f>(device, #f)
         FD_INSTANCE(vkGetPhysicalDeviceSurfaceSupportKHR);
         FD_INSTANCE(vkGetPhysicalDeviceSurfaceCapabilitiesKHR);
         FD_INSTANCE(vkGetPhysicalDeviceSurfaceFormatsKHR);
@@ -65,20 +68,19 @@ Error windowError(const std::string& what) {
 
 struct FaceWindow::State {
     FaceWindowOptions options;
-    PreviewCamera camera;
+    preview::PreviewCamera camera;
     Eigen::Vector3f background;
     bool glfw = false;
     GLFWwindow* window = nullptr;
-    std::unique_ptr<StandaloneDevice> device;
-    DeviceContext ctx;
-    Functions vk;
+    std::unique_ptr<standalone::StandaloneDevice> device;
+    vk::DeviceContext ctx;
     WsiFunctions wsi;
     VkSurfaceKHR surface = VK_NULL_HANDLE;
-    std::unique_ptr<DeviceEvaluator> evaluator;
-    std::unique_ptr<GpuRig> rig;
-    OutputId output = 0;
-    std::unique_ptr<PreviewPipeline> pipeline;
-    GpuBuffer vertices, indices, readback;
+    std::unique_ptr<vk::DeviceEvaluator> evaluator;
+    std::unique_ptr<vk::GpuRig> rig;
+    vk::OutputId output = 0;
+    std::unique_ptr<preview::PreviewPipeline> pipeline;
+    standalone::DeviceBuffer vertices, indices, readback;
     uint32_t indexCount = 0;
     VkCommandPool pool = VK_NULL_HANDLE;
     struct Slot {
@@ -90,8 +92,7 @@ struct FaceWindow::State {
     };
     Slot slots[kFramesInFlight];
     uint32_t next = 0;
-    VkQueryPool queries = VK_NULL_HANDLE;  // per slot: the frame's first command, the vertices written
-    std::optional<DeviceClock> clock;      // none: the queue has no timestamps
+    std::optional<standalone::TimestampQueries> queries;  // per slot: the frame's first command, the vertices written; none without timestamps
     VkSurfaceFormatKHR format{};
     VkSwapchainKHR swapchain = VK_NULL_HANDLE;
     VkExtent2D extent{};
@@ -99,7 +100,7 @@ struct FaceWindow::State {
     std::vector<VkImageView> views;
     std::vector<VkFramebuffer> framebuffers;
     std::vector<VkSemaphore> rendered;  // per image: its draw is done, it can be presented
-    DeviceImage depth;
+    preview::DeviceImage depth;
     bool stale = false;  // the swapchain no longer matches the window
 
     Result<void> createSwapchain();
@@ -112,7 +113,7 @@ Result<void> FaceWindow::State::createSwapchain() {
     const VkDevice dev = ctx.device;
     VkSurfaceCapabilitiesKHR caps;
     if (VkResult r = wsi.vkGetPhysicalDeviceSurfaceCapabilitiesKHR(ctx.physicalDevice, surface, &caps); r != VK_SUCCESS)
-        return vulkanError("vkGetPhysicalDeviceSurfaceCapabilitiesKHR", r);
+        return vk::vulkanError("vkGetPhysicalDeviceSurfaceCapabilitiesKHR", r);
     VkExtent2D size = caps.currentExtent;
     if (size.width == UINT32_MAX) {  // the window system lets the swapchain decide
         int w = 0, h = 0;
@@ -147,7 +148,7 @@ Result<void> FaceWindow::State::createSwapchain() {
     info.clipped = VK_TRUE;
     info.oldSwapchain = swapchain;
     VkSwapchainKHR made = VK_NULL_HANDLE;
-    if (VkResult r = wsi.vkCreateSwapchainKHR(dev, &info, nullptr, &made); r != VK_SUCCESS) return vulkanError("vkCreateSwapchainKHR", r);
+    if (VkResult r = wsi.vkCreateSwapchainKHR(dev, &info, nullptr, &made); r != VK_SUCCESS) return vk::vulkanError("vkCreateSwapchainKHR", r);
     destroySwapchainTargets();
     if (swapchain) wsi.vkDestroySwapchainKHR(dev, swapchain, nullptr);
     swapchain = made;
@@ -156,7 +157,7 @@ Result<void> FaceWindow::State::createSwapchain() {
     wsi.vkGetSwapchainImagesKHR(dev, swapchain, &count, nullptr);
     images.resize(count);
     wsi.vkGetSwapchainImagesKHR(dev, swapchain, &count, images.data());
-    auto depthImage = createDeviceImage(ctx, kPreviewDepthFormat, extent.width, extent.height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
+    auto depthImage = preview::createDeviceImage(ctx, preview::kPreviewDepthFormat, extent.width, extent.height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
                                         VK_IMAGE_ASPECT_DEPTH_BIT);
     if (!depthImage) return depthImage.error();
     depth = *depthImage;
@@ -167,7 +168,7 @@ Result<void> FaceWindow::State::createSwapchain() {
         view.format = format.format;
         view.subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         views.push_back(VK_NULL_HANDLE);
-        if (VkResult r = vkCreateImageView(dev, &view, nullptr, &views.back()); r != VK_SUCCESS) return vulkanError("vkCreateImageView", r);
+        if (VkResult r = vkCreateImageView(dev, &view, nullptr, &views.back()); r != VK_SUCCESS) return vk::vulkanError("vkCreateImageView", r);
         const VkImageView attachments[2] = {views.back(), depth.view};
         VkFramebufferCreateInfo fb{VK_STRUCTURE_TYPE_FRAMEBUFFER_CREATE_INFO};
         fb.renderPass = pipeline->renderPass();
@@ -177,17 +178,17 @@ Result<void> FaceWindow::State::createSwapchain() {
         fb.height = extent.height;
         fb.layers = 1;
         framebuffers.push_back(VK_NULL_HANDLE);
-        if (VkResult r = vkCreateFramebuffer(dev, &fb, nullptr, &framebuffers.back()); r != VK_SUCCESS) return vulkanError("vkCreateFramebuffer", r);
+        if (VkResult r = vkCreateFramebuffer(dev, &fb, nullptr, &framebuffers.back()); r != VK_SUCCESS) return vk::vulkanError("vkCreateFramebuffer", r);
         VkSemaphoreCreateInfo semaphore{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         rendered.push_back(VK_NULL_HANDLE);
-        if (VkResult r = vkCreateSemaphore(dev, &semaphore, nullptr, &rendered.back()); r != VK_SUCCESS) return vulkanError("vkCreateSemaphore", r);
+        if (VkResult r = vkCreateSemaphore(dev, &semaphore, nullptr, &rendered.back()); r != VK_SUCCESS) return vk::vulkanError("vkCreateSemaphore", r);
     }
     if (options.readBack) {
-        destroyBuffer(vk, ctx, readback);
-        auto buffer = createBuffer(vk, ctx, 4ull * extent.width * extent.height, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+        readback.reset();
+        auto buffer = standalone::DeviceBuffer::create(*device, 4ull * extent.width * extent.height, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                       VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
         if (!buffer) return buffer.error();
-        readback = *buffer;
+        readback = std::move(*buffer);
     }
     stale = false;
     return {};
@@ -199,22 +200,20 @@ void FaceWindow::State::destroySwapchainTargets() {
     for (VkImageView v : views) vkDestroyImageView(dev, v, nullptr);
     for (VkSemaphore s : rendered) vkDestroySemaphore(dev, s, nullptr);
     framebuffers.clear(), views.clear(), rendered.clear(), images.clear();
-    destroyDeviceImage(dev, depth);
+    preview::destroyDeviceImage(dev, depth);
 }
 
 // After the slot's fence: its frame's timestamps are final.
 Result<void> FaceWindow::State::report(Slot& slot) {
     if (!slot.pending) return {};
     slot.pending = false;
-    if (!clock || !options.onVerticesWritten) return {};
+    if (!queries || !options.onVerticesWritten) return {};
     const uint32_t first = 2 * static_cast<uint32_t>(&slot - slots);
     uint64_t ticks[2] = {0, 0};
-    if (VkResult r = vkGetQueryPoolResults(ctx.device, queries, first, 2, sizeof ticks, ticks, sizeof(uint64_t), VK_QUERY_RESULT_64_BIT);
-        r != VK_SUCCESS)
-        return vulkanError("vkGetQueryPoolResults", r);
-    double latency = std::chrono::duration<double, std::milli>(slot.submitted - slot.arrival).count() + clock->millisecondsBetween(ticks[0], ticks[1]);
-    if (clock->calibrated()) {  // both ends on the host's steady clock
-        auto written = clock->toHost(ticks[1]);
+    if (auto read = queries->read(first, 2, ticks, false); !read) return read.error();
+    double latency = std::chrono::duration<double, std::milli>(slot.submitted - slot.arrival).count() + queries->millisecondsBetween(ticks[0], ticks[1]);
+    if (queries->clock().calibrated()) {  // both ends on the host's steady clock
+        auto written = queries->clock().toHost(ticks[1]);
         if (!written) return written.error();
         latency = std::chrono::duration<double, std::milli>(*written - slot.arrival).count();
     }
@@ -228,14 +227,13 @@ FaceWindow::State::~State() {
         vkDeviceWaitIdle(dev);
         destroySwapchainTargets();
         if (swapchain) wsi.vkDestroySwapchainKHR(dev, swapchain, nullptr);
-        if (queries) vkDestroyQueryPool(dev, queries, nullptr);
+        queries.reset();
         for (Slot& s : slots) {
             if (s.fence) vkDestroyFence(dev, s.fence, nullptr);
             if (s.acquired) vkDestroySemaphore(dev, s.acquired, nullptr);
         }
         if (pool) vkDestroyCommandPool(dev, pool, nullptr);
-        if (vk.vkDestroyBuffer)
-            for (GpuBuffer* b : {&vertices, &indices, &readback}) destroyBuffer(vk, ctx, *b);
+        for (standalone::DeviceBuffer* b : {&vertices, &indices, &readback}) b->reset();
         pipeline.reset();
         rig.reset();
         evaluator.reset();
@@ -250,7 +248,7 @@ FaceWindow::FaceWindow(std::unique_ptr<State> state) : m(std::move(state)) {}
 FaceWindow::~FaceWindow() = default;
 
 Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, const Eigen::MatrixX3i& triangles, const std::vector<float>& colours,
-                                                       const PreviewCamera& camera, const Eigen::Vector3f& background, const FaceWindowOptions& options) {
+                                                       const preview::PreviewCamera& camera, const Eigen::Vector3f& background, const FaceWindowOptions& options) {
     const uint32_t nv = static_cast<uint32_t>(rig.vertexCount);
     if (colours.size() != 3ull * nv) return makeError(ErrorCode::InvalidInput, "the window's colours are not one RGB per vertex");
     if (options.width < 1 || options.height < 1 || options.width > 8192 || options.height > 8192)
@@ -267,7 +265,7 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
     m->window = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
     if (!m->window) return windowError("cannot open a window");
 
-    StandaloneDeviceOptions deviceOptions;
+    standalone::StandaloneDeviceOptions deviceOptions;
     deviceOptions.deviceName = options.deviceName;
     deviceOptions.validation = options.validation;
     uint32_t extensionCount = 0;
@@ -276,71 +274,62 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
     deviceOptions.canPresent = [](VkInstance instance, VkPhysicalDevice physical, uint32_t family) {
         return glfwGetPhysicalDevicePresentationSupport(instance, physical, family) == GLFW_TRUE;
     };
-    auto device = StandaloneDevice::create(deviceOptions);
+    auto device = standalone::StandaloneDevice::create(deviceOptions);
     if (!device) return device.error();
     m->device = std::move(*device);
     m->ctx = m->device->context();
-    const DeviceContext& ctx = m->ctx;
+    const vk::DeviceContext& ctx = m->ctx;
     if (!m->wsi.load(ctx.instance, ctx.device)) return makeError(ErrorCode::Device, m->device->deviceName() + " has no window-system entry points");
-    if (VkResult r = glfwCreateWindowSurface(ctx.instance, m->window, nullptr, &m->surface); r != VK_SUCCESS) return vulkanError("glfwCreateWindowSurface", r);
+    if (VkResult r = glfwCreateWindowSurface(ctx.instance, m->window, nullptr, &m->surface); r != VK_SUCCESS) return vk::vulkanError("glfwCreateWindowSurface", r);
     VkBool32 supported = VK_FALSE;
     m->wsi.vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice, ctx.queueFamily, m->surface, &supported);
     if (!supported) return makeError(ErrorCode::Device, m->device->deviceName() + " cannot present to this window");
-    auto functions = loadFunctions(ctx.instance, ctx.device, ctx.getInstanceProcAddr);
-    if (!functions) return functions.error();
-    m->vk = *functions;
 
     // The embeddable runtime, as a renderer holds it: one evaluator, the face's rig.
-    auto evaluator = DeviceEvaluator::create(ctx);
+    auto evaluator = vk::DeviceEvaluator::create(ctx);
     if (!evaluator) return evaluator.error();
     m->evaluator = std::move(*evaluator);
-    auto gpuRig = GpuRig::create(*m->evaluator, rig, {kFramesInFlight, 1});
+    auto gpuRig = vk::GpuRig::create(*m->evaluator, rig, {kFramesInFlight, 1});
     if (!gpuRig) return gpuRig.error();
     m->rig = std::move(*gpuRig);
 
     // The vertex buffer (the rig writes positions and normals, colours stay) and indices.
-    const VkDeviceSize vertexBytes = 4ull * kPreviewFloatsPerVertex * std::max(1u, nv), indexBytes = 4ull * std::max<size_t>(1, triangles.size());
-    auto vertices = createBuffer(m->vk, ctx, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+    const VkDeviceSize vertexBytes = 4ull * preview::kPreviewFloatsPerVertex * std::max(1u, nv), indexBytes = 4ull * std::max<size_t>(1, triangles.size());
+    auto vertices = standalone::DeviceBuffer::create(*m->device, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                  VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!vertices) return vertices.error();
-    m->vertices = *vertices;
-    auto indices = createBuffer(m->vk, ctx, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    m->vertices = std::move(*vertices);
+    auto indices = standalone::DeviceBuffer::create(*m->device, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!indices) return indices.error();
-    m->indices = *indices;
+    m->indices = std::move(*indices);
     m->indexCount = static_cast<uint32_t>(triangles.size());
-    auto staging = createBuffer(m->vk, ctx, vertexBytes + indexBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    auto staging = standalone::DeviceBuffer::create(*m->device, vertexBytes + indexBytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                                    VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!staging) return staging.error();
-    GpuBuffer upload = *staging;
-    auto* v = static_cast<float*>(upload.mapped);
+    standalone::DeviceBuffer upload = std::move(*staging);
+    auto* v = static_cast<float*>(upload.mapped());
     std::memset(v, 0, vertexBytes);
     for (uint32_t p = 0; p < nv; ++p) {
-        std::memcpy(v + kPreviewFloatsPerVertex * p, &rig.restPositions[3ull * p], 12);
-        std::memcpy(v + kPreviewFloatsPerVertex * p + kPreviewColourOffset, &colours[3ull * p], 12);
+        std::memcpy(v + preview::kPreviewFloatsPerVertex * p, &rig.restPositions[3ull * p], 12);
+        std::memcpy(v + preview::kPreviewFloatsPerVertex * p + preview::kPreviewColourOffset, &colours[3ull * p], 12);
     }
-    auto* index = reinterpret_cast<uint32_t*>(static_cast<char*>(upload.mapped) + vertexBytes);
+    auto* index = reinterpret_cast<uint32_t*>(static_cast<char*>(upload.mapped()) + vertexBytes);
     for (Eigen::Index t = 0; t < triangles.rows(); ++t)
         for (int c = 0; c < 3; ++c) index[3 * t + c] = static_cast<uint32_t>(triangles(t, c));
-    OutputBinding binding;
-    binding.buffer = m->vertices.buffer;
-    binding.bufferSize = m->vertices.size;
-    binding.strideFloats = kPreviewFloatsPerVertex;
+    vk::OutputBinding binding;
+    binding.buffer = m->vertices.buffer();
+    binding.bufferSize = m->vertices.size();
+    binding.strideFloats = preview::kPreviewFloatsPerVertex;
     binding.positionOffsetFloats = 0;
-    binding.normalOffsetFloats = static_cast<int32_t>(kPreviewNormalOffset);
+    binding.normalOffsetFloats = static_cast<int32_t>(preview::kPreviewNormalOffset);
     auto output = m->rig->registerOutput(binding);
-    if (!output) {
-        destroyBuffer(m->vk, ctx, upload);
-        return output.error();
-    }
+    if (!output) return output.error();
     m->output = *output;
 
     VkCommandPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     poolInfo.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
     poolInfo.queueFamilyIndex = ctx.queueFamily;
-    if (VkResult r = vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &m->pool); r != VK_SUCCESS) {
-        destroyBuffer(m->vk, ctx, upload);
-        return vulkanError("vkCreateCommandPool", r);
-    }
+    if (VkResult r = vkCreateCommandPool(ctx.device, &poolInfo, nullptr, &m->pool); r != VK_SUCCESS) return vk::vulkanError("vkCreateCommandPool", r);
     for (State::Slot& s : m->slots) {
         VkCommandBufferAllocateInfo alloc{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         alloc.commandPool = m->pool;
@@ -350,10 +339,8 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
         fence.flags = VK_FENCE_CREATE_SIGNALED_BIT;
         VkSemaphoreCreateInfo semaphore{VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
         if (vkAllocateCommandBuffers(ctx.device, &alloc, &s.cmd) != VK_SUCCESS || vkCreateFence(ctx.device, &fence, nullptr, &s.fence) != VK_SUCCESS ||
-            vkCreateSemaphore(ctx.device, &semaphore, nullptr, &s.acquired) != VK_SUCCESS) {
-            destroyBuffer(m->vk, ctx, upload);
+            vkCreateSemaphore(ctx.device, &semaphore, nullptr, &s.acquired) != VK_SUCCESS)
             return makeError(ErrorCode::Device, "cannot make the window's command buffers, fences and semaphores");
-        }
     }
     // The one-time upload: rig tables, colours, indices.
     VkCommandBuffer cmd = m->slots[0].cmd;
@@ -362,8 +349,8 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
     vkBeginCommandBuffer(cmd, &begin);
     m->rig->recordUpload(cmd);
     const VkBufferCopy vertexCopy{0, 0, vertexBytes}, indexCopy{vertexBytes, 0, indexBytes};
-    vkCmdCopyBuffer(cmd, upload.buffer, m->vertices.buffer, 1, &vertexCopy);
-    vkCmdCopyBuffer(cmd, upload.buffer, m->indices.buffer, 1, &indexCopy);
+    vkCmdCopyBuffer(cmd, upload.buffer(), m->vertices.buffer(), 1, &vertexCopy);
+    vkCmdCopyBuffer(cmd, upload.buffer(), m->indices.buffer(), 1, &indexCopy);
     VkMemoryBarrier uploaded{VK_STRUCTURE_TYPE_MEMORY_BARRIER};
     uploaded.srcAccessMask = VK_ACCESS_TRANSFER_WRITE_BIT;
     uploaded.dstAccessMask = VK_ACCESS_SHADER_WRITE_BIT | VK_ACCESS_VERTEX_ATTRIBUTE_READ_BIT | VK_ACCESS_INDEX_READ_BIT;
@@ -371,17 +358,15 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
                          nullptr, 0, nullptr);
     vkEndCommandBuffer(cmd);
     auto done = m->device->submitAndWait(cmd);
-    destroyBuffer(m->vk, ctx, upload);
+    upload.reset();
     if (!done) return done.error();
     m->rig->releaseUploadBuffers();
 
     // Timestamps where the queue has them, on the host's clock where they calibrate.
-    m->clock = DeviceClock::of(*m->device);
-    if (m->clock) {
-        VkQueryPoolCreateInfo info{VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO};
-        info.queryType = VK_QUERY_TYPE_TIMESTAMP;
-        info.queryCount = 2 * kFramesInFlight;
-        if (VkResult r = vkCreateQueryPool(ctx.device, &info, nullptr, &m->queries); r != VK_SUCCESS) return vulkanError("vkCreateQueryPool", r);
+    if (standalone::DeviceClock::of(*m->device)) {
+        auto queries = standalone::TimestampQueries::create(*m->device, 2 * kFramesInFlight);
+        if (!queries) return queries.error();
+        m->queries.emplace(std::move(*queries));
     }
 
     // The swapchain in an 8-bit UNORM format where there is one: the offline renderer's colours.
@@ -393,7 +378,7 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
     m->format = formats[0];
     for (const VkSurfaceFormatKHR& f : formats)
         if (f.format == VK_FORMAT_B8G8R8A8_UNORM || f.format == VK_FORMAT_R8G8B8A8_UNORM) m->format = f;
-    auto pipeline = PreviewPipeline::create(ctx.device, m->format.format, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
+    auto pipeline = preview::PreviewPipeline::create(ctx.device, m->format.format, VK_IMAGE_LAYOUT_PRESENT_SRC_KHR);
     if (!pipeline) return pipeline.error();
     m->pipeline = std::move(*pipeline);
     if (auto made = m->createSwapchain(); !made) return made.error();
@@ -403,7 +388,7 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
 Result<void> FaceWindow::frame(const FrameParams& pose, LatencyClock::time_point arrival, bool readBack) {
     const VkDevice dev = m->ctx.device;
     State::Slot& slot = m->slots[m->next];
-    if (VkResult r = vkWaitForFences(dev, 1, &slot.fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vulkanError("vkWaitForFences", r);
+    if (VkResult r = vkWaitForFences(dev, 1, &slot.fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vk::vulkanError("vkWaitForFences", r);
     if (auto reported = m->report(slot); !reported) return reported.error();
     if (auto updated = m->rig->update(m->next, pose); !updated) return updated.error();
     uint32_t image = 0;
@@ -417,7 +402,7 @@ Result<void> FaceWindow::frame(const FrameParams& pose, LatencyClock::time_point
             m->stale = r == VK_SUBOPTIMAL_KHR;
             break;
         }
-        if (r != VK_ERROR_OUT_OF_DATE_KHR || attempt > 0) return vulkanError("vkAcquireNextImageKHR", r);
+        if (r != VK_ERROR_OUT_OF_DATE_KHR || attempt > 0) return vk::vulkanError("vkAcquireNextImageKHR", r);
         m->stale = true;
     }
     vkResetFences(dev, 1, &slot.fence);
@@ -428,12 +413,12 @@ Result<void> FaceWindow::frame(const FrameParams& pose, LatencyClock::time_point
     vkBeginCommandBuffer(cmd, &begin);
     const uint32_t query = 2 * m->next;
     if (m->queries) {
-        vkCmdResetQueryPool(cmd, m->queries, query, 2);
-        vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, m->queries, query);
+        m->queries->reset(cmd, query, 2);
+        m->queries->write(cmd, VK_PIPELINE_STAGE_TOP_OF_PIPE_BIT, query);
     }
     m->rig->record(cmd, m->next, m->output);
-    if (m->queries) vkCmdWriteTimestamp(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, m->queries, query + 1);
-    m->pipeline->record(cmd, m->framebuffers[image], m->extent, m->vertices.buffer, m->indices.buffer, m->indexCount, m->camera, m->background);
+    if (m->queries) m->queries->write(cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, query + 1);
+    m->pipeline->record(cmd, m->framebuffers[image], m->extent, m->vertices.buffer(), m->indices.buffer(), m->indexCount, m->camera, m->background);
     if (readBack) {  // the presentable image, copied out before it is presented
         VkImageMemoryBarrier toCopy{VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER};
         toCopy.srcAccessMask = VK_ACCESS_COLOR_ATTACHMENT_WRITE_BIT;
@@ -447,7 +432,7 @@ Result<void> FaceWindow::frame(const FrameParams& pose, LatencyClock::time_point
         VkBufferImageCopy copy{};
         copy.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
         copy.imageExtent = {m->extent.width, m->extent.height, 1};
-        vkCmdCopyImageToBuffer(cmd, m->images[image], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, m->readback.buffer, 1, &copy);
+        vkCmdCopyImageToBuffer(cmd, m->images[image], VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, m->readback.buffer(), 1, &copy);
         VkImageMemoryBarrier toPresent = toCopy;
         toPresent.srcAccessMask = VK_ACCESS_TRANSFER_READ_BIT;
         toPresent.dstAccessMask = 0;
@@ -459,7 +444,7 @@ Result<void> FaceWindow::frame(const FrameParams& pose, LatencyClock::time_point
         toHost.dstAccessMask = VK_ACCESS_HOST_READ_BIT;
         vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_HOST_BIT, 0, 1, &toHost, 0, nullptr, 0, nullptr);
     }
-    if (VkResult r = vkEndCommandBuffer(cmd); r != VK_SUCCESS) return vulkanError("vkEndCommandBuffer", r);
+    if (VkResult r = vkEndCommandBuffer(cmd); r != VK_SUCCESS) return vk::vulkanError("vkEndCommandBuffer", r);
     const VkPipelineStageFlags waitStage = VK_PIPELINE_STAGE_COLOR_ATTACHMENT_OUTPUT_BIT;
     VkSubmitInfo submit{VK_STRUCTURE_TYPE_SUBMIT_INFO};
     submit.waitSemaphoreCount = 1;
@@ -469,7 +454,7 @@ Result<void> FaceWindow::frame(const FrameParams& pose, LatencyClock::time_point
     submit.pCommandBuffers = &cmd;
     submit.signalSemaphoreCount = 1;
     submit.pSignalSemaphores = &m->rendered[image];
-    if (VkResult r = vkQueueSubmit(m->device->queue(), 1, &submit, slot.fence); r != VK_SUCCESS) return vulkanError("vkQueueSubmit", r);
+    if (VkResult r = vkQueueSubmit(m->device->queue(), 1, &submit, slot.fence); r != VK_SUCCESS) return vk::vulkanError("vkQueueSubmit", r);
     slot.pending = true;
     slot.arrival = arrival;
     slot.submitted = LatencyClock::now();
@@ -481,10 +466,10 @@ Result<void> FaceWindow::frame(const FrameParams& pose, LatencyClock::time_point
     present.pImageIndices = &image;
     const VkResult presented = m->wsi.vkQueuePresentKHR(m->device->queue(), &present);
     if (presented == VK_ERROR_OUT_OF_DATE_KHR || presented == VK_SUBOPTIMAL_KHR) m->stale = true;
-    else if (presented != VK_SUCCESS) return vulkanError("vkQueuePresentKHR", presented);
+    else if (presented != VK_SUCCESS) return vk::vulkanError("vkQueuePresentKHR", presented);
     m->next = (m->next + 1) % kFramesInFlight;
     if (readBack) {
-        if (VkResult r = vkWaitForFences(dev, 1, &slot.fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vulkanError("vkWaitForFences", r);
+        if (VkResult r = vkWaitForFences(dev, 1, &slot.fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vk::vulkanError("vkWaitForFences", r);
         if (auto reported = m->report(slot); !reported) return reported.error();
     }
     return {};
@@ -492,13 +477,13 @@ Result<void> FaceWindow::frame(const FrameParams& pose, LatencyClock::time_point
 
 Result<void> FaceWindow::draw(const FrameParams& pose, LatencyClock::time_point arrival) { return frame(pose, arrival, false); }
 
-Result<RgbaImage> FaceWindow::drawAndReadBack(const FrameParams& pose, LatencyClock::time_point arrival) {
+Result<preview::RgbaImage> FaceWindow::drawAndReadBack(const FrameParams& pose, LatencyClock::time_point arrival) {
     if (!m->options.readBack) return makeError(ErrorCode::InvalidInput, "the window was made without read-back (FaceWindowOptions::readBack)");
     if (auto drawn = frame(pose, arrival, true); !drawn) return drawn.error();
-    RgbaImage picture;
+    preview::RgbaImage picture;
     picture.width = static_cast<int>(m->extent.width), picture.height = static_cast<int>(m->extent.height);
     picture.pixels.resize(4ull * m->extent.width * m->extent.height);
-    std::memcpy(picture.pixels.data(), m->readback.mapped, picture.pixels.size());
+    std::memcpy(picture.pixels.data(), m->readback.mapped(), picture.pixels.size());
     if (m->format.format == VK_FORMAT_B8G8R8A8_UNORM || m->format.format == VK_FORMAT_B8G8R8A8_SRGB)
         for (size_t p = 0; p < picture.pixels.size(); p += 4) std::swap(picture.pixels[p], picture.pixels[p + 2]);
     return picture;
@@ -511,14 +496,14 @@ bool FaceWindow::pollClosed() {
 
 Result<void> FaceWindow::finish() {
     for (State::Slot& slot : m->slots) {
-        if (VkResult r = vkWaitForFences(m->ctx.device, 1, &slot.fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vulkanError("vkWaitForFences", r);
+        if (VkResult r = vkWaitForFences(m->ctx.device, 1, &slot.fence, VK_TRUE, UINT64_MAX); r != VK_SUCCESS) return vk::vulkanError("vkWaitForFences", r);
         if (auto reported = m->report(slot); !reported) return reported.error();
     }
     return {};
 }
 
 const std::string& FaceWindow::deviceName() const { return m->device->deviceName(); }
-bool FaceWindow::calibratedLatency() const { return m->clock && m->clock->calibrated(); }
+bool FaceWindow::calibratedLatency() const { return m->queries && m->queries->clock().calibrated(); }
 std::vector<std::string> FaceWindow::validationMessages() const { return m->device->validationMessages(); }
 
-}  // namespace fd::vk
+}  // namespace fd::window

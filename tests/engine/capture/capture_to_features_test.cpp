@@ -34,9 +34,9 @@ TEST(GapFilling, ShortGapsFollowTheMotionLongOnesStayMissing) {
 }
 
 struct DemoSetup {
-    DemoFace face = makeDemoFace(30);
+    toolkit::DemoFace face = toolkit::makeDemoFace(30);
     RigRuntime rig = std::move(Rig::build(face.mesh, face.features).value().runtime);
-    MarkerSet capture = makeDemoCapture(face, 20);
+    MarkerSet capture = toolkit::makeDemoCapture(face, 20);
     std::vector<int> match = std::move(matchMarkersToFeatures(rig, capture, "demo").value());
     CaptureOptions options() const {
         CaptureOptions o;
@@ -66,13 +66,13 @@ TEST(CaptureToFeatures, SpatialRetargetingOfTheFacesOwnMotionReproducesIt) {
     DemoSetup d;
     MarkerSet own = d.capture;
     for (int k = 0; k < own.frameCount(); ++k) {
-        const Eigen::MatrixX3d s = demoFeatureMotion(d.face, k / 19.0);
+        const Eigen::MatrixX3d s = toolkit::demoFeatureMotion(d.face, k / 19.0);
         for (int i = 0; i < d.rig.featureCount(); ++i) own.positions.block<1, 3>(k, 3 * i) = d.rig.featureRest.row(i) + s.row(i);
     }
     auto frames = captureToFeatures(d.rig, own, d.match, {}, "own");
     ASSERT_TRUE(frames.ok());
     for (int k = 0; k < frames->frameCount(); ++k)
-        EXPECT_LT((frames->positions[k] - (d.rig.featureRest + demoFeatureMotion(d.face, k / 19.0))).cwiseAbs().maxCoeff(), 1e-9);
+        EXPECT_LT((frames->positions[k] - (d.rig.featureRest + toolkit::demoFeatureMotion(d.face, k / 19.0))).cwiseAbs().maxCoeff(), 1e-9);
 }
 
 TEST(CaptureToFeatures, LongGapsMarkTheFeatureMissing) {

@@ -69,7 +69,7 @@ TEST(MarkerFilters, ResamplingInterpolatesAndIntersectsPresence) {
 TEST(ObjSequence, AppearsWholeOrNotAtAll) {
     const auto dir = std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_seq");
     std::filesystem::remove_all(dir);
-    const Mesh mesh = makeGrid(2, 2, 1, 1);
+    const Mesh mesh = toolkit::makeGrid(2, 2, 1, 1);
     std::vector<float> p;
     for (int v = 0; v < mesh.vertexCount(); ++v)
         for (int c = 0; c < 3; ++c) p.push_back(static_cast<float>(mesh.vertices(v, c)));

@@ -12,7 +12,7 @@
 namespace fd {
 namespace {
 
-void expectRecovers(const DemoFace& face, const MarkerSet& capture, const RigFitOptions& options, double scale) {
+void expectRecovers(const toolkit::DemoFace& face, const MarkerSet& capture, const RigFitOptions& options, double scale) {
     auto fit = fitMarkersToMesh(face.mesh, capture, options, "demo");
     ASSERT_TRUE(fit.ok()) << fit.error().message;
     ASSERT_EQ(fit->features.size(), face.features.size());
@@ -26,8 +26,8 @@ void expectRecovers(const DemoFace& face, const MarkerSet& capture, const RigFit
 }
 
 TEST(RigFitting, LandmarksRecoverAScaledAndMovedActor) {
-    const DemoFace face = makeDemoFace(60);
-    const MarkerSet capture = makeDemoCapture(face, 3);  // 8% larger, elsewhere; frame 0 has no head motion
+    const toolkit::DemoFace face = toolkit::makeDemoFace(60);
+    const MarkerSet capture = toolkit::makeDemoCapture(face, 3);  // 8% larger, elsewhere; frame 0 has no head motion
     RigFitOptions options;
     for (int i : {0, 20, 35}) options.landmarks.emplace_back(face.features[i].name, face.features[i].vertex);
     expectRecovers(face, capture, options, 1.0 / 1.08);
@@ -36,7 +36,7 @@ TEST(RigFitting, LandmarksRecoverAScaledAndMovedActor) {
 TEST(RigFitting, SearchRecoversALabCaptureOnASeamedHead) {
     // A Z-up lab capture in millimetres, the subject facing a diagonal, a headband off the
     // skin; the mesh cut along a seam. No landmarks.
-    const DemoFace face = makeDemoFace(60);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(60);
     test::LabCaptureTruth truth;
     const MarkerSet capture = test::makeLabCapture(face, 5, 0.0, truth);
     std::vector<int> copyOf;
@@ -64,7 +64,7 @@ TEST(RigFitting, SearchRecoversALabCaptureOnASeamedHead) {
 }
 
 TEST(RigFitting, RefusesACloudThatIsNoFace) {
-    const DemoFace face = makeDemoFace(40);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(40);
     MarkerSet capture;
     std::mt19937 random(3);
     std::uniform_real_distribution<double> uniform(-10.0, 10.0);
@@ -80,8 +80,8 @@ TEST(RigFitting, RefusesACloudThatIsNoFace) {
 }
 
 TEST(RigFitting, LandmarkPointsAreSnappedToTheSurface) {
-    const DemoFace face = makeDemoFace(60);
-    const MarkerSet capture = makeDemoCapture(face, 1);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(60);
+    const MarkerSet capture = toolkit::makeDemoCapture(face, 1);
     RigFitOptions options;
     for (int i : {0, 20, 35}) {  // points picked slightly off the skin, as in a 3D tool
         const Eigen::Vector3d p = face.mesh.vertices.row(face.features[i].vertex).transpose() + Eigen::Vector3d(0.01, -0.01, 0.02);
@@ -91,8 +91,8 @@ TEST(RigFitting, LandmarkPointsAreSnappedToTheSurface) {
 }
 
 TEST(RigFitting, RefusesTwoMarkersOnOneVertex) {
-    const DemoFace face = makeDemoFace(30);
-    MarkerSet capture = makeDemoCapture(face, 1);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
+    MarkerSet capture = toolkit::makeDemoCapture(face, 1);
     capture.labels.push_back("Twin");
     Eigen::MatrixXd positions(1, capture.positions.cols() + 3);
     positions << capture.positions, capture.positions.block<1, 3>(0, 0) + Eigen::RowVector3d(0.01, 0, 0);
@@ -103,8 +103,8 @@ TEST(RigFitting, RefusesTwoMarkersOnOneVertex) {
 }
 
 TEST(RigFitting, LandmarkErrorsNameTheProblem) {
-    const DemoFace face = makeDemoFace(30);
-    const MarkerSet capture = makeDemoCapture(face, 1);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
+    const MarkerSet capture = toolkit::makeDemoCapture(face, 1);
     RigFitOptions few;
     few.landmarks = {{"ForeHead_M", 1}, {"Chin_M", 2}};
     EXPECT_NE(fitMarkersToMesh(face.mesh, capture, few, "c").error().message.find("at least 3"), std::string::npos);

@@ -12,7 +12,7 @@ namespace fd {
 namespace {
 
 TEST(RigidMarkers, FindsTheHeadbandAndTheStillSkinDespiteGapsAndHeadMotion) {
-    const DemoFace face = makeDemoFace(30);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     test::LabCaptureTruth truth;
     const MarkerSet capture = test::makeLabCapture(face, 80, 0.03, truth);
     RigidSetOptions options;
@@ -26,7 +26,7 @@ TEST(RigidMarkers, FindsTheHeadbandAndTheStillSkinDespiteGapsAndHeadMotion) {
     for (int m : set->markers) {
         if (m >= static_cast<int>(face.features.size())) continue;
         double moved = 0;
-        for (double t = 0; t <= 1.0; t += 0.01) moved = std::max(moved, 10.0 * demoFeatureMotion(face, t).row(m).norm());
+        for (double t = 0; t <= 1.0; t += 0.01) moved = std::max(moved, 10.0 * toolkit::demoFeatureMotion(face, t).row(m).norm());
         EXPECT_LE(moved, options.tolerance) << capture.labels[m] << " moves " << moved << " mm yet was taken as rigid";
     }
     EXPECT_LE(set->spread, options.tolerance);

@@ -26,7 +26,7 @@ test::ErrorStats measure(const Mesh& mesh, const std::vector<int>& sources, cons
 
 using test::nearestVertex;
 TEST(HeatGeodesics, PlaneConvergesToEuclidean) {
-    const Mesh coarse = makeGrid(20, 20, 2.0, 2.0), fine = makeGrid(60, 60, 2.0, 2.0);
+    const Mesh coarse = toolkit::makeGrid(20, 20, 2.0, 2.0), fine = toolkit::makeGrid(60, 60, 2.0, 2.0);
     const auto e1 = measure(coarse, {nearestVertex(coarse, {0, 0, 0}), 0}, planeDistance);
     const auto e2 = measure(fine, {nearestVertex(fine, {0, 0, 0}), 0}, planeDistance);
     EXPECT_LT(e1.meanRelative, 0.02);  // measured 1.45%
@@ -37,7 +37,7 @@ TEST(HeatGeodesics, PlaneConvergesToEuclidean) {
 TEST(HeatGeodesics, PathsWrapAroundCircularHole) {
     const double r = 0.5;
     const Analytic exact = [r](const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return aroundHoleDistance(r, s, p); };
-    const Mesh coarse = makeAnnulus(r, 2.0, 16, 64), fine = makeAnnulus(r, 2.0, 40, 160);
+    const Mesh coarse = toolkit::makeAnnulus(r, 2.0, 16, 64), fine = toolkit::makeAnnulus(r, 2.0, 40, 160);
     const auto e1 = measure(coarse, {nearestVertex(coarse, {1.2, 0, 0})}, exact);
     const auto e2 = measure(fine, {nearestVertex(fine, {1.2, 0, 0})}, exact);
     // Paths hugging the hole are where the heat method is least accurate.
@@ -58,7 +58,7 @@ TEST(HeatGeodesics, PathsWrapAroundCircularHole) {
 TEST(HeatGeodesics, SphereGreatCircleDistance) {
     const double R = 1.5;
     const Analytic exact = [R](const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return test::sphereDistance(R, s, p); };
-    const Mesh coarse = makeIcosphere(R, 3), fine = makeIcosphere(R, 5);
+    const Mesh coarse = toolkit::makeIcosphere(R, 3), fine = toolkit::makeIcosphere(R, 5);
     const auto e1 = measure(coarse, {0, 17}, exact);
     const auto e2 = measure(fine, {0, 17}, exact);
     EXPECT_LT(e1.meanRelative, 0.02);  // measured 1.6%
@@ -69,7 +69,7 @@ TEST(HeatGeodesics, SphereGreatCircleDistance) {
 TEST(HeatGeodesics, CylinderUnrolledDistance) {
     const double R = 1.0;
     const Analytic exact = [R](const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return test::cylinderDistance(R, s, p); };
-    const Mesh coarse = makeCylinder(R, 4.0, 32, 20), fine = makeCylinder(R, 4.0, 96, 60);
+    const Mesh coarse = toolkit::makeCylinder(R, 4.0, 32, 20), fine = toolkit::makeCylinder(R, 4.0, 96, 60);
     const auto e1 = measure(coarse, {nearestVertex(coarse, {R, 0, 2.0})}, exact);
     const auto e2 = measure(fine, {nearestVertex(fine, {R, 0, 2.0})}, exact);
     EXPECT_LT(e1.meanRelative, 0.02);   // measured 1.5%
@@ -79,7 +79,7 @@ TEST(HeatGeodesics, CylinderUnrolledDistance) {
 
 TEST(HeatGeodesics, LipsAcrossASlitAreFarApart) {
     // 40 x 40 quads over 2 x 2: the slit is 0.05 tall and 1.0 long.
-    const Mesh mesh = makeSlitGrid(40, 40, 2.0, 2.0, 20);
+    const Mesh mesh = toolkit::makeSlitGrid(40, 40, 2.0, 2.0, 20);
     const int upper = nearestVertex(mesh, {0, 0.05 / 2 + 0.0125, 0}), lower = nearestVertex(mesh, {0, -0.0125, 0});
     ASSERT_NEAR((mesh.vertices.row(upper) - mesh.vertices.row(lower)).norm(), 0.05, 1e-12);
     auto solver = HeatGeodesicSolver::create(mesh);
@@ -89,7 +89,7 @@ TEST(HeatGeodesics, LipsAcrossASlitAreFarApart) {
 }
 
 TEST(HeatGeodesics, BoundaryConditionsAgreeAwayFromTheBoundary) {
-    const Mesh mesh = makeGrid(40, 40, 2.0, 2.0);
+    const Mesh mesh = toolkit::makeGrid(40, 40, 2.0, 2.0);
     const int centre = nearestVertex(mesh, {0, 0, 0}), probe = nearestVertex(mesh, {0.5, 0.3, 0});
     const double truth = (mesh.vertices.row(probe) - mesh.vertices.row(centre)).norm();
     for (HeatBoundary b : {HeatBoundary::Neumann, HeatBoundary::Dirichlet, HeatBoundary::Average}) {
@@ -100,7 +100,7 @@ TEST(HeatGeodesics, BoundaryConditionsAgreeAwayFromTheBoundary) {
 }
 
 TEST(HeatGeodesics, OtherComponentIsInfinitelyFar) {
-    Mesh a = makeGrid(4, 4, 1.0, 1.0);
+    Mesh a = toolkit::makeGrid(4, 4, 1.0, 1.0);
     Mesh two;
     two.vertices.resize(2 * a.vertexCount(), 3);
     two.vertices << a.vertices, (a.vertices.rowwise() + Eigen::RowVector3d(5, 0, 0));

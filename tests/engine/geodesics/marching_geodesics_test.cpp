@@ -23,7 +23,7 @@ test::ErrorStats measure(const Mesh& mesh, const std::vector<int>& sources, cons
 
 TEST(MarchingGeodesics, ExactOnAPlane) {
     // Every unfolded straight line is found: exact up to rounding, at any resolution.
-    const Mesh mesh = makeGrid(30, 30, 2.0, 2.0);
+    const Mesh mesh = toolkit::makeGrid(30, 30, 2.0, 2.0);
     const auto e = measure(mesh, {nearestVertex(mesh, {0.1, -0.2, 0}), 0}, test::planeDistance);
     EXPECT_LT(e.maxRelative, 1e-9);
 }
@@ -32,7 +32,7 @@ TEST(MarchingGeodesics, PathsWrapAroundCircularHole) {
     const double r = 0.5;
     const test::Analytic exact = [r](const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return test::aroundHoleDistance(r, s, p); };
     // The mesh approximates the hole by a polygon, so the error shrinks with refinement.
-    const Mesh coarse = makeAnnulus(r, 2.0, 16, 64), fine = makeAnnulus(r, 2.0, 40, 160);
+    const Mesh coarse = toolkit::makeAnnulus(r, 2.0, 16, 64), fine = toolkit::makeAnnulus(r, 2.0, 40, 160);
     const auto e1 = measure(coarse, {nearestVertex(coarse, {1.2, 0, 0})}, exact);
     const auto e2 = measure(fine, {nearestVertex(fine, {1.2, 0, 0})}, exact);
     EXPECT_LT(e1.meanRelative, 0.004);  // measured 0.17%
@@ -43,7 +43,7 @@ TEST(MarchingGeodesics, PathsWrapAroundCircularHole) {
 TEST(MarchingGeodesics, SphereGreatCircleDistance) {
     const double R = 1.5;
     const test::Analytic exact = [R](const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return test::sphereDistance(R, s, p); };
-    const Mesh coarse = makeIcosphere(R, 3), fine = makeIcosphere(R, 5);
+    const Mesh coarse = toolkit::makeIcosphere(R, 3), fine = toolkit::makeIcosphere(R, 5);
     const auto e1 = measure(coarse, {0, 17}, exact);
     const auto e2 = measure(fine, {0, 17}, exact);
     EXPECT_LT(e1.meanRelative, 0.01);
@@ -54,7 +54,7 @@ TEST(MarchingGeodesics, SphereGreatCircleDistance) {
 TEST(MarchingGeodesics, CylinderUnrolledDistance) {
     const double R = 1.0;
     const test::Analytic exact = [R](const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return test::cylinderDistance(R, s, p); };
-    const Mesh coarse = makeCylinder(R, 4.0, 32, 20), fine = makeCylinder(R, 4.0, 96, 60);
+    const Mesh coarse = toolkit::makeCylinder(R, 4.0, 32, 20), fine = toolkit::makeCylinder(R, 4.0, 96, 60);
     const auto e1 = measure(coarse, {nearestVertex(coarse, {R, 0, 2.0})}, exact);
     const auto e2 = measure(fine, {nearestVertex(fine, {R, 0, 2.0})}, exact);
     EXPECT_LT(e1.meanRelative, 0.01);
@@ -63,7 +63,7 @@ TEST(MarchingGeodesics, CylinderUnrolledDistance) {
 }
 
 TEST(MarchingGeodesics, LipsAcrossASlitAreFarApart) {
-    const Mesh mesh = makeSlitGrid(40, 40, 2.0, 2.0, 20);  // slit 0.05 tall, x in [-0.5, 0.5]
+    const Mesh mesh = toolkit::makeSlitGrid(40, 40, 2.0, 2.0, 20);  // slit 0.05 tall, x in [-0.5, 0.5]
     const int upper = nearestVertex(mesh, {0, 0.05, 0}), lower = nearestVertex(mesh, {0, 0, 0});
     const double d = MarchingGeodesicSolver(mesh).distances({upper})(lower, 0);
     // Exactly: along the rectangular hole's rim around one end, 0.5 + 0.05 + 0.5.
@@ -71,7 +71,7 @@ TEST(MarchingGeodesics, LipsAcrossASlitAreFarApart) {
 }
 
 TEST(MarchingGeodesics, OtherComponentIsInfinitelyFar) {
-    const Mesh a = makeGrid(4, 4, 1.0, 1.0);
+    const Mesh a = toolkit::makeGrid(4, 4, 1.0, 1.0);
     Mesh two;
     two.vertices.resize(2 * a.vertexCount(), 3);
     two.vertices << a.vertices, (a.vertices.rowwise() + Eigen::RowVector3d(5, 0, 0));
@@ -83,7 +83,7 @@ TEST(MarchingGeodesics, OtherComponentIsInfinitelyFar) {
 }
 
 TEST(Geodesics, BothMethodsAgreeOnASmoothSurface) {
-    const Mesh mesh = makeIcosphere(1.0, 4);
+    const Mesh mesh = toolkit::makeIcosphere(1.0, 4);
     GeodesicOptions heat, marching;
     heat.method = GeodesicMethod::Heat;
     auto a = computeGeodesics(mesh, {0, 100}, heat), b = computeGeodesics(mesh, {0, 100}, marching);

@@ -50,7 +50,7 @@ double unexplained(const std::vector<float>& rest, const std::vector<std::vector
 }
 
 TEST(MorphTargets, FindTheRankAndReportWhatTheyLeave) {
-    const Mesh mesh = makeGrid(12, 10, 2.0, 1.5);
+    const Mesh mesh = toolkit::makeGrid(12, 10, 2.0, 1.5);
     const auto frames = threeModeAnimation(mesh, 80, 0.02);
     const auto rest = restOf(mesh);
     auto all = compressToMorphTargets(rest, frames, {}, "anim");
@@ -73,7 +73,7 @@ TEST(MorphTargets, FindTheRankAndReportWhatTheyLeave) {
 }
 
 TEST(MorphTargets, RefuseWhatCannotBeCompressed) {
-    const Mesh mesh = makeGrid(3, 3, 1.0, 1.0);
+    const Mesh mesh = toolkit::makeGrid(3, 3, 1.0, 1.0);
     const auto rest = restOf(mesh);
     EXPECT_NE(compressToMorphTargets(rest, {}, {}, "a.pc2").error().message.find("a.pc2: no frames"), std::string::npos);
     auto wrong = compressToMorphTargets(rest, {std::vector<float>(6)}, {}, "a.pc2");
@@ -117,7 +117,7 @@ Glb parseGlb(const std::string& bytes) {
 }
 
 TEST(GltfExport, TheFilePlaysTheAnimationAtItsRateInMetres) {
-    const Mesh mesh = makeGrid(12, 10, 20.0, 15.0);  // centimetres
+    const Mesh mesh = toolkit::makeGrid(12, 10, 20.0, 15.0);  // centimetres
     const auto frames = threeModeAnimation(mesh, 50, 0.5);
     GltfExportOptions options;
     options.rateHz = 25.0;
@@ -166,7 +166,7 @@ TEST(GltfExport, TheFilePlaysTheAnimationAtItsRateInMetres) {
 
 // The file's normals (rest + weighted normal targets, normalised) against each frame's own.
 TEST(GltfExport, NormalTargetsLightTheMovingFaceWithItsOwnNormals) {
-    const Mesh mesh = makeGrid(12, 10, 20.0, 15.0);
+    const Mesh mesh = toolkit::makeGrid(12, 10, 20.0, 15.0);
     // The three modes at a tenth of their size: normals that turn by tens of degrees, not flip.
     auto frames = threeModeAnimation(mesh, 50, 0.5);
     const std::vector<float> still = restOf(mesh);
@@ -228,7 +228,7 @@ TEST(GltfExport, NormalTargetsLightTheMovingFaceWithItsOwnNormals) {
 }
 
 TEST(GltfExport, BadOptionsWriteNothing) {
-    const Mesh mesh = makeGrid(3, 3, 1.0, 1.0);
+    const Mesh mesh = toolkit::makeGrid(3, 3, 1.0, 1.0);
     const auto frames = threeModeAnimation(mesh, 4, 0.1);
     const std::string path = (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_bad.glb")).string();
     GltfExportOptions options;  // rate 0

@@ -17,11 +17,11 @@ std::string checkText(const std::string& obj) {
 }
 
 TEST(MeshCheck, AcceptsProceduralMeshes) {
-    EXPECT_TRUE(checkMesh(makeGrid(5, 4, 1, 1)).ok());
-    EXPECT_TRUE(checkMesh(makeAnnulus(0.5, 1, 4, 16)).ok());
-    EXPECT_TRUE(checkMesh(makeIcosphere(1, 2)).ok());
-    EXPECT_TRUE(checkMesh(makeCylinder(1, 1, 12, 4)).ok());
-    EXPECT_TRUE(checkMesh(makeSlitGrid(10, 10, 1, 1, 4)).ok());
+    EXPECT_TRUE(checkMesh(toolkit::makeGrid(5, 4, 1, 1)).ok());
+    EXPECT_TRUE(checkMesh(toolkit::makeAnnulus(0.5, 1, 4, 16)).ok());
+    EXPECT_TRUE(checkMesh(toolkit::makeIcosphere(1, 2)).ok());
+    EXPECT_TRUE(checkMesh(toolkit::makeCylinder(1, 1, 12, 4)).ok());
+    EXPECT_TRUE(checkMesh(toolkit::makeSlitGrid(10, 10, 1, 1, 4)).ok());
 }
 
 TEST(MeshCheck, NamesTheOffendingLine) {
@@ -36,20 +36,20 @@ TEST(MeshCheck, NamesTheOffendingLine) {
 }
 
 TEST(MeshCheck, ReportsBoundaryLoops) {
-    const MeshReport grid = describeMesh(makeGrid(4, 3, 4.0, 3.0));
+    const MeshReport grid = describeMesh(toolkit::makeGrid(4, 3, 4.0, 3.0));
     ASSERT_EQ(grid.boundaryLoops.size(), 1u);
     EXPECT_DOUBLE_EQ(grid.boundaryLoops[0].length, 14.0);
     EXPECT_EQ(grid.eulerCharacteristic, 1);
 
-    const MeshReport annulus = describeMesh(makeAnnulus(0.5, 2.0, 4, 32));
+    const MeshReport annulus = describeMesh(toolkit::makeAnnulus(0.5, 2.0, 4, 32));
     ASSERT_EQ(annulus.boundaryLoops.size(), 2u);
     EXPECT_EQ(annulus.boundaryLoops[0].vertices.size(), 32u);
     EXPECT_EQ(annulus.eulerCharacteristic, 0);
 
-    const MeshReport slit = describeMesh(makeSlitGrid(10, 10, 1, 1, 4));
+    const MeshReport slit = describeMesh(toolkit::makeSlitGrid(10, 10, 1, 1, 4));
     EXPECT_EQ(slit.boundaryLoops.size(), 2u);  // outer rim + mouth
 
-    const MeshReport sphere = describeMesh(makeIcosphere(1.0, 1));
+    const MeshReport sphere = describeMesh(toolkit::makeIcosphere(1.0, 1));
     EXPECT_TRUE(sphere.boundaryLoops.empty());
     EXPECT_EQ(sphere.eulerCharacteristic, 2);
     EXPECT_EQ(sphere.components, 1);

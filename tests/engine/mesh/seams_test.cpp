@@ -16,7 +16,7 @@ namespace fd {
 namespace {
 
 TEST(Seams, CoincidentVerticesAreOneSurfacePoint) {
-    const DemoFace face = makeDemoFace(30);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     std::vector<int> copyOf;
     const Mesh cut = test::cutAlongSeam(face.mesh, copyOf);
     ASSERT_GT(copyOf.size(), 10u);
@@ -46,7 +46,7 @@ TEST(Seams, NoSeamsWithoutCoincidentVertices) {
 }
 
 TEST(Seams, CutMeshDeformsExactlyLikeItsWeldedTwin) {
-    const DemoFace face = makeDemoFace(30);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     std::vector<int> copyOf;
     const Mesh cut = test::cutAlongSeam(face.mesh, copyOf);
     const RigRuntime welded = test::buildRuntime(face.mesh, face.features);
@@ -55,7 +55,7 @@ TEST(Seams, CutMeshDeformsExactlyLikeItsWeldedTwin) {
     const int nv = face.mesh.vertexCount();
     auto twinOf = [&](int v) { return v < nv ? v : copyOf[v - nv]; };
 
-    Eigen::MatrixX3d target = welded.featureRest + demoFeatureMotion(face, 0.6);
+    Eigen::MatrixX3d target = welded.featureRest + toolkit::demoFeatureMotion(face, 0.6);
     target.row(3).setConstant(kMissing);  // missing features take the same path on both
     target.row(11).setConstant(kMissing);
     for (DeformationMethod method : kAllMethods) {

@@ -57,7 +57,7 @@ TEST(BiharmonicWeights, FeatureVerticesCarryTheirOwnValue) {
 
 TEST(BiharmonicWeights, ScreeningFadesMotionAwayFromTheFeatures) {
     // One moving feature near a corner of a flat 4 x 4 sheet, screening length 0.2.
-    const Mesh mesh = makeGrid(60, 60, 4.0, 4.0);
+    const Mesh mesh = toolkit::makeGrid(60, 60, 4.0, 4.0);
     const int moving = test::nearestVertex(mesh, {-1.5, -1.5, 0});
     const int still = test::nearestVertex(mesh, {1.5, 1.5, 0});
     const BiharmonicWeights w = computeOrFail(mesh, {moving, still}, 0.2);
@@ -100,7 +100,7 @@ TEST(BiharmonicWeights, AllMissingIsRest) {
 }
 
 TEST(BiharmonicWeights, UnscreenedComponentWithoutFeaturesIsAnError) {
-    Mesh a = makeGrid(6, 6, 1.0, 1.0), mesh;
+    Mesh a = toolkit::makeGrid(6, 6, 1.0, 1.0), mesh;
     mesh.vertices.resize(2 * a.vertexCount(), 3);
     mesh.vertices << a.vertices, a.vertices.rowwise() + Eigen::RowVector3d(3, 0, 0);
     mesh.triangles.resize(2 * a.triangleCount(), 3);

@@ -40,7 +40,7 @@ struct Baked {
 };
 const Baked& bakedDemo() {
     static const Baked baked = [] {
-        const DemoFace face = makeDemoFace(30);
+        const toolkit::DemoFace face = toolkit::makeDemoFace(30);
         std::vector<int> copyOf;
         Baked b{test::buildRig(test::cutAlongSeam(face.mesh, copyOf), face.features), ""};
         b.bytes = formatBakedRig(someRigFile(), b.rig.runtime, "geodesics marching; methods all");

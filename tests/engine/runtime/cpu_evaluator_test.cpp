@@ -126,7 +126,7 @@ namespace {
 // Compact biharmonic tables: each weight is off by at most half a step, so each coordinate
 // of a vertex by at most 16 half-steps times the largest displacement.
 TEST(CompactBiharmonic, StaysWithinItsQuantisationBoundAndHalvesTheTable) {
-    const DemoFace face = makeDemoFace(30);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     const RigRuntime full = buildRuntime(face.mesh, face.features);
     RigRuntime compact = full;
     ASSERT_TRUE(compactBiharmonicTables(compact.tables).ok());
@@ -168,7 +168,7 @@ TEST(CompactBiharmonic, NeedsTheTablesAnd16BitFeatureIndices) {
 // one rig shared by two faces) computes what each face's own evaluation computes, to the bit.
 TEST(CpuBatch, EqualsEachFacesOwnEvaluationBitForBit) {
     const Mesh small = makeCurvedPatch(9), large = makeCurvedPatch(31);
-    const DemoFace face = makeDemoFace(30);
+    const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     const std::vector<RigRuntime> rigs = {buildRuntime(small, scatteredFeatures(small, 5)), buildRuntime(large, scatteredFeatures(large, 17)),
                                           buildRuntime(face.mesh, face.features)};
     const DeformationMethod methods[] = {DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,

@@ -44,10 +44,10 @@ void expectFanNormalsMatch(const Mesh& mesh) {
 }
 
 TEST(VertexNormals, FansMatchTheFaceFormulaOnClosedOpenAndHoledMeshes) {
-    expectFanNormalsMatch(makeIcosphere(1.0, 2));
-    expectFanNormalsMatch(makeGrid(7, 5, 1.0, 1.0));
-    expectFanNormalsMatch(makeSlitGrid(12, 12, 1.0, 1.0, 6));
-    expectFanNormalsMatch(makeDemoFace(30).mesh);
+    expectFanNormalsMatch(toolkit::makeIcosphere(1.0, 2));
+    expectFanNormalsMatch(toolkit::makeGrid(7, 5, 1.0, 1.0));
+    expectFanNormalsMatch(toolkit::makeSlitGrid(12, 12, 1.0, 1.0, 6));
+    expectFanNormalsMatch(toolkit::makeDemoFace(30).mesh);
 }
 
 TEST(VertexNormals, PinchedVertexGetsTwoFans) {
@@ -67,7 +67,7 @@ TEST(VertexNormals, ReadNothingOutsideThePositions) {
     // The kernel loads 16 bytes per neighbour (the 4 bytes before its x, then x, y, z):
     // with NaN on either side of the array, a load that strays shows as a NaN normal. The
     // grid's first and last vertices are corners, neighbours of the vertices it reads most.
-    const Mesh mesh = makeGrid(3, 3, 1.0, 1.0);
+    const Mesh mesh = toolkit::makeGrid(3, 3, 1.0, 1.0);
     const int nv = mesh.vertexCount();
     const float nan = std::numeric_limits<float>::quiet_NaN();
     std::vector<float> guarded(3 * static_cast<size_t>(nv) + 8, nan);

@@ -3,9 +3,10 @@
 /// A 2D image with its own memory and a view: the preview's colour and depth targets
 /// and a window's depth buffer.
 
+#include <facedrive/core/result.h>
 #include <facedrive/vulkan/device_context.h>
 
-namespace fd::vk {
+namespace fd::preview {
 
 struct DeviceImage {
     VkImage image = VK_NULL_HANDLE;
@@ -15,10 +16,10 @@ struct DeviceImage {
 
 /// A width x height single-sample image of `format` in device-local memory (any memory
 /// where there is none), with a view of `aspect`. On failure nothing stays allocated.
-Result<DeviceImage> createDeviceImage(const DeviceContext& ctx, VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage,
+Result<DeviceImage> createDeviceImage(const vk::DeviceContext& ctx, VkFormat format, uint32_t width, uint32_t height, VkImageUsageFlags usage,
                                       VkImageAspectFlags aspect);
 
 /// Releases what createDeviceImage made (safe on an empty DeviceImage).
 void destroyDeviceImage(VkDevice device, DeviceImage& image);
 
-}  // namespace fd::vk
+}  // namespace fd::preview

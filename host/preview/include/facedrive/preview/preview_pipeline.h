@@ -9,9 +9,10 @@
 
 #include <Eigen/Core>
 
+#include <facedrive/core/result.h>
 #include <facedrive/vulkan/device_context.h>
 
-namespace fd::vk {
+namespace fd::preview {
 
 struct PreviewCamera;
 
@@ -49,4 +50,4 @@ private:
     VkPipeline m_pipeline = VK_NULL_HANDLE;
 };
 
-}  // namespace fd::vk
+}  // namespace fd::preview

@@ -1,7 +1,7 @@
 #pragma once
 /// \file preview_renderer.h
 /// Headless previews: the preview pipeline (preview_pipeline.h) drawing one mesh into an
-/// offscreen image that is read back as RGBA8. Runs on a StandaloneDevice
+/// offscreen image that is read back as RGBA8. Runs on a standalone::StandaloneDevice
 /// (lavapipe here, any GPU elsewhere); the command line's `render` builds on it.
 
 #include <cstdint>
@@ -11,12 +11,13 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include <facedrive/vulkan/gpu_buffer.h>
+#include <facedrive/core/result.h>
 #include <facedrive/preview/device_image.h>
 #include <facedrive/preview/preview_pipeline.h>
+#include <facedrive/standalone/device_buffer.h>
 #include <facedrive/standalone/standalone_device.h>
 
-namespace fd::vk {
+namespace fd::preview {
 
 /// Row-major RGBA8 pixels, top row first.
 struct RgbaImage {
@@ -40,7 +41,7 @@ class PreviewRenderer {
 public:
     /// Buffers for `vertexCount` vertices and the triangles, a width x height colour and
     /// depth target, and the pipeline. Fails if the device's queue cannot draw.
-    static Result<std::unique_ptr<PreviewRenderer>> create(StandaloneDevice& device, int width, int height, const Eigen::MatrixX3i& triangles,
+    static Result<std::unique_ptr<PreviewRenderer>> create(standalone::StandaloneDevice& device, int width, int height, const Eigen::MatrixX3i& triangles,
                                                            int vertexCount);
 
     /// Draws #V x 3 positions, normals and RGB colours in [0, 1] on `background` and reads the image back.
@@ -52,18 +53,17 @@ public:
     PreviewRenderer& operator=(const PreviewRenderer&) = delete;
 
 private:
-    explicit PreviewRenderer(StandaloneDevice& device) : m_device(device) {}
+    explicit PreviewRenderer(standalone::StandaloneDevice& device) : m_device(device) {}
     Result<void> createTargets();
 
-    StandaloneDevice& m_device;
-    Functions m_vk;
+    standalone::StandaloneDevice& m_device;
     int m_width = 0, m_height = 0, m_vertexCount = 0;
     uint32_t m_indexCount = 0;
-    GpuBuffer m_vertices, m_indices, m_readback;
+    standalone::DeviceBuffer m_vertices, m_indices, m_readback;
     DeviceImage m_color, m_depth;
     std::unique_ptr<PreviewPipeline> m_pipeline;
     VkFramebuffer m_framebuffer = VK_NULL_HANDLE;
     VkCommandBuffer m_cmd = VK_NULL_HANDLE;
 };
 
-}  // namespace fd::vk
+}  // namespace fd::preview

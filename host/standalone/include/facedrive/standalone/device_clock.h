@@ -10,7 +10,7 @@
 
 #include <facedrive/standalone/standalone_device.h>
 
-namespace fd::vk {
+namespace fd::standalone {
 
 class DeviceClock {
 public:
@@ -33,4 +33,4 @@ private:
     PFN_vkGetCalibratedTimestampsEXT m_calibrated = nullptr;
 };
 
-}  // namespace fd::vk
+}  // namespace fd::standalone

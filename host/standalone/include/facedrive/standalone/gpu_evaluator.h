@@ -9,11 +9,12 @@
 
 #include <facedrive/runtime/evaluator.h>
 #include <facedrive/runtime/rig_tables.h>
-#include <facedrive/vulkan/gpu_rig.h>
-#include <facedrive/standalone/device_clock.h>
+#include <facedrive/standalone/device_buffer.h>
 #include <facedrive/standalone/standalone_device.h>
+#include <facedrive/standalone/timestamp_queries.h>
+#include <facedrive/vulkan/gpu_rig.h>
 
-namespace fd::vk {
+namespace fd::standalone {
 
 /// Evaluates frames of one rig on a StandaloneDevice and copies the result to the host.
 class GpuEvaluator final : public Evaluator {
@@ -21,7 +22,7 @@ public:
     /// Creates its DeviceEvaluator and GpuRig, uploads the tables (waiting for the upload)
     /// and a host-visible output of 6 floats per vertex (position, normal). `shape`
     /// overrides the dispatch shape the device would get (0: its choice).
-    static Result<std::unique_ptr<GpuEvaluator>> create(StandaloneDevice& device, const RigTables& rig, DispatchShape shape = {0, 0});
+    static Result<std::unique_ptr<GpuEvaluator>> create(StandaloneDevice& device, const RigTables& rig, vk::DispatchShape shape = {0, 0});
 
     Result<void> evaluate(const FrameParams& frame, float* positions, float* normals) override;
 
@@ -38,7 +39,7 @@ public:
     std::optional<std::chrono::steady_clock::time_point> verticesWritten() const { return m_written; }
 
     /// The raw output of the last evaluation (#V x 6), before de-interleaving.
-    const float* mappedOutput() const { return static_cast<const float*>(m_output.mapped); }
+    const float* mappedOutput() const { return static_cast<const float*>(m_output.mapped()); }
     /// Fills the output with `value` (tests poison it to catch unwritten vertices).
     void fillOutput(float value);
 
@@ -47,16 +48,14 @@ public:
 private:
     GpuEvaluator(StandaloneDevice& device) : m_device(device) {}
     StandaloneDevice& m_device;
-    std::unique_ptr<DeviceEvaluator> m_evaluator;
-    std::unique_ptr<GpuRig> m_rig;
-    GpuBuffer m_output;
-    GpuBuffer m_positions;  ///< normalsOf's upload (#V vec4), made on first use
-    OutputId m_outputId = 0;
+    std::unique_ptr<vk::DeviceEvaluator> m_evaluator;
+    std::unique_ptr<vk::GpuRig> m_rig;
+    DeviceBuffer m_output;
+    DeviceBuffer m_positions;  ///< normalsOf's upload (#V vec4), made on first use
+    vk::OutputId m_outputId = 0;
     VkCommandBuffer m_cmd = VK_NULL_HANDLE;
-    Functions m_vk;
-    std::optional<DeviceClock> m_clock;        // with timeVertexWrites(): calibrated
-    VkQueryPool m_query = VK_NULL_HANDLE;      // one timestamp: the vertices written
+    std::optional<TimestampQueries> m_query;  // with timeVertexWrites(): one timestamp, the vertices written, on a calibrated clock
     std::optional<std::chrono::steady_clock::time_point> m_written;
 };
 
-}  // namespace fd::vk
+}  // namespace fd::standalone

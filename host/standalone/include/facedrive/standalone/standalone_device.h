@@ -11,9 +11,10 @@
 #include <string>
 #include <vector>
 
+#include <facedrive/core/result.h>
 #include <facedrive/vulkan/device_context.h>
 
-namespace fd::vk {
+namespace fd::standalone {
 
 /// How to pick and set up the device.
 struct StandaloneDeviceOptions {
@@ -46,7 +47,7 @@ public:
     static Result<std::vector<PhysicalDeviceInfo>> listDevices();
 
     /// The borrowed-handle view that GpuRig takes.
-    DeviceContext context() const;
+    vk::DeviceContext context() const;
     VkDevice device() const { return m_device; }
     VkQueue queue() const { return m_queue; }
     const std::string& deviceName() const { return m_deviceName; }
@@ -92,4 +93,4 @@ private:
     std::vector<std::string> m_messages;
 };
 
-}  // namespace fd::vk
+}  // namespace fd::standalone

@@ -2,7 +2,7 @@
 /// \file allocator_tuning.h
 /// Process-wide malloc settings for programs (never called by the library itself).
 
-namespace fd {
+namespace fd::toolkit {
 
 /// Keeps glibc from returning large blocks to the kernel after every free. The
 /// precompute allocates and frees many #V x k arrays; with the default thresholds
@@ -10,4 +10,4 @@ namespace fd {
 /// of the heat-method time at 100k vertices. Call once at the start of main().
 void tuneAllocatorForLargeArrays();
 
-}  // namespace fd
+}  // namespace fd::toolkit

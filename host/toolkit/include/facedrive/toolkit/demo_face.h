@@ -12,7 +12,7 @@
 #include <facedrive/runtime/mesh.h>
 #include <facedrive/runtime/rig_runtime.h>
 
-namespace fd {
+namespace fd::toolkit {
 
 /// A face ready to rig: mesh in centimetres, +Y up, +Z out of the face, +X its left.
 struct DemoFace {
@@ -40,4 +40,4 @@ Eigen::MatrixX3d demoFeatureMotion(const DemoFace& face, double t);
 /// top (up to 5 degrees, 1.5 cm), labels = feature names.
 MarkerSet makeDemoCapture(const DemoFace& face, int frames = 120, double rateHz = 30.0);
 
-}  // namespace fd
+}  // namespace fd::toolkit

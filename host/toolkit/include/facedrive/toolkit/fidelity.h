@@ -8,7 +8,7 @@
 
 #include <facedrive/io/point_cache.h>
 
-namespace fd {
+namespace fd::toolkit {
 
 /// Error figures over one vertex subset, all frames.
 struct ErrorFigures {
@@ -31,4 +31,4 @@ struct FidelityReport {
 FidelityReport compareWithTruth(const std::vector<std::vector<float>>& predicted, const PointCache& truth, const std::vector<float>& rest,
                                 double movingThreshold);
 
-}  // namespace fd
+}  // namespace fd::toolkit

@@ -4,7 +4,7 @@
 
 #include <facedrive/runtime/mesh.h>
 
-namespace fd {
+namespace fd::toolkit {
 
 /// Flat rectangle in z = 0 centred at the origin, nx x ny quads, alternating diagonals.
 Mesh makeGrid(int nx, int ny, double width, double height);
@@ -24,4 +24,4 @@ Mesh makeCylinder(double radius, double height, int angularSegments, int heightS
 /// the slit are one quad apart in space but must be reached around its ends.
 Mesh makeSlitGrid(int nx, int ny, double width, double height, int slitQuads);
 
-}  // namespace fd
+}  // namespace fd::toolkit

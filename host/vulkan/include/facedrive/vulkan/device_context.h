@@ -2,7 +2,8 @@
 /// \file device_context.h
 /// The Vulkan objects a renderer lends to facedrive.
 
-#include <facedrive/vulkan/vulkan_functions.h>
+// Only types are used: this works with or without the Vulkan prototypes.
+#include <vulkan/vulkan.h>
 
 namespace fd::vk {
 

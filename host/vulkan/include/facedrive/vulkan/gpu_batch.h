@@ -7,7 +7,6 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
 
 #include <facedrive/vulkan/gpu_rig.h>
 
@@ -54,34 +53,17 @@ public:
     /// GPU is not reading slot `slot`. No allocation, submission or wait.
     void record(VkCommandBuffer cmd, uint32_t slot);
 
-    uint32_t faceCount() const { return static_cast<uint32_t>(m_faces.size()); }
-    uint32_t framesInFlight() const { return m_limits.framesInFlight; }
+    uint32_t faceCount() const;
+    uint32_t framesInFlight() const;
 
     ~GpuBatch();
     GpuBatch(const GpuBatch&) = delete;
     GpuBatch& operator=(const GpuBatch&) = delete;
 
 private:
-    explicit GpuBatch(const DeviceEvaluator& evaluator) : m_evaluator(evaluator) {}
-    struct Face {
-        GpuRig* rig = nullptr;
-        OutputId output = 0;
-        VkDeviceAddress outputAddress = 0;
-        uint32_t vertexBase = 0, fanOffsetBase = 0, fanRingBase = 0;  // in the batch's own buffers
-    };
-    /// Places the faces one after the other in the batch's buffers; every slot's fans are then stale.
-    void layOut();
-    const DeviceEvaluator& m_evaluator;
-    GpuBatchLimits m_limits;
-    std::vector<Face> m_faces;   // reserved to maxFaces: add() does not reallocate
-    GpuBuffer m_records;         // per slot, maxFaces face records
-    VkDeviceSize m_recordStride = 0;
-    GpuBuffer m_fanOffsets, m_fanRing, m_deformed;  // per slot, the normals pass's inputs
-    VkDeviceSize m_fanOffsetsStride = 0, m_fanRingStride = 0, m_deformedStride = 0;
-    VkDescriptorPool m_pool = VK_NULL_HANDLE;
-    std::vector<VkDescriptorSet> m_sets;      // per slot
-    uint64_t m_layout = 1;                    // bumped by every add and remove
-    std::vector<uint64_t> m_slotLayout;       // per slot: the layout its fan buffers hold (0: none)
+    struct State;  // its buffers, faces and slots; defined inside the library
+    explicit GpuBatch(const DeviceEvaluator& evaluator);
+    std::unique_ptr<State> m_state;
 };
 
 }  // namespace fd::vk

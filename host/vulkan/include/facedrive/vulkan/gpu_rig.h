@@ -8,12 +8,10 @@
 
 #include <cstdint>
 #include <memory>
-#include <vector>
 
 #include <facedrive/runtime/frame_params.h>
 #include <facedrive/runtime/rig_tables.h>
 #include <facedrive/vulkan/device_evaluator.h>
-#include <facedrive/vulkan/gpu_buffer.h>
 
 namespace fd::vk {
 
@@ -81,54 +79,25 @@ public:
     /// submission or wait; the same barriers as record().
     void recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId output, VkBuffer positions) const;
 
-    uint32_t vertexCount() const { return m_vertexCount; }
-    uint32_t featureCount() const { return m_featureCount; }
+    uint32_t vertexCount() const;
+    uint32_t featureCount() const;
     /// The workgroup size and vertices per invocation in use (the evaluator's).
-    DispatchShape dispatchShape() const { return m_evaluator.dispatchShape(); }
-    uint32_t framesInFlight() const { return m_limits.framesInFlight; }
-    const OutputBinding& output(OutputId id) const { return m_outputs[id].binding; }
-    uint32_t outputCount() const { return static_cast<uint32_t>(m_outputs.size()); }
+    DispatchShape dispatchShape() const;
+    uint32_t framesInFlight() const;
+    const OutputBinding& output(OutputId id) const;
+    uint32_t outputCount() const;
 
     ~GpuRig();
     GpuRig(const GpuRig&) = delete;
     GpuRig& operator=(const GpuRig&) = delete;
 
+    /// Its buffers and frame slots, for the library's batches; defined inside the library.
+    struct State;
+    State& state() const { return *m_state; }
+
 private:
-    friend class GpuBatch;  // reads the tables' addresses and the slots' state
-    explicit GpuRig(const DeviceEvaluator& evaluator) : m_evaluator(evaluator), m_vk(evaluator.functions()), m_ctx(evaluator.context()) {}
-    /// Makes slot `slot` hold the latest parameters (a batch records every face each frame,
-    /// updated or not). Only after a first update().
-    void carryLatestInto(uint32_t slot);
-    struct Range {
-        VkDeviceSize offset = 0, size = 0;
-    };
-    const DeviceEvaluator& m_evaluator;
-    const Functions& m_vk;
-    DeviceContext m_ctx;
-    GpuRigLimits m_limits;
-    uint32_t m_vertexCount = 0, m_featureCount = 0, m_fanRingEntries = 0;
-    RadialKernel m_grbfKernel = RadialKernel::Multiquadric;
-    GpuBuffer m_tables, m_staging, m_frames, m_kernels, m_deformed;
-    Range m_ranges[8];               // the rig tables inside m_tables, by binding (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp)
-    VkDeviceSize m_frameStride = 0;  // bytes per slot in m_frames (uniform)
-    VkDeviceSize m_kernelStride = 0; // bytes per slot in m_kernels (uniform)
-    VkDeviceSize m_deformedStride = 0;  // bytes per slot in m_deformed (storage, device-local)
-    std::vector<float> m_globalCentres;  // n x 4: m_j, r_j^2 of the global multiquadric
-    std::vector<float> m_grbfRadiusSquared;
-    bool m_hasGrbf = false, m_hasBiharmonic = false, m_compactBiharmonic = false;
-    float m_biharmonicScale = 0.0f;  // one step of the compact weights
-    VkDescriptorPool m_pool = VK_NULL_HANDLE;
-    struct Output {
-        OutputBinding binding;
-        uint32_t baseFloats = 0;
-        std::vector<VkDescriptorSet> sets;  // per slot
-    };
-    std::vector<Output> m_outputs;
-    std::vector<float> m_frameScratch, m_kernelScratch;  // reused by update()
-    std::vector<std::pair<uint32_t, float>> m_slotMethod;  // method code and alpha per slot
-    uint64_t m_updates = 0;                // update() calls so far
-    std::vector<uint64_t> m_slotUpdate;    // per slot: the update it holds (0: none)
-    uint32_t m_latestSlot = 0;
+    explicit GpuRig(const DeviceEvaluator& evaluator);
+    std::unique_ptr<State> m_state;
 };
 
 }  // namespace fd::vk

@@ -18,7 +18,7 @@
 #include <facedrive/runtime/rig_tables.h>
 #include <facedrive/preview/preview_renderer.h>
 
-namespace fd::vk {
+namespace fd::window {
 
 using LatencyClock = std::chrono::steady_clock;
 
@@ -42,7 +42,7 @@ public:
     /// draw. Fails, naming the cause, without a display (set DISPLAY, or run under
     /// xvfb-run) or a device that can present to it.
     static Result<std::unique_ptr<FaceWindow>> create(const RigTables& rig, const Eigen::MatrixX3i& triangles, const std::vector<float>& colours,
-                                                      const PreviewCamera& camera, const Eigen::Vector3f& background, const FaceWindowOptions& options);
+                                                      const preview::PreviewCamera& camera, const Eigen::Vector3f& background, const FaceWindowOptions& options);
 
     /// One frame of `pose`: waits for its frame slot, writes the parameters, records the
     /// deformation and the draw, submits and presents. Allocates nothing.
@@ -50,7 +50,7 @@ public:
 
     /// Like draw(), and copies the swapchain image out before presenting it (waits for
     /// it): what was on screen, as RGBA. Needs FaceWindowOptions::readBack.
-    Result<RgbaImage> drawAndReadBack(const FrameParams& pose, LatencyClock::time_point arrival);
+    Result<preview::RgbaImage> drawAndReadBack(const FrameParams& pose, LatencyClock::time_point arrival);
 
     /// Handles the window system's events; true once the user has closed the window.
     bool pollClosed();
@@ -73,4 +73,4 @@ private:
     std::unique_ptr<State> m;
 };
 
-}  // namespace fd::vk
+}  // namespace fd::window

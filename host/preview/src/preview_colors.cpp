@@ -1,11 +1,11 @@
-#include "preview_colors.h"
+#include <facedrive/preview/preview_colors.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
 
-namespace fd::cli {
+namespace fd::preview {
 
 Rgb heatColour(float t) {
     static const Rgb stops[] = {{0.16f, 0.24f, 0.62f}, {0.13f, 0.62f, 0.80f}, {0.40f, 0.80f, 0.40f}, {0.96f, 0.84f, 0.22f}, {0.86f, 0.18f, 0.14f}};
@@ -38,7 +38,7 @@ std::vector<float> heatColours(const std::vector<float>& values, float top) {
     return out;
 }
 
-void drawLegend(vk::RgbaImage& image, float top, const std::string& units) {
+void drawLegend(RgbaImage& image, float top, const std::string& units) {
     const int barHeight = image.height * 3 / 5, x = image.width - 34, y = (image.height - barHeight) / 2;
     for (int j = 0; j < barHeight; ++j) fillRect(image, x, y + j, 14, 1, heatColour(1.0f - j / float(barHeight - 1)));
     char label[32];
@@ -48,7 +48,7 @@ void drawLegend(vk::RgbaImage& image, float top, const std::string& units) {
     drawText(image, x, y + barHeight + 6, "0", ink);
 }
 
-vk::PreviewCamera framedCamera(const std::string& view, const Eigen::Vector3f& lower, const Eigen::Vector3f& upper, int width, int height) {
+PreviewCamera framedCamera(const std::string& view, const Eigen::Vector3f& lower, const Eigen::Vector3f& upper, int width, int height) {
     const Eigen::Vector3f centre = 0.5f * (lower + upper);
     const float radius = 0.5f * (upper - lower).norm();
     const float degrees = view == "three-quarter" ? 35.0f : view == "profile" ? 90.0f : view == "back" ? 180.0f : 0.0f;
@@ -57,7 +57,7 @@ vk::PreviewCamera framedCamera(const std::string& view, const Eigen::Vector3f& l
     const float fovY = 0.5f, aspect = width / float(height);
     const float fit = std::min(fovY, 2 * std::atan(std::tan(fovY / 2) * aspect));  // the narrower of the two angles
     const float distance = radius / std::sin(fit / 2) * 0.9f;  // the bounding sphere is loose: the face fills the frame
-    return vk::lookAt(centre + distance * direction, centre, fovY, aspect, 0.05f * distance, distance + 3 * radius);
+    return lookAt(centre + distance * direction, centre, fovY, aspect, 0.05f * distance, distance + 3 * radius);
 }
 
-}  // namespace fd::cli
+}  // namespace fd::preview

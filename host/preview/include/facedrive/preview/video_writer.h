@@ -10,7 +10,7 @@
 #include <facedrive/core/result.h>
 #include <facedrive/preview/preview_renderer.h>
 
-namespace fd::cli {
+namespace fd::preview {
 
 /// Fails with the message users need when ffmpeg is not on the PATH.
 Result<void> ffmpegAvailable();
@@ -19,7 +19,7 @@ class VideoWriter {
 public:
     static Result<std::unique_ptr<VideoWriter>> open(const std::string& path, int width, int height, double fps);
     /// Appends one frame of the size given to open().
-    Result<void> write(const vk::RgbaImage& frame);
+    Result<void> write(const RgbaImage& frame);
     /// Waits for ffmpeg and renames the finished file into place.
     Result<void> finish();
     ~VideoWriter();
@@ -31,4 +31,4 @@ private:
     int m_width = 0, m_height = 0;
 };
 
-}  // namespace fd::cli
+}  // namespace fd::preview

@@ -11,11 +11,11 @@
 
 #include <facedrive/runtime/deformation_method.h>
 #include <facedrive/runtime/rig_runtime.h>
-#include "preview_image.h"
+#include <facedrive/preview/preview_image.h>
 #include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/preview/preview_renderer.h>
 
-namespace fd::cli {
+namespace fd::preview {
 
 enum class PreviewColouring { Skin, Displacement, Error, Cells, Weights };
 
@@ -31,29 +31,29 @@ struct PreviewSettings {
 class FramePreviewer {
 public:
     /// The camera frames `lower`..`upper` (the box every pose shown fits in).
-    static Result<std::unique_ptr<FramePreviewer>> create(vk::StandaloneDevice& device, const RigRuntime& rig, const PreviewSettings& settings,
+    static Result<std::unique_ptr<FramePreviewer>> create(standalone::StandaloneDevice& device, const RigRuntime& rig, const PreviewSettings& settings,
                                                           const Eigen::Vector3f& lower, const Eigen::Vector3f& upper);
 
     /// The mesh at `positions` (#V x 3); `truth` the true pose for Error; `top` the value
     /// at the heat map's top (Displacement, Error).
-    Result<vk::RgbaImage> render(const std::vector<float>& positions, const std::vector<float>* truth = nullptr, float top = 1.0f);
+    Result<RgbaImage> render(const std::vector<float>& positions, const std::vector<float>* truth = nullptr, float top = 1.0f);
 
 private:
     FramePreviewer(const RigRuntime& rig, const PreviewSettings& settings) : m_rig(rig), m_settings(settings) {}
     const RigRuntime& m_rig;
     PreviewSettings m_settings;
-    vk::PreviewCamera m_camera;
-    std::unique_ptr<vk::PreviewRenderer> m_renderer;
-    std::unique_ptr<vk::GpuEvaluator> m_normals;  ///< the evaluator's normals shader, on each pose shown
+    PreviewCamera m_camera;
+    std::unique_ptr<PreviewRenderer> m_renderer;
+    std::unique_ptr<standalone::GpuEvaluator> m_normals;  ///< the evaluator's normals shader, on each pose shown
     std::vector<float> m_fixedColours;  ///< Skin, Cells, Weights
 };
 
 /// A contact sheet of skin-coloured frames (index, #V x 3 positions), three-quarter view,
 /// `panel` pixels square each, labelled by frame: what `demo` writes as preview.png.
-Result<void> writeSkinSheet(vk::StandaloneDevice& device, const RigRuntime& rig, const std::vector<std::pair<int, std::vector<float>>>& frames,
+Result<void> writeSkinSheet(standalone::StandaloneDevice& device, const RigRuntime& rig, const std::vector<std::pair<int, std::vector<float>>>& frames,
                             const std::string& path, int panel);
 
 /// Per-vertex distance between two #V x 3 poses.
 std::vector<float> vertexDistances(const std::vector<float>& a, const std::vector<float>& b);
 
-}  // namespace fd::cli
+}  // namespace fd::preview

@@ -2,15 +2,9 @@
 /// \file vulkan_functions.h
 /// The Vulkan entry points facedrive's embeddable runtime calls, loaded into a private
 /// table from the caller's vkGetInstanceProcAddr (never process-wide globals, so the
-/// library coexists with a renderer's own loader or volk).
+/// library coexists with a renderer's own loader or volk). Internal: not installed.
 
-// Only PFN_ types are used: this works with or without the Vulkan prototypes, so a
-// renderer may link the loader directly or use volk.
-#include <vulkan/vulkan.h>
-
-#include <string>
-
-#include <facedrive/core/result.h>
+#include <facedrive/vulkan/vulkan_result.h>
 
 namespace fd::vk {
 
@@ -63,11 +57,5 @@ struct Functions {
 
 /// Loads every entry point; fails naming the first one the driver does not provide.
 Result<Functions> loadFunctions(VkInstance instance, VkDevice device, PFN_vkGetInstanceProcAddr getInstanceProcAddr);
-
-/// "VK_ERROR_OUT_OF_DEVICE_MEMORY" etc., for error messages.
-const char* resultName(VkResult result);
-
-/// ErrorCode::Device, "<call> failed: <result name>", and the VkResult kept in the Error.
-Error vulkanError(const std::string& call, VkResult result);
 
 }  // namespace fd::vk

@@ -1,8 +1,10 @@
 #pragma once
 /// \file gpu_buffer.h
-/// A VkBuffer with its own memory allocation (facedrive makes a handful per rig).
+/// A VkBuffer with its own memory allocation (facedrive makes a handful per rig). Internal.
 
 #include <facedrive/vulkan/device_context.h>
+
+#include "vulkan_functions.h"
 
 namespace fd::vk {
 

@@ -1,4 +1,4 @@
-#include "preview_image.h"
+#include <facedrive/preview/preview_image.h>
 
 #include <png.h>
 
@@ -10,7 +10,7 @@
 #include <facedrive/core/atomic_file.h>
 #include <facedrive/core/quoted_text.h>
 
-namespace fd::cli {
+namespace fd::preview {
 namespace {
 
 /// 5 x 7 glyphs, one byte per row, top row first, bit 4 the leftmost pixel.
@@ -52,7 +52,7 @@ const Glyph& glyphOf(char c) {
     return kFont[std::size(kFont) - 1];
 }
 
-void setPixel(vk::RgbaImage& image, int x, int y, const Rgb& colour) {
+void setPixel(RgbaImage& image, int x, int y, const Rgb& colour) {
     if (x < 0 || y < 0 || x >= image.width || y >= image.height) return;
     uint8_t* p = &image.pixels[4 * (static_cast<size_t>(y) * image.width + x)];
     for (int c = 0; c < 3; ++c) p[c] = static_cast<uint8_t>(std::lround(255 * std::clamp(colour[c], 0.0f, 1.0f)));
@@ -63,20 +63,20 @@ constexpr int kLabelHeight = 24;
 
 }  // namespace
 
-vk::RgbaImage blankImage(int width, int height, const Rgb& colour) {
-    vk::RgbaImage image;
+RgbaImage blankImage(int width, int height, const Rgb& colour) {
+    RgbaImage image;
     image.width = width, image.height = height;
     image.pixels.resize(4ull * width * height);
     fillRect(image, 0, 0, width, height, colour);
     return image;
 }
 
-void fillRect(vk::RgbaImage& image, int x, int y, int width, int height, const Rgb& colour) {
+void fillRect(RgbaImage& image, int x, int y, int width, int height, const Rgb& colour) {
     for (int j = std::max(0, y); j < std::min(image.height, y + height); ++j)
         for (int i = std::max(0, x); i < std::min(image.width, x + width); ++i) setPixel(image, i, j, colour);
 }
 
-void fillDisc(vk::RgbaImage& image, float cx, float cy, float radius, const Rgb& colour) {
+void fillDisc(RgbaImage& image, float cx, float cy, float radius, const Rgb& colour) {
     for (int j = static_cast<int>(cy - radius) - 1; j <= static_cast<int>(cy + radius) + 1; ++j)
         for (int i = static_cast<int>(cx - radius) - 1; i <= static_cast<int>(cx + radius) + 1; ++i)
             if ((i + 0.5f - cx) * (i + 0.5f - cx) + (j + 0.5f - cy) * (j + 0.5f - cy) <= radius * radius) setPixel(image, i, j, colour);
@@ -84,7 +84,7 @@ void fillDisc(vk::RgbaImage& image, float cx, float cy, float radius, const Rgb&
 
 int textWidth(const std::string& text, int scale) { return static_cast<int>(text.size()) * 6 * scale; }
 
-int drawText(vk::RgbaImage& image, int x, int y, const std::string& text, const Rgb& colour, int scale) {
+int drawText(RgbaImage& image, int x, int y, const std::string& text, const Rgb& colour, int scale) {
     for (size_t k = 0; k < text.size(); ++k) {
         const Glyph& g = glyphOf(text[k]);
         for (int row = 0; row < 7; ++row)
@@ -94,7 +94,7 @@ int drawText(vk::RgbaImage& image, int x, int y, const std::string& text, const 
     return textWidth(text, scale);
 }
 
-void blit(vk::RgbaImage& target, const vk::RgbaImage& source, int x, int y) {
+void blit(RgbaImage& target, const RgbaImage& source, int x, int y) {
     for (int j = 0; j < source.height; ++j) {
         if (y + j < 0 || y + j >= target.height) continue;
         for (int i = 0; i < source.width; ++i) {
@@ -105,10 +105,10 @@ void blit(vk::RgbaImage& target, const vk::RgbaImage& source, int x, int y) {
     }
 }
 
-vk::RgbaImage sideBySide(const std::vector<vk::RgbaImage>& panels, const std::vector<std::string>& labels, const Rgb& background) {
+RgbaImage sideBySide(const std::vector<RgbaImage>& panels, const std::vector<std::string>& labels, const Rgb& background) {
     int width = 0, height = 0;
     for (const auto& p : panels) width += p.width, height = std::max(height, p.height);
-    vk::RgbaImage out = blankImage(width, height + kLabelHeight, background);
+    RgbaImage out = blankImage(width, height + kLabelHeight, background);
     int x = 0;
     for (size_t k = 0; k < panels.size(); ++k) {
         blit(out, panels[k], x, kLabelHeight);
@@ -118,11 +118,11 @@ vk::RgbaImage sideBySide(const std::vector<vk::RgbaImage>& panels, const std::ve
     return out;
 }
 
-vk::RgbaImage grid(const std::vector<vk::RgbaImage>& images, int columns, const Rgb& background) {
+RgbaImage grid(const std::vector<RgbaImage>& images, int columns, const Rgb& background) {
     int cellW = 0, cellH = 0;
     for (const auto& im : images) cellW = std::max(cellW, im.width), cellH = std::max(cellH, im.height);
     const int rows = (static_cast<int>(images.size()) + columns - 1) / columns;
-    vk::RgbaImage out = blankImage(cellW * std::min<int>(columns, static_cast<int>(images.size())), cellH * rows, background);
+    RgbaImage out = blankImage(cellW * std::min<int>(columns, static_cast<int>(images.size())), cellH * rows, background);
     for (size_t k = 0; k < images.size(); ++k) blit(out, images[k], static_cast<int>(k % columns) * cellW, static_cast<int>(k / columns) * cellH);
     return out;
 }
@@ -133,7 +133,7 @@ Result<void> parsePictureSize(const std::string& text, const std::string& option
     return {};
 }
 
-Result<void> writePng(const std::string& path, const vk::RgbaImage& image) {
+Result<void> writePng(const std::string& path, const RgbaImage& image) {
     auto file = AtomicFileWriter::open(path);
     if (!file) return file.error();
     png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
@@ -162,4 +162,4 @@ Result<void> writePng(const std::string& path, const vk::RgbaImage& image) {
     return file->commit();
 }
 
-}  // namespace fd::cli
+}  // namespace fd::preview

@@ -9,10 +9,10 @@
 
 #include <Eigen/Core>
 
-#include "preview_image.h"
+#include <facedrive/preview/preview_image.h>
 #include <facedrive/preview/preview_renderer.h>
 
-namespace fd::cli {
+namespace fd::preview {
 
 inline const Rgb kSkin(0.86f, 0.70f, 0.60f);
 inline const Rgb kPreviewBackground(0.16f, 0.17f, 0.19f);
@@ -27,10 +27,10 @@ Rgb cellColour(int k);
 std::vector<float> heatColours(const std::vector<float>& values, float top);
 
 /// Draws the heat map's legend on the right edge: a bar from 0 to `top` and its labels.
-void drawLegend(vk::RgbaImage& image, float top, const std::string& units);
+void drawLegend(RgbaImage& image, float top, const std::string& units);
 
 /// "front", "three-quarter", "profile" or "back": the camera looking at the centre of
 /// `bounds` (min and max corners) from that side, far enough that it fills the frame.
-vk::PreviewCamera framedCamera(const std::string& view, const Eigen::Vector3f& lower, const Eigen::Vector3f& upper, int width, int height);
+PreviewCamera framedCamera(const std::string& view, const Eigen::Vector3f& lower, const Eigen::Vector3f& upper, int width, int height);
 
-}  // namespace fd::cli
+}  // namespace fd::preview

@@ -1,4 +1,4 @@
-#include "video_writer.h"
+#include <facedrive/preview/video_writer.h>
 
 #include <unistd.h>
 
@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <sstream>
 
-namespace fd::cli {
+namespace fd::preview {
 namespace {
 
 /// `text` as one word for /bin/sh.
@@ -39,7 +39,7 @@ Result<std::unique_ptr<VideoWriter>> VideoWriter::open(const std::string& path, 
     return w;
 }
 
-Result<void> VideoWriter::write(const vk::RgbaImage& frame) {
+Result<void> VideoWriter::write(const RgbaImage& frame) {
     if (frame.width != m_width || frame.height != m_height) return makeError(ErrorCode::InvalidInput, m_path + ": frames of different sizes");
     if (std::fwrite(frame.pixels.data(), 1, frame.pixels.size(), m_pipe) != frame.pixels.size())
         return makeError(ErrorCode::IoError, m_path + ": ffmpeg stopped reading frames");
@@ -66,4 +66,4 @@ VideoWriter::~VideoWriter() {
     std::filesystem::remove(m_tempPath, ec);
 }
 
-}  // namespace fd::cli
+}  // namespace fd::preview

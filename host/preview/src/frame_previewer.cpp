@@ -1,11 +1,10 @@
-#include "frame_previewer.h"
+#include <facedrive/preview/frame_previewer.h>
 
 #include <cmath>
 
-#include <facedrive/precompute/pbw_weights.h>
-#include "preview_colors.h"
+#include <facedrive/preview/preview_colors.h>
 
-namespace fd::cli {
+namespace fd::preview {
 
 std::vector<float> vertexDistances(const std::vector<float>& a, const std::vector<float>& b) {
     std::vector<float> d(a.size() / 3);
@@ -15,13 +14,13 @@ std::vector<float> vertexDistances(const std::vector<float>& a, const std::vecto
     return d;
 }
 
-Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(vk::StandaloneDevice& device, const RigRuntime& rig, const PreviewSettings& settings,
+Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(standalone::StandaloneDevice& device, const RigRuntime& rig, const PreviewSettings& settings,
                                                                const Eigen::Vector3f& lower, const Eigen::Vector3f& upper) {
     std::unique_ptr<FramePreviewer> p(new FramePreviewer(rig, settings));
-    auto renderer = vk::PreviewRenderer::create(device, settings.width, settings.height, rig.mesh.triangles, rig.mesh.vertexCount());
+    auto renderer = PreviewRenderer::create(device, settings.width, settings.height, rig.mesh.triangles, rig.mesh.vertexCount());
     if (!renderer) return renderer.error();
     p->m_renderer = std::move(*renderer);
-    auto normals = vk::GpuEvaluator::create(device, rig.tables);
+    auto normals = standalone::GpuEvaluator::create(device, rig.tables);
     if (!normals) return normals.error();
     p->m_normals = std::move(*normals);
     p->m_camera = framedCamera(settings.view, lower, upper, settings.width, settings.height);
@@ -50,7 +49,7 @@ Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(vk::StandaloneDev
     return p;
 }
 
-Result<vk::RgbaImage> FramePreviewer::render(const std::vector<float>& positions, const std::vector<float>* truth, float top) {
+Result<RgbaImage> FramePreviewer::render(const std::vector<float>& positions, const std::vector<float>* truth, float top) {
     std::vector<float> normals(positions.size());
     if (auto done = m_normals->normalsOf(positions.data(), normals.data()); !done) return done.error();
     std::vector<float> heat;  // the overlays that change with the pose
@@ -79,7 +78,7 @@ Result<vk::RgbaImage> FramePreviewer::render(const std::vector<float>& positions
     return image;
 }
 
-Result<void> writeSkinSheet(vk::StandaloneDevice& device, const RigRuntime& rig, const std::vector<std::pair<int, std::vector<float>>>& frames,
+Result<void> writeSkinSheet(standalone::StandaloneDevice& device, const RigRuntime& rig, const std::vector<std::pair<int, std::vector<float>>>& frames,
                             const std::string& path, int panel) {
     PreviewSettings settings;
     settings.width = settings.height = panel;
@@ -87,7 +86,7 @@ Result<void> writeSkinSheet(vk::StandaloneDevice& device, const RigRuntime& rig,
     const Eigen::Vector3f lower = rig.mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig.mesh.vertices.colwise().maxCoeff().cast<float>();
     auto previewer = FramePreviewer::create(device, rig, settings, lower, upper);
     if (!previewer) return previewer.error();
-    std::vector<vk::RgbaImage> pictures;
+    std::vector<RgbaImage> pictures;
     for (const auto& [index, positions] : frames) {
         auto image = (*previewer)->render(positions);
         if (!image) return image.error();
@@ -96,4 +95,4 @@ Result<void> writeSkinSheet(vk::StandaloneDevice& device, const RigRuntime& rig,
     return writePng(path, grid(pictures, static_cast<int>(std::ceil(std::sqrt(double(pictures.size())))), kPreviewBackground));
 }
 
-}  // namespace fd::cli
+}  // namespace fd::preview
