@@ -11,10 +11,10 @@
 #include <unistd.h>
 
 #include <facedrive/core/file_reading.h>
-#include <facedrive/runtime/cpu_evaluator.h>
-#include <facedrive/runtime/frame_params.h>
 #include <facedrive/precompute/rig.h>
 #include <facedrive/runtime/baked_rig.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/runtime/frame_params.h>
 #include <facedrive/toolkit/demo_face.h>
 
 using namespace fd;
@@ -74,9 +74,8 @@ int main(int argc, char** argv) {
         evaluateOnCpu(rig->runtime.tables, *prepareFrame(rig->runtime, target, method, 0.5), a.data());
         evaluateOnCpu(loaded->runtime.tables, *prepareFrame(loaded->runtime, target, method, 0.5), b.data());
         const bool same = std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
-        std::printf("%-10s %14.1f %9.1f %10.1f %9.2f %10.2f%% %10.2f %10.2f%s\n", methodName(method), precompute, bake,
-                    std::filesystem::file_size(path) / 1e6, median(load), 100 * median(load) / precompute, median(read), median(parse),
-                    same ? "" : "  (FRAMES DIFFER)");
+        std::printf("%-10s %14.1f %9.1f %10.1f %9.2f %10.2f%% %10.2f %10.2f%s\n", methodName(method), precompute, bake, std::filesystem::file_size(path) / 1e6,
+                    median(load), 100 * median(load) / precompute, median(read), median(parse), same ? "" : "  (FRAMES DIFFER)");
         if (!same) return 1;
     }
     std::filesystem::remove(path);

@@ -8,18 +8,16 @@
 #include <thread>
 #include <vector>
 
-#include <facedrive/toolkit/allocator_tuning.h>
+#include <facedrive/core/text_parse.h>
 #include <facedrive/geodesics/heat_geodesics.h>
 #include <facedrive/geodesics/marching_geodesics.h>
-#include <facedrive/toolkit/procedural_mesh.h>
 #include <facedrive/numerics/sparse_cholesky.h>
-#include <facedrive/core/text_parse.h>
+#include <facedrive/toolkit/allocator_tuning.h>
+#include <facedrive/toolkit/procedural_mesh.h>
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point start) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
+double secondsSince(std::chrono::steady_clock::time_point start) { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
 
 }  // namespace
 
@@ -31,11 +29,17 @@ int main(int argc, char** argv) {
         sizes.clear();
         for (auto field : fd::splitFields(argv[1], ',')) {
             int n = 0;
-            if (!fd::parseInt(field, n) || n < 16) { std::fprintf(stderr, "bad size '%s'\n", std::string(field).c_str()); return 2; }
+            if (!fd::parseInt(field, n) || n < 16) {
+                std::fprintf(stderr, "bad size '%s'\n", std::string(field).c_str());
+                return 2;
+            }
             sizes.push_back(n);
         }
     }
-    if (argc > 2 && (!fd::parseInt(argv[2], sourceCount) || sourceCount < 1)) { std::fprintf(stderr, "bad source count\n"); return 2; }
+    if (argc > 2 && (!fd::parseInt(argv[2], sourceCount) || sourceCount < 1)) {
+        std::fprintf(stderr, "bad source count\n");
+        return 2;
+    }
     std::printf("geodesics: heat method with %s, marching; %u hardware threads, %d sources\n", fd::SparseCholesky::backendName(),
                 std::thread::hardware_concurrency(), sourceCount);
     std::printf("%-9s %10s %12s %12s %12s  %s\n", "method", "vertices", "prepare_s", "distances_s", "total_s", "mean relative error vs exact (plane)");
@@ -59,7 +63,10 @@ int main(int argc, char** argv) {
         {
             const auto t0 = std::chrono::steady_clock::now();
             auto solver = fd::HeatGeodesicSolver::create(mesh);
-            if (!solver) { std::fprintf(stderr, "%s\n", solver.error().message.c_str()); return 1; }
+            if (!solver) {
+                std::fprintf(stderr, "%s\n", solver.error().message.c_str());
+                return 1;
+            }
             const double prepare = secondsSince(t0);
             const auto t1 = std::chrono::steady_clock::now();
             const Eigen::MatrixXd d = solver->distances(sources);

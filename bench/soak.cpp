@@ -2,18 +2,18 @@
 // gaps in changing features, printing resident memory as it goes. It must stay flat
 // (docs/RELIABILITY.md); it prints numbers and never passes or fails on them.
 //   facedrive_soak [FRAMES] [cpu|vulkan|all]      (default 100000 all)
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 #include <facedrive/core/missing_samples.h>
-#include <facedrive/runtime/cpu_evaluator.h>
-#include <facedrive/toolkit/demo_face.h>
 #include <facedrive/precompute/rig.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/standalone/gpu_evaluator.h>
+#include <facedrive/toolkit/demo_face.h>
 
 using namespace fd;
 

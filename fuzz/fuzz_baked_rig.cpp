@@ -10,9 +10,9 @@
 #include <vector>
 
 #include <facedrive/core/missing_samples.h>
+#include <facedrive/runtime/baked_rig.h>
 #include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/runtime/frame_params.h>
-#include <facedrive/runtime/baked_rig.h>
 #include "fuzz_invariants.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {

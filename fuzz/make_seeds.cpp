@@ -7,17 +7,17 @@
 #include <limits>
 #include <string>
 
+#include <cmath>
 #include <facedrive/capture/mocap_csv.h>
 #include <facedrive/capture/mocap_trc.h>
-#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/io/point_cache.h>
-#include <facedrive/toolkit/procedural_mesh.h>
+#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/precompute/rig.h>
-#include <cmath>
+#include <facedrive/toolkit/procedural_mesh.h>
 
-#include <facedrive/runtime/baked_rig.h>
-#include <facedrive/live/osc_frames.h>
 #include <facedrive/io/rig_file.h>
+#include <facedrive/live/osc_frames.h>
+#include <facedrive/runtime/baked_rig.h>
 #include "support/c3d_writer.h"
 
 namespace fs = std::filesystem;

@@ -9,7 +9,7 @@ layout(std430, set = 0, binding = FD_BINDING_BIHARMONIC_FEATURE) readonly buffer
 layout(std430, set = 0, binding = FD_BINDING_BIHARMONIC_WEIGHT) readonly buffer BiharmonicWeight { vec4 biharmonicWeight[]; };
 layout(std140, set = 0, binding = FD_BINDING_FRAME) uniform Frame { vec4 frameData[2 * FD_MAX_FEATURES]; };
 layout(std140, set = 0, binding = FD_BINDING_KERNEL) uniform Kernel {
-    vec4 centre[FD_MAX_FEATURES];
+    vec4 center[FD_MAX_FEATURES];
     vec4 coeff[FD_MAX_FEATURES];
 };
 layout(std430, set = 0, binding = FD_BINDING_OUTPUT) buffer Output { float outData[]; };

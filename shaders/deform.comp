@@ -23,7 +23,7 @@ float fdGrbfDistance(uint i) { return grbfDistance[i]; }
 uvec4 fdBiharmonicSlots(uint i) { return biharmonicFeature[i]; }
 vec4 fdBiharmonicWeights(uint i) { return biharmonicWeight[i]; }
 vec4 fdFrame(uint i) { return frameData[i]; }
-vec4 fdCentre(uint j) { return centre[j]; }
+vec4 fdCenter(uint j) { return center[j]; }
 vec4 fdCoeff(uint j) { return coeff[j]; }
 void fdWriteOutput(uint p, vec3 q) {
     const uint o = outIndex(p, pc.outPosition);

@@ -36,7 +36,7 @@ vec4 fdBiharmonicWeights(uint i) { return gBiharmonicWeights.v[i]; }
 shared vec4 sFrame[2 * FD_MAX_FEATURES];
 shared vec4 sKernel[2 * FD_MAX_FEATURES];
 vec4 fdFrame(uint i) { return sFrame[i]; }
-vec4 fdCentre(uint j) { return sKernel[j]; }
+vec4 fdCenter(uint j) { return sKernel[j]; }
 vec4 fdCoeff(uint j) { return sKernel[FD_MAX_FEATURES + j]; }
 void fdWriteOutput(uint p, vec3 q) {
     const uint o = p * fdFace.outStride + fdFace.outPosition;

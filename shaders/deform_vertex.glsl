@@ -60,7 +60,7 @@ void deformGroup(uint group) {
     if (fdMethod == FD_METHOD_GRBF) {
         const bool inverse = fdGrbfKernel == FD_KERNEL_INVERSE_MULTIQUADRIC;
         for (uint j = 0u; j < n; ++j) {
-            const float r2 = fdCentre(j).w;
+            const float r2 = fdCenter(j).w;
             const vec3 c = fdCoeff(j).xyz;
             for (uint v = 0u; v < VERTICES_PER_INVOCATION; ++v) {
                 const float g = fdGrbfDistance(min(vertexOf(group, v), fdVertexCount - 1u) * n + j);
@@ -72,7 +72,7 @@ void deformGroup(uint group) {
         // sum_j c_j sqrt(|P - m_j|^2 + r_j^2), unrolled by two features.
         uint j = 0u;
         for (; j + 1u < n; j += 2u) {
-            const vec4 m0 = fdCentre(j), m1 = fdCentre(j + 1u);
+            const vec4 m0 = fdCenter(j), m1 = fdCenter(j + 1u);
             const vec3 c0 = fdCoeff(j).xyz, c1 = fdCoeff(j + 1u).xyz;
             for (uint v = 0u; v < VERTICES_PER_INVOCATION; ++v) {
                 const vec3 d0 = P[v] - m0.xyz, d1 = P[v] - m1.xyz;
@@ -80,7 +80,7 @@ void deformGroup(uint group) {
             }
         }
         if (j < n) {
-            const vec4 m0 = fdCentre(j);
+            const vec4 m0 = fdCenter(j);
             const vec3 c0 = fdCoeff(j).xyz;
             for (uint v = 0u; v < VERTICES_PER_INVOCATION; ++v) {
                 const vec3 d0 = P[v] - m0.xyz;

@@ -148,6 +148,12 @@ target_link_libraries(facedrive_header_units PRIVATE facedrive::engine facedrive
 add_test(NAME layout_include_graph
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_include_graph.cmake)
 
+# The C++ follows .clang-format (scripts/format.sh applies it).
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME layout_clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
+endif()
+
 # What an embedder of baked rigs includes reads none of the precompute's headers.
 get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(runtime_includes ${PROJECT_SOURCE_DIR}/engine/runtime/include ${PROJECT_BINARY_DIR}/generated/include ${PROJECT_SOURCE_DIR}/host/vulkan/include

@@ -12,8 +12,8 @@
 
 #include <facedrive/geodesics/heat_geodesics.h>
 #include <facedrive/geodesics/marching_geodesics.h>
-#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/mesh/obj_reader.h>
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
 using SurfaceMesh = CGAL::Surface_mesh<Kernel::Point_3>;
@@ -33,8 +33,7 @@ int main(int argc, char** argv) {
     const int sourceCount = argc > 2 ? std::atoi(argv[2]) : 20;
     SurfaceMesh sm;
     std::vector<SurfaceMesh::Vertex_index> handles;
-    for (int v = 0; v < mesh->vertexCount(); ++v)
-        handles.push_back(sm.add_vertex({mesh->vertices(v, 0), mesh->vertices(v, 1), mesh->vertices(v, 2)}));
+    for (int v = 0; v < mesh->vertexCount(); ++v) handles.push_back(sm.add_vertex({mesh->vertices(v, 0), mesh->vertices(v, 1), mesh->vertices(v, 2)}));
     for (int f = 0; f < mesh->triangleCount(); ++f)
         if (sm.add_face(handles[mesh->triangles(f, 0)], handles[mesh->triangles(f, 1)], handles[mesh->triangles(f, 2)]) == SurfaceMesh::null_face()) {
             std::fprintf(stderr, "CGAL rejected triangle %d (non-manifold or inconsistent orientation)\n", f);

@@ -12,11 +12,11 @@
 #include <omp.h>
 
 #include <facedrive/core/text_parse.h>
+#include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/standalone/gpu_benchmarks.h>
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/toolkit/demo_face.h>
-#include <facedrive/standalone/gpu_benchmarks.h>
-#include <facedrive/mesh/mesh_topology.h>
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
@@ -94,8 +94,8 @@ Result<std::vector<Row>> benchVulkan(standalone::StandaloneDevice& device, const
     const int frames = static_cast<int>(motion.targets.size());
     std::vector<Row> rows;
     for (const bool batched : {false, true}) {
-        auto t = standalone::benchmarkGpuFaces(device, rig, faces, batched, normals, [&](int k) { return motion.requests(rig, k % frames, method); },
-                                               frames, kWarmup);
+        auto t = standalone::benchmarkGpuFaces(
+            device, rig, faces, batched, normals, [&](int k) { return motion.requests(rig, k % frames, method); }, frames, kWarmup);
         if (!t) return t.error();
         rows.push_back({"vulkan", name, batched ? "batched" : "separate", faces, t->createMs, median(t->host), median(t->prepare), median(t->device)});
     }
@@ -108,7 +108,8 @@ int runFacesBench(const FacesBenchArgs& args) {
     std::vector<int> counts;
     for (auto field : splitFields(args.faces, ',')) {
         int v = 0;
-        if (!parseInt(trim(field), v) || v <= 0 || v > 4096) return reportError(makeError(ErrorCode::InvalidInput, "--faces: " + quote(field) + " is not a face count from 1 to 4096"));
+        if (!parseInt(trim(field), v) || v <= 0 || v > 4096)
+            return reportError(makeError(ErrorCode::InvalidInput, "--faces: " + quote(field) + " is not a face count from 1 to 4096"));
         counts.push_back(v);
     }
     const DeformationMethod method = *parseMethod(args.method);
@@ -123,10 +124,11 @@ int runFacesBench(const FacesBenchArgs& args) {
         device = std::move(*created);
     }
     if (!args.json)
-        std::printf("faces of %d vertices x %d features, %s, %s; per frame: prepare (parallel), update, record, submit, wait\n\n"
-                    "%-7s %-40s %-9s %6s %10s %10s %10s %10s %12s\n",
-                    rig.mesh.vertexCount(), rig.featureCount(), methodName(method), args.normals ? "with normals" : "positions only",
-                    "backend", "device", "mode", "faces", "create_ms", "frame_ms", "prepare_ms", "device_ms", "ns/vertex");
+        std::printf(
+            "faces of %d vertices x %d features, %s, %s; per frame: prepare (parallel), update, record, submit, wait\n\n"
+            "%-7s %-40s %-9s %6s %10s %10s %10s %10s %12s\n",
+            rig.mesh.vertexCount(), rig.featureCount(), methodName(method), args.normals ? "with normals" : "positions only", "backend", "device", "mode",
+            "faces", "create_ms", "frame_ms", "prepare_ms", "device_ms", "ns/vertex");
     for (int faces : counts) {
         const Motion motion(rig, faces, args.frames);
         std::vector<Row> rows;
@@ -143,12 +145,12 @@ int runFacesBench(const FacesBenchArgs& args) {
         for (const Row& r : rows) {
             const double perVertex = 1e6 * (r.frameMs - r.prepareMs) / (static_cast<double>(r.faces) * rig.mesh.vertexCount());
             if (args.json)
-                std::printf("{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"faces\":%d,\"mode\":\"%s\",\"vertices\":%d,\"features\":%d,\"frames\":%d,"
-                            "\"frame_ms_median\":%.4f,\"prepare_ms_median\":%.4f%s%s,\"ns_per_vertex\":%.3f}\n",
-                            r.backend.c_str(), jsonString(r.device).c_str(), methodName(method), r.faces, r.mode.c_str(), rig.mesh.vertexCount(),
-                            rig.featureCount(), args.frames, r.frameMs, r.prepareMs,
-                            r.createMs >= 0 ? (",\"create_ms\":" + std::to_string(r.createMs)).c_str() : "",
-                            r.deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(r.deviceMs)).c_str() : "", perVertex);
+                std::printf(
+                    "{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"faces\":%d,\"mode\":\"%s\",\"vertices\":%d,\"features\":%d,\"frames\":%d,"
+                    "\"frame_ms_median\":%.4f,\"prepare_ms_median\":%.4f%s%s,\"ns_per_vertex\":%.3f}\n",
+                    r.backend.c_str(), jsonString(r.device).c_str(), methodName(method), r.faces, r.mode.c_str(), rig.mesh.vertexCount(), rig.featureCount(),
+                    args.frames, r.frameMs, r.prepareMs, r.createMs >= 0 ? (",\"create_ms\":" + std::to_string(r.createMs)).c_str() : "",
+                    r.deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(r.deviceMs)).c_str() : "", perVertex);
             else
                 std::printf("%-7s %-40s %-9s %6d %10s %10.3f %10.3f %10s %12.3f\n", r.backend.c_str(), r.device.substr(0, 40).c_str(), r.mode.c_str(), r.faces,
                             r.createMs >= 0 ? std::to_string(r.createMs).substr(0, 8).c_str() : "-", r.frameMs, r.prepareMs,

@@ -5,8 +5,8 @@
 namespace fd::cli {
 
 struct FacesBenchArgs {
-    std::string faces;     ///< comma-separated face counts
-    int vertices = 2000;   ///< approximate vertices per face
+    std::string faces;    ///< comma-separated face counts
+    int vertices = 2000;  ///< approximate vertices per face
     int features = 60;
     std::string method = "hybrid";
     std::string backend = "all";

@@ -6,15 +6,15 @@
 #include <iostream>
 #include <memory>
 
-#include <facedrive/io/animation.h>
 #include <facedrive/capture/capture_plan.h>
-#include <facedrive/core/quoted_text.h>
 #include <facedrive/capture/marker_filters.h>
 #include <facedrive/capture/mocap_reader.h>
-#include "gltf_options.h"
+#include <facedrive/core/quoted_text.h>
+#include <facedrive/io/animation.h>
 #include "backend.h"
 #include "commands.h"
 #include "deformation_options.h"
+#include "gltf_options.h"
 #include "json_text.h"
 #include "rig_input.h"
 
@@ -96,37 +96,32 @@ int runAnimate(const AnimateArgs& args) {
         std::string text = std::to_string(stats->implausible.size()) + " implausible frame(s), a vertex displaced more than " +
                            std::to_string(limits.maxDisplacement) + " " + rigFile->units + " (--max-displacement " + std::to_string(args.maxDisplacement) +
                            " of the face's size):";
-        for (size_t j = 0; j < std::min<size_t>(stats->implausible.size(), 10); ++j)
-            text += " " + std::to_string(stats->implausible[j].frame);
+        for (size_t j = 0; j < std::min<size_t>(stats->implausible.size(), 10); ++j) text += " " + std::to_string(stats->implausible[j].frame);
         if (stats->implausible.size() > 10) text += " ...";
         reportWarning(text + "; check the rig's alignment and stabilisation (--strict makes this an error)");
     }
     if (args.json) {
-        std::printf("{\"out\":%s,\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":%s,"
-                    "\"rate_hz\":%g,\"rig_load_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
-                    "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu}\n",
-                    jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha, jsonString(evaluator.description()).c_str(),
-                    outputHz, loaded->loadSeconds, 1e3 * stats->prepareSeconds / std::max(1, stats->frames), 1e3 * stats->evaluateSeconds / std::max(1, stats->frames),
-                    frames->gaps.filledSamples, frames->gaps.missingSamples, take->stabilization.markers.size(), stats->maxDisplacement,
-                    stats->implausible.size(), take->jumps.size());
+        std::printf(
+            "{\"out\":%s,\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":%s,"
+            "\"rate_hz\":%g,\"rig_load_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
+            "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu}\n",
+            jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha,
+            jsonString(evaluator.description()).c_str(), outputHz, loaded->loadSeconds, 1e3 * stats->prepareSeconds / std::max(1, stats->frames),
+            1e3 * stats->evaluateSeconds / std::max(1, stats->frames), frames->gaps.filledSamples, frames->gaps.missingSamples,
+            take->stabilization.markers.size(), stats->maxDisplacement, stats->implausible.size(), take->jumps.size());
     } else if (chatty) {
         std::cout << "facedrive animate: " << stats->frames << " frames, " << rig->mesh.vertexCount() << " vertices, " << rig->featureCount()
                   << " features, method " << methodName(method) << " (alpha " << alpha << "), " << evaluator.description() << '\n'
                   << "  " << rigSourceText(*loaded) << '\n'
                   << "  per frame:  prepare " << 1e3 * stats->prepareSeconds / std::max(1, stats->frames) << " ms, evaluate "
                   << 1e3 * stats->evaluateSeconds / std::max(1, stats->frames) << " ms\n"
-                  << "  capture:    " << frames->gaps.filledSamples << " samples filled in short gaps, " << frames->gaps.missingSamples
-                  << " left missing\n"
+                  << "  capture:    " << frames->gaps.filledSamples << " samples filled in short gaps, " << frames->gaps.missingSamples << " left missing\n"
                   << "  stabilised: " << take->stabilization.text() << '\n'
                   << "  wrote " << args.out;
-        if (hasExtension(args.out, ".pc2"))
-            std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";
-        else if (gltf)
-            std::cout << " (" << gltfSummary(stats->gltf, args.gltf);
-        else if (mdd)
-            std::cout << " (MDD, each frame's time in seconds";
-        else
-            std::cout << " (OBJ frames";
+        if (hasExtension(args.out, ".pc2")) std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";
+        else if (gltf) std::cout << " (" << gltfSummary(stats->gltf, args.gltf);
+        else if (mdd) std::cout << " (MDD, each frame's time in seconds";
+        else std::cout << " (OBJ frames";
         if (outputHz > 0) std::cout << "; " << outputHz << " Hz";
         std::cout << ")\n";
     }
@@ -140,19 +135,26 @@ Command addAnimateCommand(CLI::App& parent) {
     CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 or MDD point cache, a glTF file or OBJ frames");
     addRigInputOptions(app, a->rig, a->mesh);
     app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
-    app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")->required();
-    app->add_option("--method", a->method, "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline)")
-        ->check(CLI::IsMember(methodNames()))->capture_default_str();
+    app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")
+        ->required();
+    app->add_option("--method", a->method,
+                    "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline)")
+        ->check(CLI::IsMember(methodNames()))
+        ->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     addDeformationOptions(app, a->deformation);
     app->add_option("--label-map", a->labelMap, "JSON object renaming capture labels to rig feature names");
-    app->add_option("--smooth", a->smooth, "Centred moving average of the markers over 2N+1 frames (0: off)")->check(CLI::NonNegativeNumber)->capture_default_str();
+    app->add_option("--smooth", a->smooth, "Centred moving average of the markers over 2N+1 frames (0: off)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
     app->add_option("--fps", a->fps, "Resample the output to this frame rate (default: the capture's)")->check(CLI::PositiveNumber);
     addBackendOption(app, a->backend);
     app->add_option("--max-displacement", a->maxDisplacement, "A frame is implausible when a vertex moves further than this fraction of the face's size")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     app->add_option("--max-jump", a->maxJump, "A marker jumps when it moves further than this fraction of the face's size between frames")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     app->add_flag("--strict", a->strict, "Implausible frames and marker jumps are errors: nothing is written");
     app->add_flag("--compact-tables", a->compactTables, "biharmonic: 16-bit weights and indices, half the table (64 bytes per vertex)");
     addGltfOptions(app, a->gltf);

@@ -6,8 +6,8 @@
 #include <facedrive/core/atomic_file.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
-#include <facedrive/runtime/baked_rig.h>
 #include <facedrive/io/rig_loading.h>
+#include <facedrive/runtime/baked_rig.h>
 #include "commands.h"
 #include "deformation_options.h"
 
@@ -49,10 +49,11 @@ int runBake(const BakeArgs& args) {
     const double writeSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (!args.quiet) {
         const RigTimings& t = rig->timings;
-        std::printf("facedrive bake: %d vertices, %d features (%s)\n  precompute: %.3f s (geodesics %.3f, PBW %.3f, RBF %.4f, biharmonic %.3f, tables %.3f)\n"
-                    "  wrote %s: %.1f MB in %.3f s\n",
-                    rig->runtime.mesh.vertexCount(), rig->runtime.featureCount(), precompute.c_str(), t.total(), t.geodesics, t.pbw, t.rbf, t.biharmonic,
-                    t.tables, printable(args.out).c_str(), baked.size() / 1e6, writeSeconds);
+        std::printf(
+            "facedrive bake: %d vertices, %d features (%s)\n  precompute: %.3f s (geodesics %.3f, PBW %.3f, RBF %.4f, biharmonic %.3f, tables %.3f)\n"
+            "  wrote %s: %.1f MB in %.3f s\n",
+            rig->runtime.mesh.vertexCount(), rig->runtime.featureCount(), precompute.c_str(), t.total(), t.geodesics, t.pbw, t.rbf, t.biharmonic, t.tables,
+            printable(args.out).c_str(), baked.size() / 1e6, writeSeconds);
     }
     return 0;
 }
@@ -61,7 +62,8 @@ int runBake(const BakeArgs& args) {
 
 Command addBakeCommand(CLI::App& parent) {
     auto a = std::make_shared<BakeArgs>();
-    CLI::App* app = parent.add_subcommand("bake", "Run a rig's precompute once and write a baked rig (.fdrig) that every command and embedder loads in milliseconds");
+    CLI::App* app =
+        parent.add_subcommand("bake", "Run a rig's precompute once and write a baked rig (.fdrig) that every command and embedder loads in milliseconds");
     app->add_option("--rig", a->rig, "Rig file (JSON)")->required();
     app->add_option("--mesh", a->mesh, "Mesh (OBJ) instead of the one the rig file names");
     app->add_option("--out", a->out, "FACE.fdrig to write (atomically)")->required();

@@ -5,10 +5,14 @@
 #include <memory>
 #include <omp.h>
 
-#include <facedrive/runtime/cpu_evaluator.h>
-#include <facedrive/toolkit/demo_face.h>
-#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/standalone/gpu_benchmarks.h>
+#include <facedrive/standalone/standalone_device.h>
+#include <facedrive/toolkit/demo_face.h>
 #include "bench_faces.h"
 #include "commands.h"
 #include "deformation_options.h"
@@ -16,10 +20,6 @@
 #include "json_text.h"
 #include "machine_rates.h"
 #include "rig_input.h"
-#include <facedrive/standalone/gpu_benchmarks.h>
-#include <facedrive/standalone/standalone_device.h>
-#include <facedrive/core/quoted_text.h>
-#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd::cli {
 namespace {
@@ -42,17 +42,17 @@ struct Timing {
     double median = 0, p95 = 0;
 };
 
-Timing summarise(std::vector<double> ms) {
+Timing summarize(std::vector<double> ms) {
     std::sort(ms.begin(), ms.end());
     return {ms[ms.size() / 2], ms[std::min(ms.size() - 1, ms.size() * 95 / 100)]};
 }
-
 
 Result<std::vector<int>> parseList(const std::string& text, const char* option) {
     std::vector<int> values;
     for (auto field : splitFields(text, ',')) {
         int v = 0;
-        if (!parseInt(trim(field), v) || v <= 0) return makeError(ErrorCode::InvalidInput, std::string(option) + ": " + quote(field) + " is not a positive integer");
+        if (!parseInt(trim(field), v) || v <= 0)
+            return makeError(ErrorCode::InvalidInput, std::string(option) + ": " + quote(field) + " is not a positive integer");
         values.push_back(v);
     }
     return values;
@@ -105,8 +105,8 @@ int runBench(const BenchArgs& args) {
             if (auto compacted = compactBiharmonicTables(loaded.runtime.tables); !compacted) return reportError(compacted.error());
     const MachineRates machine = measureMachineRates(threads);
     if (!args.json)
-        std::printf("machine (measured now, %d threads, %s): %.1f GFLOP/s FMA, %.2f Gsqrt/s, %.1f GB/s memory (triad)\n\n", threads,
-                    machine.vectors.c_str(), machine.gflops, machine.gsqrtPerSecond, machine.memoryGBps);
+        std::printf("machine (measured now, %d threads, %s): %.1f GFLOP/s FMA, %.2f Gsqrt/s, %.1f GB/s memory (triad)\n\n", threads, machine.vectors.c_str(),
+                    machine.gflops, machine.gsqrtPerSecond, machine.memoryGBps);
     std::vector<std::string> roofline;  // one line per CPU configuration, printed after the table
     if (!args.json) {
         std::printf("precompute (s): %-28s %9s %8s %11s %10s %8s %8s %10s %8s\n", "mesh", "vertices", "features", "mesh checks", "geodesics", "PBW", "RBF",
@@ -126,8 +126,8 @@ int runBench(const BenchArgs& args) {
             std::printf("                %-28s %9d %8d %11.3f %10.3f %8.3f %8.4f %10.3f %8.3f%s\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(),
                         rig.featureCount(), checks, t.geodesics, t.pbw, t.rbf, t.biharmonic, t.tables, valid ? "" : " (mesh checks fail)");
         }
-        std::printf("\n%-7s %-52s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads",
-                    "frame_ms_med", "frame_ms_p95", "device_ms", "Mvertices/s");
+        std::printf("\n%-7s %-52s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads", "frame_ms_med",
+                    "frame_ms_p95", "device_ms", "Mvertices/s");
     }
     for (const auto& [label, loaded] : rigs) {
         const RigRuntime* rig = &loaded.runtime;
@@ -135,8 +135,7 @@ int runBench(const BenchArgs& args) {
         std::vector<FrameParams> frames;
         std::srand(1);
         const double scale = 0.02 * boundingBoxDiagonal(rig->mesh.vertices);
-        for (int k = 0; k < args.frames; ++k)
-            frames.push_back(*prepareFrame(*rig, rig->featureRest + scale * Eigen::MatrixX3d::Random(n, 3), method, 0.5));
+        for (int k = 0; k < args.frames; ++k) frames.push_back(*prepareFrame(*rig, rig->featureRest + scale * Eigen::MatrixX3d::Random(n, 3), method, 0.5));
         const int nv = rig->mesh.vertexCount();
         auto print = [&](const char* backend, const std::string& deviceName, Timing host, double deviceMs) {
             const double rate = nv / (host.median * 1e-3) * 1e-6;
@@ -146,22 +145,24 @@ int runBench(const BenchArgs& args) {
             const double gflops = work.flops * perSecond * 1e-9, gsqrt = work.sqrts * perSecond * 1e-9, gbytes = work.bytes * perSecond * 1e-9;
             char fractions[256] = "";
             if (backend == std::string("cpu")) {
-                std::snprintf(fractions, sizeof fractions,
-                              ",\"gflops\":%.2f,\"fma_fraction\":%.3f,\"gsqrt_per_s\":%.3f,\"sqrt_fraction\":%.3f,\"gbytes_per_s\":%.2f,\"memory_fraction\":%.3f",
-                              gflops, gflops / machine.gflops, gsqrt, gsqrt / machine.gsqrtPerSecond, gbytes, gbytes / machine.memoryGBps);
+                std::snprintf(
+                    fractions, sizeof fractions,
+                    ",\"gflops\":%.2f,\"fma_fraction\":%.3f,\"gsqrt_per_s\":%.3f,\"sqrt_fraction\":%.3f,\"gbytes_per_s\":%.2f,\"memory_fraction\":%.3f", gflops,
+                    gflops / machine.gflops, gsqrt, gsqrt / machine.gsqrtPerSecond, gbytes, gbytes / machine.memoryGBps);
                 char line[256];
-                std::snprintf(line, sizeof line, "%-10s %9d %8d | %7.1f GFLOP/s %5.1f%% | %6.2f Gsqrt/s %5.1f%% | %6.1f GB/s %5.1f%%", methodName(method), nv, n,
-                              gflops, 100 * gflops / machine.gflops, gsqrt, 100 * gsqrt / machine.gsqrtPerSecond, gbytes, 100 * gbytes / machine.memoryGBps);
+                std::snprintf(line, sizeof line, "%-10s %9d %8d | %7.1f GFLOP/s %5.1f%% | %6.2f Gsqrt/s %5.1f%% | %6.1f GB/s %5.1f%%", methodName(method), nv,
+                              n, gflops, 100 * gflops / machine.gflops, gsqrt, 100 * gsqrt / machine.gsqrtPerSecond, gbytes, 100 * gbytes / machine.memoryGBps);
                 roofline.emplace_back(line);
             }
             if (args.json)
-                std::printf("{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
-                            "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"rig_load_s\":%.3f%s}\n",
-                            backend, jsonString(deviceName).c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
-                            deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, loaded.loadSeconds, fractions);
+                std::printf(
+                    "{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
+                    "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"rig_load_s\":%.3f%s}\n",
+                    backend, jsonString(deviceName).c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
+                    deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, loaded.loadSeconds, fractions);
             else
-                std::printf("%-7s %-52s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n,
-                            threads, host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);
+                std::printf("%-7s %-52s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n, threads,
+                            host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);
             std::fflush(stdout);
         };
         if (args.backend != "vulkan") {
@@ -172,13 +173,15 @@ int runBench(const BenchArgs& args) {
                 evaluateOnCpu(rig->tables, frames[k % frames.size()], positions.data(), args.noNormals ? nullptr : normals.data());
                 if (k >= 3) ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
             }
-            print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarise(ms), -1);
+            print("cpu", "cpu (" + std::to_string(threads) + " threads)", summarize(ms), -1);
         }
         if (device) {
             auto t = standalone::benchmarkGpuRig(*device, rig->tables, frames, !args.noNormals, args.frames, 3);
             if (!t) return reportError(t.error());
-            print("vulkan", device->deviceName() + (device->isCpu() ? " [CPU]" : "") + " wg " + std::to_string(t->shape.workgroupSize) + "x" +
-                                std::to_string(t->shape.verticesPerInvocation), summarise(t->host), summarise(t->device).median);
+            print("vulkan",
+                  device->deviceName() + (device->isCpu() ? " [CPU]" : "") + " wg " + std::to_string(t->shape.workgroupSize) + "x" +
+                      std::to_string(t->shape.verticesPerInvocation),
+                  summarize(t->host), summarize(t->device).median);
         }
     }
     if (!args.json && !roofline.empty()) {
@@ -203,8 +206,7 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_flag("--no-normals", a->noNormals, "Positions only (default: positions and normals, as a renderer needs)");
     app->add_flag("--compact-tables", a->compactTables, "biharmonic: 16-bit weights and indices (64 bytes per vertex instead of 128)");
     app->add_flag("--json", a->json, "One JSON object per configuration and line");
-    app->add_option("--faces", a->faces,
-                    "Face counts, comma-separated: that many faces of --vertices each per frame, batched against recorded one by one")
+    app->add_option("--faces", a->faces, "Face counts, comma-separated: that many faces of --vertices each per frame, batched against recorded one by one")
         ->excludes("--rig");
     return {app, [a] { return runBench(*a); }};
 }

@@ -4,19 +4,19 @@
 #include <memory>
 #include <sstream>
 
-#include <facedrive/io/animation.h>
-#include <facedrive/core/atomic_file.h>
 #include <facedrive/capture/capture_plan.h>
-#include <facedrive/toolkit/demo_face.h>
 #include <facedrive/capture/mocap_csv.h>
-#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/core/atomic_file.h>
+#include <facedrive/io/animation.h>
 #include <facedrive/io/obj_sequence.h>
 #include <facedrive/io/point_cache.h>
-#include <facedrive/precompute/rig.h>
 #include <facedrive/io/rig_file.h>
+#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/precompute/rig.h>
+#include <facedrive/preview/frame_previewer.h>
+#include <facedrive/toolkit/demo_face.h>
 #include "backend.h"
 #include "commands.h"
-#include <facedrive/preview/frame_previewer.h>
 
 namespace fd::cli {
 namespace {
@@ -46,8 +46,7 @@ int runDemo(const DemoArgs& args) {
     rigFile.stabilize = face.stabilize;
     rigFile.alpha = 0.5;
     for (const auto& [path, text] : {std::pair{dir + "face.obj", formatObj(face.mesh.vertices, face.mesh.triangles)},
-                                     std::pair{dir + "rig.json", formatRigFile(rigFile, "face.obj")},
-                                     std::pair{dir + "capture.csv", formatMocapCsv(capture)}})
+                                     std::pair{dir + "rig.json", formatRigFile(rigFile, "face.obj")}, std::pair{dir + "capture.csv", formatMocapCsv(capture)}})
         if (auto written = writeFileAtomically(path, text); !written) return reportError(written.error());
 
     auto built = Rig::build(face.mesh, face.features);
@@ -107,18 +106,20 @@ int runDemo(const DemoArgs& args) {
             else preview = "no preview.png (" + created.error().message + ")";
         }
         if (device)
-            if (auto sheet = preview::writeSkinSheet(*device, *rig, previewFrames, dir + "preview.png", args.previewSize); !sheet) return reportError(sheet.error());
+            if (auto sheet = preview::writeSkinSheet(*device, *rig, previewFrames, dir + "preview.png", args.previewSize); !sheet)
+                return reportError(sheet.error());
     }
 
     std::ostringstream report;
     const auto& t = built->timings;
     report << "facedrive demo: built-in face and performance\n"
            << "  face:        " << rig->mesh.vertexCount() << " vertices, " << rig->mesh.triangleCount() << " triangles, mouth and eye openings\n"
-           << "  rig:         " << rig->featureCount() << " feature points; precompute " << t.total()
-           << " s (geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s, biharmonic " << t.biharmonic << " s)\n"
+           << "  rig:         " << rig->featureCount() << " feature points; precompute " << t.total() << " s (geodesics " << t.geodesics << " s, PBW " << t.pbw
+           << " s, RBF " << t.rbf << " s, biharmonic " << t.biharmonic << " s)\n"
            << "  capture:     " << capture.markerCount() << " markers, " << capture.frameCount() << " frames at " << capture.rateHz
            << " Hz, actor 8% larger and elsewhere in the volume, head motion up to 5 degrees\n"
-           << "  retargeting: stabilised on " << take->stabilization.markers.size() << " markers, spatial, largest feature error " << retargetError << " cm for motion up to " << motion << " cm\n"
+           << "  retargeting: stabilised on " << take->stabilization.markers.size() << " markers, spatial, largest feature error " << retargetError
+           << " cm for motion up to " << motion << " cm\n"
            << "  deformation: " << methodName(kDefaultMethod) << ", " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames
            << " ms per frame; largest vertex displacement " << stats->maxDisplacement << " cm\n"
            << "  wrote:       " << dir << "demo.pc2 (PC2), frames/frame_0000.obj ..., face.obj, rig.json, capture.csv, report.txt, " << preview << "\n";

@@ -5,16 +5,16 @@
 #include <memory>
 #include <numeric>
 
-#include <facedrive/io/animation.h>
 #include <facedrive/capture/capture_plan.h>
-#include <facedrive/runtime/cpu_evaluator.h>
-#include <facedrive/toolkit/fidelity.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/quoted_text.h>
-#include "rig_input.h"
+#include <facedrive/io/animation.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/toolkit/fidelity.h>
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
+#include "rig_input.h"
 
 namespace fd::cli {
 namespace {
@@ -34,10 +34,8 @@ int runEval(const EvalArgs& args) {
     auto truth = readPointCache(args.truth);
     if (!truth) return reportError(truth.error());
     std::vector<DeformationMethod> methods;
-    if (args.method == "all")
-        methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
-    else
-        methods = {*parseMethod(args.method)};
+    if (args.method == "all") methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
+    else methods = {*parseMethod(args.method)};
 
     auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, methods);
     if (!loaded) return reportError(loaded.error());
@@ -47,8 +45,8 @@ int runEval(const EvalArgs& args) {
         return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->pointCount) + " points, the rig's mesh has " +
                                                                   std::to_string(rig->mesh.vertexCount()) + " vertices"));
     if (static_cast<int>(truth->samples.size()) != capture->frameCount())
-        return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->samples.size()) + " samples, " + args.mocap +
-                                                                  " has " + std::to_string(capture->frameCount()) + " frames"));
+        return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->samples.size()) + " samples, " + args.mocap + " has " +
+                                                                  std::to_string(capture->frameCount()) + " frames"));
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     CapturePlanOptions options = capturePlanOptions(args.deformation);
     options.solve = {methods.front(), alpha};
@@ -84,13 +82,14 @@ int runEval(const EvalArgs& args) {
         char alphaText[16] = "null";
         if (blends) std::snprintf(alphaText, sizeof alphaText, "%g", shownAlpha);
         if (args.json) {
-            std::printf("{\"method\":\"%s\",\"alpha\":%s,\"frames\":%d,\"vertices\":%d,\"moving_vertices\":%d,"
-                        "\"unexplained_motion\":%.6f,\"mean_error\":%.6f,\"p95_error\":%.6f,\"max_error\":%.6f,"
-                        "\"moving_unexplained_motion\":%.6f,\"moving_mean_error\":%.6f,\"moving_p95_error\":%.6f,\"moving_max_error\":%.6f,"
-                        "\"worst_region\":%s}\n",
-                        methodName(method), alphaText, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError,
-                        r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError, r.moving.p95Error, r.moving.maxError,
-                        jsonString(rig->features[order[0]].name).c_str());
+            std::printf(
+                "{\"method\":\"%s\",\"alpha\":%s,\"frames\":%d,\"vertices\":%d,\"moving_vertices\":%d,"
+                "\"unexplained_motion\":%.6f,\"mean_error\":%.6f,\"p95_error\":%.6f,\"max_error\":%.6f,"
+                "\"moving_unexplained_motion\":%.6f,\"moving_mean_error\":%.6f,\"moving_p95_error\":%.6f,\"moving_max_error\":%.6f,"
+                "\"worst_region\":%s}\n",
+                methodName(method), alphaText, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError, r.all.p95Error,
+                r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError, r.moving.p95Error, r.moving.maxError,
+                jsonString(rig->features[order[0]].name).c_str());
         } else {
             std::printf("%-10s %5s | %10.4f %10.4f %10.4f %9.4f | %10.4f %10.4f %10.4f %9.4f |", methodName(method), blends ? alphaText : "-",
                         r.all.unexplainedMotion, r.all.meanError, r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError,

@@ -59,7 +59,8 @@ int runExport(const ExportArgs& args) {
 
 Command addExportCommand(CLI::App& parent) {
     auto a = std::make_shared<ExportArgs>();
-    CLI::App* app = parent.add_subcommand("export", "Export a point cache of a rig's mesh as glTF (.glb: morph targets and their animation, in metres) or MDD (.mdd: with the frame times)");
+    CLI::App* app = parent.add_subcommand(
+        "export", "Export a point cache of a rig's mesh as glTF (.glb: morph targets and their animation, in metres) or MDD (.mdd: with the frame times)");
     app->add_option("--rig", a->rig, "Rig file (JSON) or baked rig (.fdrig) whose mesh the cache animates")->required();
     app->add_option("--anim", a->anim, "Point cache (.pc2) of that mesh")->required();
     app->add_option("--rate", a->rateHz, "Frames per second of the cache (PC2 does not carry it)")->required()->check(CLI::PositiveNumber);

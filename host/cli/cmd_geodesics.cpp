@@ -3,11 +3,11 @@
 #include <sstream>
 
 #include <facedrive/core/atomic_file.h>
+#include <facedrive/core/quoted_text.h>
+#include <facedrive/core/text_parse.h>
 #include <facedrive/geodesics/geodesics.h>
 #include <facedrive/mesh/obj_reader.h>
-#include <facedrive/core/text_parse.h>
 #include "commands.h"
-#include <facedrive/core/quoted_text.h>
 
 namespace fd::cli {
 namespace {
@@ -28,8 +28,8 @@ Result<std::vector<int>> parseSources(const std::string& list, int vertexCount) 
         int v = 0;
         if (!parseInt(field, v)) return makeError(ErrorCode::InvalidInput, "--from: " + quote(field) + " is not a vertex index");
         if (v < 0 || v >= vertexCount)
-            return makeError(ErrorCode::InvalidInput, "--from: vertex " + std::to_string(v) + " out of range (mesh has " +
-                                                          std::to_string(vertexCount) + " vertices, 0-based)");
+            return makeError(ErrorCode::InvalidInput,
+                             "--from: vertex " + std::to_string(v) + " out of range (mesh has " + std::to_string(vertexCount) + " vertices, 0-based)");
         sources.push_back(v);
     }
     return sources;
@@ -43,9 +43,7 @@ int runGeodesics(const GeodesicsArgs& args) {
     GeodesicOptions options;
     options.method = args.method == "heat" ? GeodesicMethod::Heat : GeodesicMethod::Marching;
     options.heat.timeFactor = args.timeFactor;
-    options.heat.boundary = args.boundary == "neumann" ? HeatBoundary::Neumann
-                            : args.boundary == "dirichlet" ? HeatBoundary::Dirichlet
-                                                           : HeatBoundary::Average;
+    options.heat.boundary = args.boundary == "neumann" ? HeatBoundary::Neumann : args.boundary == "dirichlet" ? HeatBoundary::Dirichlet : HeatBoundary::Average;
     auto distances = computeGeodesics(*mesh, *sources, options);
     if (!distances) return reportError(distances.error());
     const Eigen::MatrixXd& d = *distances;
@@ -71,11 +69,12 @@ Command addGeodesicsCommand(CLI::App& parent) {
     app->add_option("--from", args->from, "Source vertices, 0-based, comma-separated (e.g. 12,507)")->required();
     app->add_option("--out", args->out, "Output CSV: one row per mesh vertex in file order, one column per source")->required();
     app->add_option("--method", args->method, "marching (exact triangle unfolding, default) or heat (Crane et al. 2013)")
-        ->check(CLI::IsMember({"marching", "heat"}))->capture_default_str();
-    app->add_option("--time-factor", args->timeFactor, "heat: time t = factor * h^2 (h: mean edge length)")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(CLI::IsMember({"marching", "heat"}))
+        ->capture_default_str();
+    app->add_option("--time-factor", args->timeFactor, "heat: time t = factor * h^2 (h: mean edge length)")->check(CLI::PositiveNumber)->capture_default_str();
     app->add_option("--boundary", args->boundary, "heat: boundary condition of the heat flow")
-        ->check(CLI::IsMember({"average", "neumann", "dirichlet"}))->capture_default_str();
+        ->check(CLI::IsMember({"average", "neumann", "dirichlet"}))
+        ->capture_default_str();
     return {app, [args] { return runGeodesics(*args); }};
 }
 

@@ -3,14 +3,14 @@
 #include <iostream>
 #include <memory>
 
-#include <facedrive/mesh/mesh_check.h>
 #include <facedrive/capture/mocap_reader.h>
-#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/standalone/standalone_device.h>
 #include "commands.h"
 #include "json_text.h"
-#include <facedrive/standalone/standalone_device.h>
-#include <facedrive/mesh/mesh_topology.h>
 
 namespace fd::cli {
 namespace {
@@ -20,8 +20,8 @@ int listVulkanDevices() {
     if (!devices) return reportError(devices.error());
     for (size_t i = 0; i < devices->size(); ++i) {
         const auto& d = (*devices)[i];
-        std::cout << i << ": " << d.name << " (" << d.type << ", Vulkan " << VK_API_VERSION_MAJOR(d.apiVersion) << '.'
-                  << VK_API_VERSION_MINOR(d.apiVersion) << '.' << VK_API_VERSION_PATCH(d.apiVersion) << ")\n";
+        std::cout << i << ": " << d.name << " (" << d.type << ", Vulkan " << VK_API_VERSION_MAJOR(d.apiVersion) << '.' << VK_API_VERSION_MINOR(d.apiVersion)
+                  << '.' << VK_API_VERSION_PATCH(d.apiVersion) << ")\n";
     }
     if (devices->empty()) std::cout << "no Vulkan devices\n";
     return 0;
@@ -63,8 +63,8 @@ int runInfo(const std::string& path, bool vulkan, bool json) {
     const MeshReport r = describeMesh(*mesh);
     if (json) {
         std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"mesh\",\"vertices\":" << r.vertices << ",\"triangles\":" << r.triangles
-                  << ",\"surface_points\":" << r.surfacePoints << ",\"seam_points\":" << r.seamPoints
-                  << ",\"components\":" << r.components << ",\"components_before_welding\":" << r.componentsAsFile << ",\"boundary_loops\":" << r.boundaryLoops.size() << "}\n";
+                  << ",\"surface_points\":" << r.surfacePoints << ",\"seam_points\":" << r.seamPoints << ",\"components\":" << r.components
+                  << ",\"components_before_welding\":" << r.componentsAsFile << ",\"boundary_loops\":" << r.boundaryLoops.size() << "}\n";
         return 0;
     }
     std::cout << path << ": triangle mesh\n" << formatMeshReport(r);

@@ -20,14 +20,14 @@
 #include <facedrive/live/latency_samples.h>
 #include <facedrive/live/live_session.h>
 #include <facedrive/live/udp_socket.h>
+#include <facedrive/preview/preview_colors.h>
+#include <facedrive/preview/preview_image.h>
 #include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/window/face_window.h>
 #include "backend.h"
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
-#include <facedrive/preview/preview_colors.h>
-#include <facedrive/preview/preview_image.h>
 #include "rig_input.h"
 #include "stop_signal.h"
 
@@ -36,8 +36,8 @@ namespace {
 
 struct LiveArgs {
     std::string rig, mesh, listen, out;
-    int frames = 0;        // 0: until stopped
-    double timeout = 10;   // seconds without data
+    int frames = 0;       // 0: until stopped
+    double timeout = 10;  // seconds without data
     std::string backend = "cpu";
     std::string method = methodName(kDefaultMethod);
     double alpha = -1.0;
@@ -76,10 +76,10 @@ Result<std::unique_ptr<window::FaceWindow>> openWindow(const LiveArgs& args, con
     options.readBack = !args.windowCapture.empty();
     options.onVerticesWritten = [&latencies](double ms) { latencies.add(ms); };
     const Eigen::Vector3f lower = rig.mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig.mesh.vertices.colwise().maxCoeff().cast<float>();
-    std::vector<float> colours;
-    for (int v = 0; v < rig.mesh.vertexCount(); ++v) colours.insert(colours.end(), {preview::kSkin.x(), preview::kSkin.y(), preview::kSkin.z()});
-    return window::FaceWindow::create(rig.tables, rig.mesh.triangles, colours, preview::framedCamera("front", lower, upper, options.width, options.height),
-                                  preview::kPreviewBackground, options);
+    std::vector<float> colors;
+    for (int v = 0; v < rig.mesh.vertexCount(); ++v) colors.insert(colors.end(), {preview::kSkin.x(), preview::kSkin.y(), preview::kSkin.z()});
+    return window::FaceWindow::create(rig.tables, rig.mesh.triangles, colors, preview::framedCamera("front", lower, upper, options.width, options.height),
+                                      preview::kPreviewBackground, options);
 }
 
 int runLive(const LiveArgs& args) {
@@ -207,14 +207,16 @@ int runLive(const LiveArgs& args) {
     const char* latencyClock = onDevice && onDevice->verticesWritten() ? "calibrated device timestamps" : "host";  // as the last frame was timed
     const std::string windowClock = window ? (window->calibratedLatency() ? "calibrated device timestamps" : "host to submission + device timestamps") : "";
     if (args.json) {
-        std::printf("{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"
-                    "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
-                    "\"latency_ms_p99\":%.4f,\"latency_clock\":\"%s\",\"stopped\":\"%s\",\"backend\":%s",
-                    c.received, c.applied, c.dropped, c.duplicated, c.malformed, c.skippedMessages, session.unknownLabels(), session.heldSamples(), c.waiting,
-                    c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str());
+        std::printf(
+            "{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"
+            "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
+            "\"latency_ms_p99\":%.4f,\"latency_clock\":\"%s\",\"stopped\":\"%s\",\"backend\":%s",
+            c.received, c.applied, c.dropped, c.duplicated, c.malformed, c.skippedMessages, session.unknownLabels(), session.heldSamples(), c.waiting,
+            c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str());
         if (window)
-            std::printf(",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
-                        jsonString(window->deviceName()).c_str(), static_cast<unsigned long long>(windowLatencies.count()), w50, w99, windowClock.c_str());
+            std::printf(
+                ",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
+                jsonString(window->deviceName()).c_str(), static_cast<unsigned long long>(windowLatencies.count()), w50, w99, windowClock.c_str());
         std::printf("}\n");
     } else if (chatty) {
         std::cout << "facedrive live: stopped (" << stopped << "): " << c.received << " datagrams, " << c.applied << " frames applied, " << c.dropped

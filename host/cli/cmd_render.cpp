@@ -5,16 +5,16 @@
 #include <filesystem>
 #include <memory>
 
-#include <facedrive/io/point_cache.h>
-#include "rig_input.h"
+#include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
-#include "commands.h"
-#include "deformation_options.h"
+#include <facedrive/io/point_cache.h>
 #include <facedrive/preview/frame_previewer.h>
 #include <facedrive/preview/preview_colors.h>
 #include <facedrive/preview/preview_image.h>
 #include <facedrive/preview/video_writer.h>
-#include <facedrive/core/quoted_text.h>
+#include "commands.h"
+#include "deformation_options.h"
+#include "rig_input.h"
 
 namespace fd::cli {
 namespace {
@@ -48,8 +48,10 @@ Result<std::vector<int>> parseFrames(const std::string& text, int available) {
     }
     for (auto field : splitFields(text, ',')) {
         int k = -1;
-        if (!parseInt(trim(field), k) || k < 0) return makeError(ErrorCode::InvalidInput, "--frames: " + quote(field) + " is not a frame number (0-based) or 'all'");
-        if (k >= available) return makeError(ErrorCode::InvalidInput, "--frames: frame " + std::to_string(k) + ", the caches have " + std::to_string(available));
+        if (!parseInt(trim(field), k) || k < 0)
+            return makeError(ErrorCode::InvalidInput, "--frames: " + quote(field) + " is not a frame number (0-based) or 'all'");
+        if (k >= available)
+            return makeError(ErrorCode::InvalidInput, "--frames: frame " + std::to_string(k) + ", the caches have " + std::to_string(available));
         frames.push_back(k);
     }
     return frames;
@@ -68,19 +70,21 @@ int runRender(const RenderArgs& args) {
     int width = 0, height = 0;
     if (auto size = preview::parsePictureSize(args.size, "--size", width, height); !size) return reportError(size.error());
     if (args.anim.empty() && args.compare.empty()) return reportError(makeError(ErrorCode::InvalidInput, "give --anim or --compare"));
-    const preview::PreviewColouring colouring = args.color == "displacement" ? preview::PreviewColouring::Displacement
-                                       : args.color == "error"      ? preview::PreviewColouring::Error
-                                       : args.color == "cells"      ? preview::PreviewColouring::Cells
-                                       : args.color == "weights"    ? preview::PreviewColouring::Weights
-                                                                    : preview::PreviewColouring::Skin;
-    if (colouring == preview::PreviewColouring::Error && args.truth.empty()) return reportError(makeError(ErrorCode::InvalidInput, "--color error needs --truth"));
-    if (colouring == preview::PreviewColouring::Weights && args.feature.empty()) return reportError(makeError(ErrorCode::InvalidInput, "--color weights needs --feature"));
+    const preview::PreviewColoring coloring = args.color == "displacement" ? preview::PreviewColoring::Displacement
+                                              : args.color == "error"      ? preview::PreviewColoring::Error
+                                              : args.color == "cells"      ? preview::PreviewColoring::Cells
+                                              : args.color == "weights"    ? preview::PreviewColoring::Weights
+                                                                           : preview::PreviewColoring::Skin;
+    if (coloring == preview::PreviewColoring::Error && args.truth.empty())
+        return reportError(makeError(ErrorCode::InvalidInput, "--color error needs --truth"));
+    if (coloring == preview::PreviewColoring::Weights && args.feature.empty())
+        return reportError(makeError(ErrorCode::InvalidInput, "--color weights needs --feature"));
     if (!args.video.empty())
         if (auto found = preview::ffmpegAvailable(); !found) return reportError(found.error());
 
     const DeformationMethod weightsOf = *parseMethod(args.method);  // CLI11 has checked the name
-    std::vector<DeformationMethod> needs;  // the tables beyond PBW's that the picture shows
-    if (colouring == preview::PreviewColouring::Weights && weightsOf == DeformationMethod::Biharmonic) needs.push_back(weightsOf);
+    std::vector<DeformationMethod> needs;                           // the tables beyond PBW's that the picture shows
+    if (coloring == preview::PreviewColoring::Weights && weightsOf == DeformationMethod::Biharmonic) needs.push_back(weightsOf);
     auto loaded = loadRigInput(args.rig, args.mesh, DeformationArgs{}, needs);
     if (!loaded) return reportError(loaded.error());
     const RigFile* rigFile = &loaded->file;
@@ -97,7 +101,7 @@ int runRender(const RenderArgs& args) {
     int available = static_cast<int>(shown[0].cache.samples.size());
     for (const auto& s : shown) available = std::min(available, static_cast<int>(s.cache.samples.size()));
     PointCache truth;
-    if (colouring == preview::PreviewColouring::Error) {
+    if (coloring == preview::PreviewColoring::Error) {
         auto t = readCacheFor(args.truth, *rig);
         if (!t) return reportError(t.error());
         truth = std::move(*t);
@@ -107,21 +111,22 @@ int runRender(const RenderArgs& args) {
     if (!frames) return reportError(frames.error());
 
     preview::PreviewSettings settings;
-    settings.width = width, settings.height = height, settings.view = args.view, settings.colouring = colouring;
+    settings.width = width, settings.height = height, settings.view = args.view, settings.coloring = coloring;
     settings.units = rigFile->units;
     settings.weightsOf = weightsOf;
-    if (colouring == preview::PreviewColouring::Weights && (settings.feature = rig->featureIndex(args.feature)) < 0)
+    if (coloring == preview::PreviewColoring::Weights && (settings.feature = rig->featureIndex(args.feature)) < 0)
         return reportError(makeError(ErrorCode::InvalidInput, "--feature: " + quote(args.feature) + " is not a feature of the rig"));
 
     // One box (the rest pose's: a method that explodes must not shrink the others) and
     // one heat-map top for every picture, so that they compare.
     const Eigen::Vector3f lower = rig->mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig->mesh.vertices.colwise().maxCoeff().cast<float>();
     float top = static_cast<float>(args.maxValue);
-    if (top <= 0 && (colouring == preview::PreviewColouring::Displacement || colouring == preview::PreviewColouring::Error)) {
+    if (top <= 0 && (coloring == preview::PreviewColoring::Displacement || coloring == preview::PreviewColoring::Error)) {
         std::vector<float> values;
         for (const auto& s : shown)
             for (int k : *frames) {
-                const auto d = preview::vertexDistances(s.cache.samples[k], colouring == preview::PreviewColouring::Error ? truth.samples[k] : rig->tables.restPositions);
+                const auto d =
+                    preview::vertexDistances(s.cache.samples[k], coloring == preview::PreviewColoring::Error ? truth.samples[k] : rig->tables.restPositions);
                 values.insert(values.end(), d.begin(), d.end());
             }
         // The 99th percentile: a few wild vertices should not wash out the map.
@@ -143,7 +148,7 @@ int runRender(const RenderArgs& args) {
         std::vector<preview::RgbaImage> panels;
         std::vector<std::string> labels;
         for (const auto& s : shown) {
-            auto panel = (*previewer)->render(s.cache.samples[k], colouring == preview::PreviewColouring::Error ? &truth.samples[k] : nullptr, top);
+            auto panel = (*previewer)->render(s.cache.samples[k], coloring == preview::PreviewColoring::Error ? &truth.samples[k] : nullptr, top);
             if (!panel) return reportError(panel.error());
             panels.push_back(std::move(*panel));
             labels.push_back(shown.size() > 1 ? s.label + " - frame " + std::to_string(k) : "frame " + std::to_string(k));
@@ -166,7 +171,8 @@ int runRender(const RenderArgs& args) {
         if (auto done = video->finish(); !done) return reportError(done.error());
     if (args.sheet) {
         const int columns = shown.size() > 1 ? 1 : static_cast<int>(std::ceil(std::sqrt(double(pictures.size()))));
-        if (auto written = preview::writePng((fs::path(args.out) / "sheet.png").string(), preview::grid(pictures, columns, preview::kPreviewBackground)); !written)
+        if (auto written = preview::writePng((fs::path(args.out) / "sheet.png").string(), preview::grid(pictures, columns, preview::kPreviewBackground));
+            !written)
             return reportError(written.error());
     }
     std::printf("facedrive render: %zu frame(s) of %zu cache(s), %dx%d, %s view, %s, on %s -> %s%s%s\n", frames->size(), shown.size(), width, height,
@@ -188,13 +194,15 @@ Command addRenderCommand(CLI::App& parent) {
     app->add_option("--size", a->size, "WIDTHxHEIGHT of one panel")->capture_default_str();
     app->add_option("--view", a->view, "Camera side")->check(CLI::IsMember({"front", "three-quarter", "profile", "back"}))->capture_default_str();
     app->add_option("--color", a->color, "skin, displacement (heat map from rest), error (against --truth), cells (dominant feature), weights (of --feature)")
-        ->check(CLI::IsMember({"skin", "displacement", "error", "cells", "weights"}))->capture_default_str();
+        ->check(CLI::IsMember({"skin", "displacement", "error", "cells", "weights"}))
+        ->capture_default_str();
     app->add_option("--max", a->maxValue, "Value at the top of the heat map, in the rig's units (default: the 99th percentile shown)")
         ->check(CLI::NonNegativeNumber);
     app->add_option("--truth", a->truth, "The true point cache, for --color error");
     app->add_option("--feature", a->feature, "Feature name, for --color weights");
     app->add_option("--method", a->method, "Whose weights --color weights shows: biharmonic, or the PBW weights of the others")
-        ->check(CLI::IsMember(methodNames()))->capture_default_str();
+        ->check(CLI::IsMember(methodNames()))
+        ->capture_default_str();
     app->add_flag("--sheet", a->sheet, "Also write sheet.png: every frame in one contact sheet");
     app->add_option("--video", a->video, "Also encode the frames to this MP4 file with ffmpeg (apt package ffmpeg)");
     app->add_option("--fps", a->fps, "Frame rate of --video")->check(CLI::PositiveNumber)->capture_default_str();

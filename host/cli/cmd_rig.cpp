@@ -98,8 +98,8 @@ int runRig(const RigArgs& args) {
     if (!args.quiet) {
         const SimilarityTransform& T = fit->transform;
         const double scale = T.scale * options.unitScale;  // capture units -> mesh units
-        std::printf("facedrive rig: %zu of %d markers of %s on %s as features\n", fit->features.size(), capture->markerCount(),
-                    printable(args.mocap).c_str(), printable(args.mesh).c_str());
+        std::printf("facedrive rig: %zu of %d markers of %s on %s as features\n", fit->features.size(), capture->markerCount(), printable(args.mocap).c_str(),
+                    printable(args.mesh).c_str());
         std::printf("  alignment:  %s; capture +X -> mesh %s, +Y -> %s, +Z -> %s\n",
                     landmarks->empty() ? ("searched (" + std::to_string(fit->startsTried) + " starts)").c_str() : "from the landmarks",
                     axisName(T.rotation.col(0)).c_str(), axisName(T.rotation.col(1)).c_str(), axisName(T.rotation.col(2)).c_str());
@@ -108,7 +108,8 @@ int runRig(const RigArgs& args) {
         std::printf("  offset:     (%.4g, %.4g, %.4g) %s\n", T.translation.x(), T.translation.y(), T.translation.z(), args.units.c_str());
         std::printf("  residuals:  distance from the surface in mean marker spacings (%.4g %s)\n", fit->markerSpacing, args.units.c_str());
         for (size_t i = 0; i < fit->features.size(); ++i)
-            std::printf("    %-24s vertex %6d  %.3f\n", printable(fit->features[i].name).c_str(), fit->features[i].vertex, fit->residuals[i] / fit->markerSpacing);
+            std::printf("    %-24s vertex %6d  %.3f\n", printable(fit->features[i].name).c_str(), fit->features[i].vertex,
+                        fit->residuals[i] / fit->markerSpacing);
         for (size_t i = 0; i < fit->offSkin.size(); ++i)
             std::printf("    %-24s off the skin %.3f: not a feature\n", printable(fit->offSkin[i]).c_str(), fit->offSkinResiduals[i] / fit->markerSpacing);
         std::printf("  stabilise:  %s\n", stabilization->text().c_str());
@@ -131,11 +132,13 @@ Command addRigCommand(CLI::App& parent) {
                     "Three or more markers placed by hand, LABEL:VERTEX (0-based) or LABEL:x,y,z (a point in mesh units, snapped to the surface), "
                     "comma-separated (default: orientation, scale and position are searched)");
     app->add_option("--units", a->units, "Units of the mesh and the rig")->check(CLI::IsMember({"mm", "cm", "m"}))->capture_default_str();
-    app->add_option("--mocap-units", a->capture.mocapUnits, "Units of the capture (default: the file's, else --units)")->check(CLI::IsMember({"mm", "cm", "m"}));
+    app->add_option("--mocap-units", a->capture.mocapUnits, "Units of the capture (default: the file's, else --units)")
+        ->check(CLI::IsMember({"mm", "cm", "m"}));
     app->add_option("--stabilize", a->capture.stabilize, "Markers that move with the skull, A,B,C; auto (default): the most rigid set of the take; none")
         ->default_str("auto");
     app->add_option("--rigid-tolerance", a->capture.rigidToleranceMm, "--stabilize auto: markers whose distances stay within this many mm are rigid together")
-        ->check(CLI::PositiveNumber)->capture_default_str();
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runRig(*a); }};
 }

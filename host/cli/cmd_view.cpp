@@ -1,7 +1,7 @@
 // `facedrive view`: a self-contained web page that plays a .glb (the viewer's files and
 // three.js embedded at build time, host/viewer/).
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <memory>
 
@@ -29,16 +29,17 @@ Result<void> checkGlb(const std::string& bytes, const std::string& name) {
         return makeError(ErrorCode::InvalidInput, name + ": not a glTF binary (.glb: no \"glTF\" magic at the start)");
     if (header[1] != 2) return makeError(ErrorCode::InvalidInput, name + ": glTF binary version " + std::to_string(header[1]) + ", the viewer reads version 2");
     if (header[2] != bytes.size())
-        return makeError(ErrorCode::InvalidInput, name + ": the header says " + std::to_string(header[2]) + " bytes, the file has " + std::to_string(bytes.size()) +
-                                                      " (truncated?)");
+        return makeError(ErrorCode::InvalidInput,
+                         name + ": the header says " + std::to_string(header[2]) + " bytes, the file has " + std::to_string(bytes.size()) + " (truncated?)");
     return {};
 }
 
 int runView(const ViewArgs& args) {
 #ifndef FACEDRIVE_HAVE_VIEWER
     (void)args;
-    return reportError(makeError(ErrorCode::Unsupported, "this facedrive was built without the viewer's three.js: run scripts/install_deps.sh "
-                                                         "(npm ci --prefix host/viewer), then configure and build again"));
+    return reportError(makeError(ErrorCode::Unsupported,
+                                 "this facedrive was built without the viewer's three.js: run scripts/install_deps.sh "
+                                 "(npm ci --prefix host/viewer), then configure and build again"));
 #else
     auto glb = readWholeFile(args.glb, "a glTF binary");
     if (!glb) return reportError(glb.error());
@@ -51,9 +52,10 @@ int runView(const ViewArgs& args) {
     if (written) written = folder->commit();
     if (!written) return reportError(written.error());
     if (!args.quiet)
-        std::printf("facedrive view: wrote %s/index.html, face.glb and three.js %s\n"
-                    "  browsers load modules only over HTTP: serve the folder (python3 -m http.server -d %s) and open http://localhost:8000/\n",
-                    printable(args.out).c_str(), viewer::threeVersion(), printable(args.out).c_str());
+        std::printf(
+            "facedrive view: wrote %s/index.html, face.glb and three.js %s\n"
+            "  browsers load modules only over HTTP: serve the folder (python3 -m http.server -d %s) and open http://localhost:8000/\n",
+            printable(args.out).c_str(), viewer::threeVersion(), printable(args.out).c_str());
     return 0;
 #endif
 }

@@ -12,32 +12,44 @@ void addPrecomputeOptions(CLI::App* app, DeformationArgs& a) {
     // Each records that it was given: a baked rig's precompute cannot change.
     const auto given = [&a](const char* name) { return [&a, name](const std::string&) { a.precomputeGiven.emplace_back(name); }; };
     app->add_option("--geodesics", a.geodesics, "Geodesic solver: marching (exact unfolding, default) or heat (Crane et al. 2013)")
-        ->check(CLI::IsMember({"marching", "heat"}))->capture_default_str()->each(given("--geodesics"));
+        ->check(CLI::IsMember({"marching", "heat"}))
+        ->capture_default_str()
+        ->each(given("--geodesics"));
     app->add_option("--pbw-weights", a.pbwWeights, "PBW weight reading: cos (default) or sin (the literal scramble)")
-        ->check(CLI::IsMember({"cos", "sin"}))->capture_default_str()->each(given("--pbw-weights"));
-    app->add_option("--grbf-kernel", a.grbfKernel, "GRBF kernel")->check(CLI::IsMember({"multiquadric", "inverse-multiquadric"}))->capture_default_str()
+        ->check(CLI::IsMember({"cos", "sin"}))
+        ->capture_default_str()
+        ->each(given("--pbw-weights"));
+    app->add_option("--grbf-kernel", a.grbfKernel, "GRBF kernel")
+        ->check(CLI::IsMember({"multiquadric", "inverse-multiquadric"}))
+        ->capture_default_str()
         ->each(given("--grbf-kernel"));
     app->add_option("--biharmonic-length", a.biharmonicLength,
                     "Screening length of the biharmonic method in rig units (default 0: mean distance between neighbouring features)")
-        ->check(CLI::NonNegativeNumber)->capture_default_str()->each(given("--biharmonic-length"));
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str()
+        ->each(given("--biharmonic-length"));
 }
 
 void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     addPrecomputeOptions(app, a);
     app->add_option("--retarget", a.retarget, "spatial (RBF + affine), paper (literal M = Phi W), none (capture holds target feature positions)")
-        ->check(CLI::IsMember({"spatial", "paper", "none"}))->capture_default_str();
+        ->check(CLI::IsMember({"spatial", "paper", "none"}))
+        ->capture_default_str();
     app->add_option("--retarget-radius", a.retargetRadius, "Kernel radius: centre (per centre, neutral frame) or paper-row (per row and frame)")
-        ->check(CLI::IsMember({"centre", "paper-row"}))->capture_default_str();
+        ->check(CLI::IsMember({"centre", "paper-row"}))
+        ->capture_default_str();
     app->add_option("--neutral-frame", a.neutralFrame, "Capture frame (0-based) with the neutral face")->capture_default_str();
-    app->add_option("--stabilize", a.stabilize,
-                    "Markers that move with the skull, A,B,C; auto: the most rigid set of the take; none: off (default: the rig's \"stabilize\" list, else auto)");
+    app->add_option(
+        "--stabilize", a.stabilize,
+        "Markers that move with the skull, A,B,C; auto: the most rigid set of the take; none: off (default: the rig's \"stabilize\" list, else auto)");
     app->add_option("--rigid-tolerance", a.rigidToleranceMm, "--stabilize auto: markers whose distances stay within this many mm are rigid together")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     app->add_option("--mocap-units", a.mocapUnits, "Units of the capture (default: the file's for C3D/TRC, else the rig's)")
         ->check(CLI::IsMember({"mm", "cm", "m"}));
     app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
-        ->check(CLI::NonNegativeNumber)->capture_default_str();
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
 }
 
 std::vector<std::string> methodNames() {

@@ -10,10 +10,10 @@
 #include <CLI/CLI.hpp>
 
 #include <facedrive/capture/capture_plan.h>
-#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/core/result.h>
-#include <facedrive/precompute/rig.h>
 #include <facedrive/io/rig_file.h>
+#include <facedrive/precompute/rig.h>
+#include <facedrive/runtime/deformation_method.h>
 
 namespace fd::cli {
 
@@ -25,11 +25,11 @@ struct DeformationArgs {
     std::string retarget = "spatial";
     std::string retargetRadius = "centre";
     int neutralFrame = 0;
-    std::string stabilize;  ///< comma-separated marker labels, "auto", "none", or empty for the rig's list (else auto)
+    std::string stabilize;          ///< comma-separated marker labels, "auto", "none", or empty for the rig's list (else auto)
     double rigidToleranceMm = 2.0;  ///< --stabilize auto: how constant "rigid" distances are (mm)
     int maxGapFrames = 10;
-    std::string mocapUnits;  ///< empty: the capture file's units, else the rig's
-    double biharmonicLength = 0.0;  ///< 0: automatic
+    std::string mocapUnits;                    ///< empty: the capture file's units, else the rig's
+    double biharmonicLength = 0.0;             ///< 0: automatic
     std::vector<std::string> precomputeGiven;  ///< the precompute options given on the command line
 };
 

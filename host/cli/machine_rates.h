@@ -9,11 +9,11 @@
 namespace fd::cli {
 
 struct MachineRates {
-    std::string vectors;      ///< "AVX-512", "AVX2" or "scalar"
+    std::string vectors;  ///< "AVX-512", "AVX2" or "scalar"
     int threads = 0;
-    double gflops = 0;        ///< FMA counted as 2 floating-point operations
+    double gflops = 0;  ///< FMA counted as 2 floating-point operations
     double gsqrtPerSecond = 0;
-    double memoryGBps = 0;    ///< triad bytes (2 reads, 1 write) per second
+    double memoryGBps = 0;  ///< triad bytes (2 reads, 1 write) per second
 };
 
 /// Takes about half a second.

@@ -12,10 +12,11 @@ namespace fd::cli {
 
 std::string flagOf(const std::string& option) {
     static const std::map<std::string, std::string> flags = {
-        {"labelMap", "--label-map"},   {"captureUnits", "--mocap-units"}, {"neutralFrame", "--neutral-frame"}, {"smoothFrames", "--smooth"},
-        {"maxGapFrames", "--max-gap"}, {"stabilize", "--stabilize"},      {"resampleHz", "--fps"},             {"maxJump", "--max-jump"},
-        {"maxDisplacement", "--max-displacement"}, {"strict", "--strict"}, {"landmarks", "--landmarks"},       {"method", "--method"},
-        {"streamRateHz", "--rate"}, {"backend", "--backend"}};
+        {"labelMap", "--label-map"},  {"captureUnits", "--mocap-units"}, {"neutralFrame", "--neutral-frame"},
+        {"smoothFrames", "--smooth"}, {"maxGapFrames", "--max-gap"},     {"stabilize", "--stabilize"},
+        {"resampleHz", "--fps"},      {"maxJump", "--max-jump"},         {"maxDisplacement", "--max-displacement"},
+        {"strict", "--strict"},       {"landmarks", "--landmarks"},      {"method", "--method"},
+        {"streamRateHz", "--rate"},   {"backend", "--backend"}};
     const auto at = flags.find(option);
     return at == flags.end() ? "" : at->second;
 }
@@ -40,25 +41,16 @@ void reportWarning(const std::string& message, const std::string& option) {
 
 int main(int argc, char** argv) {
     fd::toolkit::tuneAllocatorForLargeArrays();
-    CLI::App app{"facedrive: drives a 3D face mesh from sparse facial motion-capture markers "
-                 "(Li, Zhang, Zhou, Wei 2013, hybrid PBW + multiquadric RBF)."};
+    CLI::App app{
+        "facedrive: drives a 3D face mesh from sparse facial motion-capture markers "
+        "(Li, Zhang, Zhou, Wei 2013, hybrid PBW + multiquadric RBF)."};
     app.set_version_flag("--version", "facedrive " FACEDRIVE_VERSION_STRING);
     app.require_subcommand(1);
     std::vector<fd::cli::Command> commands = {
-        fd::cli::addDemoCommand(app),
-        fd::cli::addAnimateCommand(app),
-        fd::cli::addBakeCommand(app),
-        fd::cli::addEvalCommand(app),
-        fd::cli::addExportCommand(app),
-        fd::cli::addRenderCommand(app),
-        fd::cli::addViewCommand(app),
-        fd::cli::addRigCommand(app),
-        fd::cli::addConvertCommand(app),
-        fd::cli::addStreamCommand(app),
-        fd::cli::addLiveCommand(app),
-        fd::cli::addBenchCommand(app),
-        fd::cli::addGeodesicsCommand(app),
-        fd::cli::addInfoCommand(app),
+        fd::cli::addDemoCommand(app),      fd::cli::addAnimateCommand(app), fd::cli::addBakeCommand(app), fd::cli::addEvalCommand(app),
+        fd::cli::addExportCommand(app),    fd::cli::addRenderCommand(app),  fd::cli::addViewCommand(app), fd::cli::addRigCommand(app),
+        fd::cli::addConvertCommand(app),   fd::cli::addStreamCommand(app),  fd::cli::addLiveCommand(app), fd::cli::addBenchCommand(app),
+        fd::cli::addGeodesicsCommand(app), fd::cli::addInfoCommand(app),
     };
     try {
         app.parse(argc, argv);

@@ -8,8 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
-#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/io/rig_loading.h>
+#include <facedrive/runtime/deformation_method.h>
 #include "deformation_options.h"
 
 namespace fd::cli {

@@ -4,11 +4,11 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/capture/mocap_csv.h>
-#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/runtime/deformation_method.h>
 #include "cli/cli_runner.h"
 
 namespace fd::test {
@@ -72,8 +72,7 @@ TEST_F(CliAnimate, AnimateReproducesTheDemoFromItsFiles) {
 
 TEST_F(CliAnimate, EvalOfACacheAgainstItselfIsPerfectForItsMethod) {
     // Truth = the demo's own output (the default method): it must score 0, the others not.
-    const auto run = runFacedrive("eval --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --retarget spatial --truth " + dir +
-                                  "/demo.pc2 --json");
+    const auto run = runFacedrive("eval --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --retarget spatial --truth " + dir + "/demo.pc2 --json");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("{\"method\":\"hybrid\",\"alpha\":0.5,\"frames\":12"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("{\"method\":\"biharmonic\",\"alpha\":null,\"frames\":12"), std::string::npos) << run.output;
@@ -145,7 +144,8 @@ TEST_F(CliAnimate, LabelMapResamplingObjFramesAndJson) {
     EXPECT_NE(run.output.find("\"rate_hz\":60"), std::string::npos) << run.output;
     EXPECT_TRUE(fs::exists(dir + "/seq/frame_0022.obj"));
     EXPECT_FALSE(fs::exists(dir + "/seq/frame_0023.obj"));
-    const auto again = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/renamed.csv --label-map " + dir + "/map.json --out " + dir + "/seq");
+    const auto again =
+        runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/renamed.csv --label-map " + dir + "/map.json --out " + dir + "/seq");
     EXPECT_EQ(again.exitCode, 1);
     EXPECT_NE(again.output.find("exists and is not an empty folder"), std::string::npos) << again.output;
 }
@@ -202,8 +202,7 @@ TEST_P(CliAnimateRejects, WithMessageAndNoOutput) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BadInput, CliAnimateRejects,
-                         ::testing::Values(BadAnimate{"rig_syntax", "rig.json:4: invalid JSON"},
-                                           BadAnimate{"rig_index", "feature 'ForeHead_M': vertex 99999"},
+                         ::testing::Values(BadAnimate{"rig_syntax", "rig.json:4: invalid JSON"}, BadAnimate{"rig_index", "feature 'ForeHead_M': vertex 99999"},
                                            BadAnimate{"label_missing", "capture.csv: no marker labelled 'Chin_M' (a feature of the rig)"},
                                            BadAnimate{"csv_text", "capture.csv:3: column 'time_s': 'oops"},
                                            BadAnimate{"csv_inf", "capture.csv:3: column 'time_s': infinite value"},

@@ -8,8 +8,8 @@
 #include <filesystem>
 #include <functional>
 
-#include "support/c3d_writer.h"
 #include "cli/cli_runner.h"
+#include "support/c3d_writer.h"
 
 namespace fd::test {
 namespace {
@@ -64,8 +64,7 @@ struct BadCase {
     const char* message;
 };
 
-std::string animate(const std::string& d, const std::string& rig = "rig.json", const std::string& mocap = "capture.csv",
-                    const std::string& out = "out.pc2") {
+std::string animate(const std::string& d, const std::string& rig = "rig.json", const std::string& mocap = "capture.csv", const std::string& out = "out.pc2") {
     return "animate --rig " + d + "/" + rig + " --mocap " + d + "/" + mocap + " --out " + d + "/" + out;
 }
 std::string eval(const std::string& d, const std::string& truth) {
@@ -84,92 +83,244 @@ std::function<std::string(const std::string&)> capture(const std::string& file, 
 
 const BadCase kCases[] = {
     // Mesh (OBJ), reached through the rig.
-    {"obj_empty", [](auto d) { put(d, "face.obj", ""); return animate(d); }, "face.obj: no vertices"},
-    {"obj_two_vertex_face", [](auto d) { put(d, "face.obj", text(d, "face.obj") + "f 1 2\n"); return animate(d); }, "face needs at least 3 vertices"},
-    {"obj_index_out_of_range", [](auto d) { put(d, "face.obj", text(d, "face.obj") + "f 1 2 999999\n"); return animate(d); }, "out of range"},
-    {"obj_nan_vertex", [](auto d) { put(d, "face.obj", "v nan 0 0\n" + text(d, "face.obj")); return animate(d); }, "face.obj:1: non-finite vertex coordinate"},
-    {"obj_inf_vertex", [](auto d) { put(d, "face.obj", "v 0 inf 0\n" + text(d, "face.obj")); return animate(d); }, "face.obj:1: non-finite vertex coordinate"},
-    {"obj_not_a_number", [](auto d) { put(d, "face.obj", "v 0 zero 0\n" + text(d, "face.obj")); return animate(d); }, "face.obj:1: invalid vertex coordinate 'zero'"},
-    {"obj_is_a_directory", [](auto d) { fs::remove(d + "/face.obj"); fs::create_directory(d + "/face.obj"); return animate(d); },
+    {"obj_empty",
+     [](auto d) {
+         put(d, "face.obj", "");
+         return animate(d);
+     },
+     "face.obj: no vertices"},
+    {"obj_two_vertex_face",
+     [](auto d) {
+         put(d, "face.obj", text(d, "face.obj") + "f 1 2\n");
+         return animate(d);
+     },
+     "face needs at least 3 vertices"},
+    {"obj_index_out_of_range",
+     [](auto d) {
+         put(d, "face.obj", text(d, "face.obj") + "f 1 2 999999\n");
+         return animate(d);
+     },
+     "out of range"},
+    {"obj_nan_vertex",
+     [](auto d) {
+         put(d, "face.obj", "v nan 0 0\n" + text(d, "face.obj"));
+         return animate(d);
+     },
+     "face.obj:1: non-finite vertex coordinate"},
+    {"obj_inf_vertex",
+     [](auto d) {
+         put(d, "face.obj", "v 0 inf 0\n" + text(d, "face.obj"));
+         return animate(d);
+     },
+     "face.obj:1: non-finite vertex coordinate"},
+    {"obj_not_a_number",
+     [](auto d) {
+         put(d, "face.obj", "v 0 zero 0\n" + text(d, "face.obj"));
+         return animate(d);
+     },
+     "face.obj:1: invalid vertex coordinate 'zero'"},
+    {"obj_is_a_directory",
+     [](auto d) {
+         fs::remove(d + "/face.obj");
+         fs::create_directory(d + "/face.obj");
+         return animate(d);
+     },
      "face.obj: is a directory"},
-    {"obj_degenerate", [](auto d) { put(d, "face.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n"); return animate(d); }, "face.obj:4: face (triangle 0): degenerate triangle"},
+    {"obj_degenerate",
+     [](auto d) {
+         put(d, "face.obj", "v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n");
+         return animate(d);
+     },
+     "face.obj:4: face (triangle 0): degenerate triangle"},
     // Rig JSON.
-    {"rig_empty", [](auto d) { put(d, "rig.json", ""); return animate(d); }, "rig.json:1: invalid JSON"},
-    {"rig_truncated", [](auto d) { const auto r = text(d, "rig.json"); put(d, "rig.json", r.substr(0, r.size() / 2)); return animate(d); },
+    {"rig_empty",
+     [](auto d) {
+         put(d, "rig.json", "");
+         return animate(d);
+     },
+     "rig.json:1: invalid JSON"},
+    {"rig_truncated",
+     [](auto d) {
+         const auto r = text(d, "rig.json");
+         put(d, "rig.json", r.substr(0, r.size() / 2));
+         return animate(d);
+     },
      "syntax error while parsing"},
-    {"rig_not_an_object", [](auto d) { put(d, "rig.json", "[1, 2]"); return animate(d); }, "top level must be a JSON object"},
-    {"rig_negative_vertex", [](auto d) { put(d, "rig.json", replaced(text(d, "rig.json"), "\"ForeHead_M\": ", "\"ForeHead_M\": -")); return animate(d); },
+    {"rig_not_an_object",
+     [](auto d) {
+         put(d, "rig.json", "[1, 2]");
+         return animate(d);
+     },
+     "top level must be a JSON object"},
+    {"rig_negative_vertex",
+     [](auto d) {
+         put(d, "rig.json", replaced(text(d, "rig.json"), "\"ForeHead_M\": ", "\"ForeHead_M\": -"));
+         return animate(d);
+     },
      "feature 'ForeHead_M': vertex index must be a non-negative integer"},
-    {"rig_duplicate_vertex", [](auto d) {
+    {"rig_duplicate_vertex",
+     [](auto d) {
          const std::string r = text(d, "rig.json");
          const size_t at = r.find("\"ForeHead_M\": ") + 14;
          const std::string vertex = r.substr(at, r.find_first_of(",\n}", at) - at);
          put(d, "rig.json", replaced(r, "\"features\": {", "\"features\": {\"Twin\": " + vertex + ", "));
          return animate(d);
-     }, "(duplicate feature points)"},
-    {"rig_bad_units", [](auto d) { put(d, "rig.json", replaced(text(d, "rig.json"), "\"units\": \"cm\"", "\"units\": \"inch\"")); return animate(d); },
+     },
+     "(duplicate feature points)"},
+    {"rig_bad_units",
+     [](auto d) {
+         put(d, "rig.json", replaced(text(d, "rig.json"), "\"units\": \"cm\"", "\"units\": \"inch\""));
+         return animate(d);
+     },
      "\"units\" must be"},
-    {"rig_bad_alpha", [](auto d) { put(d, "rig.json", replaced(text(d, "rig.json"), "\"alpha\": 0.5", "\"alpha\": 7")); return animate(d); },
+    {"rig_bad_alpha",
+     [](auto d) {
+         put(d, "rig.json", replaced(text(d, "rig.json"), "\"alpha\": 0.5", "\"alpha\": 7"));
+         return animate(d);
+     },
      "\"alpha\" must be a number in [0, 1]"},
-    {"rig_second_alpha", [](auto d) { put(d, "rig.json", replaced(text(d, "rig.json"), "\"features\"", "\"alpha\": 7, \"features\"")); return animate(d); },
+    {"rig_second_alpha",
+     [](auto d) {
+         put(d, "rig.json", replaced(text(d, "rig.json"), "\"features\"", "\"alpha\": 7, \"features\""));
+         return animate(d);
+     },
      "duplicate key \"alpha\""},
-    {"rig_duplicate_feature_name", [](auto d) { put(d, "rig.json", replaced(text(d, "rig.json"), "\"features\": {", "\"features\": {\"Chin_M\": 3, ")); return animate(d); },
+    {"rig_duplicate_feature_name",
+     [](auto d) {
+         put(d, "rig.json", replaced(text(d, "rig.json"), "\"features\": {", "\"features\": {\"Chin_M\": 3, "));
+         return animate(d);
+     },
      "duplicate key \"Chin_M\""},
-    {"rig_huge_number", [](auto d) { put(d, "rig.json", replaced(text(d, "rig.json"), "\"features\"", "\"alpha\": 1e999, \"features\"")); return animate(d); },
+    {"rig_huge_number",
+     [](auto d) {
+         put(d, "rig.json", replaced(text(d, "rig.json"), "\"features\"", "\"alpha\": 1e999, \"features\""));
+         return animate(d);
+     },
      "number overflow"},
-    {"rig_is_a_directory", [](auto d) { fs::create_directory(d + "/dir.json"); return animate(d, "dir.json"); }, "dir.json: is a directory"},
+    {"rig_is_a_directory",
+     [](auto d) {
+         fs::create_directory(d + "/dir.json");
+         return animate(d, "dir.json");
+     },
+     "dir.json: is a directory"},
     // CSV capture.
     {"csv_empty", capture("empty.csv", [](auto) { return std::string(); }), "empty.csv: empty file"},
     {"csv_duplicate_label", capture("dup.csv", [](auto d) { return replaced(text(d, "capture.csv"), "Chin_M_X", "ForeHead_M_X"); }),
      "duplicate column 'ForeHead_M_X'"},
     {"csv_short_row", capture("short.csv", [](auto d) { return text(d, "capture.csv") + "1,2,3\n"; }), "fields (as in the header)"},
-    {"csv_is_a_directory", [](auto d) { fs::create_directory(d + "/dir.csv"); return animate(d, "rig.json", "dir.csv"); }, "dir.csv: is a directory"},
+    {"csv_is_a_directory",
+     [](auto d) {
+         fs::create_directory(d + "/dir.csv");
+         return animate(d, "rig.json", "dir.csv");
+     },
+     "dir.csv: is a directory"},
     // TRC capture.
-    {"trc_header_only", capture("cut.trc", [](auto d) { const auto t = text(d, "capture.trc"); return t.substr(0, t.find('\n') + 1); }), "cut.trc:1: truncated TRC header"},
-    {"trc_wrong_marker_count", capture("count.trc", [](auto d) {
-         const auto t = text(d, "capture.trc");
-         const size_t line3 = t.find('\n', t.find('\n') + 1) + 1;  // the values row of the header
-         std::string values = t.substr(line3, t.find('\n', line3) - line3);
-         std::vector<std::string> fields;
-         for (size_t s = 0, e; s <= values.size(); s = e + 1) fields.push_back(values.substr(s, (e = std::min(values.find('\t', s), values.size())) - s));
-         fields[3] = "99999";  // NumMarkers
-         std::string joined;
-         for (size_t i = 0; i < fields.size(); ++i) joined += (i ? "\t" : "") + fields[i];
-         return t.substr(0, line3) + joined + t.substr(t.find('\n', line3));
-     }), "NumMarkers says 99999"},
+    {"trc_header_only",
+     capture("cut.trc",
+             [](auto d) {
+                 const auto t = text(d, "capture.trc");
+                 return t.substr(0, t.find('\n') + 1);
+             }),
+     "cut.trc:1: truncated TRC header"},
+    {"trc_wrong_marker_count",
+     capture("count.trc",
+             [](auto d) {
+                 const auto t = text(d, "capture.trc");
+                 const size_t line3 = t.find('\n', t.find('\n') + 1) + 1;  // the values row of the header
+                 std::string values = t.substr(line3, t.find('\n', line3) - line3);
+                 std::vector<std::string> fields;
+                 for (size_t s = 0, e; s <= values.size(); s = e + 1)
+                     fields.push_back(values.substr(s, (e = std::min(values.find('\t', s), values.size())) - s));
+                 fields[3] = "99999";  // NumMarkers
+                 std::string joined;
+                 for (size_t i = 0; i < fields.size(); ++i) joined += (i ? "\t" : "") + fields[i];
+                 return t.substr(0, line3) + joined + t.substr(t.find('\n', line3));
+             }),
+     "NumMarkers says 99999"},
     // C3D capture, cut at each section boundary, with a wrong magic, and with absurd counts.
     {"c3d_empty", capture("e.c3d", [](auto) { return std::string(); }), "e.c3d: truncated C3D header (0 bytes"},
     {"c3d_cut_in_header", capture("h.c3d", [](auto) { return validC3d().substr(0, 300); }), "h.c3d: truncated C3D header (300 bytes"},
     {"c3d_header_only", capture("p.c3d", [](auto) { return validC3d().substr(0, 512); }), "p.c3d: truncated file: parameter section"},
     {"c3d_cut_in_parameters", capture("q.c3d", [](auto) { return validC3d().substr(0, 700); }), "q.c3d: no whole frame of point data"},
     {"c3d_no_data", capture("d.c3d", [](auto) { return validC3d().substr(0, 1536); }), "d.c3d: no whole frame of point data"},
-    {"c3d_wrong_magic", capture("m.c3d", [](auto) { std::string c = validC3d(); c[1] = 0x51; return c; }), "m.c3d: not a C3D file"},
+    {"c3d_wrong_magic",
+     capture("m.c3d",
+             [](auto) {
+                 std::string c = validC3d();
+                 c[1] = 0x51;
+                 return c;
+             }),
+     "m.c3d: not a C3D file"},
     // 65535 points in the header: POINT:USED governs, so the file reads and then lacks the rig's markers.
-    {"c3d_absurd_header_points", capture("n.c3d", [](auto) { std::string c = validC3d(); c[2] = c[3] = '\xff'; return c; }),
+    {"c3d_absurd_header_points",
+     capture("n.c3d",
+             [](auto) {
+                 std::string c = validC3d();
+                 c[2] = c[3] = '\xff';
+                 return c;
+             }),
      "n.c3d: no marker labelled 'ForeHead_M'"},
     // PC2 truth for eval.
-    {"pc2_empty", [](auto d) { put(d, "t.pc2", ""); return eval(d, "t.pc2"); }, "t.pc2: truncated PC2 header"},
-    {"pc2_header_cut", [](auto d) { put(d, "t.pc2", pc2Header(10, 1).substr(0, 20)); return eval(d, "t.pc2"); }, "t.pc2: truncated PC2 header"},
-    {"pc2_wrong_magic", [](auto d) { put(d, "t.pc2", "POINTCACHE3" + text(d, "demo.pc2").substr(11)); return eval(d, "t.pc2"); }, "t.pc2: not a PC2 file"},
-    {"pc2_data_cut", [](auto d) { const auto c = text(d, "demo.pc2"); put(d, "t.pc2", c.substr(0, c.size() - 7)); return eval(d, "t.pc2"); },
+    {"pc2_empty",
+     [](auto d) {
+         put(d, "t.pc2", "");
+         return eval(d, "t.pc2");
+     },
+     "t.pc2: truncated PC2 header"},
+    {"pc2_header_cut",
+     [](auto d) {
+         put(d, "t.pc2", pc2Header(10, 1).substr(0, 20));
+         return eval(d, "t.pc2");
+     },
+     "t.pc2: truncated PC2 header"},
+    {"pc2_wrong_magic",
+     [](auto d) {
+         put(d, "t.pc2", "POINTCACHE3" + text(d, "demo.pc2").substr(11));
+         return eval(d, "t.pc2");
+     },
+     "t.pc2: not a PC2 file"},
+    {"pc2_data_cut",
+     [](auto d) {
+         const auto c = text(d, "demo.pc2");
+         put(d, "t.pc2", c.substr(0, c.size() - 7));
+         return eval(d, "t.pc2");
+     },
      "t.pc2: PC2 data shorter than its header says"},
-    {"pc2_absurd_counts", [](auto d) { put(d, "t.pc2", pc2Header(2147483647, 2147483647)); return eval(d, "t.pc2"); },
+    {"pc2_absurd_counts",
+     [](auto d) {
+         put(d, "t.pc2", pc2Header(2147483647, 2147483647));
+         return eval(d, "t.pc2");
+     },
      "t.pc2: PC2 data shorter than its header says"},
-    {"pc2_negative_count", [](auto d) { put(d, "t.pc2", pc2Header(-5, 1)); return eval(d, "t.pc2"); }, "t.pc2: invalid PC2 header counts"},
-    {"pc2_wrong_vertex_count", [](auto d) {
+    {"pc2_negative_count",
+     [](auto d) {
+         put(d, "t.pc2", pc2Header(-5, 1));
+         return eval(d, "t.pc2");
+     },
+     "t.pc2: invalid PC2 header counts"},
+    {"pc2_wrong_vertex_count",
+     [](auto d) {
          std::string c = text(d, "demo.pc2");
          const int32_t fewer = 3;
          c.replace(16, 4, reinterpret_cast<const char*>(&fewer), 4);
          put(d, "t.pc2", c);
          return eval(d, "t.pc2");
-     }, "t.pc2: 3 points, the rig's mesh has "},
+     },
+     "t.pc2: 3 points, the rig's mesh has "},
     // Label map.
-    {"label_map_syntax", [](auto d) { put(d, "map.json", "{\"a\": "); return animate(d) + " --label-map " + d + "/map.json"; }, "map.json: a label map is a JSON object"},
+    {"label_map_syntax",
+     [](auto d) {
+         put(d, "map.json", "{\"a\": ");
+         return animate(d) + " --label-map " + d + "/map.json";
+     },
+     "map.json: a label map is a JSON object"},
     // Render inputs: a cache of another mesh, a cache that is not PC2, frames past the end, an output under a file.
-    {"render_wrong_vertex_count", [](auto d) {
+    {"render_wrong_vertex_count",
+     [](auto d) {
          put(d, "small.pc2", pc2Header(3, 1) + std::string(36, '\0'));
          return "render --rig " + d + "/rig.json --anim " + d + "/small.pc2 --out " + d + "/pictures";
-     }, "small.pc2: 3 points, the rig's mesh has "},
+     },
+     "small.pc2: 3 points, the rig's mesh has "},
     {"render_not_a_cache", [](auto d) { return "render --rig " + d + "/rig.json --anim " + d + "/face.obj --out " + d + "/pictures"; },
      "face.obj: not a PC2 file (bad magic)"},
     {"render_frame_past_the_end", [](auto d) { return "render --rig " + d + "/rig.json --anim " + d + "/demo.pc2 --frames 0,6 --out " + d + "/pictures"; },

@@ -77,7 +77,8 @@ TEST_F(CliBake, EveryCommandThatTakesARigTakesTheBakedOne) {
         const auto bench = runFacedrive("bench --json --backend cpu --frames 2 --method hybrid --rig " + r);
         ASSERT_EQ(bench.exitCode, 0) << bench.output;
         EXPECT_NE(bench.output.find("\"rig_load_s\":"), std::string::npos) << bench.output;
-        const auto render = runFacedrive("render --rig " + r + " --anim " + dir + "/demo.pc2 --frames 5 --size 64x64 --color cells --out " + dir + "/" + rig + "_pictures");
+        const auto render =
+            runFacedrive("render --rig " + r + " --anim " + dir + "/demo.pc2 --frames 5 --size 64x64 --color cells --out " + dir + "/" + rig + "_pictures");
         ASSERT_EQ(render.exitCode, 0) << render.output;
     }
     EXPECT_EQ(readText(dir + "/rig.json.eval"), readText(dir + "/face.fdrig.eval"));

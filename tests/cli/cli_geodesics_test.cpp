@@ -3,9 +3,9 @@
 
 #include <filesystem>
 
+#include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/toolkit/procedural_mesh.h>
-#include <facedrive/mesh/mesh_topology.h>
 #include "cli/cli_runner.h"
 
 namespace fd::test {
@@ -79,17 +79,18 @@ TEST_P(CliGeodesicsRejects, WithMessageAndNoOutput) {
         EXPECT_EQ(entry.path().string().find(".tmp-"), std::string::npos) << "temporary left: " << entry.path();
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    BadInput, CliGeodesicsRejects,
-    ::testing::Values(
-        BadCase{"garbage", "v 0 0 0\nv 1 0 zz\n", "geodesics --mesh {dir}/bad.obj --from 0", "bad.obj:2: invalid vertex coordinate 'zz'"},
-        BadCase{"index", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "geodesics --mesh {dir}/bad.obj --from 0", "bad.obj:4: face index 9 out of range"},
-        BadCase{"empty", "", "geodesics --mesh {dir}/bad.obj --from 0", "bad.obj: no vertices"},
-        BadCase{"directory", nullptr, "geodesics --mesh {dir} --from 0", "is a directory"},
-        BadCase{"missing", nullptr, "geodesics --mesh {dir}/none.obj --from 0", "none.obj: cannot open for reading"},
-        BadCase{"source", nullptr, "geodesics --mesh {dir}/grid.obj --from 3,121", "--from: vertex 121 out of range (mesh has 121 vertices, 0-based)"},
-        BadCase{"source_text", nullptr, "geodesics --mesh {dir}/grid.obj --from 3,x", "--from: 'x' is not a vertex index"}),
-    [](const auto& info) { return std::string(info.param.name); });
+INSTANTIATE_TEST_SUITE_P(BadInput, CliGeodesicsRejects,
+                         ::testing::Values(BadCase{"garbage", "v 0 0 0\nv 1 0 zz\n", "geodesics --mesh {dir}/bad.obj --from 0",
+                                                   "bad.obj:2: invalid vertex coordinate 'zz'"},
+                                           BadCase{"index", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n", "geodesics --mesh {dir}/bad.obj --from 0",
+                                                   "bad.obj:4: face index 9 out of range"},
+                                           BadCase{"empty", "", "geodesics --mesh {dir}/bad.obj --from 0", "bad.obj: no vertices"},
+                                           BadCase{"directory", nullptr, "geodesics --mesh {dir} --from 0", "is a directory"},
+                                           BadCase{"missing", nullptr, "geodesics --mesh {dir}/none.obj --from 0", "none.obj: cannot open for reading"},
+                                           BadCase{"source", nullptr, "geodesics --mesh {dir}/grid.obj --from 3,121",
+                                                   "--from: vertex 121 out of range (mesh has 121 vertices, 0-based)"},
+                                           BadCase{"source_text", nullptr, "geodesics --mesh {dir}/grid.obj --from 3,x", "--from: 'x' is not a vertex index"}),
+                         [](const auto& info) { return std::string(info.param.name); });
 
 TEST_F(CliGeodesics, UnwritableOutputLeavesNothing) {
     const auto run = runFacedrive("geodesics --mesh " + dir + "/grid.obj --from 0 --out " + dir + "/no/such/dir/d.csv");

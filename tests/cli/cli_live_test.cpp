@@ -5,8 +5,8 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
 #include <random>
 #include <thread>
@@ -112,7 +112,8 @@ TEST_F(CliLive, OnVulkanTheRecordingEqualsAnimateOnVulkan) {
     const char* ci = std::getenv("CI");
     if ((devices.exitCode != 0 || devices.output.find("no Vulkan devices") != std::string::npos) && !(ci && std::string(ci) == "true"))
         GTEST_SKIP() << "no Vulkan device: " << devices.output;
-    const auto animate = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/animate_vk.pc2 --quiet --backend vulkan");
+    const auto animate =
+        runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/animate_vk.pc2 --quiet --backend vulkan");
     ASSERT_EQ(animate.exitCode, 0) << animate.output;
     auto onDevice = readPointCache(dir + "/animate_vk.pc2");
     ASSERT_TRUE(onDevice.ok());
@@ -136,9 +137,8 @@ TEST_F(CliLive, OnVulkanTheRecordingEqualsAnimateOnVulkan) {
 // frame 0 was lost). Frames are identified by matching: applied in increasing order.
 TEST_F(CliLive, LossAndJitterAreReportedAndTheAppliedFramesEqualAnimates) {
     CliRun stream;
-    const CliRun live = runLive("--timeout 4 --neutral " + dir + "/capture.csv", [&] {
-        stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120 --drop 0.2 --jitter 20 --seed 5");
-    });
+    const CliRun live = runLive("--timeout 4 --neutral " + dir + "/capture.csv",
+                                [&] { stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120 --drop 0.2 --jitter 20 --seed 5"); });
     ASSERT_EQ(live.exitCode, 0) << live.output;
     ASSERT_EQ(stream.exitCode, 0) << stream.output;
     const auto s = summary(live);
@@ -180,7 +180,7 @@ TEST_F(CliLive, MalformedDatagramsAreCountedAndTheShowGoesOn) {
         std::vector<uint8_t> lying = good;
         lying[16] = 0x40;  // an element size that lies
         garbage.push_back(lying);
-        garbage.push_back(std::vector<uint8_t>(60000, 0x23));  // huge, starts with '#'
+        garbage.push_back(std::vector<uint8_t>(60000, 0x23));                    // huge, starts with '#'
         live::LiveFrame longLabel{-5, {{std::string(10000, 'L'), 1, 2, 3}}, 0};  // an old frame with an over-long label
         garbage.push_back(live::encodeFrame(longLabel));
         for (const auto& g : garbage) EXPECT_TRUE(sender->send(g).ok());
@@ -190,7 +190,7 @@ TEST_F(CliLive, MalformedDatagramsAreCountedAndTheShowGoesOn) {
     ASSERT_EQ(stream.exitCode, 0) << stream.output;
     const auto s = summary(live);
     EXPECT_EQ(s["applied"], kFrames);
-    EXPECT_GE(s["malformed"].get<int>(), 23);  // the random ones (all but a lucky few), truncated, lying, huge
+    EXPECT_GE(s["malformed"].get<int>(), 23);                                              // the random ones (all but a lucky few), truncated, lying, huge
     EXPECT_GE(s["skipped_messages"].get<int>() + s["waiting_for_neutral"].get<int>(), 1);  // the long label
     auto recorded = readPointCache(dir + "/live.pc2");
     ASSERT_TRUE(recorded.ok());
@@ -211,8 +211,7 @@ TEST_F(CliLive, TheOneEuroFilterSmoothsWhenAskedFor) {
     double worst = 0, motion = 0;
     for (int k = 0; k < kFrames; ++k) {
         worst = std::max(worst, difference(recorded->samples[k], k));
-        for (size_t i = 0; i < reference.samples[k].size(); ++i)
-            motion = std::max(motion, double(std::abs(reference.samples[k][i] - reference.samples[0][i])));
+        for (size_t i = 0; i < reference.samples[k].size(); ++i) motion = std::max(motion, double(std::abs(reference.samples[k][i] - reference.samples[0][i])));
     }
     EXPECT_GT(worst, 100 * tolerance) << "the filter changed nothing";
     EXPECT_LT(worst, motion) << "the filter lags by more than the whole motion";
@@ -294,9 +293,9 @@ TEST_F(CliLive, AWindowShowsTheFaceAsTheOfflineRendererDrawsIt) {
     const int frames = 11;
     CliRun live, stream;
     std::thread background([&] {
-        live = runCommand("xvfb-run -a -n 171 -s '-screen 0 1024x768x24' " + std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " + url +
-                          " --out " + dir + "/live.pc2 --json --timeout 30 --frames " + std::to_string(frames) + " --window --window-size 480x480 --window-capture " +
-                          dir + "/shown.png");
+        live = runCommand("xvfb-run -a -n 171 -s '-screen 0 1024x768x24' " + std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " +
+                          url + " --out " + dir + "/live.pc2 --json --timeout 30 --frames " + std::to_string(frames) +
+                          " --window --window-size 480x480 --window-capture " + dir + "/shown.png");
     });
     EXPECT_TRUE(waitUntilBound(port)) << "live never listened on " << url;
     stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 60");
@@ -311,8 +310,8 @@ TEST_F(CliLive, AWindowShowsTheFaceAsTheOfflineRendererDrawsIt) {
     ASSERT_EQ(shown.width, 480);
     ASSERT_EQ(shown.height, 480);
     for (const auto& [frame, pose] : {std::pair{frames - 1, "posed"}, std::pair{0, "rest"}}) {
-        const auto render = runFacedrive("render --rig " + dir + "/rig.json --anim " + dir + "/live.pc2 --frames " + std::to_string(frame) + " --size 480x480 --out " +
-                                         dir + "/" + pose);
+        const auto render = runFacedrive("render --rig " + dir + "/rig.json --anim " + dir + "/live.pc2 --frames " + std::to_string(frame) +
+                                         " --size 480x480 --out " + dir + "/" + pose);
         ASSERT_EQ(render.exitCode, 0) << render.output;
         char name[32];
         std::snprintf(name, sizeof name, "/frame_%04d.png", frame);

@@ -10,10 +10,10 @@
 #include <filesystem>
 
 #include <facedrive/capture/mocap_csv.h>
-#include <facedrive/runtime/cpu_evaluator.h>
-#include <facedrive/runtime/frame_params.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/mesh/obj_reader.h>
+#include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/runtime/frame_params.h>
 #include "cli/cli_runner.h"
 #include "support/c3d_writer.h"
 #include "support/lab_capture.h"
@@ -57,10 +57,10 @@ protected:
     MarkerSet capture;
 };
 
-TEST_F(CliNewUser, RigAndAnimateWithoutLandmarksOrStabilisationEqualTheHandMadeRig) {
+TEST_F(CliNewUser, RigAndAnimateWithoutLandmarksOrStabilizationEqualTheHandMadeRig) {
     const auto made = runFacedrive("rig --mesh " + dir + "/head.obj --mocap " + dir + "/lab.c3d --out " + dir + "/rig.json");
     ASSERT_EQ(made.exitCode, 0) << made.output;
-    EXPECT_NE(made.output.find("off the skin"), std::string::npos) << made.output;        // the band
+    EXPECT_NE(made.output.find("off the skin"), std::string::npos) << made.output;  // the band
     EXPECT_NE(made.output.find("found: distances constant"), std::string::npos) << made.output;
     const std::string rig = readText(dir + "/rig.json");
     for (const auto& band : truth.band) {
@@ -78,8 +78,7 @@ TEST_F(CliNewUser, RigAndAnimateWithoutLandmarksOrStabilisationEqualTheHandMadeR
 
     // The same capture rigged by hand: the true vertices, stabilised on the band.
     std::string hand = "{\"mesh\": \"head.obj\", \"units\": \"cm\", \"features\": {";
-    for (size_t i = 0; i < face.features.size(); ++i)
-        hand += (i ? ", \"" : "\"") + face.features[i].name + "\": " + std::to_string(face.features[i].vertex);
+    for (size_t i = 0; i < face.features.size(); ++i) hand += (i ? ", \"" : "\"") + face.features[i].name + "\": " + std::to_string(face.features[i].vertex);
     hand += "}, \"stabilize\": [\"Band_L\", \"Band_ML\", \"Band_MR\", \"Band_R\"]}";
     writeText(dir + "/hand.json", hand);
 
@@ -132,8 +131,7 @@ TEST_F(CliNewUser, StrictRefusesImplausibleFramesAndWritesNothing) {
     MarkerSet broken = capture;
     broken.positions.block<1, 3>(30, 0) += Eigen::RowVector3d(200.0, 0.0, 0.0);
     std::string hand = "{\"mesh\": \"head.obj\", \"units\": \"cm\", \"features\": {";
-    for (size_t i = 0; i < face.features.size(); ++i)
-        hand += (i ? ", \"" : "\"") + face.features[i].name + "\": " + std::to_string(face.features[i].vertex);
+    for (size_t i = 0; i < face.features.size(); ++i) hand += (i ? ", \"" : "\"") + face.features[i].name + "\": " + std::to_string(face.features[i].vertex);
     hand += "}, \"stabilize\": [\"Band_L\", \"Band_ML\", \"Band_MR\", \"Band_R\"]}";
     writeText(dir + "/hand.json", hand);
     writeText(dir + "/broken.csv", formatMocapCsv(broken));
@@ -142,7 +140,8 @@ TEST_F(CliNewUser, StrictRefusesImplausibleFramesAndWritesNothing) {
     EXPECT_NE(warned.output.find("marker jump(s)"), std::string::npos) << warned.output;
     EXPECT_NE(warned.output.find("at frame 30"), std::string::npos) << warned.output;
     EXPECT_NE(warned.output.find("implausible frame(s)"), std::string::npos) << warned.output;
-    const auto strict = runFacedrive("animate --rig " + dir + "/hand.json --mocap " + dir + "/broken.csv --mocap-units mm --strict --out " + dir + "/strict.pc2");
+    const auto strict =
+        runFacedrive("animate --rig " + dir + "/hand.json --mocap " + dir + "/broken.csv --mocap-units mm --strict --out " + dir + "/strict.pc2");
     EXPECT_EQ(strict.exitCode, 1) << strict.output;
     EXPECT_NE(strict.output.find("--strict"), std::string::npos) << strict.output;
     EXPECT_FALSE(fs::exists(dir + "/strict.pc2"));

@@ -58,7 +58,7 @@ std::pair<int, int> hueCount(const Png& png, const float albedo[3]) {
     return {face, matching};
 }
 
-TEST_F(CliRender, ErrorOfACacheAgainstItselfIsUniformlyTheZeroColour) {
+TEST_F(CliRender, ErrorOfACacheAgainstItselfIsUniformlyTheZeroColor) {
     const float zero[3] = {0.16f, 0.24f, 0.62f};  // heatColour(0), host/cli/preview_colors.cpp
     const auto same = runFacedrive(render("--frames 5 --size 240x240 --color error --truth " + *dir + "/demo.pc2", "error"));
     ASSERT_EQ(same.exitCode, 0) << same.output;

@@ -1,7 +1,7 @@
 #include "cli/cli_runner.h"
 
-#include <sys/wait.h>
 #include <unistd.h>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>

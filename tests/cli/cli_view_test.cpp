@@ -4,10 +4,10 @@
 // has the silhouette of `facedrive render`'s picture of frame K.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <filesystem>
@@ -75,8 +75,8 @@ protected:
     /// Serves `folder` on a free loopback port; returns the port.
     int serve(const std::string& folder) {
         const int port = freeLoopbackPort();
-        const CliRun started = runCommand("python3 -m http.server " + std::to_string(port) + " --bind 127.0.0.1 --directory " + folder +
-                                          " > /dev/null 2>&1 & echo $!");
+        const CliRun started =
+            runCommand("python3 -m http.server " + std::to_string(port) + " --bind 127.0.0.1 --directory " + folder + " > /dev/null 2>&1 & echo $!");
         server = std::atoi(started.output.c_str());
         for (int k = 0; k < 100 && !accepts(port); ++k) std::this_thread::sleep_for(std::chrono::milliseconds(100));
         EXPECT_TRUE(accepts(port)) << "python3 -m http.server did not start";
@@ -84,9 +84,11 @@ protected:
     }
     /// Headless Chromium on `url` with `what` (--dump-dom, or --screenshot=FILE).
     CliRun chromium(const std::string& url, const std::string& what, int size) {
-        return runCommand("chromium --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader --enable-logging=stderr --v=0 "
-                          "--user-data-dir=" + dir + "/profile --window-size=" + std::to_string(size) + "," + std::to_string(size) +
-                          " --virtual-time-budget=10000 " + what + " '" + url + "' 2>&1");
+        return runCommand(
+            "chromium --headless --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader --enable-logging=stderr --v=0 "
+            "--user-data-dir=" +
+            dir + "/profile --window-size=" + std::to_string(size) + "," + std::to_string(size) + " --virtual-time-budget=10000 " + what + " '" + url +
+            "' 2>&1");
     }
     std::string dir;
     int server = 0;
@@ -110,8 +112,8 @@ TEST_F(CliView, ThePageShowsFrameKAsTheRendererDoesWithNoConsoleMessages) {
 
     const CliRun shot = chromium(url, "--screenshot=" + dir + "/browser.png", size);
     ASSERT_EQ(shot.exitCode, 0) << shot.output;
-    const auto render = runFacedrive("render --rig " + dir + "/rig.json --anim " + dir + "/face.pc2 --frames " + std::to_string(frame) +
-                                     " --size " + std::to_string(size) + "x" + std::to_string(size) + " --out " + dir + "/ours");
+    const auto render = runFacedrive("render --rig " + dir + "/rig.json --anim " + dir + "/face.pc2 --frames " + std::to_string(frame) + " --size " +
+                                     std::to_string(size) + "x" + std::to_string(size) + " --out " + dir + "/ours");
     ASSERT_EQ(render.exitCode, 0) << render.output;
     const Png browser = readPng(dir + "/browser.png"), ours = readPng(dir + "/ours/frame_0025.png");
     ASSERT_EQ(browser.width, size);

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include <facedrive/core/file_reading.h>
 #include <facedrive/capture/mocap_c3d.h>
 #include <facedrive/capture/mocap_csv.h>
+#include <facedrive/core/file_reading.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/io/rig_file.h>
 
@@ -20,10 +20,22 @@ struct Finding {
 
 std::string errorOf(const std::string& harness, const std::string& bytes) {
     const std::string name = "input";
-    if (harness == "c3d") { auto r = parseC3d(bytes, name); return r.ok() ? "parsed" : r.error().message; }
-    if (harness == "csv") { auto r = parseMocapCsv(bytes, name); return r.ok() ? "parsed" : r.error().message; }
-    if (harness == "rig_json") { auto r = parseRigFile(bytes, name); return r.ok() ? "parsed" : r.error().message; }
-    if (harness == "pc2") { auto r = parsePointCache(bytes, name); return r.ok() ? "parsed" : r.error().message; }
+    if (harness == "c3d") {
+        auto r = parseC3d(bytes, name);
+        return r.ok() ? "parsed" : r.error().message;
+    }
+    if (harness == "csv") {
+        auto r = parseMocapCsv(bytes, name);
+        return r.ok() ? "parsed" : r.error().message;
+    }
+    if (harness == "rig_json") {
+        auto r = parseRigFile(bytes, name);
+        return r.ok() ? "parsed" : r.error().message;
+    }
+    if (harness == "pc2") {
+        auto r = parsePointCache(bytes, name);
+        return r.ok() ? "parsed" : r.error().message;
+    }
     return "no reader for " + harness;
 }
 
@@ -38,18 +50,17 @@ TEST_P(FuzzFinding, GivesItsError) {
     EXPECT_NE(message.find(GetParam().expected), std::string::npos) << message;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Fuzz, FuzzFinding,
-    ::testing::Values(
-        // 65535 points, quadratic duplicate-label search: minutes per file before.
-        Finding{"c3d/timeout-bab3b90e4dc785b6477efb881e87302ed922e716", "no whole frame of point data"},
-        // Two "frame" columns: the first one was taken for a marker column, index -1.
-        Finding{"csv/crash-81f6fac2acd480a4a383ce12c7cfe2ce3ae756ec", "second frame column 'frame'"},
-        // A number too large for a double: nlohmann's out_of_range escaped as an exception.
-        Finding{"rig_json/crash-830d2ab1c0ba80ee4d91a742d4439992ec3d01cf", "number overflow"},
-        // A feature named "": accepted, and no marker label can match it.
-        Finding{"rig_json/crash-75b23583c253062074d2fab1b8f0bf413ea0e396", "a feature with an empty name"}),
-    [](const auto& info) { return "finding_" + std::to_string(info.index); });
+INSTANTIATE_TEST_SUITE_P(Fuzz, FuzzFinding,
+                         ::testing::Values(
+                             // 65535 points, quadratic duplicate-label search: minutes per file before.
+                             Finding{"c3d/timeout-bab3b90e4dc785b6477efb881e87302ed922e716", "no whole frame of point data"},
+                             // Two "frame" columns: the first one was taken for a marker column, index -1.
+                             Finding{"csv/crash-81f6fac2acd480a4a383ce12c7cfe2ce3ae756ec", "second frame column 'frame'"},
+                             // A number too large for a double: nlohmann's out_of_range escaped as an exception.
+                             Finding{"rig_json/crash-830d2ab1c0ba80ee4d91a742d4439992ec3d01cf", "number overflow"},
+                             // A feature named "": accepted, and no marker label can match it.
+                             Finding{"rig_json/crash-75b23583c253062074d2fab1b8f0bf413ea0e396", "a feature with an empty name"}),
+                         [](const auto& info) { return "finding_" + std::to_string(info.index); });
 
 TEST(FuzzFinding, Pc2CountsWhoseProductOverflowsAreShortData) {
     // 2^31-1 points x 2^31-1 samples x 12 bytes wraps 64 bits; found reading the code.

@@ -12,8 +12,8 @@
 
 #include <facedrive/capture/capture_plan.h>
 #include <facedrive/core/missing_samples.h>
-#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/precompute/rig.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/toolkit/demo_face.h>
 #include "support/allocation_counter.h"
@@ -94,8 +94,7 @@ TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
         if (made > 0 && k > 1 && k != lostFrom) allocatingFrames.push_back(k);
         auto wanted = prepareFrame(rig, expected->positions[k], GetParam(), 0.5);
         ASSERT_TRUE(wanted.ok());
-        for (size_t i = 0; i < wanted->displacement.size(); ++i)
-            ASSERT_NEAR(session.params().displacement[i], wanted->displacement[i], 1e-5f) << "frame " << k;
+        for (size_t i = 0; i < wanted->displacement.size(); ++i) ASSERT_NEAR(session.params().displacement[i], wanted->displacement[i], 1e-5f) << "frame " << k;
     }
     EXPECT_EQ(counted, 0) << "allocations in frames that should make none; the first: " << (allocatingFrames.empty() ? -1 : allocatingFrames[0]);
     // The counter sees this path: the first frame sizes its buffers, a new set of present
@@ -105,8 +104,7 @@ TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
     EXPECT_EQ(session.counts().applied, frames);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, LiveSessionAllocations,
-                         ::testing::Values(DeformationMethod::Biharmonic, DeformationMethod::Hybrid, DeformationMethod::Grbf),
+INSTANTIATE_TEST_SUITE_P(Methods, LiveSessionAllocations, ::testing::Values(DeformationMethod::Biharmonic, DeformationMethod::Hybrid, DeformationMethod::Grbf),
                          [](const auto& info) { return std::string(methodName(info.param)); });
 
 // `live --backend vulkan`: a frame through the GPU evaluator allocates nothing in

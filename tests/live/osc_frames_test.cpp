@@ -15,7 +15,7 @@ namespace {
 
 LiveFrame sample() { return {41, {{"Nose", 1.5f, -2.f, 30.f}, {"LipUpper", 0.f, std::nanf(""), 2.f}}, 0}; }
 
-std::vector<uint8_t> serialise(lo_bundle bundle) {
+std::vector<uint8_t> serialize(lo_bundle bundle) {
     size_t size = 0;
     void* bytes = lo_bundle_serialise(bundle, nullptr, &size);
     std::vector<uint8_t> out(static_cast<uint8_t*>(bytes), static_cast<uint8_t*>(bytes) + size);
@@ -59,14 +59,14 @@ TEST(OscFrames, BadDatagramsAreRefusedWithAReason) {
     lo_message_add_string(m, "Nose");
     lo_message_add_float(m, 1), lo_message_add_float(m, 2), lo_message_add_float(m, 3);
     lo_bundle_add_message(markersOnly, "/facedrive/marker", m);
-    refused(serialise(markersOnly), "no /facedrive/frame message");
+    refused(serialize(markersOnly), "no /facedrive/frame message");
     // A bundle inside the bundle.
     lo_bundle outer = lo_bundle_new(LO_TT_IMMEDIATE), inner = lo_bundle_new(LO_TT_IMMEDIATE);
     lo_message n = lo_message_new();
     lo_message_add_int32(n, 3);
     lo_bundle_add_message(inner, "/facedrive/frame", n);
     lo_bundle_add_bundle(outer, inner);
-    refused(serialise(outer), "nested bundle");
+    refused(serialize(outer), "nested bundle");
 }
 
 TEST(OscFrames, UnknownAddressesWrongTypeTagsAndHugeLabelsAreSkippedAndCounted) {
@@ -90,7 +90,7 @@ TEST(OscFrames, UnknownAddressesWrongTypeTagsAndHugeLabelsAreSkippedAndCounted) 
     lo_message_add_string(good, "Chin");
     lo_message_add_float(good, 4), lo_message_add_float(good, 5), lo_message_add_float(good, 6);
     lo_bundle_add_message(bundle, "/facedrive/marker", good);
-    const std::vector<uint8_t> bytes = serialise(bundle);
+    const std::vector<uint8_t> bytes = serialize(bundle);
     auto frame = decodeFrame(bytes.data(), bytes.size());
     ASSERT_TRUE(frame.ok()) << frame.error().message;
     EXPECT_EQ(frame->number, 7);

@@ -29,12 +29,12 @@ VKAPI_ATTR VkBool32 VKAPI_CALL onValidationMessage(VkDebugUtilsMessageSeverityFl
     return VK_FALSE;
 }
 
-#define CHECK_VK(call)                                                          \
-    do {                                                                        \
-        if (VkResult r_ = (call); r_ != VK_SUCCESS) {                           \
+#define CHECK_VK(call)                                                            \
+    do {                                                                          \
+        if (VkResult r_ = (call); r_ != VK_SUCCESS) {                             \
             std::fprintf(stderr, "%s failed: %d\n", #call, static_cast<int>(r_)); \
-            return 1;                                                           \
-        }                                                                       \
+            return 1;                                                             \
+        }                                                                         \
     } while (0)
 
 }  // namespace
@@ -49,8 +49,8 @@ int main(int argc, char** argv) {
     const char* extension = VK_EXT_DEBUG_UTILS_EXTENSION_NAME;
     VkDebugUtilsMessengerCreateInfoEXT messengerInfo{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
     messengerInfo.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-    messengerInfo.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT |
-                                VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+    messengerInfo.messageType =
+        VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
     messengerInfo.pfnUserCallback = onValidationMessage;
     VkInstanceCreateInfo instanceInfo{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
     instanceInfo.pNext = &messengerInfo;  // also covers instance creation and destruction
@@ -114,8 +114,7 @@ int main(int argc, char** argv) {
     vkGetPhysicalDeviceMemoryProperties(physical, &memory);
     const VkMemoryPropertyFlags wanted = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     uint32_t type = 0;
-    while (type < memory.memoryTypeCount &&
-           !((requirements.memoryTypeBits & (1u << type)) && (memory.memoryTypes[type].propertyFlags & wanted) == wanted))
+    while (type < memory.memoryTypeCount && !((requirements.memoryTypeBits & (1u << type)) && (memory.memoryTypes[type].propertyFlags & wanted) == wanted))
         ++type;
     VkMemoryAllocateFlagsInfo allocationFlags{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_FLAGS_INFO};
     allocationFlags.flags = VK_MEMORY_ALLOCATE_DEVICE_ADDRESS_BIT;
@@ -198,7 +197,7 @@ int main(int argc, char** argv) {
     vkDestroyDevice(device, nullptr);
     destroyMessenger(instance, messenger, nullptr);
     vkDestroyInstance(instance, nullptr);
-    std::printf("consumer on %s: %d faces of %d vertices, max |gpu - cpu| = %g, largest motion %g, %d validation messages\n",
-                properties.deviceName, kFaces, nv, worst, moved, g_validationMessages);
+    std::printf("consumer on %s: %d faces of %d vertices, max |gpu - cpu| = %g, largest motion %g, %d validation messages\n", properties.deviceName, kFaces, nv,
+                worst, moved, g_validationMessages);
     return worst < 1e-4 && moved > 0.01 && g_validationMessages == 0 ? 0 : 1;
 }

@@ -8,8 +8,8 @@
 #include <cmath>
 #include <numbers>
 
-#include <facedrive/toolkit/procedural_mesh.h>
 #include <facedrive/runtime/vertex_normals.h>
+#include <facedrive/toolkit/procedural_mesh.h>
 #include "support/vulkan_environment.h"
 
 namespace fd {
@@ -67,12 +67,12 @@ TEST(PreviewRenderer, SphereCoversItsAnalyticDisc) {
 }
 
 /// A closed cube of side 2 with separate vertices per face, its +X face red, the rest grey.
-struct ColouredCube {
+struct ColoredCube {
     Mesh mesh;
     std::vector<float> colors;
 };
-ColouredCube makeCube() {
-    ColouredCube cube;
+ColoredCube makeCube() {
+    ColoredCube cube;
     cube.mesh.vertices.resize(24, 3);
     cube.mesh.triangles.resize(12, 3);
     int v = 0, t = 0;
@@ -100,17 +100,19 @@ int redPixels(const preview::RgbaImage& image) {
     return red;
 }
 
-TEST(PreviewRenderer, OneColouredSideShowsOnlyFromItsSide) {
+TEST(PreviewRenderer, OneColoredSideShowsOnlyFromItsSide) {
     FD_REQUIRE_VULKAN();
-    const ColouredCube cube = makeCube();
-    const auto seen = [&](const Eigen::Vector3f& eye) { return redPixels(render(cube.mesh, cube.colors, preview::lookAt(eye, {0, 0, 0}, 0.8f, 1.0f, 0.1f, 50.0f), 200)); };
+    const ColoredCube cube = makeCube();
+    const auto seen = [&](const Eigen::Vector3f& eye) {
+        return redPixels(render(cube.mesh, cube.colors, preview::lookAt(eye, {0, 0, 0}, 0.8f, 1.0f, 0.1f, 50.0f), 200));
+    };
     EXPECT_GT(seen({8, 1, 2}), 2000);  // the red face, seen from its side
     EXPECT_EQ(seen({-8, 1, 2}), 0);    // behind the cube: depth testing hides it
     EXPECT_EQ(seen({0, 0, 8}), 0);     // edge-on
     expectNoValidationMessages();
 }
 
-TEST(PreviewRenderer, LightingScalesColoursWithoutChangingTheirHue) {
+TEST(PreviewRenderer, LightingScalesColorsWithoutChangingTheirHue) {
     FD_REQUIRE_VULKAN();
     const Mesh sphere = toolkit::makeIcosphere(1.0, 3);
     const Eigen::Vector3f albedo(0.2f, 0.4f, 0.8f);

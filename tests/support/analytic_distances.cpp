@@ -43,9 +43,7 @@ double aroundHoleDistance(double r, const Eigen::Vector3d& s3, const Eigen::Vect
     return std::sqrt(ls * ls - r * r) + std::sqrt(lp * lp - r * r) + r * arc;
 }
 
-double sphereDistance(double R, const Eigen::Vector3d& s, const Eigen::Vector3d& p) {
-    return R * std::acos(std::clamp(s.dot(p) / (R * R), -1.0, 1.0));
-}
+double sphereDistance(double R, const Eigen::Vector3d& s, const Eigen::Vector3d& p) { return R * std::acos(std::clamp(s.dot(p) / (R * R), -1.0, 1.0)); }
 
 double cylinderDistance(double R, const Eigen::Vector3d& s, const Eigen::Vector3d& p) {
     double dtheta = std::abs(std::atan2(p.y(), p.x()) - std::atan2(s.y(), s.x()));

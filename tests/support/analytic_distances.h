@@ -1,8 +1,8 @@
 #pragma once
 // Analytic geodesic distances on procedural surfaces, and error statistics against them.
-#include <Eigen/Core>
 #include <functional>
 #include <vector>
+#include <Eigen/Core>
 
 #include <facedrive/runtime/mesh.h>
 

@@ -10,20 +10,20 @@
 namespace fd::test {
 
 struct C3dSpec {
-    int processor = 84;         // 84 Intel, 85 DEC, 86 MIPS
-    bool floats = false;        // float data (negative scale) or scaled int16
-    float scale = 0.1f;         // |POINT:SCALE|
+    int processor = 84;   // 84 Intel, 85 DEC, 86 MIPS
+    bool floats = false;  // float data (negative scale) or scaled int16
+    float scale = 0.1f;   // |POINT:SCALE|
     float rate = 100.0f;
     int firstFrame = 1;
     std::vector<std::string> labels;  // written to POINT:LABELS (and LABELS2 past splitAt)
     int points = 0;                   // POINT:USED (may be less than labels)
     int splitLabelsAt = 1000;         // labels from here on go to POINT:LABELS2
     std::string units = "mm";
-    int labelWidth = 8;        // bytes per label (real files use 4 to 32)
+    int labelWidth = 8;                      // bytes per label (real files use 4 to 32)
     std::vector<std::vector<float>> frames;  // per frame: x y z residual per point
-    int declaredFrames = -1;   // header last - first + 1; -1: frames.size()
-    int dropDataBytes = 0;     // cut this many bytes off the end of the file
-    int descriptionLength = 3; // odd lengths are allowed
+    int declaredFrames = -1;                 // header last - first + 1; -1: frames.size()
+    int dropDataBytes = 0;                   // cut this many bytes off the end of the file
+    int descriptionLength = 3;               // odd lengths are allowed
 };
 
 class C3dWriter {
@@ -74,7 +74,8 @@ private:
     bool big() const { return m_s.processor == 86; }
     std::string i16(int16_t v) const {
         const auto u = static_cast<uint16_t>(v);
-        return big() ? std::string{static_cast<char>(u >> 8), static_cast<char>(u & 0xff)} : std::string{static_cast<char>(u & 0xff), static_cast<char>(u >> 8)};
+        return big() ? std::string{static_cast<char>(u >> 8), static_cast<char>(u & 0xff)}
+                     : std::string{static_cast<char>(u & 0xff), static_cast<char>(u >> 8)};
     }
     std::string f32(float v) const {
         uint32_t bits = std::bit_cast<uint32_t>(m_s.processor == 85 ? v * 4.0f : v);

@@ -5,8 +5,8 @@
 #include <limits>
 
 #include <facedrive/core/missing_samples.h>
-#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/runtime/vertex_normals.h>
 
 namespace fd::test {

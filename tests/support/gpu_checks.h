@@ -7,8 +7,8 @@
 #include <vector>
 
 #include <facedrive/runtime/frame_params.h>
-#include <facedrive/standalone/standalone_device.h>
 #include <facedrive/standalone/device_buffer.h>
+#include <facedrive/standalone/standalone_device.h>
 
 namespace fd::test {
 

@@ -14,8 +14,8 @@ MarkerSet makeLabCapture(const toolkit::DemoFace& face, int frames, double gapFr
     Eigen::MatrixX3d rest(n + 4, 3);
     for (Eigen::Index i = 0; i < n; ++i) rest.row(i) = face.mesh.vertices.row(face.features[i].vertex);
     // The band: across the forehead, 1.5 cm out from the skin.
-    const Eigen::RowVector3d forehead = rest.row(std::find_if(face.features.begin(), face.features.end(), [](const FeaturePoint& f) { return f.name == "ForeHead_M"; }) -
-                                                 face.features.begin());
+    const Eigen::RowVector3d forehead = rest.row(
+        std::find_if(face.features.begin(), face.features.end(), [](const FeaturePoint& f) { return f.name == "ForeHead_M"; }) - face.features.begin());
     truth.band = {"Band_L", "Band_ML", "Band_MR", "Band_R"};
     const double across[4] = {-5.0, -1.8, 1.6, 5.2};
     for (int b = 0; b < 4; ++b) rest.row(n + b) = forehead + Eigen::RowVector3d(across[b], 0.6 + 0.3 * b, 1.5 - 0.15 * std::abs(across[b]));

@@ -6,16 +6,16 @@
 #include <vector>
 
 #include <facedrive/capture/marker_set.h>
-#include <facedrive/runtime/mesh.h>
 #include <facedrive/numerics/rigid_alignment.h>
+#include <facedrive/runtime/mesh.h>
 #include <facedrive/toolkit/demo_face.h>
 
 namespace fd::test {
 
 /// What was done to the face to make the capture.
 struct LabCaptureTruth {
-    SimilarityTransform labFromFace;   ///< face (cm, Y up) -> lab (mm, Z up, facing a diagonal)
-    std::vector<std::string> band;     ///< the headband's marker labels (off the skin, rigid with the head)
+    SimilarityTransform labFromFace;            ///< face (cm, Y up) -> lab (mm, Z up, facing a diagonal)
+    std::vector<std::string> band;              ///< the headband's marker labels (off the skin, rigid with the head)
     std::vector<Eigen::Matrix3d> headRotation;  ///< per frame, the head's rotation in the face's frame
 };
 

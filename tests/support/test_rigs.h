@@ -3,8 +3,8 @@
 #include <string>
 #include <vector>
 
-#include <facedrive/runtime/mesh.h>
 #include <facedrive/precompute/rig.h>
+#include <facedrive/runtime/mesh.h>
 
 namespace fd::test {
 

@@ -25,9 +25,9 @@ using test::randomFrame;
 using test::vulkanDevice;
 using test::vulkanEvaluator;
 
-#define FD_REQUIRE_BATCHES()                                                                                  \
-    do {                                                                                                      \
-        FD_REQUIRE_VULKAN();                                                                                  \
+#define FD_REQUIRE_BATCHES()                                                                                   \
+    do {                                                                                                       \
+        FD_REQUIRE_VULKAN();                                                                                   \
         if (!vulkanEvaluator().supportsBatches()) GTEST_SKIP() << "the device has no buffer device addresses"; \
     } while (0)
 
@@ -113,7 +113,8 @@ TEST(GpuBatch, EachFaceEqualsTheCpuEvaluatorThroughUpdatesAndRemoval) {
         if (frameIndex == 3) ASSERT_TRUE((*batch)->add(*faces[2].gpu, faces[2].output).ok());
         for (size_t i = 0; i < faces.size(); ++i) {
             if (frameIndex == 1 && i % 2 == 1) continue;
-            faces[i].frame = randomFrame(faces[i].rig, faces[i].method, 100 * frameIndex + static_cast<unsigned>(i), i == 0 ? std::vector<int>{4} : std::vector<int>{});
+            faces[i].frame =
+                randomFrame(faces[i].rig, faces[i].method, 100 * frameIndex + static_cast<unsigned>(i), i == 0 ? std::vector<int>{4} : std::vector<int>{});
             ASSERT_TRUE(faces[i].gpu->update(slot, faces[i].frame).ok());
         }
         renderer.submit([&](VkCommandBuffer cmd) { (*batch)->record(cmd, slot); });

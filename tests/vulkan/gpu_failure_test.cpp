@@ -23,7 +23,7 @@ struct FailureInjector {
     int calls = 0;
     int failAt = -1;  ///< -1: never
     int alive = 0;
-    int pipelines = 0;  ///< pipelines compiled
+    int pipelines = 0;                           ///< pipelines compiled
     VkPipelineCache lastCache = VK_NULL_HANDLE;  ///< the cache the last compile went through
     bool fail() { return calls++ == failAt; }
 } injector;
@@ -55,20 +55,19 @@ VKAPI_ATTR void VKAPI_CALL destroy(VkDevice device, Handle handle, const VkAlloc
     real<Fn, Name>(device)(device, handle, a);
 }
 
-constexpr char kCreateBuffer[] = "vkCreateBuffer", kDestroyBuffer[] = "vkDestroyBuffer", kAllocateMemory[] = "vkAllocateMemory",
-               kFreeMemory[] = "vkFreeMemory", kBindBufferMemory[] = "vkBindBufferMemory", kMapMemory[] = "vkMapMemory",
-               kCreateShaderModule[] = "vkCreateShaderModule", kDestroyShaderModule[] = "vkDestroyShaderModule",
-               kCreateSetLayout[] = "vkCreateDescriptorSetLayout", kDestroySetLayout[] = "vkDestroyDescriptorSetLayout",
-               kCreatePipelineLayout[] = "vkCreatePipelineLayout", kDestroyPipelineLayout[] = "vkDestroyPipelineLayout",
-               kCreateComputePipelines[] = "vkCreateComputePipelines", kDestroyPipeline[] = "vkDestroyPipeline",
-               kCreatePool[] = "vkCreateDescriptorPool", kDestroyPool[] = "vkDestroyDescriptorPool", kAllocateSets[] = "vkAllocateDescriptorSets";
+constexpr char kCreateBuffer[] = "vkCreateBuffer", kDestroyBuffer[] = "vkDestroyBuffer", kAllocateMemory[] = "vkAllocateMemory", kFreeMemory[] = "vkFreeMemory",
+               kBindBufferMemory[] = "vkBindBufferMemory", kMapMemory[] = "vkMapMemory", kCreateShaderModule[] = "vkCreateShaderModule",
+               kDestroyShaderModule[] = "vkDestroyShaderModule", kCreateSetLayout[] = "vkCreateDescriptorSetLayout",
+               kDestroySetLayout[] = "vkDestroyDescriptorSetLayout", kCreatePipelineLayout[] = "vkCreatePipelineLayout",
+               kDestroyPipelineLayout[] = "vkDestroyPipelineLayout", kCreateComputePipelines[] = "vkCreateComputePipelines",
+               kDestroyPipeline[] = "vkDestroyPipeline", kCreatePool[] = "vkCreateDescriptorPool", kDestroyPool[] = "vkDestroyDescriptorPool",
+               kAllocateSets[] = "vkAllocateDescriptorSets";
 
 VKAPI_ATTR VkResult VKAPI_CALL bindBufferMemory(VkDevice device, VkBuffer buffer, VkDeviceMemory memory, VkDeviceSize offset) {
     if (injector.fail()) return VK_ERROR_OUT_OF_DEVICE_MEMORY;
     return real<PFN_vkBindBufferMemory, kBindBufferMemory>(device)(device, buffer, memory, offset);
 }
-VKAPI_ATTR VkResult VKAPI_CALL mapMemory(VkDevice device, VkDeviceMemory memory, VkDeviceSize offset, VkDeviceSize size, VkMemoryMapFlags flags,
-                                         void** data) {
+VKAPI_ATTR VkResult VKAPI_CALL mapMemory(VkDevice device, VkDeviceMemory memory, VkDeviceSize offset, VkDeviceSize size, VkMemoryMapFlags flags, void** data) {
     if (injector.fail()) return VK_ERROR_MEMORY_MAP_FAILED;
     return real<PFN_vkMapMemory, kMapMemory>(device)(device, memory, offset, size, flags, data);
 }

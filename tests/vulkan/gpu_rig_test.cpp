@@ -17,8 +17,8 @@
 #include "shared_layout.h"
 
 #include <facedrive/runtime/cpu_evaluator.h>
-#include <facedrive/toolkit/demo_face.h>
 #include <facedrive/standalone/gpu_evaluator.h>
+#include <facedrive/toolkit/demo_face.h>
 #include "support/gpu_checks.h"
 #include "support/test_rigs.h"
 #include "support/vulkan_environment.h"
@@ -39,8 +39,8 @@ class GpuMatchesCpu : public ::testing::TestWithParam<DeformationMethod> {};
 
 TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
     FD_REQUIRE_VULKAN();
-    const Mesh patch = test::makeCurvedPatch(18);  // 361 vertices
-    const toolkit::DemoFace face = toolkit::makeDemoFace(37);        // holes, ~1,100 vertices
+    const Mesh patch = test::makeCurvedPatch(18);              // 361 vertices
+    const toolkit::DemoFace face = toolkit::makeDemoFace(37);  // holes, ~1,100 vertices
     for (const auto& [mesh, features] : {std::pair{patch, test::scatteredFeatures(patch, 13)}, std::pair{face.mesh, face.features}}) {
         ASSERT_NE(mesh.vertexCount() % 64, 0);
         const RigRuntime rig = buildRuntime(mesh, features);
@@ -63,8 +63,8 @@ TEST_P(GpuMatchesCpu, WithEveryDispatchShape) {
     FD_REQUIRE_VULKAN();
     const toolkit::DemoFace face = toolkit::makeDemoFace(37);
     const RigRuntime rig = buildRuntime(face.mesh, face.features);
-    for (const vk::DispatchShape shape : {vk::DispatchShape{32, 1}, vk::DispatchShape{64, 1}, vk::DispatchShape{128, 1}, vk::DispatchShape{256, 8},
-                                          vk::DispatchShape{48, 3}}) {
+    for (const vk::DispatchShape shape :
+         {vk::DispatchShape{32, 1}, vk::DispatchShape{64, 1}, vk::DispatchShape{128, 1}, vk::DispatchShape{256, 8}, vk::DispatchShape{48, 3}}) {
         SCOPED_TRACE("workgroups of " + std::to_string(shape.workgroupSize) + " x " + std::to_string(shape.verticesPerInvocation));
         auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables, shape);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
@@ -98,14 +98,14 @@ TEST(DispatchShape, FollowsTheDeviceTypeAndSubgroupSize) {
         const vk::DispatchShape s = vk::chooseDispatchShape(type, subgroup, limit);
         return std::pair{s.workgroupSize, s.verticesPerInvocation};
     };
-    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_CPU, 8, 1024), std::pair(64u, 8u));           // lavapipe, 256-bit lanes
-    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_CPU, 128, 1024), std::pair(128u, 8u));        // a subgroup larger than 64
-    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 32, 1024), std::pair(64u, 1u));  // NVIDIA
-    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 64, 1024), std::pair(128u, 1u)); // AMD wave64
-    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 16, 1024), std::pair(64u, 1u)); // narrow subgroups: at least 64
-    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 256, 1024), std::pair(256u, 1u)); // at most 256
-    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 0, 1024), std::pair(64u, 1u));   // unknown: as 32
-    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 64, 96), std::pair(64u, 1u));    // the device's limit, whole subgroups
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_CPU, 8, 1024), std::pair(64u, 8u));              // lavapipe, 256-bit lanes
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_CPU, 128, 1024), std::pair(128u, 8u));           // a subgroup larger than 64
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 32, 1024), std::pair(64u, 1u));    // NVIDIA
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 64, 1024), std::pair(128u, 1u));   // AMD wave64
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_INTEGRATED_GPU, 16, 1024), std::pair(64u, 1u));  // narrow subgroups: at least 64
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 256, 1024), std::pair(256u, 1u));  // at most 256
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 0, 1024), std::pair(64u, 1u));     // unknown: as 32
+    EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU, 64, 96), std::pair(64u, 1u));      // the device's limit, whole subgroups
     EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_OTHER, 32, 48), std::pair(32u, 1u));
 }
 
@@ -261,7 +261,6 @@ TEST(GpuRig, MissingFeaturesMatchCpu) {
     expectMatchesCpu(rig, frame, positions.data(), normals.data());
     expectNoValidationMessages();
 }
-
 
 TEST(GpuRigEmbedding, WritesPositionAndNormalIntoTheCallersInterleavedBuffer) {
     FD_REQUIRE_VULKAN();

@@ -25,11 +25,11 @@ bool inCi() {
 }
 
 /// Skips (locally) or fails (CI=true: ctest runs this binary under xvfb-run) without a display.
-#define FD_REQUIRE_DISPLAY()                                                                           \
-    do {                                                                                               \
-        if (std::getenv("DISPLAY")) break;                                                             \
-        if (inCi()) FAIL() << "no DISPLAY: CI runs this test under xvfb-run (apt package xvfb)";       \
-        GTEST_SKIP() << "no display (run under xvfb-run)";                                             \
+#define FD_REQUIRE_DISPLAY()                                                                     \
+    do {                                                                                         \
+        if (std::getenv("DISPLAY")) break;                                                       \
+        if (inCi()) FAIL() << "no DISPLAY: CI runs this test under xvfb-run (apt package xvfb)"; \
+        GTEST_SKIP() << "no display (run under xvfb-run)";                                       \
     } while (0)
 
 /// Pixels whose colour differs from the other picture's by more than 3 levels.
@@ -46,8 +46,7 @@ size_t differingPixels(const preview::RgbaImage& a, const preview::RgbaImage& b)
 
 size_t coveredPixels(const preview::RgbaImage& image) {
     size_t n = 0;
-    for (size_t p = 0; p < image.pixels.size(); p += 4)
-        n += std::abs(int(image.pixels[p]) - int(std::lround(255 * kBackground.x()))) > 3;
+    for (size_t p = 0; p < image.pixels.size(); p += 4) n += std::abs(int(image.pixels[p]) - int(std::lround(255 * kBackground.x()))) > 3;
     return n;
 }
 
@@ -57,7 +56,7 @@ TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
     const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 16));
     const int width = 200, height = 150;  // not square: rows and columns cannot be swapped unseen
     const preview::PreviewCamera camera = preview::lookAt({0.3f, -0.4f, 3.2f}, {0, 0, 0}, 0.9f, float(width) / height, 0.1f, 20.0f);
-    const std::vector<float> colours(3 * static_cast<size_t>(mesh.vertexCount()), 0.8f);
+    const std::vector<float> colors(3 * static_cast<size_t>(mesh.vertexCount()), 0.8f);
     int reported = 0;
     window::FaceWindowOptions options;
     options.width = width, options.height = height;
@@ -67,7 +66,7 @@ TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
         ++reported;
         EXPECT_GT(ms, 0.0);
     };
-    auto window = window::FaceWindow::create(rig.tables, mesh.triangles, colours, camera, kBackground, options);
+    auto window = window::FaceWindow::create(rig.tables, mesh.triangles, colors, camera, kBackground, options);
     ASSERT_TRUE(window.ok()) << window.error().message;
 
     auto device = standalone::StandaloneDevice::create();  // the offline renderer's own
@@ -89,14 +88,14 @@ TEST(FaceWindow, WhatItPresentsIsTheOfflinePictureOfTheCpuPose) {
         ASSERT_EQ(shown->height, height);
         evaluateOnCpu(rig.tables, pose, positions.data());
         computeVertexNormals(positions.data(), rig.tables.vertexFans, nv, normals.data());
-        auto offline = (*renderer)->render(positions.data(), normals.data(), colours.data(), camera, kBackground);
+        auto offline = (*renderer)->render(positions.data(), normals.data(), colors.data(), camera, kBackground);
         ASSERT_TRUE(offline.ok()) << offline.error().message;
         EXPECT_GT(coveredPixels(*offline), size_t(width * height / 4)) << "the patch should fill much of the frame";
         // GPU and CPU positions differ by rounding: a few edge pixels may flip.
         EXPECT_LE(differingPixels(*shown, *offline), size_t(width * height / 500)) << "frame " << k;
         // ...while the rest pose shows as a different picture: the comparison can fail.
         if (k == 1) {
-            auto rest = (*renderer)->render(rig.tables.restPositions.data(), normals.data(), colours.data(), camera, kBackground);
+            auto rest = (*renderer)->render(rig.tables.restPositions.data(), normals.data(), colors.data(), camera, kBackground);
             ASSERT_TRUE(rest.ok());
             EXPECT_GT(differingPixels(*shown, *rest), size_t(width * height / 100));
         }
@@ -122,7 +121,7 @@ TEST(FaceWindow, DrawingAFrameAllocatesNothingInFacedrive) {
     options.width = options.height = 64;
     options.onVerticesWritten = [&](double) { ++reported; };
     auto window = window::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * static_cast<size_t>(mesh.vertexCount()), 0.8f),
-                                         preview::lookAt({0, 0, 3}, {0, 0, 0}, 0.9f, 1.0f, 0.1f, 20.0f), kBackground, options);
+                                             preview::lookAt({0, 0, 3}, {0, 0, 0}, 0.9f, 1.0f, 0.1f, 20.0f), kBackground, options);
     ASSERT_TRUE(window.ok()) << window.error().message;
     const FrameParams a = test::randomFrame(rig, DeformationMethod::Hybrid, 7), b = test::randomFrame(rig, DeformationMethod::Hybrid, 8);
     for (int k = 0; k < 3; ++k) ASSERT_TRUE((*window)->draw(k % 2 ? a : b, window::LatencyClock::now()).ok());  // the first frames settle
@@ -143,8 +142,8 @@ TEST(FaceWindow, WithoutADisplayItSaysSo) {
     unsetenv("WAYLAND_DISPLAY");
     const Mesh mesh = test::makeCurvedPatch(4);
     const RigRuntime rig = test::buildRuntime(mesh, test::scatteredFeatures(mesh, 4));
-    auto window = window::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * mesh.vertexCount(), 0.5f), preview::PreviewCamera{},
-                                         kBackground, {});
+    auto window =
+        window::FaceWindow::create(rig.tables, mesh.triangles, std::vector<float>(3 * mesh.vertexCount(), 0.5f), preview::PreviewCamera{}, kBackground, {});
     if (display) setenv("DISPLAY", saved.c_str(), 1);
     ASSERT_FALSE(window.ok());
     EXPECT_NE(window.error().message.find("no display"), std::string::npos) << window.error().message;

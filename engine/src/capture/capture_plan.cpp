@@ -39,7 +39,7 @@ std::optional<RetargetMode> parseRetargetMode(const std::string& name) {
 }
 
 std::optional<RetargetRadius> parseRetargetRadius(const std::string& name) {
-    if (name == "centre") return RetargetRadius::PerCentre;
+    if (name == "centre") return RetargetRadius::PerCenter;
     if (name == "paper-row") return RetargetRadius::PaperPerRow;
     return std::nullopt;
 }
@@ -95,12 +95,14 @@ Result<CapturePlan> CapturePlan::create(const RigRuntime& rig, const RigFile& ri
     if (!(options.resampleHz >= 0) || !std::isfinite(options.resampleHz))
         return makeOptionError(ErrorCode::InvalidInput, "resampleHz", "the output rate is a positive number of frames per second");
     if (!(options.maxJump > 0) || !(options.maxDisplacement > 0))
-        return makeOptionError(ErrorCode::InvalidInput, options.maxJump > 0 ? "maxDisplacement" : "maxJump", "guard rails are positive fractions of the face's size");
-    if (!(options.stabilize.rigidToleranceMetres > 0))
-        return makeOptionError(ErrorCode::InvalidInput, "stabilize", "the rigid tolerance is a positive length");
-    if (!(options.streamRateHz > 0)) return makeOptionError(ErrorCode::InvalidInput, "streamRateHz", "the stream's rate is a positive number of frames per second");
+        return makeOptionError(ErrorCode::InvalidInput, options.maxJump > 0 ? "maxDisplacement" : "maxJump",
+                               "guard rails are positive fractions of the face's size");
+    if (!(options.stabilize.rigidToleranceMetres > 0)) return makeOptionError(ErrorCode::InvalidInput, "stabilize", "the rigid tolerance is a positive length");
+    if (!(options.streamRateHz > 0))
+        return makeOptionError(ErrorCode::InvalidInput, "streamRateHz", "the stream's rate is a positive number of frames per second");
     if (!rig.supports(options.solve.method))
-        return makeOptionError(ErrorCode::Unsupported, "method", std::string("the rig was made without the tables of method ") + methodName(options.solve.method));
+        return makeOptionError(ErrorCode::Unsupported, "method",
+                               std::string("the rig was made without the tables of method ") + methodName(options.solve.method));
     return CapturePlan(rig, rigFile, std::move(options));
 }
 
@@ -120,9 +122,11 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
     PlannedTake out;
     for (const auto& w : capture.warnings) out.notices.push_back({captureName + ": " + w, w.find("POINT:UNITS") != std::string::npos ? "captureUnits" : ""});
     if (!o.labelMap.empty())
-        if (auto renamed = renameMarkers(capture, o.labelMap, captureName); !renamed) return makeOptionError(renamed.error().code, "labelMap", renamed.error().message);
+        if (auto renamed = renameMarkers(capture, o.labelMap, captureName); !renamed)
+            return makeOptionError(renamed.error().code, "labelMap", renamed.error().message);
     if (o.resampleHz > 0 && !(capture.rateHz > 0))
-        return makeOptionError(ErrorCode::InvalidInput, "resampleHz", captureName + ": resampling needs the capture's rate, and the file gives none (add a time_s column)");
+        return makeOptionError(ErrorCode::InvalidInput, "resampleHz",
+                               captureName + ": resampling needs the capture's rate, and the file gives none (add a time_s column)");
     smoothMarkers(capture, o.smoothFrames);
 
     auto match = matchMarkersToFeatures(rig, capture, captureName, &out.unmatched);
@@ -185,7 +189,8 @@ Result<LiveCapture> CapturePlan::live(const MarkerSet* neutralCapture, const std
     for (const FeaturePoint& f : rig.features) live.columns.push_back(f.name);
     std::vector<std::string> stabilize;
     if (o.stabilize.mode == Mode::Auto)
-        return makeOptionError(ErrorCode::Unsupported, "stabilize", "a search for the rigid markers needs a whole take; a live stream takes their labels (or the rig's list)");
+        return makeOptionError(ErrorCode::Unsupported, "stabilize",
+                               "a search for the rigid markers needs a whole take; a live stream takes their labels (or the rig's list)");
     if (o.stabilize.mode == Mode::Labels) stabilize = o.stabilize.labels;
     if (o.stabilize.mode == Mode::RigListElseAuto) stabilize = m_rigFile->stabilize;
     for (const std::string& label : stabilize) {
@@ -201,12 +206,14 @@ Result<LiveCapture> CapturePlan::live(const MarkerSet* neutralCapture, const std
     if (neutralCapture) {  // the neutral frame from a capture of its own, in the tracker's labels renamed as a take is
         MarkerSet neutral = *neutralCapture;
         if (!o.labelMap.empty())
-            if (auto renamed = renameMarkers(neutral, o.labelMap, neutralName); !renamed) return makeOptionError(renamed.error().code, "labelMap", renamed.error().message);
+            if (auto renamed = renameMarkers(neutral, o.labelMap, neutralName); !renamed)
+                return makeOptionError(renamed.error().code, "labelMap", renamed.error().message);
         units = unitsOf(neutral);
         const int k = o.neutralFrame;
         if (k >= neutral.frameCount())
-            return makeOptionError(ErrorCode::InvalidInput, "neutralFrame",
-                                   neutralName + ": neutral frame " + std::to_string(k) + " out of range (the capture has " + std::to_string(neutral.frameCount()) + " frames)");
+            return makeOptionError(
+                ErrorCode::InvalidInput, "neutralFrame",
+                neutralName + ": neutral frame " + std::to_string(k) + " out of range (the capture has " + std::to_string(neutral.frameCount()) + " frames)");
         const double scale = *metresPerUnit(units) / *metresPerUnit(m_rigFile->units);
         FrameMarkers markers(static_cast<Eigen::Index>(live.columns.size()), 3);
         for (size_t i = 0; i < live.columns.size(); ++i) {

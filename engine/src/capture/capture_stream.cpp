@@ -16,27 +16,29 @@ bool missingRow(const FrameMarkers& markers, int row) { return markers.row(row).
 Result<CaptureStream> CaptureStream::create(const RigRuntime& rig, const FrameMarkers& neutral, const std::vector<int>& stabilizers,
                                             const RetargetOptions& retarget, const std::string& neutralName) {
     const int n = rig.featureCount();
-    if (neutral.rows() < n) return makeError(ErrorCode::InvalidInput, neutralName + " has " + std::to_string(neutral.rows()) + " markers, the rig " + std::to_string(n) + " features");
+    if (neutral.rows() < n)
+        return makeError(ErrorCode::InvalidInput,
+                         neutralName + " has " + std::to_string(neutral.rows()) + " markers, the rig " + std::to_string(n) + " features");
     const bool toRest = retarget.mode == RetargetMode::None;
-    Stabiliser stabiliser{stabilizers, neutral, false};
+    Stabilizer stabilizer{stabilizers, neutral, false};
     // The rig's rest pose is the reference only when every stabiliser has one.
-    stabiliser.toRestPose = toRest && std::all_of(stabilizers.begin(), stabilizers.end(), [&](int i) { return i < n; });
-    if (stabiliser.toRestPose) stabiliser.reference.topRows(n) = rig.featureRest;
+    stabilizer.toRestPose = toRest && std::all_of(stabilizers.begin(), stabilizers.end(), [&](int i) { return i < n; });
+    if (stabilizer.toRestPose) stabilizer.reference.topRows(n) = rig.featureRest;
     Scratch scratch;
-    if (auto aligned = stabiliser.apply(neutral, n, scratch); !aligned) return prefixed(aligned.error(), neutralName + ": ");
+    if (auto aligned = stabilizer.apply(neutral, n, scratch); !aligned) return prefixed(aligned.error(), neutralName + ": ");
     if (!toRest)
         for (int i = 0; i < n; ++i)
             if (missingRow(neutral, i))
-                return makeOptionError(ErrorCode::InvalidInput, "neutralFrame",
-                                       "marker " + quote(rig.features[i].name) + " is missing in " + neutralName +
-                                           " (retargeting trains on it; choose another neutral frame)");
+                return makeOptionError(
+                    ErrorCode::InvalidInput, "neutralFrame",
+                    "marker " + quote(rig.features[i].name) + " is missing in " + neutralName + " (retargeting trains on it; choose another neutral frame)");
     const Eigen::MatrixX3d& source = toRest ? rig.featureRest : scratch.aligned;
     auto retargeter = Retargeter::create(source, rig.featureRest, rig.featureGeodesics, retarget);
     if (!retargeter) return retargeter.error();
-    return CaptureStream(rig, std::move(stabiliser), std::move(*retargeter), source);
+    return CaptureStream(rig, std::move(stabilizer), std::move(*retargeter), source);
 }
 
-Result<void> CaptureStream::Stabiliser::apply(const FrameMarkers& markers, int featureCount, Scratch& scratch) const {
+Result<void> CaptureStream::Stabilizer::apply(const FrameMarkers& markers, int featureCount, Scratch& scratch) const {
     Eigen::MatrixX3d& aligned = scratch.aligned;
     aligned = markers.topRows(featureCount);  // features only from here on
     if (rows.empty()) return {};
@@ -62,7 +64,7 @@ Result<Eigen::MatrixX3d> CaptureStream::apply(const FrameMarkers& markers) const
 
 Result<void> CaptureStream::apply(const FrameMarkers& markers, Eigen::MatrixX3d& target, Scratch& scratch) const {
     const int n = m_rig->featureCount();
-    if (auto aligned = m_stabiliser.apply(markers, n, scratch); !aligned) return aligned.error();
+    if (auto aligned = m_stabilizer.apply(markers, n, scratch); !aligned) return aligned.error();
     Eigen::MatrixX3d& F = scratch.aligned;
     // Row i of the retargeting depends on marker i alone: park missing ones at neutral.
     for (int i = 0; i < n; ++i)

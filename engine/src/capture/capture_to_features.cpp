@@ -5,8 +5,8 @@
 #include <algorithm>
 
 #include <facedrive/core/missing_samples.h>
-#include <facedrive/numerics/rigid_alignment.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/numerics/rigid_alignment.h>
 
 namespace fd {
 
@@ -36,7 +36,8 @@ Result<FeatureFrames> captureToFeatures(const RigRuntime& rig, const MarkerSet& 
     // not features; gaps filled in both.
     std::vector<int> columns = match, stabilizers;  // stabilizers: rows of `columns`
     for (int m : options.stabilizeMarkers) {
-        if (m < 0 || m >= capture.markerCount()) return makeError(ErrorCode::InvalidInput, captureName + ": stabilisation marker " + std::to_string(m) + " out of range");
+        if (m < 0 || m >= capture.markerCount())
+            return makeError(ErrorCode::InvalidInput, captureName + ": stabilisation marker " + std::to_string(m) + " out of range");
         auto at = std::find(columns.begin(), columns.end(), m);
         stabilizers.push_back(static_cast<int>(at - columns.begin()));
         if (at == columns.end()) columns.push_back(m);

@@ -44,8 +44,9 @@ Result<bool> LiveCapture::apply(const MarkerFrame& frame, Eigen::MatrixX3d& targ
     if (!m_stream) {
         const FrameMarkers* neutral = m_options.neutral ? &*m_options.neutral : nullptr;
         if (!neutral && m_markers.hasNaN()) return false;  // wait for a complete frame
-        auto stream = CaptureStream::create(m_rig, neutral ? *neutral : m_markers, m_options.stabilizers, m_options.retarget,
-                                            neutral ? "the neutral capture's frame" : "the neutral frame (" + std::to_string(frame.number) + ", the first complete one)");
+        auto stream =
+            CaptureStream::create(m_rig, neutral ? *neutral : m_markers, m_options.stabilizers, m_options.retarget,
+                                  neutral ? "the neutral capture's frame" : "the neutral frame (" + std::to_string(frame.number) + ", the first complete one)");
         if (!stream) return stream.error();
         m_stream = std::move(*stream);
     }

@@ -30,8 +30,8 @@ Result<void> renameMarkers(MarkerSet& markers, const std::map<std::string, std::
     for (size_t i = 0; i < markers.labels.size(); ++i)
         for (size_t j = i + 1; j < markers.labels.size(); ++j)
             if (markers.labels[i] == markers.labels[j])
-                return makeError(ErrorCode::InvalidInput, captureName + ": after the label map, markers " + std::to_string(i + 1) + " and " + std::to_string(j + 1) +
-                                                              " are both " + quote(markers.labels[i]) + "");
+                return makeError(ErrorCode::InvalidInput, captureName + ": after the label map, markers " + std::to_string(i + 1) + " and " +
+                                                              std::to_string(j + 1) + " are both " + quote(markers.labels[i]) + "");
     return {};
 }
 
@@ -39,7 +39,8 @@ Result<std::map<std::string, std::string>> readLabelMap(const std::string& path)
     auto text = readWholeFile(path, "a label map");
     if (!text) return text.error();
     nlohmann::json json = nlohmann::json::parse(*text, nullptr, false);
-    if (json.is_discarded() || !json.is_object()) return makeError(ErrorCode::InvalidInput, path + ": a label map is a JSON object of \"capture label\": \"feature name\"");
+    if (json.is_discarded() || !json.is_object())
+        return makeError(ErrorCode::InvalidInput, path + ": a label map is a JSON object of \"capture label\": \"feature name\"");
     std::map<std::string, std::string> map;
     for (const auto& [from, to] : json.items()) {
         if (!to.is_string()) return makeError(ErrorCode::InvalidInput, path + ": label " + quote(from) + " maps to " + to.dump() + ", not a string");

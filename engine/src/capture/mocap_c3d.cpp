@@ -10,8 +10,8 @@
 #include <vector>
 
 #include <facedrive/core/file_reading.h>
-#include <facedrive/core/text_parse.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/core/text_parse.h>
 
 namespace fd {
 namespace {
@@ -73,9 +73,11 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
     if (bytes.size() < 512) return c3dError(name, "truncated C3D header (" + std::to_string(bytes.size()) + " bytes, 512 needed)");
     if (static_cast<uint8_t>(bytes[1]) != 0x50) return c3dError(name, "not a C3D file (byte 2 is not 0x50)");
     const size_t parameterStart = (static_cast<uint8_t>(bytes[0]) - 1) * 512ull;
-    if (bytes[0] == 0 || bytes.size() < parameterStart + 4) return c3dError(name, "truncated file: parameter section at block " + std::to_string(static_cast<uint8_t>(bytes[0])) + " is missing");
+    if (bytes[0] == 0 || bytes.size() < parameterStart + 4)
+        return c3dError(name, "truncated file: parameter section at block " + std::to_string(static_cast<uint8_t>(bytes[0])) + " is missing");
     const int processorByte = static_cast<uint8_t>(bytes[parameterStart + 3]);
-    if (processorByte < 84 || processorByte > 86) return c3dError(name, "unknown processor type " + std::to_string(processorByte) + " in the parameter header (84 Intel, 85 DEC, 86 MIPS)");
+    if (processorByte < 84 || processorByte > 86)
+        return c3dError(name, "unknown processor type " + std::to_string(processorByte) + " in the parameter header (84 Intel, 85 DEC, 86 MIPS)");
     const Decoder d{bytes, static_cast<Processor>(processorByte)};
 
     // Header (words are 16-bit, 1-based in the C3D manual).
@@ -90,7 +92,7 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
     // Parameters, walked by their offsets (descriptions of any length, sections longer
     // than declared); stops at a zero offset or a zero name length.
     std::map<int, std::string> groupNames;
-    std::map<std::string, Parameter> parameters;  // "GROUP:NAME"
+    std::map<std::string, Parameter> parameters;                             // "GROUP:NAME"
     std::vector<std::pair<int, std::pair<std::string, Parameter>>> pending;  // group id, name, parameter
     size_t at = parameterStart + 4;
     while (true) {
@@ -115,7 +117,8 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
             p.data = q + 2 + dimCount;
             if (p.type != -1 && p.type != 1 && p.type != 2 && p.type != 4)
                 return c3dError(name, "parameter " + quote(entryName) + " has invalid type " + std::to_string(p.type) + " at byte " + std::to_string(q));
-            if (!d.has(p.data, p.count() * std::abs(p.type))) return c3dError(name, "truncated parameter " + quote(entryName) + " data at byte " + std::to_string(p.data));
+            if (!d.has(p.data, p.count() * std::abs(p.type)))
+                return c3dError(name, "truncated parameter " + quote(entryName) + " data at byte " + std::to_string(p.data));
             pending.push_back({id, {entryName, p}});
         }
         if (offset == 0) break;
@@ -165,12 +168,13 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
         if (more.empty()) break;
         labels.insert(labels.end(), more.begin(), more.end());
     }
-    labels.resize(static_cast<size_t>(points));  // more labels than points: the first ones
+    labels.resize(static_cast<size_t>(points));         // more labels than points: the first ones
     std::unordered_map<std::string, int> pointOfLabel;  // a hash, not markerIndex: up to 65535 points
     for (int i = 0; i < points; ++i) {
         std::string label = labels[i].empty() ? "Point" + std::to_string(i + 1) : labels[i];
         if (const auto [it, added] = pointOfLabel.emplace(label, i); !added)
-            return c3dError(name, "duplicate point label " + quote(label) + " (points " + std::to_string(it->second + 1) + " and " + std::to_string(i + 1) + ")");
+            return c3dError(name,
+                            "duplicate point label " + quote(label) + " (points " + std::to_string(it->second + 1) + " and " + std::to_string(i + 1) + ")");
         m.labels.push_back(label);
     }
     if (const auto units = strings("POINT:UNITS"); !units.empty()) {
@@ -181,8 +185,8 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
     // Up: POINT:Y_SCREEN where the file says (the axis a viewer draws upwards), else
     // the Z-up convention of motion-capture labs.
     m.upAxis = Eigen::Vector3d::UnitZ();
-    if (const auto up = strings("POINT:Y_SCREEN"); !up.empty() && up[0].size() == 2 && (up[0][0] == '+' || up[0][0] == '-') &&
-                                                   up[0][1] >= 'X' && up[0][1] <= 'Z') {
+    if (const auto up = strings("POINT:Y_SCREEN");
+        !up.empty() && up[0].size() == 2 && (up[0][0] == '+' || up[0][0] == '-') && up[0][1] >= 'X' && up[0][1] <= 'Z') {
         m.upAxis = Eigen::Vector3d::Zero();
         m.upAxis[up[0][1] - 'X'] = up[0][0] == '+' ? 1.0 : -1.0;
     }
@@ -195,7 +199,8 @@ Result<MarkerSet> parseC3d(const std::string& bytes, const std::string& name) {
     long whole = frameBytes > 0 ? static_cast<long>(available / frameBytes) : 0;
     if (points > 0 && whole == 0) return c3dError(name, "no whole frame of point data (data start block " + std::to_string(dataStart) + ")");
     if (whole < frames) {
-        m.warnings.push_back("point data holds " + std::to_string(whole) + " whole frames, the file declares " + std::to_string(frames) + "; read " + std::to_string(whole));
+        m.warnings.push_back("point data holds " + std::to_string(whole) + " whole frames, the file declares " + std::to_string(frames) + "; read " +
+                             std::to_string(whole));
         frames = whole;
     }
     const double pointScale = std::abs(scale);

@@ -8,8 +8,8 @@
 #include <unordered_map>
 
 #include <facedrive/core/file_reading.h>
-#include <facedrive/core/text_parse.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/core/text_parse.h>
 
 namespace fd {
 namespace {
@@ -18,9 +18,7 @@ Error csvError(const std::string& name, int line, const std::string& problem) {
     return makeError(ErrorCode::InvalidInput, placeOf(name, line) + ": " + problem);
 }
 
-bool isMissingToken(std::string_view field) {
-    return field.empty() || field == "nan" || field == "NaN" || field == "NAN" || field == "-nan";
-}
+bool isMissingToken(std::string_view field) { return field.empty() || field == "nan" || field == "NaN" || field == "NAN" || field == "-nan"; }
 
 }  // namespace
 
@@ -60,8 +58,7 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
                 const size_t us = column.rfind('_');
                 const std::string axis = us == std::string::npos ? "" : column.substr(us + 1);
                 const int a = axis == "X" || axis == "x" ? 0 : axis == "Y" || axis == "y" ? 1 : axis == "Z" || axis == "z" ? 2 : -1;
-                if (a < 0 || us == 0)
-                    return csvError(name, line, "column " + quote(column) + " is not <label>_X, <label>_Y, <label>_Z, frame or time_s");
+                if (a < 0 || us == 0) return csvError(name, line, "column " + quote(column) + " is not <label>_X, <label>_Y, <label>_Z, frame or time_s");
                 const std::string label = column.substr(0, us);
                 const auto [known, added] = markerOfLabel.emplace(label, markers.markerCount());
                 if (added) markers.labels.push_back(label);
@@ -82,8 +79,7 @@ Result<MarkerSet> parseMocapCsv(const std::string& text, const std::string& name
             double value = std::numeric_limits<double>::quiet_NaN();
             const bool missing = isMissingToken(fields[c]);
             if (!missing) {
-                if (!parseDouble(fields[c], value))
-                    return csvError(name, line, "column " + quote(header[c]) + ": " + quote(fields[c]) + " is not a number");
+                if (!parseDouble(fields[c], value)) return csvError(name, line, "column " + quote(header[c]) + ": " + quote(fields[c]) + " is not a number");
                 if (!std::isfinite(value)) return csvError(name, line, "column " + quote(header[c]) + ": infinite value");
             }
             if (static_cast<int>(c) == frameColumn || static_cast<int>(c) == timeColumn) {

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <filesystem>
 
-#include <facedrive/core/atomic_file.h>
 #include <facedrive/capture/mocap_c3d.h>
 #include <facedrive/capture/mocap_csv.h>
 #include <facedrive/capture/mocap_trc.h>
+#include <facedrive/core/atomic_file.h>
 #include <facedrive/core/quoted_text.h>
 
 namespace fd {

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include <facedrive/core/file_reading.h>
-#include <facedrive/core/text_parse.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/core/text_parse.h>
 
 namespace fd {
 namespace {
@@ -65,7 +65,8 @@ Result<MarkerSet> parseTrc(const std::string& text, const std::string& name) {
             return trcError(name, line, "more fields than Frame#, Time and 3 per marker (" + std::to_string(fields.size()) + ")");
         std::vector<double> row(3 * m.labels.size(), std::numeric_limits<double>::quiet_NaN());
         int frame = 0;
-        if (fields.empty() || !parseInt(trim(fields[0]), frame)) return trcError(name, line, "Frame# " + quote(fields.empty() ? std::string_view{} : trim(fields[0])) + " is not a frame number");
+        if (fields.empty() || !parseInt(trim(fields[0]), frame))
+            return trcError(name, line, "Frame# " + quote(fields.empty() ? std::string_view{} : trim(fields[0])) + " is not a frame number");
         if (first) m.firstFrame = frame, first = false;
         for (size_t c = 2; c < fields.size() && c - 2 < row.size(); ++c) {
             const std::string_view f = trim(fields[c]);

@@ -6,9 +6,8 @@
 
 namespace fd {
 
-Result<Retargeter> Retargeter::create(const Eigen::MatrixX3d& sourceNeutral, const Eigen::MatrixX3d& target,
-                                      const Eigen::MatrixXd& targetGeodesics, const RetargetOptions& options,
-                                      const std::optional<Eigen::MatrixXd>& sourceGeodesics) {
+Result<Retargeter> Retargeter::create(const Eigen::MatrixX3d& sourceNeutral, const Eigen::MatrixX3d& target, const Eigen::MatrixXd& targetGeodesics,
+                                      const RetargetOptions& options, const std::optional<Eigen::MatrixXd>& sourceGeodesics) {
     const Eigen::Index n = sourceNeutral.rows();
     Retargeter r;
     r.m_options = options;
@@ -27,7 +26,7 @@ Result<Retargeter> Retargeter::create(const Eigen::MatrixX3d& sourceNeutral, con
     }
     r.m_geodesics = 0.5 * (r.m_geodesics + r.m_geodesics.transpose()).eval();
     r.m_geodesics.diagonal().setZero();
-    r.m_radius = nearestNeighbourRadii(sourceEuclidean);
+    r.m_radius = nearestNeighborRadii(sourceEuclidean);
     if (!(r.m_radius.minCoeff() > 0.0)) return makeError(ErrorCode::InvalidInput, "retargeting: two source markers coincide in the neutral frame");
 
     Eigen::MatrixXd phi(n, n);

@@ -9,11 +9,11 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
-#include <facedrive/mesh/seams.h>
-#include <facedrive/runtime/vertex_normals.h>
-#include <facedrive/numerics/point_index.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/mesh/seams.h>
+#include <facedrive/numerics/point_index.h>
+#include <facedrive/runtime/vertex_normals.h>
 
 namespace fd {
 namespace {
@@ -98,11 +98,11 @@ double meanNearestSpacing(const Eigen::MatrixX3d& cloud) {
 /// The side the face looks to: the cloud's thinnest principal axis, signed so that the
 /// markers further from the axis lie further back (a face is a cap, bulging forwards).
 Eigen::Vector3d cloudFront(const Eigen::MatrixX3d& cloud) {
-    const Eigen::MatrixX3d centred = cloud.rowwise() - cloud.colwise().mean();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(centred.transpose() * centred);
+    const Eigen::MatrixX3d centered = cloud.rowwise() - cloud.colwise().mean();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eigen(centered.transpose() * centered);
     Eigen::Vector3d front = eigen.eigenvectors().col(0);
-    const Eigen::VectorXd along = centred * front;
-    const Eigen::VectorXd away = (centred - along * front.transpose()).rowwise().norm();
+    const Eigen::VectorXd along = centered * front;
+    const Eigen::VectorXd away = (centered - along * front.transpose()).rowwise().norm();
     if ((away.array() - away.mean()).matrix().dot((along.array() - along.mean()).matrix()) > 0) front = -front;
     return front;
 }
@@ -137,8 +137,8 @@ struct Candidate {
 /// to the partner itself (point-to-plane converges where point-to-point crawls along the
 /// surface; the small share keeps flat patches from sliding freely). Linearised in a
 /// rotation w, a translation d and a relative scale change z about the points' centroid.
-SimilarityTransform alignStep(const SimilarityTransform& T, const Eigen::MatrixX3d& cloud, const Eigen::MatrixX3d& partners,
-                              const Eigen::MatrixX3d& normals, const std::vector<Eigen::Index>& kept) {
+SimilarityTransform alignStep(const SimilarityTransform& T, const Eigen::MatrixX3d& cloud, const Eigen::MatrixX3d& partners, const Eigen::MatrixX3d& normals,
+                              const std::vector<Eigen::Index>& kept) {
     constexpr double kPointShare = 0.1;
     Eigen::MatrixX3d y(static_cast<Eigen::Index>(kept.size()), 3);
     for (size_t k = 0; k < kept.size(); ++k) y.row(k) = T.apply(cloud.row(kept[k]));
@@ -180,8 +180,8 @@ SimilarityTransform alignStep(const SimilarityTransform& T, const Eigen::MatrixX
 /// out of each step), its scale kept in [minScale, maxScale]. The score is the RMS of the
 /// residuals in marker spacings, each capped at kScoreCap; infinite when the markers face
 /// away from the surface they lie on (inside out).
-Candidate refine(const Surface& surface, const Eigen::MatrixX3d& cloud, const Eigen::Vector3d& front, double spacing, SimilarityTransform T,
-                 int iterations, double minScale, double maxScale) {
+Candidate refine(const Surface& surface, const Eigen::MatrixX3d& cloud, const Eigen::Vector3d& front, double spacing, SimilarityTransform T, int iterations,
+                 double minScale, double maxScale) {
     const Eigen::Index m = cloud.rows();
     const Eigen::Index kept = std::max<Eigen::Index>(3, (m * 9 + 9) / 10);
     std::vector<double> residual(static_cast<size_t>(m));
@@ -204,8 +204,8 @@ Candidate refine(const Surface& surface, const Eigen::MatrixX3d& cloud, const Ei
         SimilarityTransform next = alignStep(T, cloud, partners, partnerNormals, std::vector<Eigen::Index>(order.begin(), order.begin() + kept));
         if (!next.translation.allFinite() || !next.rotation.allFinite() || !(next.scale > 0)) break;
         next.scale = std::clamp(next.scale, minScale, maxScale);
-        const double change = (next.translation - T.translation).norm() / (spacing * T.scale) + (next.rotation - T.rotation).norm() +
-                              std::abs(next.scale / T.scale - 1.0);
+        const double change =
+            (next.translation - T.translation).norm() / (spacing * T.scale) + (next.rotation - T.rotation).norm() + std::abs(next.scale / T.scale - 1.0);
         T = next;
         if (change < 1e-10) break;
     }
@@ -227,11 +227,11 @@ Candidate refine(const Surface& surface, const Eigen::MatrixX3d& cloud, const Ei
 std::optional<Eigen::Matrix3d> conventionalRotation(const Eigen::Vector3d& front, const Eigen::Vector3d& captureUp) {
     const Eigen::Vector3d up = captureUp.normalized();
     Eigen::Vector3d level = front - front.dot(up) * up;  // the direction the face looks, level
-    if (level.norm() < 0.3) return std::nullopt;        // looking up or down: no level front
+    if (level.norm() < 0.3) return std::nullopt;         // looking up or down: no level front
     level.normalize();
     Eigen::Matrix3d fromCapture;
     fromCapture << up.cross(level), up, level;  // columns: capture right, up, front
-    return fromCapture.transpose();  // onto the mesh's +X right, +Y up, +Z front
+    return fromCapture.transpose();             // onto the mesh's +X right, +Y up, +Z front
 }
 
 /// Starts for the search: orientations (the conventional one, then the 24 axis-aligned
@@ -344,8 +344,9 @@ Result<RigFit> fitMarkersToMesh(const Mesh& mesh, const MarkerSet& capture, cons
             if (m < 0 || capture.missing(options.frame, m))
                 return makeOptionError(ErrorCode::InvalidInput, "landmarks", "no marker " + quote(l.label) + " in frame " + std::to_string(options.frame));
             if (!l.point && (l.vertex < 0 || l.vertex >= mesh.vertexCount()))
-                return makeOptionError(ErrorCode::InvalidInput, "landmarks", "vertex " + std::to_string(l.vertex) + " out of range (the mesh has " +
-                                                              std::to_string(mesh.vertexCount()) + " vertices, 0-based)");
+                return makeOptionError(
+                    ErrorCode::InvalidInput, "landmarks",
+                    "vertex " + std::to_string(l.vertex) + " out of range (the mesh has " + std::to_string(mesh.vertexCount()) + " vertices, 0-based)");
             if (l.point && !l.point->allFinite())
                 return makeOptionError(ErrorCode::InvalidInput, "landmarks", "the point of " + quote(l.label) + " is not finite");
             from.row(k) = options.unitScale * capture.positions.block<1, 3>(options.frame, 3 * m);
@@ -376,8 +377,8 @@ Result<RigFit> fitMarkersToMesh(const Mesh& mesh, const MarkerSet& capture, cons
     const double median = onSkin.empty() ? std::numeric_limits<double>::infinity() : onSkin[onSkin.size() / 2];
     if (2 * onSkin.size() < static_cast<size_t>(cloud.rows()) || !(median <= options.poorFitSpacing))
         return makeOptionError(ErrorCode::InvalidInput, "landmarks",
-                               captureName + ": the markers of frame " + std::to_string(options.frame) + " do not fit the mesh (" + std::to_string(onSkin.size()) +
-                                   " of " + std::to_string(cloud.rows()) + " on the skin, median distance " + spacings(median) +
+                               captureName + ": the markers of frame " + std::to_string(options.frame) + " do not fit the mesh (" +
+                                   std::to_string(onSkin.size()) + " of " + std::to_string(cloud.rows()) + " on the skin, median distance " + spacings(median) +
                                    " marker spacings from the surface after the best alignment); place three or more markers by hand");
     std::map<int, std::string> onPoint;
     for (Eigen::Index i = 0; i < cloud.rows(); ++i) {

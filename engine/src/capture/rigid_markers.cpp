@@ -83,9 +83,10 @@ Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOption
             for (int j = i + 1; j < n; ++j)
                 for (int k = j + 1; k < n; ++k) tightest = std::min(tightest, std::max({range[i][j], range[i][k], range[j][k]}));
         char text[160];
-        std::snprintf(text, sizeof text, ": no three markers keep their distances within %g over the take (the most rigid three vary by %g)",
-                      options.tolerance, tightest);
-        return makeOptionError(ErrorCode::InvalidInput, "stabilize", captureName + text + "; name the markers that move with the skull, or turn stabilisation off");
+        std::snprintf(text, sizeof text, ": no three markers keep their distances within %g over the take (the most rigid three vary by %g)", options.tolerance,
+                      tightest);
+        return makeOptionError(ErrorCode::InvalidInput, "stabilize",
+                               captureName + text + "; name the markers that move with the skull, or turn stabilisation off");
     }
     // A member much less rigid than the rest (a marker that moves a little, just within
     // tolerance) tilts every pose it takes part in: drop such members while more than

@@ -6,8 +6,8 @@
 #include <optional>
 
 #include <facedrive/mesh/cotan_operators.h>
-#include <facedrive/numerics/sparse_cholesky.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/numerics/sparse_cholesky.h>
 
 namespace fd {
 namespace {
@@ -35,7 +35,7 @@ struct HeatGeodesicSolver::Impl {
     TriangleGeometry geometry;
     std::vector<int> component;
     std::vector<bool> onBoundary;
-    std::vector<int> interiorRow;          // vertex -> row of the Dirichlet system, -1 on boundary
+    std::vector<int> interiorRow;                 // vertex -> row of the Dirichlet system, -1 on boundary
     std::optional<SparseCholesky> heatNeumann;    // M + tL
     std::optional<SparseCholesky> heatDirichlet;  // (M + tL) restricted to interior vertices
     std::optional<SparseCholesky> poisson;        // L + eps I (constant null space regularised)
@@ -143,8 +143,7 @@ Eigen::MatrixXd HeatGeodesicSolver::distances(const std::vector<int>& sources) c
         const Eigen::MatrixXd u = im.heat(batch);
         Eigen::MatrixXd div(nv, static_cast<Eigen::Index>(batch.size()));
 #pragma omp parallel for schedule(dynamic)
-        for (int s = 0; s < static_cast<int>(batch.size()); ++s)
-            div.col(s) = divergenceOfNormalisedGradient(im.mesh, im.geometry, u.col(s));
+        for (int s = 0; s < static_cast<int>(batch.size()); ++s) div.col(s) = divergenceOfNormalizedGradient(im.mesh, im.geometry, u.col(s));
         // L is positive semi-definite, so L phi = -div gives distance increasing away.
         const Eigen::MatrixXd phi = im.poisson->solve(-div);
         for (size_t s = 0; s < batch.size(); ++s) {

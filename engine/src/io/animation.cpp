@@ -4,10 +4,10 @@
 #include <chrono>
 #include <cmath>
 
-#include <facedrive/runtime/frame_params.h>
 #include <facedrive/io/mdd_cache.h>
 #include <facedrive/io/obj_sequence.h>
 #include <facedrive/io/point_cache.h>
+#include <facedrive/runtime/frame_params.h>
 
 namespace fd {
 
@@ -22,8 +22,7 @@ Result<AnimationStats> evaluateAnimation(FrameSolver& solver, Evaluator& evaluat
         const auto t0 = Clock::now();
         if (auto solved = solver.solve(featureFrames.positions[k], frame); !solved) return prefixed(solved.error(), "frame " + std::to_string(k) + ": ");
         const auto t1 = Clock::now();
-        if (auto done = evaluator.evaluate(frame, positions.data(), nullptr); !done)
-            return prefixed(done.error(), "frame " + std::to_string(k) + ": ");
+        if (auto done = evaluator.evaluate(frame, positions.data(), nullptr); !done) return prefixed(done.error(), "frame " + std::to_string(k) + ": ");
         const auto t2 = Clock::now();
         stats.prepareSeconds += std::chrono::duration<double>(t1 - t0).count();
         stats.evaluateSeconds += std::chrono::duration<double>(t2 - t1).count();

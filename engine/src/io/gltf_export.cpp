@@ -31,8 +31,8 @@ public:
     /// Appends `count` elements of `type` ("VEC3", "SCALAR") of floats; returns the accessor.
     int addFloats(const std::vector<float>& values, const char* type, int components, int target, bool minMax) {
         const int count = static_cast<int>(values.size()) / components;
-        nlohmann::json accessor = {{"bufferView", addView(values.data(), values.size() * 4, target)},
-                                   {"componentType", kFloat}, {"count", count}, {"type", type}};
+        nlohmann::json accessor = {
+            {"bufferView", addView(values.data(), values.size() * 4, target)}, {"componentType", kFloat}, {"count", count}, {"type", type}};
         if (minMax) {
             std::vector<float> lo(components, INFINITY), hi(components, -INFINITY);
             for (size_t i = 0; i < values.size(); ++i) {
@@ -48,7 +48,9 @@ public:
 
     int addIndices(const std::vector<uint32_t>& indices) {
         m_json["accessors"].push_back({{"bufferView", addView(indices.data(), indices.size() * 4, kElementArrayBuffer)},
-                                       {"componentType", kUnsignedInt}, {"count", indices.size()}, {"type", "SCALAR"}});
+                                       {"componentType", kUnsignedInt},
+                                       {"count", indices.size()},
+                                       {"type", "SCALAR"}});
         return static_cast<int>(m_json["accessors"].size()) - 1;
     }
 
@@ -123,9 +125,8 @@ Eigen::MatrixXd fitNormalTargets(const Eigen::MatrixXd& weights, const std::vect
                                  const std::vector<float>& rest) {
     Eigen::MatrixXd gram = weights.transpose() * weights;
     Eigen::MatrixXd right = Eigen::MatrixXd::Zero(weights.cols(), static_cast<Eigen::Index>(rest.size()));
-    forNormalChanges(frames, fans, rest, [&](int first, int rows, const Eigen::MatrixXd& change) {
-        right.noalias() += weights.middleRows(first, rows).transpose() * change;
-    });
+    forNormalChanges(frames, fans, rest,
+                     [&](int first, int rows, const Eigen::MatrixXd& change) { right.noalias() += weights.middleRows(first, rows).transpose() * change; });
     // A little ridge keeps targets that rarely play from taking wild deltas.
     gram.diagonal().array() += 1e-9 * std::max(1.0, gram.diagonal().maxCoeff());
     return gram.ldlt().solve(right);
@@ -149,8 +150,7 @@ std::pair<double, double> normalAnglesP95(const Eigen::MatrixXd& weights, const 
                 const Eigen::Vector3d truth = (base + change.row(r).segment<3>(v).transpose()).normalized();
                 const double restAngle = degrees(truth.dot(base));
                 ++restHistogram[static_cast<size_t>(std::lround(restAngle * kBinsPerDegree))];
-                const double fileAngle =
-                    normalTargets ? degrees(truth.dot((base + played.row(r).segment<3>(v).transpose()).normalized())) : restAngle;
+                const double fileAngle = normalTargets ? degrees(truth.dot((base + played.row(r).segment<3>(v).transpose()).normalized())) : restAngle;
                 ++fileHistogram[static_cast<size_t>(std::lround(fileAngle * kBinsPerDegree))];
             }
     });
@@ -166,8 +166,8 @@ std::pair<double, double> normalAnglesP95(const Eigen::MatrixXd& weights, const 
 
 }  // namespace
 
-Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
-                              const std::string& name, GltfExportReport* report) {
+Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& name,
+                              GltfExportReport* report) {
     if (!(options.rateHz > 0.0) || !std::isfinite(options.rateHz))
         return makeError(ErrorCode::InvalidInput, name + ": frame rate " + std::to_string(options.rateHz) + " Hz; it must be positive");
     if (!(options.metresPerUnit > 0.0)) return makeError(ErrorCode::InvalidInput, name + ": the mesh's units must be positive");
@@ -185,9 +185,10 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
     for (float& p : positions) p *= metres;
     const VertexFanTable fans = buildWeldedVertexFans(mesh, findSurfacePoints(mesh));
     const std::vector<float> normals = unitNormals(rest, fans);
-    nlohmann::json primitive = {{"attributes", {{"POSITION", glb.addFloats(positions, "VEC3", 3, kArrayBuffer, true)},
-                                                {"NORMAL", glb.addFloats(normals, "VEC3", 3, kArrayBuffer, false)}}},
-                                {"mode", kTriangles}};
+    nlohmann::json primitive = {
+        {"attributes",
+         {{"POSITION", glb.addFloats(positions, "VEC3", 3, kArrayBuffer, true)}, {"NORMAL", glb.addFloats(normals, "VEC3", 3, kArrayBuffer, false)}}},
+        {"mode", kTriangles}};
     std::vector<uint32_t> indices;
     indices.reserve(3 * static_cast<size_t>(mesh.triangles.rows()));
     for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f)
@@ -249,10 +250,9 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
             for (const auto& w : weights) output.push_back(w[t]);
         const int input = glb.addFloats(times, "SCALAR", 1, 0, true);
         const int values = glb.addFloats(output, "SCALAR", 1, 0, false);
-        json["animations"] = nlohmann::json::array(
-            {{{"name", "performance"},
-              {"samplers", nlohmann::json::array({{{"input", input}, {"output", values}, {"interpolation", "LINEAR"}}})},
-              {"channels", nlohmann::json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
+        json["animations"] = nlohmann::json::array({{{"name", "performance"},
+                                                     {"samplers", nlohmann::json::array({{{"input", input}, {"output", values}, {"interpolation", "LINEAR"}}})},
+                                                     {"channels", nlohmann::json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
     }
     std::string bytes = glb.bytes();
     summary.components = static_cast<int>(c.cols());
@@ -263,8 +263,7 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
     return bytes;
 }
 
-Result<GltfExportReport> writeGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
-                                  const std::string& path) {
+Result<GltfExportReport> writeGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& path) {
     GltfExportReport report;
     auto bytes = formatGlb(mesh, frames, options, path, &report);
     if (!bytes) return bytes.error();

@@ -21,8 +21,7 @@ void putBigEndian(std::ostream& out, T value) {
 
 }  // namespace
 
-MddWriter::MddWriter(AtomicFileWriter file, int pointCount, int frameCount)
-    : m_file(std::move(file)), m_pointCount(pointCount), m_frameCount(frameCount) {}
+MddWriter::MddWriter(AtomicFileWriter file, int pointCount, int frameCount) : m_file(std::move(file)), m_pointCount(pointCount), m_frameCount(frameCount) {}
 
 Result<MddWriter> MddWriter::open(const std::string& path, int pointCount, int frameCount, double rateHz) {
     if (!(rateHz > 0.0) || !std::isfinite(rateHz))
@@ -44,8 +43,8 @@ void MddWriter::write(const float* points) {
 
 Result<void> MddWriter::finish() {
     if (m_written != m_frameCount)
-        return makeError(ErrorCode::InvalidInput, "MDD cache: " + std::to_string(m_written) + " frames written, header announced " +
-                                                      std::to_string(m_frameCount));
+        return makeError(ErrorCode::InvalidInput,
+                         "MDD cache: " + std::to_string(m_written) + " frames written, header announced " + std::to_string(m_frameCount));
     return m_file.commit();
 }
 

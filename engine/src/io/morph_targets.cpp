@@ -14,8 +14,8 @@ constexpr int kBasisFrames = 2000;
 
 }  // namespace
 
-Result<MorphTargets> compressToMorphTargets(const std::vector<float>& rest, const std::vector<std::vector<float>>& frames,
-                                            const MorphTargetOptions& options, const std::string& name) {
+Result<MorphTargets> compressToMorphTargets(const std::vector<float>& rest, const std::vector<std::vector<float>>& frames, const MorphTargetOptions& options,
+                                            const std::string& name) {
     const int frameCount = static_cast<int>(frames.size());
     const Eigen::Index width = static_cast<Eigen::Index>(rest.size());
     if (frameCount == 0) return makeError(ErrorCode::InvalidInput, name + ": no frames to export");
@@ -50,8 +50,7 @@ Result<MorphTargets> compressToMorphTargets(const std::vector<float>& rest, cons
     const int cap = options.targets > 0 ? options.targets : options.maxTargets;
     const int kMax = std::min(available, cap);
     Eigen::MatrixXf basis(kMax, width);
-    for (int k = 0; k < kMax; ++k)
-        basis.row(k) = (vectors.col(k).cast<float>().transpose() * s) / static_cast<float>(std::sqrt(values[k]));
+    for (int k = 0; k < kMax; ++k) basis.row(k) = (vectors.col(k).cast<float>().transpose() * s) / static_cast<float>(std::sqrt(values[k]));
 
     // Every frame projected; the unexplained motion of the first K components follows
     // from what each component explains (orthonormal directions), to choose K.
@@ -63,15 +62,13 @@ Result<MorphTargets> compressToMorphTargets(const std::vector<float>& rest, cons
     };
     int k = kMax;
     if (options.targets == 0)
-        for (k = 0; k < kMax && unexplainedWith(k) > options.maxUnexplained; ++k) {
-        }
+        for (k = 0; k < kMax && unexplainedWith(k) > options.maxUnexplained; ++k) {}
     MorphTargets result;
     result.targets = basis.topRows(k);
     result.coefficients = c.leftCols(k);
     // Reported from the residual itself: total - explained loses what float rounding keeps.
     double residual = 0.0;
-    for (int t = 0; t < frameCount; ++t)
-        residual += (d.row(t) - result.coefficients.row(t) * result.targets).cast<double>().squaredNorm();
+    for (int t = 0; t < frameCount; ++t) residual += (d.row(t) - result.coefficients.row(t) * result.targets).cast<double>().squaredNorm();
     result.unexplained = total > 0.0 ? std::sqrt(residual / total) : 0.0;
     return result;
 }

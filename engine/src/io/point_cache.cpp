@@ -18,7 +18,9 @@ constexpr char kMagic[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '
 static_assert(std::endian::native == std::endian::little, "PC2 I/O assumes a little-endian host");
 
 template <class T>
-void put(std::ostream& out, T value) { out.write(reinterpret_cast<const char*>(&value), sizeof(T)); }
+void put(std::ostream& out, T value) {
+    out.write(reinterpret_cast<const char*>(&value), sizeof(T));
+}
 
 }  // namespace
 
@@ -33,8 +35,8 @@ Result<PointCache> parsePointCache(const std::string& bytes, const std::string& 
     const std::int32_t version = field(12, std::int32_t{}), points = field(16, std::int32_t{}), samples = field(28, std::int32_t{});
     if (version != 1) return makeError(ErrorCode::InvalidInput, name + ": unsupported PC2 version " + std::to_string(version));
     if (points <= 0 || samples < 0)
-        return makeError(ErrorCode::InvalidInput, name + ": invalid PC2 header counts (" + std::to_string(points) + " points, " +
-                                                      std::to_string(samples) + " samples)");
+        return makeError(ErrorCode::InvalidInput,
+                         name + ": invalid PC2 header counts (" + std::to_string(points) + " points, " + std::to_string(samples) + " samples)");
     // Compared by division: points x samples x 12 can overflow 64 bits in a hostile header.
     const size_t sampleBytes = static_cast<size_t>(points) * 12;
     if (samples > 0 && (bytes.size() - kHeader) / sampleBytes < static_cast<size_t>(samples))
@@ -71,8 +73,8 @@ Result<PointCacheWriter> PointCacheWriter::open(const std::string& path, int poi
     out.write(kMagic, 12);
     put<std::int32_t>(out, 1);
     put<std::int32_t>(out, pointCount);
-    put<float>(out, 0.0f);  // start frame
-    put<float>(out, 1.0f);  // one frame per sample (not Hz)
+    put<float>(out, 0.0f);                             // start frame
+    put<float>(out, 1.0f);                             // one frame per sample (not Hz)
     put<std::int32_t>(out, std::max(sampleCount, 0));  // unknown: patched by finish()
     return PointCacheWriter(std::move(*file), pointCount, sampleCount);
 }
@@ -91,8 +93,8 @@ Result<void> PointCacheWriter::finish() {
         m_sampleCount = m_written;
     }
     if (m_written != m_sampleCount)
-        return makeError(ErrorCode::InvalidInput, "point cache: " + std::to_string(m_written) + " samples written, header announced " +
-                                                      std::to_string(m_sampleCount));
+        return makeError(ErrorCode::InvalidInput,
+                         "point cache: " + std::to_string(m_written) + " samples written, header announced " + std::to_string(m_sampleCount));
     return m_file.commit();
 }
 

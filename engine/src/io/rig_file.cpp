@@ -55,8 +55,7 @@ Result<RigFile> parseRigFile(const std::string& text, const std::string& path) {
     rig.meshPath = meshPath.is_absolute() ? meshPath.string() : (std::filesystem::path(path).parent_path() / meshPath).string();
 
     if (json.contains("units")) {
-        if (!json["units"].is_string() || !metresPerUnit(json["units"].get<std::string>()))
-            return rigError(path, "\"units\" must be \"mm\", \"cm\" or \"m\"");
+        if (!json["units"].is_string() || !metresPerUnit(json["units"].get<std::string>())) return rigError(path, "\"units\" must be \"mm\", \"cm\" or \"m\"");
         rig.units = json["units"].get<std::string>();
     }
     if (!json.contains("features") || !json["features"].is_object() || json["features"].empty())

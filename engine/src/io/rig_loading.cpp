@@ -21,7 +21,8 @@ Result<void> checkSameMesh(const RigRuntime& runtime, const Mesh& mesh, const st
     if (mesh.vertexCount() != baked.vertexCount())
         return makeError(ErrorCode::InvalidInput, prefix + std::to_string(mesh.vertexCount()) + " vertices against " + std::to_string(baked.vertexCount()));
     if (mesh.triangleCount() != baked.triangleCount())
-        return makeError(ErrorCode::InvalidInput, prefix + std::to_string(mesh.triangleCount()) + " triangles against " + std::to_string(baked.triangleCount()));
+        return makeError(ErrorCode::InvalidInput,
+                         prefix + std::to_string(mesh.triangleCount()) + " triangles against " + std::to_string(baked.triangleCount()));
     for (int v = 0; v < mesh.vertexCount(); ++v)
         if (mesh.vertices.row(v) != baked.vertices.row(v)) return makeError(ErrorCode::InvalidInput, prefix + "vertex " + std::to_string(v) + " is elsewhere");
     for (int f = 0; f < mesh.triangleCount(); ++f)

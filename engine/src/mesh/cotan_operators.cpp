@@ -62,8 +62,7 @@ Eigen::VectorXd lumpedMass(const Mesh& mesh) {
     return mass;
 }
 
-Eigen::VectorXd divergenceOfNormalisedGradient(const Mesh& mesh, const TriangleGeometry& g,
-                                                const Eigen::Ref<const Eigen::VectorXd>& u) {
+Eigen::VectorXd divergenceOfNormalizedGradient(const Mesh& mesh, const TriangleGeometry& g, const Eigen::Ref<const Eigen::VectorXd>& u) {
     Eigen::VectorXd div = Eigen::VectorXd::Zero(mesh.vertexCount());
     for (int f = 0; f < mesh.triangleCount(); ++f) {
         const int v[3] = {mesh.triangles(f, 0), mesh.triangles(f, 1), mesh.triangles(f, 2)};

@@ -24,14 +24,11 @@ std::string vertexPlace(const MeshSourceMap* source, int v) {
 
 std::string trianglePlace(const MeshSourceMap* source, int f) {
     std::string place = "triangle " + std::to_string(f);
-    if (source && f < static_cast<int>(source->triangleLine.size()))
-        return placeOf(source->file, source->triangleLine[f]) + ": face (" + place + ")";
+    if (source && f < static_cast<int>(source->triangleLine.size())) return placeOf(source->file, source->triangleLine[f]) + ": face (" + place + ")";
     return place;
 }
 
-Error meshError(const std::string& place, const std::string& problem) {
-    return makeError(ErrorCode::InvalidInput, place + ": " + problem);
-}
+Error meshError(const std::string& place, const std::string& problem) { return makeError(ErrorCode::InvalidInput, place + ": " + problem); }
 
 }  // namespace
 
@@ -51,7 +48,8 @@ Result<void> checkMesh(const Mesh& mesh, const MeshSourceMap* source) {
         std::array<int, 3> t{mesh.triangles(f, 0), mesh.triangles(f, 1), mesh.triangles(f, 2)};
         for (int v : t)
             if (v < 0 || v >= nv)
-                return meshError(trianglePlace(source, f), "vertex index " + std::to_string(v) + " out of range (mesh has " + std::to_string(nv) + " vertices)");
+                return meshError(trianglePlace(source, f),
+                                 "vertex index " + std::to_string(v) + " out of range (mesh has " + std::to_string(nv) + " vertices)");
         if (t[0] == t[1] || t[1] == t[2] || t[0] == t[2])
             return meshError(trianglePlace(source, f), "degenerate triangle: repeated vertex " + std::to_string(t[0] == t[1] || t[0] == t[2] ? t[0] : t[1]));
         const Eigen::Vector3d a = mesh.vertices.row(t[0]), b = mesh.vertices.row(t[1]), c = mesh.vertices.row(t[2]);
@@ -64,7 +62,8 @@ Result<void> checkMesh(const Mesh& mesh, const MeshSourceMap* source) {
             const int p = t[c2], q = t[(c2 + 1) % 3];
             const std::uint64_t key = (static_cast<std::uint64_t>(std::max(p, q)) << 32) | static_cast<std::uint64_t>(std::min(p, q));
             if (++edgeFaces[key] > 2)
-                return meshError(trianglePlace(source, f), "non-manifold edge " + std::to_string(p) + "-" + std::to_string(q) + " (shared by more than two triangles)");
+                return meshError(trianglePlace(source, f),
+                                 "non-manifold edge " + std::to_string(p) + "-" + std::to_string(q) + " (shared by more than two triangles)");
         }
         for (int v : t) ++useCount[v];
     }
@@ -87,8 +86,7 @@ MeshReport describeMesh(const Mesh& file) {
     report.boundaryLoops = boundaryLoops(mesh);
     for (auto& loop : report.boundaryLoops)
         for (int& v : loop.vertices) v = points.vertexOfPoint[v];
-    std::sort(report.boundaryLoops.begin(), report.boundaryLoops.end(),
-              [](const BoundaryLoop& a, const BoundaryLoop& b) { return a.length > b.length; });
+    std::sort(report.boundaryLoops.begin(), report.boundaryLoops.end(), [](const BoundaryLoop& a, const BoundaryLoop& b) { return a.length > b.length; });
     int boundaryEdges = 0;
     for (const auto& loop : report.boundaryLoops) boundaryEdges += static_cast<int>(loop.vertices.size());
     // Each interior edge has two triangle sides, each boundary edge one.
@@ -106,22 +104,18 @@ std::string formatMeshReport(const MeshReport& r) {
     if (r.seamPoints > 0)
         out << "seams:            " << r.seamPoints << " points carry " << r.vertices - r.surfacePoints + r.seamPoints
             << " vertices; welded: " << r.surfacePoints << " surface points (topology below is of the welded surface)\n";
-    else
-        out << "seams:            none\n";
-    out << "triangles:        " << r.triangles << '\n'
-        << "edges:            " << r.edges << '\n'
-        << "components:       " << r.components;
+    else out << "seams:            none\n";
+    out << "triangles:        " << r.triangles << '\n' << "edges:            " << r.edges << '\n' << "components:       " << r.components;
     if (r.componentsAsFile != r.components) out << " (" << r.componentsAsFile << " before welding the seams)";
     out << '\n'
         << "euler char.:      " << r.eulerCharacteristic << '\n'
         << "mean edge length: " << r.meanEdgeLength << '\n'
-        << "bounds:           [" << r.boundsMin.x() << ", " << r.boundsMin.y() << ", " << r.boundsMin.z() << "] - ["
-        << r.boundsMax.x() << ", " << r.boundsMax.y() << ", " << r.boundsMax.z() << "]\n"
+        << "bounds:           [" << r.boundsMin.x() << ", " << r.boundsMin.y() << ", " << r.boundsMin.z() << "] - [" << r.boundsMax.x() << ", "
+        << r.boundsMax.y() << ", " << r.boundsMax.z() << "]\n"
         << "boundary loops:   " << r.boundaryLoops.size() << '\n';
     for (size_t i = 0; i < r.boundaryLoops.size(); ++i) {
         const auto& loop = r.boundaryLoops[i];
-        out << "  loop " << i << ": " << loop.vertices.size() << " edges, length " << loop.length << ", starts at vertex "
-            << loop.vertices.front() << '\n';
+        out << "  loop " << i << ": " << loop.vertices.size() << " edges, length " << loop.length << ", starts at vertex " << loop.vertices.front() << '\n';
     }
     return out.str();
 }

@@ -50,7 +50,10 @@ std::vector<BoundaryLoop> boundaryLoops(const Mesh& mesh) {
             auto range = outgoing.equal_range(b);
             size_t next = e;
             for (auto it = range.first; it != range.second; ++it)
-                if (!used[it->second]) { next = it->second; break; }
+                if (!used[it->second]) {
+                    next = it->second;
+                    break;
+                }
             if (next == e) break;
             e = next;
         }

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <sstream>
 
-#include <facedrive/mesh/mesh_check.h>
 #include <facedrive/core/file_reading.h>
-#include <facedrive/core/text_parse.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/core/text_parse.h>
+#include <facedrive/mesh/mesh_check.h>
 
 namespace fd {
 namespace {
@@ -27,7 +27,11 @@ Result<ObjFile> parseObj(const std::string& text, const std::string& name) {
     std::string lineText;
     int line = 0;
     // Face indices are resolved after all vertices are known, so keep the raw ones.
-    struct RawFace { std::vector<int> indices; int line; int vertexCountAtLine; };
+    struct RawFace {
+        std::vector<int> indices;
+        int line;
+        int vertexCountAtLine;
+    };
     std::vector<RawFace> faces;
     while (std::getline(stream, lineText)) {
         ++line;
@@ -38,10 +42,8 @@ Result<ObjFile> parseObj(const std::string& text, const std::string& name) {
             if (tokens.size() < 4) return objError(name, line, "vertex needs 3 coordinates, found " + std::to_string(tokens.size() - 1));
             Eigen::Vector3d p;
             for (int c = 0; c < 3; ++c) {
-                if (!parseDouble(tokens[c + 1], p[c]))
-                    return objError(name, line, "invalid vertex coordinate " + quote(tokens[c + 1]));
-                if (!std::isfinite(p[c]))
-                    return objError(name, line, "non-finite vertex coordinate " + quote(tokens[c + 1]));
+                if (!parseDouble(tokens[c + 1], p[c])) return objError(name, line, "invalid vertex coordinate " + quote(tokens[c + 1]));
+                if (!std::isfinite(p[c])) return objError(name, line, "non-finite vertex coordinate " + quote(tokens[c + 1]));
             }
             positions.push_back(p);
             obj.source.vertexLine.push_back(line);
@@ -51,8 +53,7 @@ Result<ObjFile> parseObj(const std::string& text, const std::string& name) {
             for (size_t t = 1; t < tokens.size(); ++t) {
                 const std::string_view first = tokens[t].substr(0, tokens[t].find('/'));
                 int index = 0;
-                if (!parseInt(first, index) || index == 0)
-                    return objError(name, line, "invalid face index " + quote(tokens[t]));
+                if (!parseInt(first, index) || index == 0) return objError(name, line, "invalid face index " + quote(tokens[t]));
                 face.indices.push_back(index);
             }
             faces.push_back(std::move(face));
@@ -66,8 +67,8 @@ Result<ObjFile> parseObj(const std::string& text, const std::string& name) {
             // Negative indices count back from the vertices defined so far.
             const int zeroBased = index > 0 ? index - 1 : face.vertexCountAtLine + index;
             if (zeroBased < 0 || zeroBased >= vertexCount)
-                return objError(name, face.line, "face index " + std::to_string(index) + " out of range (file has " +
-                                                     std::to_string(vertexCount) + " vertices)");
+                return objError(name, face.line,
+                                "face index " + std::to_string(index) + " out of range (file has " + std::to_string(vertexCount) + " vertices)");
             resolved.push_back(zeroBased);
         }
         for (size_t k = 1; k + 1 < resolved.size(); ++k) {
@@ -101,10 +102,8 @@ Result<Mesh> loadMesh(const std::string& path) {
 std::string formatObj(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles) {
     std::ostringstream out;
     out.precision(17);  // round-trips doubles exactly
-    for (int v = 0; v < vertices.rows(); ++v)
-        out << "v " << vertices(v, 0) << ' ' << vertices(v, 1) << ' ' << vertices(v, 2) << '\n';
-    for (int f = 0; f < triangles.rows(); ++f)
-        out << "f " << triangles(f, 0) + 1 << ' ' << triangles(f, 1) + 1 << ' ' << triangles(f, 2) + 1 << '\n';
+    for (int v = 0; v < vertices.rows(); ++v) out << "v " << vertices(v, 0) << ' ' << vertices(v, 1) << ' ' << vertices(v, 2) << '\n';
+    for (int f = 0; f < triangles.rows(); ++f) out << "f " << triangles(f, 0) + 1 << ' ' << triangles(f, 1) + 1 << ' ' << triangles(f, 2) + 1 << '\n';
     return out.str();
 }
 

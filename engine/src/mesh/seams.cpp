@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include <facedrive/numerics/point_index.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/numerics/point_index.h>
 
 namespace fd {
 

@@ -26,8 +26,7 @@ SparseCholesky::~SparseCholesky() = default;
 Result<SparseCholesky> SparseCholesky::factorise(const Eigen::SparseMatrix<double>& A) {
     auto impl = std::make_unique<Impl>();
     impl->solver.compute(A);
-    if (impl->solver.info() != Eigen::Success)
-        return makeError(ErrorCode::Singular, "sparse Cholesky factorisation failed: matrix is not positive definite");
+    if (impl->solver.info() != Eigen::Success) return makeError(ErrorCode::Singular, "sparse Cholesky factorisation failed: matrix is not positive definite");
     return SparseCholesky(std::move(impl));
 }
 

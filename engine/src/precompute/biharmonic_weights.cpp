@@ -7,9 +7,9 @@
 #include <Eigen/SparseCore>
 
 #include <facedrive/mesh/cotan_operators.h>
-#include <facedrive/runtime/rbf_kernels.h>
-#include <facedrive/numerics/sparse_cholesky.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/numerics/sparse_cholesky.h>
+#include <facedrive/runtime/rbf_kernels.h>
 
 namespace fd {
 namespace {
@@ -21,7 +21,7 @@ constexpr Eigen::Index kColumnsPerPass = 16;
 double meanNearestFeatureDistance(const Mesh& mesh, const std::vector<int>& featureVertices) {
     Eigen::MatrixX3d points(static_cast<Eigen::Index>(featureVertices.size()), 3);
     for (size_t i = 0; i < featureVertices.size(); ++i) points.row(static_cast<Eigen::Index>(i)) = mesh.vertices.row(featureVertices[i]);
-    return nearestNeighbourRadii(pairwiseDistances(points)).mean();
+    return nearestNeighborRadii(pairwiseDistances(points)).mean();
 }
 
 /// Keeps the K weights of largest magnitude seen so far for one vertex.
@@ -93,8 +93,7 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
     Eigen::MatrixXd energy = Qcc;
     if (nf > 0) {
         auto factor = SparseCholesky::factorise(Qff);
-        if (!factor)
-            return makeError(ErrorCode::Singular, "biharmonic weights: the energy matrix is not positive definite (degenerate triangles?)");
+        if (!factor) return makeError(ErrorCode::Singular, "biharmonic weights: the energy matrix is not positive definite (degenerate triangles?)");
         const Eigen::SparseMatrix<double> Qcf = Qfc.transpose();
         for (Eigen::Index first = 0; first < n; first += kColumnsPerPass) {
             const Eigen::Index width = std::min(kColumnsPerPass, n - first);
@@ -103,8 +102,7 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
             energy.middleCols(first, width) += Qcf * columns;
             for (Eigen::Index r = 0; r < nf; ++r) {
                 const size_t slot = static_cast<size_t>(freeVertices[r]) * kBiharmonicWeightsPerVertex;
-                for (Eigen::Index c = 0; c < width; ++c)
-                    offerWeight(&w.m_feature[slot], &w.m_weight[slot], static_cast<int>(first + c), columns(r, c));
+                for (Eigen::Index c = 0; c < width; ++c) offerWeight(&w.m_feature[slot], &w.m_weight[slot], static_cast<int>(first + c), columns(r, c));
             }
         }
     }

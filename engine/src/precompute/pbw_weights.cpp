@@ -17,7 +17,7 @@ std::vector<int> dominantFeatures(const Eigen::MatrixXd& geodesics) {
     return dominant;
 }
 
-std::vector<std::vector<int>> neighbouringCells(const Mesh& mesh, const std::vector<int>& dominant, int featureCount) {
+std::vector<std::vector<int>> neighboringCells(const Mesh& mesh, const std::vector<int>& dominant, int featureCount) {
     std::vector<std::set<int>> adjacent(static_cast<size_t>(featureCount));
     for (int f = 0; f < mesh.triangleCount(); ++f)
         for (int c = 0; c < 3; ++c) {
@@ -29,19 +29,17 @@ std::vector<std::vector<int>> neighbouringCells(const Mesh& mesh, const std::vec
     return result;
 }
 
-PbwTable computePbwWeights(const Mesh& mesh, const std::vector<int>& featureVertices, const Eigen::MatrixXd& geodesics,
-                           const PbwOptions& options) {
+PbwTable computePbwWeights(const Mesh& mesh, const std::vector<int>& featureVertices, const Eigen::MatrixXd& geodesics, const PbwOptions& options) {
     const int nv = mesh.vertexCount();
     const int n = static_cast<int>(featureVertices.size());
     const std::vector<int> dominant = dominantFeatures(geodesics);
-    const auto neighbours = neighbouringCells(mesh, dominant, n);
+    const auto neighbors = neighboringCells(mesh, dominant, n);
     std::vector<int> featureAtVertex(static_cast<size_t>(nv), -1);
     for (int i = 0; i < n; ++i) featureAtVertex[featureVertices[i]] = i;
 
     auto weightOf = [&](double geodesic, double d) {
         const double x = std::min(1.0, geodesic / d);
-        const double w = options.reading == PbwWeightReading::Cos ? std::cos(0.5 * std::numbers::pi * x)
-                                                                  : std::sin(0.5 * std::numbers::pi * x);
+        const double w = options.reading == PbwWeightReading::Cos ? std::cos(0.5 * std::numbers::pi * x) : std::sin(0.5 * std::numbers::pi * x);
         return std::clamp(w, 0.0, 1.0);
     };
 
@@ -58,7 +56,7 @@ PbwTable computePbwWeights(const Mesh& mesh, const std::vector<int>& featureVert
         const Eigen::Vector3d toP = P - m1;
         // (angle, feature) of neighbours within pi/2 of P - F1, smallest two kept.
         std::vector<std::pair<double, int>> candidates;
-        for (int i : neighbours[f1]) {
+        for (int i : neighbors[f1]) {
             const Eigen::Vector3d toF = mesh.vertices.row(featureVertices[i]).transpose() - m1;
             const double cosTheta = toP.dot(toF) / (toP.norm() * toF.norm());
             const double theta = std::acos(std::clamp(cosTheta, -1.0, 1.0));

@@ -4,10 +4,10 @@
 #include <chrono>
 #include <unordered_map>
 
-#include <facedrive/precompute/rbf_system.h>
-#include <facedrive/mesh/mesh_check.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/mesh/mesh_check.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/precompute/rbf_system.h>
 
 namespace fd {
 namespace {
@@ -21,8 +21,8 @@ Result<void> validateFeatures(const Mesh& mesh, const std::vector<FeaturePoint>&
     std::unordered_map<std::string, int> byName;
     for (const FeaturePoint& f : features) {
         if (f.vertex < 0 || f.vertex >= mesh.vertexCount())
-            return makeError(ErrorCode::InvalidInput, "feature " + quote(f.name) + ": vertex " + std::to_string(f.vertex) +
-                                                          " out of range (mesh has " + std::to_string(mesh.vertexCount()) + " vertices, 0-based)");
+            return makeError(ErrorCode::InvalidInput, "feature " + quote(f.name) + ": vertex " + std::to_string(f.vertex) + " out of range (mesh has " +
+                                                          std::to_string(mesh.vertexCount()) + " vertices, 0-based)");
         if (!byName.emplace(f.name, f.vertex).second) return makeError(ErrorCode::InvalidInput, "feature " + quote(f.name) + " is defined twice");
         if (auto [it, inserted] = byVertex.emplace(f.vertex, &f); !inserted)
             return makeError(ErrorCode::InvalidInput, "features " + quote(it->second->name) + " and " + quote(f.name) + " are both on vertex " +
@@ -135,7 +135,7 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
 
     start = Clock::now();
     const Eigen::MatrixXd euclidean = pairwiseDistances(runtime.featureRest);
-    auto global = RbfSystem::create(euclidean, nearestNeighbourRadii(euclidean), RadialKernel::Multiquadric);
+    auto global = RbfSystem::create(euclidean, nearestNeighborRadii(euclidean), RadialKernel::Multiquadric);
     if (!global) return prefixed(global.error(), "global multiquadric RBF: ");
     runtime.global = global->solver();
     std::optional<RbfSystem> grbf;
@@ -145,7 +145,7 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
         // Not symmetrised: the rows must be exactly what the evaluator reads at the
         // feature vertices, so that GRBF interpolates the features exactly.
         const Eigen::MatrixXd& g = runtime.featureGeodesics;
-        auto system = RbfSystem::create(g, nearestNeighbourRadii(g), options.grbfKernel);
+        auto system = RbfSystem::create(g, nearestNeighborRadii(g), options.grbfKernel);
         if (!system) return prefixed(system.error(), "GRBF: ");
         runtime.grbf = system->solver();
         grbf.emplace(std::move(*system));

@@ -97,7 +97,8 @@ Result<void> decodeFrame(const uint8_t* data, size_t size, LiveFrame& frame) {
         const uint32_t length = bigEndian32(data + at);
         at += 4;
         if (length == 0 || length % 4 != 0 || length > size - at)
-            return malformed("an element of " + std::to_string(length) + " bytes at byte " + std::to_string(at - 4) + " (" + std::to_string(size - at) + " left)");
+            return malformed("an element of " + std::to_string(length) + " bytes at byte " + std::to_string(at - 4) + " (" + std::to_string(size - at) +
+                             " left)");
         if (data[at] == '#') return malformed("a nested bundle at byte " + std::to_string(at));
         MessageReader message(data + at, data + at + length);
         at += length;

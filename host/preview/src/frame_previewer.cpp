@@ -25,15 +25,15 @@ Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(standalone::Stand
     p->m_normals = std::move(*normals);
     p->m_camera = framedCamera(settings.view, lower, upper, settings.width, settings.height);
     const int nv = rig.mesh.vertexCount();
-    if (settings.colouring == PreviewColouring::Skin)
-        for (int v = 0; v < nv; ++v) p->m_fixedColours.insert(p->m_fixedColours.end(), {kSkin.x(), kSkin.y(), kSkin.z()});
-    if (settings.colouring == PreviewColouring::Cells) {
+    if (settings.coloring == PreviewColoring::Skin)
+        for (int v = 0; v < nv; ++v) p->m_fixedColors.insert(p->m_fixedColors.end(), {kSkin.x(), kSkin.y(), kSkin.z()});
+    if (settings.coloring == PreviewColoring::Cells) {
         for (int v = 0; v < nv; ++v) {
-            const Rgb c = cellColour(rig.tables.pbwFeature[3 * static_cast<size_t>(v)]);  // PBW's slot 0: the geodesic cell
-            p->m_fixedColours.insert(p->m_fixedColours.end(), {c.x(), c.y(), c.z()});
+            const Rgb c = cellColor(rig.tables.pbwFeature[3 * static_cast<size_t>(v)]);  // PBW's slot 0: the geodesic cell
+            p->m_fixedColors.insert(p->m_fixedColors.end(), {c.x(), c.y(), c.z()});
         }
     }
-    if (settings.colouring == PreviewColouring::Weights) {
+    if (settings.coloring == PreviewColoring::Weights) {
         std::vector<float> w(static_cast<size_t>(nv), 0.0f);
         const bool biharmonic = settings.weightsOf == DeformationMethod::Biharmonic;
         if (biharmonic && rig.tables.biharmonicWeight.empty()) return makeError(ErrorCode::Unsupported, "the rig was built without biharmonic weights");
@@ -44,7 +44,7 @@ Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(standalone::Stand
                 if (feature[static_cast<size_t>(v) * k + j] == settings.feature)
                     w[v] += biharmonic ? rig.tables.biharmonicWeight[static_cast<size_t>(v) * k + j] : rig.tables.pbwWeight[static_cast<size_t>(v) * k + j];
         for (float& x : w) x = std::max(0.0f, x);  // the small negative lobes of biharmonic weights show as 0
-        p->m_fixedColours = heatColours(w, 1.0f);
+        p->m_fixedColors = heatColors(w, 1.0f);
     }
     return p;
 }
@@ -53,15 +53,15 @@ Result<RgbaImage> FramePreviewer::render(const std::vector<float>& positions, co
     std::vector<float> normals(positions.size());
     if (auto done = m_normals->normalsOf(positions.data(), normals.data()); !done) return done.error();
     std::vector<float> heat;  // the overlays that change with the pose
-    if (m_settings.colouring == PreviewColouring::Displacement) heat = heatColours(vertexDistances(positions, m_rig.tables.restPositions), top);
-    if (m_settings.colouring == PreviewColouring::Error) {
+    if (m_settings.coloring == PreviewColoring::Displacement) heat = heatColors(vertexDistances(positions, m_rig.tables.restPositions), top);
+    if (m_settings.coloring == PreviewColoring::Error) {
         if (!truth) return makeError(ErrorCode::InvalidInput, "the error overlay needs the true pose");
-        heat = heatColours(vertexDistances(positions, *truth), top);
+        heat = heatColors(vertexDistances(positions, *truth), top);
     }
-    const std::vector<float>& colours = heat.empty() ? m_fixedColours : heat;
-    auto image = m_renderer->render(positions.data(), normals.data(), colours.data(), m_camera, kPreviewBackground);
+    const std::vector<float>& colors = heat.empty() ? m_fixedColors : heat;
+    auto image = m_renderer->render(positions.data(), normals.data(), colors.data(), m_camera, kPreviewBackground);
     if (!image) return image.error();
-    if (m_settings.colouring == PreviewColouring::Cells)  // feature points facing the camera, as dots
+    if (m_settings.coloring == PreviewColoring::Cells)  // feature points facing the camera, as dots
         for (const FeaturePoint& f : m_rig.features) {
             const Eigen::Vector3f p(positions[3 * f.vertex], positions[3 * f.vertex + 1], positions[3 * f.vertex + 2]);
             const Eigen::Vector3f n(normals[3 * f.vertex], normals[3 * f.vertex + 1], normals[3 * f.vertex + 2]);
@@ -72,9 +72,8 @@ Result<RgbaImage> FramePreviewer::render(const std::vector<float>& positions, co
             fillDisc(*image, x, y, r + 1.5f, Rgb(1, 1, 1));
             fillDisc(*image, x, y, r, Rgb(0.05f, 0.05f, 0.05f));
         }
-    if (m_settings.colouring == PreviewColouring::Displacement || m_settings.colouring == PreviewColouring::Error)
-        drawLegend(*image, top, m_settings.units);
-    if (m_settings.colouring == PreviewColouring::Weights) drawLegend(*image, 1.0f, "");
+    if (m_settings.coloring == PreviewColoring::Displacement || m_settings.coloring == PreviewColoring::Error) drawLegend(*image, top, m_settings.units);
+    if (m_settings.coloring == PreviewColoring::Weights) drawLegend(*image, 1.0f, "");
     return image;
 }
 

@@ -21,23 +21,23 @@ struct PushConstants {
 
 }  // namespace
 
-Result<std::unique_ptr<PreviewPipeline>> PreviewPipeline::create(VkDevice device, VkFormat colourFormat, VkImageLayout finalColourLayout) {
+Result<std::unique_ptr<PreviewPipeline>> PreviewPipeline::create(VkDevice device, VkFormat colorFormat, VkImageLayout finalColorLayout) {
     std::unique_ptr<PreviewPipeline> p(new PreviewPipeline(device));
-    if (auto made = p->createRenderPass(colourFormat, finalColourLayout); !made) return made.error();
+    if (auto made = p->createRenderPass(colorFormat, finalColorLayout); !made) return made.error();
     if (auto made = p->createPipeline(); !made) return made.error();
     return p;
 }
 
-Result<void> PreviewPipeline::createRenderPass(VkFormat colourFormat, VkImageLayout finalColourLayout) {
+Result<void> PreviewPipeline::createRenderPass(VkFormat colorFormat, VkImageLayout finalColorLayout) {
     VkAttachmentDescription attachments[2] = {};
-    attachments[0].format = colourFormat;
+    attachments[0].format = colorFormat;
     attachments[0].samples = VK_SAMPLE_COUNT_1_BIT;
     attachments[0].loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     attachments[0].storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     attachments[0].stencilLoadOp = VK_ATTACHMENT_LOAD_OP_DONT_CARE;
     attachments[0].stencilStoreOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
     attachments[0].initialLayout = VK_IMAGE_LAYOUT_UNDEFINED;
-    attachments[0].finalLayout = finalColourLayout;
+    attachments[0].finalLayout = finalColorLayout;
     attachments[1] = attachments[0];
     attachments[1].format = kPreviewDepthFormat;
     attachments[1].storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
@@ -93,13 +93,14 @@ Result<void> PreviewPipeline::createPipeline() {
     if (result)
         if (VkResult r = vkCreatePipelineLayout(m_device, &layout, nullptr, &m_layout); r != VK_SUCCESS) result = vk::vulkanError("vkCreatePipelineLayout", r);
     if (result) {
-        VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}, {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
+        VkPipelineShaderStageCreateInfo stages[2] = {{VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO},
+                                                     {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO}};
         stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT, stages[0].module = modules[0], stages[0].pName = "main";
         stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT, stages[1].module = modules[1], stages[1].pName = "main";
         const VkVertexInputBindingDescription binding{0, 4 * kPreviewFloatsPerVertex, VK_VERTEX_INPUT_RATE_VERTEX};
         const VkVertexInputAttributeDescription attributes[3] = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, 0},
                                                                  {1, 0, VK_FORMAT_R32G32B32_SFLOAT, 4 * kPreviewNormalOffset},
-                                                                 {2, 0, VK_FORMAT_R32G32B32_SFLOAT, 4 * kPreviewColourOffset}};
+                                                                 {2, 0, VK_FORMAT_R32G32B32_SFLOAT, 4 * kPreviewColorOffset}};
         VkPipelineVertexInputStateCreateInfo input{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
         input.vertexBindingDescriptionCount = 1;
         input.pVertexBindingDescriptions = &binding;

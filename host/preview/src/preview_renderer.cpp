@@ -8,7 +8,6 @@
 #include <cstring>
 #include <Eigen/Geometry>
 
-
 namespace fd::preview {
 namespace {
 
@@ -48,7 +47,8 @@ Result<std::unique_ptr<PreviewRenderer>> PreviewRenderer::create(standalone::Sta
     r->m_width = width, r->m_height = height, r->m_vertexCount = vertexCount;
     r->m_indexCount = static_cast<uint32_t>(triangles.size());
     constexpr VkMemoryPropertyFlags host = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
-    auto vertices = standalone::DeviceBuffer::create(device, std::max<VkDeviceSize>(16, 4ull * kPreviewFloatsPerVertex * vertexCount), VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, host);
+    auto vertices = standalone::DeviceBuffer::create(device, std::max<VkDeviceSize>(16, 4ull * kPreviewFloatsPerVertex * vertexCount),
+                                                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, host);
     if (!vertices) return vertices.error();
     r->m_vertices = std::move(*vertices);
     auto indices = standalone::DeviceBuffer::create(device, std::max<VkDeviceSize>(16, 4ull * r->m_indexCount), VK_BUFFER_USAGE_INDEX_BUFFER_BIT, host);
@@ -73,9 +73,9 @@ Result<std::unique_ptr<PreviewRenderer>> PreviewRenderer::create(standalone::Sta
 Result<void> PreviewRenderer::createTargets() {
     const vk::DeviceContext ctx = m_device.context();
     const auto w = static_cast<uint32_t>(m_width), h = static_cast<uint32_t>(m_height);
-    auto colour = createDeviceImage(ctx, kColorFormat, w, h, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
-    if (!colour) return colour.error();
-    m_color = *colour;
+    auto color = createDeviceImage(ctx, kColorFormat, w, h, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT, VK_IMAGE_ASPECT_COLOR_BIT);
+    if (!color) return color.error();
+    m_color = *color;
     auto depth = createDeviceImage(ctx, kPreviewDepthFormat, w, h, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, VK_IMAGE_ASPECT_DEPTH_BIT);
     if (!depth) return depth.error();
     m_depth = *depth;
@@ -97,7 +97,7 @@ Result<RgbaImage> PreviewRenderer::render(const float* positions, const float* n
     for (int p = 0; p < m_vertexCount; ++p) {
         std::memcpy(v + kPreviewFloatsPerVertex * p, positions + 3 * p, 12);
         std::memcpy(v + kPreviewFloatsPerVertex * p + kPreviewNormalOffset, normals + 3 * p, 12);
-        std::memcpy(v + kPreviewFloatsPerVertex * p + kPreviewColourOffset, colors + 3 * p, 12);
+        std::memcpy(v + kPreviewFloatsPerVertex * p + kPreviewColorOffset, colors + 3 * p, 12);
     }
     VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     begin.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;

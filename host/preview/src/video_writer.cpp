@@ -31,8 +31,8 @@ Result<std::unique_ptr<VideoWriter>> VideoWriter::open(const std::string& path, 
     w->m_width = width, w->m_height = height;
     std::ostringstream command;
     // yuv420p (what players expect) needs even sizes: pad by a pixel where odd.
-    command << "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s " << width << "x" << height << " -r " << fps
-            << " -i - -vf " << shellQuoted("pad=ceil(iw/2)*2:ceil(ih/2)*2") << " -pix_fmt yuv420p -f mp4 " << shellQuoted(w->m_tempPath);
+    command << "ffmpeg -loglevel error -y -f rawvideo -pix_fmt rgba -s " << width << "x" << height << " -r " << fps << " -i - -vf "
+            << shellQuoted("pad=ceil(iw/2)*2:ceil(ih/2)*2") << " -pix_fmt yuv420p -f mp4 " << shellQuoted(w->m_tempPath);
     std::signal(SIGPIPE, SIG_IGN);  // an ffmpeg that dies makes write() fail with a message, not kill us
     w->m_pipe = ::popen(command.str().c_str(), "w");
     if (!w->m_pipe) return makeError(ErrorCode::IoError, path + ": cannot start ffmpeg");

@@ -35,9 +35,7 @@ std::optional<DeviceClock> DeviceClock::of(const StandaloneDevice& device) {
     return clock;
 }
 
-double DeviceClock::millisecondsBetween(uint64_t earlier, uint64_t later) const {
-    return static_cast<double>((later - earlier) & m_mask) * m_nsPerTick * 1e-6;
-}
+double DeviceClock::millisecondsBetween(uint64_t earlier, uint64_t later) const { return static_cast<double>((later - earlier) & m_mask) * m_nsPerTick * 1e-6; }
 
 Result<std::chrono::steady_clock::time_point> DeviceClock::toHost(uint64_t ticks) const {
     if (!m_calibrated) return makeError(ErrorCode::Unsupported, "this device's timestamps cannot be put on the host's clock");

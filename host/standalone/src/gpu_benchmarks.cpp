@@ -93,7 +93,8 @@ Result<GpuFrameTimes> benchmarkGpuFaces(StandaloneDevice& device, const RigRunti
     std::unique_ptr<vk::GpuBatch> batch;
     const uint32_t n = static_cast<uint32_t>(faces);
     if (batched) {
-        auto made = vk::GpuBatch::create(**evaluator, {1, n, n * static_cast<uint32_t>(rig.mesh.vertexCount()), n * static_cast<uint32_t>(rig.tables.vertexFans.ring.size())});
+        auto made = vk::GpuBatch::create(
+            **evaluator, {1, n, n * static_cast<uint32_t>(rig.mesh.vertexCount()), n * static_cast<uint32_t>(rig.tables.vertexFans.ring.size())});
         if (!made) return made.error();
         batch = std::move(*made);
     }
@@ -111,7 +112,12 @@ Result<GpuFrameTimes> benchmarkGpuFaces(StandaloneDevice& device, const RigRunti
         rigs.push_back(std::move(*gpu));
         outputs.push_back(*output);
     }
-    if (auto done = runOnce(device, *cmd, [&](VkCommandBuffer c) { for (auto& gpu : rigs) gpu->recordUpload(c); }); !done) return done.error();
+    if (auto done = runOnce(device, *cmd,
+                            [&](VkCommandBuffer c) {
+                                for (auto& gpu : rigs) gpu->recordUpload(c);
+                            });
+        !done)
+        return done.error();
     for (auto& gpu : rigs) gpu->releaseUploadBuffers();
     times.createMs = msSince(t0);
     times.shape = (*evaluator)->dispatchShape();

@@ -117,8 +117,8 @@ Result<void> GpuEvaluator::normalsOf(const float* positions, float* normals) {
 
 std::string GpuEvaluator::description() const {
     const vk::DispatchShape shape = m_rig->dispatchShape();
-    return "vulkan: " + m_device.deviceName() + (m_device.isCpu() ? " (a CPU device)" : "") + ", workgroups of " + std::to_string(shape.workgroupSize) +
-           " x " + std::to_string(shape.verticesPerInvocation) + " vertices";
+    return "vulkan: " + m_device.deviceName() + (m_device.isCpu() ? " (a CPU device)" : "") + ", workgroups of " + std::to_string(shape.workgroupSize) + " x " +
+           std::to_string(shape.verticesPerInvocation) + " vertices";
 }
 
 GpuEvaluator::~GpuEvaluator() {

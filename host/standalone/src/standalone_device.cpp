@@ -13,8 +13,7 @@
 namespace fd::standalone {
 namespace {
 
-
-Result<void> initialiseLoader() {
+Result<void> initializeLoader() {
     static std::once_flag once;
     static VkResult result = VK_SUCCESS;
     std::call_once(once, [] { result = volkInitialize(); });
@@ -63,7 +62,8 @@ Result<VkInstance> createInstance(bool validation, const std::vector<std::string
     std::vector<const char*> extensions;
     for (const std::string& e : extraExtensions) extensions.push_back(e.c_str());
     if (validation) {
-        if (!hasLayer(layer)) return makeError(ErrorCode::Device, "validation requested but VK_LAYER_KHRONOS_validation is not installed (vulkan-validationlayers)");
+        if (!hasLayer(layer))
+            return makeError(ErrorCode::Device, "validation requested but VK_LAYER_KHRONOS_validation is not installed (vulkan-validationlayers)");
         info.enabledLayerCount = 1;
         info.ppEnabledLayerNames = &layer;
         extensions.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
@@ -81,7 +81,7 @@ Result<VkInstance> createInstance(bool validation, const std::vector<std::string
 }  // namespace
 
 Result<std::vector<PhysicalDeviceInfo>> StandaloneDevice::listDevices() {
-    if (auto ok = initialiseLoader(); !ok) return ok.error();
+    if (auto ok = initializeLoader(); !ok) return ok.error();
     auto instance = createInstance(false);
     if (!instance) return instance.error();
     uint32_t count = 0;
@@ -99,7 +99,7 @@ Result<std::vector<PhysicalDeviceInfo>> StandaloneDevice::listDevices() {
 }
 
 Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const StandaloneDeviceOptions& options) {
-    if (auto ok = initialiseLoader(); !ok) return ok.error();
+    if (auto ok = initializeLoader(); !ok) return ok.error();
     std::unique_ptr<StandaloneDevice> s(new StandaloneDevice());  // the destructor undoes a partial create
     auto instance = createInstance(options.validation, options.instanceExtensions);
     if (!instance) return instance.error();
@@ -107,15 +107,14 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
     if (options.validation) {
         VkDebugUtilsMessengerCreateInfoEXT info{VK_STRUCTURE_TYPE_DEBUG_UTILS_MESSENGER_CREATE_INFO_EXT};
         info.messageSeverity = VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_SEVERITY_ERROR_BIT_EXT;
-        info.messageType = VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT |
-                           VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
+        info.messageType =
+            VK_DEBUG_UTILS_MESSAGE_TYPE_GENERAL_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_VALIDATION_BIT_EXT | VK_DEBUG_UTILS_MESSAGE_TYPE_PERFORMANCE_BIT_EXT;
         info.pfnUserCallback = &StandaloneDevice::onMessage;
         info.pUserData = s.get();
         auto create = instanceFunction<PFN_vkCreateDebugUtilsMessengerEXT>(s->m_instance, "vkCreateDebugUtilsMessengerEXT");
         s->m_destroyMessenger = instanceFunction<PFN_vkDestroyDebugUtilsMessengerEXT>(s->m_instance, "vkDestroyDebugUtilsMessengerEXT");
         if (!create || !s->m_destroyMessenger) return makeError(ErrorCode::Device, "the validation layer has no VK_EXT_debug_utils");
-        if (VkResult r = create(s->m_instance, &info, nullptr, &s->m_messenger); r != VK_SUCCESS)
-            return vk::vulkanError("vkCreateDebugUtilsMessengerEXT", r);
+        if (VkResult r = create(s->m_instance, &info, nullptr, &s->m_messenger); r != VK_SUCCESS) return vk::vulkanError("vkCreateDebugUtilsMessengerEXT", r);
     }
     uint32_t count = 0;
     vkEnumeratePhysicalDevices(s->m_instance, &count, nullptr);
@@ -152,7 +151,9 @@ Result<std::unique_ptr<StandaloneDevice>> StandaloneDevice::create(const Standal
         if ((families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) && (families[i].queueFlags & VK_QUEUE_GRAPHICS_BIT) && presents(i)) family = static_cast<int>(i);
     for (uint32_t i = 0; i < count && family < 0 && !window; ++i)
         if (families[i].queueFlags & VK_QUEUE_COMPUTE_BIT) family = static_cast<int>(i);
-    if (family < 0) return makeError(ErrorCode::Device, s->m_deviceName + (window ? " has no queue that computes, draws and presents to the window" : " has no compute queue"));
+    if (family < 0)
+        return makeError(ErrorCode::Device,
+                         s->m_deviceName + (window ? " has no queue that computes, draws and presents to the window" : " has no compute queue"));
     if (window && !hasDeviceExtension(s->m_physical, VK_KHR_SWAPCHAIN_EXTENSION_NAME))
         return makeError(ErrorCode::Device, s->m_deviceName + " cannot present to a window (no VK_KHR_swapchain)");
     s->m_queueFamily = static_cast<uint32_t>(family);
@@ -223,7 +224,7 @@ Result<void> StandaloneDevice::submitAndWait(VkCommandBuffer cmd) {
 }
 
 VKAPI_ATTR VkBool32 VKAPI_CALL StandaloneDevice::onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT, VkDebugUtilsMessageTypeFlagsEXT,
-                                                            const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
+                                                           const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
     static_cast<StandaloneDevice*>(self)->m_messages.emplace_back(data && data->pMessage ? data->pMessage : "(no message)");
     return VK_FALSE;
 }

@@ -23,9 +23,9 @@ bool quadIsHole(double u, double v, double rowHeight) {
 Eigen::Vector3d facePoint(double u, double v) {
     const double x = 7.0 * u, y = 9.0 * v;
     double z = 6.0 * std::sqrt(std::max(0.02, 1.0 - 0.75 * u * u - 0.35 * v * v));
-    z += 1.8 * std::exp(-(u * u / 0.012 + std::pow(v - 0.02, 2) / 0.06));         // nose
-    z += 0.5 * std::exp(-(std::pow(v - 0.52, 2) / 0.01)) * (1.0 - 0.5 * u * u);    // brow ridge
-    z += 0.6 * std::exp(-(u * u / 0.08 + std::pow(v + 0.85, 2) / 0.02));          // chin
+    z += 1.8 * std::exp(-(u * u / 0.012 + std::pow(v - 0.02, 2) / 0.06));                             // nose
+    z += 0.5 * std::exp(-(std::pow(v - 0.52, 2) / 0.01)) * (1.0 - 0.5 * u * u);                       // brow ridge
+    z += 0.6 * std::exp(-(u * u / 0.08 + std::pow(v + 0.85, 2) / 0.02));                              // chin
     z -= 0.7 * std::exp(-(std::pow(std::abs(u) - kEyeU, 2) / 0.02 + std::pow(v - kEyeV, 2) / 0.02));  // eye sockets
     return {x, y, z};
 }
@@ -37,16 +37,16 @@ struct NamedSpot {
 
 // Feature layout, in the spirit of a 40-60 marker facial capture.
 const NamedSpot kSpots[] = {
-    {"ForeHead_M", 0.0, 0.9},    {"ForeHead_L", 0.4, 0.88},   {"ForeHead_R", -0.4, 0.88},  {"Temple_L", 0.82, 0.45},
-    {"Temple_R", -0.82, 0.45},   {"Brow_Inner_L", 0.17, 0.55}, {"Brow_Inner_R", -0.17, 0.55}, {"Brow_Mid_L", 0.38, 0.6},
-    {"Brow_Mid_R", -0.38, 0.6},  {"Brow_Outer_L", 0.6, 0.55}, {"Brow_Outer_R", -0.6, 0.55}, {"Lid_Upper_L", 0.38, 0.35},
-    {"Lid_Upper_R", -0.38, 0.35}, {"Lid_Lower_L", 0.38, 0.25}, {"Lid_Lower_R", -0.38, 0.25}, {"Eye_Inner_L", 0.22, 0.3},
-    {"Eye_Inner_R", -0.22, 0.3},  {"Eye_Outer_L", 0.54, 0.3},  {"Eye_Outer_R", -0.54, 0.3},  {"NoseTop", 0.0, 0.35},
-    {"NoseTip", 0.0, 0.02},      {"Nostril_L", 0.13, -0.12},  {"Nostril_R", -0.13, -0.12}, {"Cheek_L", 0.55, -0.05},
-    {"Cheek_R", -0.55, -0.05},   {"CheekLow_L", 0.68, -0.4},  {"CheekLow_R", -0.68, -0.4}, {"UpperLip_M", 0.0, -0.41},
-    {"UpperLip_L", 0.16, -0.41}, {"UpperLip_R", -0.16, -0.41}, {"LowerLip_M", 0.0, -0.46}, {"LowerLip_L", 0.16, -0.46},
+    {"ForeHead_M", 0.0, 0.9},     {"ForeHead_L", 0.4, 0.88},       {"ForeHead_R", -0.4, 0.88},       {"Temple_L", 0.82, 0.45},
+    {"Temple_R", -0.82, 0.45},    {"Brow_Inner_L", 0.17, 0.55},    {"Brow_Inner_R", -0.17, 0.55},    {"Brow_Mid_L", 0.38, 0.6},
+    {"Brow_Mid_R", -0.38, 0.6},   {"Brow_Outer_L", 0.6, 0.55},     {"Brow_Outer_R", -0.6, 0.55},     {"Lid_Upper_L", 0.38, 0.35},
+    {"Lid_Upper_R", -0.38, 0.35}, {"Lid_Lower_L", 0.38, 0.25},     {"Lid_Lower_R", -0.38, 0.25},     {"Eye_Inner_L", 0.22, 0.3},
+    {"Eye_Inner_R", -0.22, 0.3},  {"Eye_Outer_L", 0.54, 0.3},      {"Eye_Outer_R", -0.54, 0.3},      {"NoseTop", 0.0, 0.35},
+    {"NoseTip", 0.0, 0.02},       {"Nostril_L", 0.13, -0.12},      {"Nostril_R", -0.13, -0.12},      {"Cheek_L", 0.55, -0.05},
+    {"Cheek_R", -0.55, -0.05},    {"CheekLow_L", 0.68, -0.4},      {"CheekLow_R", -0.68, -0.4},      {"UpperLip_M", 0.0, -0.41},
+    {"UpperLip_L", 0.16, -0.41},  {"UpperLip_R", -0.16, -0.41},    {"LowerLip_M", 0.0, -0.46},       {"LowerLip_L", 0.16, -0.46},
     {"LowerLip_R", -0.16, -0.46}, {"MouthCorner_L", 0.34, -0.435}, {"MouthCorner_R", -0.34, -0.435}, {"Chin_M", 0.0, -0.82},
-    {"Jaw_L", 0.42, -0.75},      {"Jaw_R", -0.42, -0.75},     {"JawBack_L", 0.78, -0.7},   {"JawBack_R", -0.78, -0.7},
+    {"Jaw_L", 0.42, -0.75},       {"Jaw_R", -0.42, -0.75},         {"JawBack_L", 0.78, -0.7},        {"JawBack_R", -0.78, -0.7},
 };
 
 double bump(double t, double start, double end) {
@@ -73,8 +73,8 @@ DemoFace makeDemoFace(int rows) {
     for (int r = 0; r < rows; ++r)
         for (int c = 0; c < cols; ++c) {
             const int a = r * (cols + 1) + c, b = a + 1, d = a + cols + 1, e = d + 1;
-            const Eigen::Vector2d centre = 0.25 * (params[a] + params[b] + params[d] + params[e]);
-            if (quadIsHole(centre.x(), centre.y(), rowHeight)) continue;
+            const Eigen::Vector2d center = 0.25 * (params[a] + params[b] + params[d] + params[e]);
+            if (quadIsHole(center.x(), center.y(), rowHeight)) continue;
             if ((r + c) % 2) {
                 triangles.emplace_back(a, b, e);
                 triangles.emplace_back(a, e, d);

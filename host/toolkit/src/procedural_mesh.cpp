@@ -41,7 +41,8 @@ Mesh makeGrid(int nx, int ny, double width, double height) {
     for (int r = 0; r <= ny; ++r)
         for (int c = 0; c <= nx; ++c) v.emplace_back(width * (c / double(nx) - 0.5), height * (r / double(ny) - 0.5), 0.0);
     std::vector<Eigen::Vector3i> t;
-    latticeTriangles(ny, nx, [&](int r, int c) { return r * (nx + 1) + c; }, t);
+    latticeTriangles(
+        ny, nx, [&](int r, int c) { return r * (nx + 1) + c; }, t);
     return fromLists(v, t);
 }
 
@@ -69,17 +70,17 @@ Mesh makeAnnulus(double innerRadius, double outerRadius, int radialSegments, int
         }
     }
     std::vector<Eigen::Vector3i> t;
-    latticeTriangles(radialSegments, angularSegments, [&](int r, int a) { return r * angularSegments + a % angularSegments; }, t);
+    latticeTriangles(
+        radialSegments, angularSegments, [&](int r, int a) { return r * angularSegments + a % angularSegments; }, t);
     return fromLists(v, t);
 }
 
 Mesh makeIcosphere(double radius, int subdivisions) {
     const double g = (1.0 + std::sqrt(5.0)) / 2.0;
-    std::vector<Eigen::Vector3d> v = {{-1, g, 0}, {1, g, 0}, {-1, -g, 0}, {1, -g, 0}, {0, -1, g}, {0, 1, g},
-                                      {0, -1, -g}, {0, 1, -g}, {g, 0, -1}, {g, 0, 1}, {-g, 0, -1}, {-g, 0, 1}};
-    std::vector<Eigen::Vector3i> t = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},
-                                      {11, 10, 2}, {10, 7, 6}, {7, 1, 8},  {3, 9, 4},  {3, 4, 2},   {3, 2, 6}, {3, 6, 8},
-                                      {3, 8, 9},  {4, 9, 5},  {2, 4, 11},  {6, 2, 10}, {8, 6, 7},   {9, 8, 1}};
+    std::vector<Eigen::Vector3d> v = {{-1, g, 0},  {1, g, 0},  {-1, -g, 0}, {1, -g, 0}, {0, -1, g},  {0, 1, g},
+                                      {0, -1, -g}, {0, 1, -g}, {g, 0, -1},  {g, 0, 1},  {-g, 0, -1}, {-g, 0, 1}};
+    std::vector<Eigen::Vector3i> t = {{0, 11, 5}, {0, 5, 1}, {0, 1, 7}, {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
+                                      {3, 9, 4},  {3, 4, 2}, {3, 2, 6}, {3, 6, 8},  {3, 8, 9},   {4, 9, 5}, {2, 4, 11}, {6, 2, 10},  {8, 6, 7},  {9, 8, 1}};
     for (auto& p : v) p.normalize();
     for (int s = 0; s < subdivisions; ++s) {
         std::map<std::pair<int, int>, int> midpoint;
@@ -111,7 +112,8 @@ Mesh makeCylinder(double radius, double height, int angularSegments, int heightS
             v.emplace_back(radius * std::cos(angle), radius * std::sin(angle), height * h / heightSegments);
         }
     std::vector<Eigen::Vector3i> t;
-    latticeTriangles(heightSegments, angularSegments, [&](int h, int a) { return h * angularSegments + a % angularSegments; }, t);
+    latticeTriangles(
+        heightSegments, angularSegments, [&](int h, int a) { return h * angularSegments + a % angularSegments; }, t);
     return fromLists(v, t);
 }
 

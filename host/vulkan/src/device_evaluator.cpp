@@ -51,7 +51,8 @@ Result<std::unique_ptr<DeviceEvaluator>> DeviceEvaluator::create(const DeviceCon
     auto functions = loadFunctions(context.instance, context.device, context.getInstanceProcAddr);
     if (!functions) return functions.error();
     if (context.bufferDeviceAddress && !functions->vkGetBufferDeviceAddress)
-        return makeError(ErrorCode::Device, "DeviceContext says the device has buffer device addresses, but vkGetBufferDeviceAddress is not available (Vulkan 1.2)");
+        return makeError(ErrorCode::Device,
+                         "DeviceContext says the device has buffer device addresses, but vkGetBufferDeviceAddress is not available (Vulkan 1.2)");
     std::unique_ptr<DeviceEvaluator> evaluator(new DeviceEvaluator());  // its destructor frees whatever was made if a step fails
     State* e = evaluator->m_state.get();
     e->vk = *functions;
@@ -66,8 +67,8 @@ Result<std::unique_ptr<DeviceEvaluator>> DeviceEvaluator::create(const DeviceCon
     if (options.workgroupSize) e->shape.workgroupSize = options.workgroupSize;
     const uint32_t maxGroup = std::min(e->limits.maxComputeWorkGroupSize[0], e->limits.maxComputeWorkGroupInvocations);
     if (e->shape.workgroupSize > maxGroup)
-        return makeError(ErrorCode::Unsupported, "DeviceEvaluator: workgroups of " + std::to_string(e->shape.workgroupSize) + ", the device takes at most " +
-                                                     std::to_string(maxGroup));
+        return makeError(ErrorCode::Unsupported,
+                         "DeviceEvaluator: workgroups of " + std::to_string(e->shape.workgroupSize) + ", the device takes at most " + std::to_string(maxGroup));
 
     if (auto made = createLayouts(vk, context, FD_BINDING_COUNT, &State::descriptorType, sizeof(gpu::FdPushConstants), e->setLayout, e->pipelineLayout); !made)
         return made.error();
@@ -94,7 +95,7 @@ Result<void> DeviceEvaluator::State::createPipelines(VkPipelineCache cache) {
                                                  {3, offsetof(DeformConstants, workgroupSize), sizeof(uint32_t)},
                                                  {4, offsetof(DeformConstants, compactBiharmonic), sizeof(VkBool32)}};
     const VkSpecializationMapEntry sizeEntry{0, 0, sizeof(uint32_t)};  // the normals passes: the workgroup size
-    const VkSpecializationInfo normalsSpecialisation{1, &sizeEntry, sizeof(uint32_t), &shape.workgroupSize};
+    const VkSpecializationInfo normalsSpecialization{1, &sizeEntry, sizeof(uint32_t), &shape.workgroupSize};
     const DeformConstants variants[kVariantCount] = {
         {shape.verticesPerInvocation, FD_METHOD_HYBRID, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
         {shape.verticesPerInvocation, FD_METHOD_PBW, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
@@ -104,13 +105,13 @@ Result<void> DeviceEvaluator::State::createPipelines(VkPipelineCache cache) {
         {shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
         {shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_TRUE},
     };
-    VkSpecializationInfo specialisations[kVariantCount];
+    VkSpecializationInfo specializations[kVariantCount];
     VkComputePipelineCreateInfo infos[2 * kVariantCount + 2];
     VkPipeline* targets[2 * kVariantCount + 2];
     uint32_t count = 0;
-    const auto add = [&](VkShaderModule module, const VkSpecializationInfo* specialisation, VkPipelineLayout layout, VkPipeline* target) {
+    const auto add = [&](VkShaderModule module, const VkSpecializationInfo* specialization, VkPipelineLayout layout, VkPipeline* target) {
         infos[count] = {VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
-        infos[count].stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", specialisation};
+        infos[count].stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, nullptr, 0, VK_SHADER_STAGE_COMPUTE_BIT, module, "main", specialization};
         infos[count].layout = layout;
         targets[count++] = target;
     };
@@ -130,13 +131,13 @@ Result<void> DeviceEvaluator::State::createPipelines(VkPipelineCache cache) {
     }
     if (r == VK_SUCCESS) {
         for (uint32_t v = 0; v < kVariantCount; ++v) {
-            specialisations[v] = {5, entries, sizeof(DeformConstants), &variants[v]};
-            add(modules[0], &specialisations[v], pipelineLayout, &deform[v]);
+            specializations[v] = {5, entries, sizeof(DeformConstants), &variants[v]};
+            add(modules[0], &specializations[v], pipelineLayout, &deform[v]);
         }
-        add(modules[1], &normalsSpecialisation, pipelineLayout, &normals);
+        add(modules[1], &normalsSpecialization, pipelineLayout, &normals);
         if (batches) {
-            for (uint32_t v = 0; v < kVariantCount; ++v) add(modules[2], &specialisations[v], batchLayout, &batchDeform[v]);
-            add(modules[3], &normalsSpecialisation, batchLayout, &batchNormals);
+            for (uint32_t v = 0; v < kVariantCount; ++v) add(modules[2], &specializations[v], batchLayout, &batchDeform[v]);
+            add(modules[3], &normalsSpecialization, batchLayout, &batchNormals);
         }
         VkPipeline made[2 * kVariantCount + 2] = {};
         r = vk.vkCreateComputePipelines(ctx.device, cache, count, infos, ctx.allocator, made);

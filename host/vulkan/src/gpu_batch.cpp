@@ -46,9 +46,11 @@ void setAddress(gpu::FdFaceRecord& record, uint32_t which, VkDeviceAddress addre
 
 Result<std::unique_ptr<GpuBatch>> GpuBatch::create(const DeviceEvaluator& evaluator, const GpuBatchLimits& limits) {
     if (!evaluator.supportsBatches())
-        return makeError(ErrorCode::Unsupported, "GpuBatch: the device has no buffer device addresses (enable Vulkan 1.2's bufferDeviceAddress "
-                                                 "feature and say so in DeviceContext::bufferDeviceAddress)");
-    if (limits.framesInFlight == 0 || limits.maxFaces == 0) return makeError(ErrorCode::InvalidInput, "GpuBatch: framesInFlight and maxFaces must be at least 1");
+        return makeError(ErrorCode::Unsupported,
+                         "GpuBatch: the device has no buffer device addresses (enable Vulkan 1.2's bufferDeviceAddress "
+                         "feature and say so in DeviceContext::bufferDeviceAddress)");
+    if (limits.framesInFlight == 0 || limits.maxFaces == 0)
+        return makeError(ErrorCode::InvalidInput, "GpuBatch: framesInFlight and maxFaces must be at least 1");
     std::unique_ptr<GpuBatch> batch(new GpuBatch(evaluator));
     State* b = batch->m_state.get();
     b->limits = limits;
@@ -68,8 +70,8 @@ Result<std::unique_ptr<GpuBatch>> GpuBatch::create(const DeviceEvaluator& evalua
     b->fanRingStride = alignUp(4ull * std::max<uint32_t>(limits.maxFanEntries, 1));
     b->deformedStride = alignUp(16ull * std::max<uint32_t>(limits.maxVertices, 1));
     const VkBufferUsageFlags usage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT;
-    for (auto [buffer, stride] : {std::pair{&b->fanOffsets, b->fanOffsetsStride}, std::pair{&b->fanRing, b->fanRingStride},
-                                  std::pair{&b->deformed, b->deformedStride}}) {
+    for (auto [buffer, stride] :
+         {std::pair{&b->fanOffsets, b->fanOffsetsStride}, std::pair{&b->fanRing, b->fanRingStride}, std::pair{&b->deformed, b->deformedStride}}) {
         auto made = createBuffer(vk, ctx, stride * slots, usage, 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
         if (!made) return made.error();
         *buffer = *made;
@@ -79,7 +81,8 @@ Result<std::unique_ptr<GpuBatch>> GpuBatch::create(const DeviceEvaluator& evalua
     poolInfo.maxSets = slots;
     poolInfo.poolSizeCount = 1;
     poolInfo.pPoolSizes = &poolSize;
-    if (VkResult r = vk.vkCreateDescriptorPool(ctx.device, &poolInfo, ctx.allocator, &b->pool); r != VK_SUCCESS) return vulkanError("vkCreateDescriptorPool", r);
+    if (VkResult r = vk.vkCreateDescriptorPool(ctx.device, &poolInfo, ctx.allocator, &b->pool); r != VK_SUCCESS)
+        return vulkanError("vkCreateDescriptorPool", r);
     const std::vector<VkDescriptorSetLayout> layouts(slots, evaluator.state().batchSetLayout);
     b->sets.resize(slots);
     VkDescriptorSetAllocateInfo alloc{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
@@ -125,12 +128,14 @@ void GpuBatch::State::layOut() {
 Result<void> GpuBatch::add(GpuRig& rig, OutputId output) {
     State& st = *m_state;
     if (&rig.state().evaluator != &st.evaluator) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the rig was made against another DeviceEvaluator");
-    if (output >= rig.outputCount()) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: output " + std::to_string(output) + " is not registered with the rig");
+    if (output >= rig.outputCount())
+        return makeError(ErrorCode::InvalidInput, "GpuBatch::add: output " + std::to_string(output) + " is not registered with the rig");
     if (rig.framesInFlight() < st.limits.framesInFlight)
         return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the rig has " + std::to_string(rig.framesInFlight()) + " frame slots, the batch " +
                                                       std::to_string(st.limits.framesInFlight));
     if (st.faces.size() >= st.limits.maxFaces)
-        return makeError(ErrorCode::InvalidInput, "GpuBatch::add: all " + std::to_string(st.limits.maxFaces) + " faces are in the batch (raise GpuBatchLimits::maxFaces)");
+        return makeError(ErrorCode::InvalidInput,
+                         "GpuBatch::add: all " + std::to_string(st.limits.maxFaces) + " faces are in the batch (raise GpuBatchLimits::maxFaces)");
     uint64_t vertices = rig.vertexCount(), ring = rig.state().fanRingEntries;
     for (const State::Face& f : st.faces) vertices += f.rig->vertexCount(), ring += f.rig->state().fanRingEntries;
     // Every face in one dispatch: their workgroups together within the device's limit.
@@ -158,7 +163,8 @@ Result<void> GpuBatch::add(GpuRig& rig, OutputId output) {
     VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
     info.buffer = o.buffer;
     const VkDeviceAddress address = st.evaluator.vk.vkGetBufferDeviceAddress(st.evaluator.ctx.device, &info);
-    if (address == 0) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the output buffer has no device address (create it with SHADER_DEVICE_ADDRESS usage)");
+    if (address == 0)
+        return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the output buffer has no device address (create it with SHADER_DEVICE_ADDRESS usage)");
     st.faces.push_back({&rig, output, address + o.offsetBytes});
     st.layOut();
     return {};
@@ -227,7 +233,8 @@ void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
         // covers the copies too.
         for (const State::Face& f : st.faces) {
             const GpuRig::State& rs = f.rig->state();
-            const VkBufferCopy offsets{rs.ranges[FD_BINDING_FAN_OFFSETS].offset, slot * st.fanOffsetsStride + 4ull * f.fanOffsetBase, 4ull * (rs.vertexCount + 1)};
+            const VkBufferCopy offsets{rs.ranges[FD_BINDING_FAN_OFFSETS].offset, slot * st.fanOffsetsStride + 4ull * f.fanOffsetBase,
+                                       4ull * (rs.vertexCount + 1)};
             const VkBufferCopy ring{rs.ranges[FD_BINDING_FAN_RING].offset, slot * st.fanRingStride + 4ull * f.fanRingBase, 4ull * rs.fanRingEntries};
             vk.vkCmdCopyBuffer(cmd, rs.tables.buffer, st.fanOffsets.buffer, 1, &offsets);
             if (ring.size) vk.vkCmdCopyBuffer(cmd, rs.tables.buffer, st.fanRing.buffer, 1, &ring);

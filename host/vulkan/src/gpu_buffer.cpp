@@ -13,16 +13,15 @@ int findMemoryType(const VkPhysicalDeviceMemoryProperties& props, uint32_t typeB
 
 }  // namespace
 
-Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
-                               VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred) {
+Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags required,
+                               VkMemoryPropertyFlags preferred) {
     GpuBuffer b;
     b.size = size;
     VkBufferCreateInfo info{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
     info.size = size;
     info.usage = usage | (ctx.bufferDeviceAddress ? VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT : 0);
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    if (VkResult r = vk.vkCreateBuffer(ctx.device, &info, ctx.allocator, &b.buffer); r != VK_SUCCESS)
-        return vulkanError("vkCreateBuffer", r);
+    if (VkResult r = vk.vkCreateBuffer(ctx.device, &info, ctx.allocator, &b.buffer); r != VK_SUCCESS) return vulkanError("vkCreateBuffer", r);
     VkMemoryRequirements req;
     vk.vkGetBufferMemoryRequirements(ctx.device, b.buffer, &req);
     VkPhysicalDeviceMemoryProperties props;

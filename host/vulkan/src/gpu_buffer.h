@@ -21,8 +21,8 @@ struct GpuBuffer {
 /// `preferred` ones when such a type exists); maps it when host-visible. Where the
 /// context has buffer device addresses, the buffer gets one. On failure nothing stays
 /// allocated.
-Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage,
-                               VkMemoryPropertyFlags required, VkMemoryPropertyFlags preferred = 0);
+Result<GpuBuffer> createBuffer(const Functions& vk, const DeviceContext& ctx, VkDeviceSize size, VkBufferUsageFlags usage, VkMemoryPropertyFlags required,
+                               VkMemoryPropertyFlags preferred = 0);
 
 /// Releases what createBuffer made (safe on an empty GpuBuffer).
 void destroyBuffer(const Functions& vk, const DeviceContext& ctx, GpuBuffer& buffer);

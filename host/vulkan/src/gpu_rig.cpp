@@ -16,7 +16,6 @@ static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::State::ranges holds one rang
 namespace fd::vk {
 namespace {
 
-
 VkDeviceSize alignUp(VkDeviceSize value, VkDeviceSize alignment) { return (value + alignment - 1) / alignment * alignment; }
 
 /// The push constants both passes read: the sizes and where the output's vertices go.
@@ -50,10 +49,11 @@ VkDeviceSize outputEnd(const OutputBinding& o, uint32_t vertexCount) {
 }
 
 Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator, const RigTables& rig, const GpuRigLimits& limits) {
-    if (limits.framesInFlight == 0 || limits.maxOutputs == 0) return makeError(ErrorCode::InvalidInput, "GpuRig: framesInFlight and maxOutputs must be at least 1");
+    if (limits.framesInFlight == 0 || limits.maxOutputs == 0)
+        return makeError(ErrorCode::InvalidInput, "GpuRig: framesInFlight and maxOutputs must be at least 1");
     if (rig.featureCount > FD_MAX_FEATURES)
-        return makeError(ErrorCode::Unsupported, "GpuRig: " + std::to_string(rig.featureCount) + " features, the GPU evaluator takes at most " +
-                                                     std::to_string(FD_MAX_FEATURES));
+        return makeError(ErrorCode::Unsupported,
+                         "GpuRig: " + std::to_string(rig.featureCount) + " features, the GPU evaluator takes at most " + std::to_string(FD_MAX_FEATURES));
     std::unique_ptr<GpuRig> rigOnDevice(new GpuRig(evaluator));  // its destructor frees whatever was made if a step fails
     State* g = rigOnDevice->m_state.get();
     const DeviceContext& context = g->ctx;
@@ -67,10 +67,14 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
 
     // Rig tables, one after the other in one buffer, each at an aligned offset.
     std::pair<const void*, size_t> tables[FD_TABLE_BINDING_COUNT] = {
-        {rig.restPositions.data(), rig.restPositions.size() * 4}, {rig.pbwFeature.data(), rig.pbwFeature.size() * 4},
-        {rig.pbwWeight.data(), rig.pbwWeight.size() * 4},         {rig.grbfDistance.data(), rig.grbfDistance.size() * 4},
-        {rig.vertexFans.offsets.data(), rig.vertexFans.offsets.size() * 4}, {rig.vertexFans.ring.data(), rig.vertexFans.ring.size() * 4},
-        {rig.biharmonicFeature.data(), rig.biharmonicFeature.size() * 4}, {rig.biharmonicWeight.data(), rig.biharmonicWeight.size() * 4},
+        {rig.restPositions.data(), rig.restPositions.size() * 4},
+        {rig.pbwFeature.data(), rig.pbwFeature.size() * 4},
+        {rig.pbwWeight.data(), rig.pbwWeight.size() * 4},
+        {rig.grbfDistance.data(), rig.grbfDistance.size() * 4},
+        {rig.vertexFans.offsets.data(), rig.vertexFans.offsets.size() * 4},
+        {rig.vertexFans.ring.data(), rig.vertexFans.ring.size() * 4},
+        {rig.biharmonicFeature.data(), rig.biharmonicFeature.size() * 4},
+        {rig.biharmonicWeight.data(), rig.biharmonicWeight.size() * 4},
     };
     // Compact biharmonic tables take the feature binding, packed, and leave the weights' empty.
     const bool compact = !rig.biharmonicCompact.empty();
@@ -87,7 +91,8 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
         g->ranges[b].size = std::max<VkDeviceSize>(16, tables[b].second);  // an absent GRBF or biharmonic table still binds
         total = alignUp(total + g->ranges[b].size, align);
     }
-    auto staging = createBuffer(vk, context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    auto staging =
+        createBuffer(vk, context, total, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
     if (!staging) return staging.error();
     g->staging = *staging;
     for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b)
@@ -113,18 +118,18 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
     g->kernels = *kernels;
     std::memset(g->kernels.mapped, 0, g->kernels.size);
     g->deformedStride = alignUp(16ull * rig.vertexCount, align);
-    auto deformed = createBuffer(vk, context, g->deformedStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, 0,
-                                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    auto deformed = createBuffer(vk, context, g->deformedStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!deformed) return deformed.error();
     g->deformed = *deformed;
     g->frameScratch.resize(static_cast<size_t>(rig.featureCount) * 8);
     g->kernelScratch.assign(FD_KERNEL_BLOCK_FLOATS, 0.0f);
     g->slotMethod.assign(limits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
     g->slotUpdate.assign(limits.framesInFlight, 0);
-    g->globalCentres.resize(static_cast<size_t>(rig.featureCount) * 4);
+    g->globalCenters.resize(static_cast<size_t>(rig.featureCount) * 4);
     for (int j = 0; j < rig.featureCount; ++j) {
-        for (int c = 0; c < 3; ++c) g->globalCentres[4 * j + c] = rig.featureRest[3 * j + c];
-        g->globalCentres[4 * j + 3] = rig.globalRadiusSquared[j];
+        for (int c = 0; c < 3; ++c) g->globalCenters[4 * j + c] = rig.featureRest[3 * j + c];
+        g->globalCenters[4 * j + 3] = rig.globalRadiusSquared[j];
     }
     g->grbfRadiusSquared = rig.grbfRadiusSquared;
     g->hasGrbf = !rig.grbfDistance.empty();
@@ -163,22 +168,21 @@ void GpuRig::recordUpload(VkCommandBuffer cmd) const {
     barrier.buffer = st.tables.buffer;
     barrier.size = VK_WHOLE_SIZE;
     st.vk.vkCmdPipelineBarrier(cmd, VK_PIPELINE_STAGE_TRANSFER_BIT, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_TRANSFER_BIT, 0, 0, nullptr, 1,
-                              &barrier, 0, nullptr);
+                               &barrier, 0, nullptr);
 }
 
-void GpuRig::releaseUploadBuffers() {
-    destroyBuffer(m_state->vk, m_state->ctx, m_state->staging);
-}
+void GpuRig::releaseUploadBuffers() { destroyBuffer(m_state->vk, m_state->ctx, m_state->staging); }
 
 Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
     State& st = *m_state;
     if (st.outputs.size() >= st.limits.maxOutputs)
-        return makeError(ErrorCode::InvalidInput, "GpuRig: all " + std::to_string(st.limits.maxOutputs) + " outputs are registered (raise GpuRigLimits::maxOutputs)");
-    if (output.buffer == VK_NULL_HANDLE || output.offsetBytes % 4 != 0 || output.strideFloats < 3 ||
-        output.positionOffsetFloats + 3 > output.strideFloats ||
+        return makeError(ErrorCode::InvalidInput,
+                         "GpuRig: all " + std::to_string(st.limits.maxOutputs) + " outputs are registered (raise GpuRigLimits::maxOutputs)");
+    if (output.buffer == VK_NULL_HANDLE || output.offsetBytes % 4 != 0 || output.strideFloats < 3 || output.positionOffsetFloats + 3 > output.strideFloats ||
         (output.normalOffsetFloats >= 0 && static_cast<uint32_t>(output.normalOffsetFloats) + 3 > output.strideFloats))
-        return makeError(ErrorCode::InvalidInput, "GpuRig: output binding has a null buffer, an offset that is not a multiple of 4, "
-                                                  "or position/normal offsets that do not fit in the stride");
+        return makeError(ErrorCode::InvalidInput,
+                         "GpuRig: output binding has a null buffer, an offset that is not a multiple of 4, "
+                         "or position/normal offsets that do not fit in the stride");
     if (outputEnd(output, st.vertexCount) > output.bufferSize)
         return makeError(ErrorCode::InvalidInput, "GpuRig: the output's " + std::to_string(st.vertexCount) + " vertices end at byte " +
                                                       std::to_string(outputEnd(output, st.vertexCount)) + ", past its buffer's " +
@@ -195,8 +199,7 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
     alloc.descriptorPool = st.pool;
     alloc.descriptorSetCount = st.limits.framesInFlight;
     alloc.pSetLayouts = layouts.data();
-    if (VkResult r = st.vk.vkAllocateDescriptorSets(st.ctx.device, &alloc, out.sets.data()); r != VK_SUCCESS)
-        return vulkanError("vkAllocateDescriptorSets", r);
+    if (VkResult r = st.vk.vkAllocateDescriptorSets(st.ctx.device, &alloc, out.sets.data()); r != VK_SUCCESS) return vulkanError("vkAllocateDescriptorSets", r);
     for (uint32_t slot = 0; slot < st.limits.framesInFlight; ++slot) {
         VkDescriptorBufferInfo infos[FD_BINDING_COUNT];
         for (int b = 0; b < FD_TABLE_BINDING_COUNT; ++b) infos[b] = {st.tables.buffer, st.ranges[b].offset, st.ranges[b].size};
@@ -224,8 +227,8 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
     const size_t n = st.featureCount;
     if (slot >= st.limits.framesInFlight) return makeError(ErrorCode::InvalidInput, "GpuRig::update: slot " + std::to_string(slot) + " out of range");
     if (frame.displacement.size() != 3 * n || frame.present.size() != n)
-        return makeError(ErrorCode::InvalidInput, "GpuRig::update: frame parameters are for " + std::to_string(frame.present.size()) +
-                                                      " features, the rig has " + std::to_string(n));
+        return makeError(ErrorCode::InvalidInput,
+                         "GpuRig::update: frame parameters are for " + std::to_string(frame.present.size()) + " features, the rig has " + std::to_string(n));
     if ((frame.method == DeformationMethod::Grbf && !st.hasGrbf) || (frame.method == DeformationMethod::Biharmonic && !st.hasBiharmonic))
         return makeError(ErrorCode::Unsupported, std::string("GpuRig::update: the rig tables have no ") + methodName(frame.method) + " table");
     float* f = st.frameScratch.data();
@@ -239,12 +242,12 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
     std::memcpy(static_cast<char*>(st.frames.mapped) + slot * st.frameStride, f, st.frameScratch.size() * sizeof(float));
     // The kernel block holds the sum the method needs: global multiquadric or GRBF.
     const bool grbf = frame.method == DeformationMethod::Grbf;
-    float* centre = st.kernelScratch.data();
-    float* coeff = centre + 4 * FD_MAX_FEATURES;
+    float* center = st.kernelScratch.data();
+    float* coeff = center + 4 * FD_MAX_FEATURES;
     const std::vector<float>& c = grbf ? frame.grbfCoeff : frame.globalCoeff;
     for (size_t j = 0; j < n; ++j) {
-        for (int k = 0; k < 4; ++k) centre[4 * j + k] = grbf ? 0.0f : st.globalCentres[4 * j + k];
-        if (grbf) centre[4 * j + 3] = j < st.grbfRadiusSquared.size() ? st.grbfRadiusSquared[j] : 0.0f;
+        for (int k = 0; k < 4; ++k) center[4 * j + k] = grbf ? 0.0f : st.globalCenters[4 * j + k];
+        if (grbf) center[4 * j + 3] = j < st.grbfRadiusSquared.size() ? st.grbfRadiusSquared[j] : 0.0f;
         for (int k = 0; k < 3; ++k) coeff[4 * j + k] = c[3 * j + k];
     }
     std::memcpy(static_cast<char*>(st.kernels.mapped) + slot * st.kernelStride, st.kernelScratch.data(), st.kernelScratch.size() * sizeof(float));

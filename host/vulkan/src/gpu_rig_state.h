@@ -32,20 +32,20 @@ struct GpuRig::State {
     uint32_t vertexCount = 0, featureCount = 0, fanRingEntries = 0;
     RadialKernel grbfKernel = RadialKernel::Multiquadric;
     GpuBuffer tables, staging, frames, kernels, deformed;
-    Range ranges[8];                  // the rig tables inside `tables`, by binding (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp)
-    VkDeviceSize frameStride = 0;     // bytes per slot in `frames` (uniform)
-    VkDeviceSize kernelStride = 0;    // bytes per slot in `kernels` (uniform)
-    VkDeviceSize deformedStride = 0;  // bytes per slot in `deformed` (storage, device-local)
-    std::vector<float> globalCentres;  // n x 4: m_j, r_j^2 of the global multiquadric
+    Range ranges[8];                   // the rig tables inside `tables`, by binding (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp)
+    VkDeviceSize frameStride = 0;      // bytes per slot in `frames` (uniform)
+    VkDeviceSize kernelStride = 0;     // bytes per slot in `kernels` (uniform)
+    VkDeviceSize deformedStride = 0;   // bytes per slot in `deformed` (storage, device-local)
+    std::vector<float> globalCenters;  // n x 4: m_j, r_j^2 of the global multiquadric
     std::vector<float> grbfRadiusSquared;
     bool hasGrbf = false, hasBiharmonic = false, compactBiharmonic = false;
     float biharmonicScale = 0.0f;  // one step of the compact weights
     VkDescriptorPool pool = VK_NULL_HANDLE;
     std::vector<Output> outputs;
-    std::vector<float> frameScratch, kernelScratch;  // reused by update()
+    std::vector<float> frameScratch, kernelScratch;      // reused by update()
     std::vector<std::pair<uint32_t, float>> slotMethod;  // method code and alpha per slot
-    uint64_t updates = 0;             // update() calls so far
-    std::vector<uint64_t> slotUpdate; // per slot: the update it holds (0: none)
+    uint64_t updates = 0;                                // update() calls so far
+    std::vector<uint64_t> slotUpdate;                    // per slot: the update it holds (0: none)
     uint32_t latestSlot = 0;
 
     /// Makes slot `slot` hold the latest parameters (a batch records every face each frame,

@@ -7,13 +7,13 @@ namespace fd::vk {
 Result<Functions> loadFunctions(VkInstance instance, VkDevice device, PFN_vkGetInstanceProcAddr getInstanceProcAddr) {
     if (!getInstanceProcAddr) return makeError(ErrorCode::Device, "vkGetInstanceProcAddr is null");
     Functions f;
-#define FD_VK_LOAD_INSTANCE(name)                                                                 \
-    f.name = reinterpret_cast<PFN_##name>(getInstanceProcAddr(instance, #name));                  \
+#define FD_VK_LOAD_INSTANCE(name)                                                \
+    f.name = reinterpret_cast<PFN_##name>(getInstanceProcAddr(instance, #name)); \
     if (!f.name) return makeError(ErrorCode::Device, "Vulkan entry point " #name " not available");
     FD_VK_INSTANCE_FUNCTIONS(FD_VK_LOAD_INSTANCE)
 #undef FD_VK_LOAD_INSTANCE
-#define FD_VK_LOAD_DEVICE(name)                                                                   \
-    f.name = reinterpret_cast<PFN_##name>(f.vkGetDeviceProcAddr(device, #name));                  \
+#define FD_VK_LOAD_DEVICE(name)                                                  \
+    f.name = reinterpret_cast<PFN_##name>(f.vkGetDeviceProcAddr(device, #name)); \
     if (!f.name) return makeError(ErrorCode::Device, "Vulkan entry point " #name " not available");
     FD_VK_DEVICE_FUNCTIONS(FD_VK_LOAD_DEVICE)
 #undef FD_VK_LOAD_DEVICE

@@ -8,43 +8,42 @@
 
 namespace fd::vk {
 
-#define FD_VK_INSTANCE_FUNCTIONS(X) \
-    X(vkGetDeviceProcAddr)          \
-    X(vkGetPhysicalDeviceProperties) \
+#define FD_VK_INSTANCE_FUNCTIONS(X)   \
+    X(vkGetDeviceProcAddr)            \
+    X(vkGetPhysicalDeviceProperties)  \
     X(vkGetPhysicalDeviceProperties2) \
     X(vkGetPhysicalDeviceMemoryProperties)
 
-#define FD_VK_DEVICE_FUNCTIONS(X)   \
-    X(vkCreateBuffer)               \
-    X(vkDestroyBuffer)              \
+#define FD_VK_DEVICE_FUNCTIONS(X)    \
+    X(vkCreateBuffer)                \
+    X(vkDestroyBuffer)               \
     X(vkGetBufferMemoryRequirements) \
-    X(vkAllocateMemory)             \
-    X(vkFreeMemory)                 \
-    X(vkBindBufferMemory)           \
-    X(vkMapMemory)                  \
-    X(vkUnmapMemory)                \
-    X(vkCreateShaderModule)         \
-    X(vkDestroyShaderModule)        \
-    X(vkCreateDescriptorSetLayout)  \
-    X(vkDestroyDescriptorSetLayout) \
-    X(vkCreatePipelineLayout)       \
-    X(vkDestroyPipelineLayout)      \
-    X(vkCreateComputePipelines)     \
-    X(vkDestroyPipeline)            \
-    X(vkCreateDescriptorPool)       \
-    X(vkDestroyDescriptorPool)      \
-    X(vkAllocateDescriptorSets)     \
-    X(vkUpdateDescriptorSets)       \
-    X(vkCmdBindPipeline)            \
-    X(vkCmdBindDescriptorSets)      \
-    X(vkCmdPushConstants)           \
-    X(vkCmdDispatch)                \
-    X(vkCmdPipelineBarrier)         \
+    X(vkAllocateMemory)              \
+    X(vkFreeMemory)                  \
+    X(vkBindBufferMemory)            \
+    X(vkMapMemory)                   \
+    X(vkUnmapMemory)                 \
+    X(vkCreateShaderModule)          \
+    X(vkDestroyShaderModule)         \
+    X(vkCreateDescriptorSetLayout)   \
+    X(vkDestroyDescriptorSetLayout)  \
+    X(vkCreatePipelineLayout)        \
+    X(vkDestroyPipelineLayout)       \
+    X(vkCreateComputePipelines)      \
+    X(vkDestroyPipeline)             \
+    X(vkCreateDescriptorPool)        \
+    X(vkDestroyDescriptorPool)       \
+    X(vkAllocateDescriptorSets)      \
+    X(vkUpdateDescriptorSets)        \
+    X(vkCmdBindPipeline)             \
+    X(vkCmdBindDescriptorSets)       \
+    X(vkCmdPushConstants)            \
+    X(vkCmdDispatch)                 \
+    X(vkCmdPipelineBarrier)          \
     X(vkCmdCopyBuffer)
 
 /// Vulkan 1.2 entry points, null on a 1.1 device: only batches call them.
-#define FD_VK_OPTIONAL_DEVICE_FUNCTIONS(X) \
-    X(vkGetBufferDeviceAddress)
+#define FD_VK_OPTIONAL_DEVICE_FUNCTIONS(X) X(vkGetBufferDeviceAddress)
 
 /// Function pointers for one VkInstance/VkDevice pair.
 struct Functions {

@@ -12,8 +12,8 @@
 #include <facedrive/preview/preview_pipeline.h>
 #include <facedrive/standalone/device_buffer.h>
 #include <facedrive/standalone/extension_functions.h>
-#include <facedrive/standalone/timestamp_queries.h>
 #include <facedrive/standalone/standalone_device.h>
+#include <facedrive/standalone/timestamp_queries.h>
 #include <facedrive/vulkan/device_evaluator.h>
 #include <facedrive/vulkan/gpu_rig.h>
 #include <facedrive/vulkan/vulkan_result.h>
@@ -53,8 +53,8 @@ struct WsiFunctions {
 #undef FD_INSTANCE
 #undef FD_DEVICE
         return vkGetPhysicalDeviceSurfaceSupportKHR && vkGetPhysicalDeviceSurfaceCapabilitiesKHR && vkGetPhysicalDeviceSurfaceFormatsKHR &&
-               vkGetPhysicalDeviceSurfacePresentModesKHR && vkDestroySurfaceKHR && vkCreateSwapchainKHR && vkDestroySwapchainKHR &&
-               vkGetSwapchainImagesKHR && vkAcquireNextImageKHR && vkQueuePresentKHR;
+               vkGetPhysicalDeviceSurfacePresentModesKHR && vkDestroySurfaceKHR && vkCreateSwapchainKHR && vkDestroySwapchainKHR && vkGetSwapchainImagesKHR &&
+               vkAcquireNextImageKHR && vkQueuePresentKHR;
     }
 };
 
@@ -158,7 +158,7 @@ Result<void> FaceWindow::State::createSwapchain() {
     images.resize(count);
     wsi.vkGetSwapchainImagesKHR(dev, swapchain, &count, images.data());
     auto depthImage = preview::createDeviceImage(ctx, preview::kPreviewDepthFormat, extent.width, extent.height, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT,
-                                        VK_IMAGE_ASPECT_DEPTH_BIT);
+                                                 VK_IMAGE_ASPECT_DEPTH_BIT);
     if (!depthImage) return depthImage.error();
     depth = *depthImage;
     for (VkImage image : images) {
@@ -247,10 +247,11 @@ FaceWindow::State::~State() {
 FaceWindow::FaceWindow(std::unique_ptr<State> state) : m(std::move(state)) {}
 FaceWindow::~FaceWindow() = default;
 
-Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, const Eigen::MatrixX3i& triangles, const std::vector<float>& colours,
-                                                       const preview::PreviewCamera& camera, const Eigen::Vector3f& background, const FaceWindowOptions& options) {
+Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, const Eigen::MatrixX3i& triangles, const std::vector<float>& colors,
+                                                       const preview::PreviewCamera& camera, const Eigen::Vector3f& background,
+                                                       const FaceWindowOptions& options) {
     const uint32_t nv = static_cast<uint32_t>(rig.vertexCount);
-    if (colours.size() != 3ull * nv) return makeError(ErrorCode::InvalidInput, "the window's colours are not one RGB per vertex");
+    if (colors.size() != 3ull * nv) return makeError(ErrorCode::InvalidInput, "the window's colours are not one RGB per vertex");
     if (options.width < 1 || options.height < 1 || options.width > 8192 || options.height > 8192)
         return makeError(ErrorCode::InvalidInput, "window size " + std::to_string(options.width) + "x" + std::to_string(options.height) + " (1 to 8192 each)");
     auto m = std::make_unique<State>();
@@ -280,7 +281,8 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
     m->ctx = m->device->context();
     const vk::DeviceContext& ctx = m->ctx;
     if (!m->wsi.load(ctx.instance, ctx.device)) return makeError(ErrorCode::Device, m->device->deviceName() + " has no window-system entry points");
-    if (VkResult r = glfwCreateWindowSurface(ctx.instance, m->window, nullptr, &m->surface); r != VK_SUCCESS) return vk::vulkanError("glfwCreateWindowSurface", r);
+    if (VkResult r = glfwCreateWindowSurface(ctx.instance, m->window, nullptr, &m->surface); r != VK_SUCCESS)
+        return vk::vulkanError("glfwCreateWindowSurface", r);
     VkBool32 supported = VK_FALSE;
     m->wsi.vkGetPhysicalDeviceSurfaceSupportKHR(ctx.physicalDevice, ctx.queueFamily, m->surface, &supported);
     if (!supported) return makeError(ErrorCode::Device, m->device->deviceName() + " cannot present to this window");
@@ -295,11 +297,13 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
 
     // The vertex buffer (the rig writes positions and normals, colours stay) and indices.
     const VkDeviceSize vertexBytes = 4ull * preview::kPreviewFloatsPerVertex * std::max(1u, nv), indexBytes = 4ull * std::max<size_t>(1, triangles.size());
-    auto vertices = standalone::DeviceBuffer::create(*m->device, vertexBytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                 VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    auto vertices = standalone::DeviceBuffer::create(*m->device, vertexBytes,
+                                                     VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                     VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!vertices) return vertices.error();
     m->vertices = std::move(*vertices);
-    auto indices = standalone::DeviceBuffer::create(*m->device, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    auto indices = standalone::DeviceBuffer::create(*m->device, indexBytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                    VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!indices) return indices.error();
     m->indices = std::move(*indices);
     m->indexCount = static_cast<uint32_t>(triangles.size());
@@ -311,7 +315,7 @@ Result<std::unique_ptr<FaceWindow>> FaceWindow::create(const RigTables& rig, con
     std::memset(v, 0, vertexBytes);
     for (uint32_t p = 0; p < nv; ++p) {
         std::memcpy(v + preview::kPreviewFloatsPerVertex * p, &rig.restPositions[3ull * p], 12);
-        std::memcpy(v + preview::kPreviewFloatsPerVertex * p + preview::kPreviewColourOffset, &colours[3ull * p], 12);
+        std::memcpy(v + preview::kPreviewFloatsPerVertex * p + preview::kPreviewColorOffset, &colors[3ull * p], 12);
     }
     auto* index = reinterpret_cast<uint32_t*>(static_cast<char*>(upload.mapped()) + vertexBytes);
     for (Eigen::Index t = 0; t < triangles.rows(); ++t)

@@ -1,6 +1,6 @@
 // Gap filling, stabilisation and retargeting from a capture.
-#include <facedrive/core/missing_samples.h>
 #include <facedrive/capture/capture_to_features.h>
+#include <facedrive/core/missing_samples.h>
 
 #include <gtest/gtest.h>
 
@@ -8,10 +8,10 @@
 #include <limits>
 #include <Eigen/Geometry>
 
-#include <facedrive/toolkit/demo_face.h>
 #include <facedrive/capture/gap_filling.h>
-#include <facedrive/precompute/rig.h>
 #include <facedrive/numerics/rigid_alignment.h>
+#include <facedrive/precompute/rig.h>
+#include <facedrive/toolkit/demo_face.h>
 
 namespace fd {
 namespace {
@@ -45,7 +45,7 @@ struct DemoSetup {
     }
 };
 
-TEST(CaptureToFeatures, StabilisationRemovesAKnownHeadMotionExactly) {
+TEST(CaptureToFeatures, StabilizationRemovesAKnownHeadMotionExactly) {
     DemoSetup d;
     MarkerSet moved = d.capture;
     for (int k = 0; k < moved.frameCount(); ++k) {
@@ -90,7 +90,7 @@ TEST(CaptureToFeatures, LongGapsMarkTheFeatureMissing) {
     EXPECT_FALSE(isMissing(frames->positions[15].row(20)));
 }
 
-TEST(CaptureToFeatures, TooFewStabilisationMarkersIsAnErrorNamingTheFrame) {
+TEST(CaptureToFeatures, TooFewStabilizationMarkersIsAnErrorNamingTheFrame) {
     DemoSetup d;
     MarkerSet gappy = d.capture;
     const auto o = d.options();

@@ -1,17 +1,17 @@
 // Smoothing, renaming and resampling of captures; OBJ sequences.
-#include <facedrive/core/missing_samples.h>
 #include <facedrive/capture/marker_filters.h>
+#include <facedrive/core/missing_samples.h>
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <unistd.h>
 
-#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/io/obj_sequence.h>
+#include <facedrive/mesh/obj_reader.h>
 #include <facedrive/toolkit/procedural_mesh.h>
 
 namespace fd {

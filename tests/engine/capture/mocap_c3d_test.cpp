@@ -45,8 +45,8 @@ TEST_P(C3dEncodings, DecodeToTheSamePositions) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Processors, C3dEncodings,
-                         ::testing::Values(std::pair{84, false}, std::pair{84, true}, std::pair{85, false}, std::pair{85, true},
-                                           std::pair{86, false}, std::pair{86, true}));
+                         ::testing::Values(std::pair{84, false}, std::pair{84, true}, std::pair{85, false}, std::pair{85, true}, std::pair{86, false},
+                                           std::pair{86, true}));
 
 TEST(C3d, QuirksOfRealFiles) {
     C3dSpec spec = twoPoints();
@@ -71,7 +71,7 @@ TEST(C3d, QuirksOfRealFiles) {
 
 TEST(C3d, ShortDataIsReadToTheLastWholeFrameWithAWarning) {
     C3dSpec spec = twoPoints();
-    spec.declaredFrames = 5;      // claims 5
+    spec.declaredFrames = 5;        // claims 5
     spec.dropDataBytes = 512 - 40;  // holds 2 frames of 16 bytes and half of a third
     auto m = parseC3d(C3dWriter(spec).bytes(), "s.c3d");
     ASSERT_TRUE(m.ok()) << m.error().message;

@@ -29,7 +29,7 @@ TEST(HeatGeodesics, PlaneConvergesToEuclidean) {
     const Mesh coarse = toolkit::makeGrid(20, 20, 2.0, 2.0), fine = toolkit::makeGrid(60, 60, 2.0, 2.0);
     const auto e1 = measure(coarse, {nearestVertex(coarse, {0, 0, 0}), 0}, planeDistance);
     const auto e2 = measure(fine, {nearestVertex(fine, {0, 0, 0}), 0}, planeDistance);
-    EXPECT_LT(e1.meanRelative, 0.02);  // measured 1.45%
+    EXPECT_LT(e1.meanRelative, 0.02);   // measured 1.45%
     EXPECT_LT(e2.meanRelative, 0.012);  // measured 0.85%
     EXPECT_LT(e2.meanRelative, e1.meanRelative);
 }
@@ -90,12 +90,12 @@ TEST(HeatGeodesics, LipsAcrossASlitAreFarApart) {
 
 TEST(HeatGeodesics, BoundaryConditionsAgreeAwayFromTheBoundary) {
     const Mesh mesh = toolkit::makeGrid(40, 40, 2.0, 2.0);
-    const int centre = nearestVertex(mesh, {0, 0, 0}), probe = nearestVertex(mesh, {0.5, 0.3, 0});
-    const double truth = (mesh.vertices.row(probe) - mesh.vertices.row(centre)).norm();
+    const int center = nearestVertex(mesh, {0, 0, 0}), probe = nearestVertex(mesh, {0.5, 0.3, 0});
+    const double truth = (mesh.vertices.row(probe) - mesh.vertices.row(center)).norm();
     for (HeatBoundary b : {HeatBoundary::Neumann, HeatBoundary::Dirichlet, HeatBoundary::Average}) {
         auto solver = HeatGeodesicSolver::create(mesh, {1.0, b});
         ASSERT_TRUE(solver.ok());
-        EXPECT_NEAR(solver->distances({centre})(probe, 0), truth, 0.03 * truth) << static_cast<int>(b);
+        EXPECT_NEAR(solver->distances({center})(probe, 0), truth, 0.03 * truth) << static_cast<int>(b);
     }
 }
 

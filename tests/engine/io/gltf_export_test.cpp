@@ -2,8 +2,8 @@
 // frames reconstructed from the file, its times, units and weight range.
 #include <facedrive/io/gltf_export.h>
 
-#include <gtest/gtest.h>
 #include <unistd.h>
+#include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
@@ -160,8 +160,7 @@ TEST(GltfExport, TheFilePlaysTheAnimationAtItsRateInMetres) {
     EXPECT_NEAR(report.unexplained, measured, 1e-4);
     // Unit rest normals, one per vertex.
     const auto normals = glb.accessor<float>(primitive["attributes"]["NORMAL"]);
-    for (size_t v = 0; v < normals.size(); v += 3)
-        EXPECT_NEAR(std::hypot(normals[v], normals[v + 1], normals[v + 2]), 1.0, 1e-6);
+    for (size_t v = 0; v < normals.size(); v += 3) EXPECT_NEAR(std::hypot(normals[v], normals[v + 1], normals[v + 2]), 1.0, 1e-6);
 }
 
 // The file's normals (rest + weighted normal targets, normalised) against each frame's own.

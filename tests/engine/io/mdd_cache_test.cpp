@@ -1,8 +1,8 @@
 // MDD caches read back byte by byte: big-endian counts, frame times, positions.
 #include <facedrive/io/mdd_cache.h>
 
-#include <gtest/gtest.h>
 #include <unistd.h>
+#include <gtest/gtest.h>
 
 #include <cstdint>
 #include <cstring>

@@ -3,17 +3,15 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
 
 namespace fd {
 namespace {
 
-std::string tempPath(const char* name) {
-    return (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)).string();
-}
+std::string tempPath(const char* name) { return (std::filesystem::temp_directory_path() / (std::to_string(::getpid()) + "_" + name)).string(); }
 
 TEST(PointCache, WritesBlenderCompatibleHeaderAndSamples) {
     const std::string path = tempPath("facedrive_pc_test.pc2");

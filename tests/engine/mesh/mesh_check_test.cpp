@@ -3,8 +3,8 @@
 
 #include <gtest/gtest.h>
 
-#include <facedrive/toolkit/procedural_mesh.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/toolkit/procedural_mesh.h>
 
 namespace fd {
 namespace {
@@ -27,10 +27,8 @@ TEST(MeshCheck, AcceptsProceduralMeshes) {
 TEST(MeshCheck, NamesTheOffendingLine) {
     const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\n";
     EXPECT_NE(checkText(quad + "f 1 2 3\nf 1 3 4\nf 3 2 1\n").find("m.obj:7: face (triangle 2): duplicate of m.obj:5"), std::string::npos);
-    EXPECT_NE(checkText(quad + "f 1 2 2\nf 1 3 4\n").find("m.obj:5: face (triangle 0): degenerate triangle: repeated vertex"),
-              std::string::npos);
-    EXPECT_NE(checkText("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n").find("m.obj:4: face (triangle 0): degenerate triangle: zero area"),
-              std::string::npos);
+    EXPECT_NE(checkText(quad + "f 1 2 2\nf 1 3 4\n").find("m.obj:5: face (triangle 0): degenerate triangle: repeated vertex"), std::string::npos);
+    EXPECT_NE(checkText("v 0 0 0\nv 1 0 0\nv 2 0 0\nf 1 2 3\n").find("m.obj:4: face (triangle 0): degenerate triangle: zero area"), std::string::npos);
     EXPECT_NE(checkText(quad + "v 5 5 5\nf 1 2 3\nf 1 3 4\n").find("m.obj:5: vertex 4: isolated vertex"), std::string::npos);
     EXPECT_NE(checkText(quad + "v 0 0 1\nv 0 0 -1\nf 1 2 3\nf 2 1 5\nf 1 2 6\n").find("non-manifold edge 0-1"), std::string::npos);
 }

@@ -14,7 +14,7 @@ TEST(ObjReader, KeepsVertexOrderAndFanTriangulates) {
         "# comment\n"
         "v 0 0 0\nv 1 0 0\nvt 0 0\nv 1 1 0\nvn 0 0 1\nv 0 1 0\nv 9 9 9\n"
         "f 1/1/1 2/1/1 3/1/1 4/1/1\n"  // quad -> 2 triangles
-        "f -5//1 -1//1 -4//1\n";        // negative: relative to the 5 vertices so far
+        "f -5//1 -1//1 -4//1\n";       // negative: relative to the 5 vertices so far
     auto obj = parseObj(text, "mem.obj");
     ASSERT_TRUE(obj.ok()) << obj.error().message;
     const Mesh& m = obj->mesh;
@@ -41,18 +41,16 @@ TEST_P(ObjReaderRejects, NamingFileLineAndProblem) {
     EXPECT_NE(obj.error().message.find(GetParam().message), std::string::npos) << obj.error().message;
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Malformed, ObjReaderRejects,
-    ::testing::Values(BadObj{"v 0 0 0\nv 1 x 0\n", "bad.obj:2: invalid vertex coordinate 'x'"},
-                      BadObj{"v 0 0 0\nv 1 0\n", "bad.obj:2: vertex needs 3 coordinates"},
-                      BadObj{"v 0 0 inf\n", "bad.obj:1: non-finite vertex coordinate"},
-                      BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "bad.obj:4: face index 4 out of range"},
-                      BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "bad.obj:4: face index -4 out of range"},
-                      BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "bad.obj:4: face needs at least 3 vertices"},
-                      BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", "bad.obj:4: invalid face index '0'"},
-                      BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3.5\n", "invalid face index '3.5'"},
-                      BadObj{"", "no vertices"},
-                      BadObj{"v 0 0 0\n", "no faces"}));
+INSTANTIATE_TEST_SUITE_P(Malformed, ObjReaderRejects,
+                         ::testing::Values(BadObj{"v 0 0 0\nv 1 x 0\n", "bad.obj:2: invalid vertex coordinate 'x'"},
+                                           BadObj{"v 0 0 0\nv 1 0\n", "bad.obj:2: vertex needs 3 coordinates"},
+                                           BadObj{"v 0 0 inf\n", "bad.obj:1: non-finite vertex coordinate"},
+                                           BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "bad.obj:4: face index 4 out of range"},
+                                           BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 -4\n", "bad.obj:4: face index -4 out of range"},
+                                           BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2\n", "bad.obj:4: face needs at least 3 vertices"},
+                                           BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 0\n", "bad.obj:4: invalid face index '0'"},
+                                           BadObj{"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3.5\n", "invalid face index '3.5'"}, BadObj{"", "no vertices"},
+                                           BadObj{"v 0 0 0\n", "no faces"}));
 
 TEST(ObjReader, MissingFileAndDirectory) {
     auto missing = readObj("/nonexistent/face.obj");

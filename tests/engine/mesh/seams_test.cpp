@@ -3,12 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <facedrive/core/missing_samples.h>
+#include <facedrive/mesh/mesh_check.h>
+#include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/mesh/seams.h>
 #include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/runtime/frame_params.h>
-#include <facedrive/mesh/mesh_check.h>
-#include <facedrive/mesh/seams.h>
 #include <facedrive/toolkit/demo_face.h>
-#include <facedrive/mesh/mesh_topology.h>
 #include "support/lab_capture.h"
 #include "support/test_rigs.h"
 

@@ -1,6 +1,6 @@
 // Kabsch alignment.
-#include <facedrive/numerics/rigid_alignment.h>
 #include <Eigen/Geometry>
+#include <facedrive/numerics/rigid_alignment.h>
 
 #include <gtest/gtest.h>
 

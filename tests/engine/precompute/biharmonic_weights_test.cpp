@@ -109,7 +109,7 @@ TEST(BiharmonicWeights, UnscreenedComponentWithoutFeaturesIsAnError) {
     ASSERT_FALSE(w.ok());
     EXPECT_NE(w.error().message.find("has no feature points"), std::string::npos) << w.error().message;
     EXPECT_TRUE(BiharmonicWeights::compute(mesh, {0, 5}, BiharmonicOptions{0.3}).ok());  // screened: the far sheet stays at rest
-    auto single = BiharmonicWeights::compute(mesh, {0}, BiharmonicOptions{});  // one feature: the automatic length is still finite
+    auto single = BiharmonicWeights::compute(mesh, {0}, BiharmonicOptions{});            // one feature: the automatic length is still finite
     ASSERT_TRUE(single.ok()) << single.error().message;
     EXPECT_TRUE(std::isfinite(single->screeningLength()));
 }

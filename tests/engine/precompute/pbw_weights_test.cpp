@@ -23,7 +23,7 @@ TEST(PbwWeights, LieInUnitIntervalWithDominantFirst) {
     for (PbwWeightReading reading : {PbwWeightReading::Cos, PbwWeightReading::Sin}) {
         const Rig rig = buildRig(mesh, test::scatteredFeatures(mesh, 20), reading);
         const std::vector<int> dominant = dominantFeatures(rig.geodesics);
-        int withTwoNeighbours = 0;
+        int withTwoNeighbors = 0;
         for (int p = 0; p < mesh.vertexCount(); ++p) {
             EXPECT_EQ(rig.pbw.feature[p][0], dominant[p]);
             for (int k = 0; k < 3; ++k) {
@@ -31,9 +31,9 @@ TEST(PbwWeights, LieInUnitIntervalWithDominantFirst) {
                 EXPECT_LE(rig.pbw.weight[p][k], 1.0);
                 if (rig.pbw.feature[p][k] < 0) EXPECT_EQ(rig.pbw.weight[p][k], 0.0);
             }
-            withTwoNeighbours += rig.pbw.feature[p][2] >= 0;
+            withTwoNeighbors += rig.pbw.feature[p][2] >= 0;
         }
-        EXPECT_GT(withTwoNeighbours, mesh.vertexCount() / 4);  // the three-feature case is exercised
+        EXPECT_GT(withTwoNeighbors, mesh.vertexCount() / 4);  // the three-feature case is exercised
     }
 }
 
@@ -55,7 +55,8 @@ TEST(PbwWeights, MatchesTheFormulaAtAVertex) {
     for (int p = 0; p < mesh.vertexCount(); ++p) {
         if (rig.pbw.feature[p][2] < 0) continue;
         const int f1 = rig.pbw.feature[p][0], f2 = rig.pbw.feature[p][1], f3 = rig.pbw.feature[p][2];
-        const Eigen::Vector3d P = mesh.vertices.row(p), m1 = rig.runtime.featureRest.row(f1), m2 = rig.runtime.featureRest.row(f2), m3 = rig.runtime.featureRest.row(f3);
+        const Eigen::Vector3d P = mesh.vertices.row(p), m1 = rig.runtime.featureRest.row(f1), m2 = rig.runtime.featureRest.row(f2),
+                              m3 = rig.runtime.featureRest.row(f3);
         auto cosAngle = [&](const Eigen::Vector3d& m) { return (P - m1).dot(m - m1) / ((P - m1).norm() * (m - m1).norm()); };
         const double d = 0.5 * ((m2 - m1).norm() * cosAngle(m2) + (m3 - m1).norm() * cosAngle(m3));
         const double expected2 = std::cos(0.5 * std::numbers::pi * std::min(1.0, rig.geodesics(p, f2) / d));
@@ -66,13 +67,14 @@ TEST(PbwWeights, MatchesTheFormulaAtAVertex) {
     FAIL() << "no vertex with two kept neighbours";
 }
 
-TEST(PbwWeights, CellsAcrossAMouthAreNotNeighbours) {
+TEST(PbwWeights, CellsAcrossAMouthAreNotNeighbors) {
     const auto patch = test::makeMouthPatch();
     const Rig rig = buildRig(patch.mesh, patch.features, PbwWeightReading::Cos);
-    const auto cells = neighbouringCells(patch.mesh, dominantFeatures(rig.geodesics), rig.runtime.featureCount());
+    const auto cells = neighboringCells(patch.mesh, dominantFeatures(rig.geodesics), rig.runtime.featureCount());
     for (int upper : patch.upperLipFeatures)
         for (int lower : patch.lowerLipFeatures)
-            EXPECT_EQ(std::count(cells[upper].begin(), cells[upper].end(), lower), 0) << rig.runtime.features[upper].name << " ~ " << rig.runtime.features[lower].name;
+            EXPECT_EQ(std::count(cells[upper].begin(), cells[upper].end(), lower), 0)
+                << rig.runtime.features[upper].name << " ~ " << rig.runtime.features[lower].name;
 }
 
 }  // namespace

@@ -12,11 +12,11 @@ Eigen::MatrixX3d somePoints(int n) {
     return Eigen::MatrixX3d::Random(n, 3);
 }
 
-TEST(RbfSystem, InterpolatesItsCentres) {
-    const Eigen::MatrixX3d centres = somePoints(30);
-    const Eigen::MatrixXd d = pairwiseDistances(centres);
+TEST(RbfSystem, InterpolatesItsCenters) {
+    const Eigen::MatrixX3d centers = somePoints(30);
+    const Eigen::MatrixXd d = pairwiseDistances(centers);
     for (RadialKernel kernel : {RadialKernel::Multiquadric, RadialKernel::InverseMultiquadric}) {
-        auto system = RbfSystem::create(d, nearestNeighbourRadii(d), kernel);
+        auto system = RbfSystem::create(d, nearestNeighborRadii(d), kernel);
         ASSERT_TRUE(system.ok());
         const Eigen::MatrixX3d values = Eigen::MatrixX3d::Random(30, 3);
         const Eigen::MatrixX3d c = system->solveSubset(values).value();
@@ -27,19 +27,19 @@ TEST(RbfSystem, InterpolatesItsCentres) {
     }
 }
 
-TEST(RbfSystem, RadiusIsTheNearestOtherCentre) {
+TEST(RbfSystem, RadiusIsTheNearestOtherCenter) {
     Eigen::MatrixX3d p(3, 3);
     p << 0, 0, 0, 1, 0, 0, 0, 3, 0;
-    const Eigen::VectorXd r = nearestNeighbourRadii(pairwiseDistances(p));
+    const Eigen::VectorXd r = nearestNeighborRadii(pairwiseDistances(p));
     EXPECT_DOUBLE_EQ(r[0], 1.0);
     EXPECT_DOUBLE_EQ(r[1], 1.0);
     EXPECT_DOUBLE_EQ(r[2], 3.0);
 }
 
-TEST(RbfSystem, SubsetSolveLeavesMissingCentresOut) {
-    const Eigen::MatrixX3d centres = somePoints(12);
-    const Eigen::MatrixXd d = pairwiseDistances(centres);
-    auto system = RbfSystem::create(d, nearestNeighbourRadii(d), RadialKernel::Multiquadric);
+TEST(RbfSystem, SubsetSolveLeavesMissingCentersOut) {
+    const Eigen::MatrixX3d centers = somePoints(12);
+    const Eigen::MatrixXd d = pairwiseDistances(centers);
+    auto system = RbfSystem::create(d, nearestNeighborRadii(d), RadialKernel::Multiquadric);
     ASSERT_TRUE(system.ok());
     Eigen::MatrixX3d values = Eigen::MatrixX3d::Random(12, 3);
     values.row(3).setConstant(kMissing);
@@ -59,11 +59,11 @@ TEST(RbfSystem, SubsetSolveLeavesMissingCentresOut) {
     }
 }
 
-TEST(RbfSystem, CoincidentCentresAreSingular) {
+TEST(RbfSystem, CoincidentCentersAreSingular) {
     Eigen::MatrixX3d p = somePoints(5);
     p.row(4) = p.row(1);
     const Eigen::MatrixXd d = pairwiseDistances(p);
-    auto system = RbfSystem::create(d, nearestNeighbourRadii(d), RadialKernel::Multiquadric);
+    auto system = RbfSystem::create(d, nearestNeighborRadii(d), RadialKernel::Multiquadric);
     ASSERT_FALSE(system.ok());
     EXPECT_EQ(system.error().code, ErrorCode::Singular);
 }

@@ -47,7 +47,7 @@ TEST(Rig, TablesMatchThePrecompute) {
     EXPECT_FLOAT_EQ(t.grbfDistance[5 * 8 + 3], static_cast<float>(rig->geodesics(5, 3)));
     // r_j: the distance from feature j to its nearest other feature.
     const Eigen::MatrixXd distances = pairwiseDistances(rig->runtime.featureRest);
-    EXPECT_FLOAT_EQ(t.globalRadiusSquared[2], static_cast<float>(std::pow(nearestNeighbourRadii(distances)[2], 2)));
+    EXPECT_FLOAT_EQ(t.globalRadiusSquared[2], static_cast<float>(std::pow(nearestNeighborRadii(distances)[2], 2)));
     EXPECT_EQ(rig->runtime.featureIndex("F3"), 3);
     EXPECT_EQ(rig->runtime.featureIndex("nope"), -1);
     for (int i = 0; i < 8; ++i) EXPECT_NEAR(rig->geodesics(rig->runtime.features[i].vertex, i), 0.0, 1e-12);

@@ -13,10 +13,10 @@
 #include <limits>
 
 #include <facedrive/core/missing_samples.h>
+#include <facedrive/io/rig_loading.h>
+#include <facedrive/precompute/rig.h>
 #include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/runtime/frame_params.h>
-#include <facedrive/precompute/rig.h>
-#include <facedrive/io/rig_loading.h>
 #include <facedrive/toolkit/demo_face.h>
 #include "support/lab_capture.h"
 #include "support/test_rigs.h"

@@ -125,7 +125,7 @@ namespace {
 
 // Compact biharmonic tables: each weight is off by at most half a step, so each coordinate
 // of a vertex by at most 16 half-steps times the largest displacement.
-TEST(CompactBiharmonic, StaysWithinItsQuantisationBoundAndHalvesTheTable) {
+TEST(CompactBiharmonic, StaysWithinItsQuantizationBoundAndHalvesTheTable) {
     const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     const RigRuntime full = buildRuntime(face.mesh, face.features);
     RigRuntime compact = full;
@@ -171,8 +171,8 @@ TEST(CpuBatch, EqualsEachFacesOwnEvaluationBitForBit) {
     const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     const std::vector<RigRuntime> rigs = {buildRuntime(small, scatteredFeatures(small, 5)), buildRuntime(large, scatteredFeatures(large, 17)),
                                           buildRuntime(face.mesh, face.features)};
-    const DeformationMethod methods[] = {DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
-                                         DeformationMethod::Biharmonic, DeformationMethod::Hybrid};
+    const DeformationMethod methods[] = {DeformationMethod::Hybrid, DeformationMethod::Pbw,        DeformationMethod::Rbf,
+                                         DeformationMethod::Grbf,   DeformationMethod::Biharmonic, DeformationMethod::Hybrid};
     std::vector<Eigen::MatrixX3d> targets;
     std::vector<FrameRequest> requests;
     for (size_t i = 0; i < std::size(methods); ++i) {

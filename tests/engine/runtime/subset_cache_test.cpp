@@ -14,7 +14,12 @@ TEST(SubsetCache, MakesOnceAndEvictsTheLeastRecentlyUsed) {
         for (size_t b = 0; b < present.size(); ++b) present[b] = (k >> b) & 1;
         return present;
     };
-    auto make = [&](int value) { return [&made, value]() -> Result<int> { ++made; return value; }; };
+    auto make = [&](int value) {
+        return [&made, value]() -> Result<int> {
+            ++made;
+            return value;
+        };
+    };
     auto first = cache.get(key(0), make(100));
     ASSERT_TRUE(first.ok());
     EXPECT_EQ(**first, 100);

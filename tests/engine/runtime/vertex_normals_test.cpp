@@ -1,6 +1,6 @@
 // Fan tables and vertex normals against the per-face formula.
-#include <facedrive/runtime/vertex_normals.h>
 #include <Eigen/Geometry>
+#include <facedrive/runtime/vertex_normals.h>
 
 #include <limits>
 #include <vector>

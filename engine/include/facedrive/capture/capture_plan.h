@@ -31,16 +31,16 @@ struct StabilizationOptions {
         None,             ///< no stabilisation
     };
     Mode mode = Mode::RigListElseAuto;
-    std::vector<std::string> labels;   ///< Mode::Labels
+    std::vector<std::string> labels;      ///< Mode::Labels
     double rigidToleranceMetres = 0.002;  ///< Auto: distances constant within this over the take
 };
 
 /// The markers a StabilizationOptions chose in one capture.
 struct StabilizationChoice {
-    std::vector<int> markers;          ///< capture columns
-    std::vector<std::string> labels;   ///< their labels
-    std::string how;                   ///< e.g. "the rig's list", "found: distances constant within 0.4 mm over the take"
-    std::string warning;               ///< an implicit search that found nothing: why (then no stabilisation)
+    std::vector<int> markers;         ///< capture columns
+    std::vector<std::string> labels;  ///< their labels
+    std::string how;                  ///< e.g. "the rig's list", "found: distances constant within 0.4 mm over the take"
+    std::string warning;              ///< an implicit search that found nothing: why (then no stabilisation)
     /// "A, B, C (how)", escaped for a terminal.
     std::string text() const;
 };
@@ -56,9 +56,9 @@ struct CapturePlanOptions {
     std::map<std::string, std::string> labelMap;  ///< capture label -> rig feature name
     /// "mm", "cm" or "m"; empty: what the file says (C3D POINT:UNITS, TRC), else the rig's.
     std::string captureUnits;
-    int neutralFrame = 0;  ///< the capture frame (0-based) with the neutral face; retargeting trains on it
-    int smoothFrames = 0;  ///< centred moving average of the markers over 2N+1 frames (0: off; whole takes)
-    int maxGapFrames = 10; ///< gaps up to this long are filled (live: held); longer ones leave the feature out
+    int neutralFrame = 0;   ///< the capture frame (0-based) with the neutral face; retargeting trains on it
+    int smoothFrames = 0;   ///< centred moving average of the markers over 2N+1 frames (0: off; whole takes)
+    int maxGapFrames = 10;  ///< gaps up to this long are filled (live: held); longer ones leave the feature out
     StabilizationOptions stabilize;
     RetargetOptions retarget;
     double resampleHz = 0.0;  ///< > 0: the feature frames resampled to this rate (whole takes)
@@ -66,7 +66,7 @@ struct CapturePlanOptions {
     /// between frames jumps; a vertex displaced further makes its frame implausible.
     double maxJump = 0.1;
     double maxDisplacement = 0.25;
-    bool strict = false;  ///< jumps and implausible frames are errors, not warnings
+    bool strict = false;                       ///< jumps and implausible frames are errors, not warnings
     std::optional<OneEuroParameters> oneEuro;  ///< jitter filter of a live stream (off by default)
     double streamRateHz = 60;                  ///< a live stream's frame rate (the filter's time steps)
     FrameSolveOptions solve;                   ///< the method and its blend
@@ -81,14 +81,14 @@ struct CaptureNotice {
 /// A whole take through a plan.
 struct PlannedTake {
     FeatureFrames frames;
-    double rateHz = 0.0;                  ///< of `frames` (resampleHz, else the capture's; 0: unknown)
-    std::string captureUnits;             ///< the units the capture was read in
+    double rateHz = 0.0;       ///< of `frames` (resampleHz, else the capture's; 0: unknown)
+    std::string captureUnits;  ///< the units the capture was read in
     StabilizationChoice stabilization;
-    std::vector<std::string> unmatched;   ///< capture markers that are neither a feature nor a stabiliser
-    std::vector<MarkerJump> jumps;        ///< over maxJump (not strict)
-    double jumpLimit = 0.0;               ///< maxJump in rig units
-    PlausibilityLimits limits;            ///< for evaluating the frames (maxDisplacement in rig units, strict)
-    std::vector<CaptureNotice> notices;   ///< the reader's warnings, unmatched markers, long gaps, jumps, stabilisation
+    std::vector<std::string> unmatched;  ///< capture markers that are neither a feature nor a stabiliser
+    std::vector<MarkerJump> jumps;       ///< over maxJump (not strict)
+    double jumpLimit = 0.0;              ///< maxJump in rig units
+    PlausibilityLimits limits;           ///< for evaluating the frames (maxDisplacement in rig units, strict)
+    std::vector<CaptureNotice> notices;  ///< the reader's warnings, unmatched markers, long gaps, jumps, stabilisation
 };
 
 /// A rig, its file's contents and a CapturePlanOptions: what any capture of this rig goes
@@ -119,8 +119,7 @@ public:
     const RigFile& rigFile() const { return *m_rigFile; }
 
 private:
-    CapturePlan(const RigRuntime& rig, const RigFile& rigFile, CapturePlanOptions options)
-        : m_rig(&rig), m_rigFile(&rigFile), m_options(std::move(options)) {}
+    CapturePlan(const RigRuntime& rig, const RigFile& rigFile, CapturePlanOptions options) : m_rig(&rig), m_rigFile(&rigFile), m_options(std::move(options)) {}
     /// The units `capture` is read in: captureUnits, else the file's, else the rig's.
     std::string unitsOf(const MarkerSet& capture) const;
     const RigRuntime* m_rig;

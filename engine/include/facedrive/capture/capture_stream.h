@@ -45,18 +45,18 @@ public:
 
 private:
     /// The rigid alignment of the stabilisers to `reference` (no stabilisers: as it is).
-    struct Stabiliser {
-        std::vector<int> rows;     // of the stabilisation markers
-        FrameMarkers reference;    // what they are aligned to
-        bool toRestPose = false;   // the reference is the rig's rest pose
+    struct Stabilizer {
+        std::vector<int> rows;    // of the stabilisation markers
+        FrameMarkers reference;   // what they are aligned to
+        bool toRestPose = false;  // the reference is the rig's rest pose
         /// The frame's features, aligned, into scratch.aligned; fails on fewer than 3 usable
         /// or degenerate markers.
         Result<void> apply(const FrameMarkers& markers, int featureCount, Scratch& scratch) const;
     };
-    CaptureStream(const RigRuntime& rig, Stabiliser stabiliser, Retargeter retargeter, Eigen::MatrixX3d neutral)
-        : m_rig(&rig), m_stabiliser(std::move(stabiliser)), m_retargeter(std::move(retargeter)), m_neutral(std::move(neutral)) {}
+    CaptureStream(const RigRuntime& rig, Stabilizer stabilizer, Retargeter retargeter, Eigen::MatrixX3d neutral)
+        : m_rig(&rig), m_stabilizer(std::move(stabilizer)), m_retargeter(std::move(retargeter)), m_neutral(std::move(neutral)) {}
     const RigRuntime* m_rig;
-    Stabiliser m_stabiliser;
+    Stabilizer m_stabilizer;
     Retargeter m_retargeter;
     Eigen::MatrixX3d m_neutral;  // the stabilised neutral features: where a missing one is parked
 };

@@ -10,8 +10,8 @@
 
 #include <facedrive/capture/gap_filling.h>
 #include <facedrive/capture/marker_set.h>
-#include <facedrive/core/result.h>
 #include <facedrive/capture/retarget.h>
+#include <facedrive/core/result.h>
 #include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {

@@ -8,8 +8,8 @@ namespace fd {
 
 /// What gap filling did.
 struct GapReport {
-    long filledSamples = 0;  ///< samples interpolated
-    long missingSamples = 0; ///< samples left missing (gaps longer than the limit, or at an end)
+    long filledSamples = 0;   ///< samples interpolated
+    long missingSamples = 0;  ///< samples left missing (gaps longer than the limit, or at an end)
 };
 
 /// Fills each run of at most `maxGapFrames` missing frames that has samples on both

@@ -54,9 +54,9 @@ private:
     std::optional<CaptureStream> m_stream;
     std::optional<OneEuroFilter> m_filter;
     std::optional<int32_t> m_lastNumber;  // the previous frame's, for the filter's time step
-    FrameMarkers m_markers, m_last;      // this frame's and each column's last seen
+    FrameMarkers m_markers, m_last;       // this frame's and each column's last seen
     CaptureStream::Scratch m_scratch;
-    std::vector<int32_t> m_lastSeen;     // frame number of m_last's rows
+    std::vector<int32_t> m_lastSeen;  // frame number of m_last's rows
     long m_unknownLabels = 0, m_held = 0;
 };
 

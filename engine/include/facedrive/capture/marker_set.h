@@ -15,7 +15,7 @@ struct MarkerSet {
     Eigen::MatrixXd positions;  ///< frames x (3 * markers): x, y, z per marker
     double rateHz = 0.0;        ///< 0 when the file does not say
     int firstFrame = 0;
-    std::string units;          ///< "mm", "cm", "m", or empty when the file does not say
+    std::string units;  ///< "mm", "cm", "m", or empty when the file does not say
     /// The capture's up axis by its format's convention: C3D POINT:Y_SCREEN, else +Z (labs);
     /// TRC and CSV +Y. A hint for aligning without landmarks, not a promise.
     Eigen::Vector3d upAxis = Eigen::Vector3d::UnitY();

@@ -10,8 +10,8 @@
 namespace fd {
 
 struct OneEuroParameters {
-    double minCutoffHz = 1.0;   ///< the cutoff at rest: lower, less jitter
-    double beta = 0.0;          ///< how fast the cutoff rises with speed (per unit/s): higher, less lag
+    double minCutoffHz = 1.0;         ///< the cutoff at rest: lower, less jitter
+    double beta = 0.0;                ///< how fast the cutoff rises with speed (per unit/s): higher, less lag
     double derivativeCutoffHz = 1.0;  ///< the cutoff of the speed estimate
 };
 

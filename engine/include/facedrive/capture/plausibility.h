@@ -31,7 +31,7 @@ struct PlausibilityLimits {
 
 /// A feature that moved further than the limit from one frame to the next.
 struct MarkerJump {
-    int frame = 0;    ///< the frame it arrived in
+    int frame = 0;  ///< the frame it arrived in
     int feature = 0;
     double distance = 0.0;
 };

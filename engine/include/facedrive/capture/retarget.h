@@ -19,12 +19,12 @@ enum class RetargetMode { None, Spatial, Paper };
 
 /// Kernel radius: our reading (one per centre from the neutral frame) or the paper's
 /// literal per-row, per-frame r_i = min_{j != i} |F_i^k - F_j^k|.
-enum class RetargetRadius { PerCentre, PaperPerRow };
+enum class RetargetRadius { PerCenter, PaperPerRow };
 
 /// Options of the retargeting.
 struct RetargetOptions {
     RetargetMode mode = RetargetMode::Spatial;
-    RetargetRadius radius = RetargetRadius::PerCentre;
+    RetargetRadius radius = RetargetRadius::PerCenter;
 };
 
 /// Trained source -> target map for one capture; n markers matched to n features.
@@ -34,9 +34,8 @@ public:
     /// positions. targetGeodesics: n x n feature-to-feature geodesics on the target.
     /// sourceGeodesics: n x n geodesics on a source neutral mesh when there is one;
     /// otherwise the target's, scaled by the ratio of mean inter-marker distances.
-    static Result<Retargeter> create(const Eigen::MatrixX3d& sourceNeutral, const Eigen::MatrixX3d& target,
-                                     const Eigen::MatrixXd& targetGeodesics, const RetargetOptions& options,
-                                     const std::optional<Eigen::MatrixXd>& sourceGeodesics = std::nullopt);
+    static Result<Retargeter> create(const Eigen::MatrixX3d& sourceNeutral, const Eigen::MatrixX3d& target, const Eigen::MatrixXd& targetGeodesics,
+                                     const RetargetOptions& options, const std::optional<Eigen::MatrixXd>& sourceGeodesics = std::nullopt);
 
     /// Target feature positions (n x 3) for one frame of source markers (n x 3).
     Eigen::MatrixX3d apply(const Eigen::MatrixX3d& sourceFrame) const;
@@ -51,10 +50,10 @@ private:
     void frameKernel(const Eigen::MatrixX3d& sourceFrame, Eigen::MatrixXd& k) const;
 
     RetargetOptions m_options;
-    Eigen::MatrixX3d m_neutral;     // F^0
-    Eigen::MatrixXd m_geodesics;    // source geodesics g_ij, symmetric, zero diagonal
-    Eigen::VectorXd m_radius;       // c_j
-    Eigen::MatrixX3d m_weights;     // W (n x 3)
+    Eigen::MatrixX3d m_neutral;                                                  // F^0
+    Eigen::MatrixXd m_geodesics;                                                 // source geodesics g_ij, symmetric, zero diagonal
+    Eigen::VectorXd m_radius;                                                    // c_j
+    Eigen::MatrixX3d m_weights;                                                  // W (n x 3)
     Eigen::Matrix<double, 4, 3> m_affine = Eigen::Matrix<double, 4, 3>::Zero();  // [A^T; b^T] (spatial)
 };
 

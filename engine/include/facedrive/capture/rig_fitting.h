@@ -12,9 +12,9 @@
 
 #include <facedrive/capture/marker_set.h>
 #include <facedrive/core/result.h>
-#include <facedrive/runtime/rig_runtime.h>
-#include <facedrive/runtime/mesh.h>
 #include <facedrive/numerics/rigid_alignment.h>
+#include <facedrive/runtime/mesh.h>
+#include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
 
@@ -30,8 +30,8 @@ struct Landmark {
 
 /// Inputs of the fit.
 struct RigFitOptions {
-    int frame = 0;            ///< capture frame with the neutral face
-    double unitScale = 1.0;   ///< capture units -> mesh units, as the files' units say
+    int frame = 0;           ///< capture frame with the neutral face
+    double unitScale = 1.0;  ///< capture units -> mesh units, as the files' units say
     /// Three or more markers placed by hand: the alignment starts from the similarity they
     /// give. Empty: orientation, scale and position are searched (the conventional and the
     /// 24 axis-aligned orientations, a ladder of scales from the sizes of capture and
@@ -42,7 +42,7 @@ struct RigFitOptions {
     /// prefers the orientation that maps it, and the cloud's front, onto the mesh's +Y up
     /// and +Z front (the convention of glTF, three.js, Maya and facedrive's own data).
     Eigen::Vector3d captureUp = Eigen::Vector3d::UnitY();
-    int iterations = 300;     ///< closest-point refinements of the final fit at most
+    int iterations = 300;  ///< closest-point refinements of the final fit at most
     /// Markers farther than this from the surface, in mean marker spacings, are off the
     /// skin: not features.
     double offSkinSpacing = 0.5;
@@ -54,12 +54,12 @@ struct RigFitOptions {
 /// The result: one feature per on-skin marker, the alignment and how well each fits.
 struct RigFit {
     std::vector<FeaturePoint> features;
-    std::vector<double> residuals;       ///< per feature: aligned marker to the surface, mesh units
-    std::vector<std::string> offSkin;    ///< markers set aside, with their residuals
+    std::vector<double> residuals;     ///< per feature: aligned marker to the surface, mesh units
+    std::vector<std::string> offSkin;  ///< markers set aside, with their residuals
     std::vector<double> offSkinResiduals;
-    SimilarityTransform transform;       ///< capture (in mesh units) -> mesh
-    double markerSpacing = 0.0;          ///< mean nearest-marker distance after alignment, mesh units
-    int startsTried = 0;                 ///< 0 with landmarks
+    SimilarityTransform transform;  ///< capture (in mesh units) -> mesh
+    double markerSpacing = 0.0;     ///< mean nearest-marker distance after alignment, mesh units
+    int startsTried = 0;            ///< 0 with landmarks
 };
 
 /// Fits the capture's markers present in `frame` to the mesh (its seams welded). Errors:

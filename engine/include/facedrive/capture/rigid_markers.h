@@ -16,8 +16,8 @@ struct RigidSetOptions {
     /// Two markers are rigid together when the 2nd to 98th percentile range of their
     /// distance over the take is at most this, in the capture's units (robust to noise
     /// spikes and to gaps: frames missing either marker are skipped).
-    double tolerance = 0.0;  // capture units; the command line asks for 2 mm by default
-    int minFramesTogether = 10;  ///< pairs seen together less often are not trusted
+    double tolerance = 0.0;       // capture units; the command line asks for 2 mm by default
+    int minFramesTogether = 10;   ///< pairs seen together less often are not trusted
     std::vector<int> candidates;  ///< capture markers to consider; empty: all
 };
 

@@ -6,9 +6,9 @@
 
 #include <Eigen/Core>
 
+#include <facedrive/core/result.h>
 #include <facedrive/geodesics/heat_geodesics.h>
 #include <facedrive/runtime/mesh.h>
-#include <facedrive/core/result.h>
 
 namespace fd {
 

@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include <facedrive/runtime/mesh.h>
 #include <facedrive/core/result.h>
+#include <facedrive/runtime/mesh.h>
 
 namespace fd {
 

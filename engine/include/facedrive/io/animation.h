@@ -11,20 +11,20 @@
 
 #include <facedrive/capture/capture_to_features.h>
 #include <facedrive/capture/plausibility.h>
+#include <facedrive/core/result.h>
+#include <facedrive/io/gltf_export.h>
 #include <facedrive/runtime/evaluator.h>
 #include <facedrive/runtime/frame_solver.h>
-#include <facedrive/core/result.h>
 #include <facedrive/runtime/rig_runtime.h>
-#include <facedrive/io/gltf_export.h>
 
 namespace fd {
 
 /// What evaluating an animation took.
 struct AnimationStats {
     int frames = 0;
-    double prepareSeconds = 0.0;   ///< prepareFrame (RBF solves) over all frames
-    double evaluateSeconds = 0.0;  ///< the evaluator over all frames
-    double maxDisplacement = 0.0;  ///< largest vertex displacement seen, rig units
+    double prepareSeconds = 0.0;                ///< prepareFrame (RBF solves) over all frames
+    double evaluateSeconds = 0.0;               ///< the evaluator over all frames
+    double maxDisplacement = 0.0;               ///< largest vertex displacement seen, rig units
     std::vector<ImplausibleFrame> implausible;  ///< frames over PlausibilityLimits::maxDisplacement
     GltfExportReport gltf;                      ///< what a .glb holds (writeAnimation to .glb only)
 };

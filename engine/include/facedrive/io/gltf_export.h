@@ -16,8 +16,8 @@
 namespace fd {
 
 struct GltfExportOptions {
-    double rateHz = 0.0;         ///< frames per second of the animation (> 0)
-    double metresPerUnit = 0.01; ///< the mesh's units (glTF is in metres)
+    double rateHz = 0.0;          ///< frames per second of the animation (> 0)
+    double metresPerUnit = 0.01;  ///< the mesh's units (glTF is in metres)
     MorphTargetOptions morph;
     /// Normal targets beside the position targets, where they at least halve the error of
     /// the file's normals: lit with the rest normals alone, a moving face is off by 16
@@ -42,11 +42,10 @@ struct GltfExportReport {
 /// options.rateHz. Every weight lies in [0, 1] (Blender clamps shape-key values there):
 /// each component becomes two targets, its largest positive and its largest negative
 /// excursion, the rest pose stays the file's mesh. `name` prefixes errors.
-Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
-                              const std::string& name, GltfExportReport* report = nullptr);
+Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& name,
+                              GltfExportReport* report = nullptr);
 
 /// formatGlb written to `path` atomically (nothing appears on an error).
-Result<GltfExportReport> writeGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
-                                  const std::string& path);
+Result<GltfExportReport> writeGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& path);
 
 }  // namespace fd

@@ -30,7 +30,7 @@ struct MorphTargetOptions {
 
 /// The principal components of `frames` (each #V x 3 floats) about `rest` (#V x 3).
 /// `name` prefixes errors: no frames, a frame of the wrong size, K out of range.
-Result<MorphTargets> compressToMorphTargets(const std::vector<float>& rest, const std::vector<std::vector<float>>& frames,
-                                            const MorphTargetOptions& options, const std::string& name);
+Result<MorphTargets> compressToMorphTargets(const std::vector<float>& rest, const std::vector<std::vector<float>>& frames, const MorphTargetOptions& options,
+                                            const std::string& name);
 
 }  // namespace fd

@@ -10,9 +10,9 @@
 #include <variant>
 
 #include <facedrive/core/result.h>
+#include <facedrive/io/rig_file.h>
 #include <facedrive/precompute/rig.h>
 #include <facedrive/runtime/baked_rig.h>
-#include <facedrive/io/rig_file.h>
 
 namespace fd {
 

@@ -30,7 +30,6 @@ TriangleGeometry triangleGeometry(const Mesh& mesh);
 
 /// #V integrated divergence of the unit field -grad(u)/|grad(u)| (the heat method's
 /// steps II and III fused). Faces where grad(u) vanishes contribute nothing.
-Eigen::VectorXd divergenceOfNormalisedGradient(const Mesh& mesh, const TriangleGeometry& geometry,
-                                                const Eigen::Ref<const Eigen::VectorXd>& u);
+Eigen::VectorXd divergenceOfNormalizedGradient(const Mesh& mesh, const TriangleGeometry& geometry, const Eigen::Ref<const Eigen::VectorXd>& u);
 
 }  // namespace fd

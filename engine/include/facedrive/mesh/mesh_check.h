@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
+#include <facedrive/core/result.h>
 #include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
-#include <facedrive/core/result.h>
 
 namespace fd {
 
@@ -22,9 +22,9 @@ Result<void> checkMesh(const Mesh& mesh, const MeshSourceMap* source = nullptr);
 /// precompute sees.
 struct MeshReport {
     int vertices = 0;
-    int surfacePoints = 0;         ///< vertices with seams welded
-    int seamPoints = 0;            ///< surface points carried by two or more vertices
-    int componentsAsFile = 0;      ///< connected components before welding (seams cut the surface)
+    int surfacePoints = 0;     ///< vertices with seams welded
+    int seamPoints = 0;        ///< surface points carried by two or more vertices
+    int componentsAsFile = 0;  ///< connected components before welding (seams cut the surface)
     int triangles = 0;
     int edges = 0;
     int components = 0;

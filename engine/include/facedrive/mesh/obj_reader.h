@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <facedrive/runtime/mesh.h>
 #include <facedrive/core/result.h>
+#include <facedrive/runtime/mesh.h>
 
 namespace fd {
 

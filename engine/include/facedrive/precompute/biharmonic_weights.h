@@ -13,9 +13,9 @@
 #include <Eigen/Core>
 
 #include <facedrive/core/result.h>
-#include <facedrive/runtime/rig_tables.h>
-#include <facedrive/runtime/mesh.h>
 #include <facedrive/mesh/seams.h>
+#include <facedrive/runtime/mesh.h>
+#include <facedrive/runtime/rig_tables.h>
 #include <facedrive/runtime/subset_solver.h>
 
 namespace fd {

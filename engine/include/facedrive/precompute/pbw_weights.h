@@ -33,11 +33,10 @@ struct PbwTable {
 std::vector<int> dominantFeatures(const Eigen::MatrixXd& geodesics);
 
 /// For each feature, the features whose cells share a mesh edge with its cell.
-std::vector<std::vector<int>> neighbouringCells(const Mesh& mesh, const std::vector<int>& dominant, int featureCount);
+std::vector<std::vector<int>> neighboringCells(const Mesh& mesh, const std::vector<int>& dominant, int featureCount);
 
 /// Builds the table. `geodesics` is #V x n (vertex to feature), `featureVertices` the
 /// n feature vertex indices. Euclidean quantities use the mesh's rest positions.
-PbwTable computePbwWeights(const Mesh& mesh, const std::vector<int>& featureVertices, const Eigen::MatrixXd& geodesics,
-                           const PbwOptions& options = {});
+PbwTable computePbwWeights(const Mesh& mesh, const std::vector<int>& featureVertices, const Eigen::MatrixXd& geodesics, const PbwOptions& options = {});
 
 }  // namespace fd

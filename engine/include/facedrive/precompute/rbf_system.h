@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include <facedrive/runtime/rbf_kernels.h>
 #include <facedrive/core/result.h>
+#include <facedrive/runtime/rbf_kernels.h>
 #include <facedrive/runtime/subset_solver.h>
 
 namespace fd {

@@ -9,13 +9,13 @@
 
 #include <Eigen/Core>
 
-#include <facedrive/precompute/biharmonic_weights.h>
-#include <facedrive/geodesics/geodesics.h>
-#include <facedrive/runtime/mesh.h>
-#include <facedrive/mesh/seams.h>
-#include <facedrive/precompute/pbw_weights.h>
-#include <facedrive/runtime/rig_runtime.h>
 #include <facedrive/core/result.h>
+#include <facedrive/geodesics/geodesics.h>
+#include <facedrive/mesh/seams.h>
+#include <facedrive/precompute/biharmonic_weights.h>
+#include <facedrive/precompute/pbw_weights.h>
+#include <facedrive/runtime/mesh.h>
+#include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
 
@@ -24,7 +24,7 @@ struct RigOptions {
     GeodesicOptions geodesics;
     PbwOptions pbw;
     RadialKernel grbfKernel = RadialKernel::Multiquadric;  ///< our reading of Rhee et al.'s kernel
-    bool buildGrbf = true;  ///< the dense #V x n geodesic table that only GRBF needs
+    bool buildGrbf = true;                                 ///< the dense #V x n geodesic table that only GRBF needs
     BiharmonicOptions biharmonic;
     bool buildBiharmonic = true;  ///< the sparse factorisation that only the biharmonic method needs
 };
@@ -42,10 +42,10 @@ struct RigTimings {
 /// rest position, weights and normal fan, so they always move together.
 struct Rig {
     RigRuntime runtime;
-    SurfacePoints surfacePoints;         ///< the file's vertices grouped into surface points
+    SurfacePoints surfacePoints;  ///< the file's vertices grouped into surface points
     RigOptions options;
-    Eigen::MatrixX3d restPositions;      ///< #V x 3: each vertex at its surface point (== mesh without seams)
-    Eigen::MatrixXd geodesics;           ///< #V x n, G(p, i)
+    Eigen::MatrixX3d restPositions;  ///< #V x 3: each vertex at its surface point (== mesh without seams)
+    Eigen::MatrixXd geodesics;       ///< #V x n, G(p, i)
     PbwTable pbw;
     std::optional<double> biharmonicScreeningLength;  ///< the length used, when built
     RigTimings timings;

@@ -1,8 +1,8 @@
 #include <facedrive/core/atomic_file.h>
 
+#include <unistd.h>
 #include <cstdio>
 #include <filesystem>
-#include <unistd.h>
 
 namespace fd {
 
@@ -10,8 +10,7 @@ AtomicFileWriter::AtomicFileWriter(std::string path, std::string tempPath)
     : m_path(std::move(path)), m_tempPath(std::move(tempPath)), m_stream(m_tempPath, std::ios::binary | std::ios::trunc) {}
 
 AtomicFileWriter::AtomicFileWriter(AtomicFileWriter&& other) noexcept
-    : m_path(std::move(other.m_path)), m_tempPath(std::move(other.m_tempPath)), m_stream(std::move(other.m_stream)),
-      m_committed(other.m_committed) {
+    : m_path(std::move(other.m_path)), m_tempPath(std::move(other.m_tempPath)), m_stream(std::move(other.m_stream)), m_committed(other.m_committed) {
     other.m_committed = true;  // the moved-from object owns no temporary any more
 }
 

@@ -24,7 +24,7 @@ size_t utf8Length(std::string_view text, size_t i) {
     }
     const unsigned int smallest[] = {0, 0, 0x80, 0x800, 0x10000};
     if (code < smallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF)) return 0;  // overlong, too big, surrogate
-    if (code >= 0x80 && code < 0xA0) return 0;  // C1 controls
+    if (code >= 0x80 && code < 0xA0) return 0;                                                       // C1 controls
     return length;
 }
 

@@ -37,11 +37,24 @@ const char* typeName(ElementType type) {
     }
     return "?";
 }
-template <class T> constexpr ElementType typeOf();
-template <> constexpr ElementType typeOf<char>() { return ElementType::U8; }
-template <> constexpr ElementType typeOf<int32_t>() { return ElementType::I32; }
-template <> constexpr ElementType typeOf<float>() { return ElementType::F32; }
-template <> constexpr ElementType typeOf<double>() { return ElementType::F64; }
+template <class T>
+constexpr ElementType typeOf();
+template <>
+constexpr ElementType typeOf<char>() {
+    return ElementType::U8;
+}
+template <>
+constexpr ElementType typeOf<int32_t>() {
+    return ElementType::I32;
+}
+template <>
+constexpr ElementType typeOf<float>() {
+    return ElementType::F32;
+}
+template <>
+constexpr ElementType typeOf<double>() {
+    return ElementType::F64;
+}
 
 template <class T>
 void appendRaw(std::string& out, const T& value) {
@@ -61,7 +74,9 @@ public:
         m_sections.push_back({name, typeOf<T>(), count, std::string(reinterpret_cast<const char*>(data), count * sizeof(T))});
     }
     template <class T>
-    void add(const char* name, const std::vector<T>& values) { add(name, values.data(), values.size()); }
+    void add(const char* name, const std::vector<T>& values) {
+        add(name, values.data(), values.size());
+    }
     void addText(const char* name, const std::string& text) { add(name, text.data(), text.size()); }
     /// Strings each ended by a NUL.
     void addStrings(const char* name, const std::vector<std::string>& strings) {
@@ -124,7 +139,8 @@ public:
         if (version != kBakedRigVersion)
             return r.fail("format version " + std::to_string(version) + ", this facedrive reads version " + std::to_string(kBakedRigVersion) +
                           " (bake the rig again with this facedrive)");
-        if (sectionCount > kMaxSections) return r.fail("header claims " + std::to_string(sectionCount) + " sections (at most " + std::to_string(kMaxSections) + ")");
+        if (sectionCount > kMaxSections)
+            return r.fail("header claims " + std::to_string(sectionCount) + " sections (at most " + std::to_string(kMaxSections) + ")");
         uint64_t offset = kHeaderBytes + uint64_t{sectionCount} * kDirectoryEntryBytes;
         if (offset + kChecksumBytes > bytes.size()) return r.fail("truncated: the section directory runs past the end of the file");
         struct Entry {
@@ -237,8 +253,8 @@ bool allWithin(const std::vector<T>& values, int64_t lowest, int64_t highestExcl
 }
 
 // Declares `var` as the value of a Result, or returns its error.
-#define FD_TRY_ASSIGN(var, expr)          \
-    auto var##_result = (expr);           \
+#define FD_TRY_ASSIGN(var, expr)                    \
+    auto var##_result = (expr);                     \
     if (!var##_result) return var##_result.error(); \
     auto var = std::move(*var##_result)
 
@@ -320,12 +336,14 @@ Result<BakedRig> parseBakedRig(std::string_view bytes, const std::string& name) 
     if (static_cast<int64_t>(distinct.size()) != n) return r.fail("feature names repeat");
     if (distinct.count("")) return r.fail("a feature has an empty name");
     FD_TRY_ASSIGN(positions, r.take<double>("mesh.positions", -1, ""));
-    if (positions.size() % 3 != 0 || positions.size() < 9) return r.fail("section 'mesh.positions' holds " + std::to_string(positions.size()) + " values, not 3 per vertex");
+    if (positions.size() % 3 != 0 || positions.size() < 9)
+        return r.fail("section 'mesh.positions' holds " + std::to_string(positions.size()) + " values, not 3 per vertex");
     const int64_t nv = static_cast<int64_t>(positions.size() / 3);
     if (nv > (int64_t{1} << 30)) return r.fail(std::to_string(nv) + " vertices, too many");
     if (!allFinite(positions)) return r.fail("mesh positions are not all finite");
     FD_TRY_ASSIGN(triangles, r.take<int32_t>("mesh.triangles", -1, ""));
-    if (triangles.empty() || triangles.size() % 3 != 0) return r.fail("section 'mesh.triangles' holds " + std::to_string(triangles.size()) + " values, not 3 per triangle");
+    if (triangles.empty() || triangles.size() % 3 != 0)
+        return r.fail("section 'mesh.triangles' holds " + std::to_string(triangles.size()) + " values, not 3 per triangle");
     if (!allWithin(triangles, 0, nv)) return r.fail("a triangle names a vertex out of range (the mesh has " + std::to_string(nv) + ")");
     rt.mesh.vertices = matrixFromRows<Eigen::MatrixX3d>(positions, nv, 3);
     rt.mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size() / 3), 3);

@@ -31,8 +31,7 @@ struct KernelTerms {
 };
 
 /// Eq. 10 for kBlock vertices: sum_j c_j sqrt(|P - m_j|^2 + r_j^2), vectorised across vertices.
-FD_SIMD_CLONES void multiquadricBlock(const float* px, const float* py, const float* pz, const KernelTerms& k, int n, float* sx,
-                                      float* sy, float* sz) {
+FD_SIMD_CLONES void multiquadricBlock(const float* px, const float* py, const float* pz, const KernelTerms& k, int n, float* sx, float* sy, float* sz) {
     float ax[kBlock] = {}, ay[kBlock] = {}, az[kBlock] = {};
     for (int j = 0; j < n; ++j) {
         const float mx = k.mx[j], my = k.my[j], mz = k.mz[j], r2 = k.r2[j], cx = k.cx[j], cy = k.cy[j], cz = k.cz[j];
@@ -52,8 +51,8 @@ FD_SIMD_CLONES void multiquadricBlock(const float* px, const float* py, const fl
 /// most 3 feature displacements, branch-free so that it vectorises across vertices (the
 /// gathers of feature data become vector gathers). A vertex on its feature (d -> 0)
 /// gets q = w / 1e-30, which outweighs the others: the limit, the feature's displacement.
-FD_SIMD_CLONES void pbwBlock(const float* px, const float* py, const float* pz, const int* feature, const float* weight, const FrameParams& frame,
-                             int count, float* sx, float* sy, float* sz) {
+FD_SIMD_CLONES void pbwBlock(const float* px, const float* py, const float* pz, const int* feature, const float* weight, const FrameParams& frame, int count,
+                             float* sx, float* sy, float* sz) {
     const float* fp = frame.featurePosition.data();
     const float* fs = frame.displacement.data();
     const float* present = frame.present.data();

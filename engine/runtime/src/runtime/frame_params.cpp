@@ -1,6 +1,6 @@
-#include <facedrive/runtime/frame_params.h>
 #include <facedrive/core/missing_samples.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/runtime/frame_params.h>
 
 #include <optional>
 

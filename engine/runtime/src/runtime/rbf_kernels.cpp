@@ -4,7 +4,7 @@
 
 namespace fd {
 
-Eigen::VectorXd nearestNeighbourRadii(const Eigen::MatrixXd& distances) {
+Eigen::VectorXd nearestNeighborRadii(const Eigen::MatrixXd& distances) {
     const Eigen::Index n = distances.rows();
     Eigen::VectorXd radii(n);
     for (Eigen::Index j = 0; j < n; ++j) {

@@ -25,8 +25,8 @@ Result<void> compactBiharmonicTables(RigTables& t) {
     t.biharmonicCompact.resize(t.biharmonicWeight.size());
     for (size_t i = 0; i < t.biharmonicWeight.size(); ++i) {
         const long q = std::clamp(std::lround(t.biharmonicWeight[i] / t.biharmonicWeightScale), -32767L, 32767L);
-        t.biharmonicCompact[i] = (static_cast<uint32_t>(static_cast<uint16_t>(static_cast<int16_t>(q))) << 16) |
-                                 static_cast<uint32_t>(t.biharmonicFeature[i] & 0xFFFF);
+        t.biharmonicCompact[i] =
+            (static_cast<uint32_t>(static_cast<uint16_t>(static_cast<int16_t>(q))) << 16) | static_cast<uint32_t>(t.biharmonicFeature[i] & 0xFFFF);
     }
     return {};
 }

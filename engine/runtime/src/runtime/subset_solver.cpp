@@ -54,7 +54,8 @@ Result<void> SubsetSolver::solvePresent(const Eigen::MatrixX3d& values, Eigen::M
     auto lu = m_caches->present.get(scratch.present, [&]() -> Result<Eigen::PartialPivLU<Eigen::MatrixXd>> {
         Eigen::PartialPivLU<Eigen::MatrixXd> factorised(m_matrix(kept, kept));
         if (!(factorised.rcond() > 1e-14))
-            return makeError(ErrorCode::Singular, scratch.missing.empty() ? "RBF matrix is singular" : "RBF matrix restricted to the present features is singular");
+            return makeError(ErrorCode::Singular,
+                             scratch.missing.empty() ? "RBF matrix is singular" : "RBF matrix restricted to the present features is singular");
         return factorised;
     });
     if (!lu) return lu.error();

@@ -46,7 +46,10 @@ VertexFanTable buildVertexFanTable(const Eigen::MatrixX3i& triangles, int vertex
                 if (used[i]) continue;
                 bool continues = false;
                 for (size_t j = 0; j < pairs.size(); ++j) continues |= !used[j] && j != i && pairs[j].second == pairs[i].first;
-                if (!continues) { start = i; break; }
+                if (!continues) {
+                    start = i;
+                    break;
+                }
             }
             if (fans.ring.size() > static_cast<size_t>(fans.offsets.back())) fans.ring.push_back(-1);  // a second fan
             fans.ring.push_back(pairs[start].first);
@@ -57,7 +60,10 @@ VertexFanTable buildVertexFanTable(const Eigen::MatrixX3i& triangles, int vertex
                 fans.ring.push_back(next);
                 at = pairs.size();
                 for (size_t j = 0; j < pairs.size(); ++j)
-                    if (!used[j] && pairs[j].first == next) { at = j; break; }
+                    if (!used[j] && pairs[j].first == next) {
+                        at = j;
+                        break;
+                    }
             }
         }
         fans.offsets.push_back(static_cast<int>(fans.ring.size()));
@@ -110,8 +116,7 @@ FD_SIMD_CLONES void computeVertexNormalRange(const float* positions, const Verte
 void computeVertexNormals(const float* positions, const VertexFanTable& fans, int vertexCount, float* normals) {
     const int chunks = (vertexCount + kNormalsChunk - 1) / kNormalsChunk;
 #pragma omp parallel for schedule(static)
-    for (int c = 0; c < chunks; ++c)
-        computeVertexNormalRange(positions, fans, c * kNormalsChunk, std::min(vertexCount, (c + 1) * kNormalsChunk), normals);
+    for (int c = 0; c < chunks; ++c) computeVertexNormalRange(positions, fans, c * kNormalsChunk, std::min(vertexCount, (c + 1) * kNormalsChunk), normals);
 }
 
 }  // namespace fd

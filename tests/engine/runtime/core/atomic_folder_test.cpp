@@ -1,8 +1,8 @@
 // AtomicFolderWriter: a folder appears whole on commit, or not at all.
 #include <facedrive/core/atomic_file.h>
 
-#include <gtest/gtest.h>
 #include <unistd.h>
+#include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>

@@ -34,10 +34,10 @@ TEST(QuotedText, ControlBytesQuotesAndInvalidUtf8AreEscaped) {
     EXPECT_EQ(quote("tab\there\nline"), "'tab\\there\\nline'");
     EXPECT_EQ(quote("it's"), "'it\\x27s'");
     EXPECT_EQ(quote("\xff\xfe"), "'\\xFF\\xFE'");
-    EXPECT_EQ(quote("\xc0\xaf"), "'\\xC0\\xAF'");        // overlong encoding of '/'
+    EXPECT_EQ(quote("\xc0\xaf"), "'\\xC0\\xAF'");           // overlong encoding of '/'
     EXPECT_EQ(quote("\xed\xa0\x80"), "'\\xED\\xA0\\x80'");  // a UTF-16 surrogate
-    EXPECT_EQ(quote("\xc2\x9b"), "'\\xC2\\x9B'");        // C1 control (CSI)
-    EXPECT_EQ(quote("\xe4\xb8"), "'\\xE4\\xB8'");        // cut short
+    EXPECT_EQ(quote("\xc2\x9b"), "'\\xC2\\x9B'");           // C1 control (CSI)
+    EXPECT_EQ(quote("\xe4\xb8"), "'\\xE4\\xB8'");           // cut short
 }
 
 TEST(QuotedText, LongTextIsCutAtACharacterBoundary) {

@@ -44,15 +44,27 @@ public:
     bool ok() const { return m_value.has_value(); }
     explicit operator bool() const { return ok(); }
 
-    T& value() & { assert(ok()); return *m_value; }
-    const T& value() const& { assert(ok()); return *m_value; }
-    T&& value() && { assert(ok()); return std::move(*m_value); }
+    T& value() & {
+        assert(ok());
+        return *m_value;
+    }
+    const T& value() const& {
+        assert(ok());
+        return *m_value;
+    }
+    T&& value() && {
+        assert(ok());
+        return std::move(*m_value);
+    }
     T* operator->() { return &value(); }
     const T* operator->() const { return &value(); }
     T& operator*() & { return value(); }
     const T& operator*() const& { return value(); }
 
-    const Error& error() const { assert(!ok()); return m_error; }
+    const Error& error() const {
+        assert(!ok());
+        return m_error;
+    }
 
 private:
     std::optional<T> m_value;
@@ -68,7 +80,10 @@ public:
 
     bool ok() const { return !m_failed; }
     explicit operator bool() const { return ok(); }
-    const Error& error() const { assert(m_failed); return m_error; }
+    const Error& error() const {
+        assert(m_failed);
+        return m_error;
+    }
 
 private:
     bool m_failed = false;
@@ -79,9 +94,7 @@ private:
 inline Error makeError(ErrorCode code, std::string message) { return Error{code, std::move(message), 0, {}}; }
 
 /// An Error about the value of option `option` (Error::option).
-inline Error makeOptionError(ErrorCode code, std::string option, std::string message) {
-    return Error{code, std::move(message), 0, std::move(option)};
-}
+inline Error makeOptionError(ErrorCode code, std::string option, std::string message) { return Error{code, std::move(message), 0, std::move(option)}; }
 
 /// `error` with `prefix` before its message, everything else kept.
 inline Error prefixed(Error error, const std::string& prefix) {

@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include <facedrive/core/result.h>
-#include <facedrive/runtime/rig_runtime.h>
 #include <facedrive/runtime/rig_file_contents.h>
+#include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
 
@@ -18,7 +18,7 @@ namespace fd {
 inline constexpr uint32_t kBakedRigVersion = 1;
 
 struct BakedRig {
-    RigFile file;            ///< path: the baked file; meshPath: the mesh it was baked from, as recorded
+    RigFile file;  ///< path: the baked file; meshPath: the mesh it was baked from, as recorded
     RigRuntime runtime;
     std::string precompute;  ///< the precompute's options, as text (e.g. "geodesics marching, ...")
 };

@@ -14,8 +14,8 @@ namespace fd {
 /// (facedrive/precompute/biharmonic_weights.h, docs/FIDELITY.md).
 enum class DeformationMethod { Hybrid, Pbw, Rbf, Grbf, Biharmonic };
 
-inline constexpr DeformationMethod kAllMethods[] = {DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf,
-                                                    DeformationMethod::Grbf, DeformationMethod::Biharmonic};
+inline constexpr DeformationMethod kAllMethods[] = {DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
+                                                    DeformationMethod::Biharmonic};
 
 /// What `animate` and `demo` use unless told otherwise: the best measured on dense truth
 /// (docs/FIDELITY.md: 0.24 unexplained motion against the paper's hybrid at 0.33, and ahead

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include <facedrive/runtime/frame_params.h>
 #include <facedrive/core/result.h>
+#include <facedrive/runtime/frame_params.h>
 
 namespace fd {
 

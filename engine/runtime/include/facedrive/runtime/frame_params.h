@@ -7,8 +7,8 @@
 
 #include <Eigen/Core>
 
-#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/core/result.h>
+#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/runtime/rig_runtime.h>
 #include <facedrive/runtime/subset_solver.h>
 

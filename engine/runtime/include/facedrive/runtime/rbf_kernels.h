@@ -23,7 +23,7 @@ inline double evaluateKernel(RadialKernel kernel, double r, double c) {
 
 /// Per-centre radius c_j = min_{i != j} D(i, j) over an n x n distance matrix (our
 /// reading of the paper's r_j). Requires n >= 2.
-Eigen::VectorXd nearestNeighbourRadii(const Eigen::MatrixXd& distances);
+Eigen::VectorXd nearestNeighborRadii(const Eigen::MatrixXd& distances);
 
 /// n x n Euclidean distances between the rows of an n x 3 matrix.
 Eigen::MatrixXd pairwiseDistances(const Eigen::MatrixX3d& points);

@@ -21,7 +21,7 @@ struct RigFile {
     /// Capture markers that move with the skull (features or not: a headband's markers are
     /// not on the skin), for rigid stabilisation.
     std::vector<std::string> stabilize;
-    std::optional<double> alpha;         ///< default blend of the hybrid method
+    std::optional<double> alpha;  ///< default blend of the hybrid method
 };
 
 }  // namespace fd

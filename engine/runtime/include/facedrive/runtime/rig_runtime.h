@@ -12,8 +12,8 @@
 #include <Eigen/Core>
 
 #include <facedrive/runtime/deformation_method.h>
-#include <facedrive/runtime/rig_tables.h>
 #include <facedrive/runtime/mesh.h>
+#include <facedrive/runtime/rig_tables.h>
 #include <facedrive/runtime/subset_solver.h>
 
 namespace fd {
@@ -29,13 +29,13 @@ struct FeaturePoint {
 inline constexpr int kMaxGpuFeatures = 512;
 
 struct RigRuntime {
-    Mesh mesh;                            ///< the rest mesh, the file's vertices
+    Mesh mesh;  ///< the rest mesh, the file's vertices
     std::vector<FeaturePoint> features;
-    Eigen::MatrixX3d featureRest;         ///< n x 3, m_i, seams welded (double: s_i = position - m_i)
-    Eigen::MatrixXd featureGeodesics;     ///< n x n, g_ij = G(vertex(m_i), j), for retargeting
+    Eigen::MatrixX3d featureRest;      ///< n x 3, m_i, seams welded (double: s_i = position - m_i)
+    Eigen::MatrixXd featureGeodesics;  ///< n x n, g_ij = G(vertex(m_i), j), for retargeting
     RigTables tables;
-    SubsetSolver global;                  ///< Psi_ij = psi_j(|m_i - m_j|), Euclidean multiquadric
-    std::optional<SubsetSolver> grbf;     ///< psi_j(g_ij), geodesic
+    SubsetSolver global;                           ///< Psi_ij = psi_j(|m_i - m_j|), Euclidean multiquadric
+    std::optional<SubsetSolver> grbf;              ///< psi_j(g_ij), geodesic
     std::optional<SubsetSolver> biharmonicEnergy;  ///< n x n energy of the biharmonic interpolant
 
     int featureCount() const { return static_cast<int>(features.size()); }

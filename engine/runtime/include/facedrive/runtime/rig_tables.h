@@ -23,22 +23,22 @@ struct RigTables {
     /// The rest positions again as x, y, z arrays padded to a multiple of 16 vertices
     /// (repeating the last), for the CPU evaluator's SIMD loops (fillPaddedRest).
     std::vector<float> restX, restY, restZ;
-    std::vector<float> featureRest;    ///< n x 3, m_i
-    std::vector<int> pbwFeature;       ///< #V x 3, -1 for unused slots; slot 0 is the dominant feature
-    std::vector<float> pbwWeight;      ///< #V x 3
+    std::vector<float> featureRest;          ///< n x 3, m_i
+    std::vector<int> pbwFeature;             ///< #V x 3, -1 for unused slots; slot 0 is the dominant feature
+    std::vector<float> pbwWeight;            ///< #V x 3
     std::vector<float> globalRadiusSquared;  ///< n, r_j^2 of the multiquadric psi_j
-    std::vector<float> grbfDistance;   ///< #V x n geodesics G(p, j), empty without GRBF
+    std::vector<float> grbfDistance;         ///< #V x n geodesics G(p, j), empty without GRBF
     std::vector<float> grbfRadiusSquared;    ///< n
     RadialKernel grbfKernel = RadialKernel::Multiquadric;
-    std::vector<int> biharmonicFeature;    ///< #V x kBiharmonicWeightsPerVertex, empty without it
-    std::vector<float> biharmonicWeight;   ///< #V x kBiharmonicWeightsPerVertex
+    std::vector<int> biharmonicFeature;   ///< #V x kBiharmonicWeightsPerVertex, empty without it
+    std::vector<float> biharmonicWeight;  ///< #V x kBiharmonicWeightsPerVertex
     /// The biharmonic table in half the memory (compactBiharmonicTables): per slot one
     /// uint32, the feature in the low 16 bits and the weight in the high 16 bits, a signed
     /// count of biharmonicWeightScale steps: 64 bytes per vertex against 128. The
     /// evaluators read it instead of the two tables above whenever it is filled.
     std::vector<uint32_t> biharmonicCompact;
     float biharmonicWeightScale = 0.0f;  ///< the weight of one step
-    VertexFanTable vertexFans;         ///< for normals
+    VertexFanTable vertexFans;           ///< for normals
 };
 
 /// Fills restX, restY, restZ from restPositions.

@@ -9,23 +9,23 @@
 #include <string>
 #include <vector>
 
+#include <facedrive/preview/preview_image.h>
+#include <facedrive/preview/preview_renderer.h>
 #include <facedrive/runtime/deformation_method.h>
 #include <facedrive/runtime/rig_runtime.h>
-#include <facedrive/preview/preview_image.h>
 #include <facedrive/standalone/gpu_evaluator.h>
-#include <facedrive/preview/preview_renderer.h>
 
 namespace fd::preview {
 
-enum class PreviewColouring { Skin, Displacement, Error, Cells, Weights };
+enum class PreviewColoring { Skin, Displacement, Error, Cells, Weights };
 
 struct PreviewSettings {
     int width = 800, height = 800;
     std::string view = "front";  ///< front, three-quarter, profile, back
-    PreviewColouring colouring = PreviewColouring::Skin;
-    int feature = -1;  ///< Weights: the feature's index
+    PreviewColoring coloring = PreviewColoring::Skin;
+    int feature = -1;                              ///< Weights: the feature's index
     DeformationMethod weightsOf = kDefaultMethod;  ///< Weights: whose table (biharmonic, else PBW)
-    std::string units;  ///< for the legend
+    std::string units;                             ///< for the legend
 };
 
 class FramePreviewer {
@@ -45,7 +45,7 @@ private:
     PreviewCamera m_camera;
     std::unique_ptr<PreviewRenderer> m_renderer;
     std::unique_ptr<standalone::GpuEvaluator> m_normals;  ///< the evaluator's normals shader, on each pose shown
-    std::vector<float> m_fixedColours;  ///< Skin, Cells, Weights
+    std::vector<float> m_fixedColors;                     ///< Skin, Cells, Weights
 };
 
 /// A contact sheet of skin-coloured frames (index, #V x 3 positions), three-quarter view,

@@ -18,13 +18,13 @@ inline const Rgb kSkin(0.86f, 0.70f, 0.60f);
 inline const Rgb kPreviewBackground(0.16f, 0.17f, 0.19f);
 
 /// The heat map at t in [0, 1]: dark blue (0, "nothing") through cyan, yellow, to red.
-Rgb heatColour(float t);
+Rgb heatColor(float t);
 
 /// A distinct colour for cell k (golden-angle hues).
-Rgb cellColour(int k);
+Rgb cellColor(int k);
 
 /// Per-vertex RGB of `values` on the heat map, 0 at the bottom and `top` at the top.
-std::vector<float> heatColours(const std::vector<float>& values, float top);
+std::vector<float> heatColors(const std::vector<float>& values, float top);
 
 /// Draws the heat map's legend on the right edge: a bar from 0 to `top` and its labels.
 void drawLegend(RgbaImage& image, float top, const std::string& units);

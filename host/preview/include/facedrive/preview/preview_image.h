@@ -16,14 +16,14 @@ namespace fd::preview {
 using Rgb = Eigen::Vector3f;  ///< components in [0, 1]
 
 /// A width x height image filled with `colour`.
-RgbaImage blankImage(int width, int height, const Rgb& colour);
+RgbaImage blankImage(int width, int height, const Rgb& color);
 
-void fillRect(RgbaImage& image, int x, int y, int width, int height, const Rgb& colour);
-void fillDisc(RgbaImage& image, float cx, float cy, float radius, const Rgb& colour);
+void fillRect(RgbaImage& image, int x, int y, int width, int height, const Rgb& color);
+void fillDisc(RgbaImage& image, float cx, float cy, float radius, const Rgb& color);
 
 /// Draws `text` with its top-left corner at (x, y), each font pixel `scale` pixels wide;
 /// letters are drawn as capitals, characters outside the font as '?'. Returns the width.
-int drawText(RgbaImage& image, int x, int y, const std::string& text, const Rgb& colour, int scale = 2);
+int drawText(RgbaImage& image, int x, int y, const std::string& text, const Rgb& color, int scale = 2);
 int textWidth(const std::string& text, int scale = 2);
 
 /// Copies `source` into `target` with its top-left corner at (x, y), clipped.

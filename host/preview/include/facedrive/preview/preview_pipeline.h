@@ -18,7 +18,7 @@ struct PreviewCamera;
 
 /// Floats per vertex the pipeline reads, and where each attribute starts.
 inline constexpr uint32_t kPreviewFloatsPerVertex = 9;
-inline constexpr uint32_t kPreviewNormalOffset = 3, kPreviewColourOffset = 6;
+inline constexpr uint32_t kPreviewNormalOffset = 3, kPreviewColorOffset = 6;
 inline constexpr VkFormat kPreviewDepthFormat = VK_FORMAT_D32_SFLOAT;
 
 class PreviewPipeline {
@@ -26,7 +26,7 @@ public:
     /// A render pass whose colour attachment has `colourFormat` and ends in
     /// `finalColourLayout` (TRANSFER_SRC to read back, PRESENT_SRC_KHR to present), with
     /// a kPreviewDepthFormat depth attachment; the pipeline (viewport and scissor dynamic).
-    static Result<std::unique_ptr<PreviewPipeline>> create(VkDevice device, VkFormat colourFormat, VkImageLayout finalColourLayout);
+    static Result<std::unique_ptr<PreviewPipeline>> create(VkDevice device, VkFormat colorFormat, VkImageLayout finalColorLayout);
 
     VkRenderPass renderPass() const { return m_renderPass; }
 
@@ -42,7 +42,7 @@ public:
 
 private:
     explicit PreviewPipeline(VkDevice device) : m_device(device) {}
-    Result<void> createRenderPass(VkFormat colourFormat, VkImageLayout finalColourLayout);
+    Result<void> createRenderPass(VkFormat colorFormat, VkImageLayout finalColorLayout);
     Result<void> createPipeline();
     VkDevice m_device;
     VkRenderPass m_renderPass = VK_NULL_HANDLE;

@@ -76,7 +76,7 @@ public:
 private:
     StandaloneDevice() = default;
     static VKAPI_ATTR VkBool32 VKAPI_CALL onMessage(VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
-                                                     const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
+                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* self);
     VkInstance m_instance = VK_NULL_HANDLE;
     VkDebugUtilsMessengerEXT m_messenger = VK_NULL_HANDLE;
     PFN_vkDestroyDebugUtilsMessengerEXT m_destroyMessenger = nullptr;

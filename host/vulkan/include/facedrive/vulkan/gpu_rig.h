@@ -19,9 +19,9 @@ namespace fd::vk {
 /// VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, and VERTEX_BUFFER_BIT to draw from it).
 struct OutputBinding {
     VkBuffer buffer = VK_NULL_HANDLE;
-    VkDeviceSize bufferSize = 0;      ///< the buffer's size in bytes: the vertices must fit
-    VkDeviceSize offsetBytes = 0;     ///< where vertex 0 starts (a multiple of 4)
-    uint32_t strideFloats = 3;        ///< floats per interleaved vertex
+    VkDeviceSize bufferSize = 0;   ///< the buffer's size in bytes: the vertices must fit
+    VkDeviceSize offsetBytes = 0;  ///< where vertex 0 starts (a multiple of 4)
+    uint32_t strideFloats = 3;     ///< floats per interleaved vertex
     uint32_t positionOffsetFloats = 0;
     int32_t normalOffsetFloats = -1;  ///< -1: no normals
     /// Who reads the results after record(): made visible to this stage and access.

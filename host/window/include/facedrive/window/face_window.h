@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include <facedrive/preview/preview_renderer.h>
 #include <facedrive/runtime/frame_params.h>
 #include <facedrive/runtime/rig_tables.h>
-#include <facedrive/preview/preview_renderer.h>
 
 namespace fd::window {
 
@@ -41,8 +41,9 @@ public:
     /// [0, 1]) fill the vertex buffer's colour once; `camera` and `background` frame every
     /// draw. Fails, naming the cause, without a display (set DISPLAY, or run under
     /// xvfb-run) or a device that can present to it.
-    static Result<std::unique_ptr<FaceWindow>> create(const RigTables& rig, const Eigen::MatrixX3i& triangles, const std::vector<float>& colours,
-                                                      const preview::PreviewCamera& camera, const Eigen::Vector3f& background, const FaceWindowOptions& options);
+    static Result<std::unique_ptr<FaceWindow>> create(const RigTables& rig, const Eigen::MatrixX3i& triangles, const std::vector<float>& colors,
+                                                      const preview::PreviewCamera& camera, const Eigen::Vector3f& background,
+                                                      const FaceWindowOptions& options);
 
     /// One frame of `pose`: waits for its frame slot, writes the parameters, records the
     /// deformation and the draw, submits and presents. Allocates nothing.
