@@ -26,6 +26,9 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(Vulkan REQUIRED)
+# glTF reading: Debian's tinygltf (a shared library) and meshoptimizer (EXT_meshopt_compression).
+find_package(TinyGLTF REQUIRED)
+find_package(meshoptimizer REQUIRED)
 
 add_subdirectory(engine)
 add_subdirectory(shaders)

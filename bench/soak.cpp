@@ -34,7 +34,8 @@ bool soak(const char* backend, Evaluator& evaluator, const RigRuntime& rig, cons
     const long interval = frames / 10;
     auto last = std::chrono::steady_clock::now();
     for (long k = 0; k < frames; ++k) {
-        const DeformationMethod method = kAllMethods[k % std::size(kAllMethods)];
+        DeformationMethod method = kAllMethods[k % std::size(kAllMethods)];
+        if (!rig.supports(method)) method = kDefaultMethod;  // the blendshape methods: no basis here
         // One frame in seven loses one to three features, from a rotating set of gap patterns.
         Eigen::MatrixX3d positionsNow = rig.featureRest + toolkit::demoFeatureMotion(face, (k % 240) / 239.0);
         if (k % 7 == 0)

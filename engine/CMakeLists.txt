@@ -12,6 +12,7 @@ add_subdirectory(runtime)
 
 add_library(facedrive_engine STATIC
   src/numerics/point_index.cpp
+  src/numerics/point_matching.cpp
   src/numerics/rigid_alignment.cpp
   src/numerics/sparse_cholesky.cpp
   src/mesh/cotan_operators.cpp
@@ -23,6 +24,7 @@ add_library(facedrive_engine STATIC
   src/geodesics/heat_geodesics.cpp
   src/geodesics/marching_geodesics.cpp
   src/precompute/biharmonic_weights.cpp
+  src/precompute/blendshape_rig.cpp
   src/precompute/pbw_weights.cpp
   src/precompute/rbf_system.cpp
   src/precompute/rig.cpp
@@ -43,13 +45,18 @@ add_library(facedrive_engine STATIC
   src/capture/rig_fitting.cpp
   src/capture/rigid_markers.cpp
   src/io/animation.cpp
+  src/io/blendshape_files.cpp
   src/io/gltf_export.cpp
+  src/io/gltf_mesh.cpp
+  src/io/gltf_preparation.cpp
   src/io/mdd_cache.cpp
+  src/io/mesh_file.cpp
   src/io/morph_targets.cpp
   src/io/obj_sequence.cpp
   src/io/point_cache.cpp
   src/io/rig_file.cpp
   src/io/rig_loading.cpp
+  src/io/weight_tracks.cpp
 )
 add_library(facedrive::engine ALIAS facedrive_engine)
 set_target_properties(facedrive_engine PROPERTIES EXPORT_NAME engine OUTPUT_NAME facedrive_engine)
@@ -60,7 +67,8 @@ target_include_directories(facedrive_engine PUBLIC
 # nlohmann_json and nanoflann are header-only and used inside the sources alone: not part
 # of the package's interface.
 target_link_libraries(facedrive_engine PUBLIC facedrive::runtime
-  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:nanoflann::nanoflann> OpenMP::OpenMP_CXX ZLIB::ZLIB)
+  PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> $<BUILD_INTERFACE:nanoflann::nanoflann> OpenMP::OpenMP_CXX ZLIB::ZLIB
+          TinyGLTF::TinyGLTF meshoptimizer::meshoptimizer)
 # -fno-math-errno lets sqrt vectorise (facedrive never reads errno).
 target_compile_options(facedrive_engine PRIVATE -Wall -Wextra -fno-math-errno)
 

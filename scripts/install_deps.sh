@@ -12,6 +12,7 @@ packages=(
   libvulkan-dev libvulkan-volk-dev glslang-tools spirv-tools
   mesa-vulkan-drivers vulkan-validationlayers
   libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev liblo-dev libglfw3-dev
+  libtinygltf-dev libmeshoptimizer-dev
 )
 tests=false
 for mode in "$@"; do

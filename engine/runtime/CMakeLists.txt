@@ -9,6 +9,8 @@ add_library(facedrive_runtime STATIC
   src/core/text_parse.cpp
   src/core/units.cpp
   src/runtime/baked_rig.cpp
+  src/runtime/blendshape_basis.cpp
+  src/runtime/blendshape_solve.cpp
   src/runtime/cpu_evaluator.cpp
   src/runtime/frame_params.cpp
   src/runtime/rbf_kernels.cpp

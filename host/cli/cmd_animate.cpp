@@ -11,6 +11,7 @@
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/io/animation.h>
+#include <facedrive/io/weight_tracks.h>
 #include "backend.h"
 #include "commands.h"
 #include "deformation_options.h"
@@ -22,7 +23,7 @@ namespace fd::cli {
 namespace {
 
 struct AnimateArgs {
-    std::string rig, mesh, mocap, out;
+    std::string rig, mesh, mocap, out, weightsOut;
     std::string method = methodName(kDefaultMethod);
     double alpha = -1.0;  // < 0: the rig file's alpha, else 0.5
     DeformationArgs deformation;
@@ -62,7 +63,8 @@ int runAnimate(const AnimateArgs& args) {
     options.maxJump = args.maxJump;
     options.maxDisplacement = args.maxDisplacement;
     options.strict = args.strict;
-    options.solve = {method, args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5)};
+    options.solve.method = method;
+    options.solve.alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     auto plan = CapturePlan::create(*rig, *rigFile, std::move(options));
     if (!plan) return reportError(plan.error());
     auto take = plan->take(std::move(*capture), args.mocap);
@@ -90,8 +92,13 @@ int runAnimate(const AnimateArgs& args) {
     gltfOptions.rateHz = outputHz;
     gltfOptions.metresPerUnit = *metresPerUnit(rigFile->units);
     FrameSolver solver = plan->solver();
+    if (!args.weightsOut.empty() && !usesBlendshapes(method))
+        return reportError(
+            makeOptionError(ErrorCode::InvalidInput, "method", "--weights-out writes the weights of a blendshape method (blendshapes, blendshapes-only)"));
     auto stats = writeAnimation(solver, evaluator, *frames, args.out, progress, limits, gltfOptions);
     if (!stats) return reportError(stats.error());
+    if (!args.weightsOut.empty())
+        if (auto written = writeWeightsCsv(args.weightsOut, rig->blendshapes.names, stats->weights, outputHz); !written) return reportError(written.error());
     if (!stats->implausible.empty() && !args.quiet) {
         std::string text = std::to_string(stats->implausible.size()) + " implausible frame(s), a vertex displaced more than " +
                            std::to_string(limits.maxDisplacement) + " " + rigFile->units + " (--max-displacement " + std::to_string(args.maxDisplacement) +
@@ -104,11 +111,13 @@ int runAnimate(const AnimateArgs& args) {
         std::printf(
             "{\"out\":%s,\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":%s,"
             "\"rate_hz\":%g,\"rig_load_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
-            "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu}\n",
+            "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu,"
+            "\"blendshapes\":%d,\"weights_out\":%s}\n",
             jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha,
             jsonString(evaluator.description()).c_str(), outputHz, loaded->loadSeconds, 1e3 * stats->prepareSeconds / std::max(1, stats->frames),
             1e3 * stats->evaluateSeconds / std::max(1, stats->frames), frames->gaps.filledSamples, frames->gaps.missingSamples,
-            take->stabilization.markers.size(), stats->maxDisplacement, stats->implausible.size(), take->jumps.size());
+            take->stabilization.markers.size(), stats->maxDisplacement, stats->implausible.size(), take->jumps.size(), rig->blendshapes.shapeCount(),
+            args.weightsOut.empty() ? "null" : jsonString(args.weightsOut).c_str());
     } else if (chatty) {
         std::cout << "facedrive animate: " << stats->frames << " frames, " << rig->mesh.vertexCount() << " vertices, " << rig->featureCount()
                   << " features, method " << methodName(method) << " (alpha " << alpha << "), " << evaluator.description() << '\n'
@@ -135,10 +144,13 @@ Command addAnimateCommand(CLI::App& parent) {
     CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 or MDD point cache, a glTF file or OBJ frames");
     addRigInputOptions(app, a->rig, a->mesh);
     app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
+    app->add_option("--weights-out", a->weightsOut,
+                    "A blendshape method's weights per frame as CSV: frame, time_s and a column per shape, named as the basis names them");
     app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")
         ->required();
     app->add_option("--method", a->method,
-                    "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline)")
+                    "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline); "
+                    "on a rig with blendshapes: blendshapes (the face's own expressions solved to the markers, the rest interpolated), blendshapes-only")
         ->check(CLI::IsMember(methodNames()))
         ->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));

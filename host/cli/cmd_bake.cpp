@@ -26,7 +26,9 @@ Result<std::vector<DeformationMethod>> parseMethods(const std::string& text) {
     std::vector<DeformationMethod> methods;
     for (auto field : splitFields(text, ',')) {
         auto m = parseMethod(trim(field));
-        if (!m) return makeError(ErrorCode::InvalidInput, "--method: " + quote(field) + " is not a method (hybrid, pbw, rbf, grbf, biharmonic or all)");
+        if (!m)
+            return makeError(ErrorCode::InvalidInput,
+                             "--method: " + quote(field) + " is not a method (hybrid, pbw, rbf, grbf, biharmonic, blendshapes, blendshapes-only or all)");
         methods.push_back(*m);
     }
     return methods;
@@ -40,6 +42,12 @@ int runBake(const BakeArgs& args) {
     RigFile* file = std::get_if<RigFile>(&*read);
     if (!file) return reportError(makeError(ErrorCode::InvalidInput, args.rig + " is baked already (bake takes a rig file, JSON)"));
     if (!args.mesh.empty()) file->meshPath = args.mesh;
+    for (DeformationMethod m : *methods)
+        if (usesBlendshapes(m) && file->blendshapesPath.empty() && args.methods != "all")
+            return reportError(makeOptionError(ErrorCode::InvalidInput, "method",
+                                               args.rig + " names no blendshapes for method " + methodName(m) +
+                                                   " (its rig file needs a \"blendshapes\" entry: `facedrive rig --blendshapes`)"));
+    if (file->blendshapesPath.empty()) std::erase_if(*methods, [](DeformationMethod m) { return usesBlendshapes(m); });  // all: those it has
     auto rig = buildRigFromFile(*file, rigOptionsFrom(args.deformation, *methods));
     if (!rig) return reportError(rig.error());
     const std::string precompute = precomputeText(args.deformation, *methods, rig->biharmonicScreeningLength);
@@ -50,10 +58,11 @@ int runBake(const BakeArgs& args) {
     if (!args.quiet) {
         const RigTimings& t = rig->timings;
         std::printf(
-            "facedrive bake: %d vertices, %d features (%s)\n  precompute: %.3f s (geodesics %.3f, PBW %.3f, RBF %.4f, biharmonic %.3f, tables %.3f)\n"
+            "facedrive bake: %d vertices, %d features, %d blendshapes (%s)\n  precompute: %.3f s (geodesics %.3f, PBW %.3f, RBF %.4f, biharmonic %.3f, "
+            "tables %.3f, blendshapes %.3f)\n"
             "  wrote %s: %.1f MB in %.3f s\n",
-            rig->runtime.mesh.vertexCount(), rig->runtime.featureCount(), precompute.c_str(), t.total(), t.geodesics, t.pbw, t.rbf, t.biharmonic, t.tables,
-            printable(args.out).c_str(), baked.size() / 1e6, writeSeconds);
+            rig->runtime.mesh.vertexCount(), rig->runtime.featureCount(), rig->runtime.blendshapes.shapeCount(), precompute.c_str(), t.total(), t.geodesics,
+            t.pbw, t.rbf, t.biharmonic, t.tables, t.blendshapes, printable(args.out).c_str(), baked.size() / 1e6, writeSeconds);
     }
     return 0;
 }

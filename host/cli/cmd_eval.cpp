@@ -4,11 +4,13 @@
 #include <iostream>
 #include <memory>
 #include <numeric>
+#include <optional>
 
 #include <facedrive/capture/capture_plan.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/io/animation.h>
+#include <facedrive/io/weight_tracks.h>
 #include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/toolkit/fidelity.h>
 #include "commands.h"
@@ -20,7 +22,7 @@ namespace fd::cli {
 namespace {
 
 struct EvalArgs {
-    std::string rig, mesh, mocap, truth;
+    std::string rig, mesh, mocap, truth, truthWeights;
     std::string method = "all";
     double alpha = -1.0;
     DeformationArgs deformation;
@@ -33,9 +35,19 @@ int runEval(const EvalArgs& args) {
     if (!capture) return reportError(capture.error());
     auto truth = readPointCache(args.truth);
     if (!truth) return reportError(truth.error());
+    std::optional<WeightTrack> truthWeights;
+    if (!args.truthWeights.empty()) {
+        auto track = readWeightTrack(args.truthWeights);
+        if (!track) return reportError(track.error());
+        truthWeights = std::move(*track);
+    }
     std::vector<DeformationMethod> methods;
-    if (args.method == "all") methods.assign(std::begin(kAllMethods), std::end(kAllMethods));
-    else methods = {*parseMethod(args.method)};
+    if (args.method == "all") {  // the blendshape methods too where the rig has a basis (below)
+        for (DeformationMethod m : kAllMethods)
+            if (!usesBlendshapes(m)) methods.push_back(m);
+    } else {
+        methods = {*parseMethod(args.method)};
+    }
 
     auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, methods);
     if (!loaded) return reportError(loaded.error());
@@ -49,7 +61,11 @@ int runEval(const EvalArgs& args) {
                                                                   std::to_string(capture->frameCount()) + " frames"));
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     CapturePlanOptions options = capturePlanOptions(args.deformation);
-    options.solve = {methods.front(), alpha};
+    if (args.method == "all")
+        for (DeformationMethod m : {DeformationMethod::Blendshapes, DeformationMethod::BlendshapesOnly})
+            if (loaded->runtime.supports(m)) methods.push_back(m);
+    options.solve.method = methods.front();
+    options.solve.alpha = alpha;
     auto plan = CapturePlan::create(*rig, *rigFile, std::move(options));
     if (!plan) return reportError(plan.error());
     auto take = plan->take(*capture, args.mocap);
@@ -59,15 +75,23 @@ int runEval(const EvalArgs& args) {
     for (size_t v = 0; v < dominant.size(); ++v) dominant[v] = rig->tables.pbwFeature[3 * v];
 
     if (!args.json)
-        std::printf("%-10s %5s | %-42s | %-42s | worst regions (RMS by dominant feature)\n", "method", "alpha", "all vertices: unexplained mean p95 max",
+        std::printf("%-16s %5s | %-42s | %-42s | worst regions (RMS by dominant feature)\n", "method", "alpha", "all vertices: unexplained mean p95 max",
                     "moving vertices: unexplained mean p95 max");
     CpuEvaluator evaluator(rig->tables);
     for (DeformationMethod method : methods) {
         std::vector<std::vector<float>> predicted;
-        FrameSolver solver(*rig, {method, alpha});
+        FrameSolveOptions solve = plan->options().solve;
+        solve.method = method;
+        FrameSolver solver(*rig, solve);
         auto stats = evaluateAnimation(solver, evaluator, *frames, [&](const std::vector<float>& p) { predicted.push_back(p); });
         if (!stats) return reportError(stats.error());
         const toolkit::FidelityReport r = toolkit::compareWithTruth(predicted, *truth, rig->tables.restPositions, args.movingThreshold);
+        std::optional<toolkit::WeightFigures> w;
+        if (truthWeights && !stats->weights.empty()) {
+            auto compared = toolkit::compareWeights(stats->weights, rig->blendshapes.names, *truthWeights, capture->rateHz, args.truthWeights);
+            if (!compared) return reportError(compared.error());
+            w = std::move(*compared);
+        }
         // Mean per-vertex RMS error of each feature's cell, worst first.
         std::vector<double> cellError(static_cast<size_t>(rig->featureCount()), 0.0);
         std::vector<int> cellSize(cellError.size(), 0);
@@ -86,17 +110,31 @@ int runEval(const EvalArgs& args) {
                 "{\"method\":\"%s\",\"alpha\":%s,\"frames\":%d,\"vertices\":%d,\"moving_vertices\":%d,"
                 "\"unexplained_motion\":%.6f,\"mean_error\":%.6f,\"p95_error\":%.6f,\"max_error\":%.6f,"
                 "\"moving_unexplained_motion\":%.6f,\"moving_mean_error\":%.6f,\"moving_p95_error\":%.6f,\"moving_max_error\":%.6f,"
-                "\"worst_region\":%s}\n",
+                "\"worst_region\":%s",
                 methodName(method), alphaText, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError, r.all.p95Error,
                 r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError, r.moving.p95Error, r.moving.maxError,
                 jsonString(rig->features[order[0]].name).c_str());
+            if (w) {
+                std::printf(",\"weights_rms\":%.6f,\"weights_unexplained\":%.6f,\"weights_rms_per_shape\":{", w->rms, w->unexplained);
+                for (size_t k = 0; k < w->perShape.size(); ++k)
+                    std::printf("%s%s:%.6f", k ? "," : "", jsonString(w->perShape[k].first).c_str(), w->perShape[k].second);
+                std::printf("}");
+            }
+            std::printf("}\n");
         } else {
-            std::printf("%-10s %5s | %10.4f %10.4f %10.4f %9.4f | %10.4f %10.4f %10.4f %9.4f |", methodName(method), blends ? alphaText : "-",
+            std::printf("%-16s %5s | %10.4f %10.4f %10.4f %9.4f | %10.4f %10.4f %10.4f %9.4f |", methodName(method), blends ? alphaText : "-",
                         r.all.unexplainedMotion, r.all.meanError, r.all.p95Error, r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError,
                         r.moving.p95Error, r.moving.maxError);
             for (int k = 0; k < std::min<int>(3, static_cast<int>(order.size())); ++k)
                 std::printf(" %s %.3f", printable(rig->features[order[k]].name).c_str(), cellError[order[k]]);
             std::printf("\n");
+            if (w) {
+                std::printf("%-16s weights against %s: RMS %.4f, unexplained %.4f over %d shapes; worst", "", printable(args.truthWeights).c_str(), w->rms,
+                            w->unexplained, w->shapes);
+                for (size_t k = 0; k < std::min<size_t>(5, w->perShape.size()); ++k)
+                    std::printf(" %s %.3f", printable(w->perShape[k].first).c_str(), w->perShape[k].second);
+                std::printf("\n");
+            }
         }
     }
     if (!args.json)
@@ -115,8 +153,12 @@ Command addEvalCommand(CLI::App& parent) {
     app->add_option("--truth", a->truth, "True dense animation (PC2), one sample per capture frame")->required();
     std::vector<std::string> methods = methodNames();
     methods.emplace_back("all");
-    app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf, biharmonic or all")->check(CLI::IsMember(methods))->capture_default_str();
+    app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf, biharmonic, blendshapes, blendshapes-only (a rig with a basis) or all (those the rig has)")
+        ->check(CLI::IsMember(methods))
+        ->capture_default_str();
     app->add_option("--alpha", a->alpha, "Blend of hybrid (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
+    app->add_option("--truth-weights", a->truthWeights,
+                    "Recorded blendshape weights to compare the solved ones with: a glTF file's animation of its morph targets, or a weights CSV");
     a->deformation.retarget = "none";  // truth and capture share the target space
     addDeformationOptions(app, a->deformation);
     app->add_option("--moving-threshold", a->movingThreshold, "Displacement above which a vertex counts as moving")->capture_default_str();

@@ -102,7 +102,8 @@ int runLive(const LiveArgs& args) {
         options.oneEuro = *filter;
     }
     options.streamRateHz = args.rate;
-    options.solve = {method, args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5)};
+    options.solve.method = method;
+    options.solve.alpha = args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5);
     auto plan = CapturePlan::create(rig, loaded->file, std::move(options));
     if (!plan) return reportError(plan.error());
     std::optional<MarkerSet> neutral;  // the neutral frame from a capture of its own

@@ -47,6 +47,21 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
         ->capture_default_str();
     app->add_option("--mocap-units", a.mocapUnits, "Units of the capture (default: the file's for C3D/TRC, else the rig's)")
         ->check(CLI::IsMember({"mm", "cm", "m"}));
+    app->add_option("--blendshape-l2", a.blendshapes.l2, "Blendshape weights: ridge strength (a fraction of the basis's scale)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app->add_option("--blendshape-l1", a.blendshapes.l1, "Blendshape weights: sparsity strength (shapes the markers do not call for stay at 0)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app->add_option("--blendshape-temporal", a.blendshapes.temporal, "Blendshape weights: pull towards the previous frame's")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app->add_option("--blendshape-symmetry", a.blendshapes.symmetry, "Blendshape weights: pull of _L/_R pairs towards each other")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app->add_option("--blendshape-solver", a.blendshapeSolver, "Blendshape weights' solver: active-set (exact) or gauss-seidel (projected)")
+        ->check(CLI::IsMember({"active-set", "gauss-seidel"}))
+        ->capture_default_str();
     app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
@@ -66,7 +81,7 @@ RigOptions rigOptionsFrom(const DeformationArgs& a, const std::vector<Deformatio
     o.grbfKernel = a.grbfKernel == "inverse-multiquadric" ? RadialKernel::InverseMultiquadric : RadialKernel::Multiquadric;
     o.biharmonic.screeningLength = a.biharmonicLength;
     o.buildGrbf = uses(DeformationMethod::Grbf);
-    o.buildBiharmonic = uses(DeformationMethod::Biharmonic);
+    o.buildBiharmonic = uses(DeformationMethod::Biharmonic) || uses(DeformationMethod::Blendshapes);  // the blendshapes' residual
     return o;
 }
 
@@ -96,6 +111,9 @@ CapturePlanOptions capturePlanOptions(const DeformationArgs& a) {
     o.stabilize = parseStabilization(a.stabilize, a.rigidToleranceMm * 0.001);
     o.retarget.mode = *parseRetargetMode(a.retarget);  // the option's check allows no other
     o.retarget.radius = *parseRetargetRadius(a.retargetRadius);
+    o.solve.blendshapes = a.blendshapes;
+    o.solve.blendshapes.solver =
+        a.blendshapeSolver == "gauss-seidel" ? BlendshapeSolveOptions::Solver::ProjectedGaussSeidel : BlendshapeSolveOptions::Solver::ActiveSet;
     return o;
 }
 

@@ -28,8 +28,10 @@ struct DeformationArgs {
     std::string stabilize;          ///< comma-separated marker labels, "auto", "none", or empty for the rig's list (else auto)
     double rigidToleranceMm = 2.0;  ///< --stabilize auto: how constant "rigid" distances are (mm)
     int maxGapFrames = 10;
-    std::string mocapUnits;                    ///< empty: the capture file's units, else the rig's
-    double biharmonicLength = 0.0;             ///< 0: automatic
+    std::string mocapUnits;              ///< empty: the capture file's units, else the rig's
+    double biharmonicLength = 0.0;       ///< 0: automatic
+    BlendshapeSolveOptions blendshapes;  ///< --blendshape-l2, -l1, -temporal, -symmetry
+    std::string blendshapeSolver = "active-set";
     std::vector<std::string> precomputeGiven;  ///< the precompute options given on the command line
 };
 

@@ -21,7 +21,7 @@ Result<LoadedRig> loadRigInput(const std::string& rig, const std::string& mesh, 
                                                           " is an option of the precompute, which it ran with " + *loaded->bakedWith +
                                                           " (bake it again to change that)");
         for (DeformationMethod m : methods)
-            if (!loaded->runtime.supports(m))
+            if (!loaded->runtime.supports(m) && !(usesBlendshapes(m) && loaded->runtime.blendshapes.empty()))  // no basis: said when solved
                 return makeError(ErrorCode::Unsupported, rig + " was baked without the tables of method " + methodName(m) + " (baked with " +
                                                              *loaded->bakedWith + "; bake again with --method " + methodName(m) + ")");
     }

@@ -8,14 +8,35 @@
 
 namespace fd::test {
 
-Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options) {
-    auto rig = Rig::build(mesh, features, options);
+Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options, const BlendshapeSet* basis) {
+    auto rig = Rig::build(mesh, features, options, basis);
     EXPECT_TRUE(rig.ok()) << (rig.ok() ? "" : rig.error().message);
     return rig.ok() ? std::move(rig).value() : Rig{};
 }
 
-RigRuntime buildRuntime(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options) {
-    return std::move(buildRig(mesh, features, options).runtime);
+RigRuntime buildRuntime(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options, const BlendshapeSet* basis) {
+    return std::move(buildRig(mesh, features, options, basis).runtime);
+}
+
+BlendshapeSet smoothBasis(const Mesh& mesh, int shapes) {
+    BlendshapeSet set;
+    set.source = "the smooth test basis";
+    const Eigen::RowVector3d lo = mesh.vertices.colwise().minCoeff(), hi = mesh.vertices.colwise().maxCoeff();
+    const double size = (hi - lo).norm();
+    for (int k = 0; k < shapes; ++k) {
+        // A bump of motion around a point spread over the box, along a direction of its own.
+        const double u = (k + 0.5) / shapes;
+        const Eigen::RowVector3d centre = lo + Eigen::RowVector3d(u, std::fmod(0.37 + 0.61 * k, 1.0), 0.5).cwiseProduct(hi - lo);
+        const Eigen::RowVector3d direction = Eigen::RowVector3d(std::sin(1.3 * k), std::cos(0.7 * k), 0.5).normalized();
+        Eigen::MatrixX3d d(mesh.vertexCount(), 3);
+        for (int v = 0; v < mesh.vertexCount(); ++v) {
+            const double r = (mesh.vertices.row(v) - centre).norm() / (0.35 * size);
+            d.row(v) = 0.05 * size * std::exp(-r * r) * direction;
+        }
+        set.names.push_back("shape" + std::to_string(k / 2) + (k % 2 ? "_R" : "_L"));
+        set.deltas.push_back(std::move(d));
+    }
+    return set;
 }
 
 int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p) {

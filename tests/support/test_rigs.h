@@ -9,10 +9,15 @@
 namespace fd::test {
 
 /// Rig::build that fails the current test (and returns an empty rig) on error.
-Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {});
+Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {}, const BlendshapeSet* basis = nullptr);
 
 /// The runtime of buildRig's rig, the intermediates dropped.
-RigRuntime buildRuntime(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {});
+RigRuntime buildRuntime(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {}, const BlendshapeSet* basis = nullptr);
+
+/// `shapes` smooth blendshapes of `mesh` (Gaussian bumps of motion spread over its box,
+/// each along its own direction, 5% of the mesh's size at their peak), named in _L/_R
+/// pairs: a basis with an answer known everywhere, by position (copies of a vertex agree).
+BlendshapeSet smoothBasis(const Mesh& mesh, int shapes);
 
 /// Vertex of `mesh` nearest to p.
 int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p);

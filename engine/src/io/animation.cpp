@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 
+#include <facedrive/core/atomic_file.h>
 #include <facedrive/io/mdd_cache.h>
 #include <facedrive/io/obj_sequence.h>
 #include <facedrive/io/point_cache.h>
@@ -42,6 +43,7 @@ Result<AnimationStats> evaluateAnimation(FrameSolver& solver, Evaluator& evaluat
             stats.implausible.push_back(furthest);
         }
         sink(positions);
+        if (!frame.weights.empty()) stats.weights.push_back(frame.weights);
         ++stats.frames;
         if (progress) progress(stats.frames, featureFrames.frameCount());
     }
@@ -74,9 +76,13 @@ Result<AnimationStats> writeAnimation(FrameSolver& solver, Evaluator& evaluator,
         std::vector<std::vector<float>> all;
         auto stats = evaluateInto([&](const std::vector<float>& p) { all.push_back(p); });
         if (!stats) return stats.error();
-        auto report = writeGlb(rig.mesh, all, gltf, path);
-        if (!report) return report.error();
-        stats->gltf = *report;
+        GltfExportReport report;
+        auto bytes = usesBlendshapes(solver.options().method)
+                         ? formatGlbWithBlendshapes(rig.mesh, all, rig.tables.blendshapes, rig.blendshapes.names, stats->weights, gltf, path, &report)
+                         : formatGlb(rig.mesh, all, gltf, path, &report);
+        if (!bytes) return bytes.error();
+        if (auto written = writeFileAtomically(path, *bytes); !written) return written.error();
+        stats->gltf = report;
         return stats;
     }
     auto writer = ObjSequenceWriter::open(path, rig.mesh.triangles);

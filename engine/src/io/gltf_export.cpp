@@ -164,20 +164,45 @@ std::pair<double, double> normalAnglesP95(const Eigen::MatrixXd& weights, const 
     return {p95(restHistogram), p95(fileHistogram)};
 }
 
-}  // namespace
+/// Morph targets as the file holds them: per target its name, its #V x 3 deltas (mesh
+/// units) and its weight in every frame, in [0, 1].
+struct TargetSet {
+    std::vector<std::string> names;
+    std::vector<std::vector<float>> deltas;
+    std::vector<std::vector<float>> weights;
+};
 
-Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& name,
-                              GltfExportReport* report) {
-    if (!(options.rateHz > 0.0) || !std::isfinite(options.rateHz))
-        return makeError(ErrorCode::InvalidInput, name + ": frame rate " + std::to_string(options.rateHz) + " Hz; it must be positive");
-    if (!(options.metresPerUnit > 0.0)) return makeError(ErrorCode::InvalidInput, name + ": the mesh's units must be positive");
-    std::vector<float> rest(3 * static_cast<size_t>(mesh.vertexCount()));
-    for (int v = 0; v < mesh.vertexCount(); ++v)
-        for (int c = 0; c < 3; ++c) rest[3 * v + c] = static_cast<float>(mesh.vertices(v, c));
-    auto morph = compressToMorphTargets(rest, frames, options.morph, name);
+/// Each principal component's two sides of `frames` about `rest` as targets scaled to
+/// their extreme excursion, so that weight = coefficient / extreme lies in [0, 1]; a side
+/// the animation never takes is left out. Appended to `set`, named `prefix`k+/-.
+Result<MorphTargets> addComponents(const std::vector<float>& rest, const std::vector<std::vector<float>>& frames, const MorphTargetOptions& options,
+                                   const std::string& prefix, const std::string& name, TargetSet& set) {
+    auto morph = compressToMorphTargets(rest, frames, options, name);
     if (!morph) return morph.error();
-    const float metres = static_cast<float>(options.metresPerUnit);
+    const Eigen::MatrixXf& c = morph->coefficients;
+    for (Eigen::Index k = 0; k < c.cols(); ++k) {
+        const float sides[2] = {c.col(k).maxCoeff(), c.col(k).minCoeff()};
+        for (int side = 0; side < 2; ++side) {
+            const float extreme = sides[side];
+            if (side == 0 ? !(extreme > 0.0f) : !(extreme < 0.0f)) continue;
+            std::vector<float> target(morph->targets.cols());
+            for (Eigen::Index i = 0; i < morph->targets.cols(); ++i) target[i] = morph->targets(k, i) * extreme;
+            std::vector<float> w(static_cast<size_t>(c.rows()));
+            for (Eigen::Index t = 0; t < c.rows(); ++t) w[t] = std::clamp(c(t, k) / extreme, 0.0f, 1.0f);
+            set.names.push_back(prefix + std::to_string(k) + (side == 0 ? "+" : "-"));
+            set.deltas.push_back(std::move(target));
+            set.weights.push_back(std::move(w));
+        }
+    }
+    return morph;
+}
 
+/// The .glb of `mesh` with `set`'s targets and the animation of their weights; the normal
+/// targets fitted to `frames` (each #V x 3, mesh units) where they help.
+Result<std::string> assembleGlb(const Mesh& mesh, const std::vector<float>& rest, const TargetSet& set, const std::vector<std::vector<float>>& frames,
+                                const GltfExportOptions& options, GltfExportReport& summary) {
+    const float metres = static_cast<float>(options.metresPerUnit);
+    const int frameCount = static_cast<int>(frames.size());
     GlbBuilder glb;
     nlohmann::json& json = glb.json();
     json["asset"] = {{"version", "2.0"}, {"generator", std::string("facedrive ") + FACEDRIVE_VERSION_STRING}};
@@ -194,60 +219,43 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
     for (Eigen::Index f = 0; f < mesh.triangles.rows(); ++f)
         for (int c = 0; c < 3; ++c) indices.push_back(static_cast<uint32_t>(mesh.triangles(f, c)));
     primitive["indices"] = glb.addIndices(indices);
-
-    // Each component's two sides as targets scaled to their extreme excursion, so that
-    // weight = coefficient / extreme lies in [0, 1]; a side the animation never takes is left out.
-    const Eigen::MatrixXf& c = morph->coefficients;
-    const int frameCount = static_cast<int>(c.rows());
-    std::vector<std::vector<float>> weights;  // per target, per frame
-    nlohmann::json targetNames = nlohmann::json::array();
-    for (Eigen::Index k = 0; k < c.cols(); ++k) {
-        const float sides[2] = {c.col(k).maxCoeff(), c.col(k).minCoeff()};
-        for (int side = 0; side < 2; ++side) {
-            const float extreme = sides[side];
-            if (side == 0 ? !(extreme > 0.0f) : !(extreme < 0.0f)) continue;
-            std::vector<float> target(morph->targets.cols());
-            for (Eigen::Index i = 0; i < morph->targets.cols(); ++i) target[i] = morph->targets(k, i) * extreme * metres;
-            primitive["targets"].push_back({{"POSITION", glb.addFloats(target, "VEC3", 3, kArrayBuffer, true)}});
-            std::vector<float> w(frameCount);
-            for (int t = 0; t < frameCount; ++t) w[t] = std::clamp(c(t, k) / extreme, 0.0f, 1.0f);
-            weights.push_back(std::move(w));
-            targetNames.push_back("component" + std::to_string(k) + (side == 0 ? "+" : "-"));
-        }
+    for (const std::vector<float>& delta : set.deltas) {
+        std::vector<float> target = delta;
+        for (float& d : target) d *= metres;
+        primitive["targets"].push_back({{"POSITION", glb.addFloats(target, "VEC3", 3, kArrayBuffer, true)}});
     }
     // Normal targets, fitted to the weights the positions play with, and written where
     // they halve the normals' error at least (a linear fit cannot follow normals that flip).
-    Eigen::MatrixXd played(frameCount, static_cast<Eigen::Index>(weights.size()));
-    for (size_t k = 0; k < weights.size(); ++k)
-        for (int t = 0; t < frameCount; ++t) played(t, static_cast<Eigen::Index>(k)) = weights[k][t];
-    GltfExportReport summary;
+    Eigen::MatrixXd played(frameCount, static_cast<Eigen::Index>(set.weights.size()));
+    for (size_t k = 0; k < set.weights.size(); ++k)
+        for (int t = 0; t < frameCount; ++t) played(t, static_cast<Eigen::Index>(k)) = set.weights[k][t];
     std::optional<Eigen::MatrixXd> normalTargets;
-    if (options.normalTargets && !weights.empty()) normalTargets = fitNormalTargets(played, frames, fans, normals);
+    if (options.normalTargets && !set.weights.empty()) normalTargets = fitNormalTargets(played, frames, fans, normals);
     const auto [restAngle, fileAngle] = normalAnglesP95(played, normalTargets ? &*normalTargets : nullptr, frames, fans, normals);
     summary.restNormalAngleP95 = summary.normalAngleP95 = restAngle;
     if (normalTargets && fileAngle <= 0.5 * restAngle) {
         summary.normalAngleP95 = fileAngle;
         summary.normalTargets = true;
-        for (size_t k = 0; k < weights.size(); ++k) {
+        for (size_t k = 0; k < set.weights.size(); ++k) {
             const Eigen::VectorXf delta = normalTargets->row(static_cast<Eigen::Index>(k)).transpose().cast<float>();
             primitive["targets"][k]["NORMAL"] = glb.addFloats(std::vector<float>(delta.data(), delta.data() + delta.size()), "VEC3", 3, kArrayBuffer, false);
         }
     }
     nlohmann::json gltfMesh = {{"primitives", nlohmann::json::array({primitive})}};
-    if (!weights.empty()) {
-        gltfMesh["weights"] = std::vector<float>(weights.size(), 0.0f);
-        gltfMesh["extras"] = {{"targetNames", targetNames}};
+    if (!set.weights.empty()) {
+        gltfMesh["weights"] = std::vector<float>(set.weights.size(), 0.0f);
+        gltfMesh["extras"] = {{"targetNames", set.names}};
     }
     json["meshes"] = nlohmann::json::array({gltfMesh});
     json["nodes"] = nlohmann::json::array({{{"mesh", 0}, {"name", "face"}}});
     json["scenes"] = nlohmann::json::array({{{"nodes", {0}}}});
     json["scene"] = 0;
-    if (!weights.empty() && frameCount > 1) {
+    if (!set.weights.empty() && frameCount > 1) {
         std::vector<float> times(frameCount), output;
         for (int t = 0; t < frameCount; ++t) times[t] = static_cast<float>(t / options.rateHz);
-        output.reserve(weights.size() * frameCount);
+        output.reserve(set.weights.size() * frameCount);
         for (int t = 0; t < frameCount; ++t)
-            for (const auto& w : weights) output.push_back(w[t]);
+            for (const auto& w : set.weights) output.push_back(w[t]);
         const int input = glb.addFloats(times, "SCALAR", 1, 0, true);
         const int values = glb.addFloats(output, "SCALAR", 1, 0, false);
         json["animations"] = nlohmann::json::array({{{"name", "performance"},
@@ -255,10 +263,91 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
                                                      {"channels", nlohmann::json::array({{{"sampler", 0}, {"target", {{"node", 0}, {"path", "weights"}}}}})}}});
     }
     std::string bytes = glb.bytes();
-    summary.components = static_cast<int>(c.cols());
-    summary.morphTargets = static_cast<int>(weights.size());
-    summary.unexplained = morph->unexplained;
+    summary.morphTargets = static_cast<int>(set.weights.size());
     summary.bytes = bytes.size();
+    return bytes;
+}
+
+Result<std::vector<float>> checkedRest(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options,
+                                       const std::string& name) {
+    if (!(options.rateHz > 0.0) || !std::isfinite(options.rateHz))
+        return makeError(ErrorCode::InvalidInput, name + ": frame rate " + std::to_string(options.rateHz) + " Hz; it must be positive");
+    if (!(options.metresPerUnit > 0.0)) return makeError(ErrorCode::InvalidInput, name + ": the mesh's units must be positive");
+    std::vector<float> rest(3 * static_cast<size_t>(mesh.vertexCount()));
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+        for (int c = 0; c < 3; ++c) rest[3 * v + c] = static_cast<float>(mesh.vertices(v, c));
+    for (size_t t = 0; t < frames.size(); ++t)
+        if (frames[t].size() != rest.size())
+            return makeError(ErrorCode::InvalidInput, name + ": frame " + std::to_string(t) + " has " + std::to_string(frames[t].size() / 3) +
+                                                          " vertices, the mesh " + std::to_string(mesh.vertexCount()));
+    return rest;
+}
+
+}  // namespace
+
+Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& name,
+                              GltfExportReport* report) {
+    auto rest = checkedRest(mesh, frames, options, name);
+    if (!rest) return rest.error();
+    TargetSet set;
+    auto morph = addComponents(*rest, frames, options.morph, "component", name, set);
+    if (!morph) return morph.error();
+    GltfExportReport summary;
+    auto bytes = assembleGlb(mesh, *rest, set, frames, options, summary);
+    if (!bytes) return bytes.error();
+    summary.components = static_cast<int>(morph->coefficients.cols());
+    summary.unexplained = morph->unexplained;
+    if (report) *report = summary;
+    return bytes;
+}
+
+Result<std::string> formatGlbWithBlendshapes(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const BlendshapeTable& table,
+                                             const std::vector<std::string>& names, const std::vector<std::vector<float>>& weights,
+                                             const GltfExportOptions& options, const std::string& name, GltfExportReport* report) {
+    auto rest = checkedRest(mesh, frames, options, name);
+    if (!rest) return rest.error();
+    const int K = table.shapeCount, V = mesh.vertexCount();
+    if (static_cast<int>(names.size()) != K || weights.size() != frames.size())
+        return makeError(ErrorCode::InvalidInput,
+                         name + ": " + std::to_string(weights.size()) + " frames of weights for " + std::to_string(frames.size()) + " frames");
+    TargetSet set;
+    set.names = names;
+    set.deltas.assign(K, std::vector<float>(3 * static_cast<size_t>(V), 0.0f));
+    for (size_t b = 0; b + 1 < table.blockStart.size(); ++b)
+        for (uint32_t e = table.blockStart[b]; e < table.blockStart[b + 1]; ++e)
+            for (int i = 0; i < kBlendshapeBlock && static_cast<int>(b) * kBlendshapeBlock + i < V; ++i)
+                for (int c = 0; c < 3; ++c)
+                    set.deltas[table.entryShape[e]][3 * (b * kBlendshapeBlock + i) + c] = table.entryDelta[e * 3 * kBlendshapeBlock + c * kBlendshapeBlock + i];
+    set.weights.assign(K, std::vector<float>(frames.size()));
+    // What the shapes leave of each frame (the interpolated residual): its principal
+    // components as corrective targets, as few as keep what is left under the PCA's limit.
+    std::vector<std::vector<float>> left(frames.size(), *rest);
+    for (size_t t = 0; t < frames.size(); ++t) {
+        if (static_cast<int>(weights[t].size()) != K)
+            return makeError(ErrorCode::InvalidInput, name + ": frame " + std::to_string(t) + " has the wrong number of weights");
+        std::vector<float>& blend = left[t];
+        for (int k = 0; k < K; ++k) {
+            set.weights[k][t] = std::clamp(weights[t][k], 0.0f, 1.0f);
+            if (set.weights[k][t] != 0.0f)
+                for (size_t i = 0; i < blend.size(); ++i) blend[i] += set.weights[k][t] * set.deltas[k][i];
+        }
+        for (size_t i = 0; i < blend.size(); ++i) blend[i] = (*rest)[i] + (frames[t][i] - blend[i]);
+    }
+    auto corrective = addComponents(*rest, left, options.morph, "corrective", name, set);
+    if (!corrective) return corrective.error();
+    GltfExportReport summary;
+    auto bytes = assembleGlb(mesh, *rest, set, frames, options, summary);
+    if (!bytes) return bytes.error();
+    summary.blendshapeTargets = K;
+    summary.components = static_cast<int>(corrective->coefficients.cols());
+    // What the file leaves of the frames: the correctives' share of the whole motion.
+    double leftOver = 0.0, motion = 0.0;
+    for (size_t t = 0; t < frames.size(); ++t)
+        for (size_t i = 0; i < frames[t].size(); ++i) {
+            motion += std::pow(double(frames[t][i]) - (*rest)[i], 2);
+            leftOver += std::pow(double(left[t][i]) - (*rest)[i], 2);
+        }
+    summary.unexplained = motion > 0 ? corrective->unexplained * std::sqrt(leftOver / motion) : 0.0;
     if (report) *report = summary;
     return bytes;
 }

@@ -53,6 +53,12 @@ Result<RigFile> parseRigFile(const std::string& text, const std::string& path) {
     if (!json.contains("mesh") || !json["mesh"].is_string()) return rigError(path, "\"mesh\" must be a string (path of the mesh file)");
     const std::filesystem::path meshPath = json["mesh"].get<std::string>();
     rig.meshPath = meshPath.is_absolute() ? meshPath.string() : (std::filesystem::path(path).parent_path() / meshPath).string();
+    if (json.contains("blendshapes")) {
+        if (!json["blendshapes"].is_string() || json["blendshapes"].get<std::string>().empty())
+            return rigError(path, "\"blendshapes\" must be a string (a glTF file with morph targets, or a folder of OBJ shapes)");
+        const std::filesystem::path basis = json["blendshapes"].get<std::string>();
+        rig.blendshapesPath = basis.is_absolute() ? basis.string() : (std::filesystem::path(path).parent_path() / basis).string();
+    }
 
     if (json.contains("units")) {
         if (!json["units"].is_string() || !metresPerUnit(json["units"].get<std::string>())) return rigError(path, "\"units\" must be \"mm\", \"cm\" or \"m\"");
@@ -90,9 +96,10 @@ Result<RigFile> readRigFile(const std::string& path) {
     return parseRigFile(*bytes, path);
 }
 
-std::string formatRigFile(const RigFile& rig, const std::string& meshPathAsWritten) {
+std::string formatRigFile(const RigFile& rig, const std::string& meshPathAsWritten, const std::string& blendshapesPathAsWritten) {
     nlohmann::ordered_json json;
     json["mesh"] = meshPathAsWritten;
+    if (!blendshapesPathAsWritten.empty()) json["blendshapes"] = blendshapesPathAsWritten;
     json["units"] = rig.units;
     json["features"] = nlohmann::ordered_json::object();
     for (const FeaturePoint& f : rig.features) json["features"][f.name] = f.vertex;

@@ -3,14 +3,21 @@
 #include <chrono>
 
 #include <facedrive/core/file_reading.h>
-#include <facedrive/mesh/obj_reader.h>
+#include <facedrive/io/blendshape_files.h>
+#include <facedrive/io/mesh_file.h>
 
 namespace fd {
 
 Result<Rig> buildRigFromFile(const RigFile& file, const RigOptions& options) {
-    auto mesh = loadMesh(file.meshPath);
+    auto mesh = readMeshFile(file.meshPath);
     if (!mesh) return mesh.error();
-    auto rig = Rig::build(*mesh, file.features, options);
+    std::optional<BlendshapeSet> basis;
+    if (!file.blendshapesPath.empty()) {
+        auto read = readBlendshapes(file.blendshapesPath, *mesh);
+        if (!read) return read.error();
+        basis = std::move(*read);
+    }
+    auto rig = Rig::build(*mesh, file.features, options, basis ? &*basis : nullptr);
     if (!rig) return prefixed(rig.error(), file.path + ": ");
     return rig;
 }
@@ -49,7 +56,7 @@ Result<std::pair<RigFile, Mesh>> loadRigMesh(const std::string& path) {
     if (!read) return read.error();
     if (auto* baked = std::get_if<BakedRig>(&*read)) return std::pair{std::move(baked->file), std::move(baked->runtime.mesh)};
     RigFile& file = std::get<RigFile>(*read);
-    auto mesh = loadMesh(file.meshPath);
+    auto mesh = readMeshFile(file.meshPath);
     if (!mesh) return mesh.error();
     return std::pair{std::move(file), std::move(*mesh)};
 }
@@ -61,7 +68,7 @@ Result<LoadedRig> loadRig(const std::string& path, const RigOptions& options, co
     LoadedRig loaded;
     if (auto* baked = std::get_if<BakedRig>(&*read)) {
         if (!meshPath.empty()) {
-            auto mesh = loadMesh(meshPath);
+            auto mesh = readMeshFile(meshPath);
             if (!mesh) return mesh.error();
             if (auto same = checkSameMesh(baked->runtime, *mesh, path, meshPath); !same) return same.error();
         }

@@ -83,7 +83,7 @@ RigTables makeTables(const Rig& rig, const RbfSystem& global, const std::optiona
 
 }  // namespace
 
-Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options) {
+Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options, const BlendshapeSet* blendshapes) {
     if (auto valid = validateFeatures(mesh, features); !valid) return valid.error();
     Rig rig;
     RigRuntime& runtime = rig.runtime;
@@ -167,6 +167,13 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     start = Clock::now();
     runtime.tables = makeTables(rig, *global, grbf, biharmonic);
     rig.timings.tables = secondsSince(start);
+    if (blendshapes) {
+        start = Clock::now();
+        auto report = addBlendshapes(runtime, points, *blendshapes);
+        if (!report) return report.error();
+        rig.blendshapes = std::move(*report);
+        rig.timings.blendshapes = secondsSince(start);
+    }
     return rig;
 }
 

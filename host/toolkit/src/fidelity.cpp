@@ -61,4 +61,46 @@ FidelityReport compareWithTruth(const std::vector<std::vector<float>>& predicted
     return report;
 }
 
+Result<WeightFigures> compareWeights(const std::vector<std::vector<float>>& solved, const std::vector<std::string>& names, const WeightTrack& truth,
+                                     double rateHz, const std::string& truthName) {
+    WeightFigures f;
+    const Eigen::Index frames = static_cast<Eigen::Index>(solved.size()), keys = truth.weights.rows();
+    if (frames == 0 || keys == 0) return makeError(ErrorCode::InvalidInput, truthName + ": no frames to compare");
+    const bool byIndex = frames == keys;
+    if (!byIndex && (truth.times.empty() || !(rateHz > 0)))
+        return makeError(ErrorCode::InvalidInput, truthName + ": " + std::to_string(keys) + " frames of weights for " + std::to_string(frames) +
+                                                      " frames, and no times to match them by");
+    std::vector<int> column;
+    for (const std::string& name : truth.names) {
+        const auto at = std::find(names.begin(), names.end(), name);
+        if (at == names.end()) return makeError(ErrorCode::InvalidInput, truthName + ": shape " + name + " is not in the rig's basis");
+        column.push_back(static_cast<int>(at - names.begin()));
+    }
+    double squared = 0.0, truthSquared = 0.0;
+    std::vector<double> perShape(truth.names.size(), 0.0);
+    for (Eigen::Index t = 0; t < frames; ++t) {
+        Eigen::VectorXd expected(static_cast<Eigen::Index>(truth.names.size()));
+        if (byIndex) {
+            expected = truth.weights.row(t).transpose();
+        } else {  // at the frame's time, between the keys around it
+            const double time = truth.times.front() + t / rateHz;
+            const auto after = std::lower_bound(truth.times.begin(), truth.times.end(), time);
+            const Eigen::Index b = std::min<Eigen::Index>(after - truth.times.begin(), keys - 1), a = std::max<Eigen::Index>(b - 1, 0);
+            const double span = truth.times[b] - truth.times[a], u = span > 0 ? std::clamp((time - truth.times[a]) / span, 0.0, 1.0) : 0.0;
+            expected = ((1 - u) * truth.weights.row(a) + u * truth.weights.row(b)).transpose();
+        }
+        for (size_t k = 0; k < column.size(); ++k) {
+            const double d = solved[t][column[k]] - expected[static_cast<Eigen::Index>(k)];
+            perShape[k] += d * d, squared += d * d, truthSquared += expected[static_cast<Eigen::Index>(k)] * expected[static_cast<Eigen::Index>(k)];
+        }
+    }
+    f.frames = static_cast<int>(frames);
+    f.shapes = static_cast<int>(column.size());
+    f.rms = std::sqrt(squared / (static_cast<double>(frames) * column.size()));
+    f.unexplained = truthSquared > 0 ? std::sqrt(squared / truthSquared) : 0.0;
+    for (size_t k = 0; k < column.size(); ++k) f.perShape.emplace_back(truth.names[k], std::sqrt(perShape[k] / frames));
+    std::sort(f.perShape.begin(), f.perShape.end(), [](const auto& a, const auto& b) { return a.second > b.second; });
+    return f;
+}
+
 }  // namespace fd::toolkit

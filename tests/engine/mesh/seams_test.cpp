@@ -49,8 +49,9 @@ TEST(Seams, CutMeshDeformsExactlyLikeItsWeldedTwin) {
     const toolkit::DemoFace face = toolkit::makeDemoFace(30);
     std::vector<int> copyOf;
     const Mesh cut = test::cutAlongSeam(face.mesh, copyOf);
-    const RigRuntime welded = test::buildRuntime(face.mesh, face.features);
-    const RigRuntime seamed = test::buildRuntime(cut, face.features);
+    const BlendshapeSet weldedBasis = test::smoothBasis(face.mesh, 4), seamedBasis = test::smoothBasis(cut, 4);  // by position: twins agree
+    const RigRuntime welded = test::buildRuntime(face.mesh, face.features, {}, &weldedBasis);
+    const RigRuntime seamed = test::buildRuntime(cut, face.features, {}, &seamedBasis);
     ASSERT_EQ(seamed.tables.vertexCount, cut.vertexCount());
     const int nv = face.mesh.vertexCount();
     auto twinOf = [&](int v) { return v < nv ? v : copyOf[v - nv]; };

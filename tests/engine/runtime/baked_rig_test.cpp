@@ -33,7 +33,7 @@ RigFile someRigFile() {
     return file;
 }
 
-// A demo face cut along a seam (the welded path), every method's tables.
+// A demo face cut along a seam (the welded path), every method's tables and a basis.
 struct Baked {
     Rig rig;
     std::string bytes;
@@ -42,7 +42,9 @@ const Baked& bakedDemo() {
     static const Baked baked = [] {
         const toolkit::DemoFace face = toolkit::makeDemoFace(30);
         std::vector<int> copyOf;
-        Baked b{test::buildRig(test::cutAlongSeam(face.mesh, copyOf), face.features), ""};
+        const Mesh cut = test::cutAlongSeam(face.mesh, copyOf);
+        const BlendshapeSet basis = test::smoothBasis(cut, 6);
+        Baked b{test::buildRig(cut, face.features, {}, &basis), ""};
         b.bytes = formatBakedRig(someRigFile(), b.rig.runtime, "geodesics marching; methods all");
         return b;
     }();

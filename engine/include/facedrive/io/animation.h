@@ -27,6 +27,8 @@ struct AnimationStats {
     double maxDisplacement = 0.0;               ///< largest vertex displacement seen, rig units
     std::vector<ImplausibleFrame> implausible;  ///< frames over PlausibilityLimits::maxDisplacement
     GltfExportReport gltf;                      ///< what a .glb holds (writeAnimation to .glb only)
+    /// Per frame, the blendshape weights solved (methods with a basis; empty otherwise).
+    std::vector<std::vector<float>> weights;
 };
 
 /// Called with each frame's #V x 3 positions, in order.
@@ -43,8 +45,9 @@ Result<AnimationStats> evaluateAnimation(FrameSolver& solver, Evaluator& evaluat
 /// evaluateAnimation into `path`: a PC2 point cache when it ends in .pc2, an MDD point
 /// cache at `gltf.rateHz` when it ends in .mdd, a glTF file with morph targets when it
 /// ends in .glb (`gltf` says its rate, units and targets; the frames are held in memory
-/// until then), else a folder of OBJ frames (frame_0000.obj, ...). Each appears only if
-/// every frame succeeded.
+/// until then: with a blendshape method, the face's own shapes and their weights, plus
+/// corrective targets for what they leave), else a folder of OBJ frames (frame_0000.obj,
+/// ...). Each appears only if every frame succeeded.
 Result<AnimationStats> writeAnimation(FrameSolver& solver, Evaluator& evaluator, const FeatureFrames& featureFrames, const std::string& path,
                                       const Progress& progress = {}, const PlausibilityLimits& limits = {}, const GltfExportOptions& gltf = {});
 

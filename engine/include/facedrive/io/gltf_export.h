@@ -12,6 +12,7 @@
 #include <facedrive/core/result.h>
 #include <facedrive/io/morph_targets.h>
 #include <facedrive/runtime/mesh.h>
+#include <facedrive/runtime/rig_tables.h>
 
 namespace fd {
 
@@ -36,6 +37,7 @@ struct GltfExportReport {
     /// normals and the file's (with its normal targets, if any), and with the rest normals alone.
     double normalAngleP95 = 0.0, restNormalAngleP95 = 0.0;
     bool normalTargets = false;  ///< whether normal targets were written
+    int blendshapeTargets = 0;   ///< the face's own shapes among the targets (formatGlbWithBlendshapes)
 };
 
 /// The .glb bytes of `frames` (each #V x 3 floats, the mesh's units) played at
@@ -44,6 +46,15 @@ struct GltfExportReport {
 /// excursion, the rest pose stays the file's mesh. `name` prefixes errors.
 Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& name,
                               GltfExportReport* report = nullptr);
+
+/// The .glb of a performance evaluated with a blendshape basis: the face's own shapes as
+/// morph targets (named as the basis names them) playing `weights` (frames x K), and
+/// what they leave of `frames` (the interpolated residual) as corrective targets: its
+/// principal components, as few as `options.morph` allows. No components at all where the
+/// shapes carry the frames (blendshapes-only).
+Result<std::string> formatGlbWithBlendshapes(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const BlendshapeTable& table,
+                                             const std::vector<std::string>& names, const std::vector<std::vector<float>>& weights,
+                                             const GltfExportOptions& options, const std::string& name, GltfExportReport* report = nullptr);
 
 /// formatGlb written to `path` atomically (nothing appears on an error).
 Result<GltfExportReport> writeGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& path);

@@ -19,7 +19,7 @@ Result<RigFile> readRigFile(const std::string& path);
 /// Parses rig JSON text; `path` names it in errors and anchors the relative mesh path.
 Result<RigFile> parseRigFile(const std::string& text, const std::string& path);
 
-/// JSON text of a rig file (mesh path written as given).
-std::string formatRigFile(const RigFile& rig, const std::string& meshPathAsWritten);
+/// JSON text of a rig file (mesh and blendshape paths written as given; none: no entry).
+std::string formatRigFile(const RigFile& rig, const std::string& meshPathAsWritten, const std::string& blendshapesPathAsWritten = "");
 
 }  // namespace fd

@@ -13,6 +13,7 @@
 #include <facedrive/geodesics/geodesics.h>
 #include <facedrive/mesh/seams.h>
 #include <facedrive/precompute/biharmonic_weights.h>
+#include <facedrive/precompute/blendshape_rig.h>
 #include <facedrive/precompute/pbw_weights.h>
 #include <facedrive/runtime/mesh.h>
 #include <facedrive/runtime/rig_runtime.h>
@@ -31,8 +32,8 @@ struct RigOptions {
 
 /// Seconds spent in each precompute stage.
 struct RigTimings {
-    double geodesics = 0, pbw = 0, rbf = 0, biharmonic = 0, tables = 0;
-    double total() const { return geodesics + pbw + rbf + biharmonic + tables; }
+    double geodesics = 0, pbw = 0, rbf = 0, biharmonic = 0, tables = 0, blendshapes = 0;
+    double total() const { return geodesics + pbw + rbf + biharmonic + tables + blendshapes; }
 };
 
 /// The precompute of one target face: the runtime it makes (all the per-frame path
@@ -48,12 +49,15 @@ struct Rig {
     Eigen::MatrixXd geodesics;       ///< #V x n, G(p, i)
     PbwTable pbw;
     std::optional<double> biharmonicScreeningLength;  ///< the length used, when built
+    std::optional<BlendshapeReport> blendshapes;      ///< what became of the basis, when given
     RigTimings timings;
 
     /// Validates the features (at least two, in range, distinct vertices, distinct
-    /// positions) and runs the whole precompute on the mesh with its seams welded. The
-    /// mesh must have passed checkMesh; so must its welded form (checked here).
-    static Result<Rig> build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {});
+    /// positions) and runs the whole precompute on the mesh with its seams welded; with
+    /// `blendshapes`, the basis too (facedrive/precompute/blendshape_rig.h). The mesh must
+    /// have passed checkMesh; so must its welded form (checked here).
+    static Result<Rig> build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {},
+                             const BlendshapeSet* blendshapes = nullptr);
 };
 
 }  // namespace fd

@@ -303,6 +303,15 @@ std::string formatBakedRig(const RigFile& file, const RigRuntime& rt, const std:
         w.add("biharm.weight", t.biharmonicWeight);
         w.addMatrix("biharm.energy", rt.biharmonicEnergy->matrix());
     }
+    if (!rt.blendshapes.empty()) {
+        const auto asInt = [](const std::vector<uint32_t>& v) { return std::vector<int32_t>(v.begin(), v.end()); };
+        w.addText("info.blendshapes", file.blendshapesPath);
+        w.addStrings("shapes.names", rt.blendshapes.names);
+        w.addMatrix("shapes.feature", rt.blendshapes.featureDeltas);
+        w.add("shapes.block", asInt(t.blendshapes.blockStart));
+        w.add("shapes.entry", asInt(t.blendshapes.entryShape));
+        w.add("shapes.delta", t.blendshapes.entryDelta);
+    }
     return w.finish();
 }
 
@@ -412,6 +421,32 @@ Result<BakedRig> parseBakedRig(std::string_view bytes, const std::string& name) 
         t.biharmonicFeature = std::move(feature);
         t.biharmonicWeight = std::move(weight);
         rt.biharmonicEnergy = SubsetSolver(matrixFromRows<Eigen::MatrixXd>(energy, n, n));
+    }
+    if (r.has("shapes.names") || r.has("shapes.feature") || r.has("shapes.block") || r.has("shapes.entry") || r.has("shapes.delta") ||
+        r.has("info.blendshapes")) {
+        FD_TRY_ASSIGN(basisPath, r.takeText("info.blendshapes"));
+        baked.file.blendshapesPath = std::move(basisPath);
+        FD_TRY_ASSIGN(shapeNames, r.takeStrings("shapes.names"));
+        const int64_t K = static_cast<int64_t>(shapeNames.size());
+        std::set<std::string> unique(shapeNames.begin(), shapeNames.end());
+        if (K == 0 || static_cast<int64_t>(unique.size()) != K || unique.count("")) return r.fail("blendshape names: none, repeated or empty");
+        FD_TRY_ASSIGN(featureDeltas, r.take<double>("shapes.feature", 3 * n * K, "3 x the features x the shapes"));
+        const int64_t blocks = (nv + kBlendshapeBlock - 1) / kBlendshapeBlock;
+        FD_TRY_ASSIGN(blockStart, r.take<int32_t>("shapes.block", blocks + 1, "the vertices' blocks + 1"));
+        FD_TRY_ASSIGN(entryShape, r.take<int32_t>("shapes.entry", -1, ""));
+        const int64_t entries = static_cast<int64_t>(entryShape.size());
+        FD_TRY_ASSIGN(entryDelta, r.take<float>("shapes.delta", entries * 3 * kBlendshapeBlock, "3 x 64 floats per entry"));
+        if (blockStart.front() != 0 || blockStart.back() != entries || !std::is_sorted(blockStart.begin(), blockStart.end()))
+            return r.fail("blendshape blocks: the first entries do not run from 0 up to the entries' count");
+        if (!allWithin(entryShape, 0, K)) return r.fail("the blendshape table names a shape out of range");
+        if (!allFinite(featureDeltas) || !allFinite(entryDelta)) return r.fail("the blendshapes are not all finite");
+        rt.blendshapes.names = std::move(shapeNames);
+        rt.blendshapes.featureDeltas = matrixFromRows<Eigen::MatrixXd>(featureDeltas, 3 * n, K);
+        rt.blendshapes.finish();
+        t.blendshapes.shapeCount = static_cast<int>(K);
+        t.blendshapes.blockStart.assign(blockStart.begin(), blockStart.end());
+        t.blendshapes.entryShape.assign(entryShape.begin(), entryShape.end());
+        t.blendshapes.entryDelta = std::move(entryDelta);
     }
     if (auto all = r.checkAllTaken(); !all) return all.error();
     return baked;

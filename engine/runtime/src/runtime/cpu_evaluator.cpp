@@ -108,6 +108,25 @@ Eigen::Vector3f biharmonicDisplacement(const RigTables& rig, const FrameParams& 
     return {sum[0], sum[1], sum[2]};
 }
 
+/// The blend of the frame's blendshapes for `count` <= kBlock vertices from `first` (a
+/// kBlock block lies inside one kBlendshapeBlock block), added to sx, sy, sz. Shapes at
+/// weight 0 are skipped: their deltas are not read.
+static_assert(kBlendshapeBlock % kBlock == 0, "a SIMD block lies inside one blendshape block");
+FD_SIMD_CLONES void blendBlock(const BlendshapeTable& table, const float* weights, int first, int count, float* sx, float* sy, float* sz) {
+    const size_t block = static_cast<size_t>(first / kBlendshapeBlock), lane = static_cast<size_t>(first % kBlendshapeBlock);
+    for (uint32_t e = table.blockStart[block]; e < table.blockStart[block + 1]; ++e) {
+        const float w = weights[table.entryShape[e]];
+        if (w == 0.0f) continue;
+        const float* d = &table.entryDelta[static_cast<size_t>(e) * 3 * kBlendshapeBlock + lane];
+#pragma omp simd
+        for (int i = 0; i < count; ++i) {
+            sx[i] += w * d[i];
+            sy[i] += w * d[kBlendshapeBlock + i];
+            sz[i] += w * d[2 * kBlendshapeBlock + i];
+        }
+    }
+}
+
 /// One face's frame, ready for its blocks of vertices to be evaluated on any thread.
 struct FaceJob {
     const RigTables& rig;
@@ -132,12 +151,14 @@ struct FaceJob {
         if (local)
             pbwBlock(&rig.restX[first], &rig.restY[first], &rig.restZ[first], &rig.pbwFeature[3 * static_cast<size_t>(first)],
                      &rig.pbwWeight[3 * static_cast<size_t>(first)], frame, count, lx, ly, lz);
+        if (usesBlendshapes(frame.method)) blendBlock(rig.blendshapes, frame.weights.data(), first, count, gx, gy, gz);
         for (int i = 0; i < count; ++i) {
             const int p = first + i;
             Eigen::Vector3f s(gx[i], gy[i], gz[i]);
             if (frame.method == DeformationMethod::Pbw) s = Eigen::Vector3f(lx[i], ly[i], lz[i]);
             else if (frame.method == DeformationMethod::Grbf) s = grbfDisplacement(rig, frame, p);
             else if (frame.method == DeformationMethod::Biharmonic) s = biharmonicDisplacement(rig, frame, p);
+            else if (frame.method == DeformationMethod::Blendshapes) s += biharmonicDisplacement(rig, frame, p);  // the blend, and the residual
             else if (frame.method == DeformationMethod::Hybrid) s = frame.alpha * Eigen::Vector3f(lx[i], ly[i], lz[i]) + (1.f - frame.alpha) * s;
             for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
         }

@@ -24,6 +24,16 @@ Result<FrameParams> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& 
 
 Result<void> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& featurePositions, DeformationMethod method, double alpha, FrameParams& frame,
                           FrameScratch& scratch) {
+    FrameSolveOptions options;
+    options.method = method;
+    options.alpha = alpha;
+    return prepareFrame(rig, featurePositions, options, frame, scratch);
+}
+
+Result<void> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& featurePositions, const FrameSolveOptions& options, FrameParams& frame,
+                          FrameScratch& scratch) {
+    const DeformationMethod method = options.method;
+    const double alpha = options.alpha;
     const int n = rig.featureCount();
     if (featurePositions.rows() != n)
         return makeError(ErrorCode::InvalidInput, "frame has " + std::to_string(featurePositions.rows()) + " feature positions, rig has " + std::to_string(n));
@@ -45,6 +55,7 @@ Result<void> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& feature
     toFloats(scratch.solved, frame.featurePosition);
     frame.globalCoeff.assign(static_cast<size_t>(n) * 3, 0.0f);
     frame.grbfCoeff.assign(static_cast<size_t>(n) * 3, 0.0f);
+    frame.weights.clear();
 
     if (method == DeformationMethod::Hybrid || method == DeformationMethod::Rbf) {
         if (auto c = rig.global.solvePresent(s, scratch.solved, scratch.solve); !c) return c.error();
@@ -54,6 +65,27 @@ Result<void> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& feature
         if (!rig.supports(method)) return makeError(ErrorCode::Unsupported, "this rig was built without the GRBF table");
         if (auto c = rig.grbf->solvePresent(s, scratch.solved, scratch.solve); !c) return c.error();
         toFloats(scratch.solved, frame.grbfCoeff);
+    }
+    if (usesBlendshapes(method)) {
+        if (!rig.supports(method))
+            return makeError(ErrorCode::Unsupported,
+                             rig.blendshapes.empty()
+                                 ? "this rig has no blendshapes (give its rig a basis: a glTF file with morph targets, or a folder of OBJ shapes)"
+                                 : "this rig was built without the biharmonic weights its residual needs");
+        const BlendshapeBasis& basis = rig.blendshapes;
+        if (auto solved = solveBlendshapeWeights(basis, s, options.blendshapes, scratch.previousWeights, scratch.weights, scratch.blend); !solved)
+            return solved.error();
+        scratch.previousWeights = scratch.weights;
+        frame.weights.resize(scratch.weights.size());
+        for (Eigen::Index k = 0; k < scratch.weights.size(); ++k) frame.weights[k] = static_cast<float>(scratch.weights[k]);
+        // What the shapes leave at the present features; the missing ones completed.
+        Eigen::MatrixX3d& residual = scratch.known;
+        scratch.fitted.noalias() = basis.featureDeltas * scratch.weights;
+        for (int i = 0; i < n; ++i) residual.row(i) = s.row(i) - scratch.fitted.segment<3>(3 * i).transpose();
+        if (method == DeformationMethod::BlendshapesOnly) residual.setZero();
+        else if (auto completed = rig.biharmonicEnergy->completeMissing(residual, scratch.solved, scratch.solve); !completed) return completed.error();
+        else residual = scratch.solved;
+        toFloats(residual, frame.displacement);
     }
     if (method == DeformationMethod::Biharmonic) {
         if (!rig.supports(method)) return makeError(ErrorCode::Unsupported, "this rig was built without the biharmonic weights");

@@ -12,6 +12,8 @@ bool RigRuntime::supports(DeformationMethod method) const {
     switch (method) {
         case DeformationMethod::Grbf: return grbf.has_value() && !tables.grbfDistance.empty();
         case DeformationMethod::Biharmonic: return biharmonicEnergy.has_value() && (!tables.biharmonicWeight.empty() || !tables.biharmonicCompact.empty());
+        case DeformationMethod::Blendshapes: return !blendshapes.empty() && !tables.blendshapes.empty() && supports(DeformationMethod::Biharmonic);
+        case DeformationMethod::BlendshapesOnly: return !blendshapes.empty() && !tables.blendshapes.empty();
         default: return true;
     }
 }

@@ -11,11 +11,17 @@ namespace fd {
 /// hybrid: a * PBW + (1 - a) * RBF (paper eq. 11); pbw: local only (a = 1); rbf: global
 /// multiquadric only (a = 0); grbf: the baseline, a geodesic RBF (Rhee et al. 2011);
 /// biharmonic: screened biharmonic interpolation over the surface, beyond the paper
-/// (facedrive/precompute/biharmonic_weights.h, docs/FIDELITY.md).
-enum class DeformationMethod { Hybrid, Pbw, Rbf, Grbf, Biharmonic };
+/// (facedrive/precompute/biharmonic_weights.h, docs/FIDELITY.md); blendshapes: the face's
+/// own expressions solved to the markers, what they leave at the features interpolated
+/// biharmonically (docs/BLENDSHAPES.md); blendshapes-only: the expressions alone.
+enum class DeformationMethod { Hybrid, Pbw, Rbf, Grbf, Biharmonic, Blendshapes, BlendshapesOnly };
 
-inline constexpr DeformationMethod kAllMethods[] = {DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
-                                                    DeformationMethod::Biharmonic};
+inline constexpr DeformationMethod kAllMethods[] = {DeformationMethod::Hybrid,         DeformationMethod::Pbw,        DeformationMethod::Rbf,
+                                                    DeformationMethod::Grbf,           DeformationMethod::Biharmonic, DeformationMethod::Blendshapes,
+                                                    DeformationMethod::BlendshapesOnly};
+
+/// Whether `method` reads a blendshape basis.
+inline constexpr bool usesBlendshapes(DeformationMethod m) { return m == DeformationMethod::Blendshapes || m == DeformationMethod::BlendshapesOnly; }
 
 /// What `animate` and `demo` use unless told otherwise: the best measured on dense truth
 /// (docs/FIDELITY.md: 0.24 unexplained motion against the paper's hybrid at 0.33, and ahead
@@ -29,6 +35,8 @@ inline const char* methodName(DeformationMethod m) {
         case DeformationMethod::Rbf: return "rbf";
         case DeformationMethod::Grbf: return "grbf";
         case DeformationMethod::Biharmonic: return "biharmonic";
+        case DeformationMethod::Blendshapes: return "blendshapes";
+        case DeformationMethod::BlendshapesOnly: return "blendshapes-only";
     }
     return "?";
 }

@@ -6,20 +6,14 @@
 #include <Eigen/Core>
 
 #include <facedrive/core/result.h>
-#include <facedrive/runtime/deformation_method.h>
 #include <facedrive/runtime/frame_params.h>
 #include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
 
-/// How each frame is solved.
-struct FrameSolveOptions {
-    DeformationMethod method = kDefaultMethod;
-    double alpha = 0.5;  ///< hybrid's blend: 1 = pure PBW, 0 = pure RBF
-};
-
 /// prepareFrame for the frames of one take, in order. It reuses its buffers: once a set
-/// of present features has been seen, a frame allocates nothing.
+/// of present features has been seen, a frame allocates nothing. The blendshape methods'
+/// temporal term and warm start read the previous frame's weights.
 class FrameSolver {
 public:
     /// `rig` must outlive the solver.
@@ -28,8 +22,11 @@ public:
     /// One frame's parameters into `frame` (its vectors keep their capacity); the errors
     /// are prepareFrame's.
     Result<void> solve(const Eigen::MatrixX3d& featurePositions, FrameParams& frame) {
-        return prepareFrame(*m_rig, featurePositions, m_options.method, m_options.alpha, frame, m_scratch);
+        return prepareFrame(*m_rig, featurePositions, m_options, frame, m_scratch);
     }
+
+    /// Forgets the previous frame (a cut in the take).
+    void reset() { m_scratch.previousWeights.resize(0); }
 
     const FrameSolveOptions& options() const { return m_options; }
     const RigRuntime& rig() const { return *m_rig; }

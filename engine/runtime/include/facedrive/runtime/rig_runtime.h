@@ -11,6 +11,7 @@
 
 #include <Eigen/Core>
 
+#include <facedrive/runtime/blendshape_basis.h>
 #include <facedrive/runtime/deformation_method.h>
 #include <facedrive/runtime/mesh.h>
 #include <facedrive/runtime/rig_tables.h>
@@ -37,6 +38,7 @@ struct RigRuntime {
     SubsetSolver global;                           ///< Psi_ij = psi_j(|m_i - m_j|), Euclidean multiquadric
     std::optional<SubsetSolver> grbf;              ///< psi_j(g_ij), geodesic
     std::optional<SubsetSolver> biharmonicEnergy;  ///< n x n energy of the biharmonic interpolant
+    BlendshapeBasis blendshapes;                   ///< the face's own expressions (empty: none)
 
     int featureCount() const { return static_cast<int>(features.size()); }
     /// Index of the feature named `name`, or -1.

@@ -15,6 +15,23 @@ namespace fd {
 /// Biharmonic weights kept per vertex; the dropped ones are tiny (docs/FIDELITY.md).
 inline constexpr int kBiharmonicWeightsPerVertex = 16;
 
+/// Vertices per block of the blendshape table (BlendshapeTable).
+inline constexpr int kBlendshapeBlock = 64;
+
+/// Every blendshape's motion of every vertex, stored sparse per shape in blocks of
+/// kBlendshapeBlock consecutive vertices: for each block, the shapes that move one of its
+/// vertices, each with the block's deltas laid out x[64], y[64], z[64]. A shape that
+/// moves none of a block's vertices costs that block nothing, and the evaluators skip the
+/// shapes whose weight is 0 in a frame (most ARKit weights are, most of the time).
+struct BlendshapeTable {
+    int shapeCount = 0;
+    std::vector<uint32_t> blockStart;  ///< blocks + 1: the first entry of each block
+    std::vector<uint32_t> entryShape;  ///< per entry, its shape
+    std::vector<float> entryDelta;     ///< per entry, 3 x kBlendshapeBlock floats (zero past the last vertex)
+    bool empty() const { return shapeCount == 0; }
+    size_t entryCount() const { return entryShape.size(); }
+};
+
 /// Flat, float, evaluator-ready copy of a rig. Row-major.
 struct RigTables {
     int vertexCount = 0;
@@ -39,6 +56,7 @@ struct RigTables {
     std::vector<uint32_t> biharmonicCompact;
     float biharmonicWeightScale = 0.0f;  ///< the weight of one step
     VertexFanTable vertexFans;           ///< for normals
+    BlendshapeTable blendshapes;         ///< empty without a basis
 };
 
 /// Fills restX, restY, restZ from restPositions.

@@ -6,7 +6,11 @@
 
 #include <vector>
 
+#include <string>
+
+#include <facedrive/core/result.h>
 #include <facedrive/io/point_cache.h>
+#include <facedrive/io/weight_tracks.h>
 
 namespace fd::toolkit {
 
@@ -30,5 +34,19 @@ struct FidelityReport {
 /// the rest positions (#V x 3 each, packed). Frame and vertex counts must agree.
 FidelityReport compareWithTruth(const std::vector<std::vector<float>>& predicted, const PointCache& truth, const std::vector<float>& rest,
                                 double movingThreshold);
+
+/// How far solved blendshape weights are from recorded ones.
+struct WeightFigures {
+    double rms = 0.0;                                      ///< over every (frame, shape) of the truth's shapes
+    double unexplained = 0.0;                              ///< sqrt(sum (w - truth)^2 / sum truth^2): 0 perfect, 1 no better than all zero
+    std::vector<std::pair<std::string, double>> perShape;  ///< RMS per shape, worst first
+    int shapes = 0, frames = 0;
+};
+
+/// Compares `solved` (frames x K, in `names`' order) with `truth`, shape by shape by name
+/// (the truth's shapes the basis lacks are errors), frame by frame: by index where the
+/// counts agree, else at each frame's time (frame / rateHz) interpolated in the truth.
+Result<WeightFigures> compareWeights(const std::vector<std::vector<float>>& solved, const std::vector<std::string>& names, const WeightTrack& truth,
+                                     double rateHz, const std::string& truthName);
 
 }  // namespace fd::toolkit
