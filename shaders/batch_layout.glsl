@@ -8,6 +8,7 @@
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Floats { float v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer Ints { int v[]; };
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer UInts { uint v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Vec4s { vec4 v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer UVec4s { uvec4 v[]; };
 layout(buffer_reference, std430, buffer_reference_align = 4) buffer OutputFloats { float v[]; };

@@ -7,6 +7,9 @@ layout(std430, set = 0, binding = FD_BINDING_FAN_OFFSETS) readonly buffer FanOff
 layout(std430, set = 0, binding = FD_BINDING_FAN_RING) readonly buffer FanRing { int fanRing[]; };
 layout(std430, set = 0, binding = FD_BINDING_BIHARMONIC_FEATURE) readonly buffer BiharmonicFeature { uvec4 biharmonicFeature[]; };  // 4 of a vertex's slots each (compact: packed)
 layout(std430, set = 0, binding = FD_BINDING_BIHARMONIC_WEIGHT) readonly buffer BiharmonicWeight { vec4 biharmonicWeight[]; };
+layout(std430, set = 0, binding = FD_BINDING_BLEND_BLOCKS) readonly buffer BlendBlocks { uint blendBlocks[]; };
+layout(std430, set = 0, binding = FD_BINDING_BLEND_SHAPES) readonly buffer BlendShapes { uint blendShapes[]; };
+layout(std430, set = 0, binding = FD_BINDING_BLEND_DELTAS) readonly buffer BlendDeltas { float blendDeltas[]; };
 layout(std140, set = 0, binding = FD_BINDING_FRAME) uniform Frame { vec4 frameData[2 * FD_MAX_FEATURES]; };
 layout(std140, set = 0, binding = FD_BINDING_KERNEL) uniform Kernel {
     vec4 center[FD_MAX_FEATURES];

@@ -25,6 +25,10 @@ vec4 fdBiharmonicWeights(uint i) { return biharmonicWeight[i]; }
 vec4 fdFrame(uint i) { return frameData[i]; }
 vec4 fdCenter(uint j) { return center[j]; }
 vec4 fdCoeff(uint j) { return coeff[j]; }
+float fdShapeWeight(uint k) { return center[k >> 2u][k & 3u]; }
+uint fdBlendBlockStart(uint b) { return blendBlocks[b]; }
+uint fdBlendShape(uint e) { return blendShapes[e]; }
+float fdBlendDelta(uint i) { return blendDeltas[i]; }
 void fdWriteOutput(uint p, vec3 q) {
     const uint o = outIndex(p, pc.outPosition);
     outData[o] = q.x;

@@ -18,8 +18,9 @@ FdFaceRecord fdFace;  // this workgroup's face, read once for VERTICES_PER_INVOC
 
 uvec2 fdAddress(uint which) { return uvec2(fdFace.address[2u * which], fdFace.address[2u * which + 1u]); }
 
-Floats gRest, gPbwWeight, gGrbfDistance;
+Floats gRest, gPbwWeight, gGrbfDistance, gBlendDeltas;
 Ints gPbwFeature;
+UInts gBlendBlocks, gBlendShapes;
 UVec4s gBiharmonicSlots;
 Vec4s gBiharmonicWeights, gFrame, gKernel;
 OutputFloats gOutput;
@@ -38,6 +39,10 @@ shared vec4 sKernel[2 * FD_MAX_FEATURES];
 vec4 fdFrame(uint i) { return sFrame[i]; }
 vec4 fdCenter(uint j) { return sKernel[j]; }
 vec4 fdCoeff(uint j) { return sKernel[FD_MAX_FEATURES + j]; }
+float fdShapeWeight(uint k) { return sKernel[k >> 2u][k & 3u]; }
+uint fdBlendBlockStart(uint b) { return gBlendBlocks.v[b]; }
+uint fdBlendShape(uint e) { return gBlendShapes.v[e]; }
+float fdBlendDelta(uint i) { return gBlendDeltas.v[i]; }
 void fdWriteOutput(uint p, vec3 q) {
     const uint o = p * fdFace.outStride + fdFace.outPosition;
     gOutput.v[o] = q.x;
@@ -63,12 +68,17 @@ void main() {
     gGrbfDistance = Floats(fdAddress(FD_BINDING_GRBF_DISTANCE));
     gBiharmonicSlots = UVec4s(fdAddress(FD_BINDING_BIHARMONIC_FEATURE));
     gBiharmonicWeights = Vec4s(fdAddress(FD_BINDING_BIHARMONIC_WEIGHT));
+    gBlendBlocks = UInts(fdAddress(FD_BINDING_BLEND_BLOCKS));
+    gBlendShapes = UInts(fdAddress(FD_BINDING_BLEND_SHAPES));
+    gBlendDeltas = Floats(fdAddress(FD_BINDING_BLEND_DELTAS));
     gFrame = Vec4s(fdAddress(FD_ADDRESS_FRAME));
     gKernel = Vec4s(fdAddress(FD_ADDRESS_KERNEL));
     gOutput = OutputFloats(fdAddress(FD_ADDRESS_OUTPUT));
     const uint n = fdFace.featureCount;
-    if (METHOD == FD_METHOD_HYBRID || METHOD == FD_METHOD_PBW || METHOD == FD_METHOD_BIHARMONIC)
+    if (METHOD == FD_METHOD_HYBRID || METHOD == FD_METHOD_PBW || METHOD == FD_METHOD_BIHARMONIC || METHOD == FD_METHOD_BLENDSHAPES)
         for (uint i = gl_LocalInvocationID.x; i < 2u * n; i += gl_WorkGroupSize.x) sFrame[i] = gFrame.v[i];
+    if (METHOD == FD_METHOD_BLENDSHAPES || METHOD == FD_METHOD_BLENDSHAPES_ONLY)  // the weights, four to an entry
+        for (uint i = gl_LocalInvocationID.x; i < (fdFace.shapeCount + 3u) / 4u; i += gl_WorkGroupSize.x) sKernel[i] = gKernel.v[i];
     if (METHOD == FD_METHOD_HYBRID || METHOD == FD_METHOD_RBF || METHOD == FD_METHOD_GRBF)
         for (uint i = gl_LocalInvocationID.x; i < 2u * n; i += gl_WorkGroupSize.x) {
             const uint at = i < n ? i : FD_MAX_FEATURES + i - n;  // centres, then coefficients

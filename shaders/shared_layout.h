@@ -20,10 +20,17 @@ typedef std::uint32_t uint;
 #define FD_METHOD_RBF 2
 #define FD_METHOD_GRBF 3
 #define FD_METHOD_BIHARMONIC 4
-#define FD_METHOD_COUNT 5
+#define FD_METHOD_BLENDSHAPES 5       /* the blend, plus the biharmonic interpolant of the residual */
+#define FD_METHOD_BLENDSHAPES_ONLY 6  /* the blend alone */
+#define FD_METHOD_COUNT 7
 
 /* Weights per vertex of the biharmonic method (fd::kBiharmonicWeightsPerVertex). */
 #define FD_BIHARMONIC_WEIGHTS 16
+
+/* Vertices per block of the blendshape table (fd::kBlendshapeBlock), and the most shapes
+ * a GPU rig may have: their weights take the kernel block's first 4 x FD_MAX_FEATURES floats. */
+#define FD_BLENDSHAPE_BLOCK 64
+#define FD_MAX_SHAPES 2048
 
 /* Kernels of the GRBF baseline: the deform pass's specialisation constant 2. */
 #define FD_KERNEL_MULTIQUADRIC 0
@@ -42,26 +49,30 @@ typedef std::uint32_t uint;
 #define FD_BINDING_FAN_RING 5        /* int[], one-ring fans (facedrive/runtime/vertex_normals.h) */
 #define FD_BINDING_BIHARMONIC_FEATURE 6  /* int[V FD_BIHARMONIC_WEIGHTS]; compact: uint[V FD_BIHARMONIC_WEIGHTS], feature | weight steps << 16 */
 #define FD_BINDING_BIHARMONIC_WEIGHT 7   /* float[V FD_BIHARMONIC_WEIGHTS]; compact: unused */
+#define FD_BINDING_BLEND_BLOCKS 8        /* uint[blocks + 1]: each block's first entry (fd::BlendshapeTable) */
+#define FD_BINDING_BLEND_SHAPES 9        /* uint[entries]: each entry's shape */
+#define FD_BINDING_BLEND_DELTAS 10       /* float[entries 3 FD_BLENDSHAPE_BLOCK]: x, y, z of the block's vertices */
 /* Per frame slot, uniform: vec4[2n] = featurePosition.xyz + present, then displacement
  * (FD_FRAME_BLOCK_FLOATS). Uniform, not storage: llvmpipe loads storage buffers lane by
  * lane but gathers uniform data with vector loads, and the PBW and biharmonic passes
  * read it at each vertex's features. */
-#define FD_BINDING_FRAME 8
+#define FD_BINDING_FRAME 11
 #define FD_FRAME_BLOCK_FLOATS (8 * FD_MAX_FEATURES)
 /* Per frame slot, uniform: the RBF sum's centres and coefficients (FdKernelBlock). */
-#define FD_BINDING_KERNEL 9
+#define FD_BINDING_KERNEL 12
 /* The caller's output buffer, float[], interleaved vertices. */
-#define FD_BINDING_OUTPUT 10
+#define FD_BINDING_OUTPUT 13
 /* Per frame slot, storage: vec4[V], the deformed positions packed for the normals pass
  * (one 16-byte load per neighbour instead of three strided floats from the output). */
-#define FD_BINDING_DEFORMED 11
-#define FD_BINDING_COUNT 12
-#define FD_TABLE_BINDING_COUNT 8  /* bindings 0 .. 7 live in the rig's table buffer */
+#define FD_BINDING_DEFORMED 14
+#define FD_BINDING_COUNT 15
+#define FD_TABLE_BINDING_COUNT 11  /* bindings 0 .. 10 live in the rig's table buffer */
 
 /* Layout of the FD_BINDING_KERNEL block (std140 = std430 for vec4 arrays): for rbf and
  * hybrid centre[j] = (m_j, r_j^2) and coeff[j] = c_j of the global multiquadric; for grbf
- * centre[j].w = r_j^2 of the GRBF kernel and coeff[j] its coefficients. Uniform data
- * is what a CPU driver (lavapipe) and GPUs read fastest when all lanes read one j. */
+ * centre[j].w = r_j^2 of the GRBF kernel and coeff[j] its coefficients; for the
+ * blendshape methods the weights, four to a centre[] entry. Uniform data is what a CPU
+ * driver (lavapipe) and GPUs read fastest when all lanes read one j. */
 #define FD_KERNEL_BLOCK_FLOATS (8 * FD_MAX_FEATURES)
 
 /* Push constants of both passes (deform, then normals). */
@@ -79,11 +90,11 @@ struct FdPushConstants {
 
 /* A batch (facedrive/vulkan/gpu_batch.h): one record per face, in a storage buffer read
  * through its device address. Addresses are (low, high) 32-bit halves. */
-#define FD_ADDRESS_REST_POSITIONS 0  /* the rig tables, by FD_BINDING_* (0 .. 7) */
-#define FD_ADDRESS_FRAME 8           /* the face's frame block of this slot */
-#define FD_ADDRESS_KERNEL 9          /* the face's kernel block of this slot */
-#define FD_ADDRESS_OUTPUT 10         /* the output's vertex 0 */
-#define FD_ADDRESS_COUNT 11
+#define FD_ADDRESS_REST_POSITIONS 0  /* the rig tables, by FD_BINDING_* (0 .. 10) */
+#define FD_ADDRESS_FRAME 11          /* the face's frame block of this slot */
+#define FD_ADDRESS_KERNEL 12         /* the face's kernel block of this slot */
+#define FD_ADDRESS_OUTPUT 13         /* the output's vertex 0 */
+#define FD_ADDRESS_COUNT 14
 /* The batch's own buffers of a slot, set 0 of the batch passes: every face's packed
  * positions and fan tables one after the other, read by the normals pass through
  * descriptors (llvmpipe loads through an address at half the speed). */
@@ -105,7 +116,8 @@ struct FdFaceRecord {
     uint vertexBase;         /* the face's first vertex in FD_BATCH_BINDING_DEFORMED */
     uint fanOffsetBase;      /* and first entry in FD_BATCH_BINDING_FAN_OFFSETS */
     uint fanRingBase;        /* and FD_BATCH_BINDING_FAN_RING */
-    uint pad[6];             /* 160 bytes: a multiple of 16 */
+    uint shapeCount;         /* blendshapes: the weights in the kernel block */
+    uint pad[3];             /* 176 bytes: a multiple of 16 */
 };
 
 /* Push constants of the batch passes. */

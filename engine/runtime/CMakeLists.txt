@@ -29,8 +29,10 @@ target_include_directories(facedrive_runtime PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)  # private headers (src/core/simd_clones.h)
 target_link_libraries(facedrive_runtime PUBLIC Eigen3::Eigen PRIVATE OpenMP::OpenMP_CXX ZLIB::ZLIB)
-# -fno-math-errno lets sqrt vectorise (facedrive never reads errno).
-target_compile_options(facedrive_runtime PRIVATE -Wall -Wextra -fno-math-errno)
+# -fno-math-errno lets sqrt vectorise (facedrive never reads errno). -ffp-contract=off: the
+# evaluator's arithmetic is the source's, in its order, on every processor (no FMA in the
+# AVX2 and AVX-512 clones either), as the shaders do it (`precise`): the GPU equals the CPU.
+target_compile_options(facedrive_runtime PRIVATE -Wall -Wextra -fno-math-errno -ffp-contract=off)
 
 install(TARGETS facedrive_runtime EXPORT facedriveTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(DIRECTORY include/facedrive DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

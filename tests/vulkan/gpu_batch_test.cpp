@@ -56,7 +56,13 @@ std::vector<Face> makeFaces() {
     RigOptions inverse;
     inverse.grbfKernel = RadialKernel::InverseMultiquadric;
     faces.push_back({test::buildRuntime(patch12, test::scatteredFeatures(patch12, 7), inverse), DeformationMethod::Grbf, 3, 0, -1});
+    // Blendshapes: on their residual's float and compact tables, and alone.
+    const BlendshapeSet mediumShapes = test::smoothBasis(medium.mesh, 6), patchShapes = test::smoothBasis(patch15, 5);
+    faces.push_back({test::buildRuntime(medium.mesh, medium.features, {}, &mediumShapes), DeformationMethod::Blendshapes, 6, 0, 3});
+    faces.push_back({test::buildRuntime(medium.mesh, medium.features, {}, &mediumShapes), DeformationMethod::Blendshapes, 6, 3, 0});
+    faces.push_back({test::buildRuntime(patch15, test::scatteredFeatures(patch15, 9), {}, &patchShapes), DeformationMethod::BlendshapesOnly, 6, 0, 3});
     EXPECT_TRUE(compactBiharmonicTables(faces[4].rig.tables).ok());
+    EXPECT_TRUE(compactBiharmonicTables(faces[8].rig.tables).ok());
     size_t at = 1;  // one float in: vertex 0 of the first face is not 16-byte aligned
     for (Face& f : faces) {
         f.firstFloat = at;

@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 #include <volk.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <limits>
 
@@ -37,13 +39,20 @@ using test::Renderer;
 
 class GpuMatchesCpu : public ::testing::TestWithParam<DeformationMethod> {};
 
+/// A rig with a smooth basis too (support/test_rigs.h), so that every method runs: the
+/// blendshape ones on its shapes.
+RigRuntime buildRuntimeWithBasis(const Mesh& mesh, const std::vector<FeaturePoint>& features) {
+    const BlendshapeSet basis = test::smoothBasis(mesh, 8);
+    return buildRuntime(mesh, features, {}, &basis);
+}
+
 TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
     FD_REQUIRE_VULKAN();
     const Mesh patch = test::makeCurvedPatch(18);              // 361 vertices
     const toolkit::DemoFace face = toolkit::makeDemoFace(37);  // holes, ~1,100 vertices
     for (const auto& [mesh, features] : {std::pair{patch, test::scatteredFeatures(patch, 13)}, std::pair{face.mesh, face.features}}) {
         ASSERT_NE(mesh.vertexCount() % 64, 0);
-        const RigRuntime rig = buildRuntime(mesh, features);
+        const RigRuntime rig = buildRuntimeWithBasis(mesh, features);
         auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
         ASSERT_TRUE(gpu.ok()) << gpu.error().message;
         for (unsigned seed : {1u, 2u}) {
@@ -62,7 +71,7 @@ TEST_P(GpuMatchesCpu, OnMeshesThatAreNotMultiplesOfTheWorkgroup) {
 TEST_P(GpuMatchesCpu, WithEveryDispatchShape) {
     FD_REQUIRE_VULKAN();
     const toolkit::DemoFace face = toolkit::makeDemoFace(37);
-    const RigRuntime rig = buildRuntime(face.mesh, face.features);
+    const RigRuntime rig = buildRuntimeWithBasis(face.mesh, face.features);
     for (const vk::DispatchShape shape :
          {vk::DispatchShape{32, 1}, vk::DispatchShape{64, 1}, vk::DispatchShape{128, 1}, vk::DispatchShape{256, 8}, vk::DispatchShape{48, 3}}) {
         SCOPED_TRACE("workgroups of " + std::to_string(shape.workgroupSize) + " x " + std::to_string(shape.verticesPerInvocation));
@@ -109,10 +118,12 @@ TEST(DispatchShape, FollowsTheDeviceTypeAndSubgroupSize) {
     EXPECT_EQ(shape(VK_PHYSICAL_DEVICE_TYPE_OTHER, 32, 48), std::pair(32u, 1u));
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu,
-                         ::testing::Values(DeformationMethod::Hybrid, DeformationMethod::Pbw, DeformationMethod::Rbf, DeformationMethod::Grbf,
-                                           DeformationMethod::Biharmonic),
-                         [](const auto& info) { return std::string(methodName(info.param)); });
+INSTANTIATE_TEST_SUITE_P(Methods, GpuMatchesCpu, ::testing::ValuesIn(kAllMethods),
+                         [](const auto& info) {  // test names take letters, digits and underscores
+                             std::string name = methodName(info.param);
+                             std::replace(name.begin(), name.end(), '-', '_');
+                             return name;
+                         });
 
 // A head as scenes hold it: 30 cm tall, in centimetres, standing 1.6 m above the origin,
 // with a capture's range of motion (features moved by up to 2 cm).
@@ -122,7 +133,7 @@ TEST_P(GpuMatchesCpu, OnAHeadInCentimetresAwayFromTheOrigin) {
     const Eigen::RowVector3d lo = face.mesh.vertices.colwise().minCoeff(), hi = face.mesh.vertices.colwise().maxCoeff();
     const double scale = 30.0 / (hi.y() - lo.y());
     face.mesh.vertices = ((face.mesh.vertices.rowwise() - lo) * scale).rowwise() + Eigen::RowVector3d(-10.0, 160.0, 5.0);
-    const RigRuntime rig = buildRuntime(face.mesh, face.features);
+    const RigRuntime rig = buildRuntimeWithBasis(face.mesh, face.features);
     auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::srand(11);
@@ -135,6 +146,36 @@ TEST_P(GpuMatchesCpu, OnAHeadInCentimetresAwayFromTheOrigin) {
     expectNoValidationMessages();
 }
 
+// An 11,000-vertex head, 25 cm tall and in centimetres, 1.5 m up, with 68 features moved
+// by up to 1 cm: the multiquadric's terms are far larger than their sum here, so the two
+// evaluators agree only where they round alike (the shaders' `precise` sums in the CPU's
+// order, the CPU without contraction).
+TEST_P(GpuMatchesCpu, OnAnElevenThousandVertexHeadWithSixtyEightFeatures) {
+    FD_REQUIRE_VULKAN();
+    static const RigRuntime rig = [] {
+        toolkit::DemoFace face = toolkit::makeDemoFaceOfSize(11000);
+        const Eigen::RowVector3d lo = face.mesh.vertices.colwise().minCoeff(), hi = face.mesh.vertices.colwise().maxCoeff();
+        face.mesh.vertices = ((face.mesh.vertices.rowwise() - lo) * (25.0 / (hi.y() - lo.y()))).rowwise() + Eigen::RowVector3d(-10.0, 150.0, 3.0);
+        return buildRuntimeWithBasis(face.mesh, toolkit::spreadFeatures(face.mesh, 68));
+    }();
+    auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
+    ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+    std::vector<float> out(3 * rig.mesh.vertexCount()), normals(out.size());
+    for (unsigned seed : {1u, 2u, 3u}) {
+        std::srand(seed);
+        auto frame = prepareFrame(rig, rig.featureRest + Eigen::MatrixX3d::Random(rig.featureCount(), 3), GetParam(), 0.5);
+        ASSERT_TRUE(frame.ok()) << frame.error().message;
+        ASSERT_TRUE((*gpu)->evaluate(*frame, out.data(), normals.data()).ok());
+        expectMatchesCpu(rig, *frame, out.data(), normals.data());
+        if (vulkanDevice()->isCpu()) {  // a CPU driver's sqrt and division are IEEE's: the very same floats
+            std::vector<float> cpu(out.size());
+            evaluateOnCpu(rig.tables, *frame, cpu.data());
+            EXPECT_EQ(std::memcmp(cpu.data(), out.data(), 4 * out.size()), 0) << "positions differ from the CPU's on " << vulkanDevice()->deviceName();
+        }
+    }
+    expectNoValidationMessages();
+}
+
 // The real heads of ../shared/data, in centimetres (skipped where that folder is absent:
 // a user's clone does not have it). Face Cap with its own performance, frames across it.
 const std::string kSharedData = FACEDRIVE_SHARED_DATA;
@@ -143,9 +184,14 @@ TEST_P(GpuMatchesCpu, OnTheFaceCapPerformance) {
     FD_REQUIRE_VULKAN();
     const std::string dir = kSharedData + "/facecap_dev/";
     if (!std::filesystem::exists(dir + "rig.json")) GTEST_SKIP() << "no " << dir << " (shared data is not in a user's clone)";
-    auto loaded = loadRig(dir + "rig.json", {});
-    ASSERT_TRUE(loaded.ok()) << loaded.error().message;
-    const RigRuntime* rig = &loaded->runtime;
+    auto file = readRigFile(dir + "rig.json");
+    ASSERT_TRUE(file.ok()) << file.error().message;
+    file->blendshapesPath = kSharedData + "/facecap_arkit/facecap.glb";  // its own ARKit shapes, found on face.obj by position
+    if (usesBlendshapes(GetParam()) && !std::filesystem::exists(file->blendshapesPath)) GTEST_SKIP() << "no " << file->blendshapesPath;
+    if (!usesBlendshapes(GetParam())) file->blendshapesPath.clear();
+    auto built = buildRigFromFile(*file, {});
+    ASSERT_TRUE(built.ok()) << built.error().message;
+    const RigRuntime* rig = &built->runtime;
     auto capture = readMocap(dir + "markers.csv");
     ASSERT_TRUE(capture.ok()) << capture.error().message;
     auto match = matchMarkersToFeatures(*rig, *capture, "markers.csv");
@@ -179,7 +225,7 @@ TEST_P(GpuMatchesCpu, OnLeePerrySmithInCentimetres) {
         for (const FeaturePoint& g : features) seen |= mesh->vertices.row(f.vertex) == mesh->vertices.row(g.vertex);
         if (!seen && features.size() < 41) features.push_back(f);
     }
-    const RigRuntime rig = buildRuntime(*mesh, features);
+    const RigRuntime rig = buildRuntimeWithBasis(*mesh, features);
     auto gpu = standalone::GpuEvaluator::create(*vulkanDevice(), rig.tables);
     ASSERT_TRUE(gpu.ok()) << gpu.error().message;
     std::srand(12);

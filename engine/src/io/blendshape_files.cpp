@@ -23,14 +23,16 @@ Result<BlendshapeSet> fromGltf(const std::string& path, const Mesh& mesh) {
     set.source = path;
     set.names = gltf->targetNames;
     const double diagonal = boundingBoxDiagonal(mesh.vertices);
-    const bool same = gltf->mesh.vertexCount() == mesh.vertexCount() &&
-                      (gltf->mesh.vertices - mesh.vertices).rowwise().norm().maxCoeff() <= kSameVertex * diagonal;
+    const bool same =
+        gltf->mesh.vertexCount() == mesh.vertexCount() && (gltf->mesh.vertices - mesh.vertices).rowwise().norm().maxCoeff() <= kSameVertex * diagonal;
     if (same) {
         set.deltas = std::move(gltf->targets);
         return set;
     }
     auto match = matchPoints(mesh.vertices, gltf->mesh.vertices, kSameVertex, "the mesh against " + path + "'s");
-    if (!match) return makeError(match.error().code, path + ": its mesh is not this mesh (" + match.error().message + "); a basis of another head is carried over by `facedrive transfer`");
+    if (!match)
+        return makeError(match.error().code,
+                         path + ": its mesh is not this mesh (" + match.error().message + "); a basis of another head is carried over by `facedrive transfer`");
     const Eigen::Matrix3d turn = match->transform.scale * match->transform.rotation;
     for (const Eigen::MatrixX3d& target : gltf->targets) {
         Eigen::MatrixX3d d(mesh.vertexCount(), 3);

@@ -60,7 +60,8 @@ Result<void> readView(const tinygltf::Model& model, int view, size_t offset, siz
                       const std::string& path, const std::function<void(size_t row, int column, double value)>& put) {
     const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
     if (size <= 0) return gltfError(path, what + ": component type " + std::to_string(type) + " is not a glTF one");
-    if (view < 0 || view >= static_cast<int>(model.bufferViews.size())) return gltfError(path, what + ": buffer view " + std::to_string(view) + " does not exist");
+    if (view < 0 || view >= static_cast<int>(model.bufferViews.size()))
+        return gltfError(path, what + ": buffer view " + std::to_string(view) + " does not exist");
     const tinygltf::BufferView& bv = model.bufferViews[view];
     if (bv.buffer < 0 || bv.buffer >= static_cast<int>(model.buffers.size())) return gltfError(path, what + ": its buffer view names no buffer");
     const std::vector<unsigned char>& data = model.buffers[bv.buffer].data;
@@ -76,22 +77,26 @@ Result<void> readView(const tinygltf::Model& model, int view, size_t offset, siz
 
 /// An accessor as count x columns doubles; sparse accessors applied.
 Result<Eigen::MatrixXd> readAccessor(const tinygltf::Model& model, int index, int columns, const std::string& what, const std::string& path) {
-    if (index < 0 || index >= static_cast<int>(model.accessors.size())) return gltfError(path, what + ": accessor " + std::to_string(index) + " does not exist");
+    if (index < 0 || index >= static_cast<int>(model.accessors.size()))
+        return gltfError(path, what + ": accessor " + std::to_string(index) + " does not exist");
     const tinygltf::Accessor& a = model.accessors[index];
     const int have = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
-    if (have != columns) return gltfError(path, what + ": accessor " + std::to_string(index) + " has " + std::to_string(have) + " components, not " + std::to_string(columns));
+    if (have != columns)
+        return gltfError(path, what + ": accessor " + std::to_string(index) + " has " + std::to_string(have) + " components, not " + std::to_string(columns));
     Eigen::MatrixXd values = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(a.count), columns);
     const auto put = [&](size_t r, int c, double v) { values(static_cast<Eigen::Index>(r), c) = v; };
     if (a.bufferView >= 0)
-        if (auto read = readView(model, a.bufferView, a.byteOffset, a.count, columns, a.componentType, a.normalized, what, path, put); !read) return read.error();
+        if (auto read = readView(model, a.bufferView, a.byteOffset, a.count, columns, a.componentType, a.normalized, what, path, put); !read)
+            return read.error();
     if (a.sparse.isSparse) {
         const size_t n = static_cast<size_t>(std::max(a.sparse.count, 0));
         std::vector<size_t> rows(n);
-        auto indices = readView(model, a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1, a.sparse.indices.componentType, false,
-                                what + " (sparse indices)", path, [&](size_t r, int, double v) { rows[r] = static_cast<size_t>(v); });
+        auto indices = readView(model, a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1, a.sparse.indices.componentType,
+                                false, what + " (sparse indices)", path, [&](size_t r, int, double v) { rows[r] = static_cast<size_t>(v); });
         if (!indices) return indices.error();
         for (size_t r : rows)
-            if (r >= a.count) return gltfError(path, what + ": a sparse index (" + std::to_string(r) + ") past the accessor's " + std::to_string(a.count) + " elements");
+            if (r >= a.count)
+                return gltfError(path, what + ": a sparse index (" + std::to_string(r) + ") past the accessor's " + std::to_string(a.count) + " elements");
         auto sparse = readView(model, a.sparse.values.bufferView, static_cast<size_t>(a.sparse.values.byteOffset), n, columns, a.componentType, a.normalized,
                                what + " (sparse values)", path, [&](size_t r, int c, double v) { values(static_cast<Eigen::Index>(rows[r]), c) = v; });
         if (!sparse) return sparse.error();
@@ -172,7 +177,8 @@ Result<std::optional<MorphWeightAnimation>> weightAnimation(const tinygltf::Mode
                 out.times.push_back((*times)(static_cast<Eigen::Index>(k), 0));
                 if (k > 0 && !(out.times[k] >= out.times[k - 1])) return gltfError(path, "the weights animation's times decrease at key " + std::to_string(k));
                 for (size_t t = 0; t < targets; ++t)  // cubic splines: in-tangents, values, out-tangents
-                    out.weights(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(t)) = (*values)(static_cast<Eigen::Index>(k * perKey + (cubic ? targets : 0) + t), 0);
+                    out.weights(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(t)) =
+                        (*values)(static_cast<Eigen::Index>(k * perKey + (cubic ? targets : 0) + t), 0);
             }
             return std::optional<MorphWeightAnimation>(std::move(out));
         }
@@ -195,9 +201,10 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
     tinygltf::Model model;
     std::string err, warn;
     const std::string folder = std::filesystem::path(path).parent_path().string();
-    const bool loaded = prepared->binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(prepared->bytes.data()),
-                                                                        static_cast<unsigned int>(prepared->bytes.size()), folder)
-                                         : loader.LoadASCIIFromString(&model, &err, &warn, prepared->bytes.data(), static_cast<unsigned int>(prepared->bytes.size()), folder);
+    const bool loaded =
+        prepared->binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, reinterpret_cast<const unsigned char*>(prepared->bytes.data()),
+                                                       static_cast<unsigned int>(prepared->bytes.size()), folder)
+                         : loader.LoadASCIIFromString(&model, &err, &warn, prepared->bytes.data(), static_cast<unsigned int>(prepared->bytes.size()), folder);
     if (!loaded) return gltfError(path, "tinygltf: " + printable(err.substr(0, err.find('\n'))));
     for (const std::string& required : model.extensionsRequired)
         if (required != "KHR_mesh_quantization" && required != "KHR_materials_variants")
@@ -211,7 +218,8 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
         const tinygltf::Mesh& m = model.meshes[index];
         const bool targets = !m.primitives.empty() && !m.primitives[0].targets.empty();
         const size_t vertices = vertexCountOf(model, m);
-        if (vertices > 0 && ((targets && !bestHasTargets) || (targets == bestHasTargets && vertices > best))) chosen = index, best = vertices, bestHasTargets = targets;
+        if (vertices > 0 && ((targets && !bestHasTargets) || (targets == bestHasTargets && vertices > best)))
+            chosen = index, best = vertices, bestHasTargets = targets;
     }
     if (chosen < 0) return gltfError(path, "no mesh with triangles in its scene");
     const tinygltf::Mesh& source = model.meshes[chosen];
@@ -243,7 +251,8 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
                 Eigen::Vector3i tri;
                 for (int c = 0; c < 3; ++c) {
                     const double i = (*indices)(t + c, 0);
-                    if (!(i >= 0 && i < count)) return gltfError(path, what + ": index " + std::to_string(i) + " past its " + std::to_string(count) + " vertices");
+                    if (!(i >= 0 && i < count))
+                        return gltfError(path, what + ": index " + std::to_string(i) + " past its " + std::to_string(count) + " vertices");
                     tri[c] = first + static_cast<int>(i);
                 }
                 triangles.push_back(tri);
@@ -253,7 +262,8 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
         }
         if (targetCount == SIZE_MAX) targetCount = primitive.targets.size(), deltas.resize(targetCount);
         if (primitive.targets.size() != targetCount)
-            return gltfError(path, what + " has " + std::to_string(primitive.targets.size()) + " morph targets, the mesh's first primitive " + std::to_string(targetCount));
+            return gltfError(
+                path, what + " has " + std::to_string(primitive.targets.size()) + " morph targets, the mesh's first primitive " + std::to_string(targetCount));
         for (size_t k = 0; k < targetCount; ++k) {
             const auto delta = primitive.targets[k].find("POSITION");
             if (delta == primitive.targets[k].end()) {
@@ -262,7 +272,9 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
             }
             auto values = readAccessor(model, delta->second, 3, what + " target " + std::to_string(k) + " POSITION", path);
             if (!values) return values.error();
-            if (values->rows() != count) return gltfError(path, what + " target " + std::to_string(k) + " has " + std::to_string(values->rows()) + " deltas for " + std::to_string(count) + " vertices");
+            if (values->rows() != count)
+                return gltfError(path, what + " target " + std::to_string(k) + " has " + std::to_string(values->rows()) + " deltas for " +
+                                           std::to_string(count) + " vertices");
             for (int v = 0; v < count; ++v) deltas[k].push_back(linear * values->row(v).transpose());
         }
     }
@@ -275,7 +287,8 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
     std::vector<std::string> names;
     if (source.extras.IsObject() && source.extras.Has("targetNames") && source.extras.Get("targetNames").IsArray()) {
         const tinygltf::Value& list = source.extras.Get("targetNames");
-        for (size_t k = 0; k < list.ArrayLen(); ++k) names.push_back(list.Get(static_cast<int>(k)).IsString() ? list.Get(static_cast<int>(k)).Get<std::string>() : "");
+        for (size_t k = 0; k < list.ArrayLen(); ++k)
+            names.push_back(list.Get(static_cast<int>(k)).IsString() ? list.Get(static_cast<int>(k)).Get<std::string>() : "");
     }
     for (size_t k = 0; k < deltas.size(); ++k) {
         out.targetNames.push_back(k < names.size() && !names[k].empty() ? names[k] : "target" + std::to_string(k));

@@ -41,7 +41,8 @@ Result<GlbChunks> splitGlb(const std::string& bytes, const std::string& path) {
     if (bytes.size() < 20 || readU32(bytes, 0) != kGlbMagic) return gltfError(path, "not a binary glTF file (no 'glTF' magic number)");
     if (readU32(bytes, 4) != 2) return gltfError(path, "binary glTF version " + std::to_string(readU32(bytes, 4)) + " (facedrive reads version 2)");
     const size_t length = readU32(bytes, 8);
-    if (length > bytes.size()) return gltfError(path, "the file is shorter (" + std::to_string(bytes.size()) + " bytes) than its header says (" + std::to_string(length) + ")");
+    if (length > bytes.size())
+        return gltfError(path, "the file is shorter (" + std::to_string(bytes.size()) + " bytes) than its header says (" + std::to_string(length) + ")");
     GlbChunks chunks;
     size_t at = 12;
     for (int chunk = 0; at + 8 <= length; ++chunk) {
@@ -108,9 +109,7 @@ void dropExtension(json& j, const char* name) {
     }
 }
 
-size_t sizeField(const json& o, const char* key, size_t fallback) {
-    return o.contains(key) && o[key].is_number_unsigned() ? o[key].get<size_t>() : fallback;
-}
+size_t sizeField(const json& o, const char* key, size_t fallback) { return o.contains(key) && o[key].is_number_unsigned() ? o[key].get<size_t>() : fallback; }
 
 /// Every buffer view rewritten into one buffer: EXT_meshopt_compression views decoded,
 /// the others copied. `bufferBytes(i)` gives buffer i's bytes.
@@ -142,14 +141,19 @@ Result<std::string> decodeMeshopt(json& j, const std::vector<std::string>& buffe
             const auto* src = reinterpret_cast<const unsigned char*>(source.data() + offset);
             int rc = -1;
             if (mode == "ATTRIBUTES" && stride % 4 == 0) rc = meshopt_decodeVertexBuffer(decoded.data(), count, stride, src, length);
-            else if (mode == "TRIANGLES" && (stride == 2 || stride == 4) && count % 3 == 0) rc = meshopt_decodeIndexBuffer(decoded.data(), count, stride, src, length);
+            else if (mode == "TRIANGLES" && (stride == 2 || stride == 4) && count % 3 == 0)
+                rc = meshopt_decodeIndexBuffer(decoded.data(), count, stride, src, length);
             else if (mode == "INDICES" && (stride == 2 || stride == 4)) rc = meshopt_decodeIndexSequence(decoded.data(), count, stride, src, length);
-            else return gltfError(path, where + ": EXT_meshopt_compression mode " + quote(mode) + " with byteStride " + std::to_string(stride) + " is not one facedrive decodes");
+            else
+                return gltfError(path, where + ": EXT_meshopt_compression mode " + quote(mode) + " with byteStride " + std::to_string(stride) +
+                                           " is not one facedrive decodes");
             if (rc != 0) return gltfError(path, where + ": its EXT_meshopt_compression data do not decode (meshoptimizer error " + std::to_string(rc) + ")");
             if (filter == "OCTAHEDRAL" && (stride == 4 || stride == 8)) meshopt_decodeFilterOct(decoded.data(), count, stride);
             else if (filter == "QUATERNION" && stride == 8) meshopt_decodeFilterQuat(decoded.data(), count, stride);
             else if (filter == "EXPONENTIAL" && stride % 4 == 0) meshopt_decodeFilterExp(decoded.data(), count, stride);
-            else if (filter != "NONE") return gltfError(path, where + ": EXT_meshopt_compression filter " + quote(filter) + " with byteStride " + std::to_string(stride) + " is not one facedrive decodes");
+            else if (filter != "NONE")
+                return gltfError(path, where + ": EXT_meshopt_compression filter " + quote(filter) + " with byteStride " + std::to_string(stride) +
+                                           " is not one facedrive decodes");
             const size_t declared = sizeField(view, "byteLength", decoded.size());
             decoded.resize(std::max(declared, decoded.size()));
             out.append(reinterpret_cast<const char*>(decoded.data()), decoded.size());

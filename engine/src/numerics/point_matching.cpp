@@ -69,8 +69,9 @@ Result<PointMatch> matchPoints(const Eigen::MatrixX3d& target, const Eigen::Matr
         if (match.worst < best.worst) best = std::move(match);
         if (best.worst <= tolerance * diagonal) return best;
     }
-    return makeError(ErrorCode::InvalidInput, targetName + ": a point stays " + std::to_string(best.worst) + " from the nearest of the other set after the best similarity (" +
-                                                  std::to_string(best.worst / diagonal) + " of its size; at most " + std::to_string(tolerance) + " matches)");
+    return makeError(ErrorCode::InvalidInput, targetName + ": a point stays " + std::to_string(best.worst) +
+                                                  " from the nearest of the other set after the best similarity (" + std::to_string(best.worst / diagonal) +
+                                                  " of its size; at most " + std::to_string(tolerance) + " matches)");
 }
 
 }  // namespace fd

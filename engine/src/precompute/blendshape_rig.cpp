@@ -12,17 +12,21 @@ Result<BlendshapeReport> addBlendshapes(RigRuntime& runtime, const SurfacePoints
     const int V = mesh.vertexCount(), K = static_cast<int>(set.names.size()), n = runtime.featureCount();
     const std::string source = set.source.empty() ? "the blendshapes" : set.source;
     if (K == 0) return makeError(ErrorCode::InvalidInput, source + ": no shapes");
-    if (set.deltas.size() != set.names.size()) return makeError(ErrorCode::InvalidInput, source + ": " + std::to_string(set.names.size()) + " names for " + std::to_string(set.deltas.size()) + " shapes");
+    if (set.deltas.size() != set.names.size())
+        return makeError(ErrorCode::InvalidInput,
+                         source + ": " + std::to_string(set.names.size()) + " names for " + std::to_string(set.deltas.size()) + " shapes");
     std::set<std::string> seen;
     for (int k = 0; k < K; ++k) {
         const std::string& name = set.names[k];
         if (name.empty()) return makeError(ErrorCode::InvalidInput, source + ": shape " + std::to_string(k) + " has no name");
         if (!seen.insert(name).second) return makeError(ErrorCode::InvalidInput, source + ": two shapes are named " + quote(name));
         if (set.deltas[k].rows() != V)
-            return makeError(ErrorCode::InvalidInput, source + ": shape " + quote(name) + " has " + std::to_string(set.deltas[k].rows()) + " vertices, the mesh " + std::to_string(V));
+            return makeError(ErrorCode::InvalidInput,
+                             source + ": shape " + quote(name) + " has " + std::to_string(set.deltas[k].rows()) + " vertices, the mesh " + std::to_string(V));
         for (int v = 0; v < V; ++v)
             if (!set.deltas[k].row(v).allFinite())
-                return makeError(ErrorCode::InvalidInput, source + ": shape " + quote(name) + " moves vertex " + std::to_string(v) + " by a value that is not finite");
+                return makeError(ErrorCode::InvalidInput,
+                                 source + ": shape " + quote(name) + " moves vertex " + std::to_string(v) + " by a value that is not finite");
     }
     BlendshapeReport report;
     report.shapes = K;

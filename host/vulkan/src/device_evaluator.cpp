@@ -10,7 +10,7 @@
 #include "normals_spv.h"
 #include "shared_layout.h"
 
-static_assert(FD_METHOD_COUNT == 5, "DeviceEvaluator has a pipeline variant per method");
+static_assert(FD_METHOD_COUNT == 7, "DeviceEvaluator has a pipeline variant per method");
 static_assert(sizeof(fd::gpu::FdFaceRecord) % 16 == 0, "face records stay 16-byte aligned in their array");
 static_assert(FD_BATCH_BINDING_COUNT <= FD_BINDING_COUNT, "createLayouts has room for either set");
 
@@ -104,6 +104,9 @@ Result<void> DeviceEvaluator::State::createPipelines(VkPipelineCache cache) {
         {shape.verticesPerInvocation, FD_METHOD_GRBF, FD_KERNEL_INVERSE_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
         {shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
         {shape.verticesPerInvocation, FD_METHOD_BIHARMONIC, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_TRUE},
+        {shape.verticesPerInvocation, FD_METHOD_BLENDSHAPES, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
+        {shape.verticesPerInvocation, FD_METHOD_BLENDSHAPES, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_TRUE},
+        {shape.verticesPerInvocation, FD_METHOD_BLENDSHAPES_ONLY, FD_KERNEL_MULTIQUADRIC, shape.workgroupSize, VK_FALSE},
     };
     VkSpecializationInfo specializations[kVariantCount];
     VkComputePipelineCreateInfo infos[2 * kVariantCount + 2];
@@ -160,6 +163,8 @@ uint32_t DeviceEvaluator::State::deformVariant(uint32_t methodCode, RadialKernel
         case FD_METHOD_RBF: return kRbf;
         case FD_METHOD_GRBF: return grbfKernel == RadialKernel::InverseMultiquadric ? kGrbfInverse : kGrbfMultiquadric;
         case FD_METHOD_BIHARMONIC: return compactBiharmonic ? kBiharmonicCompact : kBiharmonic;
+        case FD_METHOD_BLENDSHAPES: return compactBiharmonic ? kBlendshapesCompact : kBlendshapes;
+        case FD_METHOD_BLENDSHAPES_ONLY: return kBlendshapesOnly;
         default: return kHybrid;
     }
 }

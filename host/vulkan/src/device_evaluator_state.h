@@ -10,8 +10,21 @@
 namespace fd::vk {
 
 struct DeviceEvaluator::State {
-    // Hybrid, PBW, RBF; GRBF with each kernel; biharmonic with each table format.
-    enum Variant : uint32_t { kHybrid, kPbw, kRbf, kGrbfMultiquadric, kGrbfInverse, kBiharmonic, kBiharmonicCompact, kVariantCount };
+    // Hybrid, PBW, RBF; GRBF with each kernel; biharmonic, and blendshapes on its residual,
+    // with each table format; blendshapes alone.
+    enum Variant : uint32_t {
+        kHybrid,
+        kPbw,
+        kRbf,
+        kGrbfMultiquadric,
+        kGrbfInverse,
+        kBiharmonic,
+        kBiharmonicCompact,
+        kBlendshapes,
+        kBlendshapesCompact,
+        kBlendshapesOnly,
+        kVariantCount
+    };
 
     Functions vk;
     DeviceContext ctx;

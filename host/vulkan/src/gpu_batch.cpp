@@ -207,6 +207,7 @@ void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
             r.featureCount = rs.featureCount;
             r.alpha = rs.slotMethod[slot].second;
             r.biharmonicScale = rs.biharmonicScale;
+            r.shapeCount = rs.shapeCount;
             r.outStride = o.strideFloats;
             r.outPosition = o.positionOffsetFloats;
             r.outNormal = o.normalOffsetFloats >= 0 ? static_cast<uint32_t>(o.normalOffsetFloats) : FD_NO_NORMALS;

@@ -11,7 +11,9 @@
 static_assert(fd::kMaxGpuFeatures == FD_MAX_FEATURES, "the engine states the shaders' feature limit");
 
 static_assert(FD_BIHARMONIC_WEIGHTS == fd::kBiharmonicWeightsPerVertex, "shaders/shared_layout.h and facedrive/precompute/biharmonic_weights.h disagree");
-static_assert(FD_TABLE_BINDING_COUNT == 8, "GpuRig::State::ranges holds one range per rig table");
+static_assert(FD_TABLE_BINDING_COUNT == fd::vk::GpuTableCount, "GpuRig::State::ranges holds one range per rig table");
+static_assert(FD_BLENDSHAPE_BLOCK == fd::kBlendshapeBlock, "shaders/shared_layout.h and facedrive/runtime/rig_tables.h disagree");
+static_assert(FD_MAX_SHAPES <= 4 * FD_MAX_FEATURES, "the weights fit in the kernel block's centers");
 
 namespace fd::vk {
 namespace {
@@ -36,6 +38,8 @@ uint32_t methodCode(DeformationMethod m) {
         case DeformationMethod::Rbf: return FD_METHOD_RBF;
         case DeformationMethod::Grbf: return FD_METHOD_GRBF;
         case DeformationMethod::Biharmonic: return FD_METHOD_BIHARMONIC;
+        case DeformationMethod::Blendshapes: return FD_METHOD_BLENDSHAPES;
+        case DeformationMethod::BlendshapesOnly: return FD_METHOD_BLENDSHAPES_ONLY;
         case DeformationMethod::Hybrid: break;
     }
     return FD_METHOD_HYBRID;
@@ -54,6 +58,9 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
     if (rig.featureCount > FD_MAX_FEATURES)
         return makeError(ErrorCode::Unsupported,
                          "GpuRig: " + std::to_string(rig.featureCount) + " features, the GPU evaluator takes at most " + std::to_string(FD_MAX_FEATURES));
+    if (rig.blendshapes.shapeCount > FD_MAX_SHAPES)
+        return makeError(ErrorCode::Unsupported, "GpuRig: " + std::to_string(rig.blendshapes.shapeCount) + " blendshapes, the GPU evaluator takes at most " +
+                                                     std::to_string(FD_MAX_SHAPES));
     std::unique_ptr<GpuRig> rigOnDevice(new GpuRig(evaluator));  // its destructor frees whatever was made if a step fails
     State* g = rigOnDevice->m_state.get();
     const DeviceContext& context = g->ctx;
@@ -75,6 +82,9 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
         {rig.vertexFans.ring.data(), rig.vertexFans.ring.size() * 4},
         {rig.biharmonicFeature.data(), rig.biharmonicFeature.size() * 4},
         {rig.biharmonicWeight.data(), rig.biharmonicWeight.size() * 4},
+        {rig.blendshapes.blockStart.data(), rig.blendshapes.blockStart.size() * 4},
+        {rig.blendshapes.entryShape.data(), rig.blendshapes.entryShape.size() * 4},
+        {rig.blendshapes.entryDelta.data(), rig.blendshapes.entryDelta.size() * 4},
     };
     // Compact biharmonic tables take the feature binding, packed, and leave the weights' empty.
     const bool compact = !rig.biharmonicCompact.empty();
@@ -134,6 +144,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
     g->grbfRadiusSquared = rig.grbfRadiusSquared;
     g->hasGrbf = !rig.grbfDistance.empty();
     g->hasBiharmonic = !rig.biharmonicWeight.empty() || compact;
+    g->shapeCount = static_cast<uint32_t>(rig.blendshapes.shapeCount);
 
     const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
     const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 2)},  // all but the frame and kernel blocks
@@ -229,8 +240,14 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
     if (frame.displacement.size() != 3 * n || frame.present.size() != n)
         return makeError(ErrorCode::InvalidInput,
                          "GpuRig::update: frame parameters are for " + std::to_string(frame.present.size()) + " features, the rig has " + std::to_string(n));
-    if ((frame.method == DeformationMethod::Grbf && !st.hasGrbf) || (frame.method == DeformationMethod::Biharmonic && !st.hasBiharmonic))
+    const bool blend = usesBlendshapes(frame.method);
+    if ((frame.method == DeformationMethod::Grbf && !st.hasGrbf) ||
+        ((frame.method == DeformationMethod::Biharmonic || frame.method == DeformationMethod::Blendshapes) && !st.hasBiharmonic) ||
+        (blend && st.shapeCount == 0))
         return makeError(ErrorCode::Unsupported, std::string("GpuRig::update: the rig tables have no ") + methodName(frame.method) + " table");
+    if (blend && frame.weights.size() != st.shapeCount)
+        return makeError(ErrorCode::InvalidInput, "GpuRig::update: " + std::to_string(frame.weights.size()) + " blendshape weights, the rig has " +
+                                                      std::to_string(st.shapeCount) + " shapes");
     float* f = st.frameScratch.data();
     for (size_t i = 0; i < n; ++i) {
         for (int c = 0; c < 3; ++c) {
@@ -240,15 +257,20 @@ Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
         f[4 * i + 3] = frame.present[i];
     }
     std::memcpy(static_cast<char*>(st.frames.mapped) + slot * st.frameStride, f, st.frameScratch.size() * sizeof(float));
-    // The kernel block holds the sum the method needs: global multiquadric or GRBF.
+    // The kernel block holds what the method sums: the global multiquadric, GRBF, or the
+    // blendshapes' weights.
     const bool grbf = frame.method == DeformationMethod::Grbf;
     float* center = st.kernelScratch.data();
     float* coeff = center + 4 * FD_MAX_FEATURES;
     const std::vector<float>& c = grbf ? frame.grbfCoeff : frame.globalCoeff;
-    for (size_t j = 0; j < n; ++j) {
-        for (int k = 0; k < 4; ++k) center[4 * j + k] = grbf ? 0.0f : st.globalCenters[4 * j + k];
-        if (grbf) center[4 * j + 3] = j < st.grbfRadiusSquared.size() ? st.grbfRadiusSquared[j] : 0.0f;
-        for (int k = 0; k < 3; ++k) coeff[4 * j + k] = c[3 * j + k];
+    if (blend) {
+        std::copy(frame.weights.begin(), frame.weights.end(), center);
+    } else {
+        for (size_t j = 0; j < n; ++j) {
+            for (int k = 0; k < 4; ++k) center[4 * j + k] = grbf ? 0.0f : st.globalCenters[4 * j + k];
+            if (grbf) center[4 * j + 3] = j < st.grbfRadiusSquared.size() ? st.grbfRadiusSquared[j] : 0.0f;
+            for (int k = 0; k < 3; ++k) coeff[4 * j + k] = c[3 * j + k];
+        }
     }
     std::memcpy(static_cast<char*>(st.kernels.mapped) + slot * st.kernelStride, st.kernelScratch.data(), st.kernelScratch.size() * sizeof(float));
     st.slotMethod[slot] = {methodCode(frame.method), frame.alpha};

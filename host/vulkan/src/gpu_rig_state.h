@@ -13,6 +13,9 @@
 
 namespace fd::vk {
 
+/// The rig's tables on the device (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp).
+constexpr int GpuTableCount = 11;
+
 struct GpuRig::State {
     State(const DeviceEvaluator& e) : evaluator(e.state()), vk(evaluator.vk), ctx(evaluator.ctx) {}
 
@@ -32,13 +35,14 @@ struct GpuRig::State {
     uint32_t vertexCount = 0, featureCount = 0, fanRingEntries = 0;
     RadialKernel grbfKernel = RadialKernel::Multiquadric;
     GpuBuffer tables, staging, frames, kernels, deformed;
-    Range ranges[8];                   // the rig tables inside `tables`, by binding (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp)
+    Range ranges[GpuTableCount];       // the rig tables inside `tables`, by binding
     VkDeviceSize frameStride = 0;      // bytes per slot in `frames` (uniform)
     VkDeviceSize kernelStride = 0;     // bytes per slot in `kernels` (uniform)
     VkDeviceSize deformedStride = 0;   // bytes per slot in `deformed` (storage, device-local)
     std::vector<float> globalCenters;  // n x 4: m_j, r_j^2 of the global multiquadric
     std::vector<float> grbfRadiusSquared;
     bool hasGrbf = false, hasBiharmonic = false, compactBiharmonic = false;
+    uint32_t shapeCount = 0;       // blendshapes
     float biharmonicScale = 0.0f;  // one step of the compact weights
     VkDescriptorPool pool = VK_NULL_HANDLE;
     std::vector<Output> outputs;

@@ -29,9 +29,9 @@ struct GltfMesh {
     /// +Y up) and the triangles of every triangle primitive, in the file's vertex order
     /// (the primitives' vertices one after the other).
     Mesh mesh;
-    std::string name;                        ///< the node's (else the mesh's) name
-    std::vector<std::string> targetNames;    ///< mesh.extras.targetNames, else "target<k>"
-    std::vector<Eigen::MatrixX3d> targets;   ///< per target, #V x 3 position deltas in the scene's space
+    std::string name;                       ///< the node's (else the mesh's) name
+    std::vector<std::string> targetNames;   ///< mesh.extras.targetNames, else "target<k>"
+    std::vector<Eigen::MatrixX3d> targets;  ///< per target, #V x 3 position deltas in the scene's space
     std::optional<MorphWeightAnimation> animation;
 };
 

@@ -16,9 +16,9 @@
 namespace fd {
 
 struct PointMatch {
-    std::vector<int> sourceOf;   ///< per target point, its source point
+    std::vector<int> sourceOf;      ///< per target point, its source point
     SimilarityTransform transform;  ///< source -> target
-    double worst = 0.0;          ///< the largest distance of a target point from its matched source, target units
+    double worst = 0.0;             ///< the largest distance of a target point from its matched source, target units
 };
 
 /// Iterated closest points with a similarity, started from the two sets' centroids and

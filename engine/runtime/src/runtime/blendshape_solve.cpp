@@ -122,7 +122,8 @@ Result<void> solveBlendshapeWeights(const BlendshapeBasis& basis, const Eigen::M
     if (!(o.l2 >= 0) || !(o.l1 >= 0) || !(o.temporal >= 0) || !(o.symmetry >= 0))
         return makeError(ErrorCode::InvalidInput, "the blendshape regularisers' strengths must be 0 or more");
     if (s.rows() * 3 != basis.featureDeltas.rows())
-        return makeError(ErrorCode::InvalidInput, "the frame has " + std::to_string(s.rows()) + " features, the basis " + std::to_string(basis.featureDeltas.rows() / 3));
+        return makeError(ErrorCode::InvalidInput,
+                         "the frame has " + std::to_string(s.rows()) + " features, the basis " + std::to_string(basis.featureDeltas.rows() / 3));
     const double sigma = basis.scale();
     assemble(basis, s, o, previous, sigma, scratch);
     weights.resize(K);

@@ -21,10 +21,10 @@ namespace fd {
 
 struct BlendshapeSolveOptions {
     enum class Solver { ActiveSet, ProjectedGaussSeidel };
-    double l2 = 0.01;        ///< ridge: keeps correlated shapes from trading off
-    double l1 = 0.002;       ///< sparsity: shapes the markers do not call for stay at 0
-    double temporal = 0.0;   ///< towards the previous frame's weights (a take solved in order)
-    double symmetry = 0.0;   ///< _L/_R pairs towards each other
+    double l2 = 0.01;       ///< ridge: keeps correlated shapes from trading off
+    double l1 = 0.002;      ///< sparsity: shapes the markers do not call for stay at 0
+    double temporal = 0.0;  ///< towards the previous frame's weights (a take solved in order)
+    double symmetry = 0.0;  ///< _L/_R pairs towards each other
     Solver solver = Solver::ActiveSet;
     int maxIterations = 200;  ///< active-set steps, or Gauss-Seidel sweeps
 };
