@@ -28,6 +28,7 @@ add_library(facedrive_engine STATIC
   src/precompute/pbw_weights.cpp
   src/precompute/rbf_system.cpp
   src/precompute/rig.cpp
+  src/capture/blend_strength.cpp
   src/capture/capture_plan.cpp
   src/capture/capture_stream.cpp
   src/capture/capture_to_features.cpp

@@ -15,6 +15,7 @@ target_link_libraries(facedrive_test_support PUBLIC facedrive::engine facedrive:
 add_executable(facedrive_engine_tests
   engine/fuzz_regressions_test.cpp
   engine/runtime/baked_rig_test.cpp
+  engine/runtime/blendshape_solve_test.cpp
   engine/runtime/cpu_evaluator_test.cpp
   engine/runtime/subset_cache_test.cpp
   engine/runtime/vertex_normals_test.cpp
@@ -30,11 +31,13 @@ add_executable(facedrive_engine_tests
   engine/capture/rig_fitting_test.cpp
   engine/capture/rigid_markers_test.cpp
   engine/precompute/biharmonic_weights_test.cpp
+  engine/precompute/blendshape_rig_test.cpp
   engine/precompute/pbw_weights_test.cpp
   engine/precompute/rbf_system_test.cpp
   engine/precompute/rig_test.cpp
   engine/geodesics/heat_geodesics_test.cpp
   engine/geodesics/marching_geodesics_test.cpp
+  engine/io/blendshape_files_test.cpp
   engine/io/gltf_export_test.cpp
   engine/io/mdd_cache_test.cpp
   engine/io/point_cache_test.cpp

@@ -40,6 +40,22 @@ struct AnimateArgs {
     bool json = false;
 };
 
+/// The blendshape solve's line of the report: the shapes, the prior's strength and how it was chosen.
+std::string blendshapesText(const PlannedTake& take, const RigRuntime& rig) {
+    if (!usesBlendshapes(take.solve.method)) return "";
+    std::string text = "  shapes:     " + std::to_string(rig.blendshapes.shapeCount());
+    if (take.solve.method == DeformationMethod::BlendshapesOnly) return text + ", their weights alone\n";
+    char line[64];
+    std::snprintf(line, sizeof line, ", strength %g", take.solve.blendshapes.strength);
+    text += line;
+    if (take.strength) {
+        text += " (cross-validated: markers left out of " + std::to_string(take.strength->frames) + " frames; RMS error";
+        for (const auto& [strength, error] : take.strength->errors) std::snprintf(line, sizeof line, " %g at %g", error, strength), text += line;
+        text += ")";
+    }
+    return text + "\n";
+}
+
 int runAnimate(const AnimateArgs& args) {
     const bool chatty = !args.quiet && !args.json;
     // The inputs that are quick to read first: a bad capture fails before the precompute.
@@ -91,7 +107,7 @@ int runAnimate(const AnimateArgs& args) {
     GltfExportOptions gltfOptions = args.gltf;
     gltfOptions.rateHz = outputHz;
     gltfOptions.metresPerUnit = *metresPerUnit(rigFile->units);
-    FrameSolver solver = plan->solver();
+    FrameSolver solver = plan->solver(*take);
     if (!args.weightsOut.empty() && !usesBlendshapes(method))
         return reportError(
             makeOptionError(ErrorCode::InvalidInput, "method", "--weights-out writes the weights of a blendshape method (blendshapes, blendshapes-only)"));
@@ -112,11 +128,12 @@ int runAnimate(const AnimateArgs& args) {
             "{\"out\":%s,\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":%s,"
             "\"rate_hz\":%g,\"rig_load_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
             "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu,"
-            "\"blendshapes\":%d,\"weights_out\":%s}\n",
+            "\"blendshapes\":%d,\"blend_strength\":%s,\"weights_out\":%s}\n",
             jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha,
             jsonString(evaluator.description()).c_str(), outputHz, loaded->loadSeconds, 1e3 * stats->prepareSeconds / std::max(1, stats->frames),
             1e3 * stats->evaluateSeconds / std::max(1, stats->frames), frames->gaps.filledSamples, frames->gaps.missingSamples,
             take->stabilization.markers.size(), stats->maxDisplacement, stats->implausible.size(), take->jumps.size(), rig->blendshapes.shapeCount(),
+            method == DeformationMethod::Blendshapes ? std::to_string(take->solve.blendshapes.strength).c_str() : "null",
             args.weightsOut.empty() ? "null" : jsonString(args.weightsOut).c_str());
     } else if (chatty) {
         std::cout << "facedrive animate: " << stats->frames << " frames, " << rig->mesh.vertexCount() << " vertices, " << rig->featureCount()
@@ -126,7 +143,7 @@ int runAnimate(const AnimateArgs& args) {
                   << 1e3 * stats->evaluateSeconds / std::max(1, stats->frames) << " ms\n"
                   << "  capture:    " << frames->gaps.filledSamples << " samples filled in short gaps, " << frames->gaps.missingSamples << " left missing\n"
                   << "  stabilised: " << take->stabilization.text() << '\n'
-                  << "  wrote " << args.out;
+                  << blendshapesText(*take, *rig) << "  wrote " << args.out;
         if (hasExtension(args.out, ".pc2")) std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";
         else if (gltf) std::cout << " (" << gltfSummary(stats->gltf, args.gltf);
         else if (mdd) std::cout << " (MDD, each frame's time in seconds";

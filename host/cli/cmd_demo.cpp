@@ -81,7 +81,7 @@ int runDemo(const DemoArgs& args) {
     std::vector<std::pair<int, std::vector<float>>> previewFrames;
     const int last = frames->frameCount() - 1;
     int frameIndex = 0;
-    FrameSolver solver = plan->solver();
+    FrameSolver solver = plan->solver(*take);
     auto stats = evaluateAnimation(solver, evaluator, *frames, [&](const std::vector<float>& p) {
         cache->write(p.data());
         if (written) written = objs->write(p.data(), rig->mesh.vertexCount());

@@ -13,6 +13,7 @@
 #include <facedrive/io/weight_tracks.h>
 #include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/toolkit/fidelity.h>
+#include <facedrive/toolkit/leave_one_out.h>
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
@@ -27,14 +28,47 @@ struct EvalArgs {
     double alpha = -1.0;
     DeformationArgs deformation;
     double movingThreshold = 0.05;
+    bool leaveOneOut = false;
     bool json = false;
 };
+
+/// --leave-one-out: each method's figures for the real markers of a take, no truth.
+int runLeaveOneOut(const EvalArgs& args, const MarkerSet& capture, const LoadedRig& loaded, const std::vector<DeformationMethod>& methods) {
+    if (!args.json) std::printf("%-16s | %-28s | worst markers (RMS, rig units)\n", "method", "left out: unexplained  mean");
+    for (DeformationMethod method : methods) {
+        CapturePlanOptions options = capturePlanOptions(args.deformation);
+        options.solve.method = method;
+        options.solve.alpha = args.alpha >= 0.0 ? args.alpha : loaded.file.alpha.value_or(0.5);
+        auto plan = CapturePlan::create(loaded.runtime, loaded.file, std::move(options));
+        if (!plan) return reportError(plan.error());
+        auto f = toolkit::leaveOneOut(*plan, capture, args.mocap);
+        if (!f) return reportError(f.error());
+        if (args.json) {
+            std::printf("{\"method\":\"%s\",\"frames\":%d,\"markers\":%zu,\"left_out_unexplained\":%.6f,\"left_out_mean_error\":%.6f,\"per_marker_rms\":{",
+                        methodName(method), f->frames, f->perMarker.size(), f->unexplained, f->meanError);
+            for (size_t k = 0; k < f->perMarker.size(); ++k)
+                std::printf("%s%s:%.6f", k ? "," : "", jsonString(f->perMarker[k].first).c_str(), f->perMarker[k].second);
+            std::printf("}}\n");
+        } else {
+            std::printf("%-16s | %13.4f %13.4f |", methodName(method), f->unexplained, f->meanError);
+            for (size_t k = 0; k < std::min<size_t>(4, f->perMarker.size()); ++k)
+                std::printf(" %s %.3f", printable(f->perMarker[k].first).c_str(), f->perMarker[k].second);
+            std::printf("\n");
+        }
+        std::fflush(stdout);
+    }
+    if (!args.json)
+        std::printf("(%d frames; each marker left out after the neutral frame in turn, its vertex compared with the method's when it sees the marker)\n",
+                    capture.frameCount());
+    return 0;
+}
 
 int runEval(const EvalArgs& args) {
     auto capture = readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
-    auto truth = readPointCache(args.truth);
-    if (!truth) return reportError(truth.error());
+    if (args.leaveOneOut == !args.truth.empty())
+        return reportError(
+            makeError(ErrorCode::InvalidInput, "eval compares with --truth (a dense point cache) or leaves markers out (--leave-one-out): one of them"));
     std::optional<WeightTrack> truthWeights;
     if (!args.truthWeights.empty()) {
         auto track = readWeightTrack(args.truthWeights);
@@ -51,6 +85,12 @@ int runEval(const EvalArgs& args) {
 
     auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, methods);
     if (!loaded) return reportError(loaded.error());
+    if (args.method == "all")
+        for (DeformationMethod m : {DeformationMethod::Blendshapes, DeformationMethod::BlendshapesOnly})
+            if (loaded->runtime.supports(m)) methods.push_back(m);
+    if (args.leaveOneOut) return runLeaveOneOut(args, *capture, *loaded, methods);
+    auto truth = readPointCache(args.truth);
+    if (!truth) return reportError(truth.error());
     const RigFile* rigFile = &loaded->file;
     const RigRuntime* rig = &loaded->runtime;
     if (truth->pointCount != rig->mesh.vertexCount())
@@ -61,9 +101,6 @@ int runEval(const EvalArgs& args) {
                                                                   std::to_string(capture->frameCount()) + " frames"));
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     CapturePlanOptions options = capturePlanOptions(args.deformation);
-    if (args.method == "all")
-        for (DeformationMethod m : {DeformationMethod::Blendshapes, DeformationMethod::BlendshapesOnly})
-            if (loaded->runtime.supports(m)) methods.push_back(m);
     options.solve.method = methods.front();
     options.solve.alpha = alpha;
     auto plan = CapturePlan::create(*rig, *rigFile, std::move(options));
@@ -80,8 +117,19 @@ int runEval(const EvalArgs& args) {
     CpuEvaluator evaluator(rig->tables);
     for (DeformationMethod method : methods) {
         std::vector<std::vector<float>> predicted;
-        FrameSolveOptions solve = plan->options().solve;
+        FrameSolveOptions solve = take->solve;
         solve.method = method;
+        std::optional<BlendStrengthChoice> strength;  // as a take of this method chooses it
+        if (method == DeformationMethod::Blendshapes) {
+            if (plan->options().blendStrength) {
+                solve.blendshapes.strength = *plan->options().blendStrength;
+            } else {
+                auto chosen = chooseBlendStrength(*rig, *frames, solve);
+                if (!chosen) return reportError(chosen.error());
+                solve.blendshapes.strength = chosen->strength;
+                strength = std::move(*chosen);
+            }
+        }
         FrameSolver solver(*rig, solve);
         auto stats = evaluateAnimation(solver, evaluator, *frames, [&](const std::vector<float>& p) { predicted.push_back(p); });
         if (!stats) return reportError(stats.error());
@@ -114,6 +162,7 @@ int runEval(const EvalArgs& args) {
                 methodName(method), alphaText, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError, r.all.p95Error,
                 r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError, r.moving.p95Error, r.moving.maxError,
                 jsonString(rig->features[order[0]].name).c_str());
+            if (usesBlendshapes(method)) std::printf(",\"blend_strength\":%g", solve.blendshapes.strength);
             if (w) {
                 std::printf(",\"weights_rms\":%.6f,\"weights_unexplained\":%.6f,\"weights_rms_per_shape\":{", w->rms, w->unexplained);
                 for (size_t k = 0; k < w->perShape.size(); ++k)
@@ -129,8 +178,8 @@ int runEval(const EvalArgs& args) {
                 std::printf(" %s %.3f", printable(rig->features[order[k]].name).c_str(), cellError[order[k]]);
             std::printf("\n");
             if (w) {
-                std::printf("%-16s weights against %s: RMS %.4f, unexplained %.4f over %d shapes; worst", "", printable(args.truthWeights).c_str(), w->rms,
-                            w->unexplained, w->shapes);
+                std::printf("%-16s weights (strength %g) against %s: RMS %.4f, unexplained %.4f over %d shapes; worst", "", solve.blendshapes.strength,
+                            printable(args.truthWeights).c_str(), w->rms, w->unexplained, w->shapes);
                 for (size_t k = 0; k < std::min<size_t>(5, w->perShape.size()); ++k)
                     std::printf(" %s %.3f", printable(w->perShape[k].first).c_str(), w->perShape[k].second);
                 std::printf("\n");
@@ -150,7 +199,10 @@ Command addEvalCommand(CLI::App& parent) {
     CLI::App* app = parent.add_subcommand("eval", "Measure each method against a dense ground-truth point cache");
     addRigInputOptions(app, a->rig, a->mesh);
     app->add_option("--mocap", a->mocap, "Feature trajectories (CSV)")->required();
-    app->add_option("--truth", a->truth, "True dense animation (PC2), one sample per capture frame")->required();
+    app->add_option("--truth", a->truth, "True dense animation (PC2), one sample per capture frame");
+    app->add_flag("--leave-one-out", a->leaveOneOut,
+                  "No truth: leave each marker out after the neutral frame in turn and compare its vertex with the method's when it sees it "
+                  "(real captures: give their --retarget and --stabilize as animate takes them)");
     std::vector<std::string> methods = methodNames();
     methods.emplace_back("all");
     app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf, biharmonic, blendshapes, blendshapes-only (a rig with a basis) or all (those the rig has)")

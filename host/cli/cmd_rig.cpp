@@ -6,11 +6,13 @@
 #include <memory>
 #include <optional>
 
+#include <facedrive/capture/capture_plan.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/capture/rig_fitting.h>
 #include <facedrive/core/atomic_file.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/core/units.h>
 #include <facedrive/io/blendshape_files.h>
 #include <facedrive/io/gltf_mesh.h>
 #include <facedrive/io/mesh_file.h>
@@ -85,7 +87,20 @@ std::vector<std::string> silentShapes(const BlendshapeSet& basis, const Mesh& me
 int runRig(const RigArgs& args) {
     auto mesh = readMeshFile(args.mesh);
     if (!mesh) return reportError(mesh.error());
-    const std::string units = !args.units.empty() ? args.units : isGltfPath(args.mesh) ? "m" : "cm";
+    // The mesh's units: --units, else the one in which it is a human head's size, else glTF's
+    // metres or the OBJ default, centimetres.
+    std::string units = args.units, unitsHow = "given";
+    if (units.empty()) {
+        const double diagonal = boundingBoxDiagonal(mesh->vertices);
+        if (auto inferred = inferFaceUnits(diagonal)) {
+            char how[96];
+            std::snprintf(how, sizeof how, "inferred: the mesh spans %.3g cm", diagonal * *metresPerUnit(*inferred) * 100.0);
+            units = *inferred, unitsHow = how;
+        } else {
+            units = isGltfPath(args.mesh) ? "m" : "cm";
+            unitsHow = std::string(isGltfPath(args.mesh) ? "glTF's" : "the default") + "; its size is no human head's in any unit (give --units)";
+        }
+    }
     // The basis: --blendshapes, else a glTF mesh's own morph targets.
     std::string basisPath = args.blendshapes;
     std::optional<BlendshapeSet> basis;
@@ -103,7 +118,8 @@ int runRig(const RigArgs& args) {
         for (const auto& w : capture->warnings) reportWarning(args.mocap + ": " + w);
     auto landmarks = parseLandmarks(args.landmarks);
     if (!landmarks) return reportError(landmarks.error());
-    const std::string captureUnits = !args.capture.mocapUnits.empty() ? args.capture.mocapUnits : !capture->units.empty() ? capture->units : units;
+    const CaptureUnits decided = decideCaptureUnits(args.capture.mocapUnits, *capture, args.frame, units);
+    const std::string& captureUnits = decided.units;
     RigFitOptions options;
     options.frame = args.frame;
     options.unitScale = *metresPerUnit(captureUnits) / *metresPerUnit(units);
@@ -132,6 +148,7 @@ int runRig(const RigArgs& args) {
         std::printf("  alignment:  %s; capture +X -> mesh %s, +Y -> %s, +Z -> %s\n",
                     landmarks->empty() ? ("searched (" + std::to_string(fit->startsTried) + " starts)").c_str() : "from the landmarks",
                     axisName(T.rotation.col(0)).c_str(), axisName(T.rotation.col(1)).c_str(), axisName(T.rotation.col(2)).c_str());
+        std::printf("  units:      mesh %s (%s), capture %s (%s)\n", units.c_str(), unitsHow.c_str(), captureUnits.c_str(), decided.how.c_str());
         std::printf("  scale:      1 %s of the capture = %.5g %s of the mesh (%.4g times what the units say)\n", captureUnits.c_str(), scale, units.c_str(),
                     T.scale);
         std::printf("  offset:     (%.4g, %.4g, %.4g) %s\n", T.translation.x(), T.translation.y(), T.translation.z(), units.c_str());

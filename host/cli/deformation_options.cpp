@@ -59,6 +59,10 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--blendshape-symmetry", a.blendshapes.symmetry, "Blendshape weights: pull of _L/_R pairs towards each other")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    app->add_option("--blendshape-strength", a.blendshapeStrength,
+                    "blendshapes: the prior's strength, 0 (biharmonic alone) to 1 (the shapes as solved); default: chosen per take by leaving markers out, "
+                    "1 live")
+        ->check(CLI::Range(0.0, 1.0));
     app->add_option("--blendshape-solver", a.blendshapeSolver, "Blendshape weights' solver: active-set (exact) or gauss-seidel (projected)")
         ->check(CLI::IsMember({"active-set", "gauss-seidel"}))
         ->capture_default_str();
@@ -112,6 +116,7 @@ CapturePlanOptions capturePlanOptions(const DeformationArgs& a) {
     o.retarget.mode = *parseRetargetMode(a.retarget);  // the option's check allows no other
     o.retarget.radius = *parseRetargetRadius(a.retargetRadius);
     o.solve.blendshapes = a.blendshapes;
+    if (a.blendshapeStrength >= 0) o.blendStrength = a.blendshapeStrength;
     o.solve.blendshapes.solver =
         a.blendshapeSolver == "gauss-seidel" ? BlendshapeSolveOptions::Solver::ProjectedGaussSeidel : BlendshapeSolveOptions::Solver::ActiveSet;
     return o;

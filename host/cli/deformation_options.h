@@ -32,6 +32,7 @@ struct DeformationArgs {
     double biharmonicLength = 0.0;       ///< 0: automatic
     BlendshapeSolveOptions blendshapes;  ///< --blendshape-l2, -l1, -temporal, -symmetry
     std::string blendshapeSolver = "active-set";
+    double blendshapeStrength = -1.0;          ///< < 0: cross-validated per take
     std::vector<std::string> precomputeGiven;  ///< the precompute options given on the command line
 };
 

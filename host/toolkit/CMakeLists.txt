@@ -5,6 +5,7 @@ add_library(facedrive_toolkit STATIC
   src/allocator_tuning.cpp
   src/demo_face.cpp
   src/fidelity.cpp
+  src/leave_one_out.cpp
   src/procedural_mesh.cpp
 )
 add_library(facedrive::toolkit ALIAS facedrive_toolkit)

@@ -106,8 +106,37 @@ Result<CapturePlan> CapturePlan::create(const RigRuntime& rig, const RigFile& ri
     return CapturePlan(rig, rigFile, std::move(options));
 }
 
-std::string CapturePlan::unitsOf(const MarkerSet& capture) const {
-    return !m_options.captureUnits.empty() ? m_options.captureUnits : !capture.units.empty() ? capture.units : m_rigFile->units;
+CaptureUnits decideCaptureUnits(const std::string& given, const MarkerSet& capture, int frame, const std::string& fallback) {
+    if (!given.empty()) return {given, "given"};
+    if (!capture.units.empty()) return {capture.units, "the file's"};
+    if (capture.frameCount() > 0) {
+        const int k = std::clamp(frame, 0, capture.frameCount() - 1);
+        Eigen::RowVector3d lo = Eigen::RowVector3d::Constant(INFINITY), hi = -lo;
+        int present = 0;
+        for (int m = 0; m < capture.markerCount(); ++m) {
+            if (capture.missing(k, m)) continue;
+            lo = lo.cwiseMin(capture.positions.block<1, 3>(k, 3 * m)), hi = hi.cwiseMax(capture.positions.block<1, 3>(k, 3 * m));
+            ++present;
+        }
+        const double diagonal = (hi - lo).norm();
+        if (present >= 3)
+            if (auto inferred = inferFaceUnits(diagonal)) {
+                char how[96];
+                std::snprintf(how, sizeof how, "inferred: its markers span %.3g cm", diagonal * *metresPerUnit(*inferred) * 100.0);
+                return {*inferred, how};
+            }
+    }
+    return {fallback, "the rig's"};
+}
+
+FrameSolver CapturePlan::solver() const {
+    FrameSolveOptions solve = m_options.solve;
+    solve.blendshapes.strength = m_options.blendStrength.value_or(1.0);
+    return FrameSolver(*m_rig, solve);
+}
+
+CaptureUnits CapturePlan::unitsOf(const MarkerSet& capture) const {
+    return decideCaptureUnits(m_options.captureUnits, capture, m_options.neutralFrame, m_rigFile->units);
 }
 
 Result<PlannedTake> CapturePlan::takeFile(const std::string& path) const {
@@ -132,7 +161,9 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
     auto match = matchMarkersToFeatures(rig, capture, captureName, &out.unmatched);
     if (!match) return makeOptionError(match.error().code, "labelMap", match.error().message);
     out.captureUnits = unitsOf(capture);
-    auto stabilization = chooseStabilizers(o.stabilize, m_rigFile->stabilize, capture, captureName, out.captureUnits);
+    if (out.captureUnits.how.rfind("inferred", 0) == 0)
+        out.notices.push_back({captureName + " gives no units: read in " + out.captureUnits.units + " (" + out.captureUnits.how + ")", "captureUnits"});
+    auto stabilization = chooseStabilizers(o.stabilize, m_rigFile->stabilize, capture, captureName, out.captureUnits.units);
     if (!stabilization) return stabilization.error();
     out.stabilization = std::move(*stabilization);
     if (!out.stabilization.warning.empty()) out.notices.push_back({out.stabilization.warning + "; not stabilised", "stabilize"});
@@ -148,7 +179,7 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
     CaptureOptions chain;
     chain.retarget = o.retarget;
     chain.neutralFrame = o.neutralFrame;
-    chain.unitScale = *metresPerUnit(out.captureUnits) / *metresPerUnit(m_rigFile->units);
+    chain.unitScale = *metresPerUnit(out.captureUnits.units) / *metresPerUnit(m_rigFile->units);
     chain.stabilizeMarkers = out.stabilization.markers;
     chain.maxGapFrames = o.maxGapFrames;
     auto frames = captureToFeatures(rig, capture, *match, chain, captureName);
@@ -173,6 +204,17 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
         out.notices.push_back({captureName + ": " + text, "maxJump"});
     }
     out.limits = {o.maxDisplacement * size, o.strict};
+    out.solve = o.solve;
+    if (o.solve.method == DeformationMethod::Blendshapes) {
+        if (o.blendStrength) {
+            out.solve.blendshapes.strength = *o.blendStrength;
+        } else {
+            auto chosen = chooseBlendStrength(rig, out.frames, o.solve);
+            if (!chosen) return prefixed(chosen.error(), captureName + ": choosing the blendshapes' strength: ");
+            out.solve.blendshapes.strength = chosen->strength;
+            out.strength = std::move(*chosen);
+        }
+    }
     out.rateHz = capture.rateHz;
     if (o.resampleHz > 0) {
         out.frames = resampleFeatureFrames(out.frames, capture.rateHz, o.resampleHz);
@@ -208,7 +250,7 @@ Result<LiveCapture> CapturePlan::live(const MarkerSet* neutralCapture, const std
         if (!o.labelMap.empty())
             if (auto renamed = renameMarkers(neutral, o.labelMap, neutralName); !renamed)
                 return makeOptionError(renamed.error().code, "labelMap", renamed.error().message);
-        units = unitsOf(neutral);
+        units = unitsOf(neutral).units;
         const int k = o.neutralFrame;
         if (k >= neutral.frameCount())
             return makeOptionError(

@@ -333,21 +333,27 @@ Result<std::string> formatGlbWithBlendshapes(const Mesh& mesh, const std::vector
         }
         for (size_t i = 0; i < blend.size(); ++i) blend[i] = (*rest)[i] + (frames[t][i] - blend[i]);
     }
-    auto corrective = addComponents(*rest, left, options.morph, "corrective", name, set);
-    if (!corrective) return corrective.error();
-    GltfExportReport summary;
-    auto bytes = assembleGlb(mesh, *rest, set, frames, options, summary);
-    if (!bytes) return bytes.error();
-    summary.blendshapeTargets = K;
-    summary.components = static_cast<int>(corrective->coefficients.cols());
-    // What the file leaves of the frames: the correctives' share of the whole motion.
+    // The correctives' limit is on the whole motion: what the shapes leave, as a share of it.
     double leftOver = 0.0, motion = 0.0;
     for (size_t t = 0; t < frames.size(); ++t)
         for (size_t i = 0; i < frames[t].size(); ++i) {
             motion += std::pow(double(frames[t][i]) - (*rest)[i], 2);
             leftOver += std::pow(double(left[t][i]) - (*rest)[i], 2);
         }
-    summary.unexplained = motion > 0 ? corrective->unexplained * std::sqrt(leftOver / motion) : 0.0;
+    const double share = motion > 0 ? std::sqrt(leftOver / motion) : 0.0;
+    GltfExportReport summary;
+    summary.blendshapeTargets = K;
+    summary.unexplained = share;
+    if (share > options.morph.maxUnexplained) {
+        MorphTargetOptions correctives = options.morph;
+        correctives.maxUnexplained = options.morph.maxUnexplained / share;
+        auto corrective = addComponents(*rest, left, correctives, "corrective", name, set);
+        if (!corrective) return corrective.error();
+        summary.components = static_cast<int>(corrective->coefficients.cols());
+        summary.unexplained = corrective->unexplained * share;
+    }
+    auto bytes = assembleGlb(mesh, *rest, set, frames, options, summary);
+    if (!bytes) return bytes.error();
     if (report) *report = summary;
     return bytes;
 }

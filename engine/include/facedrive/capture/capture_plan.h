@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include <facedrive/capture/blend_strength.h>
 #include <facedrive/capture/capture_to_features.h>
 #include <facedrive/capture/live_capture.h>
 #include <facedrive/capture/marker_set.h>
@@ -50,11 +51,23 @@ struct StabilizationChoice {
 Result<StabilizationChoice> chooseStabilizers(const StabilizationOptions& options, const std::vector<std::string>& rigList, const MarkerSet& capture,
                                               const std::string& captureName, const std::string& captureUnits);
 
+/// The units a capture is read in, and how they were decided.
+struct CaptureUnits {
+    std::string units;  ///< "mm", "cm" or "m"
+    std::string how;    ///< "given", "the file's", "inferred: its markers span 25.3 cm", "the rig's"
+};
+
+/// `given` when not empty, else the file's (C3D POINT:UNITS, TRC), else the unit in which
+/// the markers of frame `frame` span a human face (facedrive/core/units.h inferFaceUnits),
+/// else `fallback`.
+CaptureUnits decideCaptureUnits(const std::string& given, const MarkerSet& capture, int frame, const std::string& fallback);
+
 /// Everything about how a capture drives a rig. The field names are the option names
 /// errors speak of (Error::option).
 struct CapturePlanOptions {
     std::map<std::string, std::string> labelMap;  ///< capture label -> rig feature name
-    /// "mm", "cm" or "m"; empty: what the file says (C3D POINT:UNITS, TRC), else the rig's.
+    /// "mm", "cm" or "m"; empty: what the file says (C3D POINT:UNITS, TRC), else what the
+    /// markers' spread says (decideCaptureUnits), else the rig's.
     std::string captureUnits;
     int neutralFrame = 0;   ///< the capture frame (0-based) with the neutral face; retargeting trains on it
     int smoothFrames = 0;   ///< centred moving average of the markers over 2N+1 frames (0: off; whole takes)
@@ -70,6 +83,10 @@ struct CapturePlanOptions {
     std::optional<OneEuroParameters> oneEuro;  ///< jitter filter of a live stream (off by default)
     double streamRateHz = 60;                  ///< a live stream's frame rate (the filter's time steps)
     FrameSolveOptions solve;                   ///< the method and its blend
+    /// blendshapes: the prior's strength (BlendshapeSolveOptions::strength); none: each
+    /// take chooses it by cross-validation (facedrive/capture/blend_strength.h), a live
+    /// stream takes 1.
+    std::optional<double> blendStrength;
 };
 
 /// A note for the user about the take, and the option that would change it (may be empty).
@@ -81,14 +98,16 @@ struct CaptureNotice {
 /// A whole take through a plan.
 struct PlannedTake {
     FeatureFrames frames;
-    double rateHz = 0.0;       ///< of `frames` (resampleHz, else the capture's; 0: unknown)
-    std::string captureUnits;  ///< the units the capture was read in
+    double rateHz = 0.0;        ///< of `frames` (resampleHz, else the capture's; 0: unknown)
+    CaptureUnits captureUnits;  ///< the units the capture was read in, and why
     StabilizationChoice stabilization;
-    std::vector<std::string> unmatched;  ///< capture markers that are neither a feature nor a stabiliser
-    std::vector<MarkerJump> jumps;       ///< over maxJump (not strict)
-    double jumpLimit = 0.0;              ///< maxJump in rig units
-    PlausibilityLimits limits;           ///< for evaluating the frames (maxDisplacement in rig units, strict)
-    std::vector<CaptureNotice> notices;  ///< the reader's warnings, unmatched markers, long gaps, jumps, stabilisation
+    std::vector<std::string> unmatched;           ///< capture markers that are neither a feature nor a stabiliser
+    std::vector<MarkerJump> jumps;                ///< over maxJump (not strict)
+    double jumpLimit = 0.0;                       ///< maxJump in rig units
+    PlausibilityLimits limits;                    ///< for evaluating the frames (maxDisplacement in rig units, strict)
+    std::vector<CaptureNotice> notices;           ///< the reader's warnings, unmatched markers, long gaps, jumps, stabilisation
+    FrameSolveOptions solve;                      ///< the solve this take's frames take (the plan's, its blend strength decided)
+    std::optional<BlendStrengthChoice> strength;  ///< blendshapes: how the strength was cross-validated
 };
 
 /// A rig, its file's contents and a CapturePlanOptions: what any capture of this rig goes
@@ -111,8 +130,11 @@ public:
     /// frame neutralFrame of `neutralCapture` when given (named `neutralName` in errors).
     Result<LiveCapture> live(const MarkerSet* neutralCapture = nullptr, const std::string& neutralName = "") const;
 
-    /// The per-frame solve of the plan's method.
-    FrameSolver solver() const { return FrameSolver(*m_rig, m_options.solve); }
+    /// The per-frame solve of the plan's method, for a live stream (blend strength: as
+    /// given, else 1).
+    FrameSolver solver() const;
+    /// The per-frame solve of a take's frames (its blend strength as chosen).
+    FrameSolver solver(const PlannedTake& take) const { return FrameSolver(*m_rig, take.solve); }
 
     const CapturePlanOptions& options() const { return m_options; }
     const RigRuntime& rig() const { return *m_rig; }
@@ -120,8 +142,8 @@ public:
 
 private:
     CapturePlan(const RigRuntime& rig, const RigFile& rigFile, CapturePlanOptions options) : m_rig(&rig), m_rigFile(&rigFile), m_options(std::move(options)) {}
-    /// The units `capture` is read in: captureUnits, else the file's, else the rig's.
-    std::string unitsOf(const MarkerSet& capture) const;
+    /// The units `capture` is read in (decideCaptureUnits at the neutral frame).
+    CaptureUnits unitsOf(const MarkerSet& capture) const;
     const RigRuntime* m_rig;
     const RigFile* m_rigFile;
     CapturePlanOptions m_options;

@@ -142,7 +142,10 @@ struct FaceJob {
     int blocks() const { return (rig.vertexCount + kBlock - 1) / kBlock; }
 
     /// The positions of block `b`'s vertices.
-    void evaluateBlock(int b) const {
+    void evaluateBlock(int b) const { evaluateBlockInto(b, positions + 3 * static_cast<size_t>(b) * kBlock); }
+
+    /// The positions of block `b`'s vertices into `out` (3 per vertex, from the block's first).
+    void evaluateBlockInto(int b, float* out) const {
         const int n = rig.featureCount;
         const int first = b * kBlock;
         const int count = std::min(kBlock, rig.vertexCount - first);
@@ -160,7 +163,7 @@ struct FaceJob {
             else if (frame.method == DeformationMethod::Biharmonic) s = biharmonicDisplacement(rig, frame, p);
             else if (frame.method == DeformationMethod::Blendshapes) s += biharmonicDisplacement(rig, frame, p);  // the blend, and the residual
             else if (frame.method == DeformationMethod::Hybrid) s = frame.alpha * Eigen::Vector3f(lx[i], ly[i], lz[i]) + (1.f - frame.alpha) * s;
-            for (int c = 0; c < 3; ++c) positions[3 * p + c] = rig.restPositions[3 * p + c] + s[c];
+            for (int c = 0; c < 3; ++c) out[3 * i + c] = rig.restPositions[3 * p + c] + s[c];
         }
     }
 };
@@ -216,6 +219,14 @@ void evaluateBatchOnCpu(const std::vector<CpuBatchFace>& faces) {
             computeVertexNormalRange(f.positions, f.rig->vertexFans, first, std::min(first + kNormalsChunk, f.rig->vertexCount), f.normals);
         }
     }
+}
+
+Eigen::Vector3f evaluateVertexOnCpu(const RigTables& rig, const FrameParams& frame, int vertex, std::vector<float>& termStorage) {
+    const FaceJob job(rig, frame, nullptr, termStorage);
+    float block[3 * kBlock];
+    job.evaluateBlockInto(vertex / kBlock, block);
+    const int i = vertex % kBlock;
+    return {block[3 * i], block[3 * i + 1], block[3 * i + 2]};
 }
 
 Result<void> CpuEvaluator::evaluate(const FrameParams& frame, float* positions, float* normals) {

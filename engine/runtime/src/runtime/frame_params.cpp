@@ -2,6 +2,7 @@
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/runtime/frame_params.h>
 
+#include <algorithm>
 #include <optional>
 
 namespace fd {
@@ -76,6 +77,7 @@ Result<void> prepareFrame(const RigRuntime& rig, const Eigen::MatrixX3d& feature
         if (auto solved = solveBlendshapeWeights(basis, s, options.blendshapes, scratch.previousWeights, scratch.weights, scratch.blend); !solved)
             return solved.error();
         scratch.previousWeights = scratch.weights;
+        if (method == DeformationMethod::Blendshapes) scratch.weights *= std::clamp(options.blendshapes.strength, 0.0, 1.0);
         frame.weights.resize(scratch.weights.size());
         for (Eigen::Index k = 0; k < scratch.weights.size(); ++k) frame.weights[k] = static_cast<float>(scratch.weights[k]);
         // What the shapes leave at the present features; the missing ones completed.

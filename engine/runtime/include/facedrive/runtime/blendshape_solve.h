@@ -26,6 +26,10 @@ struct BlendshapeSolveOptions {
     double temporal = 0.0;  ///< towards the previous frame's weights (a take solved in order)
     double symmetry = 0.0;  ///< _L/_R pairs towards each other
     Solver solver = Solver::ActiveSet;
+    /// The prior's strength: the solved weights are scaled by it before the residual is
+    /// taken (blendshapes), so 1 is the shapes as solved and 0 the biharmonic interpolant
+    /// alone. A take's capture plan chooses it by cross-validation (CapturePlanOptions).
+    double strength = 1.0;
     int maxIterations = 200;  ///< active-set steps, or Gauss-Seidel sweeps
 };
 

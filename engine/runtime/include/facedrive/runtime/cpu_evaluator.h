@@ -16,6 +16,10 @@ namespace fd {
 /// null, #V x 3 unit vertex normals of the deformed mesh. Both row-major, packed.
 void evaluateOnCpu(const RigTables& rig, const FrameParams& frame, float* positions, float* normals = nullptr);
 
+/// One vertex's deformed position, exactly as evaluateOnCpu computes it (cross-validations
+/// and probes ask for a few vertices); `termStorage` is reused between calls.
+Eigen::Vector3f evaluateVertexOnCpu(const RigTables& rig, const FrameParams& frame, int vertex, std::vector<float>& termStorage);
+
 /// One face of a CPU batch: its tables, its frame and where its vertices go (as for
 /// evaluateOnCpu; `normals` null: positions only).
 struct CpuBatchFace {
