@@ -2,7 +2,8 @@
 # Everything a short call on a machine with a real GPU should measure, in one go (a few
 # minutes): the Vulkan tests on the first GPU the loader offers (validation layer on),
 # then `facedrive bench` for every method, CPU against that device, at 100k and 1M
-# vertices (biharmonic at 100k only: its precompute is minutes at 1M), and a batch of
+# vertices (biharmonic and blendshapes at 100k only: their precompute is minutes at 1M;
+# blendshapes-only, the blend of 52 procedural shapes alone, at 1M too), and a batch of
 # faces against the same faces recorded one by one (issue "Many faces per frame": on
 # lavapipe the batch pays for its loads through buffer addresses), and the live latency
 # table (scripts/live_latency.sh: its vulkan rows on the GPU). Builds first when
@@ -30,6 +31,8 @@ run "hybrid, positions" --vertices 100000,1000000 --method hybrid --no-normals
 run "hybrid, with normals" --vertices 100000,1000000 --method hybrid
 run "biharmonic, positions" --vertices 100000 --method biharmonic --no-normals
 run "biharmonic, compact tables, positions" --vertices 100000 --method biharmonic --no-normals --compact-tables
+run "blendshapes-only, 52 shapes, positions (aim at 1M: <= 100 us)" --vertices 100000,1000000 --method blendshapes-only --no-normals
+run "blendshapes, 52 shapes and the residual" --vertices 100000 --method blendshapes
 run "many faces: 200 x 2k, batched against separate" --faces 200 --vertices 2000
 run "many faces: 40 x 15k, batched against separate" --faces 40 --vertices 15000
 echo "== live latency: scripts/live_latency.sh" | tee "$out/live_latency.txt"

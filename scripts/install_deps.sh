@@ -3,7 +3,7 @@
 # three.js from npm (embedded in the binary for `facedrive view`). `install_deps.sh tests`
 # adds what the tests run beside facedrive: the Khronos glTF Validator (npm), headless
 # Chromium and python3 (the viewer's test), Blender (the glTF import test), Xvfb (the live
-# window's tests), clang-format (the layout check);
+# window's tests), clang-format (the layout check), gltfpack (a glTF as real tools pack it);
 # `install_deps.sh fuzz` adds clang and its fuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 packages=(
@@ -18,7 +18,7 @@ tests=false
 for mode in "$@"; do
   case "$mode" in
     fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
-    tests) tests=true; packages+=(chromium python3 blender python3-numpy xvfb xauth clang-format) ;;
+    tests) tests=true; packages+=(chromium python3 blender python3-numpy xvfb xauth clang-format gltfpack) ;;
     *) echo "usage: install_deps.sh [tests] [fuzz]" >&2; exit 2 ;;
   esac
 done

@@ -59,8 +59,8 @@ vec3 blendDisplacement(uint p) {
     for (uint e = fdBlendBlockStart(block); e < end; ++e) {
         const float w = fdShapeWeight(fdBlendShape(e));
         if (w == 0.0) continue;
-        const uint at = e * (3u * FD_BLENDSHAPE_BLOCK) + lane;
-        sum += w * vec3(fdBlendDelta(at), fdBlendDelta(at + FD_BLENDSHAPE_BLOCK), fdBlendDelta(at + 2u * FD_BLENDSHAPE_BLOCK));
+        const uint at = e * (3u * FD_BLENDSHAPE_BLOCK) + lane / 16u * 48u + lane % 16u;  // fd::blendDeltaIndex
+        sum += w * vec3(fdBlendDelta(at), fdBlendDelta(at + 16u), fdBlendDelta(at + 32u));
     }
     return sum;
 }

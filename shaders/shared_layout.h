@@ -51,7 +51,7 @@ typedef std::uint32_t uint;
 #define FD_BINDING_BIHARMONIC_WEIGHT 7   /* float[V FD_BIHARMONIC_WEIGHTS]; compact: unused */
 #define FD_BINDING_BLEND_BLOCKS 8        /* uint[blocks + 1]: each block's first entry (fd::BlendshapeTable) */
 #define FD_BINDING_BLEND_SHAPES 9        /* uint[entries]: each entry's shape */
-#define FD_BINDING_BLEND_DELTAS 10       /* float[entries 3 FD_BLENDSHAPE_BLOCK]: x, y, z of the block's vertices */
+#define FD_BINDING_BLEND_DELTAS 10       /* float[entries 3 FD_BLENDSHAPE_BLOCK]: x[16] y[16] z[16] per 16 of the block's vertices */
 /* Per frame slot, uniform: vec4[2n] = featurePosition.xyz + present, then displacement
  * (FD_FRAME_BLOCK_FLOATS). Uniform, not storage: llvmpipe loads storage buffers lane by
  * lane but gathers uniform data with vector loads, and the PBW and biharmonic passes

@@ -60,6 +60,7 @@ if(TARGET facedrive)
     cli/cli_animate_test.cpp
     cli/cli_bake_test.cpp
     cli/cli_blender_test.cpp
+    cli/cli_blendshapes_test.cpp
     cli/cli_bad_input_test.cpp
     cli/cli_export_test.cpp
     cli/cli_geodesics_test.cpp
@@ -70,6 +71,7 @@ if(TARGET facedrive)
     cli/cli_view_test.cpp
     cli/png_file.cpp
     live/osc_frames_test.cpp
+    live/osc_weights_test.cpp
   )
   target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>"
                                                     FACEDRIVE_VERSION_TEXT="${PROJECT_VERSION}"

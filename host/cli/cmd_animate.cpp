@@ -24,7 +24,7 @@ namespace {
 
 struct AnimateArgs {
     std::string rig, mesh, mocap, out, weightsOut;
-    std::string method = methodName(kDefaultMethod);
+    std::string method;   // empty: the rig's default
     double alpha = -1.0;  // < 0: the rig file's alpha, else 0.5
     DeformationArgs deformation;
     std::string labelMap;
@@ -67,9 +67,10 @@ int runAnimate(const AnimateArgs& args) {
         if (!map) return reportError(map.error());
         options.labelMap = std::move(*map);
     }
-    const DeformationMethod method = *parseMethod(args.method);
-    auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {method});
+    const MethodChoice choice = methodChoice(args.method);  // CLI11 has checked the name
+    auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {choice.toBuild()});
     if (!loaded) return reportError(loaded.error());
+    const DeformationMethod method = choice.resolve(loaded->runtime);
     const RigFile* rigFile = &loaded->file;
     if (args.compactTables)
         if (auto compacted = compactBiharmonicTables(loaded->runtime.tables); !compacted) return reportError(compacted.error());
@@ -166,10 +167,10 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")
         ->required();
     app->add_option("--method", a->method,
-                    "Deformation: biharmonic (default, the best measured, beyond the paper), hybrid (the paper's PBW + RBF blend), pbw, rbf, grbf (baseline); "
-                    "on a rig with blendshapes: blendshapes (the face's own expressions solved to the markers, the rest interpolated), blendshapes-only")
-        ->check(CLI::IsMember(methodNames()))
-        ->capture_default_str();
+                    "Deformation: biharmonic (the default without blendshapes, the best measured interpolation, beyond the paper), hybrid (the paper's "
+                    "PBW + RBF blend), pbw, rbf, grbf (baseline); on a rig with blendshapes: blendshapes (the default there: the face's own expressions "
+                    "solved to the markers, the rest interpolated), blendshapes-only")
+        ->check(CLI::IsMember(methodNames()));
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     addDeformationOptions(app, a->deformation);
     app->add_option("--label-map", a->labelMap, "JSON object renaming capture labels to rig feature names");

@@ -10,8 +10,10 @@
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/runtime/cpu_evaluator.h>
+#include <facedrive/runtime/frame_solver.h>
 #include <facedrive/standalone/gpu_benchmarks.h>
 #include <facedrive/standalone/standalone_device.h>
+#include <facedrive/toolkit/demo_basis.h>
 #include <facedrive/toolkit/demo_face.h>
 #include "bench_faces.h"
 #include "commands.h"
@@ -29,6 +31,7 @@ struct BenchArgs {
     std::string vertices = "10000,100000";
     std::string features = "60";
     std::string method = "hybrid";
+    int shapes = 52;  // the procedural basis of the blendshape methods
     int frames = 50;
     int threads = 0;  // 0: OpenMP's default
     bool noNormals = false;
@@ -56,6 +59,88 @@ Result<std::vector<int>> parseList(const std::string& text, const char* option) 
         values.push_back(v);
     }
     return values;
+}
+
+struct SolvedFrames {
+    std::vector<FrameParams> frames;
+    std::string line;  // the solve's timings
+};
+
+/// Frames of a blendshape method, as a take at 60 Hz: features moved by the rig's own
+/// shapes, each weight a wave of its own (0.2 to 1 Hz, at 0 half the time), and noise;
+/// solved back in order (each frame warm-started from the last) by each solver, timed.
+/// The frames are the active-set solver's.
+Result<SolvedFrames> blendshapeFrames(const RigRuntime& rig, DeformationMethod method, int count, double noise) {
+    if (rig.blendshapes.empty()) return makeError(ErrorCode::InvalidInput, "--method " + std::string(methodName(method)) + ": the rig has no blendshapes");
+    const BlendshapeBasis& basis = rig.blendshapes;
+    const int n = rig.featureCount(), k = basis.shapeCount();
+    std::vector<Eigen::MatrixX3d> targets;
+    const Eigen::ArrayXd hz = 0.6 + 0.4 * Eigen::ArrayXd::Random(k), phase = 3.2 * Eigen::ArrayXd::Random(k);
+    for (int f = 0; f < count; ++f) {
+        const Eigen::VectorXd w = (2 * M_PI * hz * (f / 60.0) + phase).sin().cwiseMax(0.0).matrix();
+        const Eigen::VectorXd motion = basis.featureDeltas * w;
+        Eigen::MatrixX3d t = rig.featureRest + 0.05 * noise * Eigen::MatrixX3d::Random(n, 3);
+        for (int i = 0; i < n; ++i) t.row(i) += motion.segment<3>(3 * i).transpose();
+        targets.push_back(std::move(t));
+    }
+    SolvedFrames out;
+    std::string timings;
+    for (auto solver : {BlendshapeSolveOptions::Solver::ActiveSet, BlendshapeSolveOptions::Solver::ProjectedGaussSeidel}) {
+        FrameSolveOptions options;
+        options.method = method;
+        options.blendshapes.solver = solver;
+        FrameSolver solve(rig, options);
+        FrameParams frame;
+        std::vector<double> us;
+        double active = 0, iterations = 0;
+        for (int pass = 0; pass < 2; ++pass)  // the first pass sizes the buffers
+            for (const Eigen::MatrixX3d& t : targets) {
+                const auto t0 = std::chrono::steady_clock::now();
+                if (auto solved = solve.solve(t, frame); !solved) return solved.error();
+                if (pass == 0) continue;
+                us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
+                active += std::count_if(frame.weights.begin(), frame.weights.end(), [](float w) { return w != 0.0f; }) / double(count);
+                iterations += solve.lastIterations() / double(count);
+                if (solver == BlendshapeSolveOptions::Solver::ActiveSet) out.frames.push_back(frame);
+            }
+        char text[160];
+        std::snprintf(text, sizeof text, "%s%s %.1f us median, %.1f us p95 (%.1f iterations, %.1f shapes on)", timings.empty() ? "" : "; ",
+                      solver == BlendshapeSolveOptions::Solver::ActiveSet ? "active set" : "projected Gauss-Seidel", summarize(us).median, summarize(us).p95,
+                      iterations, active);
+        timings += text;
+    }
+    const BlendshapeTable& table = rig.tables.blendshapes;
+    // Deltas in 16 bits would halve the blend's memory traffic; what they would cost, at
+    // worst (every weight 1, every rounding the same way): half floats, and a 16-bit
+    // fixed point scaled to each entry's largest delta.
+    std::vector<double> halfError(3 * static_cast<size_t>(rig.mesh.vertexCount()) + 3 * kBlendshapeBlock), fixedError(halfError.size());
+    for (size_t b = 0; b + 1 < table.blockStart.size(); ++b)
+        for (uint32_t e = table.blockStart[b]; e < table.blockStart[b + 1]; ++e) {
+            float largest = 0;
+            for (int i = 0; i < 3 * kBlendshapeBlock; ++i) largest = std::max(largest, std::abs(table.entryDelta[e * 3 * kBlendshapeBlock + i]));
+            const double step = largest / 32767.0;
+            for (int lane = 0; lane < kBlendshapeBlock; ++lane)
+                for (int c = 0; c < 3; ++c) {
+                    const float d = table.entryDelta[blendDeltaIndex(e, lane, c)];
+                    halfError[3 * (b * kBlendshapeBlock + lane) + c] += std::abs(static_cast<float>(static_cast<_Float16>(d)) - d);
+                    fixedError[3 * (b * kBlendshapeBlock + lane) + c] += step > 0 ? std::abs(std::round(d / step) * step - d) : 0.0;
+                }
+        }
+    const double diagonal = boundingBoxDiagonal(rig.mesh.vertices);
+    auto worst = [&](const std::vector<double>& error) {
+        double most = 0;
+        for (size_t v = 0; 3 * v < error.size(); ++v) most = std::max(most, std::hypot(error[3 * v], error[3 * v + 1], error[3 * v + 2]));
+        return most / diagonal;
+    };
+    char deltas[160];
+    std::snprintf(deltas, sizeof deltas, "; 16-bit deltas would err by at most %.2g (half floats), %.2g (fixed point per entry) of the size", worst(halfError),
+                  worst(fixedError));
+    timings += deltas;
+    char head[160];
+    std::snprintf(head, sizeof head, "%-17s %9d vertices %4d features %4d shapes (table entries in %.0f%% of blocks x shapes): ", methodName(method),
+                  rig.mesh.vertexCount(), n, k, 100.0 * table.entryCount() / (k * (table.blockStart.size() - 1.0)));
+    out.line = head + timings;
+    return out;
 }
 
 int runBench(const BenchArgs& args) {
@@ -95,7 +180,11 @@ int runBench(const BenchArgs& args) {
         for (int target : *sizes)
             for (int n : *counts) {
                 const toolkit::DemoFace face = toolkit::makeDemoFaceOfSize(target);
-                auto rig = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, n), rigOptionsFrom(DeformationArgs{}, {method}));
+                // Shapes as local as a face's own: on the Face Cap head a shape's table has
+                // entries in 30% of the blocks; bumps of radius 0.1 give about as many.
+                const BlendshapeSet basis = toolkit::makeDemoBasis(face.mesh, args.shapes, 0.1);
+                auto rig = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, n), rigOptionsFrom(DeformationArgs{}, {method}),
+                                      usesBlendshapes(method) ? &basis : nullptr);
                 if (!rig) return reportError(rig.error());
                 rigs.emplace_back("procedural face", LoadedRig{{}, std::move(rig->runtime), rig->timings, std::nullopt, rig->timings.total()});
             }
@@ -108,6 +197,7 @@ int runBench(const BenchArgs& args) {
         std::printf("machine (measured now, %d threads, %s): %.1f GFLOP/s FMA, %.2f Gsqrt/s, %.1f GB/s memory (triad)\n\n", threads, machine.vectors.c_str(),
                     machine.gflops, machine.gsqrtPerSecond, machine.memoryGBps);
     std::vector<std::string> roofline;  // one line per CPU configuration, printed after the table
+    std::vector<std::string> solves;    // the blendshape methods' solve, one line per configuration
     if (!args.json) {
         std::printf("precompute (s): %-28s %9s %8s %11s %10s %8s %8s %10s %8s\n", "mesh", "vertices", "features", "mesh checks", "geodesics", "PBW", "RBF",
                     "biharmonic", "tables");
@@ -135,12 +225,22 @@ int runBench(const BenchArgs& args) {
         std::vector<FrameParams> frames;
         std::srand(1);
         const double scale = 0.02 * boundingBoxDiagonal(rig->mesh.vertices);
-        for (int k = 0; k < args.frames; ++k) frames.push_back(*prepareFrame(*rig, rig->featureRest + scale * Eigen::MatrixX3d::Random(n, 3), method, 0.5));
+        if (usesBlendshapes(method)) {
+            auto solved = blendshapeFrames(*rig, method, args.frames, scale);
+            if (!solved) return reportError(solved.error());
+            frames = std::move(solved->frames);
+            solves.push_back(solved->line);
+        } else {
+            for (int k = 0; k < args.frames; ++k) frames.push_back(*prepareFrame(*rig, rig->featureRest + scale * Eigen::MatrixX3d::Random(n, 3), method, 0.5));
+        }
+        double blendEntries = 0;  // per frame, on average: the table entries of shapes with a weight
+        for (const FrameParams& f : frames)
+            for (uint32_t shape : rig->tables.blendshapes.entryShape) blendEntries += f.weights[shape] != 0.0f ? 1.0 / frames.size() : 0.0;
         const int nv = rig->mesh.vertexCount();
         auto print = [&](const char* backend, const std::string& deviceName, Timing host, double deviceMs) {
             const double rate = nv / (host.median * 1e-3) * 1e-6;
             // The CPU roofline: achieved rates of the counted work against the measured machine.
-            const FrameWork work = frameWork(rig->tables, method, n, !args.noNormals);
+            const FrameWork work = frameWork(rig->tables, method, n, !args.noNormals, blendEntries);
             const double perSecond = 1e3 / host.median;
             const double gflops = work.flops * perSecond * 1e-9, gsqrt = work.sqrts * perSecond * 1e-9, gbytes = work.bytes * perSecond * 1e-9;
             char fractions[256] = "";
@@ -184,6 +284,10 @@ int runBench(const BenchArgs& args) {
                   summarize(t->host), summarize(t->device).median);
         }
     }
+    if (!args.json && !solves.empty()) {
+        std::printf("\nFrame solve of the blendshape methods (the weights from the features, then the residual there), per solver:\n");
+        for (const auto& line : solves) std::printf("%s\n", line.c_str());
+    }
     if (!args.json && !roofline.empty()) {
         std::printf("\nCPU roofline (work counted from the loops, host/cli/frame_work.h; %% of the machine's measured rates):\n");
         for (const auto& line : roofline) std::printf("%s\n", line.c_str());
@@ -199,7 +303,12 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_option("--backend", a->backend, "cpu, vulkan or all")->check(CLI::IsMember({"cpu", "vulkan", "all"}))->capture_default_str();
     app->add_option("--vertices", a->vertices, "Approximate mesh sizes, comma-separated")->capture_default_str();
     app->add_option("--features", a->features, "Feature counts, comma-separated")->capture_default_str();
-    app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf or biharmonic")->check(CLI::IsMember(methodNames()))->capture_default_str();
+    app->add_option("--method", a->method, "hybrid, pbw, rbf, grbf, biharmonic, blendshapes or blendshapes-only")
+        ->check(CLI::IsMember(methodNames()))
+        ->capture_default_str();
+    app->add_option("--shapes", a->shapes, "Blendshapes of the procedural faces' basis (the blendshape methods)")
+        ->check(CLI::Range(1, 2048))
+        ->capture_default_str();
     app->add_option("--frames", a->frames, "Timed frames per configuration (after 3 warm-up frames)")->check(CLI::Range(1, 100000))->capture_default_str();
     app->add_option("--threads", a->threads, "CPU threads (default: OpenMP's, the core count)")->check(CLI::PositiveNumber);
     addRigInputOptions(app, a->rig, a->mesh, /*optional=*/true);

@@ -19,6 +19,7 @@
 #include <facedrive/io/point_cache.h>
 #include <facedrive/live/latency_samples.h>
 #include <facedrive/live/live_session.h>
+#include <facedrive/live/osc_weights.h>
 #include <facedrive/live/udp_socket.h>
 #include <facedrive/preview/preview_colors.h>
 #include <facedrive/preview/preview_image.h>
@@ -35,11 +36,11 @@ namespace fd::cli {
 namespace {
 
 struct LiveArgs {
-    std::string rig, mesh, listen, out;
+    std::string rig, mesh, listen, out, sendWeights;
     int frames = 0;       // 0: until stopped
     double timeout = 10;  // seconds without data
     std::string backend = "cpu";
-    std::string method = methodName(kDefaultMethod);
+    std::string method;  // empty: the rig's default
     double alpha = -1.0;
     DeformationArgs deformation;
     std::string neutral, labelMap;
@@ -86,10 +87,11 @@ int runLive(const LiveArgs& args) {
     if (!args.windowCapture.empty() && !args.window) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture needs --window"));
     if (!args.windowCapture.empty() && !hasExtension(args.windowCapture, ".png"))
         return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: the window is captured as a .png"));
-    const DeformationMethod method = *parseMethod(args.method);
-    auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {method});
+    const MethodChoice choice = methodChoice(args.method);  // CLI11 has checked the name
+    auto loaded = loadRigInput(args.rig, args.mesh, args.deformation, {choice.toBuild()});
     if (!loaded) return reportError(loaded.error());
     const RigRuntime& rig = loaded->runtime;
+    const DeformationMethod method = choice.resolve(rig);
     CapturePlanOptions options = capturePlanOptions(args.deformation);
     if (!args.labelMap.empty()) {
         auto map = readLabelMap(args.labelMap);
@@ -122,6 +124,22 @@ int runLive(const LiveArgs& args) {
     if (!address) return reportError(address.error());
     auto receiver = live::UdpReceiver::bind(*address);
     if (!receiver) return reportError(receiver.error());
+    std::optional<live::UdpSender> weightsSender;  // --send-weights
+    std::optional<live::WeightsEncoder> weightsEncoder;
+    if (!args.sendWeights.empty()) {
+        if (!usesBlendshapes(method))
+            return reportError(makeError(ErrorCode::InvalidInput, "--send-weights: method " + std::string(methodName(method)) +
+                                                                      " solves no blendshape weights (use --method blendshapes or blendshapes-only)"));
+        auto to = live::parseUdpUrl(args.sendWeights, "--send-weights");
+        if (!to) return reportError(to.error());
+        auto sender = live::UdpSender::connect(*to);
+        if (!sender) return reportError(sender.error());
+        auto encoder = live::WeightsEncoder::create(rig.blendshapes.names);
+        if (!encoder) return reportError(encoder.error());
+        weightsSender.emplace(std::move(*sender));
+        weightsEncoder.emplace(std::move(*encoder));
+    }
+    long weightsSent = 0, weightsUnsent = 0;
     std::optional<PointCacheWriter> out;
     if (!args.out.empty()) {
         if (!hasExtension(args.out, ".pc2")) return reportError(makeError(ErrorCode::InvalidInput, "--out: live records a .pc2 point cache"));
@@ -183,6 +201,10 @@ int runLive(const LiveArgs& args) {
         const auto written = onDevice && onDevice->verticesWritten() ? *onDevice->verticesWritten() : Clock::now();
         latencies.add(std::chrono::duration<double, std::milli>(written - arrival).count());
         if (out) out->write(positions.data());
+        if (weightsSender) {  // after the vertices: a refused datagram (nobody listening yet) is counted, not fatal
+            if (weightsSender->send(weightsEncoder->encode(session.lastAppliedNumber(), session.params().weights)).ok()) ++weightsSent;
+            else ++weightsUnsent;
+        }
         if (window) {
             if (auto drawn = window->draw(session.params(), arrival); !drawn) return reportError(drawn.error());
             lastPose = session.params();  // same sizes: a copy without allocation
@@ -218,6 +240,7 @@ int runLive(const LiveArgs& args) {
             std::printf(
                 ",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
                 jsonString(window->deviceName()).c_str(), static_cast<unsigned long long>(windowLatencies.count()), w50, w99, windowClock.c_str());
+        if (weightsSender) std::printf(",\"weights_sent\":%ld,\"weights_unsent\":%ld", weightsSent, weightsUnsent);
         std::printf("}\n");
     } else if (chatty) {
         std::cout << "facedrive live: stopped (" << stopped << "): " << c.received << " datagrams, " << c.applied << " frames applied, " << c.dropped
@@ -229,6 +252,7 @@ int runLive(const LiveArgs& args) {
                       << " ms, p99 " << w99 << " ms (" << windowClock << ")\n";
         if (!session.lastRejection().empty()) std::cout << "  last rejection: " << printable(session.lastRejection()) << '\n';
         if (out) std::cout << "  wrote " << args.out << " (PC2, one sample per applied frame)\n";
+        if (weightsSender) std::cout << "  sent the weights of " << weightsSent << " frames to " << args.sendWeights << " (" << weightsUnsent << " refused)\n";
     }
     return 0;
 }
@@ -241,13 +265,17 @@ Command addLiveCommand(CLI::App& parent) {
     addRigInputOptions(app, a->rig, a->mesh);
     app->add_option("--listen", a->listen, "Where to listen: udp://HOST:PORT (port 0: any free one, printed)")->required();
     app->add_option("--out", a->out, "Record OUT.pc2, one sample per applied frame, in the order applied");
+    app->add_option("--send-weights", a->sendWeights,
+                    "After each applied frame, send its blendshape weights as OSC to udp://HOST:PORT (/facedrive/frame i, /facedrive/weight sf per shape)");
     app->add_option("--frames", a->frames, "Stop after this many applied frames (0: until stopped)")->check(CLI::NonNegativeNumber);
     app->add_option("--timeout", a->timeout, "Stop after this many seconds without data")->check(CLI::PositiveNumber)->capture_default_str();
     addBackendOption(app, a->backend);
     app->add_option("--threads", a->threads,
                     "CPU threads deforming each frame (default: the core count); 1 spares waking the others, which on some machines costs more than it saves")
         ->check(CLI::PositiveNumber);
-    app->add_option("--method", a->method, "Deformation: biharmonic (default), hybrid, pbw, rbf, grbf")->check(CLI::IsMember(methodNames()));
+    app->add_option("--method", a->method,
+                    "Deformation: blendshapes (the default on a rig with a basis), blendshapes-only, biharmonic (the default without), hybrid, pbw, rbf, grbf")
+        ->check(CLI::IsMember(methodNames()));
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
     addDeformationOptions(app, a->deformation);
     app->add_option("--neutral", a->neutral, "A capture holding the neutral face (its --neutral-frame); default: the first complete frame received");

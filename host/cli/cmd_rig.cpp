@@ -28,7 +28,7 @@ struct RigArgs {
     std::string mesh, mocap, out, blendshapes;
     int frame = 0;
     std::string landmarks;
-    std::string units;        // empty: glTF's metres for a glTF mesh, else cm
+    std::string units;        // empty: inferred from the head's size
     DeformationArgs capture;  // --mocap-units, --stabilize, --rigid-tolerance
     bool quiet = false;
 };
@@ -189,7 +189,9 @@ Command addRigCommand(CLI::App& parent) {
     app->add_option("--landmarks", a->landmarks,
                     "Three or more markers placed by hand, LABEL:VERTEX (0-based) or LABEL:x,y,z (a point in mesh units, snapped to the surface), "
                     "comma-separated (default: orientation, scale and position are searched)");
-    app->add_option("--units", a->units, "Units of the mesh and the rig (default: m for glTF, as the standard says; cm for OBJ)")
+    app->add_option(
+           "--units", a->units,
+           "Units of the mesh and the rig (default: the one in which the mesh is a human head's size, else m for glTF as the standard says, cm for OBJ)")
         ->check(CLI::IsMember({"mm", "cm", "m"}));
     app->add_option("--mocap-units", a->capture.mocapUnits, "Units of the capture (default: the file's, else --units)")
         ->check(CLI::IsMember({"mm", "cm", "m"}));

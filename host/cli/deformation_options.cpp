@@ -77,6 +77,8 @@ std::vector<std::string> methodNames() {
     return names;
 }
 
+MethodChoice methodChoice(const std::string& name) { return {name.empty() ? std::nullopt : parseMethod(name)}; }
+
 RigOptions rigOptionsFrom(const DeformationArgs& a, const std::vector<DeformationMethod>& methods) {
     const auto uses = [&](DeformationMethod m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
     RigOptions o;

@@ -55,6 +55,15 @@ std::string precomputeText(const DeformationArgs& args, const std::vector<Deform
 /// Every method's name, for --method checks.
 std::vector<std::string> methodNames();
 
+/// --method as given, or nothing: the rig's default, known once it is loaded
+/// (RigRuntime::defaultMethod). `toBuild` is what to build the rig for meanwhile.
+struct MethodChoice {
+    std::optional<DeformationMethod> given;
+    DeformationMethod toBuild() const { return given.value_or(kDefaultMethod); }  // the blendshapes' residual needs the same tables
+    DeformationMethod resolve(const RigRuntime& rig) const { return given.value_or(rig.defaultMethod()); }
+};
+MethodChoice methodChoice(const std::string& name);
+
 /// The capture plan's options these arguments give (retargeting, neutral frame,
 /// stabilisation, units, gaps); the commands add their own (label map, smoothing, guard
 /// rails, the method).

@@ -16,8 +16,12 @@ void addGltfOptions(CLI::App* app, GltfExportOptions& gltf) {
 std::string gltfSummary(const GltfExportReport& report, const GltfExportOptions& gltf) {
     const MorphTargetOptions& options = gltf.morph;
     char text[512];
-    int n = std::snprintf(text, sizeof text, "glTF, %d components as %d morph targets, %.3g%% of the motion unexplained", report.components,
-                          report.morphTargets, 100.0 * report.unexplained);
+    int n = report.blendshapeTargets > 0
+                ? std::snprintf(text, sizeof text,
+                                "glTF, the face's %d own shapes and %d corrective components as %d morph targets, %.3g%% of the motion unexplained",
+                                report.blendshapeTargets, report.components, report.morphTargets, 100.0 * report.unexplained)
+                : std::snprintf(text, sizeof text, "glTF, %d components as %d morph targets, %.3g%% of the motion unexplained", report.components,
+                                report.morphTargets, 100.0 * report.unexplained);
     if (options.targets == 0 && report.unexplained > options.maxUnexplained)
         n += std::snprintf(text + n, sizeof text - n, ": the cap of --max-targets %d, short of %.3g%%", options.maxTargets, 100.0 * options.maxUnexplained);
     if (report.normalTargets)

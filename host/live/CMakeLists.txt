@@ -5,6 +5,7 @@ add_library(facedrive_live STATIC
   src/latency_samples.cpp
   src/live_session.cpp
   src/osc_frames.cpp
+  src/osc_weights.cpp
   src/udp_socket.cpp
 )
 add_library(facedrive::live ALIAS facedrive_live)

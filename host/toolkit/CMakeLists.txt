@@ -1,8 +1,9 @@
 # What facedrive's programs (CLI, benchmarks, tests, fuzzers) share beyond the library:
-# the built-in demo face and performance, procedural meshes, fidelity measures against
+# the built-in demo face and performance, procedural meshes and blendshapes, fidelity measures against
 # dense truth, and process-wide allocator tuning. Not part of the installed package.
 add_library(facedrive_toolkit STATIC
   src/allocator_tuning.cpp
+  src/demo_basis.cpp
   src/demo_face.cpp
   src/fidelity.cpp
   src/leave_one_out.cpp

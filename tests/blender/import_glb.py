@@ -38,4 +38,5 @@ for k in samples:
 ranges = [[kb.slider_min, kb.slider_max] for kb in keys.key_blocks[1:]]
 with open(out, "w") as f:
     json.dump({"fps": scene.render.fps / scene.render.fps_base, "key_frames": key_frames, "shape_keys": len(keys.key_blocks) - 1,
+               "shape_key_names": [kb.name for kb in keys.key_blocks[1:]],
                "slider_ranges": ranges, "vertex_count": len(mesh.data.vertices), "positions": positions}, f)

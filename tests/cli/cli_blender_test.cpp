@@ -18,11 +18,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(CliBlender, ImportsTheGlbAndPlaysOurFramesAtTheirTimes) {
-    if (runCommand("command -v blender").exitCode != 0) GTEST_SKIP() << "Blender is not installed (scripts/install_deps.sh tests installs it)";
-    const std::string dir = makeTempDir("blender");
-    ASSERT_EQ(runFacedrive("demo --quiet --frames 40 --out " + dir).exitCode, 0);
-    const std::string animate = "animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out ";
+/// animate's .glb of the demo with `rig` imported by Blender: one key per frame at the
+/// capture's times, and the vertices at some frames those of animate's PC2 within what
+/// the export reported. Blender's report (import_glb.py) into `report`.
+void expectBlenderPlaysOurFrames(const std::string& dir, const std::string& rig, nlohmann::json& report) {
+    const std::string animate = "animate --rig " + dir + "/" + rig + " --mocap " + dir + "/capture.csv --out ";
     const auto glb = runFacedrive(animate + dir + "/face.glb");
     ASSERT_EQ(glb.exitCode, 0) << glb.output;
     ASSERT_EQ(runFacedrive(animate + dir + "/face.pc2 --quiet").exitCode, 0);
@@ -37,7 +37,7 @@ TEST(CliBlender, ImportsTheGlbAndPlaysOurFramesAtTheirTimes) {
     const auto blender = runCommand("blender --background --factory-startup --python-exit-code 1 --python " FACEDRIVE_BLENDER_SCRIPT " -- " + dir +
                                     "/face.glb " + dir + "/blender.json " + list + " 2>&1");
     ASSERT_EQ(blender.exitCode, 0) << blender.output;
-    const auto report = nlohmann::json::parse(readText(dir + "/blender.json"));
+    report = nlohmann::json::parse(readText(dir + "/blender.json"));
 
     // Times: one key per frame, 1/30 s apart in the scene's frames.
     const double fps = report["fps"];
@@ -69,8 +69,33 @@ TEST(CliBlender, ImportsTheGlbAndPlaysOurFramesAtTheirTimes) {
     }
     ASSERT_GT(motion, 0.0);
     const double unexplained = std::sqrt(error / motion);
-    RecordProperty("blender_unexplained", std::to_string(unexplained));
+    ::testing::Test::RecordProperty("blender_unexplained", std::to_string(unexplained));
     EXPECT_LE(unexplained, reported + 1e-4) << "Blender's frames leave " << unexplained << " of the motion unexplained, the export reported " << reported;
+}
+
+TEST(CliBlender, ImportsTheGlbAndPlaysOurFramesAtTheirTimes) {
+    if (runCommand("command -v blender").exitCode != 0) GTEST_SKIP() << "Blender is not installed (scripts/install_deps.sh tests installs it)";
+    const std::string dir = makeTempDir("blender");
+    ASSERT_EQ(runFacedrive("demo --quiet --frames 40 --out " + dir).exitCode, 0);
+    nlohmann::json report;
+    ASSERT_NO_FATAL_FAILURE(expectBlenderPlaysOurFrames(dir, "rig.json", report));
+    fs::remove_all(dir);
+}
+
+// A rig with blendshapes: the .glb's first shape keys are the face's own, by name.
+TEST(CliBlender, ImportsTheFacesOwnShapesAsShapeKeys) {
+    if (runCommand("command -v blender").exitCode != 0) GTEST_SKIP() << "Blender is not installed (scripts/install_deps.sh tests installs it)";
+    const std::string dir = makeTempDir("blender_shapes");
+    ASSERT_EQ(runFacedrive("demo --quiet --frames 40 --out " + dir).exitCode, 0);
+    ASSERT_EQ(makePoseBasis(dir), "");
+    nlohmann::json rig = nlohmann::json::parse(readText(dir + "/rig.json"));
+    rig["blendshapes"] = "shapes";
+    writeText(dir + "/rig_shapes.json", rig.dump());
+    nlohmann::json report;
+    ASSERT_NO_FATAL_FAILURE(expectBlenderPlaysOurFrames(dir, "rig_shapes.json", report));
+    const std::vector<std::string> names = report["shape_key_names"];
+    ASSERT_GE(names.size(), 4u);
+    for (int s = 0; s < 4; ++s) EXPECT_EQ(names[s], kPoseShapes[s]);
     fs::remove_all(dir);
 }
 

@@ -12,8 +12,10 @@
 #include <thread>
 
 #include <signal.h>
+#include <lo/lo.h>
 
 #include <facedrive/io/point_cache.h>
+#include <facedrive/io/weight_tracks.h>
 #include <facedrive/live/osc_frames.h>
 #include <facedrive/live/udp_socket.h>
 #include <facedrive/mesh/mesh_topology.h>
@@ -239,6 +241,67 @@ TEST_F(CliLive, ALabelMapRenamesWhatTheTrackerSends) {
     EXPECT_EQ(s["applied"], 0);
     EXPECT_EQ(s["waiting_for_neutral"], kFrames);
     EXPECT_EQ(s["unknown_labels"], kFrames);
+}
+
+int collectWeights(const char*, const char*, lo_arg** argv, int, lo_message, void* user) {
+    static_cast<std::vector<std::vector<float>>*>(user)->back().push_back(argv[1]->f);
+    return 0;
+}
+int collectFrame(const char*, const char*, lo_arg** argv, int, lo_message, void* user) {
+    auto* frames = static_cast<std::vector<std::vector<float>>*>(user);
+    frames->emplace_back(1, static_cast<float>(argv[0]->i));  // the frame number first, then its weights
+    return 0;
+}
+
+// A rig with blendshapes (four poses of animate's own output, as an OBJ folder): live
+// defaults to the blendshapes method, sends every applied frame's weights over OSC, and
+// they, like the recording, equal animate's at the same strength. The markers cross the
+// wire as float32, and four poses of one performance are nearly collinear: the weights
+// move by up to 7e-5 for that (measured), the vertices by less than 1e-5 of the size.
+TEST_F(CliLive, TheWeightsOfEveryFrameAreSentAndEqualAnimates) {
+    ASSERT_EQ(makePoseBasis(dir), "");
+    nlohmann::json rig = nlohmann::json::parse(readText(dir + "/rig.json"));
+    rig["blendshapes"] = "shapes";
+    writeText(dir + "/rig_shapes.json", rig.dump());
+    const std::string rigShapes = " --rig " + dir + "/rig_shapes.json";
+    const auto animate = runFacedrive("animate" + rigShapes + " --mocap " + dir + "/capture.csv --blendshape-strength 1 --out " + dir +
+                                      "/shapes.pc2 --weights-out " + dir + "/weights.csv --json --quiet");
+    ASSERT_EQ(animate.exitCode, 0) << animate.output;
+    EXPECT_NE(animate.output.find("\"method\":\"blendshapes\""), std::string::npos) << animate.output;  // the default with a basis
+    auto expected = readWeightTrack(dir + "/weights.csv");
+    ASSERT_TRUE(expected.ok()) << expected.error().message;
+    auto animated = readPointCache(dir + "/shapes.pc2");
+    ASSERT_TRUE(animated.ok());
+
+    lo_server receiver = lo_server_new_with_proto(nullptr, LO_UDP, nullptr);
+    ASSERT_NE(receiver, nullptr);
+    std::vector<std::vector<float>> received;
+    lo_server_add_method(receiver, "/facedrive/frame", "i", collectFrame, &received);
+    lo_server_add_method(receiver, "/facedrive/weight", "sf", collectWeights, &received);
+    CliRun live, stream;
+    std::thread background([&] {
+        live = runFacedrive("live" + rigShapes + " --listen " + url + " --out " + dir + "/live.pc2 --json --frames " + std::to_string(kFrames) +
+                            " --timeout 30 --send-weights udp://127.0.0.1:" + std::to_string(lo_server_get_port(receiver)));
+    });
+    ASSERT_TRUE(waitUntilBound(port));
+    stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120");
+    background.join();
+    while (lo_server_recv_noblock(receiver, 200) > 0) {}
+    lo_server_free(receiver);
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    ASSERT_EQ(stream.exitCode, 0) << stream.output;
+    EXPECT_EQ(summary(live)["weights_sent"], kFrames);
+    ASSERT_EQ(received.size(), static_cast<size_t>(kFrames));
+    for (int k = 0; k < kFrames; ++k) {
+        ASSERT_EQ(received[k].size(), 5u) << "frame " << k;
+        EXPECT_EQ(received[k][0], static_cast<float>(k));
+        for (int s = 0; s < 4; ++s) EXPECT_NEAR(received[k][1 + s], expected->weights(k, s), 2e-4) << "frame " << k << ", shape " << s;
+    }
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+    ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
+    for (int k = 0; k < kFrames; ++k)
+        for (size_t i = 0; i < recorded->samples[k].size(); ++i) ASSERT_NEAR(recorded->samples[k][i], animated->samples[k][i], tolerance) << "frame " << k;
 }
 
 // Ctrl-C (SIGINT) stops live cleanly: exit 0, the summary printed, the recording complete.

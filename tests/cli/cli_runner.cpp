@@ -46,4 +46,14 @@ std::string readText(const std::string& path) {
     return s.str();
 }
 
+std::string makePoseBasis(const std::string& dir) {
+    namespace fs = std::filesystem;
+    const CliRun poses = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --method biharmonic --out " + dir + "/poses --quiet");
+    if (poses.exitCode != 0) return poses.output.empty() ? "animate failed" : poses.output;
+    fs::create_directory(dir + "/shapes");
+    for (const char* pose : kPoseShapes) fs::copy_file(dir + "/poses/" + pose + ".obj", dir + "/shapes/" + pose + ".obj");
+    fs::remove_all(dir + "/poses");
+    return "";
+}
+
 }  // namespace fd::test

@@ -24,4 +24,12 @@ void writeText(const std::string& path, const std::string& text);
 /// Reads the whole file (empty if missing).
 std::string readText(const std::string& path);
 
+/// The names of poseBasis's shapes.
+inline constexpr const char* kPoseShapes[] = {"frame_0008", "frame_0016", "frame_0024", "frame_0032"};
+
+/// A blendshape basis for the demo face in `dir` (`demo --frames 40 --out dir` made it):
+/// four poses of animate's output as an OBJ folder, dir/shapes. Returns animate's output
+/// (empty when it succeeded).
+std::string makePoseBasis(const std::string& dir);
+
 }  // namespace fd::test

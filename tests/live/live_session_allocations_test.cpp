@@ -1,7 +1,7 @@
 // The live path's promise: a steady stream allocates nothing per frame. This binary counts
 // every allocation its own code makes (support/allocation_counter.h) while the real
 // per-datagram path runs: decode, order,
-// markers to target features, frame solve (LiveSession), and the CPU evaluator. Its result
+// markers to target features, frame solve (LiveSession: blendshape weights too), and the CPU evaluator. Its result
 // is checked against the offline chain of the same capture plan frame by frame.
 #include <facedrive/live/live_session.h>
 
@@ -15,6 +15,7 @@
 #include <facedrive/precompute/rig.h>
 #include <facedrive/runtime/cpu_evaluator.h>
 #include <facedrive/standalone/gpu_evaluator.h>
+#include <facedrive/toolkit/demo_basis.h>
 #include <facedrive/toolkit/demo_face.h>
 #include "support/allocation_counter.h"
 
@@ -47,6 +48,7 @@ CapturePlanOptions planOptions(const toolkit::DemoFace& face, DeformationMethod 
     o.stabilize.labels = face.stabilize;
     o.maxGapFrames = 0;
     o.solve = {method, 0.5};
+    o.blendStrength = 1.0;  // live's: no cross-validation in the offline take (it would cache the lost marker's set)
     return o;
 }
 
@@ -54,7 +56,8 @@ class LiveSessionAllocations : public ::testing::TestWithParam<DeformationMethod
 
 TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
     static const Stream stream;
-    static const auto built = Rig::build(stream.face.mesh, stream.face.features);  // every method's tables, once
+    static const BlendshapeSet basis = toolkit::makeDemoBasis(stream.face.mesh, 8, 0.15);
+    const auto built = Rig::build(stream.face.mesh, stream.face.features, {}, &basis);  // its own: no factorisation cached by another method's run
     ASSERT_TRUE(built.ok()) << built.error().message;
     const RigRuntime& rig = built->runtime;
     RigFile rigFile;  // what the plan reads of one: the units
@@ -95,6 +98,8 @@ TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
         auto wanted = prepareFrame(rig, expected->positions[k], GetParam(), 0.5);
         ASSERT_TRUE(wanted.ok());
         for (size_t i = 0; i < wanted->displacement.size(); ++i) ASSERT_NEAR(session.params().displacement[i], wanted->displacement[i], 1e-5f) << "frame " << k;
+        ASSERT_EQ(session.params().weights.size(), wanted->weights.size());
+        for (size_t s = 0; s < wanted->weights.size(); ++s) ASSERT_NEAR(session.params().weights[s], wanted->weights[s], 1e-5f) << "frame " << k;
     }
     EXPECT_EQ(counted, 0) << "allocations in frames that should make none; the first: " << (allocatingFrames.empty() ? -1 : allocatingFrames[0]);
     // The counter sees this path: the first frame sizes its buffers, a new set of present
@@ -104,7 +109,8 @@ TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
     EXPECT_EQ(session.counts().applied, frames);
 }
 
-INSTANTIATE_TEST_SUITE_P(Methods, LiveSessionAllocations, ::testing::Values(DeformationMethod::Biharmonic, DeformationMethod::Hybrid, DeformationMethod::Grbf),
+INSTANTIATE_TEST_SUITE_P(Methods, LiveSessionAllocations,
+                         ::testing::Values(DeformationMethod::Biharmonic, DeformationMethod::Hybrid, DeformationMethod::Grbf, DeformationMethod::Blendshapes),
                          [](const auto& info) { return std::string(methodName(info.param)); });
 
 // `live --backend vulkan`: a frame through the GPU evaluator allocates nothing in

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include <facedrive/toolkit/demo_basis.h>
 #include <facedrive/toolkit/procedural_mesh.h>
 
 namespace fd::test {
@@ -18,26 +19,7 @@ RigRuntime buildRuntime(const Mesh& mesh, const std::vector<FeaturePoint>& featu
     return std::move(buildRig(mesh, features, options, basis).runtime);
 }
 
-BlendshapeSet smoothBasis(const Mesh& mesh, int shapes) {
-    BlendshapeSet set;
-    set.source = "the smooth test basis";
-    const Eigen::RowVector3d lo = mesh.vertices.colwise().minCoeff(), hi = mesh.vertices.colwise().maxCoeff();
-    const double size = (hi - lo).norm();
-    for (int k = 0; k < shapes; ++k) {
-        // A bump of motion around a point spread over the box, along a direction of its own.
-        const double u = (k + 0.5) / shapes;
-        const Eigen::RowVector3d centre = lo + Eigen::RowVector3d(u, std::fmod(0.37 + 0.61 * k, 1.0), 0.5).cwiseProduct(hi - lo);
-        const Eigen::RowVector3d direction = Eigen::RowVector3d(std::sin(1.3 * k), std::cos(0.7 * k), 0.5).normalized();
-        Eigen::MatrixX3d d(mesh.vertexCount(), 3);
-        for (int v = 0; v < mesh.vertexCount(); ++v) {
-            const double r = (mesh.vertices.row(v) - centre).norm() / (0.35 * size);
-            d.row(v) = 0.05 * size * std::exp(-r * r) * direction;
-        }
-        set.names.push_back("shape" + std::to_string(k / 2) + (k % 2 ? "_R" : "_L"));
-        set.deltas.push_back(std::move(d));
-    }
-    return set;
-}
+BlendshapeSet smoothBasis(const Mesh& mesh, int shapes) { return toolkit::makeDemoBasis(mesh, shapes, 0.35); }  // never cut: 3 radii span the box
 
 int nearestVertex(const Mesh& mesh, const Eigen::Vector3d& p) {
     Eigen::Index best;

@@ -14,9 +14,8 @@ Rig buildRig(const Mesh& mesh, const std::vector<FeaturePoint>& features, const 
 /// The runtime of buildRig's rig, the intermediates dropped.
 RigRuntime buildRuntime(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options = {}, const BlendshapeSet* basis = nullptr);
 
-/// `shapes` smooth blendshapes of `mesh` (Gaussian bumps of motion spread over its box,
-/// each along its own direction, 5% of the mesh's size at their peak), named in _L/_R
-/// pairs: a basis with an answer known everywhere, by position (copies of a vertex agree).
+/// `shapes` smooth blendshapes of `mesh` (toolkit::makeDemoBasis, wide bumps that move
+/// every vertex): a basis with an answer known everywhere, by position.
 BlendshapeSet smoothBasis(const Mesh& mesh, int shapes);
 
 /// Vertex of `mesh` nearest to p.

@@ -100,6 +100,11 @@ Result<CapturePlan> CapturePlan::create(const RigRuntime& rig, const RigFile& ri
     if (!(options.stabilize.rigidToleranceMetres > 0)) return makeOptionError(ErrorCode::InvalidInput, "stabilize", "the rigid tolerance is a positive length");
     if (!(options.streamRateHz > 0))
         return makeOptionError(ErrorCode::InvalidInput, "streamRateHz", "the stream's rate is a positive number of frames per second");
+    if (usesBlendshapes(options.solve.method) && rig.blendshapes.empty())
+        return makeOptionError(ErrorCode::Unsupported, "method",
+                               std::string(methodName(options.solve.method)) +
+                                   " solves the face's own blendshapes, and this rig has none: give it a basis (`facedrive rig --blendshapes DIR|FILE.glb`, "
+                                   "a glTF mesh with morph targets, or a \"blendshapes\" entry in the rig file)");
     if (!rig.supports(options.solve.method))
         return makeOptionError(ErrorCode::Unsupported, "method",
                                std::string("the rig was made without the tables of method ") + methodName(options.solve.method));

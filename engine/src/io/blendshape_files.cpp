@@ -31,8 +31,7 @@ Result<BlendshapeSet> fromGltf(const std::string& path, const Mesh& mesh) {
     }
     auto match = matchPoints(mesh.vertices, gltf->mesh.vertices, kSameVertex, "the mesh against " + path + "'s");
     if (!match)
-        return makeError(match.error().code,
-                         path + ": its mesh is not this mesh (" + match.error().message + "); a basis of another head is carried over by `facedrive transfer`");
+        return makeError(match.error().code, path + ": its mesh is not this mesh (" + match.error().message + "); a basis must be this head's own shapes");
     const Eigen::Matrix3d turn = match->transform.scale * match->transform.rotation;
     for (const Eigen::MatrixX3d& target : gltf->targets) {
         Eigen::MatrixX3d d(mesh.vertexCount(), 3);

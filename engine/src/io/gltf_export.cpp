@@ -316,8 +316,7 @@ Result<std::string> formatGlbWithBlendshapes(const Mesh& mesh, const std::vector
     for (size_t b = 0; b + 1 < table.blockStart.size(); ++b)
         for (uint32_t e = table.blockStart[b]; e < table.blockStart[b + 1]; ++e)
             for (int i = 0; i < kBlendshapeBlock && static_cast<int>(b) * kBlendshapeBlock + i < V; ++i)
-                for (int c = 0; c < 3; ++c)
-                    set.deltas[table.entryShape[e]][3 * (b * kBlendshapeBlock + i) + c] = table.entryDelta[e * 3 * kBlendshapeBlock + c * kBlendshapeBlock + i];
+                for (int c = 0; c < 3; ++c) set.deltas[table.entryShape[e]][3 * (b * kBlendshapeBlock + i) + c] = table.entryDelta[blendDeltaIndex(e, i, c)];
     set.weights.assign(K, std::vector<float>(frames.size()));
     // What the shapes leave of each frame (the interpolated residual): its principal
     // components as corrective targets, as few as keep what is left under the PCA's limit.

@@ -73,11 +73,11 @@ Result<BlendshapeReport> addBlendshapes(RigRuntime& runtime, const SurfacePoints
         const int first = b * kBlendshapeBlock, count = std::min(kBlendshapeBlock, V - first);
         for (int k = 0; k < K; ++k) {
             if (!(welded[k].middleRows(first, count).rowwise().norm().maxCoeff() > still)) continue;
+            const size_t e = table.entryShape.size();
             table.entryShape.push_back(static_cast<uint32_t>(k));
-            const size_t at = table.entryDelta.size();
-            table.entryDelta.resize(at + 3 * kBlendshapeBlock, 0.0f);
+            table.entryDelta.resize((e + 1) * 3 * kBlendshapeBlock, 0.0f);
             for (int i = 0; i < count; ++i)
-                for (int c = 0; c < 3; ++c) table.entryDelta[at + c * kBlendshapeBlock + i] = static_cast<float>(welded[k](first + i, c));
+                for (int c = 0; c < 3; ++c) table.entryDelta[blendDeltaIndex(e, i, c)] = static_cast<float>(welded[k](first + i, c));
         }
         table.blockStart.push_back(static_cast<uint32_t>(table.entryShape.size()));
     }

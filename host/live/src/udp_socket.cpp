@@ -95,8 +95,8 @@ Result<UdpSender> UdpSender::connect(const UdpAddress& address) {
     return UdpSender(fd);
 }
 
-Result<void> UdpSender::send(const std::vector<uint8_t>& datagram) {
-    if (::send(m_fd, datagram.data(), datagram.size(), 0) < 0) return socketError("send");
+Result<void> UdpSender::send(std::span<const uint8_t> datagram) {
+    if (::send(m_fd, datagram.data(), datagram.size(), MSG_DONTWAIT) < 0) return socketError("send");
     return {};
 }
 

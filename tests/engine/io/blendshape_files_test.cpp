@@ -50,7 +50,8 @@ TEST(BlendshapeFiles, AnObjFolderGivesOneShapePerFileNamedByItsStem) {
     ASSERT_TRUE(writeFileAtomically((dir / "wrong.obj").string(), formatObj(fewer, Eigen::MatrixX3i(face.mesh.triangles.topRows(3)))).ok());
     auto wrong = readBlendshapes(dir.string(), face.mesh);
     ASSERT_FALSE(wrong.ok());
-    EXPECT_NE(wrong.error().message.find("wrong.obj: " + std::to_string(face.mesh.vertexCount() - 2) + " vertices"), std::string::npos) << wrong.error().message;
+    EXPECT_NE(wrong.error().message.find("wrong.obj: " + std::to_string(face.mesh.vertexCount() - 2) + " vertices"), std::string::npos)
+        << wrong.error().message;
     fs::remove_all(dir);
 }
 

@@ -21,7 +21,7 @@ namespace fd {
 struct BlendStrengthChoice {
     double strength = 1.0;
     std::vector<std::pair<double, double>> errors;  ///< (strength, RMS error of the left-out markers, rig units)
-    int frames = 0;                                  ///< frames sampled
+    int frames = 0;                                 ///< frames sampled
 };
 
 /// Cross-validates the strength of `solve` (method blendshapes) over up to `sampleFrames`

@@ -17,12 +17,18 @@ void assemble(const BlendshapeBasis& basis, const Eigen::MatrixX3d& s, const Ble
     Eigen::MatrixXd& H = scratch.hessian;
     Eigen::VectorXd& b = scratch.target;
     H = basis.gram;
-    b.setZero(K);
+    Eigen::VectorXd& motion = scratch.motion;
+    motion.resize(3 * s.rows());
     for (Eigen::Index i = 0; i < s.rows(); ++i) {
-        const auto rows = basis.featureDeltas.middleRows(3 * i, 3);  // 3 x K
-        if (isMissing(s.row(i))) H.noalias() -= rows.transpose() * rows;
-        else b.noalias() += rows.transpose() * s.row(i).transpose();
+        if (isMissing(s.row(i))) {
+            const auto rows = basis.featureDeltas.middleRows(3 * i, 3);  // 3 x K
+            H.noalias() -= rows.transpose() * rows;
+            motion.segment<3>(3 * i).setZero();
+        } else {
+            motion.segment<3>(3 * i) = s.row(i).transpose();
+        }
     }
+    b.noalias() = basis.featureDeltas.transpose() * motion;  // one product: per feature, the products' overhead was most of the solve
     // A hair of ridge always: collinear shapes still give a positive definite system.
     H.diagonal().array() += sigma * (o.l2 + o.temporal + 1e-9);
     for (const auto& [l, r] : basis.mirrorPairs) {
@@ -43,10 +49,10 @@ Result<void> activeSet(const BlendshapeSolveOptions& o, double sigma, Eigen::Vec
     const int K = static_cast<int>(w.size());
     std::vector<signed char>& bound = scratch.bound;
     bound.resize(K);
+    scratch.freeShapes.reserve(K);  // once: a frame with more free shapes than any before must not grow it
     for (int k = 0; k < K; ++k) bound[k] = w[k] <= 0.0 ? -1 : w[k] >= 1.0 ? 1 : 0;
     scratch.factor.resize(K, K);
     scratch.rhs.resize(K);
-    scratch.step.resize(K);
     const double tolerance = 1e-10 * sigma;
     for (scratch.iterations = 0; scratch.iterations < o.maxIterations; ++scratch.iterations) {
         std::vector<int>& F = scratch.freeShapes;
@@ -85,7 +91,8 @@ Result<void> activeSet(const BlendshapeSolveOptions& o, double sigma, Eigen::Vec
             continue;
         }
         // Feasible: free the held shape whose gradient points most into the box.
-        scratch.gradient.noalias() = H * w - b;
+        scratch.gradient.noalias() = H * w;  // then - b: `H * w - b` would make a temporary
+        scratch.gradient -= b;
         int release = -1;
         double most = tolerance;
         for (int k = 0; k < K; ++k) {

@@ -108,23 +108,27 @@ Eigen::Vector3f biharmonicDisplacement(const RigTables& rig, const FrameParams& 
     return {sum[0], sum[1], sum[2]};
 }
 
-/// The blend of the frame's blendshapes for `count` <= kBlock vertices from `first` (a
-/// kBlock block lies inside one kBlendshapeBlock block), added to sx, sy, sz. Shapes at
-/// weight 0 are skipped: their deltas are not read.
-static_assert(kBlendshapeBlock % kBlock == 0, "a SIMD block lies inside one blendshape block");
-FD_SIMD_CLONES void blendBlock(const BlendshapeTable& table, const float* weights, int first, int count, float* sx, float* sy, float* sz) {
+/// The blend of the frame's blendshapes for the kBlock vertices from `first` (one group of
+/// lanes of a kBlendshapeBlock block), added to sx, sy, sz. Shapes at weight 0 are
+/// skipped: their deltas are not read.
+static_assert(kBlock == kBlendshapeLanes, "a SIMD block is one group of an entry's lanes");
+FD_SIMD_CLONES void blendBlock(const BlendshapeTable& table, const float* weights, int first, float* sx, float* sy, float* sz) {
     const size_t block = static_cast<size_t>(first / kBlendshapeBlock), lane = static_cast<size_t>(first % kBlendshapeBlock);
-    for (uint32_t e = table.blockStart[block]; e < table.blockStart[block + 1]; ++e) {
+    float ax[kBlock], ay[kBlock], az[kBlock];  // the sums stay in registers across the entries
+    for (int i = 0; i < kBlock; ++i) ax[i] = sx[i], ay[i] = sy[i], az[i] = sz[i];
+    const uint32_t end = table.blockStart[block + 1];
+    for (uint32_t e = table.blockStart[block]; e < end; ++e) {
         const float w = weights[table.entryShape[e]];
         if (w == 0.0f) continue;
-        const float* d = &table.entryDelta[static_cast<size_t>(e) * 3 * kBlendshapeBlock + lane];
+        const float* d = &table.entryDelta[blendDeltaIndex(e, lane, 0)];  // all 16 lanes: the deltas are zero past the last vertex
 #pragma omp simd
-        for (int i = 0; i < count; ++i) {
-            sx[i] += w * d[i];
-            sy[i] += w * d[kBlendshapeBlock + i];
-            sz[i] += w * d[2 * kBlendshapeBlock + i];
+        for (int i = 0; i < kBlock; ++i) {
+            ax[i] += w * d[i];
+            ay[i] += w * d[kBlendshapeLanes + i];
+            az[i] += w * d[2 * kBlendshapeLanes + i];
         }
     }
+    for (int i = 0; i < kBlock; ++i) sx[i] = ax[i], sy[i] = ay[i], sz[i] = az[i];
 }
 
 /// One face's frame, ready for its blocks of vertices to be evaluated on any thread.
@@ -154,7 +158,7 @@ struct FaceJob {
         if (local)
             pbwBlock(&rig.restX[first], &rig.restY[first], &rig.restZ[first], &rig.pbwFeature[3 * static_cast<size_t>(first)],
                      &rig.pbwWeight[3 * static_cast<size_t>(first)], frame, count, lx, ly, lz);
-        if (usesBlendshapes(frame.method)) blendBlock(rig.blendshapes, frame.weights.data(), first, count, gx, gy, gz);
+        if (usesBlendshapes(frame.method)) blendBlock(rig.blendshapes, frame.weights.data(), first, gx, gy, gz);
         for (int i = 0; i < count; ++i) {
             const int p = first + i;
             Eigen::Vector3f s(gx[i], gy[i], gz[i]);

@@ -36,7 +36,8 @@ struct BlendshapeSolveOptions {
 /// What a solve reuses: sized on the first frame, then nothing is allocated.
 struct BlendshapeScratch {
     Eigen::MatrixXd hessian, factor;
-    Eigen::VectorXd gradient, rhs, target, step;
+    Eigen::VectorXd gradient, rhs, target;
+    Eigen::VectorXd motion;  // 3n: the present features' displacements, 0 for missing ones
     std::vector<int> freeShapes;
     std::vector<signed char> bound;  // per shape: -1 held at 0, +1 held at 1, 0 free
     int iterations = 0;              ///< of the last solve

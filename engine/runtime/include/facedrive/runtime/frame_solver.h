@@ -29,6 +29,8 @@ public:
     void reset() { m_scratch.previousWeights.resize(0); }
 
     const FrameSolveOptions& options() const { return m_options; }
+    /// The blendshape solver's iterations in the last frame (active-set steps or sweeps).
+    int lastIterations() const { return m_scratch.blend.iterations; }
     const RigRuntime& rig() const { return *m_rig; }
 
 private:

@@ -45,6 +45,9 @@ struct RigRuntime {
     int featureIndex(const std::string& name) const;
     /// Whether the tables `method` reads were built.
     bool supports(DeformationMethod method) const;
+    /// What to run when nobody says: the face's own expressions where it has them
+    /// (blendshapes), else kDefaultMethod.
+    DeformationMethod defaultMethod() const { return blendshapes.empty() ? kDefaultMethod : DeformationMethod::Blendshapes; }
 };
 
 }  // namespace fd

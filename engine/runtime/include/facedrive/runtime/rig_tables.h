@@ -15,14 +15,19 @@ namespace fd {
 /// Biharmonic weights kept per vertex; the dropped ones are tiny (docs/FIDELITY.md).
 inline constexpr int kBiharmonicWeightsPerVertex = 16;
 
-/// Vertices per block of the blendshape table (BlendshapeTable).
+/// Vertices per block of the blendshape table (BlendshapeTable), and per group of lanes
+/// inside one entry.
 inline constexpr int kBlendshapeBlock = 64;
+inline constexpr int kBlendshapeLanes = 16;
 
 /// Every blendshape's motion of every vertex, stored sparse per shape in blocks of
 /// kBlendshapeBlock consecutive vertices: for each block, the shapes that move one of its
-/// vertices, each with the block's deltas laid out x[64], y[64], z[64]. A shape that
-/// moves none of a block's vertices costs that block nothing, and the evaluators skip the
-/// shapes whose weight is 0 in a frame (most ARKit weights are, most of the time).
+/// vertices, each with the block's deltas in groups of 16 vertices, x[16] y[16] z[16]
+/// (blendDeltaIndex). A group is 192 contiguous bytes: the CPU's 16-vertex SIMD block
+/// reads three adjacent cache lines per entry, a GPU subgroup whole 64-byte segments. A
+/// shape that moves none of a block's vertices costs that block nothing, and the
+/// evaluators skip the shapes whose weight is 0 in a frame (most ARKit weights are, most
+/// of the time).
 struct BlendshapeTable {
     int shapeCount = 0;
     std::vector<uint32_t> blockStart;  ///< blocks + 1: the first entry of each block
@@ -31,6 +36,12 @@ struct BlendshapeTable {
     bool empty() const { return shapeCount == 0; }
     size_t entryCount() const { return entryShape.size(); }
 };
+
+/// Where entry `e`'s delta of the block's vertex `lane` (0..63) along axis `c` lies in
+/// entryDelta (shaders/deform_vertex.glsl computes the same).
+constexpr size_t blendDeltaIndex(size_t e, size_t lane, int c) {
+    return e * 3 * kBlendshapeBlock + lane / kBlendshapeLanes * 3 * kBlendshapeLanes + static_cast<size_t>(c) * kBlendshapeLanes + lane % kBlendshapeLanes;
+}
 
 /// Flat, float, evaluator-ready copy of a rig. Row-major.
 struct RigTables {

@@ -31,6 +31,8 @@ public:
 
     const FrameParams& params() const { return m_params; }
     const LiveCounts& counts() const { return m_counts; }
+    /// The frame number of the last applied frame, as the sender numbered it.
+    int32_t lastAppliedNumber() const { return m_lastApplied; }
     const std::string& lastRejection() const { return m_lastRejection; }
     long unknownLabels() const { return m_capture.unknownLabels(); }
     long heldSamples() const { return m_capture.heldSamples(); }

@@ -26,6 +26,8 @@ std::string udpUrl(const UdpAddress& address);
 
 /// Datagrams larger than this are truncated by the receiver (and then fail to decode).
 constexpr size_t kMaxDatagramBytes = 65536;
+/// The largest datagram UDP over IPv4 can send.
+constexpr size_t kMaxUdpPayloadBytes = 65507;
 
 class UdpReceiver {
 public:
@@ -52,8 +54,8 @@ private:
 class UdpSender {
 public:
     static Result<UdpSender> connect(const UdpAddress& address);
-    /// Sends one datagram; a refused or full socket is an error (the caller may go on).
-    Result<void> send(const std::vector<uint8_t>& datagram);
+    /// Sends one datagram without waiting; a refused or full socket is an error (the caller may go on).
+    Result<void> send(std::span<const uint8_t> datagram);
 
     UdpSender(UdpSender&& other) noexcept;
     UdpSender& operator=(UdpSender&&) = delete;

@@ -20,7 +20,7 @@ struct LeaveOneOutFigures {
     /// vertex and frame: 0 the method knows each marker from the others, 1 no better
     /// than leaving that skin at rest.
     double unexplained = 0.0;
-    double meanError = 0.0;  ///< mean |left out - seen|, rig units
+    double meanError = 0.0;                                 ///< mean |left out - seen|, rig units
     std::vector<std::pair<std::string, double>> perMarker;  ///< RMS error per feature, worst first
     int frames = 0;
 };
