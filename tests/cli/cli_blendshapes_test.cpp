@@ -40,8 +40,8 @@ protected:
 };
 
 TEST_F(CliBlendshapes, RigTakesABasisAndAnimateWritesItsWeightsAndOwnTargets) {
-    const auto rig = runFacedrive("rig --mesh " + dir + "/face.obj --mocap " + dir + "/capture.csv --blendshapes " + dir + "/shapes --out " + dir +
-                                  "/rig_shapes.json");
+    const auto rig =
+        runFacedrive("rig --mesh " + dir + "/face.obj --mocap " + dir + "/capture.csv --blendshapes " + dir + "/shapes --out " + dir + "/rig_shapes.json");
     ASSERT_EQ(rig.exitCode, 0) << rig.output;
     EXPECT_NE(rig.output.find("blendshapes: 4 from"), std::string::npos) << rig.output;
     EXPECT_EQ(nlohmann::json::parse(readText(dir + "/rig_shapes.json"))["blendshapes"], "shapes");  // beside the rig file: relative
@@ -72,13 +72,15 @@ TEST_F(CliBlendshapes, RigTakesABasisAndAnimateWritesItsWeightsAndOwnTargets) {
 // A glTF written by gltfpack (EXT_meshopt_compression, KHR_mesh_quantization) is a mesh
 // with morph targets: `rig --mesh` takes its targets as the basis, and animate runs on it.
 TEST_F(CliBlendshapes, AGlbPackedByGltfpackIsARigsMeshAndBasis) {
-    if (runCommand("command -v gltfpack").exitCode != 0) GTEST_SKIP() << "gltfpack is not installed (apt package gltfpack; scripts/install_deps.sh tests installs it)";
+    if (runCommand("command -v gltfpack").exitCode != 0)
+        GTEST_SKIP() << "gltfpack is not installed (apt package gltfpack; scripts/install_deps.sh tests installs it)";
     nlohmann::json rigFile = nlohmann::json::parse(readText(dir + "/rig.json"));
     rigFile["blendshapes"] = "shapes";
     writeText(dir + "/rig_shapes.json", rigFile.dump());
-    ASSERT_EQ(runFacedrive("animate --rig " + dir + "/rig_shapes.json --mocap " + dir + "/capture.csv --method blendshapes-only --out " + dir + "/own.glb --quiet")
-                  .exitCode,
-              0);
+    ASSERT_EQ(
+        runFacedrive("animate --rig " + dir + "/rig_shapes.json --mocap " + dir + "/capture.csv --method blendshapes-only --out " + dir + "/own.glb --quiet")
+            .exitCode,
+        0);
     const auto pack = runCommand("gltfpack -i " + dir + "/own.glb -o " + dir + "/packed.glb -c");
     ASSERT_EQ(pack.exitCode, 0) << pack.output;
     const auto rig = runFacedrive("rig --mesh " + dir + "/packed.glb --mocap " + dir + "/capture.csv --out " + dir + "/rig_packed.json");
@@ -95,15 +97,15 @@ TEST_F(CliBlendshapes, AGlbPackedByGltfpackIsARigsMeshAndBasis) {
 
 TEST_F(CliBlendshapes, ABlendshapeMethodOnARigWithoutABasisSaysHowToGiveOne) {
     for (const char* method : {"blendshapes", "blendshapes-only"}) {
-        const auto run =
-            runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --method " + method + " --out " + dir + "/none.pc2");
+        const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --method " + method + " --out " + dir + "/none.pc2");
         EXPECT_EQ(run.exitCode, 1) << run.output;
         EXPECT_NE(run.output.find("--method: " + std::string(method) + " solves the face's own blendshapes, and this rig has none"), std::string::npos)
             << run.output;
         EXPECT_NE(run.output.find("rig --blendshapes"), std::string::npos) << run.output;
         EXPECT_FALSE(fs::exists(dir + "/none.pc2"));
     }
-    const auto weights = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --weights-out " + dir + "/w.csv --out " + dir + "/x.pc2");
+    const auto weights =
+        runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --weights-out " + dir + "/w.csv --out " + dir + "/x.pc2");
     EXPECT_EQ(weights.exitCode, 1) << weights.output;
     EXPECT_FALSE(fs::exists(dir + "/w.csv"));
 }
