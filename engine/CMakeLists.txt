@@ -55,8 +55,11 @@ add_library(facedrive_engine STATIC
   src/io/morph_targets.cpp
   src/io/obj_sequence.cpp
   src/io/point_cache.cpp
+  src/io/precompute_settings.cpp
   src/io/rig_file.cpp
+  src/io/rig_baking.cpp
   src/io/rig_loading.cpp
+  src/io/rig_making.cpp
   src/io/weight_tracks.cpp
 )
 add_library(facedrive::engine ALIAS facedrive_engine)

@@ -114,7 +114,7 @@ int runFacesBench(const FacesBenchArgs& args) {
     }
     const DeformationMethod method = *parseMethod(args.method);
     const toolkit::DemoFace face = toolkit::makeDemoFaceOfSize(args.vertices);
-    auto built = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, args.features), rigOptionsFrom(DeformationArgs{}, {method}));
+    auto built = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, args.features), rigOptions(PrecomputeSettings{}, {method}));
     if (!built) return reportError(built.error());
     const RigRuntime& rig = built->runtime;
     std::unique_ptr<standalone::StandaloneDevice> device;

@@ -183,7 +183,7 @@ int runBench(const BenchArgs& args) {
                 // Shapes as local as a face's own: on the Face Cap head a shape's table has
                 // entries in 30% of the blocks; bumps of radius 0.1 give about as many.
                 const BlendshapeSet basis = toolkit::makeDemoBasis(face.mesh, args.shapes, 0.1);
-                auto rig = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, n), rigOptionsFrom(DeformationArgs{}, {method}),
+                auto rig = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, n), rigOptions(PrecomputeSettings{}, {method}),
                                       usesBlendshapes(method) ? &basis : nullptr);
                 if (!rig) return reportError(rig.error());
                 rigs.emplace_back("procedural face", LoadedRig{{}, std::move(rig->runtime), rig->timings, std::nullopt, rig->timings.total()});

@@ -85,7 +85,8 @@ int runRender(const RenderArgs& args) {
     const DeformationMethod weightsOf = *parseMethod(args.method);  // CLI11 has checked the name
     std::vector<DeformationMethod> needs;                           // the tables beyond PBW's that the picture shows
     if (coloring == preview::PreviewColoring::Weights && weightsOf == DeformationMethod::Biharmonic) needs.push_back(weightsOf);
-    auto loaded = loadRigInput(args.rig, args.mesh, DeformationArgs{}, needs);
+    const DeformationArgs defaults;
+    auto loaded = loadRigInput(args.rig, args.mesh, defaults, needs);
     if (!loaded) return reportError(loaded.error());
     const RigFile* rigFile = &loaded->file;
     const RigRuntime* rig = &loaded->runtime;

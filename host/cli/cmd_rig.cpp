@@ -1,23 +1,11 @@
 // `facedrive rig`: make a rig file from a mesh and a capture's neutral frame.
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <iostream>
 #include <memory>
-#include <optional>
 
-#include <facedrive/capture/capture_plan.h>
-#include <facedrive/capture/mocap_reader.h>
-#include <facedrive/capture/rig_fitting.h>
-#include <facedrive/core/atomic_file.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
-#include <facedrive/core/units.h>
-#include <facedrive/io/blendshape_files.h>
-#include <facedrive/io/gltf_mesh.h>
-#include <facedrive/io/mesh_file.h>
-#include <facedrive/io/rig_file.h>
-#include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/io/rig_making.h>
 #include "commands.h"
 #include "deformation_options.h"
 
@@ -72,105 +60,50 @@ std::string axisName(const Eigen::Vector3d& v) {
     return text;
 }
 
-/// The shapes of `basis` that move none of `features` (the markers cannot call for them).
-std::vector<std::string> silentShapes(const BlendshapeSet& basis, const Mesh& mesh, const std::vector<FeaturePoint>& features) {
-    std::vector<std::string> silent;
-    const double still = 1e-7 * boundingBoxDiagonal(mesh.vertices);
-    for (size_t k = 0; k < basis.names.size(); ++k) {
-        double moves = 0;
-        for (const FeaturePoint& f : features) moves = std::max(moves, basis.deltas[k].row(f.vertex).norm());
-        if (!(moves > still)) silent.push_back(basis.names[k]);
-    }
-    return silent;
-}
-
 int runRig(const RigArgs& args) {
-    auto mesh = readMeshFile(args.mesh);
-    if (!mesh) return reportError(mesh.error());
-    // The mesh's units: --units, else the one in which it is a human head's size, else glTF's
-    // metres or the OBJ default, centimetres.
-    std::string units = args.units, unitsHow = "given";
-    if (units.empty()) {
-        const double diagonal = boundingBoxDiagonal(mesh->vertices);
-        if (auto inferred = inferFaceUnits(diagonal)) {
-            char how[96];
-            std::snprintf(how, sizeof how, "inferred: the mesh spans %.3g cm", diagonal * *metresPerUnit(*inferred) * 100.0);
-            units = *inferred, unitsHow = how;
-        } else {
-            units = isGltfPath(args.mesh) ? "m" : "cm";
-            unitsHow = std::string(isGltfPath(args.mesh) ? "glTF's" : "the default") + "; its size is no human head's in any unit (give --units)";
-        }
-    }
-    // The basis: --blendshapes, else a glTF mesh's own morph targets.
-    std::string basisPath = args.blendshapes;
-    std::optional<BlendshapeSet> basis;
-    if (basisPath.empty() && isGltfPath(args.mesh)) {
-        auto own = readBlendshapes(args.mesh, *mesh);
-        if (own) basisPath = args.mesh, basis = std::move(*own);
-    } else if (!basisPath.empty()) {
-        auto read = readBlendshapes(basisPath, *mesh);
-        if (!read) return reportError(read.error());
-        basis = std::move(*read);
-    }
-    auto capture = readMocap(args.mocap);
-    if (!capture) return reportError(capture.error());
-    if (!args.quiet)
-        for (const auto& w : capture->warnings) reportWarning(args.mocap + ": " + w);
     auto landmarks = parseLandmarks(args.landmarks);
     if (!landmarks) return reportError(landmarks.error());
-    const CaptureUnits decided = decideCaptureUnits(args.capture.mocapUnits, *capture, args.frame, units);
-    const std::string& captureUnits = decided.units;
-    RigFitOptions options;
-    options.frame = args.frame;
-    options.unitScale = *metresPerUnit(captureUnits) / *metresPerUnit(units);
-    options.landmarks = *landmarks;
-    options.captureUp = capture->upAxis;
-    auto fit = fitMarkersToMesh(*mesh, *capture, options, args.mocap);
-    if (!fit) return reportError(fit.error());
-
-    RigFile rig;
-    rig.units = units;
-    rig.features = fit->features;
-    auto stabilization = chooseStabilizers(capturePlanOptions(args.capture).stabilize, {}, *capture, args.mocap, captureUnits);
-    if (!stabilization) return reportError(stabilization.error());
-    rig.stabilize = stabilization->labels;
-    rig.alpha = 0.5;
-    namespace fs = std::filesystem;
-    const fs::path outDir = fs::absolute(args.out).parent_path();
-    const std::string meshPath = fs::relative(fs::absolute(args.mesh), outDir).string();
-    const std::string writtenBasis = basis ? fs::relative(fs::absolute(basisPath), outDir).string() : "";
-    if (auto written = writeFileAtomically(args.out, formatRigFile(rig, meshPath, writtenBasis)); !written) return reportError(written.error());
-    if (!args.quiet) {
-        const SimilarityTransform& T = fit->transform;
-        const double scale = T.scale * options.unitScale;  // capture units -> mesh units
-        std::printf("facedrive rig: %zu of %d markers of %s on %s as features\n", fit->features.size(), capture->markerCount(), printable(args.mocap).c_str(),
-                    printable(args.mesh).c_str());
-        std::printf("  alignment:  %s; capture +X -> mesh %s, +Y -> %s, +Z -> %s\n",
-                    landmarks->empty() ? ("searched (" + std::to_string(fit->startsTried) + " starts)").c_str() : "from the landmarks",
-                    axisName(T.rotation.col(0)).c_str(), axisName(T.rotation.col(1)).c_str(), axisName(T.rotation.col(2)).c_str());
-        std::printf("  units:      mesh %s (%s), capture %s (%s)\n", units.c_str(), unitsHow.c_str(), captureUnits.c_str(), decided.how.c_str());
-        std::printf("  scale:      1 %s of the capture = %.5g %s of the mesh (%.4g times what the units say)\n", captureUnits.c_str(), scale, units.c_str(),
-                    T.scale);
-        std::printf("  offset:     (%.4g, %.4g, %.4g) %s\n", T.translation.x(), T.translation.y(), T.translation.z(), units.c_str());
-        std::printf("  residuals:  distance from the surface in mean marker spacings (%.4g %s)\n", fit->markerSpacing, units.c_str());
-        for (size_t i = 0; i < fit->features.size(); ++i)
-            std::printf("    %-24s vertex %6d  %.3f\n", printable(fit->features[i].name).c_str(), fit->features[i].vertex,
-                        fit->residuals[i] / fit->markerSpacing);
-        for (size_t i = 0; i < fit->offSkin.size(); ++i)
-            std::printf("    %-24s off the skin %.3f: not a feature\n", printable(fit->offSkin[i]).c_str(), fit->offSkinResiduals[i] / fit->markerSpacing);
-        std::printf("  stabilise:  %s\n", stabilization->text().c_str());
-        if (basis) {
-            const std::vector<std::string> silent = silentShapes(*basis, *mesh, fit->features);
-            std::printf("  blendshapes: %zu from %s", basis->names.size(), printable(basisPath).c_str());
-            if (!silent.empty()) {
-                std::printf("; %zu move no feature (the markers cannot call for them):", silent.size());
-                for (const auto& name : silent) std::printf(" %s", quote(name).c_str());
-            }
-            std::printf("\n");
+    RigRequest request;
+    request.meshPath = args.mesh, request.capturePath = args.mocap, request.blendshapesPath = args.blendshapes, request.outPath = args.out;
+    request.frame = args.frame;
+    request.landmarks = *landmarks;
+    request.units = args.units;
+    request.captureUnits = args.capture.mocapUnits;
+    request.stabilize = capturePlanOptions(args.capture).stabilize;
+    auto made = makeRig(request);
+    if (!made) return reportError(made.error());
+    if (args.quiet) return 0;
+    for (const auto& w : made->captureWarnings) reportWarning(args.mocap + ": " + w);
+    const RigFit& fit = made->fit;
+    const SimilarityTransform& T = fit.transform;
+    const std::string& units = made->rig.units;
+    const std::string& captureUnits = made->captureUnits.units;
+    std::printf("facedrive rig: %zu of %d markers of %s on %s as features\n", fit.features.size(), made->captureMarkers, printable(args.mocap).c_str(),
+                printable(args.mesh).c_str());
+    std::printf("  alignment:  %s; capture +X -> mesh %s, +Y -> %s, +Z -> %s\n",
+                landmarks->empty() ? ("searched (" + std::to_string(fit.startsTried) + " starts)").c_str() : "from the landmarks",
+                axisName(T.rotation.col(0)).c_str(), axisName(T.rotation.col(1)).c_str(), axisName(T.rotation.col(2)).c_str());
+    std::printf("  units:      mesh %s (%s%s), capture %s (%s)\n", units.c_str(), made->unitsHow.c_str(), made->unitsUnsure ? " (give --units)" : "",
+                captureUnits.c_str(), made->captureUnits.how.c_str());
+    std::printf("  scale:      1 %s of the capture = %.5g %s of the mesh (%.4g times what the units say)\n", captureUnits.c_str(), T.scale * made->unitScale,
+                units.c_str(), T.scale);
+    std::printf("  offset:     (%.4g, %.4g, %.4g) %s\n", T.translation.x(), T.translation.y(), T.translation.z(), units.c_str());
+    std::printf("  residuals:  distance from the surface in mean marker spacings (%.4g %s)\n", fit.markerSpacing, units.c_str());
+    for (size_t i = 0; i < fit.features.size(); ++i)
+        std::printf("    %-24s vertex %6d  %.3f\n", printable(fit.features[i].name).c_str(), fit.features[i].vertex, fit.residuals[i] / fit.markerSpacing);
+    for (size_t i = 0; i < fit.offSkin.size(); ++i)
+        std::printf("    %-24s off the skin %.3f: not a feature\n", printable(fit.offSkin[i]).c_str(), fit.offSkinResiduals[i] / fit.markerSpacing);
+    std::printf("  stabilise:  %s\n", made->stabilization.text().c_str());
+    if (!made->blendshapesPath.empty()) {
+        std::printf("  blendshapes: %d from %s", made->blendshapes, printable(made->blendshapesPath).c_str());
+        if (!made->silentShapes.empty()) {
+            std::printf("; %zu move no feature (the markers cannot call for them):", made->silentShapes.size());
+            for (const auto& name : made->silentShapes) std::printf(" %s", quote(name).c_str());
         }
-        if (!stabilization->warning.empty()) reportWarning(stabilization->warning, "stabilize");
-        std::printf("wrote %s\n", printable(args.out).c_str());
+        std::printf("\n");
     }
+    if (!made->stabilization.warning.empty()) reportWarning(made->stabilization.warning, "stabilize");
+    std::printf("wrote %s\n", printable(args.out).c_str());
     return 0;
 }
 

@@ -11,19 +11,19 @@ namespace fd::cli {
 void addPrecomputeOptions(CLI::App* app, DeformationArgs& a) {
     // Each records that it was given: a baked rig's precompute cannot change.
     const auto given = [&a](const char* name) { return [&a, name](const std::string&) { a.precomputeGiven.emplace_back(name); }; };
-    app->add_option("--geodesics", a.geodesics, "Geodesic solver: marching (exact unfolding, default) or heat (Crane et al. 2013)")
+    app->add_option("--geodesics", a.precompute.geodesics, "Geodesic solver: marching (exact unfolding, default) or heat (Crane et al. 2013)")
         ->check(CLI::IsMember({"marching", "heat"}))
         ->capture_default_str()
         ->each(given("--geodesics"));
-    app->add_option("--pbw-weights", a.pbwWeights, "PBW weight reading: cos (default) or sin (the literal scramble)")
+    app->add_option("--pbw-weights", a.precompute.pbwWeights, "PBW weight reading: cos (default) or sin (the literal scramble)")
         ->check(CLI::IsMember({"cos", "sin"}))
         ->capture_default_str()
         ->each(given("--pbw-weights"));
-    app->add_option("--grbf-kernel", a.grbfKernel, "GRBF kernel")
+    app->add_option("--grbf-kernel", a.precompute.grbfKernel, "GRBF kernel")
         ->check(CLI::IsMember({"multiquadric", "inverse-multiquadric"}))
         ->capture_default_str()
         ->each(given("--grbf-kernel"));
-    app->add_option("--biharmonic-length", a.biharmonicLength,
+    app->add_option("--biharmonic-length", a.precompute.biharmonicLength,
                     "Screening length of the biharmonic method in rig units (default 0: mean distance between neighbouring features)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str()
@@ -78,36 +78,6 @@ std::vector<std::string> methodNames() {
 }
 
 MethodChoice methodChoice(const std::string& name) { return {name.empty() ? std::nullopt : parseMethod(name)}; }
-
-RigOptions rigOptionsFrom(const DeformationArgs& a, const std::vector<DeformationMethod>& methods) {
-    const auto uses = [&](DeformationMethod m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
-    RigOptions o;
-    o.geodesics.method = a.geodesics == "heat" ? GeodesicMethod::Heat : GeodesicMethod::Marching;
-    o.pbw.reading = a.pbwWeights == "sin" ? PbwWeightReading::Sin : PbwWeightReading::Cos;
-    o.grbfKernel = a.grbfKernel == "inverse-multiquadric" ? RadialKernel::InverseMultiquadric : RadialKernel::Multiquadric;
-    o.biharmonic.screeningLength = a.biharmonicLength;
-    o.buildGrbf = uses(DeformationMethod::Grbf);
-    o.buildBiharmonic = uses(DeformationMethod::Biharmonic) || uses(DeformationMethod::Blendshapes);  // the blendshapes' residual
-    return o;
-}
-
-namespace {
-std::string shortNumber(double value) {
-    char text[32];
-    std::snprintf(text, sizeof text, "%.6g", value);
-    return text;
-}
-}  // namespace
-
-std::string precomputeText(const DeformationArgs& a, const std::vector<DeformationMethod>& methods, std::optional<double> biharmonicLength) {
-    std::string text = "geodesics " + a.geodesics + ", pbw-weights " + a.pbwWeights;
-    const auto uses = [&](DeformationMethod m) { return std::find(methods.begin(), methods.end(), m) != methods.end(); };
-    if (uses(DeformationMethod::Grbf)) text += ", grbf-kernel " + a.grbfKernel;
-    if (biharmonicLength) text += ", biharmonic-length " + shortNumber(*biharmonicLength) + (a.biharmonicLength > 0 ? "" : " (automatic)");
-    text += "; methods";
-    for (DeformationMethod m : methods) text += std::string(" ") + methodName(m);
-    return text;
-}
 
 CapturePlanOptions capturePlanOptions(const DeformationArgs& a) {
     CapturePlanOptions o;

@@ -11,6 +11,7 @@
 
 #include <facedrive/capture/capture_plan.h>
 #include <facedrive/core/result.h>
+#include <facedrive/io/precompute_settings.h>
 #include <facedrive/io/rig_file.h>
 #include <facedrive/precompute/rig.h>
 #include <facedrive/runtime/deformation_method.h>
@@ -19,9 +20,7 @@ namespace fd::cli {
 
 /// Raw option values as typed.
 struct DeformationArgs {
-    std::string geodesics = "marching";
-    std::string pbwWeights = "cos";
-    std::string grbfKernel = "multiquadric";
+    PrecomputeSettings precompute;
     std::string retarget = "spatial";
     std::string retargetRadius = "centre";
     int neutralFrame = 0;
@@ -29,7 +28,6 @@ struct DeformationArgs {
     double rigidToleranceMm = 2.0;  ///< --stabilize auto: how constant "rigid" distances are (mm)
     int maxGapFrames = 10;
     std::string mocapUnits;              ///< empty: the capture file's units, else the rig's
-    double biharmonicLength = 0.0;       ///< 0: automatic
     BlendshapeSolveOptions blendshapes;  ///< --blendshape-l2, -l1, -temporal, -symmetry
     std::string blendshapeSolver = "active-set";
     double blendshapeStrength = -1.0;          ///< < 0: cross-validated per take
@@ -43,14 +41,6 @@ void addPrecomputeOptions(CLI::App* app, DeformationArgs& args);
 /// Registers the precompute's options and --retarget, --retarget-radius, --neutral-frame,
 /// --stabilize, --max-gap and --mocap-units on `app`.
 void addDeformationOptions(CLI::App* app, DeformationArgs& args);
-
-/// The rig options the arguments select; the tables only some methods need are built
-/// when one of `methods` needs them.
-RigOptions rigOptionsFrom(const DeformationArgs& args, const std::vector<DeformationMethod>& methods);
-
-/// The precompute's options as text, as a baked rig records them: "geodesics marching,
-/// pbw-weights cos, biharmonic-length 1.2 (automatic); methods hybrid biharmonic".
-std::string precomputeText(const DeformationArgs& args, const std::vector<DeformationMethod>& methods, std::optional<double> biharmonicLength);
 
 /// Every method's name, for --method checks.
 std::vector<std::string> methodNames();

@@ -11,12 +11,26 @@
 namespace fd::cli {
 
 std::string flagOf(const std::string& option) {
-    static const std::map<std::string, std::string> flags = {
-        {"labelMap", "--label-map"},  {"captureUnits", "--mocap-units"}, {"neutralFrame", "--neutral-frame"},
-        {"smoothFrames", "--smooth"}, {"maxGapFrames", "--max-gap"},     {"stabilize", "--stabilize"},
-        {"resampleHz", "--fps"},      {"maxJump", "--max-jump"},         {"maxDisplacement", "--max-displacement"},
-        {"strict", "--strict"},       {"landmarks", "--landmarks"},      {"method", "--method"},
-        {"streamRateHz", "--rate"},   {"backend", "--backend"}};
+    static const std::map<std::string, std::string> flags = {{"labelMap", "--label-map"},
+                                                             {"captureUnits", "--mocap-units"},
+                                                             {"neutralFrame", "--neutral-frame"},
+                                                             {"smoothFrames", "--smooth"},
+                                                             {"maxGapFrames", "--max-gap"},
+                                                             {"stabilize", "--stabilize"},
+                                                             {"resampleHz", "--fps"},
+                                                             {"maxJump", "--max-jump"},
+                                                             {"maxDisplacement", "--max-displacement"},
+                                                             {"strict", "--strict"},
+                                                             {"landmarks", "--landmarks"},
+                                                             {"method", "--method"},
+                                                             {"streamRateHz", "--rate"},
+                                                             {"backend", "--backend"},
+                                                             {"units", "--units"},
+                                                             {"outPath", "--out"},
+                                                             {"geodesics", "--geodesics"},
+                                                             {"pbwWeights", "--pbw-weights"},
+                                                             {"grbfKernel", "--grbf-kernel"},
+                                                             {"biharmonicLength", "--biharmonic-length"}};
     const auto at = flags.find(option);
     return at == flags.end() ? "" : at->second;
 }

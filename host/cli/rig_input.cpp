@@ -13,7 +13,7 @@ void addRigInputOptions(CLI::App* app, std::string& rig, std::string& mesh, bool
 }
 
 Result<LoadedRig> loadRigInput(const std::string& rig, const std::string& mesh, const DeformationArgs& args, const std::vector<DeformationMethod>& methods) {
-    auto loaded = loadRig(rig, rigOptionsFrom(args, methods), mesh);
+    auto loaded = loadRig(rig, rigOptions(args.precompute, methods), mesh);
     if (!loaded) return loaded.error();
     if (loaded->bakedWith) {
         if (!args.precomputeGiven.empty())

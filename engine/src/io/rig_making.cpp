@@ -1,0 +1,101 @@
+#include <facedrive/io/rig_making.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include <facedrive/capture/mocap_reader.h>
+#include <facedrive/core/atomic_file.h>
+#include <facedrive/core/units.h>
+#include <facedrive/io/blendshape_files.h>
+#include <facedrive/io/gltf_mesh.h>
+#include <facedrive/io/mesh_file.h>
+#include <facedrive/mesh/mesh_topology.h>
+
+namespace fd {
+namespace {
+
+/// The shapes of `basis` that move none of `features`.
+std::vector<std::string> silentShapes(const BlendshapeSet& basis, const Mesh& mesh, const std::vector<FeaturePoint>& features) {
+    std::vector<std::string> silent;
+    const double still = 1e-7 * boundingBoxDiagonal(mesh.vertices);
+    for (size_t k = 0; k < basis.names.size(); ++k) {
+        double moves = 0;
+        for (const FeaturePoint& f : features) moves = std::max(moves, basis.deltas[k].row(f.vertex).norm());
+        if (!(moves > still)) silent.push_back(basis.names[k]);
+    }
+    return silent;
+}
+
+}  // namespace
+
+Result<MadeRig> makeRig(const RigRequest& request) {
+    if (request.outPath.empty()) return makeOptionError(ErrorCode::InvalidInput, "outPath", "a rig needs a file to be written to");
+    if (!request.units.empty() && !metresPerUnit(request.units))
+        return makeOptionError(ErrorCode::InvalidInput, "units", "\"" + request.units + "\" is not a unit (mm, cm or m)");
+    auto mesh = readMeshFile(request.meshPath);
+    if (!mesh) return mesh.error();
+    MadeRig made;
+    // The mesh's units: given, else the one in which it is a human head's size, else glTF's
+    // metres or the OBJ default, centimetres.
+    std::string units = request.units;
+    made.unitsHow = "given";
+    if (units.empty()) {
+        const double diagonal = boundingBoxDiagonal(mesh->vertices);
+        if (auto inferred = inferFaceUnits(diagonal)) {
+            char how[96];
+            std::snprintf(how, sizeof how, "inferred: the mesh spans %.3g cm", diagonal * *metresPerUnit(*inferred) * 100.0);
+            units = *inferred, made.unitsHow = how;
+        } else {
+            units = isGltfPath(request.meshPath) ? "m" : "cm";
+            made.unitsHow = std::string(isGltfPath(request.meshPath) ? "glTF's" : "the default") + "; its size is no human head's in any unit";
+            made.unitsUnsure = true;
+        }
+    }
+    // The basis: the one given, else a glTF mesh's own morph targets.
+    std::optional<BlendshapeSet> basis;
+    made.blendshapesPath = request.blendshapesPath;
+    if (made.blendshapesPath.empty() && isGltfPath(request.meshPath)) {
+        if (auto own = readBlendshapes(request.meshPath, *mesh)) made.blendshapesPath = request.meshPath, basis = std::move(*own);
+    } else if (!made.blendshapesPath.empty()) {
+        auto read = readBlendshapes(made.blendshapesPath, *mesh);
+        if (!read) return read.error();
+        basis = std::move(*read);
+    }
+    auto capture = readMocap(request.capturePath);
+    if (!capture) return capture.error();
+    made.captureWarnings = capture->warnings;
+    made.captureMarkers = capture->markerCount();
+    made.captureUnits = decideCaptureUnits(request.captureUnits, *capture, request.frame, units);
+    RigFitOptions options;
+    options.frame = request.frame;
+    made.unitScale = options.unitScale = *metresPerUnit(made.captureUnits.units) / *metresPerUnit(units);
+    options.landmarks = request.landmarks;
+    options.captureUp = capture->upAxis;
+    auto fit = fitMarkersToMesh(*mesh, *capture, options, request.capturePath);
+    if (!fit) return fit.error();
+    made.fit = std::move(*fit);
+    auto stabilization = chooseStabilizers(request.stabilize, {}, *capture, request.capturePath, made.captureUnits.units);
+    if (!stabilization) return stabilization.error();
+    made.stabilization = std::move(*stabilization);
+
+    made.rig.path = request.outPath;
+    made.rig.meshPath = request.meshPath;
+    made.rig.blendshapesPath = made.blendshapesPath;
+    made.rig.units = units;
+    made.rig.features = made.fit.features;
+    made.rig.stabilize = made.stabilization.labels;
+    made.rig.alpha = 0.5;
+    if (basis) {
+        made.blendshapes = static_cast<int>(basis->names.size());
+        made.silentShapes = silentShapes(*basis, *mesh, made.fit.features);
+    }
+    namespace fs = std::filesystem;
+    const fs::path outDir = fs::absolute(request.outPath).parent_path();
+    const auto relative = [&](const std::string& path) { return path.empty() ? path : fs::relative(fs::absolute(path), outDir).string(); };
+    made.text = formatRigFile(made.rig, relative(request.meshPath), relative(made.blendshapesPath));
+    if (auto written = writeFileAtomically(request.outPath, made.text); !written) return written.error();
+    return made;
+}
+
+}  // namespace fd
