@@ -17,8 +17,18 @@ include(GNUInstallDirs)
 option(FACEDRIVE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(FACEDRIVE_BUILD_TOOLS "Build the facedrive command line and the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(FACEDRIVE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
+option(FACEDRIVE_BUILD_PYTHON "Build the Python module (pybind11; host/python)" ${PROJECT_IS_TOP_LEVEL})
 option(FACEDRIVE_USE_CHOLMOD "Use SuiteSparse CHOLMOD instead of Eigen for sparse factorisations (measured slower here)" OFF)
 
+if(FACEDRIVE_BUILD_PYTHON)
+  # The module links the static libraries into a shared object. Debian's python3 (the one
+  # Blender embeds) unless told otherwise: the first python3 on a PATH may be another.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  set(PYBIND11_FINDPYTHON ON)
+  if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+endif()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(nanoflann 1.4 REQUIRED)

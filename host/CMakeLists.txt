@@ -7,9 +7,11 @@
 #               meshes, fidelity measures, allocator tuning
 #   live        the live path's network side: the OSC frame protocol (liblo), UDP sockets
 #   viewer      the web page of `facedrive view`, three.js embedded at build time
+#   python      the Python module (pybind11) and its package
+#   blender     the Blender add-on (Python, over the module)
 #   cli         the facedrive command line
 add_subdirectory(vulkan)
-if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS)
+if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS OR FACEDRIVE_BUILD_PYTHON)
   add_subdirectory(toolkit)
   add_subdirectory(standalone)
   add_subdirectory(preview)
@@ -19,4 +21,7 @@ endif()
 if(FACEDRIVE_BUILD_TOOLS)
   add_subdirectory(viewer)
   add_subdirectory(cli)
+endif()
+if(FACEDRIVE_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()

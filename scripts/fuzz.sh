@@ -16,7 +16,7 @@ harnesses=("$@")
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
   -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DFACEDRIVE_BUILD_FUZZERS=ON -DFACEDRIVE_BUILD_TESTS=OFF -DFACEDRIVE_BUILD_TOOLS=OFF > build-fuzz.log 2>&1
+  -DFACEDRIVE_BUILD_FUZZERS=ON -DFACEDRIVE_BUILD_TESTS=OFF -DFACEDRIVE_BUILD_TOOLS=OFF -DFACEDRIVE_BUILD_PYTHON=OFF > build-fuzz.log 2>&1
 cmake --build build-fuzz -j "$(nproc)" --target fuzz_make_seeds "${harnesses[@]/#/fuzz_}" >> build-fuzz.log 2>&1 || { tail -30 build-fuzz.log; exit 1; }
 
 seeds=build-fuzz/seeds

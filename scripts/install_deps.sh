@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
-# Installs facedrive's build dependencies from Debian 12 packages and the web viewer's
-# three.js from npm (embedded in the binary for `facedrive view`). `install_deps.sh tests`
-# adds what the tests run beside facedrive: the Khronos glTF Validator (npm), headless
-# Chromium and python3 (the viewer's test), Blender (the glTF import test), Xvfb (the live
+# Installs facedrive's build dependencies from Debian 12 packages (pybind11 and Debian's
+# python3 with numpy for the Python module) and the web viewer's three.js from npm
+# (embedded in the binary for `facedrive view`). `install_deps.sh tests` adds what the
+# tests run beside facedrive: the Khronos glTF Validator (npm), headless Chromium (the
+# viewer's test), pytest and matplotlib (the Python module's tests and the README's
+# example), Blender (the glTF import and the add-on's tests), Xvfb (the live
 # window's tests), clang-format (the layout check), gltfpack (a glTF as real tools pack it);
 # `install_deps.sh fuzz` adds clang and its fuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
@@ -13,12 +15,13 @@ packages=(
   mesa-vulkan-drivers vulkan-validationlayers
   libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev liblo-dev libglfw3-dev
   libtinygltf-dev libmeshoptimizer-dev
+  pybind11-dev python3-dev python3-numpy
 )
 tests=false
 for mode in "$@"; do
   case "$mode" in
     fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
-    tests) tests=true; packages+=(chromium python3 blender python3-numpy xvfb xauth clang-format gltfpack) ;;
+    tests) tests=true; packages+=(chromium blender python3-pytest python3-matplotlib xvfb xauth clang-format gltfpack) ;;
     *) echo "usage: install_deps.sh [tests] [fuzz]" >&2; exit 2 ;;
   esac
 done

@@ -85,6 +85,14 @@ if(TARGET facedrive)
   gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
 endif()
 
+# The Python module (host/python): pytest over the build tree's package, compared with the
+# command line; the README's example among them.
+if(TARGET _facedrive AND TARGET facedrive)
+  add_test(NAME python_module COMMAND ${FACEDRIVE_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
+    "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FACEDRIVE_CLI=$<TARGET_FILE:facedrive>;FACEDRIVE_README=${PROJECT_SOURCE_DIR}/README.md;FACEDRIVE_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg")
+endif()
+
 # Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
 add_executable(facedrive_vulkan_tests
   vulkan/device_clock_test.cpp
@@ -187,6 +195,14 @@ if(TARGET facedrive)
                             -DFACEDRIVE_README=${PROJECT_SOURCE_DIR}/README.md
             --test-command facedrive_consumer ${package_rig}/face.fdrig)
   set_tests_properties(package_consumer PROPERTIES FIXTURES_REQUIRED "installed_package;baked_package_rig" ENVIRONMENT "MAKEFLAGS=-j2" TIMEOUT 900)
+  # The Python package as cmake --install lays it out: importable from there, it loads the baked rig.
+  if(TARGET _facedrive)
+    set(python_prefix ${CMAKE_CURRENT_BINARY_DIR}/package_prefix/${FACEDRIVE_PYTHON_INSTALL_DIR})
+    add_test(NAME package_python
+      COMMAND ${FACEDRIVE_PYTHON} -c "import sys, facedrive; assert facedrive.__file__.startswith(sys.argv[1]), facedrive.__file__; print(facedrive.load_rig(sys.argv[2]))"
+              ${python_prefix} ${package_rig}/face.fdrig)
+    set_tests_properties(package_python PROPERTIES FIXTURES_REQUIRED "installed_package;baked_package_rig" ENVIRONMENT "PYTHONPATH=${python_prefix}")
+  endif()
   # The same consumer with add_subdirectory of the source tree (its own build of what it links).
   add_test(NAME subdirectory_consumer
     COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/package ${CMAKE_CURRENT_BINARY_DIR}/subdirectory_consumer

@@ -5,14 +5,14 @@
 
 namespace fd::standalone {
 
-Result<EvaluatorBackend> makeEvaluatorBackend(const std::string& name, const RigTables& rig) {
+Result<EvaluatorBackend> makeEvaluatorBackend(const std::string& name, const RigTables& rig, const StandaloneDeviceOptions& deviceOptions) {
     EvaluatorBackend b;
     if (name == "cpu") {
         b.evaluator = std::make_unique<CpuEvaluator>(rig);
         return b;
     }
     if (name != "vulkan") return makeOptionError(ErrorCode::InvalidInput, "backend", "no evaluator " + name + " (cpu or vulkan)");
-    auto device = StandaloneDevice::create();
+    auto device = StandaloneDevice::create(deviceOptions);
     if (!device) return prefixed(device.error(), "the vulkan backend: ");
     b.device = std::move(*device);
     auto evaluator = GpuEvaluator::create(*b.device, rig);

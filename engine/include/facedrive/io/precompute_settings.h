@@ -14,10 +14,10 @@
 namespace fd {
 
 struct PrecomputeSettings {
-    std::string geodesics = "marching";      ///< marching (exact unfolding) or heat
-    std::string pbwWeights = "cos";          ///< cos or sin (the paper's literal reading)
+    std::string geodesics = "marching";       ///< marching (exact unfolding) or heat
+    std::string pbwWeights = "cos";           ///< cos or sin (the paper's literal reading)
     std::string grbfKernel = "multiquadric";  ///< multiquadric or inverse-multiquadric
-    double biharmonicLength = 0.0;           ///< screening length in rig units; 0: automatic
+    double biharmonicLength = 0.0;            ///< screening length in rig units; 0: automatic
 };
 
 /// Checks every setting's value; an error names the field (Error::option).

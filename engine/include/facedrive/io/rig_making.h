@@ -33,9 +33,9 @@ struct RigRequest {
 /// What makeRig decided, for a report.
 struct MadeRig {
     RigFile rig;
-    std::string text;       ///< the file as written
-    RigFit fit;             ///< alignment, features, residuals, markers off the skin
-    double unitScale = 1;   ///< capture units -> mesh units, as the units say (the fit's scale is on top)
+    std::string text;      ///< the file as written
+    RigFit fit;            ///< alignment, features, residuals, markers off the skin
+    double unitScale = 1;  ///< capture units -> mesh units, as the units say (the fit's scale is on top)
     int captureMarkers = 0;
     std::vector<std::string> captureWarnings;  ///< the capture reader's
     std::string unitsHow;                      ///< "given", "inferred: the mesh spans 24.1 cm", ...

@@ -19,7 +19,8 @@ struct EvaluatorBackend {
     std::unique_ptr<Evaluator> evaluator;
 };
 
-/// The backend `name` ("cpu" or "vulkan") for a rig's tables.
-Result<EvaluatorBackend> makeEvaluatorBackend(const std::string& name, const RigTables& rig);
+/// The backend `name` ("cpu" or "vulkan") for a rig's tables; Vulkan's device chosen by
+/// `deviceOptions`.
+Result<EvaluatorBackend> makeEvaluatorBackend(const std::string& name, const RigTables& rig, const StandaloneDeviceOptions& deviceOptions = {});
 
 }  // namespace fd::standalone

@@ -1,0 +1,172 @@
+"""facedrive for Blender: animate the active mesh from a marker capture.
+
+Object > facedrive: Animate from Capture. The mesh is rigged from the capture's neutral
+frame (its markers aligned to the mesh and put on its nearest vertices, units inferred),
+the whole capture is animated by facedrive (the `facedrive` Python module, which Debian's
+Blender imports from the system Python), and the result goes onto the object as a mesh
+cache (a PC2 file beside the .blend, read by a Mesh Cache modifier) or as shape keys (one
+per frame, keyed), with the scene's frame rate set to the capture's.
+
+Install: Edit > Preferences > Add-ons > Install... and pick this file, or
+    blender --background --python-expr "import bpy; bpy.ops.preferences.addon_install(filepath='facedrive_addon.py'); bpy.ops.preferences.addon_enable(module='facedrive_addon'); bpy.ops.wm.save_userpref()"
+"""
+
+bl_info = {
+    "name": "facedrive",
+    "author": "facedrive",
+    "version": (0, 2, 0),
+    "blender": (3, 4, 0),
+    "location": "View3D > Object > facedrive: Animate from Capture",
+    "description": "Animates a face mesh from sparse facial motion-capture markers (C3D, TRC, CSV)",
+    "category": "Animation",
+}
+
+import os
+import tempfile
+
+import bpy
+import numpy as np
+from bpy.props import EnumProperty, StringProperty
+from bpy_extras.io_utils import ImportHelper
+
+# facedrive works Y-up (glTF, three.js, Maya, OBJ as Blender writes it); Blender is Z-up.
+# Blender (x, y, z) is facedrive (x, z, -y).
+
+
+def to_facedrive(points):
+    return np.stack([points[:, 0], points[:, 2], -points[:, 1]], axis=1)
+
+
+def to_blender(points):
+    return np.stack([points[..., 0], -points[..., 2], points[..., 1]], axis=-1)
+
+
+def write_obj(mesh, path):
+    """The mesh's vertices (Y-up, Blender's order) and its triangles as OBJ."""
+    vertices = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+    mesh.vertices.foreach_get("co", vertices)
+    mesh.calc_loop_triangles()
+    triangles = np.empty(len(mesh.loop_triangles) * 3, dtype=np.int32)
+    mesh.loop_triangles.foreach_get("vertices", triangles)
+    with open(path, "w") as f:
+        for x, y, z in to_facedrive(vertices.reshape(-1, 3).astype(np.float64)):
+            f.write(f"v {x!r} {y!r} {z!r}\n")
+        for a, b, c in triangles.reshape(-1, 3) + 1:
+            f.write(f"f {a} {b} {c}\n")
+
+
+def work_folder(obj):
+    """Beside the saved .blend (its rig and cache stay with it), else a temporary folder."""
+    if bpy.data.filepath:
+        folder = os.path.join(os.path.dirname(bpy.data.filepath), "facedrive_" + bpy.path.clean_name(obj.name))
+        os.makedirs(folder, exist_ok=True)
+        return folder
+    return tempfile.mkdtemp(prefix="facedrive_")
+
+
+def set_scene_rate(scene, rate_hz):
+    fps = max(1, round(rate_hz))
+    scene.render.fps = fps
+    scene.render.fps_base = fps / rate_hz
+
+
+def add_mesh_cache(obj, pc2, first_frame):
+    modifier = obj.modifiers.get("facedrive") or obj.modifiers.new("facedrive", "MESH_CACHE")
+    modifier.cache_format = "PC2"
+    modifier.filepath = pc2
+    modifier.frame_start = first_frame  # the cache's frame 0 at the scene's first frame
+    modifier.time_mode = "FRAME"
+    modifier.play_mode = "SCENE"
+    # The cache is Y-up, in facedrive's axes: file (x, y, z) to Blender's (x, -z, y). Blender
+    # 3.4's modifier reads these two as that mapping (tests/python/test_blender.py checks it).
+    modifier.forward_axis = "POS_Z"
+    modifier.up_axis = "NEG_Y"
+    return modifier
+
+
+def add_shape_keys(obj, positions, first_frame):
+    """One shape key per frame, at 1 on its frame and 0 on the frames beside it."""
+    if obj.data.shape_keys is None:
+        obj.shape_key_add(name="Basis", from_mix=False)
+    for k, frame in enumerate(positions):
+        key = obj.shape_key_add(name=f"facedrive_{k:04d}", from_mix=False)
+        key.data.foreach_set("co", frame.astype(np.float32).ravel())
+        for f, value in ((first_frame + k - 1, 0.0), (first_frame + k, 1.0), (first_frame + k + 1, 0.0)):
+            key.value = value
+            key.keyframe_insert("value", frame=f)
+
+
+def animate_object(obj, capture, output, method, backend, scene):
+    """Rigs and animates `obj` from the capture file; returns (frames, the report's line)."""
+    import facedrive  # the system Python's, or one the user installed into Blender's
+
+    folder = work_folder(obj)
+    mesh_path = os.path.join(folder, "face.obj")
+    write_obj(obj.data, mesh_path)
+    rig_path = os.path.join(folder, "rig.json")
+    report = facedrive.rig(mesh_path, capture, rig_path)
+    rig = facedrive.load_rig(rig_path)
+    cache = os.path.join(folder, "face.pc2") if output == "MESH_CACHE" else None
+    take = facedrive.animate(rig, capture, out=cache, method=None if method == "DEFAULT" else method.lower().replace("_", "-"),
+                             backend=backend.lower())
+    if take.rate_hz:
+        set_scene_rate(scene, take.rate_hz)
+    scene.frame_end = scene.frame_start + len(take.positions) - 1
+    if output == "MESH_CACHE":
+        add_mesh_cache(obj, cache, scene.frame_start)
+    else:
+        add_shape_keys(obj, to_blender(take.positions), scene.frame_start)
+    line = (f"facedrive: {len(take.positions)} frames, {len(report.features)} features, method {take.method}, "
+            f"mesh {report.units} ({report.units_how})")
+    return len(take.positions), line
+
+
+class FACEDRIVE_OT_animate(bpy.types.Operator, ImportHelper):
+    """Rig the active mesh from a capture's neutral frame and animate it from the whole capture"""
+    bl_idname = "facedrive.animate"
+    bl_label = "facedrive: Animate from Capture"
+    bl_options = {"REGISTER", "UNDO"}
+
+    filter_glob: StringProperty(default="*.c3d;*.trc;*.csv", options={"HIDDEN"})
+    output: EnumProperty(name="Output", items=[
+        ("MESH_CACHE", "Mesh cache", "A PC2 point cache beside the .blend, read by a Mesh Cache modifier"),
+        ("SHAPE_KEYS", "Shape keys", "One shape key per frame, keyed (kept in the .blend; heavy for long takes)"),
+    ], default="MESH_CACHE")
+    method: EnumProperty(name="Method", items=[
+        ("DEFAULT", "Default", "The face's own expressions where the rig has them, else biharmonic"),
+        ("BIHARMONIC", "Biharmonic", ""), ("HYBRID", "Hybrid (the paper's)", ""),
+        ("BLENDSHAPES", "Blendshapes", ""), ("BLENDSHAPES_ONLY", "Blendshapes only", ""),
+    ], default="DEFAULT")
+    backend: EnumProperty(name="Evaluator", items=[("CPU", "CPU", ""), ("VULKAN", "Vulkan", "")], default="CPU")
+
+    @classmethod
+    def poll(cls, context):
+        return context.active_object is not None and context.active_object.type == "MESH"
+
+    def execute(self, context):
+        try:
+            import facedrive
+        except ImportError as e:
+            self.report({"ERROR"}, f"facedrive: the Python module is not installed where Blender's Python finds it ({e})")
+            return {"CANCELLED"}
+        try:
+            _, line = animate_object(context.active_object, self.filepath, self.output, self.method, self.backend, context.scene)
+        except facedrive.Error as e:
+            self.report({"ERROR"}, f"facedrive: {e}")
+            return {"CANCELLED"}
+        self.report({"INFO"}, line)
+        return {"FINISHED"}
+
+
+def menu(self, context):
+    self.layout.operator(FACEDRIVE_OT_animate.bl_idname)
+
+
+def register():
+    bpy.utils.register_class(FACEDRIVE_OT_animate)
+    bpy.types.VIEW3D_MT_object.append(menu)
+
+
+def unregister():
+    bpy.types.VIEW3D_MT_object.remove(menu)
+    bpy.utils.unregister_class(FACEDRIVE_OT_animate)

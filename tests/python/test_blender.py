@@ -1,0 +1,46 @@
+# The Blender add-on in Debian's Blender (background mode, factory settings, the add-on
+# installed as a user would): the active mesh animated from a capture into a mesh cache
+# and into shape keys, at the capture's rate, its vertices at a few frames equal to what
+# `facedrive animate` makes of the same mesh and capture.
+import json
+import os
+import shutil
+import subprocess
+
+import numpy as np
+import pytest
+
+import facedrive
+from conftest import FRAMES, run_cli
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ADDON = os.path.join(HERE, "..", "..", "host", "blender", "facedrive_addon.py")
+SCRIPT = os.path.join(HERE, "..", "blender", "run_addon.py")
+
+
+def test_the_addon_animates_the_active_mesh_as_the_command_line_does(demo, tmp_path):
+    blender = shutil.which("blender")
+    if blender is None:
+        if os.environ.get("CI") == "true":
+            pytest.fail("blender is not installed (scripts/install_deps.sh tests installs it)")
+        pytest.skip("blender is not installed")
+    samples = [0, 13, FRAMES - 1]
+    env = {**os.environ, "BLENDER_USER_SCRIPTS": str(tmp_path / "scripts"), "BLENDER_USER_CONFIG": str(tmp_path / "config")}
+    done = subprocess.run([blender, "--background", "--factory-startup", "--python-use-system-env", "--python-exit-code", "1", "--python", SCRIPT,
+                           "--", ADDON, str(demo / "face.obj"), str(demo / "capture.csv"), str(tmp_path / "blender.json"),
+                           ",".join(map(str, samples)), str(tmp_path)], capture_output=True, text=True, timeout=240, env=env)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    report = json.load(open(tmp_path / "blender.json"))
+    assert report["fps"] / report["fps_base"] == pytest.approx(30.0)
+    assert report["frame_end"] - report["frame_start"] + 1 == FRAMES
+    assert report["modifiers"] == ["MESH_CACHE"] and report["shape_keys"] == FRAMES + 1  # a basis and a key per frame
+
+    run_cli("rig", "--mesh", demo / "face.obj", "--mocap", demo / "capture.csv", "--out", tmp_path / "rig.json", "--quiet")
+    run_cli("animate", "--rig", tmp_path / "rig.json", "--mocap", demo / "capture.csv", "--out", tmp_path / "cli.pc2", "--quiet")
+    cli = facedrive.read_point_cache(tmp_path / "cli.pc2").positions
+    size = np.ptp(cli[0], axis=0).max()
+    for output, frames in report["positions"].items():
+        for k, positions in frames.items():
+            # The add-on's mesh is Blender's float32 copy of face.obj: the same face to 1e-7.
+            error = np.abs(np.array(positions) - cli[int(k)]).max()
+            assert error < 1e-5 * size, f"{output} frame {k}: {error}"

@@ -1,0 +1,52 @@
+# rig, bake and load_rig: the files equal the command line's byte for byte, the reports
+# say what the command line prints, a baked rig animates as its rig file does.
+import numpy as np
+import pytest
+
+import facedrive
+from conftest import run_cli
+
+
+def test_rig_file_equals_the_command_lines(demo):
+    _, printed = run_cli("rig", "--mesh", demo / "face.obj", "--mocap", demo / "capture.csv", "--out", demo / "rig_cli.json")
+    report = facedrive.rig(demo / "face.obj", demo / "capture.csv", demo / "rig_py.json")
+    assert (demo / "rig_py.json").read_bytes() == (demo / "rig_cli.json").read_bytes()
+    assert f"{len(report.features)} of 40 markers" in printed
+    for name, vertex, residual in report.features:
+        assert f"vertex {vertex:6d}  {residual:.3f}" in printed, name
+    assert f"mesh {report.units} ({report.units_how})" in printed
+    np.testing.assert_allclose(report.rotation @ report.rotation.T, np.eye(3), atol=1e-9)
+
+
+def test_rig_with_a_basis_and_landmarks(demo, shapes_rig):
+    rig = facedrive.load_rig(shapes_rig)
+    landmarks = {name: vertex for name, vertex in zip(rig.feature_names[:4], rig.feature_vertices[:4])}
+    run_cli("rig", "--mesh", demo / "face.obj", "--mocap", demo / "capture.csv", "--blendshapes", demo / "shapes", "--landmarks",
+            ",".join(f"{k}:{v}" for k, v in landmarks.items()), "--out", demo / "rig_lm_cli.json", "--quiet")
+    report = facedrive.rig(demo / "face.obj", demo / "capture.csv", demo / "rig_lm_py.json", blendshapes=demo / "shapes",
+                           landmarks=landmarks)
+    assert (demo / "rig_lm_py.json").read_bytes() == (demo / "rig_lm_cli.json").read_bytes()
+    assert report.shapes == 4 and report.starts_tried == 0
+    assert facedrive.load_rig(demo / "rig_lm_py.json").default_method == "blendshapes"
+
+
+def test_baked_rig_equals_the_command_lines_and_animates_alike(demo, tmp_path):
+    run_cli("bake", "--rig", demo / "rig.json", "--method", "biharmonic,hybrid", "--out", tmp_path / "cli.fdrig", "--quiet")
+    report = facedrive.bake(demo / "rig.json", tmp_path / "py.fdrig", methods=["biharmonic", "hybrid"])
+    assert (tmp_path / "py.fdrig").read_bytes() == (tmp_path / "cli.fdrig").read_bytes()
+    assert report.bytes == (tmp_path / "py.fdrig").stat().st_size and report.vertices == 5379
+    baked = facedrive.load_rig(tmp_path / "py.fdrig")
+    assert baked.baked_with == report.precompute
+    built = facedrive.load_rig(demo / "rig.json")
+    np.testing.assert_array_equal(baked.rest_positions, built.rest_positions)
+    a = facedrive.animate(baked, demo / "capture.csv", method="hybrid").positions
+    b = facedrive.animate(built, demo / "capture.csv", method="hybrid").positions
+    np.testing.assert_array_equal(a, b)
+
+
+def test_grbf_needs_its_tables(demo):
+    rig = facedrive.load_rig(demo / "rig.json")
+    assert rig.supports("hybrid") and not rig.supports("grbf")
+    with pytest.raises(facedrive.Error, match="grbf"):
+        facedrive.animate(rig, demo / "capture.csv", method="grbf")
+    assert facedrive.load_rig(demo / "rig.json", methods="grbf").supports("grbf")
