@@ -20,14 +20,17 @@ add_library(facedrive_engine STATIC
   src/mesh/mesh_topology.cpp
   src/mesh/obj_reader.cpp
   src/mesh/seams.cpp
+  src/mesh/surface_query.cpp
   src/geodesics/geodesics.cpp
   src/geodesics/heat_geodesics.cpp
   src/geodesics/marching_geodesics.cpp
   src/precompute/biharmonic_weights.cpp
+  src/precompute/deformation_transfer.cpp
   src/precompute/blendshape_rig.cpp
   src/precompute/pbw_weights.cpp
   src/precompute/rbf_system.cpp
   src/precompute/rig.cpp
+  src/precompute/template_registration.cpp
   src/capture/blend_strength.cpp
   src/capture/capture_plan.cpp
   src/capture/capture_stream.cpp
@@ -46,6 +49,7 @@ add_library(facedrive_engine STATIC
   src/capture/rig_fitting.cpp
   src/capture/rigid_markers.cpp
   src/io/animation.cpp
+  src/io/basis_transfer.cpp
   src/io/blendshape_files.cpp
   src/io/gltf_export.cpp
   src/io/gltf_mesh.cpp

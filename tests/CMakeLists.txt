@@ -37,6 +37,7 @@ add_executable(facedrive_engine_tests
   engine/precompute/rig_test.cpp
   engine/geodesics/heat_geodesics_test.cpp
   engine/geodesics/marching_geodesics_test.cpp
+  engine/io/basis_transfer_test.cpp
   engine/io/blendshape_files_test.cpp
   engine/io/gltf_export_test.cpp
   engine/io/mdd_cache_test.cpp
@@ -67,6 +68,7 @@ if(TARGET facedrive)
     cli/cli_live_test.cpp
     cli/cli_new_user_test.cpp
     cli/cli_render_test.cpp
+    cli/cli_transfer_test.cpp
     cli/cli_runner.cpp
     cli/cli_view_test.cpp
     cli/png_file.cpp

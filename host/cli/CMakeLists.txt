@@ -17,6 +17,7 @@ add_executable(facedrive
   cmd_render.cpp
   cmd_stream.cpp
   cmd_rig.cpp
+  cmd_transfer.cpp
   cmd_view.cpp
   deformation_options.cpp
   gltf_options.cpp

@@ -13,7 +13,7 @@ namespace fd::cli {
 namespace {
 
 struct RigArgs {
-    std::string mesh, mocap, out, blendshapes;
+    std::string mesh, mocap, out, blendshapes, templatePath;
     int frame = 0;
     std::string landmarks;
     std::string units;        // empty: inferred from the head's size
@@ -65,6 +65,7 @@ int runRig(const RigArgs& args) {
     if (!landmarks) return reportError(landmarks.error());
     RigRequest request;
     request.meshPath = args.mesh, request.capturePath = args.mocap, request.blendshapesPath = args.blendshapes, request.outPath = args.out;
+    request.templatePath = args.templatePath;
     request.frame = args.frame;
     request.landmarks = *landmarks;
     request.units = args.units;
@@ -94,6 +95,13 @@ int runRig(const RigArgs& args) {
     for (size_t i = 0; i < fit.offSkin.size(); ++i)
         std::printf("    %-24s off the skin %.3f: not a feature\n", printable(fit.offSkin[i]).c_str(), fit.offSkinResiduals[i] / fit.markerSpacing);
     std::printf("  stabilise:  %s\n", made->stabilization.text().c_str());
+    if (made->transfer) {
+        const TransferReport& t = *made->transfer;
+        std::printf(
+            "  template:   %zu shapes of %s carried across in %.2f s: %.0f%% of it reaches the mesh, %.3f edge lengths from it (median), "
+            "%.0f%% of the mesh covered\n",
+            t.names.size(), printable(args.templatePath).c_str(), t.seconds, 100 * t.reached, t.residualEdges, 100 * t.covered);
+    }
     if (!made->blendshapesPath.empty()) {
         std::printf("  blendshapes: %d from %s", made->blendshapes, printable(made->blendshapesPath).c_str());
         if (!made->silentShapes.empty()) {
@@ -116,6 +124,10 @@ Command addRigCommand(CLI::App& parent) {
     app->add_option(
         "--blendshapes", a->blendshapes,
         "The face's blendshapes: a glTF file with morph targets (the mesh's, or an export of it) or a folder of OBJ shapes in the mesh's vertex order");
+    app->add_option("--template", a->templatePath,
+                    "A template face with blendshapes (a glTF file with morph targets) whose shapes, carried onto the mesh (as `facedrive transfer` "
+                    "does), become the rig's basis, written beside it as RIG.shapes.glb")
+        ->excludes("--blendshapes");
     app->add_option("--mocap", a->mocap, "Capture (.c3d, .trc, .csv) whose markers become the features")->required();
     app->add_option("--out", a->out, "Rig file to write (.json)")->required();
     app->add_option("--frame", a->frame, "Capture frame (0-based) with the neutral face")->capture_default_str();

@@ -30,7 +30,8 @@ std::string flagOf(const std::string& option) {
                                                              {"geodesics", "--geodesics"},
                                                              {"pbwWeights", "--pbw-weights"},
                                                              {"grbfKernel", "--grbf-kernel"},
-                                                             {"biharmonicLength", "--biharmonic-length"}};
+                                                             {"biharmonicLength", "--biharmonic-length"},
+                                                             {"templatePath", "--template"}};
     const auto at = flags.find(option);
     return at == flags.end() ? "" : at->second;
 }
@@ -61,10 +62,10 @@ int main(int argc, char** argv) {
     app.set_version_flag("--version", "facedrive " FACEDRIVE_VERSION_STRING);
     app.require_subcommand(1);
     std::vector<fd::cli::Command> commands = {
-        fd::cli::addDemoCommand(app),      fd::cli::addAnimateCommand(app), fd::cli::addBakeCommand(app), fd::cli::addEvalCommand(app),
-        fd::cli::addExportCommand(app),    fd::cli::addRenderCommand(app),  fd::cli::addViewCommand(app), fd::cli::addRigCommand(app),
-        fd::cli::addConvertCommand(app),   fd::cli::addStreamCommand(app),  fd::cli::addLiveCommand(app), fd::cli::addBenchCommand(app),
-        fd::cli::addGeodesicsCommand(app), fd::cli::addInfoCommand(app),
+        fd::cli::addDemoCommand(app),      fd::cli::addAnimateCommand(app), fd::cli::addBakeCommand(app),     fd::cli::addEvalCommand(app),
+        fd::cli::addExportCommand(app),    fd::cli::addRenderCommand(app),  fd::cli::addViewCommand(app),     fd::cli::addRigCommand(app),
+        fd::cli::addConvertCommand(app),   fd::cli::addStreamCommand(app),  fd::cli::addLiveCommand(app),     fd::cli::addBenchCommand(app),
+        fd::cli::addGeodesicsCommand(app), fd::cli::addInfoCommand(app),    fd::cli::addTransferCommand(app),
     };
     try {
         app.parse(argc, argv);

@@ -50,3 +50,24 @@ def test_grbf_needs_its_tables(demo):
     with pytest.raises(facedrive.Error, match="grbf"):
         facedrive.animate(rig, demo / "capture.csv", method="grbf")
     assert facedrive.load_rig(demo / "rig.json", methods="grbf").supports("grbf")
+
+
+def test_transfer_equals_the_command_lines(demo, tmp_path):
+    # The demo face's poses carried onto the same face turned and in millimetres.
+    mesh = facedrive.read_mesh(demo / "face.obj")
+    with open(tmp_path / "head.obj", "w") as f:
+        for x, y, z in mesh.vertices * 10:
+            f.write(f"v {z!r} {y!r} {-x!r}\n")
+        for a, b, c in mesh.triangles + 1:
+            f.write(f"f {a} {b} {c}\n")
+    (tmp_path / "cli").mkdir(), (tmp_path / "py").mkdir()
+    run_cli("transfer", "--template", demo / "face.obj", "--template-blendshapes", demo / "shapes", "--mesh", tmp_path / "head.obj",
+            "--out", tmp_path / "cli" / "head.glb", "--quiet")
+    report = facedrive.transfer(demo / "face.obj", tmp_path / "head.obj", tmp_path / "py" / "head.glb", template_blendshapes=demo / "shapes")
+    assert (tmp_path / "py" / "head.glb").read_bytes() == (tmp_path / "cli" / "head.glb").read_bytes()
+    assert report.names == ["frame_0008", "frame_0016", "frame_0024", "frame_0032"]
+    assert report.scale == pytest.approx(10, rel=1e-6) and report.residual_edges < 1e-3
+    shapes = facedrive.read_blendshapes(tmp_path / "py" / "head.glb", tmp_path / "head.obj")
+    template = facedrive.read_blendshapes(demo / "shapes", demo / "face.obj")
+    turned = np.stack([template.deltas[..., 2], template.deltas[..., 1], -template.deltas[..., 0]], axis=-1) * 10
+    np.testing.assert_allclose(shapes.deltas, turned, atol=1e-4 * np.abs(turned).max())  # the .glb's float32

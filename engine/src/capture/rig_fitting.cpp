@@ -12,76 +12,12 @@
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/seams.h>
+#include <facedrive/mesh/surface_query.h>
 #include <facedrive/numerics/point_index.h>
 #include <facedrive/runtime/vertex_normals.h>
 
 namespace fd {
 namespace {
-
-/// Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection 5.1.5).
-Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
-    const Eigen::Vector3d ab = b - a, ac = c - a, ap = p - a;
-    const double d1 = ab.dot(ap), d2 = ac.dot(ap);
-    if (d1 <= 0 && d2 <= 0) return a;
-    const Eigen::Vector3d bp = p - b;
-    const double d3 = ab.dot(bp), d4 = ac.dot(bp);
-    if (d3 >= 0 && d4 <= d3) return b;
-    const double vc = d1 * d4 - d3 * d2;
-    if (vc <= 0 && d1 >= 0 && d3 <= 0) return a + d1 / (d1 - d3) * ab;
-    const Eigen::Vector3d cp = p - c;
-    const double d5 = ab.dot(cp), d6 = ac.dot(cp);
-    if (d6 >= 0 && d5 <= d6) return c;
-    const double vb = d5 * d2 - d1 * d6;
-    if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + d2 / (d2 - d6) * ac;
-    const double va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (d4 - d3) / ((d4 - d3) + (d5 - d6)) * (c - b);
-    const double denom = 1.0 / (va + vb + vc);
-    return a + ab * (vb * denom) + ac * (vc * denom);
-}
-
-/// The mesh's surface (seams welded) with what closest-point queries need. Not movable:
-/// the index refers to the welded positions.
-struct Surface {
-    SurfacePoints points;
-    Mesh mesh;
-    VertexFaceTable faces;
-    Eigen::MatrixX3d normals;  ///< per point, area-weighted, unit
-    PointIndex index;
-
-    explicit Surface(const Mesh& file)
-        : points(findSurfacePoints(file)), mesh(weldSeams(file, points)), faces(buildVertexFaceTable(mesh.triangles, mesh.vertexCount())),
-          normals(Eigen::MatrixX3d::Zero(mesh.vertexCount(), 3)), index(mesh.vertices) {
-        for (int t = 0; t < mesh.triangleCount(); ++t) {
-            const Eigen::RowVector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
-                                     c = mesh.vertices.row(mesh.triangles(t, 2));
-            const Eigen::RowVector3d n = (b - a).cross(c - a);
-            for (int k = 0; k < 3; ++k) normals.row(mesh.triangles(t, k)) += n;
-        }
-        normals.rowwise().normalize();
-    }
-    Surface(const Surface&) = delete;
-    Surface& operator=(const Surface&) = delete;
-
-    /// Closest point on the triangles around the nearest point; that point in
-    /// `nearestPoint`, the unit normal of the triangle it lies on in `normal`.
-    Eigen::Vector3d closest(const Eigen::Vector3d& q, int* nearestPoint = nullptr, Eigen::Vector3d* normal = nullptr) const {
-        const int v = index.nearest(q);
-        if (nearestPoint) *nearestPoint = v;
-        Eigen::Vector3d best = mesh.vertices.row(v);
-        if (normal) *normal = normals.row(v).transpose();
-        for (int k = faces.offsets[v]; k < faces.offsets[v + 1]; ++k) {
-            const int f = faces.faces[k];
-            const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0)), b = mesh.vertices.row(mesh.triangles(f, 1)),
-                                  c = mesh.vertices.row(mesh.triangles(f, 2));
-            const Eigen::Vector3d p = closestOnTriangle(q, a, b, c);
-            if ((p - q).squaredNorm() < (best - q).squaredNorm()) {
-                best = p;
-                if (normal) *normal = (b - a).cross(c - a).normalized();
-            }
-        }
-        return best;
-    }
-};
 
 /// Mean distance from each point to its nearest other point.
 double meanNearestSpacing(const Eigen::MatrixX3d& cloud) {
@@ -180,8 +116,8 @@ SimilarityTransform alignStep(const SimilarityTransform& T, const Eigen::MatrixX
 /// out of each step), its scale kept in [minScale, maxScale]. The score is the RMS of the
 /// residuals in marker spacings, each capped at kScoreCap; infinite when the markers face
 /// away from the surface they lie on (inside out).
-Candidate refine(const Surface& surface, const Eigen::MatrixX3d& cloud, const Eigen::Vector3d& front, double spacing, SimilarityTransform T, int iterations,
-                 double minScale, double maxScale) {
+Candidate refine(const SurfaceQuery& surface, const Eigen::MatrixX3d& cloud, const Eigen::Vector3d& front, double spacing, SimilarityTransform T,
+                 int iterations, double minScale, double maxScale) {
     const Eigen::Index m = cloud.rows();
     const Eigen::Index kept = std::max<Eigen::Index>(3, (m * 9 + 9) / 10);
     std::vector<double> residual(static_cast<size_t>(m));
@@ -239,9 +175,8 @@ std::optional<Eigen::Matrix3d> conventionalRotation(const Eigen::Vector3d& front
 /// extreme points in the direction the cloud then faces; the best few of each kind refined
 /// further. A smooth head fits a face cloud nearly as well turned or on its back, so the
 /// conventional orientation is kept unless another fits clearly better.
-std::pair<Candidate, int> searchAlignment(const Surface& surface, const Eigen::MatrixX3d& cloud, double spacing, const Eigen::Vector3d& captureUp,
-                                          int iterations) {
-    const Eigen::Vector3d front = cloudFront(cloud);
+std::pair<Candidate, int> searchAlignment(const SurfaceQuery& surface, const Eigen::MatrixX3d& cloud, const Eigen::Vector3d& front, double spacing,
+                                          const Eigen::Vector3d& captureUp, int iterations) {
     const Eigen::RowVector3d centroid = cloud.colwise().mean();
     Eigen::Index apex = 0;
     ((cloud.rowwise() - centroid) * front).maxCoeff(&apex);
@@ -331,8 +266,8 @@ Result<RigFit> fitMarkersToMesh(const Mesh& mesh, const MarkerSet& capture, cons
     const double spacing = meanNearestSpacing(cloud);
     if (!(spacing > 0)) return makeError(ErrorCode::InvalidInput, captureName + ": the markers of frame " + std::to_string(options.frame) + " coincide");
 
-    const Surface surface(mesh);
-    const Eigen::Vector3d front = cloudFront(cloud);
+    const SurfaceQuery surface(mesh);
+    const Eigen::Vector3d front = options.captureFront ? options.captureFront->normalized() : cloudFront(cloud);
     RigFit fit;
     Candidate best;
     if (!options.landmarks.empty()) {
@@ -356,7 +291,7 @@ Result<RigFit> fitMarkersToMesh(const Mesh& mesh, const MarkerSet& capture, cons
         if (!initial) return makeOptionError(initial.error().code, "landmarks", initial.error().message);
         best = refine(surface, cloud, front, spacing, *initial, options.iterations, 0.5 * initial->scale, 2.0 * initial->scale);
     } else {
-        auto [found, starts] = searchAlignment(surface, cloud, spacing, options.captureUp, options.iterations);
+        auto [found, starts] = searchAlignment(surface, cloud, front, spacing, options.captureUp, options.iterations);
         best = found;
         fit.startsTried = starts;
     }

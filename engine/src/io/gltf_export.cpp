@@ -304,19 +304,27 @@ Result<std::string> formatGlb(const Mesh& mesh, const std::vector<std::vector<fl
 Result<std::string> formatGlbWithBlendshapes(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const BlendshapeTable& table,
                                              const std::vector<std::string>& names, const std::vector<std::vector<float>>& weights,
                                              const GltfExportOptions& options, const std::string& name, GltfExportReport* report) {
+    const int K = table.shapeCount, V = mesh.vertexCount();
+    std::vector<std::vector<float>> deltas(K, std::vector<float>(3 * static_cast<size_t>(V), 0.0f));
+    for (size_t b = 0; b + 1 < table.blockStart.size(); ++b)
+        for (uint32_t e = table.blockStart[b]; e < table.blockStart[b + 1]; ++e)
+            for (int i = 0; i < kBlendshapeBlock && static_cast<int>(b) * kBlendshapeBlock + i < V; ++i)
+                for (int c = 0; c < 3; ++c) deltas[table.entryShape[e]][3 * (b * kBlendshapeBlock + i) + c] = table.entryDelta[blendDeltaIndex(e, i, c)];
+    return formatGlbWithTargets(mesh, frames, names, std::move(deltas), weights, options, name, report);
+}
+
+Result<std::string> formatGlbWithTargets(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const std::vector<std::string>& names,
+                                         std::vector<std::vector<float>> deltas, const std::vector<std::vector<float>>& weights,
+                                         const GltfExportOptions& options, const std::string& name, GltfExportReport* report) {
     auto rest = checkedRest(mesh, frames, options, name);
     if (!rest) return rest.error();
-    const int K = table.shapeCount, V = mesh.vertexCount();
-    if (static_cast<int>(names.size()) != K || weights.size() != frames.size())
+    const int K = static_cast<int>(names.size());
+    if (static_cast<int>(deltas.size()) != K || weights.size() != frames.size())
         return makeError(ErrorCode::InvalidInput,
                          name + ": " + std::to_string(weights.size()) + " frames of weights for " + std::to_string(frames.size()) + " frames");
     TargetSet set;
     set.names = names;
-    set.deltas.assign(K, std::vector<float>(3 * static_cast<size_t>(V), 0.0f));
-    for (size_t b = 0; b + 1 < table.blockStart.size(); ++b)
-        for (uint32_t e = table.blockStart[b]; e < table.blockStart[b + 1]; ++e)
-            for (int i = 0; i < kBlendshapeBlock && static_cast<int>(b) * kBlendshapeBlock + i < V; ++i)
-                for (int c = 0; c < 3; ++c) set.deltas[table.entryShape[e]][3 * (b * kBlendshapeBlock + i) + c] = table.entryDelta[blendDeltaIndex(e, i, c)];
+    set.deltas = std::move(deltas);
     set.weights.assign(K, std::vector<float>(frames.size()));
     // What the shapes leave of each frame (the interpolated residual): its principal
     // components as corrective targets, as few as keep what is left under the PCA's limit.

@@ -7,6 +7,7 @@
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/atomic_file.h>
 #include <facedrive/core/units.h>
+#include <facedrive/io/animation.h>
 #include <facedrive/io/blendshape_files.h>
 #include <facedrive/io/gltf_mesh.h>
 #include <facedrive/io/mesh_file.h>
@@ -52,10 +53,12 @@ Result<MadeRig> makeRig(const RigRequest& request) {
             made.unitsUnsure = true;
         }
     }
-    // The basis: the one given, else a glTF mesh's own morph targets.
+    if (!request.templatePath.empty() && !request.blendshapesPath.empty())
+        return makeOptionError(ErrorCode::InvalidInput, "templatePath", "a rig takes a basis or a template to make one from, not both");
+    // The basis: the one given, else a glTF mesh's own morph targets (a template's comes later).
     std::optional<BlendshapeSet> basis;
     made.blendshapesPath = request.blendshapesPath;
-    if (made.blendshapesPath.empty() && isGltfPath(request.meshPath)) {
+    if (request.templatePath.empty() && made.blendshapesPath.empty() && isGltfPath(request.meshPath)) {
         if (auto own = readBlendshapes(request.meshPath, *mesh)) made.blendshapesPath = request.meshPath, basis = std::move(*own);
     } else if (!made.blendshapesPath.empty()) {
         auto read = readBlendshapes(made.blendshapesPath, *mesh);
@@ -78,6 +81,24 @@ Result<MadeRig> makeRig(const RigRequest& request) {
     auto stabilization = chooseStabilizers(request.stabilize, {}, *capture, request.capturePath, made.captureUnits.units);
     if (!stabilization) return stabilization.error();
     made.stabilization = std::move(*stabilization);
+    // A template's shapes carried onto the mesh, written beside the rig as its basis.
+    if (!request.templatePath.empty()) {
+        TransferRequest transfer;
+        transfer.templatePath = request.templatePath;
+        transfer.headPath = request.meshPath;
+        const std::string stem = hasExtension(request.outPath, ".json") ? request.outPath.substr(0, request.outPath.size() - 5) : request.outPath;
+        transfer.outPath = stem + ".shapes.glb";
+        auto report = transferBasis(transfer);
+        if (!report) return report.error();
+        made.transfer = std::move(*report);
+        made.blendshapesPath = transfer.outPath;
+        auto read = readBlendshapes(made.blendshapesPath, *mesh);
+        if (!read) {
+            std::filesystem::remove(made.blendshapesPath);
+            return read.error();
+        }
+        basis = std::move(*read);
+    }
 
     made.rig.path = request.outPath;
     made.rig.meshPath = request.meshPath;
@@ -94,7 +115,10 @@ Result<MadeRig> makeRig(const RigRequest& request) {
     const fs::path outDir = fs::absolute(request.outPath).parent_path();
     const auto relative = [&](const std::string& path) { return path.empty() ? path : fs::relative(fs::absolute(path), outDir).string(); };
     made.text = formatRigFile(made.rig, relative(request.meshPath), relative(made.blendshapesPath));
-    if (auto written = writeFileAtomically(request.outPath, made.text); !written) return written.error();
+    if (auto written = writeFileAtomically(request.outPath, made.text); !written) {
+        if (made.transfer) std::filesystem::remove(made.blendshapesPath);  // nothing half made
+        return written.error();
+    }
     return made;
 }
 

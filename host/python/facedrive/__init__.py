@@ -34,9 +34,9 @@ Error.__doc__ = "facedrive's error: the library's message, naming the source, th
 PathLike = Union[str, "os.PathLike[str]"]
 
 __all__ = [
-    "Error", "Mesh", "Capture", "Blendshapes", "PointCache", "Weights", "RigReport", "BakeReport", "Rig", "Animation",
-    "Animator", "Fidelity", "read_mesh", "read_capture", "write_capture", "read_blendshapes", "read_point_cache",
-    "read_weights", "rig", "bake", "load_rig", "animate", "compare_with_truth", "METHODS",
+    "Error", "Mesh", "Capture", "Blendshapes", "PointCache", "Weights", "RigReport", "TransferReport", "BakeReport", "Rig",
+    "Animation", "Animator", "Fidelity", "read_mesh", "read_capture", "write_capture", "read_blendshapes",
+    "read_point_cache", "read_weights", "rig", "transfer", "bake", "load_rig", "animate", "compare_with_truth", "METHODS",
 ]
 
 #: Every deformation method's name.
@@ -121,6 +121,29 @@ class RigReport:
     blendshapes: Optional[str]
     shapes: int
     silent_shapes: List[str]
+    transfer: Optional["TransferReport"] = None
+
+
+@dataclass
+class TransferReport:
+    """What `transfer` did: the template's placement on the head (scale, rotation,
+    translation), the fit (the share of the template that reaches the head, its median
+    and 90th-percentile distance in head edge lengths), the share of the head covered,
+    and per shape its largest displacement on the head and on the template (head units)."""
+    names: List[str]
+    template_vertices: int
+    head_vertices: int
+    scale: float
+    rotation: np.ndarray
+    translation: List[float]
+    head_edge: float
+    residual_edges: float
+    residual_p90_edges: float
+    reached: float
+    covered: float
+    template_magnitude: List[float]
+    head_magnitude: List[float]
+    seconds: float
 
 
 @dataclass
@@ -206,7 +229,24 @@ def _stabilize(stabilize: Union[None, str, Sequence[str]]) -> str:
     return stabilize if isinstance(stabilize, str) else ",".join(stabilize)
 
 
-def rig(mesh: PathLike, mocap: PathLike, out: PathLike, *, blendshapes: Optional[PathLike] = None, frame: int = 0,
+def _transfer_report(d) -> "TransferReport":
+    d["rotation"] = _array(d["rotation"])
+    return TransferReport(**d)
+
+
+def transfer(template: PathLike, mesh: PathLike, out: PathLike, *, template_blendshapes: Optional[PathLike] = None,
+             landmarks: Optional[Sequence[Tuple[int, int]]] = None, reach: Optional[float] = None) -> TransferReport:
+    """Carries the blendshapes of `template` (a glTF file with morph targets, or a mesh with
+    `template_blendshapes`) onto the head `mesh`, as `facedrive transfer` does, writing
+    `out` (.glb, or a folder of OBJ shapes). `landmarks`: (template vertex, head vertex)
+    pairs, three or more; `reach`: how far from the fitted template its shapes hold fully."""
+    return _transfer_report(_facedrive.transfer(_path(template), _path(mesh), _path(out),
+                                                template_blendshapes=_path(template_blendshapes),
+                                                landmarks=list(landmarks or []), reach=reach or 0.0))
+
+
+def rig(mesh: PathLike, mocap: PathLike, out: PathLike, *, blendshapes: Optional[PathLike] = None,
+        template: Optional[PathLike] = None, frame: int = 0,
         landmarks: Optional[Mapping[str, Union[int, Sequence[float]]]] = None, units: Optional[str] = None,
         mocap_units: Optional[str] = None, stabilize: Union[None, str, Sequence[str]] = None,
         rigid_tolerance_mm: float = 2.0) -> RigReport:
@@ -215,12 +255,15 @@ def rig(mesh: PathLike, mocap: PathLike, out: PathLike, *, blendshapes: Optional
     (x, y, z) in mesh units), each on-skin marker on its nearest vertex. Units (mm, cm, m)
     are inferred where not given. `stabilize`: "auto" (the most rigid set), "none", or
     labels; None: auto where a rigid set is found. `blendshapes`: a basis; None: a glTF
-    mesh's own morph targets."""
-    d = _facedrive.rig(_path(mesh), _path(mocap), _path(out), blendshapes=_path(blendshapes), frame=frame,
+    mesh's own morph targets; `template`: a template whose shapes are carried onto the mesh
+    (as transfer does) and become its basis, beside the rig as <rig>.shapes.glb."""
+    d = _facedrive.rig(_path(mesh), _path(mocap), _path(out), blendshapes=_path(blendshapes), template=_path(template), frame=frame,
                        landmarks=dict(landmarks) if isinstance(landmarks, Mapping) else landmarks, units=units or "",
                        mocap_units=mocap_units or "", stabilize=_stabilize(stabilize),
                        rigid_tolerance_mm=rigid_tolerance_mm)
     d["rotation"] = _array(d["rotation"])
+    if d["transfer"] is not None:
+        d["transfer"] = _transfer_report(d["transfer"])
     return RigReport(**d)
 
 

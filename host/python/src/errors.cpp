@@ -23,7 +23,8 @@ std::string keywordOf(const std::string& option) {
                                                                 {"geodesics", "geodesics"},
                                                                 {"pbwWeights", "pbw_weights"},
                                                                 {"grbfKernel", "grbf_kernel"},
-                                                                {"biharmonicLength", "biharmonic_length"}};
+                                                                {"biharmonicLength", "biharmonic_length"},
+                                                                {"templatePath", "template"}};
     const auto at = keywords.find(option);
     return at == keywords.end() ? "" : at->second;
 }

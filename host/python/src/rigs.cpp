@@ -1,6 +1,7 @@
 // Making, baking and loading rigs.
 #include <pybind11/stl.h>
 
+#include <facedrive/io/basis_transfer.h>
 #include <facedrive/io/rig_baking.h>
 #include <facedrive/io/rig_making.h>
 #include "bindings.h"
@@ -27,6 +28,21 @@ std::vector<Landmark> landmarksFrom(const py::object& given) {
         }
     }
     return landmarks;
+}
+
+py::dict transferDict(const TransferReport& r) {
+    py::dict d;
+    d["names"] = r.names;
+    d["template_vertices"] = r.templateVertices, d["head_vertices"] = r.headVertices;
+    d["scale"] = r.alignment.scale;
+    d["rotation"] = bufferOf<double>(r.alignment.rotation);
+    d["translation"] = std::vector<double>{r.alignment.translation.x(), r.alignment.translation.y(), r.alignment.translation.z()};
+    d["head_edge"] = r.headEdge;
+    d["residual_edges"] = r.residualEdges, d["residual_p90_edges"] = r.residualP90Edges;
+    d["reached"] = r.reached, d["covered"] = r.covered;
+    d["template_magnitude"] = r.templateMagnitude, d["head_magnitude"] = r.headMagnitude;
+    d["seconds"] = r.seconds;
+    return d;
 }
 
 py::dict rigReport(const MadeRig& made) {
@@ -56,14 +72,16 @@ py::dict rigReport(const MadeRig& made) {
     d["blendshapes"] = made.blendshapesPath.empty() ? py::none() : py::cast(made.blendshapesPath);
     d["shapes"] = made.blendshapes;
     d["silent_shapes"] = made.silentShapes;
+    d["transfer"] = made.transfer ? py::object(transferDict(*made.transfer)) : py::none();
     return d;
 }
 
-py::dict makeRigFrom(const std::string& mesh, const std::string& mocap, const std::string& out, const std::string& blendshapes, int frame,
-                     const py::object& landmarks, const std::string& units, const std::string& mocapUnits, const std::string& stabilize,
+py::dict makeRigFrom(const std::string& mesh, const std::string& mocap, const std::string& out, const std::string& blendshapes, const std::string& templatePath,
+                     int frame, const py::object& landmarks, const std::string& units, const std::string& mocapUnits, const std::string& stabilize,
                      double rigidToleranceMm) {
     RigRequest request;
     request.meshPath = mesh, request.capturePath = mocap, request.outPath = out, request.blendshapesPath = blendshapes;
+    request.templatePath = templatePath;
     request.frame = frame;
     request.landmarks = landmarksFrom(landmarks);
     request.units = units;
@@ -74,6 +92,19 @@ py::dict makeRigFrom(const std::string& mesh, const std::string& mocap, const st
         return makeRig(request);
     }();
     return rigReport(unwrap(std::move(made)));
+}
+
+py::dict transfer(const std::string& templatePath, const std::string& mesh, const std::string& out, const std::string& templateBlendshapes,
+                  const std::vector<std::pair<int, int>>& landmarks, double reach) {
+    TransferRequest request;
+    request.templatePath = templatePath, request.headPath = mesh, request.outPath = out, request.templateBasis = templateBlendshapes;
+    request.landmarks = landmarks;
+    request.transfer.reach = reach;
+    Result<TransferReport> report = [&] {
+        py::gil_scoped_release release;
+        return transferBasis(request);
+    }();
+    return transferDict(unwrap(std::move(report)));
 }
 
 PrecomputeSettings settingsFrom(const std::string& geodesics, const std::string& pbwWeights, const std::string& grbfKernel, double biharmonicLength) {
@@ -119,9 +150,12 @@ std::vector<std::string> featureNames(const RigHandle& rig) {
 }  // namespace
 
 void bindRigs(py::module_& m) {
-    m.def("rig", &makeRigFrom, py::arg("mesh"), py::arg("mocap"), py::arg("out"), py::arg("blendshapes") = "", py::arg("frame") = 0,
+    m.def("rig", &makeRigFrom, py::arg("mesh"), py::arg("mocap"), py::arg("out"), py::arg("blendshapes") = "", py::arg("template") = "", py::arg("frame") = 0,
           py::arg("landmarks") = py::none(), py::arg("units") = "", py::arg("mocap_units") = "", py::arg("stabilize") = "", py::arg("rigid_tolerance_mm") = 2.0,
           "Makes a rig file as `facedrive rig` does and returns its report");
+    m.def("transfer", &transfer, py::arg("template"), py::arg("mesh"), py::arg("out"), py::arg("template_blendshapes") = "",
+          py::arg("landmarks") = std::vector<std::pair<int, int>>{}, py::arg("reach") = 0.0,
+          "Carries a template's blendshapes onto a head as `facedrive transfer` does and returns its report");
     m.def("bake", &bake, py::arg("rig"), py::arg("out"), py::arg("mesh") = "", py::arg("methods") = "all", py::arg("geodesics") = "marching",
           py::arg("pbw_weights") = "cos", py::arg("grbf_kernel") = "multiquadric", py::arg("biharmonic_length") = 0.0,
           "Bakes a rig file as `facedrive bake` does");

@@ -56,6 +56,11 @@ Result<std::string> formatGlbWithBlendshapes(const Mesh& mesh, const std::vector
                                              const std::vector<std::string>& names, const std::vector<std::vector<float>>& weights,
                                              const GltfExportOptions& options, const std::string& name, GltfExportReport* report = nullptr);
 
+/// formatGlbWithBlendshapes of shapes given as deltas (per shape #V x 3 floats, packed).
+Result<std::string> formatGlbWithTargets(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const std::vector<std::string>& names,
+                                         std::vector<std::vector<float>> deltas, const std::vector<std::vector<float>>& weights,
+                                         const GltfExportOptions& options, const std::string& name, GltfExportReport* report = nullptr);
+
 /// formatGlb written to `path` atomically (nothing appears on an error).
 Result<GltfExportReport> writeGlb(const Mesh& mesh, const std::vector<std::vector<float>>& frames, const GltfExportOptions& options, const std::string& path);
 

@@ -11,6 +11,7 @@
 #include <facedrive/capture/capture_plan.h>
 #include <facedrive/capture/rig_fitting.h>
 #include <facedrive/core/result.h>
+#include <facedrive/io/basis_transfer.h>
 #include <facedrive/io/rig_file.h>
 
 namespace fd {
@@ -22,6 +23,9 @@ struct RigRequest {
     /// The blendshape basis: a glTF file with morph targets or a folder of OBJ shapes;
     /// empty: a glTF mesh's own morph targets, if it has any.
     std::string blendshapesPath;
+    /// A template with blendshapes (facedrive/io/basis_transfer.h): its shapes carried onto
+    /// the mesh become the basis, written beside the rig as <rig>.shapes.glb.
+    std::string templatePath;
     std::string outPath;  ///< the rig file (JSON); the mesh and basis are written relative to its folder
     int frame = 0;        ///< the capture frame with the neutral face
     std::vector<Landmark> landmarks;
@@ -42,9 +46,10 @@ struct MadeRig {
     bool unitsUnsure = false;                  ///< the mesh is no human head's size in any unit
     CaptureUnits captureUnits;
     StabilizationChoice stabilization;
-    std::string blendshapesPath;            ///< the basis used (empty: none)
-    int blendshapes = 0;                    ///< its shapes
-    std::vector<std::string> silentShapes;  ///< shapes that move no feature: the markers cannot call for them
+    std::string blendshapesPath;             ///< the basis used (empty: none)
+    int blendshapes = 0;                     ///< its shapes
+    std::vector<std::string> silentShapes;   ///< shapes that move no feature: the markers cannot call for them
+    std::optional<TransferReport> transfer;  ///< with a template: how its shapes were carried across
 };
 
 /// Makes the rig of `request` and writes it atomically to request.outPath.
