@@ -59,6 +59,7 @@ add_library(facedrive_engine STATIC
   src/io/morph_targets.cpp
   src/io/obj_sequence.cpp
   src/io/point_cache.cpp
+  src/io/point_cache_recording.cpp
   src/io/precompute_settings.cpp
   src/io/rig_file.cpp
   src/io/rig_baking.cpp

@@ -33,7 +33,7 @@ run "biharmonic, positions" --vertices 100000 --method biharmonic --no-normals
 run "biharmonic, compact tables, positions" --vertices 100000 --method biharmonic --no-normals --compact-tables
 run "blendshapes-only, 52 shapes, positions (aim at 1M: <= 100 us)" --vertices 100000,1000000 --method blendshapes-only --no-normals
 run "blendshapes, 52 shapes and the residual" --vertices 100000 --method blendshapes
-run "many faces: 200 x 2k, batched against separate" --faces 200 --vertices 2000
-run "many faces: 40 x 15k, batched against separate" --faces 40 --vertices 15000
+run "many faces: 200 x 2k, batched against separate" --faces 200 --vertices 2000 --method hybrid
+run "many faces: 40 x 15k, batched against separate" --faces 40 --vertices 15000 --method hybrid
 echo "== live latency: scripts/live_latency.sh" | tee "$out/live_latency.txt"
 ./scripts/live_latency.sh | tee -a "$out/live_latency.txt"  # its faces in build/live_latency

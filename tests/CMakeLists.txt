@@ -41,6 +41,7 @@ add_executable(facedrive_engine_tests
   engine/io/blendshape_files_test.cpp
   engine/io/gltf_export_test.cpp
   engine/io/mdd_cache_test.cpp
+  engine/io/point_cache_recording_test.cpp
   engine/io/point_cache_test.cpp
   engine/io/rig_file_test.cpp
   engine/mesh/mesh_check_test.cpp

@@ -30,8 +30,8 @@ struct BenchArgs {
     std::string backend = "all";
     std::string vertices = "10000,100000";
     std::string features = "60";
-    std::string method = "hybrid";
-    int shapes = 52;  // the procedural basis of the blendshape methods
+    std::string method = methodName(kDefaultMethod);  // as animate's, on a rig without blendshapes
+    int shapes = 52;                                  // the procedural basis of the blendshape methods
     int frames = 50;
     int threads = 0;  // 0: OpenMP's default
     bool noNormals = false;

@@ -5,6 +5,7 @@
 
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/io/point_cache_recording.h>
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
@@ -53,10 +54,32 @@ int describeCapture(const std::string& path, bool json) {
     return 0;
 }
 
+/// A PC2: its size, and whether it is a finished take or a live recording cut short.
+int describePointCache(const std::string& path, bool json) {
+    auto s = inspectPointCache(path);
+    if (!s) return reportError(s.error());
+    const char* state = s->interrupted ? "interrupted" : s->wholeSamples > s->headerSamples || s->partialBytes ? "longer than its header" : "complete";
+    if (json) {
+        std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"pc2\",\"points\":" << s->points << ",\"frames\":" << s->headerSamples
+                  << ",\"whole_samples\":" << s->wholeSamples << ",\"partial_bytes\":" << s->partialBytes << ",\"state\":\"" << state << "\"}\n";
+        return 0;
+    }
+    std::cout << path << ": PC2 point cache\n"
+              << "points:           " << s->points << '\n'
+              << "frames:           " << s->headerSamples << " (what every reader reads)\n";
+    if (s->interrupted)
+        std::cout << "state:            an interrupted live recording (its .recording marker is beside it): " << s->headerSamples
+                  << " frames up to its last flush are readable; " << s->wholeSamples - s->headerSamples << " more whole samples"
+                  << (s->partialBytes ? " and a sample cut short" : "") << " after them\n";
+    else std::cout << "state:            " << state << '\n';
+    return 0;
+}
+
 int runInfo(const std::string& path, bool vulkan, bool json) {
     if (vulkan) return listVulkanDevices();
     if (path.empty()) return reportError(makeError(ErrorCode::InvalidInput, "info: give a FILE or --vulkan"));
     const std::string ext = std::filesystem::path(path).extension().string();
+    if (ext == ".pc2" || ext == ".PC2") return describePointCache(path, json);
     if (ext != ".obj" && ext != ".OBJ") return describeCapture(path, json);
     auto mesh = loadMesh(path);
     if (!mesh) return reportError(mesh.error());

@@ -16,7 +16,7 @@
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
 #include <facedrive/io/animation.h>
-#include <facedrive/io/point_cache.h>
+#include <facedrive/io/point_cache_recording.h>
 #include <facedrive/live/latency_samples.h>
 #include <facedrive/live/live_session.h>
 #include <facedrive/live/osc_weights.h>
@@ -47,12 +47,15 @@ struct LiveArgs {
     std::string oneEuro;  // MIN_CUTOFF,BETA[,D_CUTOFF]
     double rate = 60;
     int threads = 0;  // 0: OpenMP's default
-    bool json = false, quiet = false;
+    bool json = false, quiet = false, strict = false;
     bool window = false;
     std::string windowSize = "720x720", windowCapture;
 };
 
 using Clock = std::chrono::steady_clock;
+
+/// How often a recording's header is rewritten and its data synced: a crash loses at most this much of the take.
+constexpr double kRecordingFlushSeconds = 0.5;
 
 /// --one-euro MIN_CUTOFF,BETA[,D_CUTOFF].
 Result<OneEuroParameters> parseOneEuro(const std::string& text) {
@@ -140,13 +143,10 @@ int runLive(const LiveArgs& args) {
         weightsEncoder.emplace(std::move(*encoder));
     }
     long weightsSent = 0, weightsUnsent = 0;
-    std::optional<PointCacheWriter> out;
-    if (!args.out.empty()) {
-        if (!hasExtension(args.out, ".pc2")) return reportError(makeError(ErrorCode::InvalidInput, "--out: live records a .pc2 point cache"));
-        auto writer = PointCacheWriter::open(args.out, rig.mesh.vertexCount(), -1);
-        if (!writer) return reportError(writer.error());
-        out.emplace(std::move(*writer));
-    }
+    std::optional<PointCacheRecording> out;
+    std::string recordingError;  // the write that stopped the recording; deforming goes on
+    if (!args.out.empty() && !hasExtension(args.out, ".pc2"))
+        return reportError(makeError(ErrorCode::InvalidInput, "--out: live records a .pc2 point cache"));
     live::LatencySamples windowLatencies;
     std::unique_ptr<window::FaceWindow> window;
     if (args.window) {
@@ -154,18 +154,28 @@ int runLive(const LiveArgs& args) {
         if (!opened) return reportError(opened.error());
         window = std::move(*opened);
     }
-    watchStopSignals();
-    const bool chatty = !args.quiet && !args.json;
-    if (!args.quiet)  // on stderr: with --json, stdout holds the summary alone
-        std::cerr << "facedrive live: listening on " << live::udpUrl(receiver->boundAddress()) << ", " << rig.mesh.vertexCount() << " vertices, "
-                  << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description()
-                  << (window ? ", a window on " + window->deviceName() : std::string()) << std::endl;
-
     // On Vulkan the vertices are written when the device's timestamp says (where it
     // calibrates against the host's clock), not when the read-back is done.
     auto* onDevice = dynamic_cast<standalone::GpuEvaluator*>(backend->evaluator.get());
     if (onDevice)
         if (auto timed = onDevice->timeVertexWrites(); !timed) return reportError(timed.error());
+    // The recording last: whatever failed before it left no file behind.
+    if (!args.out.empty()) {
+        if (!hasExtension(args.out, ".pc2")) return reportError(makeError(ErrorCode::InvalidInput, "--out: live records a .pc2 point cache"));
+        auto recording = PointCacheRecording::open(args.out, rig.mesh.vertexCount(), kRecordingFlushSeconds);
+        if (!recording) return reportError(recording.error());
+        out.emplace(std::move(*recording));
+    }
+    watchStopSignals();
+    const bool chatty = !args.quiet && !args.json;
+    if (!args.quiet)  // on stderr: with --json, stdout holds the summary alone
+        std::cerr << "facedrive live: listening on " << live::udpUrl(receiver->boundAddress()) << ", " << rig.mesh.vertexCount() << " vertices, "
+                  << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description()
+                  << (window ? ", a window on " + window->deviceName() : std::string())
+                  << (out ? ", recording to " + printable(args.out) + " (flushed every " + std::to_string(kRecordingFlushSeconds).substr(0, 3) + " s)"
+                          : std::string())
+                  << std::endl;
+
     // Everything the loop touches is made here: a frame allocates nothing.
     std::vector<float> positions(3 * static_cast<size_t>(rig.mesh.vertexCount()));
     live::LatencySamples latencies;
@@ -200,7 +210,12 @@ int runLive(const LiveArgs& args) {
         if (auto done = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !done) return reportError(done.error());
         const auto written = onDevice && onDevice->verticesWritten() ? *onDevice->verticesWritten() : Clock::now();
         latencies.add(std::chrono::duration<double, std::milli>(written - arrival).count());
-        if (out) out->write(positions.data());
+        if (out && recordingError.empty())
+            if (auto recorded = out->write(positions.data()); !recorded) {
+                recordingError = recorded.error().message;
+                if (args.strict) return reportError(recorded.error());
+                reportWarning(recordingError + "; deforming goes on (--strict stops)");
+            }
         if (weightsSender) {  // after the vertices: a refused datagram (nobody listening yet) is counted, not fatal
             if (weightsSender->send(weightsEncoder->encode(session.lastAppliedNumber(), session.params().weights)).ok()) ++weightsSent;
             else ++weightsUnsent;
@@ -214,7 +229,7 @@ int runLive(const LiveArgs& args) {
             break;
         }
     }
-    if (out)
+    if (out && recordingError.empty())
         if (auto finished = out->finish(); !finished) return reportError(finished.error());
     if (window && !args.windowCapture.empty()) {  // the last pose once more, read back from the swapchain
         if (session.counts().applied == 0) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: no frame was applied, nothing to capture"));
@@ -241,6 +256,8 @@ int runLive(const LiveArgs& args) {
                 ",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
                 jsonString(window->deviceName()).c_str(), static_cast<unsigned long long>(windowLatencies.count()), w50, w99, windowClock.c_str());
         if (weightsSender) std::printf(",\"weights_sent\":%ld,\"weights_unsent\":%ld", weightsSent, weightsUnsent);
+        if (out)
+            std::printf(",\"recorded_frames\":%d,\"recording_error\":%s", out->flushed(), recordingError.empty() ? "null" : jsonString(recordingError).c_str());
         std::printf("}\n");
     } else if (chatty) {
         std::cout << "facedrive live: stopped (" << stopped << "): " << c.received << " datagrams, " << c.applied << " frames applied, " << c.dropped
@@ -251,7 +268,9 @@ int runLive(const LiveArgs& args) {
             std::cout << "  window (" << window->deviceName() << "): " << windowLatencies.count() << " frames drawn, arrival to vertices written p50 " << w50
                       << " ms, p99 " << w99 << " ms (" << windowClock << ")\n";
         if (!session.lastRejection().empty()) std::cout << "  last rejection: " << printable(session.lastRejection()) << '\n';
-        if (out) std::cout << "  wrote " << args.out << " (PC2, one sample per applied frame)\n";
+        if (out)
+            std::cout << "  wrote " << printable(args.out) << " (PC2, " << out->flushed() << " frames, one sample per applied frame"
+                      << (recordingError.empty() ? "" : "; recording stopped early: " + printable(recordingError)) << ")\n";
         if (weightsSender) std::cout << "  sent the weights of " << weightsSent << " frames to " << args.sendWeights << " (" << weightsUnsent << " refused)\n";
     }
     return 0;
@@ -287,6 +306,7 @@ Command addLiveCommand(CLI::App& parent) {
                   "Show the face in a window (a Vulkan swapchain; needs a display, e.g. xvfb-run), deformed by the GPU runtime into its vertex buffer");
     app->add_option("--window-size", a->windowSize, "WIDTHxHEIGHT of the window")->capture_default_str();
     app->add_option("--window-capture", a->windowCapture, "At the end, draw the last pose once more and write the swapchain image, read back, as PNG");
+    app->add_flag("--strict", a->strict, "A recording that cannot be written (a full disk) stops live; by default recording stops and deforming goes on");
     app->add_flag("--json", a->json, "Print one JSON summary object at the end");
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runLive(*a); }};

@@ -58,16 +58,20 @@ int runTransfer(TransferArgs& args) {
 Command addTransferCommand(CLI::App& parent) {
     auto a = std::make_shared<TransferArgs>();
     CLI::App* app = parent.add_subcommand("transfer", "Give a head without blendshapes a template's: fit the template to it and carry each shape across");
-    app->add_option("--template", a->request.templatePath, "Template face with blendshapes: a glTF file with morph targets, or a mesh with --template-blendshapes")
+    app->add_option("--template", a->request.templatePath,
+                    "Template face with blendshapes: a glTF file with morph targets, or a mesh with --template-blendshapes")
         ->required();
-    app->add_option("--template-blendshapes", a->request.templateBasis, "The template's blendshapes when its file has none: a folder of OBJ shapes or a glTF export");
+    app->add_option("--template-blendshapes", a->request.templateBasis,
+                    "The template's blendshapes when its file has none: a folder of OBJ shapes or a glTF export");
     app->add_option("--mesh", a->request.headPath, "The head to give them (OBJ or glTF)")->required();
-    app->add_option("--out", a->request.outPath, "HEAD.glb (the head with named morph targets) or a new folder of OBJ shapes; either is a basis for rig --blendshapes")
+    app->add_option("--out", a->request.outPath,
+                    "HEAD.glb (the head with named morph targets) or a new folder of OBJ shapes; either is a basis for rig --blendshapes")
         ->required();
     app->add_option("--landmarks", a->landmarks,
                     "Template vertices placed by hand on the head, TEMPLATE_VERTEX:HEAD_VERTEX (0-based), comma-separated, three or more (default: searched)");
     app->add_option("--reach", a->request.transfer.reach,
-                    "Head triangles within this distance (head units) of the fitted template take its shapes fully, beyond twice it none (default: 2 edge lengths of the coarser mesh)")
+                    "Head triangles within this distance (head units) of the fitted template take its shapes fully, beyond twice it none (default: 2 edge "
+                    "lengths of the coarser mesh)")
         ->check(CLI::PositiveNumber);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     return {app, [a] { return runTransfer(*a); }};

@@ -304,6 +304,43 @@ TEST_F(CliLive, TheWeightsOfEveryFrameAreSentAndEqualAnimates) {
         for (size_t i = 0; i < recorded->samples[k].size(); ++i) ASSERT_NEAR(recorded->samples[k][i], animated->samples[k][i], tolerance) << "frame " << k;
 }
 
+// SIGKILL (a crash, the OOM killer, a power cut) at three seeded moments of a take
+// streamed at 20 Hz: each time the recording is a valid PC2 whose frames are the first
+// frames of the take as animate makes them, missing at most the last second, and `info`
+// calls it an interrupted recording.
+TEST_F(CliLive, AKilledRecordingKeepsEveryFrameButTheLastSecond) {
+    std::mt19937 random(2026);
+    std::uniform_int_distribution<int> moment(600, 1800);  // ms into the 2 s take
+    for (int attempt = 0; attempt < 3; ++attempt) {
+        const std::string pidFile = dir + "/live.pid", take = dir + "/killed.pc2";
+        CliRun live;
+        std::thread background([&] {
+            live = runCommand(std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " + url + " --out " + take +
+                              " --quiet --timeout 60 & echo $! > " + pidFile + "; wait $!");
+        });
+        ASSERT_TRUE(waitUntilBound(port));
+        CliRun stream;
+        const auto start = std::chrono::steady_clock::now();
+        std::thread streaming([&] { stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 20"); });
+        const int killAt = moment(random);
+        std::this_thread::sleep_until(start + std::chrono::milliseconds(killAt));
+        ASSERT_EQ(::kill(std::stoi(readText(pidFile)), SIGKILL), 0);
+        background.join();
+        streaming.join();
+        EXPECT_NE(live.exitCode, 0);  // killed
+        auto recorded = readPointCache(take);
+        ASSERT_TRUE(recorded.ok()) << "killed at " << killAt << " ms: " << recorded.error().message;
+        const int sent = killAt * 20 / 1000, kept = static_cast<int>(recorded->samples.size());
+        EXPECT_GE(kept, sent - 20 - 2) << "killed at " << killAt << " ms";  // the last second at most (and the stream's start)
+        ASSERT_LE(kept, kFrames);
+        for (int k = 0; k < kept; ++k) ASSERT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k << ", killed at " << killAt << " ms";
+        const auto info = runFacedrive("info " + take);
+        EXPECT_NE(info.output.find("an interrupted live recording"), std::string::npos) << info.output;
+        fs::remove(take), fs::remove(take + ".recording");
+        port = freePort(), url = "udp://127.0.0.1:" + std::to_string(port);  // a fresh port: the killed socket may linger
+    }
+}
+
 // Ctrl-C (SIGINT) stops live cleanly: exit 0, the summary printed, the recording complete.
 TEST_F(CliLive, ASignalStopsItWithTheRecordingComplete) {
     const std::string pidFile = dir + "/live.pid";
@@ -326,6 +363,9 @@ TEST_F(CliLive, ASignalStopsItWithTheRecordingComplete) {
     auto recorded = readPointCache(dir + "/live.pc2");
     ASSERT_TRUE(recorded.ok()) << recorded.error().message;
     EXPECT_EQ(recorded->samples.size(), s["applied"].get<size_t>());  // every applied frame, and the header says so
+    EXPECT_EQ(s["recorded_frames"], s["applied"]);
+    EXPECT_FALSE(fs::exists(dir + "/live.pc2.recording"));
+    EXPECT_NE(runFacedrive("info " + dir + "/live.pc2").output.find("state:            complete"), std::string::npos);
 }
 
 /// Pixels of a picture that are not the previews' background.

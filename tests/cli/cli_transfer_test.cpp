@@ -31,8 +31,8 @@ protected:
 };
 
 TEST_F(CliTransfer, CarriesTheShapesOntoAnotherHeadAsAValidGlbAndARigsBasis) {
-    const auto run = runFacedrive("transfer --template " + dir + "/face.obj --template-blendshapes " + dir + "/shapes --mesh " + dir +
-                                  "/head/face.obj --out " + dir + "/head.glb");
+    const auto run = runFacedrive("transfer --template " + dir + "/face.obj --template-blendshapes " + dir + "/shapes --mesh " + dir + "/head/face.obj --out " +
+                                  dir + "/head.glb");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("4 shapes of"), std::string::npos) << run.output;
     const CliRun validated = runCommand("node " FACEDRIVE_GLTF_VALIDATOR " " + dir + "/head.glb");
@@ -56,8 +56,8 @@ TEST_F(CliTransfer, CarriesTheShapesOntoAnotherHeadAsAValidGlbAndARigsBasis) {
     }
 
     // rig --template: the same transfer, beside the rig, as its basis; animate uses it.
-    const auto rig = runFacedrive("rig --mesh " + dir + "/head/face.obj --mocap " + dir + "/capture.csv --template " + dir + "/head.glb --out " + dir +
-                                  "/rig_t.json");
+    const auto rig =
+        runFacedrive("rig --mesh " + dir + "/head/face.obj --mocap " + dir + "/capture.csv --template " + dir + "/head.glb --out " + dir + "/rig_t.json");
     ASSERT_EQ(rig.exitCode, 0) << rig.output;
     EXPECT_NE(rig.output.find("template:   4 shapes"), std::string::npos) << rig.output;
     EXPECT_TRUE(fs::exists(dir + "/rig_t.shapes.glb"));
@@ -72,8 +72,8 @@ TEST_F(CliTransfer, ATemplateWithoutShapesIsRefusedAndNothingWritten) {
     EXPECT_EQ(run.exitCode, 1) << run.output;
     EXPECT_NE(run.output.find("face.obj"), std::string::npos) << run.output;
     EXPECT_FALSE(fs::exists(dir + "/head.glb"));
-    const auto rig = runFacedrive("rig --mesh " + dir + "/head/face.obj --mocap " + dir + "/capture.csv --template " + dir + "/face.obj --out " + dir +
-                                  "/r.json");
+    const auto rig =
+        runFacedrive("rig --mesh " + dir + "/head/face.obj --mocap " + dir + "/capture.csv --template " + dir + "/face.obj --out " + dir + "/r.json");
     EXPECT_EQ(rig.exitCode, 1) << rig.output;
     EXPECT_FALSE(fs::exists(dir + "/r.json"));
     EXPECT_FALSE(fs::exists(dir + "/r.shapes.glb"));

@@ -172,8 +172,8 @@ Result<TransferReport> transferBasis(const TransferRequest& request) {
     report.names = transferred->shapes.names;
     report.templateMagnitude = transferred->templateMagnitude;
     report.headMagnitude = transferred->headMagnitude;
-    report.covered = double(std::count_if(transferred->coverage.begin(), transferred->coverage.end(), [](double c) { return c >= 0.5; })) /
-                     std::max(1, head->vertexCount());
+    report.covered =
+        double(std::count_if(transferred->coverage.begin(), transferred->coverage.end(), [](double c) { return c >= 0.5; })) / std::max(1, head->vertexCount());
     if (auto written = writeShapes(request, *head, transferred->shapes); !written) return written.error();
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     return report;

@@ -44,7 +44,8 @@ Eigen::Vector3d SurfaceQuery::closest(const Eigen::Vector3d& q, int* nearestPoin
     if (triangle) *triangle = faces.offsets[v] < faces.offsets[v + 1] ? faces.faces[faces.offsets[v]] : -1;
     for (int k = faces.offsets[v]; k < faces.offsets[v + 1]; ++k) {
         const int f = faces.faces[k];
-        const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0)), b = mesh.vertices.row(mesh.triangles(f, 1)), c = mesh.vertices.row(mesh.triangles(f, 2));
+        const Eigen::Vector3d a = mesh.vertices.row(mesh.triangles(f, 0)), b = mesh.vertices.row(mesh.triangles(f, 1)),
+                              c = mesh.vertices.row(mesh.triangles(f, 2));
         const Eigen::Vector3d p = closestOnTriangle(q, a, b, c);
         if ((p - q).squaredNorm() < (best - q).squaredNorm()) {
             best = p;

@@ -42,9 +42,9 @@ Template writeTemplate(const fs::path& dir) {
     t.shapes = toolkit::makeDemoBasis(t.mesh, 6, 0.35);
     EXPECT_TRUE(writeFileAtomically((dir / "face.obj").string(), formatObj(t.mesh.vertices, t.mesh.triangles)).ok());
     for (size_t k = 0; k < t.shapes.names.size(); ++k)
-        EXPECT_TRUE(writeFileAtomically((dir / "shapes" / (t.shapes.names[k] + ".obj")).string(),
-                                        formatObj(t.mesh.vertices + t.shapes.deltas[k], t.mesh.triangles))
-                        .ok());
+        EXPECT_TRUE(
+            writeFileAtomically((dir / "shapes" / (t.shapes.names[k] + ".obj")).string(), formatObj(t.mesh.vertices + t.shapes.deltas[k], t.mesh.triangles))
+                .ok());
     return t;
 }
 

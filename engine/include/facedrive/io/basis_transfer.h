@@ -17,10 +17,10 @@
 namespace fd {
 
 struct TransferRequest {
-    std::string templatePath;   ///< a mesh with morph targets (glTF), or a mesh whose basis templateBasis gives
-    std::string templateBasis;  ///< empty: the template's own morph targets
-    std::string headPath;       ///< OBJ or glTF
-    std::string outPath;        ///< .glb, or a folder for OBJ shapes (NAME.obj each)
+    std::string templatePath;                    ///< a mesh with morph targets (glTF), or a mesh whose basis templateBasis gives
+    std::string templateBasis;                   ///< empty: the template's own morph targets
+    std::string headPath;                        ///< OBJ or glTF
+    std::string outPath;                         ///< .glb, or a folder for OBJ shapes (NAME.obj each)
     std::vector<std::pair<int, int>> landmarks;  ///< template vertex -> head vertex (0-based), three or more
     RegistrationOptions registration;
     TransferOptions transfer;
@@ -36,8 +36,8 @@ struct TransferReport {
     double headEdge = 0;            ///< the head's mean edge length (its units)
     double residualEdges = 0;       ///< median distance of the template from the head after the fit, in head edges
     double residualP90Edges = 0;
-    double reached = 0;                 ///< share of the template's vertices that reach the head
-    double covered = 0;                 ///< share of the head's vertices the shapes fully cover
+    double reached = 0;  ///< share of the template's vertices that reach the head
+    double covered = 0;  ///< share of the head's vertices the shapes fully cover
     std::vector<std::string> names;
     std::vector<double> templateMagnitude, headMagnitude;  ///< per shape, head units
     double seconds = 0;

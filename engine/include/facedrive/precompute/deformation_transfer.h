@@ -26,8 +26,8 @@ struct TransferOptions {
 };
 
 struct TransferredShapes {
-    BlendshapeSet shapes;           ///< per head file vertex
-    std::vector<double> coverage;   ///< per head file vertex, 0 (beyond the template) to 1
+    BlendshapeSet shapes;                                  ///< per head file vertex
+    std::vector<double> coverage;                          ///< per head file vertex, 0 (beyond the template) to 1
     std::vector<double> templateMagnitude, headMagnitude;  ///< per shape, largest displacement (head units)
 };
 

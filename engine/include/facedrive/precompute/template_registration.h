@@ -19,9 +19,9 @@ namespace fd {
 struct RegistrationOptions {
     /// Stiffness steps, stiffest first (the mesh normalised to a unit bounding-box diagonal).
     std::vector<double> stiffness = {50, 20, 10, 5, 2.5, 1.2};
-    int iterations = 3;              ///< closest-point rounds per stiffness step
+    int iterations = 3;                 ///< closest-point rounds per stiffness step
     double maxNormalAngleDegrees = 60;  ///< a pair whose normals disagree more does not pull
-    double trim = 3.0;               ///< a pair farther than this many times the median distance does not pull
+    double trim = 3.0;                  ///< a pair farther than this many times the median distance does not pull
     double landmarkWeight = 10.0;
     /// Template vertex (file index) -> the head point it must reach (head units).
     std::vector<std::pair<int, Eigen::Vector3d>> landmarks;
