@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Live latency from a datagram's arrival to the vertices written (docs/BENCHMARKS.md): the
-# demo face and a 100k-vertex face, the CPU backend on every core and on one (`--threads 1`),
+# demo face (5k vertices), an 11k (a scanned head's size) and a 100k-vertex face, the CPU
+# backend by default (1 thread or every core, the faster on the first frames), on one (`--threads 1`),
 # the Vulkan backend, 60 and 120 Hz, `stream` into `live` on the loopback. Faces are made
 # once into DIR (default build/live_latency):
 #   ./scripts/live_latency.sh [DIR]     FRAMES=N frames per run (default 200)
@@ -18,6 +19,7 @@ make_face() {  # name, demo options: the face baked, so that live starts in mill
   "$bin" bake --rig "$dir/$1/rig.json" --out "$dir/$1/face.fdrig" > /dev/null
 }
 make_face demo
+make_face scan --vertices 11000
 make_face large --vertices 100000
 field() { grep -o "\"$1\":[^,}]*" "$2" | cut -d: -f2; }
 # setup: name, then live's options (the window's row reports the window's own latency)
@@ -26,7 +28,7 @@ setups=("cpu" "cpu-1-thread --threads 1" "vulkan --backend vulkan")
 [ "${WINDOW:-0}" = 1 ] && setups+=("window --window --threads 1")
 port=47300
 echo "face vertices setup rate_hz applied p50_ms p99_ms"
-for face in demo large; do
+for face in demo scan large; do
   vertices=$(grep -c '^v ' "$dir/$face/face.obj")
   for setup in "${setups[@]}"; do
     read -r name options <<< "$setup"

@@ -145,8 +145,7 @@ int runLive(const LiveArgs& args) {
     long weightsSent = 0, weightsUnsent = 0;
     std::optional<PointCacheRecording> out;
     std::string recordingError;  // the write that stopped the recording; deforming goes on
-    if (!args.out.empty() && !hasExtension(args.out, ".pc2"))
-        return reportError(makeError(ErrorCode::InvalidInput, "--out: live records a .pc2 point cache"));
+    if (!args.out.empty() && !hasExtension(args.out, ".pc2")) return reportError(makeError(ErrorCode::InvalidInput, "--out: live records a .pc2 point cache"));
     live::LatencySamples windowLatencies;
     std::unique_ptr<window::FaceWindow> window;
     if (args.window) {
@@ -290,7 +289,8 @@ Command addLiveCommand(CLI::App& parent) {
     app->add_option("--timeout", a->timeout, "Stop after this many seconds without data")->check(CLI::PositiveNumber)->capture_default_str();
     addBackendOption(app, a->backend);
     app->add_option("--threads", a->threads,
-                    "CPU threads deforming each frame (default: the core count); 1 spares waking the others, which on some machines costs more than it saves")
+                    "CPU threads deforming each frame (default: 1 or the core count, whichever deforms the first frames faster; waking threads for a small "
+                    "face can cost more than it saves)")
         ->check(CLI::PositiveNumber);
     app->add_option("--method", a->method,
                     "Deformation: blendshapes (the default on a rig with a basis), blendshapes-only, biharmonic (the default without), hybrid, pbw, rbf, grbf")

@@ -1,8 +1,8 @@
 #include <facedrive/io/point_cache_recording.h>
 
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <unistd.h>
+#include <sys/stat.h>
 
 #include <cerrno>
 #include <cstdint>
@@ -36,28 +36,20 @@ bool writeAll(int fd, const void* bytes, size_t size, off_t offset = -1) {
 }  // namespace
 
 PointCacheRecording::PointCacheRecording(std::string path, int fd, int pointCount, double flushSeconds)
-    : m_path(std::move(path)),
-      m_fd(fd),
-      m_pointCount(pointCount),
+    : m_path(std::move(path)), m_fd(fd), m_pointCount(pointCount),
       m_flushEvery(std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(flushSeconds))),
       m_lastFlush(std::chrono::steady_clock::now()) {}
 
 PointCacheRecording::PointCacheRecording(PointCacheRecording&& other) noexcept
-    : m_path(std::move(other.m_path)),
-      m_fd(other.m_fd),
-      m_pointCount(other.m_pointCount),
-      m_written(other.m_written),
-      m_flushed(other.m_flushed),
-      m_flushEvery(other.m_flushEvery),
-      m_lastFlush(other.m_lastFlush),
-      m_failed(other.m_failed) {
+    : m_path(std::move(other.m_path)), m_fd(other.m_fd), m_pointCount(other.m_pointCount), m_written(other.m_written), m_flushed(other.m_flushed),
+      m_flushEvery(other.m_flushEvery), m_lastFlush(other.m_lastFlush), m_failed(other.m_failed) {
     other.m_fd = -1;
 }
 
 Result<PointCacheRecording> PointCacheRecording::open(const std::string& path, int pointCount, double flushSeconds) {
     if (pointCount <= 0) return makeError(ErrorCode::InvalidInput, path + ": a recording needs points");
     if (auto marked = writeFileAtomically(markerPath(path), "facedrive live is recording " + path + " (pid " + std::to_string(::getpid()) +
-                                                                 "); while this file exists the recording was not finished\n");
+                                                                "); while this file exists the recording was not finished\n");
         !marked)
         return marked.error();
     const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);

@@ -9,9 +9,9 @@
 #include <filesystem>
 #include <vector>
 
+#include <unistd.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <facedrive/io/point_cache.h>
 
@@ -66,10 +66,9 @@ TEST(PointCacheRecording, AFailedWriteKeepsWhatWasFlushedReadable) {
         if (!recording) ::_exit(10);
         for (int k = 0; k < 3; ++k)
             if (!recording->write(sample(kPoints, k).data())) ::_exit(11);
-        if (recording->write(sample(kPoints, 3).data())) ::_exit(12);     // must fail
-        if (recording->write(sample(kPoints, 4).data())) ::_exit(13);     // and stay failed
-        recording->finish();
-        ::_exit(0);
+        if (recording->write(sample(kPoints, 3).data())) ::_exit(12);  // must fail
+        if (recording->write(sample(kPoints, 4).data())) ::_exit(13);  // and stay failed
+        ::_exit(recording->finish() ? 0 : 14);  // the failure was reported once; finishing keeps what was flushed
     }
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);

@@ -49,9 +49,9 @@ private:
 /// What a PC2 file holds, read without loading its samples.
 struct PointCacheStatus {
     int points = 0;
-    int headerSamples = 0;  ///< what its header counts: what every reader reads
-    int wholeSamples = 0;   ///< complete samples in the file (an interrupted recording has more than its header counts)
-    long partialBytes = 0;  ///< bytes of a sample cut short
+    int headerSamples = 0;     ///< what its header counts: what every reader reads
+    int wholeSamples = 0;      ///< complete samples in the file (an interrupted recording has more than its header counts)
+    long partialBytes = 0;     ///< bytes of a sample cut short
     bool interrupted = false;  ///< its recording marker outlived the recording
 };
 Result<PointCacheStatus> inspectPointCache(const std::string& path);

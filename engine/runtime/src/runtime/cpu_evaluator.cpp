@@ -1,6 +1,7 @@
 #include <facedrive/runtime/cpu_evaluator.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -172,11 +173,12 @@ struct FaceJob {
     }
 };
 
-void evaluateFace(const RigTables& rig, const FrameParams& frame, float* positions, float* normals, std::vector<float>& termStorage) {
+void evaluateFace(const RigTables& rig, const FrameParams& frame, float* positions, float* normals, std::vector<float>& termStorage,
+                  int threads = omp_get_max_threads()) {
     const FaceJob job(rig, frame, positions, termStorage);
     const int blocks = job.blocks();
     const int chunks = normals ? (rig.vertexCount + kNormalsChunk - 1) / kNormalsChunk : 0;
-#pragma omp parallel  // one region for both loops: the threads wake once
+#pragma omp parallel num_threads(threads)  // one region for both loops: the threads wake once
     {
 #pragma omp for schedule(static)
         for (int b = 0; b < blocks; ++b) job.evaluateBlock(b);
@@ -233,11 +235,32 @@ Eigen::Vector3f evaluateVertexOnCpu(const RigTables& rig, const FrameParams& fra
     return {block[3 * i], block[3 * i + 1], block[3 * i + 2]};
 }
 
+CpuEvaluator::CpuEvaluator(const RigTables& rig, int threads) : m_rig(rig), m_many(std::max(1, omp_get_max_threads())) {
+    if (threads > 0) m_threads = threads;
+    else if (m_many > 1) m_timed = 0, m_chosen = true;  // choose by timing
+}
+
 Result<void> CpuEvaluator::evaluate(const FrameParams& frame, float* positions, float* normals) {
-    evaluateFace(m_rig, frame, positions, normals, m_termStorage);
+    if (m_timed >= 2 * kTimedFrames) {
+        evaluateFace(m_rig, frame, positions, normals, m_termStorage, m_threads);
+        return {};
+    }
+    const int many = m_timed >= kTimedFrames;  // one thread first, then the many
+    const auto start = std::chrono::steady_clock::now();
+    evaluateFace(m_rig, frame, positions, normals, m_termStorage, many ? m_many : 1);
+    m_seconds[many] += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    ++m_timed;
+    if (m_timed == kTimedFrames && m_seconds[0] < kTimedFrames * kWorthThreads) m_timed = 2 * kTimedFrames;  // stays on one: never tried
+    else if (m_timed == 2 * kTimedFrames) m_threads = m_seconds[1] < 0.8 * m_seconds[0] ? m_many : 1;
     return {};
 }
 
-std::string CpuEvaluator::description() const { return "cpu (" + std::to_string(omp_get_max_threads()) + " threads)"; }
+std::string CpuEvaluator::description() const {
+    if (m_timed < 2 * kTimedFrames) return "cpu (1 or " + std::to_string(m_many) + " threads: the faster on the first frames)";
+    const std::string count = std::to_string(m_threads) + (m_threads == 1 ? " thread" : " threads");
+    if (!m_chosen) return "cpu (" + count + ")";
+    if (m_seconds[1] == 0) return "cpu (" + count + ": a frame takes under 4 ms on one)";
+    return "cpu (" + count + ": faster than " + std::to_string(m_threads == 1 ? m_many : 1) + " on the first frames)";
+}
 
 }  // namespace fd

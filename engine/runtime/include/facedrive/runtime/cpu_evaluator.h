@@ -35,15 +35,30 @@ struct CpuBatchFace {
 void evaluateBatchOnCpu(const std::vector<CpuBatchFace>& faces);
 
 /// The CPU backend as an Evaluator (holds a reference to the rig's tables).
+/// Its thread count: `threads` > 0 that many; 0 (the default) chosen by timing real
+/// frames as they come. The first kTimedFrames run on one thread; where they take under
+/// kWorthThreads each (about 250k vertices here), one it stays: waking sleeping threads (a
+/// live stream's gaps put them to sleep) costs up to 10 ms at the 99th percentile on a
+/// 2-core machine, more than a second thread can save on such a frame. Otherwise the next
+/// kTimedFrames run on OpenMP's count, and the many stay only where they were clearly
+/// faster (by 20%). The results do not depend on it.
 class CpuEvaluator final : public Evaluator {
 public:
-    explicit CpuEvaluator(const RigTables& rig) : m_rig(rig) {}
+    static constexpr int kTimedFrames = 8;
+    static constexpr double kWorthThreads = 4e-3;  ///< seconds a frame takes on one thread before more are tried
+    explicit CpuEvaluator(const RigTables& rig, int threads = 0);
     Result<void> evaluate(const FrameParams& frame, float* positions, float* normals) override;
     std::string description() const override;
+    /// The threads a frame runs on; 0 while still timing.
+    int threads() const { return m_timed < 2 * kTimedFrames ? 0 : m_threads; }
 
 private:
     const RigTables& m_rig;
     std::vector<float> m_termStorage;  // the global sum's terms, reused: a frame allocates nothing
+    int m_threads = 1, m_many = 1;     // chosen; OpenMP's count
+    int m_timed = 2 * kTimedFrames;    // frames timed so far (done unless choosing)
+    double m_seconds[2] = {0, 0};      // one thread, many
+    bool m_chosen = false;             // by timing
 };
 
 }  // namespace fd
