@@ -3,8 +3,8 @@
 # python3 with numpy for the Python module) and the web viewer's three.js from npm
 # (embedded in the binary for `facedrive view`). `install_deps.sh tests` adds what the
 # tests run beside facedrive: the Khronos glTF Validator (npm), headless Chromium (the
-# viewer's test), pytest and matplotlib (the Python module's tests and the README's
-# example), Blender (the glTF import and the add-on's tests), Xvfb (the live
+# viewer's test), pytest, matplotlib, venv and setuptools (the Python module's tests, the
+# README's example, the offline pip install), Blender (the glTF import and the add-on's tests), Xvfb (the live
 # window's tests), clang-format (the layout check), gltfpack (a glTF as real tools pack it);
 # `install_deps.sh fuzz` adds clang and its fuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
@@ -21,7 +21,7 @@ tests=false
 for mode in "$@"; do
   case "$mode" in
     fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
-    tests) tests=true; packages+=(chromium blender python3-pytest python3-matplotlib xvfb xauth clang-format gltfpack) ;;
+    tests) tests=true; packages+=(chromium blender python3-pytest python3-matplotlib python3-venv python3-setuptools xvfb xauth clang-format gltfpack) ;;
     *) echo "usage: install_deps.sh [tests] [fuzz]" >&2; exit 2 ;;
   esac
 done
