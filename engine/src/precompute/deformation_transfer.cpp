@@ -93,7 +93,7 @@ Result<TransferredShapes> transferShapes(const Mesh& templateRest, const Blendsh
     const double epsilon = options.screening / (edge * edge);
     Eigen::SparseMatrix<double> system(V, V);
     system.setFromTriplets(entries.begin(), entries.end());
-    for (int v = 0; v < V; ++v) system.coeffRef(v, v) += epsilon * mass[v];
+    for (int v = 0; v < V; ++v) system.coeffRef(v, v) += epsilon * std::max(mass[v], 1e-9 * edge * edge);  // a vertex no triangle holds stays put
     auto factor = SparseCholesky::factorise(system);
     if (!factor) return prefixed(factor.error(), "deformation transfer: ");
 

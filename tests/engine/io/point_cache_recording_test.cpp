@@ -68,7 +68,7 @@ TEST(PointCacheRecording, AFailedWriteKeepsWhatWasFlushedReadable) {
             if (!recording->write(sample(kPoints, k).data())) ::_exit(11);
         if (recording->write(sample(kPoints, 3).data())) ::_exit(12);  // must fail
         if (recording->write(sample(kPoints, 4).data())) ::_exit(13);  // and stay failed
-        ::_exit(recording->finish() ? 0 : 14);  // the failure was reported once; finishing keeps what was flushed
+        ::_exit(recording->finish() ? 0 : 14);                         // the failure was reported once; finishing keeps what was flushed
     }
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
