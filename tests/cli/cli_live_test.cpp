@@ -7,8 +7,11 @@
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <thread>
 
 #include <signal.h>
@@ -22,6 +25,7 @@
 #include <facedrive/mesh/obj_reader.h>
 #include "cli/cli_runner.h"
 #include "cli/png_file.h"
+#include "live/osc_arguments.h"
 
 namespace fd::test {
 namespace {
@@ -35,10 +39,27 @@ uint16_t freePort() {
     return probe.ok() ? probe->boundAddress().port : 0;
 }
 
-/// Waits until something listens on `port` (binding it fails), up to 30 s.
+/// Whether a UDP socket is bound to `port` (the kernel's table, /proc/net/udp: probing by
+/// binding the port could take it from the `live` about to bind it).
+bool boundNow(uint16_t port) {
+    std::ifstream table("/proc/net/udp");
+    std::string line;
+    std::getline(table, line);  // the header
+    char wanted[8];
+    std::snprintf(wanted, sizeof wanted, ":%04X", port);
+    while (std::getline(table, line)) {
+        std::istringstream fields(line);
+        std::string slot, local;
+        fields >> slot >> local;
+        if (local.size() > 5 && local.compare(local.size() - 5, 5, wanted) == 0) return true;
+    }
+    return false;
+}
+
+/// Waits until something listens on `port`, up to 30 s.
 bool waitUntilBound(uint16_t port) {
     for (int i = 0; i < 3000; ++i) {
-        if (!live::UdpReceiver::bind({"127.0.0.1", port}).ok()) return true;
+        if (boundNow(port)) return true;
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     return false;
@@ -244,12 +265,12 @@ TEST_F(CliLive, ALabelMapRenamesWhatTheTrackerSends) {
 }
 
 int collectWeights(const char*, const char*, lo_arg** argv, int, lo_message, void* user) {
-    static_cast<std::vector<std::vector<float>>*>(user)->back().push_back(argv[1]->f);
+    static_cast<std::vector<std::vector<float>>*>(user)->back().push_back(oscValue<float>(argv[1]));
     return 0;
 }
 int collectFrame(const char*, const char*, lo_arg** argv, int, lo_message, void* user) {
     auto* frames = static_cast<std::vector<std::vector<float>>*>(user);
-    frames->emplace_back(1, static_cast<float>(argv[0]->i));  // the frame number first, then its weights
+    frames->emplace_back(1, static_cast<float>(oscValue<int32_t>(argv[0])));  // the frame number first, then its weights
     return 0;
 }
 

@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 #include <lo/lo.h>
 
+#include "live/osc_arguments.h"
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -13,17 +15,20 @@
 namespace fd::live {
 namespace {
 
+using test::oscString;
+using test::oscValue;
+
 struct Received {
     std::vector<int> frames;
     std::vector<std::pair<std::string, float>> weights;
 };
 
 int onFrame(const char*, const char*, lo_arg** argv, int, lo_message, void* user) {
-    static_cast<Received*>(user)->frames.push_back(argv[0]->i);
+    static_cast<Received*>(user)->frames.push_back(oscValue<int32_t>(argv[0]));
     return 0;
 }
 int onWeight(const char*, const char*, lo_arg** argv, int, lo_message, void* user) {
-    static_cast<Received*>(user)->weights.emplace_back(&argv[0]->s, argv[1]->f);
+    static_cast<Received*>(user)->weights.emplace_back(oscString(argv[0]), oscValue<float>(argv[1]));
     return 0;
 }
 
