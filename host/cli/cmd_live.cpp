@@ -55,7 +55,7 @@ struct LiveArgs {
 using Clock = std::chrono::steady_clock;
 
 /// How often a recording's header is rewritten and its data synced: a crash loses at most this much of the take.
-constexpr double kRecordingFlushSeconds = 0.5;
+constexpr int kRecordingFlushMs = 500;
 
 /// --one-euro MIN_CUTOFF,BETA[,D_CUTOFF].
 Result<OneEuroParameters> parseOneEuro(const std::string& text) {
@@ -161,7 +161,7 @@ int runLive(const LiveArgs& args) {
     // The recording last: whatever failed before it left no file behind.
     if (!args.out.empty()) {
         if (!hasExtension(args.out, ".pc2")) return reportError(makeError(ErrorCode::InvalidInput, "--out: live records a .pc2 point cache"));
-        auto recording = PointCacheRecording::open(args.out, rig.mesh.vertexCount(), kRecordingFlushSeconds);
+        auto recording = PointCacheRecording::open(args.out, rig.mesh.vertexCount(), kRecordingFlushMs / 1000.0);
         if (!recording) return reportError(recording.error());
         out.emplace(std::move(*recording));
     }
@@ -171,8 +171,7 @@ int runLive(const LiveArgs& args) {
         std::cerr << "facedrive live: listening on " << live::udpUrl(receiver->boundAddress()) << ", " << rig.mesh.vertexCount() << " vertices, "
                   << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description()
                   << (window ? ", a window on " + window->deviceName() : std::string())
-                  << (out ? ", recording to " + printable(args.out) + " (flushed every " + std::to_string(kRecordingFlushSeconds).substr(0, 3) + " s)"
-                          : std::string())
+                  << (out ? ", recording to " + printable(args.out) + " (flushed every " + std::to_string(kRecordingFlushMs) + " ms)" : std::string())
                   << std::endl;
 
     // Everything the loop touches is made here: a frame allocates nothing.

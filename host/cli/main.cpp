@@ -1,39 +1,18 @@
 // facedrive: animate a face mesh from sparse motion-capture markers.
 #include <iostream>
-#include <map>
 #include <vector>
 
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/toolkit/allocator_tuning.h>
+#include <facedrive/toolkit/option_words.h>
 #include <facedrive/version.h>
 #include "commands.h"
 
 namespace fd::cli {
 
 std::string flagOf(const std::string& option) {
-    static const std::map<std::string, std::string> flags = {{"labelMap", "--label-map"},
-                                                             {"captureUnits", "--mocap-units"},
-                                                             {"neutralFrame", "--neutral-frame"},
-                                                             {"smoothFrames", "--smooth"},
-                                                             {"maxGapFrames", "--max-gap"},
-                                                             {"stabilize", "--stabilize"},
-                                                             {"resampleHz", "--fps"},
-                                                             {"maxJump", "--max-jump"},
-                                                             {"maxDisplacement", "--max-displacement"},
-                                                             {"strict", "--strict"},
-                                                             {"landmarks", "--landmarks"},
-                                                             {"method", "--method"},
-                                                             {"streamRateHz", "--rate"},
-                                                             {"backend", "--backend"},
-                                                             {"units", "--units"},
-                                                             {"outPath", "--out"},
-                                                             {"geodesics", "--geodesics"},
-                                                             {"pbwWeights", "--pbw-weights"},
-                                                             {"grbfKernel", "--grbf-kernel"},
-                                                             {"biharmonicLength", "--biharmonic-length"},
-                                                             {"templatePath", "--template"}};
-    const auto at = flags.find(option);
-    return at == flags.end() ? "" : at->second;
+    const std::string words = toolkit::optionWords(option);
+    return words.empty() ? "" : "--" + words;
 }
 
 namespace {

@@ -1,12 +1,14 @@
 # What facedrive's programs (CLI, benchmarks, tests, fuzzers) share beyond the library:
 # the built-in demo face and performance, procedural meshes and blendshapes, fidelity measures against
-# dense truth, and process-wide allocator tuning. Not part of the installed package.
+# dense truth, process-wide allocator tuning, and the front ends' names of the library's options.
+# Not part of the installed package.
 add_library(facedrive_toolkit STATIC
   src/allocator_tuning.cpp
   src/demo_basis.cpp
   src/demo_face.cpp
   src/fidelity.cpp
   src/leave_one_out.cpp
+  src/option_words.cpp
   src/procedural_mesh.cpp
 )
 add_library(facedrive::toolkit ALIAS facedrive_toolkit)

@@ -27,15 +27,6 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir); }
 
-    void expectValid(const std::string& path) {
-        const std::string validator = FACEDRIVE_GLTF_VALIDATOR;
-        ASSERT_TRUE(fs::exists(fs::path(validator).parent_path() / "node_modules" / "gltf-validator")) << "the glTF validator is not installed";
-        const CliRun run = runCommand("node " + validator + " " + path);
-        ASSERT_EQ(run.exitCode, 0) << run.output;
-        const auto report = nlohmann::json::parse(run.output);
-        EXPECT_EQ(report["numErrors"], 0) << run.output;
-        EXPECT_EQ(report["numWarnings"], 0) << run.output;
-    }
     std::string dir;
 };
 
@@ -51,7 +42,7 @@ TEST_F(CliBlendshapes, RigTakesABasisAndAnimateWritesItsWeightsAndOwnTargets) {
     ASSERT_EQ(animate.exitCode, 0) << animate.output;
     EXPECT_NE(animate.output.find("method blendshapes"), std::string::npos) << animate.output;  // the default where the rig has a basis
     EXPECT_NE(animate.output.find("the face's 4 own shapes"), std::string::npos) << animate.output;
-    expectValid(dir + "/face.glb");
+    expectValidGltf(dir + "/face.glb");
     auto csv = readWeightTrack(dir + "/weights.csv");
     ASSERT_TRUE(csv.ok()) << csv.error().message;
     ASSERT_EQ(csv->names, std::vector<std::string>(std::begin(kPoseShapes), std::end(kPoseShapes)));

@@ -25,17 +25,6 @@ protected:
     }
     void TearDown() override { fs::remove_all(dir); }
 
-    /// The validator's report on `path`: no errors and no warnings expected.
-    void expectValid(const std::string& path) {
-        const std::string validator = FACEDRIVE_GLTF_VALIDATOR;
-        ASSERT_TRUE(fs::exists(fs::path(validator).parent_path() / "node_modules" / "gltf-validator"))
-            << "the glTF validator is not installed: npm ci --prefix " << fs::path(validator).parent_path() << " (scripts/install_deps.sh tests does it)";
-        const CliRun run = runCommand("node " + validator + " " + path);
-        ASSERT_EQ(run.exitCode, 0) << run.output;
-        const auto report = nlohmann::json::parse(run.output);
-        EXPECT_EQ(report["numErrors"], 0) << run.output;
-        EXPECT_EQ(report["numWarnings"], 0) << run.output;
-    }
     std::string dir;
 };
 
@@ -45,14 +34,14 @@ TEST_F(CliExport, AnimateWritesAGlbTheValidatorAccepts) {
     EXPECT_NE(run.output.find("morph targets"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("of the motion unexplained; normal targets: normals within"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("; 30 Hz)"), std::string::npos) << run.output;
-    expectValid(dir + "/face.glb");
+    expectValidGltf(dir + "/face.glb");
 }
 
 TEST_F(CliExport, ExportOfAPointCacheTheValidatorAccepts) {
     const auto run = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --targets 4 --out " + dir + "/face.glb");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("4 components"), std::string::npos) << run.output;
-    expectValid(dir + "/face.glb");
+    expectValidGltf(dir + "/face.glb");
     // One component cannot hold the demo's performance: the cap is said.
     const auto capped = runFacedrive("export --rig " + dir + "/rig.json --anim " + dir + "/demo.pc2 --rate 30 --max-targets 1 --out " + dir + "/one.glb");
     ASSERT_EQ(capped.exitCode, 0) << capped.output;

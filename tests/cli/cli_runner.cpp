@@ -1,5 +1,8 @@
 #include "cli/cli_runner.h"
 
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
 #include <unistd.h>
 #include <sys/wait.h>
 
@@ -54,6 +57,18 @@ std::string makePoseBasis(const std::string& dir) {
     for (const char* pose : kPoseShapes) fs::copy_file(dir + "/poses/" + pose + ".obj", dir + "/shapes/" + pose + ".obj");
     fs::remove_all(dir + "/poses");
     return "";
+}
+
+void expectValidGltf(const std::string& path) {
+    namespace fs = std::filesystem;
+    const std::string validator = FACEDRIVE_GLTF_VALIDATOR;
+    ASSERT_TRUE(fs::exists(fs::path(validator).parent_path() / "node_modules" / "gltf-validator"))
+        << "the glTF validator is not installed: npm ci --prefix " << fs::path(validator).parent_path() << " (scripts/install_deps.sh tests does it)";
+    const CliRun run = runCommand("node " + validator + " " + path);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto report = nlohmann::json::parse(run.output);
+    EXPECT_EQ(report["numErrors"], 0) << run.output;
+    EXPECT_EQ(report["numWarnings"], 0) << run.output;
 }
 
 }  // namespace fd::test

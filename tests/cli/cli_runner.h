@@ -24,6 +24,10 @@ void writeText(const std::string& path, const std::string& text);
 /// Reads the whole file (empty if missing).
 std::string readText(const std::string& path);
 
+/// The Khronos glTF Validator's report on `path` (gtest failures): installed, no errors,
+/// no warnings.
+void expectValidGltf(const std::string& path);
+
 /// The names of poseBasis's shapes.
 inline constexpr const char* kPoseShapes[] = {"frame_0008", "frame_0016", "frame_0024", "frame_0032"};
 

@@ -35,11 +35,7 @@ TEST_F(CliTransfer, CarriesTheShapesOntoAnotherHeadAsAValidGlbAndARigsBasis) {
                                   dir + "/head.glb");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("4 shapes of"), std::string::npos) << run.output;
-    const CliRun validated = runCommand("node " FACEDRIVE_GLTF_VALIDATOR " " + dir + "/head.glb");
-    ASSERT_EQ(validated.exitCode, 0) << validated.output;
-    const auto report = nlohmann::json::parse(validated.output);
-    EXPECT_EQ(report["numErrors"], 0) << validated.output;
-    EXPECT_EQ(report["numWarnings"], 0) << validated.output;
+    expectValidGltf(dir + "/head.glb");
     auto head = readMeshFile(dir + "/head/face.obj");
     ASSERT_TRUE(head.ok());
     auto shapes = readBlendshapes(dir + "/head.glb", *head);

@@ -267,7 +267,7 @@ Result<RigFit> fitMarkersToMesh(const Mesh& mesh, const MarkerSet& capture, cons
     if (!(spacing > 0)) return makeError(ErrorCode::InvalidInput, captureName + ": the markers of frame " + std::to_string(options.frame) + " coincide");
 
     const SurfaceQuery surface(mesh);
-    const Eigen::Vector3d front = options.captureFront ? options.captureFront->normalized() : cloudFront(cloud);
+    const Eigen::Vector3d front = cloudFront(cloud);
     RigFit fit;
     Candidate best;
     if (!options.landmarks.empty()) {

@@ -5,8 +5,6 @@
 #include <cstdio>
 #include <limits>
 
-#include <Eigen/Geometry>
-
 #include <facedrive/capture/rig_fitting.h>
 #include <facedrive/core/atomic_file.h>
 #include <facedrive/core/quoted_text.h>
@@ -37,18 +35,13 @@ MarkerSet alignmentCloud(const Mesh& templ, const SurfacePoints& points, const s
     std::vector<int> size(parts, 0);
     for (int c : component) ++size[c];
     const int skin = static_cast<int>(std::max_element(size.begin(), size.end()) - size.begin());
-    Eigen::MatrixX3d normals = Eigen::MatrixX3d::Zero(welded.vertexCount(), 3);
-    for (int t = 0; t < welded.triangleCount(); ++t) {
-        const Eigen::RowVector3d a = welded.vertices.row(welded.triangles(t, 0)), b = welded.vertices.row(welded.triangles(t, 1)),
-                                 c = welded.vertices.row(welded.triangles(t, 2));
-        for (int k = 0; k < 3; ++k) normals.row(welded.triangles(t, k)) += (b - a).cross(c - a);
-    }
+    const Eigen::MatrixX3d normals = areaWeightedNormals(welded.vertices, welded.triangles);
     // Farthest-point sampling: each next sample the point farthest from those taken.
     std::vector<int> vertices;
     Eigen::VectorXd distance = Eigen::VectorXd::Constant(points.pointCount(), std::numeric_limits<double>::infinity());
     int candidates = 0, next = -1;
     for (int p = 0; p < points.pointCount(); ++p) {
-        if (component[p] != skin || !(normals(p, 2) > 0.5 * normals.row(p).norm())) distance[p] = -1;  // never taken
+        if (component[p] != skin || !(normals(p, 2) > 0.5)) distance[p] = -1;  // never taken
         else if (++candidates == 1) next = p;
     }
     for (int s = 0; s < std::min(kAlignmentSamples, candidates); ++s) {

@@ -24,9 +24,19 @@ void put(std::ostream& out, T value) {
 
 }  // namespace
 
-Result<PointCache> parsePointCache(const std::string& bytes, const std::string& name) {
-    constexpr size_t kHeader = 32;
-    if (bytes.size() < kHeader) return makeError(ErrorCode::InvalidInput, name + ": truncated PC2 header (" + std::to_string(bytes.size()) + " bytes)");
+std::string formatPointCacheHeader(int pointCount, int sampleCount) {
+    std::string header(kPointCacheHeaderBytes, '\0');
+    const std::int32_t version = 1, points = pointCount, samples = sampleCount;
+    const float start = 0.0f, rate = 1.0f;  // one frame per sample (not Hz)
+    std::memcpy(header.data(), kMagic, 12);
+    std::memcpy(header.data() + 12, &version, 4), std::memcpy(header.data() + 16, &points, 4), std::memcpy(header.data() + 20, &start, 4);
+    std::memcpy(header.data() + 24, &rate, 4), std::memcpy(header.data() + kPointCacheSampleCountOffset, &samples, 4);
+    return header;
+}
+
+Result<PointCacheHeader> parsePointCacheHeader(std::string_view bytes, const std::string& name) {
+    if (bytes.size() < kPointCacheHeaderBytes)
+        return makeError(ErrorCode::InvalidInput, name + ": truncated PC2 header (" + std::to_string(bytes.size()) + " bytes)");
     if (std::memcmp(bytes.data(), kMagic, 12) != 0) return makeError(ErrorCode::InvalidInput, name + ": not a PC2 file (bad magic)");
     const auto field = [&](size_t offset, auto value) {
         std::memcpy(&value, bytes.data() + offset, sizeof value);
@@ -37,6 +47,14 @@ Result<PointCache> parsePointCache(const std::string& bytes, const std::string& 
     if (points <= 0 || samples < 0)
         return makeError(ErrorCode::InvalidInput,
                          name + ": invalid PC2 header counts (" + std::to_string(points) + " points, " + std::to_string(samples) + " samples)");
+    return PointCacheHeader{points, field(20, float{}), field(24, float{}), samples};
+}
+
+Result<PointCache> parsePointCache(const std::string& bytes, const std::string& name) {
+    auto header = parsePointCacheHeader(bytes, name);
+    if (!header) return header.error();
+    const std::int32_t points = header->pointCount, samples = header->sampleCount;
+    constexpr size_t kHeader = kPointCacheHeaderBytes;
     // Compared by division: points x samples x 12 can overflow 64 bits in a hostile header.
     const size_t sampleBytes = static_cast<size_t>(points) * 12;
     if (samples > 0 && (bytes.size() - kHeader) / sampleBytes < static_cast<size_t>(samples))
@@ -44,8 +62,8 @@ Result<PointCache> parsePointCache(const std::string& bytes, const std::string& 
                                                       std::to_string(points) + " points, " + std::to_string(bytes.size()) + " bytes)");
     PointCache cache;
     cache.pointCount = points;
-    cache.startFrame = field(20, float{});
-    cache.sampleRate = field(24, float{});
+    cache.startFrame = header->startFrame;
+    cache.sampleRate = header->sampleRate;
     cache.samples.resize(static_cast<size_t>(samples));
     for (size_t k = 0; k < cache.samples.size(); ++k) {
         cache.samples[k].resize(static_cast<size_t>(points) * 3);
@@ -60,22 +78,13 @@ Result<PointCache> readPointCache(const std::string& path) {
     return parsePointCache(*bytes, path);
 }
 
-/// Where the header's sample count is: after the magic, version, points, start and rate.
-constexpr std::streamoff kSampleCountOffset = 12 + 4 + 4 + 4 + 4;
-
 PointCacheWriter::PointCacheWriter(AtomicFileWriter file, int pointCount, int sampleCount)
     : m_file(std::move(file)), m_pointCount(pointCount), m_sampleCount(sampleCount) {}
 
 Result<PointCacheWriter> PointCacheWriter::open(const std::string& path, int pointCount, int sampleCount) {
     auto file = AtomicFileWriter::open(path);
     if (!file) return file.error();
-    std::ostream& out = file->stream();
-    out.write(kMagic, 12);
-    put<std::int32_t>(out, 1);
-    put<std::int32_t>(out, pointCount);
-    put<float>(out, 0.0f);                             // start frame
-    put<float>(out, 1.0f);                             // one frame per sample (not Hz)
-    put<std::int32_t>(out, std::max(sampleCount, 0));  // unknown: patched by finish()
+    file->stream() << formatPointCacheHeader(pointCount, std::max(sampleCount, 0));  // unknown: patched by finish()
     return PointCacheWriter(std::move(*file), pointCount, sampleCount);
 }
 
@@ -87,7 +96,7 @@ void PointCacheWriter::write(const float* points) {
 Result<void> PointCacheWriter::finish() {
     if (m_sampleCount < 0) {
         std::ostream& out = m_file.stream();
-        out.seekp(kSampleCountOffset);
+        out.seekp(static_cast<std::streamoff>(kPointCacheSampleCountOffset));
         put<std::int32_t>(out, m_written);
         out.seekp(0, std::ios::end);
         m_sampleCount = m_written;

@@ -10,13 +10,13 @@
 #include <filesystem>
 
 #include <facedrive/core/atomic_file.h>
+#include <facedrive/io/point_cache.h>
 
 namespace fd {
 namespace {
 
-constexpr char kMagic[12] = {'P', 'O', 'I', 'N', 'T', 'C', 'A', 'C', 'H', 'E', '2', '\0'};
-constexpr off_t kSampleCountOffset = 28;
-constexpr off_t kHeaderBytes = 32;
+constexpr off_t kSampleCountOffset = kPointCacheSampleCountOffset;
+constexpr off_t kHeaderBytes = kPointCacheHeaderBytes;
 
 Error systemError(const std::string& path, const char* what) { return makeError(ErrorCode::IoError, path + ": " + what + ": " + std::strerror(errno)); }
 
@@ -57,13 +57,8 @@ Result<PointCacheRecording> PointCacheRecording::open(const std::string& path, i
         std::filesystem::remove(markerPath(path));
         return systemError(path, "cannot open for recording");
     }
-    char header[kHeaderBytes];
-    std::memcpy(header, kMagic, 12);
-    const std::int32_t version = 1, points = pointCount, samples = 0;
-    const float start = 0.0f, rate = 1.0f;  // one frame per sample, as PointCacheWriter writes
-    std::memcpy(header + 12, &version, 4), std::memcpy(header + 16, &points, 4), std::memcpy(header + 20, &start, 4);
-    std::memcpy(header + 24, &rate, 4), std::memcpy(header + 28, &samples, 4);
-    if (!writeAll(fd, header, sizeof header) || ::fdatasync(fd) != 0) {
+    const std::string header = formatPointCacheHeader(pointCount, 0);
+    if (!writeAll(fd, header.data(), header.size()) || ::fdatasync(fd) != 0) {
         const Error error = systemError(path, "cannot write the header");
         ::close(fd);
         std::filesystem::remove(markerPath(path));
@@ -113,19 +108,18 @@ PointCacheRecording::~PointCacheRecording() { (void)finish(); }
 Result<PointCacheStatus> inspectPointCache(const std::string& path) {
     const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0) return systemError(path, "cannot open for reading");
-    char header[kHeaderBytes];
+    std::string header(kHeaderBytes, '\0');
     struct stat info {};
-    const ssize_t got = ::pread(fd, header, sizeof header, 0);
+    const ssize_t got = ::pread(fd, header.data(), header.size(), 0);
     const bool stated = ::fstat(fd, &info) == 0;
     ::close(fd);
-    if (got != kHeaderBytes || !stated) return makeError(ErrorCode::InvalidInput, path + ": truncated PC2 header");
-    if (std::memcmp(header, kMagic, 12) != 0) return makeError(ErrorCode::InvalidInput, path + ": not a PC2 file (bad magic)");
-    std::int32_t points = 0, samples = 0;
-    std::memcpy(&points, header + 16, 4), std::memcpy(&samples, header + 28, 4);
-    if (points <= 0 || samples < 0) return makeError(ErrorCode::InvalidInput, path + ": invalid PC2 header counts");
+    if (!stated) return systemError(path, "cannot read");
+    auto parsed = parsePointCacheHeader(std::string_view(header).substr(0, std::max<ssize_t>(got, 0)), path);
+    if (!parsed) return parsed.error();
+    const int points = parsed->pointCount;
     PointCacheStatus status;
     status.points = points;
-    status.headerSamples = samples;
+    status.headerSamples = parsed->sampleCount;
     const long long data = static_cast<long long>(info.st_size) - kHeaderBytes, sampleBytes = 12LL * points;
     status.wholeSamples = static_cast<int>(std::min<long long>(data / sampleBytes, INT32_MAX));
     status.partialBytes = static_cast<long>(data % sampleBytes);

@@ -14,22 +14,6 @@
 #include <facedrive/mesh/mesh_topology.h>
 
 namespace fd {
-namespace {
-
-/// The shapes of `basis` that move none of `features`.
-std::vector<std::string> silentShapes(const BlendshapeSet& basis, const Mesh& mesh, const std::vector<FeaturePoint>& features) {
-    std::vector<std::string> silent;
-    const double still = 1e-7 * boundingBoxDiagonal(mesh.vertices);
-    for (size_t k = 0; k < basis.names.size(); ++k) {
-        double moves = 0;
-        for (const FeaturePoint& f : features) moves = std::max(moves, basis.deltas[k].row(f.vertex).norm());
-        if (!(moves > still)) silent.push_back(basis.names[k]);
-    }
-    return silent;
-}
-
-}  // namespace
-
 Result<MadeRig> makeRig(const RigRequest& request) {
     if (request.outPath.empty()) return makeOptionError(ErrorCode::InvalidInput, "outPath", "a rig needs a file to be written to");
     if (!request.units.empty() && !metresPerUnit(request.units))

@@ -24,17 +24,21 @@ Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3
     return a + ab * (vb * denom) + ac * (vc * denom);
 }
 
+Eigen::MatrixX3d areaWeightedNormals(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles) {
+    Eigen::MatrixX3d normals = Eigen::MatrixX3d::Zero(vertices.rows(), 3);
+    for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
+        const Eigen::RowVector3d a = vertices.row(triangles(t, 0)), b = vertices.row(triangles(t, 1)), c = vertices.row(triangles(t, 2));
+        const Eigen::RowVector3d n = (b - a).cross(c - a);
+        for (int k = 0; k < 3; ++k) normals.row(triangles(t, k)) += n;
+    }
+    for (Eigen::Index i = 0; i < normals.rows(); ++i)
+        if (normals.row(i).norm() > 0) normals.row(i).normalize();
+    return normals;
+}
+
 SurfaceQuery::SurfaceQuery(const Mesh& file)
     : points(findSurfacePoints(file)), mesh(weldSeams(file, points)), faces(buildVertexFaceTable(mesh.triangles, mesh.vertexCount())),
-      normals(Eigen::MatrixX3d::Zero(mesh.vertexCount(), 3)), index(mesh.vertices) {
-    for (int t = 0; t < mesh.triangleCount(); ++t) {
-        const Eigen::RowVector3d a = mesh.vertices.row(mesh.triangles(t, 0)), b = mesh.vertices.row(mesh.triangles(t, 1)),
-                                 c = mesh.vertices.row(mesh.triangles(t, 2));
-        const Eigen::RowVector3d n = (b - a).cross(c - a);
-        for (int k = 0; k < 3; ++k) normals.row(mesh.triangles(t, k)) += n;
-    }
-    normals.rowwise().normalize();
-}
+      normals(areaWeightedNormals(mesh.vertices, mesh.triangles)), index(mesh.vertices) {}
 
 Eigen::Vector3d SurfaceQuery::closest(const Eigen::Vector3d& q, int* nearestPoint, Eigen::Vector3d* normal, int* triangle) const {
     const int v = index.nearest(q);

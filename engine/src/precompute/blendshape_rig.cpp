@@ -31,7 +31,7 @@ Result<BlendshapeReport> addBlendshapes(RigRuntime& runtime, const SurfacePoints
     BlendshapeReport report;
     report.shapes = K;
     // Welded: the mean delta of each surface point, given to all its vertices.
-    std::vector<Eigen::MatrixX3d> welded = set.deltas;
+    BlendshapeSet welded = set;
     const double still = 1e-7 * boundingBoxDiagonal(mesh.vertices);
     if (points.hasSeams()) {
         const int P = points.pointCount();
@@ -45,7 +45,7 @@ Result<BlendshapeReport> addBlendshapes(RigRuntime& runtime, const SurfacePoints
             for (int v = 0; v < V; ++v) {
                 const int p = points.pointOfVertex[v];
                 if ((set.deltas[k].row(v) - mean.row(p)).norm() > still) apart[p] = true;
-                welded[k].row(v) = mean.row(p);
+                welded.deltas[k].row(v) = mean.row(p);
             }
         }
         for (bool a : apart) report.seamPoints += a;
@@ -53,14 +53,9 @@ Result<BlendshapeReport> addBlendshapes(RigRuntime& runtime, const SurfacePoints
     BlendshapeBasis& basis = runtime.blendshapes;
     basis.names = set.names;
     basis.featureDeltas.resize(3 * n, K);
-    for (int k = 0; k < K; ++k) {
-        double moves = 0.0;
-        for (int i = 0; i < n; ++i) {
-            basis.featureDeltas.block<3, 1>(3 * i, k) = welded[k].row(runtime.features[i].vertex).transpose();
-            moves = std::max(moves, welded[k].row(runtime.features[i].vertex).norm());
-        }
-        if (!(moves > still)) report.silent.push_back(set.names[k]);
-    }
+    for (int k = 0; k < K; ++k)
+        for (int i = 0; i < n; ++i) basis.featureDeltas.block<3, 1>(3 * i, k) = welded.deltas[k].row(runtime.features[i].vertex).transpose();
+    report.silent = silentShapes(welded, mesh, runtime.features);
     basis.finish();
 
     // The evaluators' table: per block of vertices, the shapes that move one of them.
@@ -72,18 +67,29 @@ Result<BlendshapeReport> addBlendshapes(RigRuntime& runtime, const SurfacePoints
     for (int b = 0; b < blocks; ++b) {
         const int first = b * kBlendshapeBlock, count = std::min(kBlendshapeBlock, V - first);
         for (int k = 0; k < K; ++k) {
-            if (!(welded[k].middleRows(first, count).rowwise().norm().maxCoeff() > still)) continue;
+            if (!(welded.deltas[k].middleRows(first, count).rowwise().norm().maxCoeff() > still)) continue;
             const size_t e = table.entryShape.size();
             table.entryShape.push_back(static_cast<uint32_t>(k));
             table.entryDelta.resize((e + 1) * 3 * kBlendshapeBlock, 0.0f);
             for (int i = 0; i < count; ++i)
-                for (int c = 0; c < 3; ++c) table.entryDelta[blendDeltaIndex(e, i, c)] = static_cast<float>(welded[k](first + i, c));
+                for (int c = 0; c < 3; ++c) table.entryDelta[blendDeltaIndex(e, i, c)] = static_cast<float>(welded.deltas[k](first + i, c));
         }
         table.blockStart.push_back(static_cast<uint32_t>(table.entryShape.size()));
     }
     report.tableEntries = table.entryCount();
     report.fill = static_cast<double>(table.entryCount()) / (static_cast<double>(blocks) * K);
     return report;
+}
+
+std::vector<std::string> silentShapes(const BlendshapeSet& set, const Mesh& mesh, const std::vector<FeaturePoint>& features) {
+    std::vector<std::string> silent;
+    const double still = 1e-7 * boundingBoxDiagonal(mesh.vertices);
+    for (size_t k = 0; k < set.names.size(); ++k) {
+        double moves = 0;
+        for (const FeaturePoint& f : features) moves = std::max(moves, set.deltas[k].row(f.vertex).norm());
+        if (!(moves > still)) silent.push_back(set.names[k]);
+    }
+    return silent;
 }
 
 }  // namespace fd

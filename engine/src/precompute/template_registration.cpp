@@ -4,7 +4,6 @@
 #include <cmath>
 #include <set>
 
-#include <Eigen/Geometry>
 #include <Eigen/SparseCore>
 
 #include <facedrive/mesh/mesh_topology.h>
@@ -13,19 +12,6 @@
 
 namespace fd {
 namespace {
-
-/// Unit area-weighted vertex normals of `vertices` on `triangles`.
-Eigen::MatrixX3d vertexNormals(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles) {
-    Eigen::MatrixX3d normals = Eigen::MatrixX3d::Zero(vertices.rows(), 3);
-    for (Eigen::Index t = 0; t < triangles.rows(); ++t) {
-        const Eigen::RowVector3d a = vertices.row(triangles(t, 0)), b = vertices.row(triangles(t, 1)), c = vertices.row(triangles(t, 2));
-        const Eigen::RowVector3d n = (b - a).cross(c - a);
-        for (int k = 0; k < 3; ++k) normals.row(triangles(t, k)) += n;
-    }
-    for (Eigen::Index i = 0; i < normals.rows(); ++i)
-        if (normals.row(i).norm() > 0) normals.row(i).normalize();
-    return normals;
-}
 
 std::vector<std::pair<int, int>> edgesOf(const Eigen::MatrixX3i& triangles) {
     std::set<std::pair<int, int>> edges;
@@ -73,7 +59,7 @@ Result<Registration> registerTemplate(const Mesh& templateMesh, const SurfaceQue
     for (double alpha : options.stiffness) {
         for (int round = 0; round < options.iterations; ++round) {
             // Closest points on the head for the vertices that face it.
-            const Eigen::MatrixX3d normals = vertexNormals(current, welded.triangles);
+            const Eigen::MatrixX3d normals = areaWeightedNormals(current, welded.triangles);
             std::vector<Eigen::RowVector3d> target(n);
             std::vector<double> distance(n, std::numeric_limits<double>::infinity());
             std::vector<double> candidates;

@@ -223,10 +223,11 @@ def read_weights(path: PathLike) -> Weights:
     return Weights(d["names"], d["times"], _array(d["weights"]))
 
 
-def _stabilize(stabilize: Union[None, str, Sequence[str]]) -> str:
-    if stabilize is None:
+def _joined(value: Union[None, str, Sequence[str]]) -> str:
+    """A list option as the library takes it: a string as it is, names comma-separated, None empty."""
+    if value is None:
         return ""
-    return stabilize if isinstance(stabilize, str) else ",".join(stabilize)
+    return value if isinstance(value, str) else ",".join(value)
 
 
 def _transfer_report(d) -> "TransferReport":
@@ -259,7 +260,7 @@ def rig(mesh: PathLike, mocap: PathLike, out: PathLike, *, blendshapes: Optional
     (as transfer does) and become its basis, beside the rig as <rig>.shapes.glb."""
     d = _facedrive.rig(_path(mesh), _path(mocap), _path(out), blendshapes=_path(blendshapes), template=_path(template), frame=frame,
                        landmarks=dict(landmarks) if isinstance(landmarks, Mapping) else landmarks, units=units or "",
-                       mocap_units=mocap_units or "", stabilize=_stabilize(stabilize),
+                       mocap_units=mocap_units or "", stabilize=_joined(stabilize),
                        rigid_tolerance_mm=rigid_tolerance_mm)
     d["rotation"] = _array(d["rotation"])
     if d["transfer"] is not None:
@@ -272,15 +273,9 @@ def bake(rig: PathLike, out: PathLike, *, mesh: Optional[PathLike] = None, metho
          biharmonic_length: float = 0.0) -> BakeReport:
     """Runs a rig file's precompute once and writes a baked rig (.fdrig) to `out`, as
     `facedrive bake` does (the same bytes)."""
-    d = _facedrive.bake(_path(rig), _path(out), mesh=_path(mesh), methods=_methods(methods), geodesics=geodesics,
+    d = _facedrive.bake(_path(rig), _path(out), mesh=_path(mesh), methods=_joined(methods), geodesics=geodesics,
                         pbw_weights=pbw_weights, grbf_kernel=grbf_kernel, biharmonic_length=biharmonic_length)
     return BakeReport(**d)
-
-
-def _methods(methods: Union[None, str, Sequence[str]]) -> str:
-    if methods is None:
-        return ""
-    return methods if isinstance(methods, str) else ",".join(methods)
 
 
 class Rig:
@@ -325,7 +320,7 @@ def load_rig(path: PathLike, *, mesh: Optional[PathLike] = None, methods: Union[
     """A rig file (JSON; its precompute runs now) or a baked rig (.fdrig, loaded as it is).
     `methods`: whose tables to build (default: every method but grbf); `mesh` replaces a
     rig file's mesh, or is checked against a baked rig's."""
-    return Rig(_facedrive.load_rig(_path(path), mesh=_path(mesh), methods=_methods(methods), geodesics=geodesics,
+    return Rig(_facedrive.load_rig(_path(path), mesh=_path(mesh), methods=_joined(methods), geodesics=geodesics,
                                    pbw_weights=pbw_weights, grbf_kernel=grbf_kernel,
                                    biharmonic_length=biharmonic_length))
 
@@ -353,7 +348,7 @@ def animate(rig: Union[Rig, PathLike], mocap: PathLike, *, out: Optional[PathLik
                            method=method or "", alpha=-1.0 if alpha is None else alpha, backend=backend,
                            validation=validation, label_map=dict(label_map or {}), mocap_units=mocap_units or "",
                            neutral_frame=neutral_frame, smooth=smooth, fps=fps or 0.0, max_gap=max_gap,
-                           stabilize=_stabilize(stabilize), rigid_tolerance_mm=rigid_tolerance_mm, retarget=retarget,
+                           stabilize=_joined(stabilize), rigid_tolerance_mm=rigid_tolerance_mm, retarget=retarget,
                            retarget_radius=retarget_radius, max_jump=max_jump, max_displacement=max_displacement,
                            strict=strict, blendshape_strength=blendshape_strength, blendshape_l2=blendshape_l2,
                            blendshape_l1=blendshape_l1, blendshape_temporal=blendshape_temporal,

@@ -30,13 +30,18 @@ std::vector<Landmark> landmarksFrom(const py::object& given) {
     return landmarks;
 }
 
+/// A similarity's rotation and translation into `d` (its scale as each report gives it).
+void putPlacement(py::dict& d, const SimilarityTransform& T) {
+    d["rotation"] = bufferOf<double>(T.rotation);
+    d["translation"] = std::vector<double>{T.translation.x(), T.translation.y(), T.translation.z()};
+}
+
 py::dict transferDict(const TransferReport& r) {
     py::dict d;
     d["names"] = r.names;
     d["template_vertices"] = r.templateVertices, d["head_vertices"] = r.headVertices;
     d["scale"] = r.alignment.scale;
-    d["rotation"] = bufferOf<double>(r.alignment.rotation);
-    d["translation"] = std::vector<double>{r.alignment.translation.x(), r.alignment.translation.y(), r.alignment.translation.z()};
+    putPlacement(d, r.alignment);
     d["head_edge"] = r.headEdge;
     d["residual_edges"] = r.residualEdges, d["residual_p90_edges"] = r.residualP90Edges;
     d["reached"] = r.reached, d["covered"] = r.covered;
@@ -56,10 +61,9 @@ py::dict rigReport(const MadeRig& made) {
     d["features"] = features;
     d["off_skin"] = offSkin;
     d["marker_spacing"] = fit.markerSpacing;
-    d["rotation"] = bufferOf<double>(fit.transform.rotation);
+    putPlacement(d, fit.transform);
     d["scale"] = fit.transform.scale * made.unitScale;
     d["scale_over_units"] = fit.transform.scale;
-    d["translation"] = std::vector<double>{fit.transform.translation.x(), fit.transform.translation.y(), fit.transform.translation.z()};
     d["starts_tried"] = fit.startsTried;
     d["units"] = made.rig.units;
     d["units_how"] = made.unitsHow;

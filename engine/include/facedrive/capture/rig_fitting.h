@@ -42,10 +42,6 @@ struct RigFitOptions {
     /// prefers the orientation that maps it, and the cloud's front, onto the mesh's +Y up
     /// and +Z front (the convention of glTF, three.js, Maya and facedrive's own data).
     Eigen::Vector3d captureUp = Eigen::Vector3d::UnitY();
-    /// The side the capture's face looks to, where it is known (a template head by its
-    /// format's convention); none: the cloud's thinnest principal axis (a face's markers
-    /// form a cap).
-    std::optional<Eigen::Vector3d> captureFront;
     int iterations = 300;  ///< closest-point refinements of the final fit at most
     /// Markers farther than this from the surface, in mean marker spacings, are off the
     /// skin: not features.

@@ -6,6 +6,7 @@
 /// rate 1.0: the field counts frames per sample, it is not a rate in Hz.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <facedrive/core/atomic_file.h>
@@ -20,6 +21,22 @@ struct PointCache {
     float sampleRate = 1.0f;
     std::vector<std::vector<float>> samples;  ///< each pointCount x 3
 };
+
+/// The 32 bytes before the samples, and where the sample count lies in them (a recording
+/// rewrites it as it grows).
+inline constexpr size_t kPointCacheHeaderBytes = 32;
+inline constexpr size_t kPointCacheSampleCountOffset = 28;
+struct PointCacheHeader {
+    int pointCount = 0;
+    float startFrame = 0.0f;
+    float sampleRate = 1.0f;
+    int sampleCount = 0;
+};
+/// The header's bytes: version 1, facedrive's start frame 0 and one frame per sample.
+std::string formatPointCacheHeader(int pointCount, int sampleCount);
+/// The header at the start of `bytes` (at least kPointCacheHeaderBytes), checked: magic,
+/// version, counts. `name` prefixes errors.
+Result<PointCacheHeader> parsePointCacheHeader(std::string_view bytes, const std::string& name);
 
 /// Reads a PC2 file; errors name the file and what is wrong (magic, version, size).
 Result<PointCache> readPointCache(const std::string& path);

@@ -14,6 +14,9 @@ namespace fd {
 /// Closest point to p on triangle (a, b, c) (Ericson, Real-Time Collision Detection 5.1.5).
 Eigen::Vector3d closestOnTriangle(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c);
 
+/// Unit area-weighted vertex normals (zero for a vertex no triangle with an area holds).
+Eigen::MatrixX3d areaWeightedNormals(const Eigen::MatrixX3d& vertices, const Eigen::MatrixX3i& triangles);
+
 /// The welded surface and its index. Not movable: the index refers to the welded positions.
 struct SurfaceQuery {
     SurfacePoints points;

@@ -32,6 +32,10 @@ struct BlendshapeReport {
     double fill = 0.0;                ///< entries over blocks x shapes: the table's share of a dense one
 };
 
+/// The shapes of `set` that move none of `features` by more than 1e-7 of the mesh's size
+/// (the markers cannot call for them).
+std::vector<std::string> silentShapes(const BlendshapeSet& set, const Mesh& mesh, const std::vector<FeaturePoint>& features);
+
 /// Checks `set` (one shape at least, names unique and not empty, every shape #V x 3 and
 /// finite; errors name the source, the shape and the problem), welds it over `points`,
 /// and fills `runtime.blendshapes` and `runtime.tables.blendshapes` (the features must be

@@ -49,8 +49,6 @@ public:
     explicit CpuEvaluator(const RigTables& rig, int threads = 0);
     Result<void> evaluate(const FrameParams& frame, float* positions, float* normals) override;
     std::string description() const override;
-    /// The threads a frame runs on; 0 while still timing.
-    int threads() const { return m_timed < 2 * kTimedFrames ? 0 : m_threads; }
 
 private:
     const RigTables& m_rig;
