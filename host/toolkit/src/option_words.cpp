@@ -5,13 +5,27 @@
 namespace fd::toolkit {
 
 std::string optionWords(const std::string& option) {
-    static const std::map<std::string, std::string> words = {
-        {"labelMap", "label-map"},     {"captureUnits", "mocap-units"},  {"neutralFrame", "neutral-frame"}, {"smoothFrames", "smooth"},
-        {"maxGapFrames", "max-gap"},   {"stabilize", "stabilize"},       {"resampleHz", "fps"},             {"maxJump", "max-jump"},
-        {"maxDisplacement", "max-displacement"}, {"strict", "strict"},   {"landmarks", "landmarks"},        {"method", "method"},
-        {"streamRateHz", "rate"},      {"backend", "backend"},           {"units", "units"},                {"outPath", "out"},
-        {"geodesics", "geodesics"},    {"pbwWeights", "pbw-weights"},    {"grbfKernel", "grbf-kernel"},     {"biharmonicLength", "biharmonic-length"},
-        {"templatePath", "template"}};
+    static const std::map<std::string, std::string> words = {{"labelMap", "label-map"},
+                                                             {"captureUnits", "mocap-units"},
+                                                             {"neutralFrame", "neutral-frame"},
+                                                             {"smoothFrames", "smooth"},
+                                                             {"maxGapFrames", "max-gap"},
+                                                             {"stabilize", "stabilize"},
+                                                             {"resampleHz", "fps"},
+                                                             {"maxJump", "max-jump"},
+                                                             {"maxDisplacement", "max-displacement"},
+                                                             {"strict", "strict"},
+                                                             {"landmarks", "landmarks"},
+                                                             {"method", "method"},
+                                                             {"streamRateHz", "rate"},
+                                                             {"backend", "backend"},
+                                                             {"units", "units"},
+                                                             {"outPath", "out"},
+                                                             {"geodesics", "geodesics"},
+                                                             {"pbwWeights", "pbw-weights"},
+                                                             {"grbfKernel", "grbf-kernel"},
+                                                             {"biharmonicLength", "biharmonic-length"},
+                                                             {"templatePath", "template"}};
     const auto at = words.find(option);
     return at == words.end() ? "" : at->second;
 }
