@@ -37,6 +37,8 @@ add_library(facedrive_engine STATIC
   src/capture/capture_to_features.cpp
   src/capture/gap_filling.cpp
   src/capture/live_capture.cpp
+  src/capture/live_marker_cleaner.cpp
+  src/capture/marker_cleaning.cpp
   src/capture/marker_filters.cpp
   src/capture/marker_set.cpp
   src/capture/mocap_c3d.cpp

@@ -22,6 +22,7 @@ add_executable(facedrive_engine_tests
   engine/runtime/core/atomic_folder_test.cpp
   engine/runtime/core/quoted_text_test.cpp
   engine/capture/capture_to_features_test.cpp
+  engine/capture/marker_cleaning_test.cpp
   engine/capture/marker_filters_test.cpp
   engine/capture/mocap_c3d_test.cpp
   engine/capture/one_euro_filter_test.cpp
@@ -60,6 +61,7 @@ if(TARGET facedrive)
   find_package(PNG REQUIRED)
   add_executable(facedrive_cli_tests
     cli/cli_animate_test.cpp
+    cli/cli_cleaning_test.cpp
     cli/cli_bake_test.cpp
     cli/cli_blender_test.cpp
     cli/cli_blendshapes_test.cpp

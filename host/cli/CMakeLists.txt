@@ -4,6 +4,7 @@ add_executable(facedrive
   main.cpp
   backend.cpp
   bench_faces.cpp
+  cleaning_options.cpp
   cmd_animate.cpp
   cmd_bake.cpp
   cmd_bench.cpp

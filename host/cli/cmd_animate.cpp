@@ -129,13 +129,13 @@ int runAnimate(const AnimateArgs& args) {
             "{\"out\":%s,\"frames\":%d,\"vertices\":%d,\"features\":%d,\"method\":\"%s\",\"alpha\":%g,\"backend\":%s,"
             "\"rate_hz\":%g,\"rig_load_s\":%.4f,\"prepare_ms_per_frame\":%.4f,\"evaluate_ms_per_frame\":%.4f,\"filled_samples\":%ld,"
             "\"missing_samples\":%ld,\"stabilize_markers\":%zu,\"max_displacement\":%.6f,\"implausible_frames\":%zu,\"marker_jumps\":%zu,"
-            "\"blendshapes\":%d,\"blend_strength\":%s,\"weights_out\":%s}\n",
+            "\"blendshapes\":%d,\"blend_strength\":%s,\"weights_out\":%s,%s}\n",
             jsonString(args.out).c_str(), stats->frames, rig->mesh.vertexCount(), rig->featureCount(), methodName(method), alpha,
             jsonString(evaluator.description()).c_str(), outputHz, loaded->loadSeconds, 1e3 * stats->prepareSeconds / std::max(1, stats->frames),
             1e3 * stats->evaluateSeconds / std::max(1, stats->frames), frames->gaps.filledSamples, frames->gaps.missingSamples,
             take->stabilization.markers.size(), stats->maxDisplacement, stats->implausible.size(), take->jumps.size(), rig->blendshapes.shapeCount(),
             method == DeformationMethod::Blendshapes ? std::to_string(take->solve.blendshapes.strength).c_str() : "null",
-            args.weightsOut.empty() ? "null" : jsonString(args.weightsOut).c_str());
+            args.weightsOut.empty() ? "null" : jsonString(args.weightsOut).c_str(), cleaningJson(take->cleaning).c_str());
     } else if (chatty) {
         std::cout << "facedrive animate: " << stats->frames << " frames, " << rig->mesh.vertexCount() << " vertices, " << rig->featureCount()
                   << " features, method " << methodName(method) << " (alpha " << alpha << "), " << evaluator.description() << '\n'
@@ -143,6 +143,7 @@ int runAnimate(const AnimateArgs& args) {
                   << "  per frame:  prepare " << 1e3 * stats->prepareSeconds / std::max(1, stats->frames) << " ms, evaluate "
                   << 1e3 * stats->evaluateSeconds / std::max(1, stats->frames) << " ms\n"
                   << "  capture:    " << frames->gaps.filledSamples << " samples filled in short gaps, " << frames->gaps.missingSamples << " left missing\n"
+                  << "  cleaning:   " << (take->cleaning.mode == CleaningMode::None ? "off" : take->cleaning.summary()) << '\n'
                   << "  stabilised: " << take->stabilization.text() << '\n'
                   << blendshapesText(*take, *rig) << "  wrote " << args.out;
         if (hasExtension(args.out, ".pc2")) std::cout << " (PC2, start frame 0, sample rate 1.0, one sample per frame";

@@ -53,8 +53,12 @@ int runDemo(const DemoArgs& args) {
     if (!built) return reportError(built.error());
     const RigRuntime* rig = &built->runtime;
     // The default plan: spatial retargeting from the actor's neutral frame 0, stabilised on
-    // the rig's list, the default method.
-    auto plan = CapturePlan::create(*rig, rigFile, {});
+    // the rig's list, the default method. Cleaning only reports: the performance is exact,
+    // the report compares it with its truth, and squeezed into few frames (--frames) its
+    // blinks take a frame or two, which cleaning rightly calls spikes.
+    CapturePlanOptions options;
+    options.clean.mode = CleaningMode::Report;
+    auto plan = CapturePlan::create(*rig, rigFile, options);
     if (!plan) return reportError(plan.error());
     auto take = plan->take(capture, "built-in capture");
     if (!take) return reportError(take.error());
@@ -118,6 +122,7 @@ int runDemo(const DemoArgs& args) {
            << " s, RBF " << t.rbf << " s, biharmonic " << t.biharmonic << " s)\n"
            << "  capture:     " << capture.markerCount() << " markers, " << capture.frameCount() << " frames at " << capture.rateHz
            << " Hz, actor 8% larger and elsewhere in the volume, head motion up to 5 degrees\n"
+           << "  cleaning:    " << take->cleaning.summary() << " (reported, not repaired)\n"
            << "  retargeting: stabilised on " << take->stabilization.markers.size() << " markers, spatial, largest feature error " << retargetError
            << " cm for motion up to " << motion << " cm\n"
            << "  deformation: " << methodName(kDefaultMethod) << ", " << evaluator.description() << ", " << 1e3 * stats->evaluateSeconds / stats->frames

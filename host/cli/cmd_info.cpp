@@ -3,13 +3,16 @@
 #include <iostream>
 #include <memory>
 
+#include <facedrive/capture/capture_plan.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/quoted_text.h>
+#include <facedrive/core/units.h>
 #include <facedrive/io/point_cache_recording.h>
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/standalone/standalone_device.h>
+#include "cleaning_options.h"
 #include "commands.h"
 #include "json_text.h"
 
@@ -28,17 +31,33 @@ int listVulkanDevices() {
     return 0;
 }
 
-int describeCapture(const std::string& path, bool json) {
+struct InfoArgs {
+    std::string path;
+    bool vulkan = false, json = false;
+    std::string mocapUnits;
+    CleaningArgs clean;
+};
+
+int describeCapture(const InfoArgs& args) {
+    const std::string& path = args.path;
     auto m = readMocap(path);
     if (!m) return reportError(m.error());
-    if (json) {
+    // What cleaning would find, in the units the capture is read in (none known: not looked for).
+    const CaptureUnits units = decideCaptureUnits(args.mocapUnits, *m, 0, "");
+    std::optional<CleaningReport> cleaning;
+    if (!units.units.empty()) {
+        CleaningOptions options = cleaningOptions(args.clean);
+        options.mode = CleaningMode::Report;
+        cleaning = cleanMarkers(*m, options, *metresPerUnit(units.units) * 1000.0);
+    }
+    if (args.json) {
         std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"mocap\",\"markers\":" << m->markerCount() << ",\"frames\":" << m->frameCount()
                   << ",\"first_frame\":" << m->firstFrame << ",\"rate_hz\":" << m->rateHz << ",\"units\":" << jsonString(m->units)
                   << ",\"missing_samples\":" << m->missingCount() << ",\"labels\":[";
         for (int i = 0; i < m->markerCount(); ++i) std::cout << (i ? "," : "") << jsonString(m->labels[i]);
         std::cout << "],\"warnings\":[";
         for (size_t i = 0; i < m->warnings.size(); ++i) std::cout << (i ? "," : "") << jsonString(m->warnings[i]);
-        std::cout << "]}\n";
+        std::cout << "],\"read_in\":" << jsonString(units.units) << "," << (cleaning ? cleaningJson(*cleaning) : "\"cleaning\":null") << "}\n";
         return 0;
     }
     std::cout << path << ": motion capture\n"
@@ -51,6 +70,23 @@ int describeCapture(const std::string& path, bool json) {
     for (const auto& l : m->labels) std::cout << ' ' << printable(l);
     std::cout << '\n';
     for (const auto& w : m->warnings) std::cout << "warning:          " << printable(w) << '\n';
+    if (!cleaning) {
+        std::cout << "cleaning:         not looked for: the capture's units are unknown (give --mocap-units)\n";
+        return 0;
+    }
+    std::cout << "cleaning:         " << cleaning->summary() << " (read in " << units.units << ", " << units.how << ")\n";
+    for (const MarkerSwap& s : cleaning->swaps)
+        std::cout << "  swapped:        " << printable(m->labels[s.a]) << " and " << printable(m->labels[s.b]) << ", frames " << s.frames.first << "-"
+                  << s.frames.last << '\n';
+    for (const MarkerCleaning& c : cleaning->markers) {
+        if (c.rejected.empty() && c.frozen.empty()) continue;
+        std::cout << "  " << printable(c.label) << ":";
+        for (const FrameSpan& s : c.rejected) std::cout << " " << s.first << (s.last > s.first ? "-" + std::to_string(s.last) : "");
+        for (const FrameSpan& s : c.frozen) std::cout << " frozen " << s.first << "-" << s.last;
+        std::cout << '\n';
+    }
+    for (const UnresolvedJump& j : cleaning->jumps)
+        std::cout << "  jump:           " << printable(m->labels[j.marker]) << " " << j.mm << " mm at frame " << j.frame << ", no return\n";
     return 0;
 }
 
@@ -75,12 +111,14 @@ int describePointCache(const std::string& path, bool json) {
     return 0;
 }
 
-int runInfo(const std::string& path, bool vulkan, bool json) {
-    if (vulkan) return listVulkanDevices();
+int runInfo(const InfoArgs& args) {
+    const std::string& path = args.path;
+    const bool json = args.json;
+    if (args.vulkan) return listVulkanDevices();
     if (path.empty()) return reportError(makeError(ErrorCode::InvalidInput, "info: give a FILE or --vulkan"));
     const std::string ext = std::filesystem::path(path).extension().string();
     if (ext == ".pc2" || ext == ".PC2") return describePointCache(path, json);
-    if (ext != ".obj" && ext != ".OBJ") return describeCapture(path, json);
+    if (ext != ".obj" && ext != ".OBJ") return describeCapture(args);
     auto mesh = loadMesh(path);
     if (!mesh) return reportError(mesh.error());
     const MeshReport r = describeMesh(*mesh);
@@ -97,13 +135,15 @@ int runInfo(const std::string& path, bool vulkan, bool json) {
 }  // namespace
 
 Command addInfoCommand(CLI::App& parent) {
-    auto path = std::make_shared<std::string>();
-    auto vulkan = std::make_shared<bool>(false), json = std::make_shared<bool>(false);
-    CLI::App* app = parent.add_subcommand("info", "Describe an input file (mesh or capture), or list Vulkan devices");
-    app->add_option("file", *path, "Mesh (.obj) or capture (.c3d, .trc, .csv)");
-    app->add_flag("--vulkan", *vulkan, "List the Vulkan devices (for FACEDRIVE_VULKAN_DEVICE)");
-    app->add_flag("--json", *json, "One JSON object");
-    return {app, [path, vulkan, json] { return runInfo(*path, *vulkan, *json); }};
+    auto a = std::make_shared<InfoArgs>();
+    CLI::App* app = parent.add_subcommand("info", "Describe an input file (mesh, capture and what cleaning finds in it, PC2), or list Vulkan devices");
+    app->add_option("file", a->path, "Mesh (.obj), capture (.c3d, .trc, .csv) or point cache (.pc2)");
+    app->add_flag("--vulkan", a->vulkan, "List the Vulkan devices (for FACEDRIVE_VULKAN_DEVICE)");
+    app->add_flag("--json", a->json, "One JSON object");
+    app->add_option("--mocap-units", a->mocapUnits, "Units of the capture (default: the file's, else what its markers' spread says)")
+        ->check(CLI::IsMember({"mm", "cm", "m"}));
+    addCleaningOptions(app, a->clean, false);
+    return {app, [a] { return runInfo(*a); }};
 }
 
 }  // namespace fd::cli

@@ -240,6 +240,8 @@ int runLive(const LiveArgs& args) {
     const double p50 = latencies.percentile(0.5), p99 = latencies.percentile(0.99);
     const double w50 = windowLatencies.percentile(0.5), w99 = windowLatencies.percentile(0.99);
     const live::LiveCounts& c = session.counts();
+    const LiveCleaningCounts cleaned = session.cleaning();
+    const CleaningOptions& cleaning = plan->options().clean;
     const char* latencyClock = onDevice && onDevice->verticesWritten() ? "calibrated device timestamps" : "host";  // as the last frame was timed
     const std::string windowClock = window ? (window->calibratedLatency() ? "calibrated device timestamps" : "host to submission + device timestamps") : "";
     if (args.json) {
@@ -254,6 +256,9 @@ int runLive(const LiveArgs& args) {
                 ",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
                 jsonString(window->deviceName()).c_str(), static_cast<unsigned long long>(windowLatencies.count()), w50, w99, windowClock.c_str());
         if (weightsSender) std::printf(",\"weights_sent\":%ld,\"weights_unsent\":%ld", weightsSent, weightsUnsent);
+        std::printf(
+            ",\"cleaning\":{\"mode\":\"%s\",\"rejected_samples\":%ld,\"frozen_samples\":%ld,\"swaps\":%ld,\"unresolved_jumps\":%ld,\"max_jitter_mm\":%.4g}",
+            cleaningModeName(cleaning.mode), cleaned.rejectedSamples, cleaned.frozenSamples, cleaned.swaps, cleaned.unresolvedJumps, cleaned.maxJitterMm);
         if (out)
             std::printf(",\"recorded_frames\":%d,\"recording_error\":%s", out->flushed(), recordingError.empty() ? "null" : jsonString(recordingError).c_str());
         std::printf("}\n");
@@ -265,6 +270,10 @@ int runLive(const LiveArgs& args) {
         if (window)
             std::cout << "  window (" << window->deviceName() << "): " << windowLatencies.count() << " frames drawn, arrival to vertices written p50 " << w50
                       << " ms, p99 " << w99 << " ms (" << windowClock << ")\n";
+        if (cleaning.mode != CleaningMode::None)
+            std::cout << "  cleaning (" << cleaningModeName(cleaning.mode) << "): " << cleaned.rejectedSamples << " samples left out (jumps), "
+                      << cleaned.frozenSamples << " frozen, " << cleaned.swaps << " label swaps undone, " << cleaned.unresolvedJumps
+                      << " jumps taken as they came, jitter up to " << cleaned.maxJitterMm << " mm\n";
         if (!session.lastRejection().empty()) std::cout << "  last rejection: " << printable(session.lastRejection()) << '\n';
         if (out)
             std::cout << "  wrote " << printable(args.out) << " (PC2, " << out->flushed() << " frames, one sample per applied frame"

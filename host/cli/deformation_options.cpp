@@ -69,6 +69,7 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
+    addCleaningOptions(app, a.clean);
 }
 
 std::vector<std::string> methodNames() {
@@ -84,6 +85,7 @@ CapturePlanOptions capturePlanOptions(const DeformationArgs& a) {
     o.captureUnits = a.mocapUnits;
     o.neutralFrame = a.neutralFrame;
     o.maxGapFrames = a.maxGapFrames;
+    o.clean = cleaningOptions(a.clean);
     o.stabilize = parseStabilization(a.stabilize, a.rigidToleranceMm * 0.001);
     o.retarget.mode = *parseRetargetMode(a.retarget);  // the option's check allows no other
     o.retarget.radius = *parseRetargetRadius(a.retargetRadius);

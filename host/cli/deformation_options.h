@@ -15,6 +15,7 @@
 #include <facedrive/io/rig_file.h>
 #include <facedrive/precompute/rig.h>
 #include <facedrive/runtime/deformation_method.h>
+#include "cleaning_options.h"
 
 namespace fd::cli {
 
@@ -27,6 +28,7 @@ struct DeformationArgs {
     std::string stabilize;          ///< comma-separated marker labels, "auto", "none", or empty for the rig's list (else auto)
     double rigidToleranceMm = 2.0;  ///< --stabilize auto: how constant "rigid" distances are (mm)
     int maxGapFrames = 10;
+    CleaningArgs clean;
     std::string mocapUnits;              ///< empty: the capture file's units, else the rig's
     BlendshapeSolveOptions blendshapes;  ///< --blendshape-l2, -l1, -temporal, -symmetry
     std::string blendshapeSolver = "active-set";
@@ -39,7 +41,7 @@ struct DeformationArgs {
 void addPrecomputeOptions(CLI::App* app, DeformationArgs& args);
 
 /// Registers the precompute's options and --retarget, --retarget-radius, --neutral-frame,
-/// --stabilize, --max-gap and --mocap-units on `app`.
+/// --stabilize, --max-gap, --mocap-units and the cleaning's on `app`.
 void addDeformationOptions(CLI::App* app, DeformationArgs& args);
 
 /// Every method's name, for --method checks.

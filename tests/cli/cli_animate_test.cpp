@@ -59,7 +59,8 @@ TEST_F(CliAnimate, DemoOutputLoadsBack) {
 }
 
 TEST_F(CliAnimate, AnimateReproducesTheDemoFromItsFiles) {
-    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + out);
+    // The demo's plan: its cleaning only reports.
+    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --clean report --out " + out);
     ASSERT_EQ(run.exitCode, 0) << run.output;
     auto mine = readPointCache(out), demo = readPointCache(dir + "/demo.pc2");
     ASSERT_TRUE(mine.ok() && demo.ok());
@@ -72,7 +73,8 @@ TEST_F(CliAnimate, AnimateReproducesTheDemoFromItsFiles) {
 
 TEST_F(CliAnimate, EvalOfACacheAgainstItselfIsPerfectForItsMethod) {
     // Truth = the demo's own output (the default method): it must score 0, the others not.
-    const auto run = runFacedrive("eval --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --retarget spatial --truth " + dir + "/demo.pc2 --json");
+    const auto run =
+        runFacedrive("eval --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --retarget spatial --clean report --truth " + dir + "/demo.pc2 --json");
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("{\"method\":\"hybrid\",\"alpha\":0.5,\"frames\":12"), std::string::npos) << run.output;
     EXPECT_NE(run.output.find("{\"method\":\"biharmonic\",\"alpha\":null,\"frames\":12"), std::string::npos) << run.output;
@@ -151,12 +153,13 @@ TEST_F(CliAnimate, LabelMapResamplingObjFramesAndJson) {
 }
 
 TEST_F(CliAnimate, ShortGapsAreFilled) {
+    // Gaps alone: squeezed into 12 frames, the demo's blinks are spikes to the cleaner.
     writeText(dir + "/gap.csv", withGap(withGap(readText(dir + "/capture.csv"), 4), 5));
-    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/gap.csv --out " + out);
+    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/gap.csv --clean none --out " + out);
     ASSERT_EQ(run.exitCode, 0) << run.output;
     EXPECT_NE(run.output.find("2 samples filled in short gaps, 0 left missing"), std::string::npos) << run.output;
     // With --max-gap 1 the two-frame gap stays missing: the feature sits out those frames.
-    const auto strict = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/gap.csv --max-gap 1 --out " + out);
+    const auto strict = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/gap.csv --clean none --max-gap 1 --out " + out);
     ASSERT_EQ(strict.exitCode, 0) << strict.output;
     EXPECT_NE(strict.output.find("0 samples filled in short gaps, 2 left missing"), std::string::npos) << strict.output;
     EXPECT_NE(strict.output.find("warning: 2 missing samples"), std::string::npos) << strict.output;

@@ -17,6 +17,8 @@
 #include <signal.h>
 #include <lo/lo.h>
 
+#include <facedrive/capture/mocap_csv.h>
+#include <facedrive/capture/mocap_reader.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/io/weight_tracks.h>
 #include <facedrive/live/osc_frames.h>
@@ -32,6 +34,11 @@ namespace {
 
 namespace fs = std::filesystem;
 constexpr int kFrames = 40;
+// The demo's performance squeezed into 40 frames blinks in about two: the whole-take
+// cleaner takes each blink's peak for a spike, and live, which cannot look ahead, does not.
+// These tests compare the streaming path itself, so both run uncleaned (the live cleaner
+// against the whole-take one: tests/engine/capture/marker_cleaning_test.cpp).
+const std::string kUncleaned = " --clean none";
 
 /// A free loopback port: bound by the system, then released for `live`.
 uint16_t freePort() {
@@ -70,7 +77,8 @@ protected:
     void SetUp() override {
         dir = makeTempDir(std::string("live_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
         ASSERT_EQ(runFacedrive("demo --quiet --frames " + std::to_string(kFrames) + " --out " + dir).exitCode, 0);
-        const auto animate = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/animate.pc2 --quiet");
+        const auto animate =
+            runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/animate.pc2 --quiet" + kUncleaned);
         ASSERT_EQ(animate.exitCode, 0) << animate.output;
         auto cache = readPointCache(dir + "/animate.pc2");
         ASSERT_TRUE(cache.ok());
@@ -87,7 +95,8 @@ protected:
     /// Runs `live` with `options` in the background, then `during` once it listens.
     CliRun runLive(const std::string& options, const std::function<void()>& during) {
         CliRun run;
-        std::thread live([&] { run = runFacedrive("live --rig " + dir + "/rig.json --listen " + url + " --out " + dir + "/live.pc2 --json " + options); });
+        std::thread live(
+            [&] { run = runFacedrive("live --rig " + dir + "/rig.json --listen " + url + " --out " + dir + "/live.pc2 --json " + options + kUncleaned); });
         EXPECT_TRUE(waitUntilBound(port)) << "live never listened on " << url;
         during();
         live.join();
@@ -135,8 +144,8 @@ TEST_F(CliLive, OnVulkanTheRecordingEqualsAnimateOnVulkan) {
     const char* ci = std::getenv("CI");
     if ((devices.exitCode != 0 || devices.output.find("no Vulkan devices") != std::string::npos) && !(ci && std::string(ci) == "true"))
         GTEST_SKIP() << "no Vulkan device: " << devices.output;
-    const auto animate =
-        runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir + "/animate_vk.pc2 --quiet --backend vulkan");
+    const auto animate = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + dir +
+                                      "/animate_vk.pc2 --quiet --backend vulkan" + kUncleaned);
     ASSERT_EQ(animate.exitCode, 0) << animate.output;
     auto onDevice = readPointCache(dir + "/animate_vk.pc2");
     ASSERT_TRUE(onDevice.ok());
@@ -183,6 +192,32 @@ TEST_F(CliLive, LossAndJitterAreReportedAndTheAppliedFramesEqualAnimates) {
         ASSERT_LT(k, kFrames) << "applied frame " << j << " is none of animate's frames after " << previous;
         previous = k;
     }
+}
+
+// Live cleans by default: a swap undone (and its swap back), a spike left out, both in
+// the summary.
+TEST_F(CliLive, ASwapAndASpikeAreCleanedAsTheyArrive) {
+    auto read = readMocap(dir + "/capture.csv");
+    ASSERT_TRUE(read.ok());
+    MarkerSet faulty = *read;
+    const int a = faulty.markerIndex("Cheek_L"), b = faulty.markerIndex("CheekLow_L"), spiked = faulty.markerIndex("NoseTip");
+    for (int k = 10; k < 20; ++k)
+        for (int c = 0; c < 3; ++c) std::swap(faulty.positions(k, 3 * a + c), faulty.positions(k, 3 * b + c));
+    faulty.positions(25, 3 * spiked + 2) += 3.0;  // 3 cm for one frame
+    writeText(dir + "/faulty.csv", formatMocapCsv(faulty));
+    CliRun live, stream;
+    std::thread background(
+        [&] { live = runFacedrive("live --rig " + dir + "/rig.json --listen " + url + " --json --frames " + std::to_string(kFrames) + " --timeout 30"); });
+    ASSERT_TRUE(waitUntilBound(port));
+    stream = runFacedrive("stream " + dir + "/faulty.csv --to " + url + " --rate 120");
+    background.join();
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    const auto s = summary(live)["cleaning"];
+    EXPECT_EQ(s["mode"], "repair") << live.output;
+    EXPECT_EQ(s["swaps"], 2) << live.output;
+    // The spike, and the upper lids, which squeezed into 40 frames close faster than any
+    // lid can: left out until they have stayed consistent for three frames.
+    EXPECT_GE(s["rejected_samples"].get<int>(), 1) << live.output;
 }
 
 // Garbage between good frames: every kind is counted, none stops live or changes a frame.
@@ -286,7 +321,7 @@ TEST_F(CliLive, TheWeightsOfEveryFrameAreSentAndEqualAnimates) {
     writeText(dir + "/rig_shapes.json", rig.dump());
     const std::string rigShapes = " --rig " + dir + "/rig_shapes.json";
     const auto animate = runFacedrive("animate" + rigShapes + " --mocap " + dir + "/capture.csv --blendshape-strength 1 --out " + dir +
-                                      "/shapes.pc2 --weights-out " + dir + "/weights.csv --json --quiet");
+                                      "/shapes.pc2 --weights-out " + dir + "/weights.csv --json --quiet" + kUncleaned);
     ASSERT_EQ(animate.exitCode, 0) << animate.output;
     EXPECT_NE(animate.output.find("\"method\":\"blendshapes\""), std::string::npos) << animate.output;  // the default with a basis
     auto expected = readWeightTrack(dir + "/weights.csv");
@@ -302,7 +337,7 @@ TEST_F(CliLive, TheWeightsOfEveryFrameAreSentAndEqualAnimates) {
     CliRun live, stream;
     std::thread background([&] {
         live = runFacedrive("live" + rigShapes + " --listen " + url + " --out " + dir + "/live.pc2 --json --frames " + std::to_string(kFrames) +
-                            " --timeout 30 --send-weights udp://127.0.0.1:" + std::to_string(lo_server_get_port(receiver)));
+                            " --timeout 30 --send-weights udp://127.0.0.1:" + std::to_string(lo_server_get_port(receiver)) + kUncleaned);
     });
     ASSERT_TRUE(waitUntilBound(port));
     stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120");
@@ -337,7 +372,7 @@ TEST_F(CliLive, AKilledRecordingKeepsEveryFrameButTheLastSecond) {
         CliRun live;
         std::thread background([&] {
             live = runCommand(std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " + url + " --out " + take +
-                              " --quiet --timeout 60 & echo $! > " + pidFile + "; wait $!");
+                              " --quiet --timeout 60" + kUncleaned + " & echo $! > " + pidFile + "; wait $!");
         });
         ASSERT_TRUE(waitUntilBound(port));
         CliRun stream;

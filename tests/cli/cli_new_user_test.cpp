@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include <facedrive/capture/mocap_csv.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/mesh/obj_reader.h>
@@ -126,8 +128,9 @@ TEST_F(CliNewUser, RandomPointsAreRefusedWithAdvice) {
     EXPECT_FALSE(fs::exists(dir + "/random.json"));
 }
 
-TEST_F(CliNewUser, StrictRefusesImplausibleFramesAndWritesNothing) {
-    // A marker that leaps 20 cm in one frame: a warning, and an error under --strict.
+TEST_F(CliNewUser, ASpikeIsCleanedAndWithoutCleaningStrictRefusesIt) {
+    // A marker that leaps 20 cm in one frame: cleaning leaves it out (and says so); without
+    // cleaning, a warning, and an error under --strict.
     MarkerSet broken = capture;
     broken.positions.block<1, 3>(30, 0) += Eigen::RowVector3d(200.0, 0.0, 0.0);
     std::string hand = "{\"mesh\": \"head.obj\", \"units\": \"cm\", \"features\": {";
@@ -135,13 +138,26 @@ TEST_F(CliNewUser, StrictRefusesImplausibleFramesAndWritesNothing) {
     hand += "}, \"stabilize\": [\"Band_L\", \"Band_ML\", \"Band_MR\", \"Band_R\"]}";
     writeText(dir + "/hand.json", hand);
     writeText(dir + "/broken.csv", formatMocapCsv(broken));
-    const auto warned = runFacedrive("animate --rig " + dir + "/hand.json --mocap " + dir + "/broken.csv --mocap-units mm --out " + dir + "/warned.pc2");
+    const auto cleaned =
+        runFacedrive("animate --rig " + dir + "/hand.json --mocap " + dir + "/broken.csv --mocap-units mm --strict --json --out " + dir + "/cleaned.pc2");
+    ASSERT_EQ(cleaned.exitCode, 0) << cleaned.output;
+    EXPECT_NE(cleaned.output.find("cleaned: 1 spike(s) or fault(s) (1 samples)"), std::string::npos) << cleaned.output;
+    EXPECT_NE(cleaned.output.find("'ForeHead_M' frame 30"), std::string::npos) << cleaned.output;
+    const auto summary = nlohmann::json::parse(cleaned.output.substr(cleaned.output.find('{')));
+    EXPECT_EQ(summary["marker_jumps"], 0);
+    EXPECT_EQ(summary["implausible_frames"], 0);
+    EXPECT_EQ(summary["cleaning"]["rejected_samples"], 1);
+    EXPECT_EQ(summary["cleaning"]["markers"][0]["label"], "ForeHead_M");
+    EXPECT_EQ(summary["cleaning"]["markers"][0]["rejected"], nlohmann::json::parse("[[30,30]]"));
+
+    const auto warned =
+        runFacedrive("animate --rig " + dir + "/hand.json --mocap " + dir + "/broken.csv --mocap-units mm --clean none --out " + dir + "/warned.pc2");
     ASSERT_EQ(warned.exitCode, 0) << warned.output;
     EXPECT_NE(warned.output.find("marker jump(s)"), std::string::npos) << warned.output;
     EXPECT_NE(warned.output.find("at frame 30"), std::string::npos) << warned.output;
     EXPECT_NE(warned.output.find("implausible frame(s)"), std::string::npos) << warned.output;
     const auto strict =
-        runFacedrive("animate --rig " + dir + "/hand.json --mocap " + dir + "/broken.csv --mocap-units mm --strict --out " + dir + "/strict.pc2");
+        runFacedrive("animate --rig " + dir + "/hand.json --mocap " + dir + "/broken.csv --mocap-units mm --clean none --strict --out " + dir + "/strict.pc2");
     EXPECT_EQ(strict.exitCode, 1) << strict.output;
     EXPECT_NE(strict.output.find("--strict"), std::string::npos) << strict.output;
     EXPECT_FALSE(fs::exists(dir + "/strict.pc2"));

@@ -49,6 +49,10 @@ CapturePlanOptions planOptions(const toolkit::DemoFace& face, DeformationMethod 
     o.maxGapFrames = 0;
     o.solve = {method, 0.5};
     o.blendStrength = 1.0;  // live's: no cross-validation in the offline take (it would cache the lost marker's set)
+    // The cleaner runs every frame (and must not allocate) but changes nothing: squeezed
+    // into 60 frames, the demo blinks in about three, which repair would rightly leave out
+    // (each a new set of present features).
+    o.clean.mode = CleaningMode::Report;
     return o;
 }
 
@@ -102,6 +106,7 @@ TEST_P(LiveSessionAllocations, ASteadyStreamAllocatesNothingPerFrame) {
         for (size_t s = 0; s < wanted->weights.size(); ++s) ASSERT_NEAR(session.params().weights[s], wanted->weights[s], 1e-5f) << "frame " << k;
     }
     EXPECT_EQ(counted, 0) << "allocations in frames that should make none; the first: " << (allocatingFrames.empty() ? -1 : allocatingFrames[0]);
+    EXPECT_GT(session.cleaning().rejectedSamples, 0);  // its path for a fault ran too
     // The counter sees this path: the first frame sizes its buffers, a new set of present
     // features its factorisation (the biharmonic completion's; hybrid's and GRBF's solves).
     EXPECT_GT(sizing, 0);

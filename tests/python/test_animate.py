@@ -97,3 +97,20 @@ def test_truth_comparison(demo):
                          "biharmonic", "--retarget", "spatial")
     fig = facedrive.compare_with_truth(take.positions, truth, rig.rest_positions)
     assert f"{fig.all['unexplained_motion']:.4f}" in printed
+
+
+def test_a_spike_is_cleaned_as_the_command_line_cleans_it(demo, tmp_path):
+    capture = facedrive.read_capture(demo / "capture.csv")
+    capture.positions[20, 0, 1] += 3.0  # 3 cm for one frame: a spike
+    facedrive.write_capture(capture, tmp_path / "spiked.csv")
+    take = facedrive.animate(demo / "rig.json", tmp_path / "spiked.csv", mocap_units="cm")
+    label = capture.labels[0]
+    assert take.cleaning["rejected_samples"] >= 1 and take.cleaning["markers"][label]["rejected"] == [(20, 20)]
+    assert any(n.startswith("clean: ") and f"'{label}' frame 20" in n for n in take.notices), take.notices
+    cli_animate(demo / "rig.json", tmp_path / "spiked.csv", tmp_path / "cli.pc2", "--mocap-units", "cm")
+    np.testing.assert_array_equal(take.positions, facedrive.read_point_cache(tmp_path / "cli.pc2").positions)
+    untouched = facedrive.animate(demo / "rig.json", tmp_path / "spiked.csv", mocap_units="cm", clean="none")
+    assert untouched.cleaning["mode"] == "none" and untouched.cleaning["rejected_samples"] == 0
+    assert np.abs(untouched.positions - take.positions).max() > 0.1
+    with pytest.raises(facedrive.Error, match="clean: fix is not a cleaning"):
+        facedrive.animate(demo / "rig.json", tmp_path / "spiked.csv", clean="fix")

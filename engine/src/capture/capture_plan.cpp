@@ -97,6 +97,7 @@ Result<CapturePlan> CapturePlan::create(const RigRuntime& rig, const RigFile& ri
     if (!(options.maxJump > 0) || !(options.maxDisplacement > 0))
         return makeOptionError(ErrorCode::InvalidInput, options.maxJump > 0 ? "maxDisplacement" : "maxJump",
                                "guard rails are positive fractions of the face's size");
+    if (auto checked = checkCleaningOptions(options.clean); !checked) return checked.error();
     if (!(options.stabilize.rigidToleranceMetres > 0)) return makeOptionError(ErrorCode::InvalidInput, "stabilize", "the rigid tolerance is a positive length");
     if (!(options.streamRateHz > 0))
         return makeOptionError(ErrorCode::InvalidInput, "streamRateHz", "the stream's rate is a positive number of frames per second");
@@ -161,13 +162,16 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
     if (o.resampleHz > 0 && !(capture.rateHz > 0))
         return makeOptionError(ErrorCode::InvalidInput, "resampleHz",
                                captureName + ": resampling needs the capture's rate, and the file gives none (add a time_s column)");
+    out.captureUnits = unitsOf(capture);
+    if (out.captureUnits.how.rfind("inferred", 0) == 0)
+        out.notices.push_back({captureName + " gives no units: read in " + out.captureUnits.units + " (" + out.captureUnits.how + ")", "captureUnits"});
+    // Cleaning before smoothing: a moving average would spread a spike over its neighbours.
+    out.cleaning = cleanMarkers(capture, o.clean, *metresPerUnit(out.captureUnits.units) * 1000.0);
+    if (auto notice = out.cleaning.notice(captureName); !notice.empty()) out.notices.push_back({notice, "clean"});
     smoothMarkers(capture, o.smoothFrames);
 
     auto match = matchMarkersToFeatures(rig, capture, captureName, &out.unmatched);
     if (!match) return makeOptionError(match.error().code, "labelMap", match.error().message);
-    out.captureUnits = unitsOf(capture);
-    if (out.captureUnits.how.rfind("inferred", 0) == 0)
-        out.notices.push_back({captureName + " gives no units: read in " + out.captureUnits.units + " (" + out.captureUnits.how + ")", "captureUnits"});
     auto stabilization = chooseStabilizers(o.stabilize, m_rigFile->stabilize, capture, captureName, out.captureUnits.units);
     if (!stabilization) return stabilization.error();
     out.stabilization = std::move(*stabilization);
@@ -271,6 +275,8 @@ Result<LiveCapture> CapturePlan::live(const MarkerSet* neutralCapture, const std
         live.neutral = std::move(markers);
     }
     live.unitScale = *metresPerUnit(units) / *metresPerUnit(m_rigFile->units);
+    live.clean = o.clean;
+    live.mmPerUnit = *metresPerUnit(m_rigFile->units) * 1000.0;
     // A label map renames what the tracker sends: the columns answer to its labels.
     for (const auto& [from, to] : o.labelMap) {
         auto at = std::find(live.columns.begin(), live.columns.end(), to);

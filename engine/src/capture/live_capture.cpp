@@ -6,7 +6,9 @@
 
 namespace fd {
 
-LiveCapture::LiveCapture(const RigRuntime& rig, LiveCaptureOptions options) : m_rig(rig), m_options(std::move(options)) {
+LiveCapture::LiveCapture(const RigRuntime& rig, LiveCaptureOptions options)
+    : m_rig(rig), m_options(std::move(options)),
+      m_cleaner(static_cast<int>(m_options.columns.size()), m_options.clean, m_options.mmPerUnit, m_options.neutral ? &*m_options.neutral : nullptr) {
     const int columns = static_cast<int>(m_options.columns.size());
     for (int i = 0; i < columns; ++i) m_column.emplace(m_options.columns[i], i);
     m_markers.resize(columns, 3);
@@ -26,6 +28,7 @@ Result<bool> LiveCapture::apply(const MarkerFrame& frame, Eigen::MatrixX3d& targ
         m_markers.row(it->second) << m.x, m.y, m.z;
         m_markers.row(it->second) *= m_options.unitScale;  // into the rig's units
     }
+    m_cleaner.apply(m_markers, frame.number);
     // Hold each lost marker at its last position for up to maxGapFrames frames.
     for (Eigen::Index i = 0; i < m_markers.rows(); ++i) {
         if (!m_markers.row(i).hasNaN()) {

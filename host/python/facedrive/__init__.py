@@ -173,6 +173,7 @@ class Animation:
     max_displacement: float
     mocap_units: str
     stabilize: List[str]
+    cleaning: Dict[str, Any]
     evaluator: str
     validation_messages: List[str]
 
@@ -337,9 +338,11 @@ def animate(rig: Union[Rig, PathLike], mocap: PathLike, *, out: Optional[PathLik
             retarget: str = "spatial", retarget_radius: str = "centre", max_jump: float = 0.1,
             max_displacement: float = 0.25, strict: bool = False, blendshape_strength: Optional[float] = None,
             blendshape_l2: float = 0.01, blendshape_l1: float = 0.002, blendshape_temporal: float = 0.0,
-            blendshape_symmetry: float = 0.0) -> Animation:
+            blendshape_symmetry: float = 0.0, clean: str = "repair", clean_spike: float = 2.0,
+            clean_jump: float = 5.0) -> Animation:
     """Animates the whole capture `mocap` on `rig` as `facedrive animate` does, with the
-    same options under the same names. `out` (optional) is written as the command line
+    same options under the same names (`clean`: "repair", "report" or "none"; what it found
+    in `cleaning`, docs/CLEANING.md). `out` (optional) is written as the command line
     writes it: .pc2, .mdd, .glb, or a folder of OBJ frames; `weights_out` a blendshape
     method's weights as CSV. `method`: None is the rig's default. `backend`: "cpu" or
     "vulkan" (FACEDRIVE_VULKAN_DEVICE, else the first GPU, else lavapipe), `validation`
@@ -352,7 +355,8 @@ def animate(rig: Union[Rig, PathLike], mocap: PathLike, *, out: Optional[PathLik
                            retarget_radius=retarget_radius, max_jump=max_jump, max_displacement=max_displacement,
                            strict=strict, blendshape_strength=blendshape_strength, blendshape_l2=blendshape_l2,
                            blendshape_l1=blendshape_l1, blendshape_temporal=blendshape_temporal,
-                           blendshape_symmetry=blendshape_symmetry)
+                           blendshape_symmetry=blendshape_symmetry, clean=clean, clean_spike=clean_spike,
+                           clean_jump=clean_jump)
     for key in ("positions", "features"):
         d[key] = _array(d[key])
     if d["weights"] is not None:

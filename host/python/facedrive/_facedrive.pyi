@@ -44,7 +44,8 @@ def animate(rig: Rig, mocap: str, out: str = ..., weights_out: str = ..., method
             fps: float = ..., max_gap: int = ..., stabilize: str = ..., rigid_tolerance_mm: float = ..., retarget: str = ...,
             retarget_radius: str = ..., max_jump: float = ..., max_displacement: float = ..., strict: bool = ...,
             blendshape_strength: Optional[float] = ..., blendshape_l2: float = ..., blendshape_l1: float = ...,
-            blendshape_temporal: float = ..., blendshape_symmetry: float = ...) -> Dict[str, Any]: ...
+            blendshape_temporal: float = ..., blendshape_symmetry: float = ..., clean: str = ..., clean_spike: float = ...,
+            clean_jump: float = ...) -> Dict[str, Any]: ...
 
 class Animator:
     weights: List[float]

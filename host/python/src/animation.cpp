@@ -68,7 +68,38 @@ struct AnimateArgs {
     bool strict = false;
     std::optional<double> blendshapeStrength;
     BlendshapeSolveOptions blendshapes;
+    std::string clean = "repair";
+    double cleanSpikeMm = CleaningOptions{}.spikeMm, cleanJumpMm = CleaningOptions{}.jumpMm;
 };
+
+/// What cleaning found: the totals and, per marker with a finding, its frame spans.
+py::dict cleaningDict(const CleaningReport& r) {
+    py::dict d;
+    d["mode"] = cleaningModeName(r.mode);
+    d["rejected_samples"] = r.rejectedSamples();
+    d["frozen_samples"] = r.frozenSamples();
+    d["max_jitter_mm"] = r.maxJitterMm();
+    const auto spans = [](const std::vector<FrameSpan>& s) {
+        py::list out;
+        for (const FrameSpan& f : s) out.append(py::make_tuple(f.first, f.last));
+        return out;
+    };
+    py::dict markers;
+    for (const MarkerCleaning& m : r.markers) {
+        if (m.rejected.empty() && m.frozen.empty() && m.swaps == 0 && m.smoothing == 0) continue;
+        py::dict c;
+        c["rejected"] = spans(m.rejected), c["frozen"] = spans(m.frozen), c["swaps"] = m.swaps, c["jitter_mm"] = m.jitterMm, c["smoothing"] = m.smoothing;
+        markers[py::str(m.label)] = c;
+    }
+    d["markers"] = markers;
+    py::list swaps;
+    for (const MarkerSwap& s : r.swaps) swaps.append(py::make_tuple(r.markers[s.a].label, r.markers[s.b].label, s.frames.first, s.frames.last));
+    d["swaps"] = swaps;
+    py::list jumps;
+    for (const UnresolvedJump& j : r.jumps) jumps.append(py::make_tuple(r.markers[j.marker].label, j.frame, j.mm));
+    d["jumps"] = jumps;
+    return d;
+}
 
 py::dict animate(const RigHandle& rig, const std::string& mocap, const AnimateArgs& a) {
     CapturePlanOptions options;
@@ -89,6 +120,9 @@ py::dict animate(const RigHandle& rig, const std::string& mocap, const AnimateAr
     options.solve.alpha = a.alpha >= 0 ? a.alpha : rig.file().alpha.value_or(0.5);
     options.solve.blendshapes = a.blendshapes;
     options.blendStrength = a.blendshapeStrength;
+    const auto cleaning = parseCleaningMode(a.clean);
+    if (!cleaning) throw FacedriveError("clean: " + a.clean + " is not a cleaning (repair, report or none)");
+    options.clean.mode = *cleaning, options.clean.spikeMm = a.cleanSpikeMm, options.clean.jumpMm = a.cleanJumpMm;
     if (!a.weightsOut.empty() && !usesBlendshapes(options.solve.method))
         throw FacedriveError("weights_out: writes the weights of a blendshape method (blendshapes, blendshapes-only)");
 
@@ -147,6 +181,7 @@ py::dict animate(const RigHandle& rig, const std::string& mocap, const AnimateAr
     d["max_displacement"] = stats.maxDisplacement;
     d["mocap_units"] = take.captureUnits.units;
     d["stabilize"] = take.stabilization.labels;
+    d["cleaning"] = cleaningDict(take.cleaning);
     d["evaluator"] = description;
     d["validation_messages"] = messages;
     return d;
@@ -242,13 +277,14 @@ void bindAnimation(py::module_& m) {
            const std::string& backend, bool validation, const std::map<std::string, std::string>& labelMap, const std::string& mocapUnits, int neutralFrame,
            int smooth, double fps, int maxGap, const std::string& stabilize, double rigidToleranceMm, const std::string& retarget,
            const std::string& retargetRadius, double maxJump, double maxDisplacement, bool strict, std::optional<double> blendshapeStrength, double l2,
-           double l1, double temporal, double symmetry) {
+           double l1, double temporal, double symmetry, const std::string& clean, double cleanSpike, double cleanJump) {
             AnimateArgs a;
             a.out = out, a.weightsOut = weightsOut, a.method = method, a.alpha = alpha, a.backend = backend, a.validation = validation;
             a.labelMap = labelMap, a.mocapUnits = mocapUnits, a.neutralFrame = neutralFrame, a.smooth = smooth, a.fps = fps, a.maxGap = maxGap;
             a.stabilize = stabilize, a.rigidToleranceMm = rigidToleranceMm, a.retarget = retarget, a.retargetRadius = retargetRadius;
             a.maxJump = maxJump, a.maxDisplacement = maxDisplacement, a.strict = strict, a.blendshapeStrength = blendshapeStrength;
             a.blendshapes.l2 = l2, a.blendshapes.l1 = l1, a.blendshapes.temporal = temporal, a.blendshapes.symmetry = symmetry;
+            a.clean = clean, a.cleanSpikeMm = cleanSpike, a.cleanJumpMm = cleanJump;
             return animate(rig, mocap, a);
         },
         py::arg("rig"), py::arg("mocap"), py::arg("out") = "", py::arg("weights_out") = "", py::arg("method") = "", py::arg("alpha") = -1.0,
@@ -256,7 +292,8 @@ void bindAnimation(py::module_& m) {
         py::arg("neutral_frame") = 0, py::arg("smooth") = 0, py::arg("fps") = 0.0, py::arg("max_gap") = 10, py::arg("stabilize") = "",
         py::arg("rigid_tolerance_mm") = 2.0, py::arg("retarget") = "spatial", py::arg("retarget_radius") = "centre", py::arg("max_jump") = 0.1,
         py::arg("max_displacement") = 0.25, py::arg("strict") = false, py::arg("blendshape_strength") = py::none(), py::arg("blendshape_l2") = 0.01,
-        py::arg("blendshape_l1") = 0.002, py::arg("blendshape_temporal") = 0.0, py::arg("blendshape_symmetry") = 0.0,
+        py::arg("blendshape_l1") = 0.002, py::arg("blendshape_temporal") = 0.0, py::arg("blendshape_symmetry") = 0.0, py::arg("clean") = "repair",
+        py::arg("clean_spike") = CleaningOptions{}.spikeMm, py::arg("clean_jump") = CleaningOptions{}.jumpMm,
         "Animates a whole capture as `facedrive animate` does (and writes `out` and `weights_out` as it does)");
     py::class_<Animator>(m, "Animator", "Frame by frame: feature positions in, vertex positions out")
         .def(py::init<RigHandle, const std::string&, double, const std::string&, bool, double>(), py::arg("rig"), py::arg("method") = "",

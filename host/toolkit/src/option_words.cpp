@@ -25,7 +25,10 @@ std::string optionWords(const std::string& option) {
                                                              {"pbwWeights", "pbw-weights"},
                                                              {"grbfKernel", "grbf-kernel"},
                                                              {"biharmonicLength", "biharmonic-length"},
-                                                             {"templatePath", "template"}};
+                                                             {"templatePath", "template"},
+                                                             {"clean", "clean"},
+                                                             {"spikeMm", "clean-spike"},
+                                                             {"jumpMm", "clean-jump"}};
     const auto at = words.find(option);
     return at == words.end() ? "" : at->second;
 }

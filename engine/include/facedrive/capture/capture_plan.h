@@ -14,6 +14,7 @@
 #include <facedrive/capture/blend_strength.h>
 #include <facedrive/capture/capture_to_features.h>
 #include <facedrive/capture/live_capture.h>
+#include <facedrive/capture/marker_cleaning.h>
 #include <facedrive/capture/marker_set.h>
 #include <facedrive/capture/plausibility.h>
 #include <facedrive/core/result.h>
@@ -69,7 +70,9 @@ struct CapturePlanOptions {
     /// "mm", "cm" or "m"; empty: what the file says (C3D POINT:UNITS, TRC), else what the
     /// markers' spread says (decideCaptureUnits), else the rig's.
     std::string captureUnits;
-    int neutralFrame = 0;   ///< the capture frame (0-based) with the neutral face; retargeting trains on it
+    int neutralFrame = 0;  ///< the capture frame (0-based) with the neutral face; retargeting trains on it
+    /// Spikes, swaps, frozen markers and jitter found, and repaired (facedrive/capture/marker_cleaning.h).
+    CleaningOptions clean;
     int smoothFrames = 0;   ///< centred moving average of the markers over 2N+1 frames (0: off; whole takes)
     int maxGapFrames = 10;  ///< gaps up to this long are filled (live: held); longer ones leave the feature out
     StabilizationOptions stabilize;
@@ -101,6 +104,7 @@ struct PlannedTake {
     double rateHz = 0.0;        ///< of `frames` (resampleHz, else the capture's; 0: unknown)
     CaptureUnits captureUnits;  ///< the units the capture was read in, and why
     StabilizationChoice stabilization;
+    CleaningReport cleaning;                      ///< what cleaning found (and repaired, in Repair mode)
     std::vector<std::string> unmatched;           ///< capture markers that are neither a feature nor a stabiliser
     std::vector<MarkerJump> jumps;                ///< over maxJump (not strict)
     double jumpLimit = 0.0;                       ///< maxJump in rig units
@@ -118,7 +122,7 @@ public:
     /// rig has the tables the method reads.
     static Result<CapturePlan> create(const RigRuntime& rig, const RigFile& rigFile, CapturePlanOptions options);
 
-    /// A whole take: renamed by the label map, smoothed, matched to the features, gaps
+    /// A whole take: renamed by the label map, cleaned, smoothed, matched to the features, gaps
     /// filled, stabilised, retargeted, checked for jumps, resampled. `captureName` names
     /// it in errors and notices.
     Result<PlannedTake> take(MarkerSet capture, const std::string& captureName) const;

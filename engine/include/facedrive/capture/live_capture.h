@@ -11,6 +11,7 @@
 #include <vector>
 
 #include <facedrive/capture/capture_stream.h>
+#include <facedrive/capture/live_marker_cleaner.h>
 #include <facedrive/capture/marker_frame.h>
 #include <facedrive/capture/one_euro_filter.h>
 
@@ -32,6 +33,9 @@ struct LiveCaptureOptions {
     /// Jitter filter on the markers (after holding, before stabilisation); none: off.
     std::optional<OneEuroParameters> oneEuro;
     double rateHz = 60;  ///< the tracker's frame rate: frame numbers to seconds for the filter
+    /// Spikes, swaps and frozen markers, causally (before holding and filtering).
+    CleaningOptions clean;
+    double mmPerUnit = 10.0;  ///< millimetres per rig unit, for the cleaning's thresholds
 };
 
 class LiveCapture {
@@ -45,6 +49,7 @@ public:
 
     long unknownLabels() const { return m_unknownLabels; }
     long heldSamples() const { return m_held; }
+    LiveCleaningCounts cleaning() const { return m_cleaner.counts(); }
     const LiveCaptureOptions& options() const { return m_options; }
 
 private:
@@ -52,6 +57,7 @@ private:
     LiveCaptureOptions m_options;
     std::unordered_map<std::string, int> m_column;
     std::optional<CaptureStream> m_stream;
+    LiveMarkerCleaner m_cleaner;
     std::optional<OneEuroFilter> m_filter;
     std::optional<int32_t> m_lastNumber;  // the previous frame's, for the filter's time step
     FrameMarkers m_markers, m_last;       // this frame's and each column's last seen

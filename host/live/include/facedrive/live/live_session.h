@@ -36,6 +36,7 @@ public:
     const std::string& lastRejection() const { return m_lastRejection; }
     long unknownLabels() const { return m_capture.unknownLabels(); }
     long heldSamples() const { return m_capture.heldSamples(); }
+    LiveCleaningCounts cleaning() const { return m_capture.cleaning(); }
 
 private:
     LiveCapture m_capture;
