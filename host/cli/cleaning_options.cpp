@@ -48,8 +48,9 @@ std::string cleaningJson(const CleaningReport& r) {
     for (size_t i = 0; i < r.markers.size(); ++i) {
         const MarkerCleaning& m = r.markers[i];
         std::snprintf(number, sizeof number, "%.4g", m.jitterMm);
-        out += std::string(i ? "," : "") + "{\"label\":" + jsonString(m.label) + ",\"rejected\":" + spansJson(m.rejected) + ",\"frozen\":" + spansJson(m.frozen) +
-               ",\"swaps\":" + std::to_string(m.swaps) + ",\"jitter_mm\":" + number + ",\"smoothing\":" + std::to_string(m.smoothing) + "}";
+        out += std::string(i ? "," : "") + "{\"label\":" + jsonString(m.label) + ",\"rejected\":" + spansJson(m.rejected) +
+               ",\"frozen\":" + spansJson(m.frozen) + ",\"swaps\":" + std::to_string(m.swaps) + ",\"jitter_mm\":" + number +
+               ",\"smoothing\":" + std::to_string(m.smoothing) + "}";
     }
     out += "],\"swap_spans\":[";
     for (size_t i = 0; i < r.swaps.size(); ++i) {

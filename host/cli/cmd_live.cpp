@@ -1,6 +1,8 @@
 // `facedrive live`: markers in over OSC (facedrive's live protocol), the face deformed as
 // each frame arrives, recorded into a PC2 one sample per applied frame; a report of what
 // came, what was applied and how long it took.
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -34,6 +36,13 @@
 
 namespace fd::cli {
 namespace {
+
+/// The process's peak resident memory: what a flood of datagrams must not grow.
+double peakRssMb() {
+    rusage usage{};
+    ::getrusage(RUSAGE_SELF, &usage);
+    return usage.ru_maxrss / 1024.0;  // kilobytes on Linux
+}
 
 struct LiveArgs {
     std::string rig, mesh, listen, out, sendWeights;
@@ -204,7 +213,12 @@ int runLive(const LiveArgs& args) {
         }
         lastData = arrival;
         silent = false;
-        if (session.accept((*got)->data(), (*got)->size()) != live::Outcome::Applied) continue;
+        // What already waits behind this datagram is newer: the newest frame of them is applied.
+        const auto waiting = [&]() -> std::optional<std::span<const uint8_t>> {
+            auto more = receiver->receive(0);
+            return more && *more ? std::optional<std::span<const uint8_t>>(**more) : std::nullopt;  // an error: the next receive reports it
+        };
+        if (session.acceptNewest(**got, waiting) != live::Outcome::Applied) continue;
         if (auto done = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !done) return reportError(done.error());
         const auto written = onDevice && onDevice->verticesWritten() ? *onDevice->verticesWritten() : Clock::now();
         latencies.add(std::chrono::duration<double, std::milli>(written - arrival).count());
@@ -248,9 +262,9 @@ int runLive(const LiveArgs& args) {
         std::printf(
             "{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"
             "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
-            "\"latency_ms_p99\":%.4f,\"latency_clock\":\"%s\",\"stopped\":\"%s\",\"backend\":%s",
+            "\"latency_ms_p99\":%.4f,\"latency_clock\":\"%s\",\"stopped\":\"%s\",\"backend\":%s,\"stale\":%ld,\"peak_rss_mb\":%.1f",
             c.received, c.applied, c.dropped, c.duplicated, c.malformed, c.skippedMessages, session.unknownLabels(), session.heldSamples(), c.waiting,
-            c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str());
+            c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str(), c.stale, peakRssMb());
         if (window)
             std::printf(
                 ",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",
@@ -264,8 +278,9 @@ int runLive(const LiveArgs& args) {
         std::printf("}\n");
     } else if (chatty) {
         std::cout << "facedrive live: stopped (" << stopped << "): " << c.received << " datagrams, " << c.applied << " frames applied, " << c.dropped
-                  << " dropped late, " << c.duplicated << " duplicated, " << c.malformed << " malformed, " << c.skippedMessages << " messages skipped, "
-                  << session.unknownLabels() << " unknown labels, " << c.waiting << " before the neutral frame, " << c.rejected << " rejected\n"
+                  << " dropped late, " << c.stale << " stale (newer ones waited), " << c.duplicated << " duplicated, " << c.malformed << " malformed, "
+                  << c.skippedMessages << " messages skipped, " << session.unknownLabels() << " unknown labels, " << c.waiting << " before the neutral frame, "
+                  << c.rejected << " rejected\n"
                   << "  latency (arrival to vertices written): p50 " << p50 << " ms, p99 " << p99 << " ms (" << latencyClock << ")\n";
         if (window)
             std::cout << "  window (" << window->deviceName() << "): " << windowLatencies.count() << " frames drawn, arrival to vertices written p50 " << w50

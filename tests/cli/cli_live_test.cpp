@@ -220,6 +220,71 @@ TEST_F(CliLive, ASwapAndASpikeAreCleanedAsTheyArrive) {
     EXPECT_GE(s["rejected_samples"].get<int>(), 1) << live.output;
 }
 
+// Overload and hostile senders on the loopback: bursts of hundreds of frames, a second
+// sender interleaving older frame numbers, random bytes and datagrams at UDP's size
+// limit. live applies the newest frame of each burst (the rest counted stale or late),
+// accounts for every datagram it read, records exactly what it applied, never stops
+// before its timeout, and its memory does not grow with the flood.
+TEST_F(CliLive, AFloodOfHostileSendersIsCountedAndNeverGrowsIt) {
+    auto read = readMocap(dir + "/capture.csv");
+    ASSERT_TRUE(read.ok());
+    const MarkerSet capture = *read;
+    const auto frame = [&](int32_t number) {
+        live::LiveFrame f;
+        f.number = number;
+        const int k = ((number % kFrames) + kFrames) % kFrames;
+        for (int m = 0; m < capture.markerCount(); ++m)
+            f.markers.push_back(
+                {capture.labels[m], float(capture.positions(k, 3 * m)), float(capture.positions(k, 3 * m + 1)), float(capture.positions(k, 3 * m + 2))});
+        return live::encodeFrame(f);
+    };
+    const auto runWith = [&](const std::string& out, const std::function<void()>& send) {
+        CliRun live;
+        std::thread background([&] { live = runFacedrive("live --rig " + dir + "/rig.json --listen " + url + " --json --timeout 1.5 --out " + out); });
+        EXPECT_TRUE(waitUntilBound(port));
+        send();
+        background.join();
+        EXPECT_EQ(live.exitCode, 0) << live.output;
+        return summary(live);
+    };
+    // The same face at the capture's own pace, for its memory.
+    const auto calm = runWith(dir + "/calm.pc2", [&] { runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120"); });
+    long sent = 0;
+    const auto flood = runWith(dir + "/flood.pc2", [&] {
+        auto first = live::UdpSender::connect({"127.0.0.1", port}), second = live::UdpSender::connect({"127.0.0.1", port});
+        ASSERT_TRUE(first.ok() && second.ok());
+        std::mt19937 random(4);
+        int32_t number = 0;
+        for (int burst = 0; burst < 10; ++burst) {
+            for (int i = 0; i < 300; ++i) {
+                sent += first->send(frame(number++)).ok();
+                if (i % 10 == 0) sent += second->send(frame(number - 200)).ok();  // older numbers, interleaved
+            }
+            for (int i = 0; i < 20; ++i) {
+                std::vector<uint8_t> bytes(i < 2 ? 65507 : 1 + random() % 2000);  // two at UDP's limit
+                for (auto& b : bytes) b = static_cast<uint8_t>(random());
+                sent += first->send(bytes).ok();
+            }
+            std::this_thread::sleep_for(std::chrono::milliseconds(30));
+        }
+    });
+    std::printf("  sent %ld datagrams; live: %s\n", sent, flood.dump().c_str());
+    EXPECT_EQ(flood["stopped"], "timeout");
+    const long received = flood["received"], applied = flood["applied"];
+    EXPECT_LE(received, sent);  // the kernel drops what overflows its buffer
+    EXPECT_GE(applied, 10);     // at least the newest of each burst
+    EXPECT_GT(flood["stale"].get<long>(), 0) << flood.dump();
+    EXPECT_GT(flood["malformed"].get<long>(), 0) << flood.dump();
+    // Every datagram read is accounted for.
+    EXPECT_EQ(received, applied + flood["stale"].get<long>() + flood["dropped"].get<long>() + flood["duplicated"].get<long>() + flood["malformed"].get<long>() +
+                            flood["waiting_for_neutral"].get<long>() + flood["rejected"].get<long>())
+        << flood.dump();
+    auto recorded = readPointCache(dir + "/flood.pc2");
+    ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+    EXPECT_EQ(static_cast<long>(recorded->samples.size()), applied);
+    EXPECT_LT(flood["peak_rss_mb"].get<double>(), calm["peak_rss_mb"].get<double>() + 20.0) << calm.dump() << "\n" << flood.dump();
+}
+
 // Garbage between good frames: every kind is counted, none stops live or changes a frame.
 TEST_F(CliLive, MalformedDatagramsAreCountedAndTheShowGoesOn) {
     CliRun stream;

@@ -29,7 +29,8 @@ LiveMarkerCleaner::LiveMarkerCleaner(int columns, const CleaningOptions& options
     m_source.resize(columns);
     std::iota(m_source.begin(), m_source.end(), 0);
     const auto nan = [&](Eigen::MatrixX3d& m, int rows) { m = Eigen::MatrixX3d::Constant(rows, 3, kMissing); };
-    nan(m_in, columns), nan(m_last, columns), nan(m_previous, columns), nan(m_median, columns), nan(m_beforeLast, columns), nan(m_thirdLast, columns), nan(m_rowScratch, columns);
+    nan(m_in, columns), nan(m_last, columns), nan(m_previous, columns), nan(m_median, columns), nan(m_beforeLast, columns), nan(m_thirdLast, columns),
+        nan(m_rowScratch, columns);
     nan(m_snapshot, columns * m_k);
     m_lastFrame.assign(columns, 0), m_previousFrame.assign(columns, 0), m_beforeLastFrame.assign(columns, 0), m_thirdLastFrame.assign(columns, 0);
     m_rejectRun.assign(columns, 0), m_frozenRun.assign(columns, 0), m_settleRun.assign(columns, 0);
@@ -76,8 +77,7 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
     // A row that stays put while its neighbours travel is frozen.
     for (int i = 0; i < m_columns; ++i) {
         m_frozenNow[i] = 0;
-        if (missingRow(markers, i) || missingRow(m_previous, i) || m_previousFrame[i] != frame - 1 ||
-            (markers.row(i) - m_previous.row(i)).norm() > m_still) {
+        if (missingRow(markers, i) || missingRow(m_previous, i) || m_previousFrame[i] != frame - 1 || (markers.row(i) - m_previous.row(i)).norm() > m_still) {
             m_frozenRun[i] = 0, m_frozenPath[i] = 0.0;
             continue;
         }
@@ -89,7 +89,8 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
     // Each row's step from its last believed sample, less its neighbours'.
     for (int i = 0; i < m_columns; ++i) {
         m_jumps[i] = 0;
-        if (m_frozenNow[i] || missingRow(markers, i) || missingRow(m_last, i) || static_cast<int64_t>(frame) - m_lastFrame[i] > m_options.maxFaultFrames) continue;
+        if (m_frozenNow[i] || missingRow(markers, i) || missingRow(m_last, i) || static_cast<int64_t>(frame) - m_lastFrame[i] > m_options.maxFaultFrames)
+            continue;
         m_median.row(i) = neighbourMotion(i, markers, m_snapshot, true).transpose();
         m_step[i] = (markers.row(i) - m_last.row(i) - m_median.row(i)).norm();
         m_jumps[i] = m_step[i] > m_jump;
@@ -119,8 +120,7 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
             continue;
         }
         bool ghost = false;  // on another marker: the tracker gave it that marker's label
-        for (int j = 0; j < m_columns && !ghost; ++j)
-            ghost = j != i && !missingRow(markers, j) && (markers.row(i) - m_rowScratch.row(j)).norm() < 0.5 * m_jump;
+        for (int j = 0; j < m_columns && !ghost; ++j) ghost = j != i && !missingRow(markers, j) && (markers.row(i) - m_rowScratch.row(j)).norm() < 0.5 * m_jump;
         const bool consistent = m_previousFrame[i] == frame - 1 && !missingRow(m_previous, i) &&
                                 (markers.row(i) - m_previous.row(i) - neighbourMotion(i, markers, m_previous, false).transpose()).norm() <= m_jump;
         m_settleRun[i] = !ghost && consistent ? m_settleRun[i] + 1 : 0;

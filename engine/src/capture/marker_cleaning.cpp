@@ -61,7 +61,8 @@ std::string CleaningReport::summary() const {
     size_t faults = 0, frozenSpans = 0, smoothed = 0;
     for (const auto& m : markers) faults += m.rejected.size(), frozenSpans += m.frozen.size(), smoothed += m.smoothing > 0;
     char text[256];
-    std::snprintf(text, sizeof text, "%zu spike(s) or fault(s) (%ld samples), %zu swap(s), %zu frozen span(s) (%ld samples), %zu unresolved jump(s), "
+    std::snprintf(text, sizeof text,
+                  "%zu spike(s) or fault(s) (%ld samples), %zu swap(s), %zu frozen span(s) (%ld samples), %zu unresolved jump(s), "
                   "jitter up to %.2g mm%s",
                   faults, rejectedSamples(), swaps.size(), frozenSpans, frozenSamples(), jumps.size(), maxJitterMm(),
                   smoothed ? (", " + std::to_string(smoothed) + " marker(s) smoothed").c_str() : "");
@@ -70,7 +71,9 @@ std::string CleaningReport::summary() const {
 
 std::string CleaningReport::notice(const std::string& captureName) const {
     std::vector<std::string> items;
-    const auto frames = [](const FrameSpan& s) { return s.first == s.last ? "frame " + std::to_string(s.first) : "frames " + std::to_string(s.first) + "-" + std::to_string(s.last); };
+    const auto frames = [](const FrameSpan& s) {
+        return s.first == s.last ? "frame " + std::to_string(s.first) : "frames " + std::to_string(s.first) + "-" + std::to_string(s.last);
+    };
     for (const MarkerSwap& s : swaps) items.push_back(quote(markers[s.a].label) + " and " + quote(markers[s.b].label) + " swapped in " + frames(s.frames));
     for (const auto& m : markers) {
         for (const FrameSpan& s : m.rejected) items.push_back(quote(m.label) + " " + frames(s));
@@ -192,7 +195,7 @@ private:
     void findSwaps() {
         std::vector<int> jumpers;
         std::vector<std::tuple<double, int, int>> pairs;
-        std::vector<std::tuple<int, int, int>> swaps;     // frame, a, b
+        std::vector<std::tuple<int, int, int>> swaps;  // frame, a, b
         for (int k = 1; k < m_frames; ++k) {
             jumpers.clear();
             for (int m = 0; m < m_markers; ++m)

@@ -4,6 +4,10 @@ namespace fd::live {
 
 Outcome LiveSession::accept(const uint8_t* data, size_t size) {
     ++m_counts.received;
+    return apply(data, size);
+}
+
+Outcome LiveSession::apply(const uint8_t* data, size_t size) {
     if (!decodeFrame(data, size, m_frame)) {
         ++m_counts.malformed;
         return Outcome::Malformed;
@@ -32,6 +36,12 @@ Outcome LiveSession::accept(const uint8_t* data, size_t size) {
     m_anyApplied = true;
     m_lastApplied = m_frame.number;
     return Outcome::Applied;
+}
+
+void LiveSession::countSkipped(int32_t number) {
+    if (m_anyApplied && number < m_lastApplied) ++m_counts.dropped;
+    else if (m_anyApplied && number == m_lastApplied) ++m_counts.duplicated;
+    else ++m_counts.stale;
 }
 
 }  // namespace fd::live

@@ -31,9 +31,9 @@ MarkerSet smoothTake() {
     std::normal_distribution<double> noise(0.0, 0.02);
     for (int k = 0; k < kFrames; ++k) {
         const double t = k / 60.0;
-        const Eigen::Matrix3d turn = (Eigen::AngleAxisd(0.3 * std::sin(1.1 * t), Eigen::Vector3d::UnitY()) *
-                                      Eigen::AngleAxisd(0.1 * std::sin(0.7 * t + 1), Eigen::Vector3d::UnitX()))
-                                         .toRotationMatrix();
+        const Eigen::Matrix3d turn =
+            (Eigen::AngleAxisd(0.3 * std::sin(1.1 * t), Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(0.1 * std::sin(0.7 * t + 1), Eigen::Vector3d::UnitX()))
+                .toRotationMatrix();
         const Eigen::Vector3d shift(30 * std::sin(0.5 * t), 10 * std::cos(0.9 * t), 5 * std::sin(1.7 * t));
         const double smile = 0.5 - 0.5 * std::cos(2.0 * t);  // 0..1
         for (int r = 0; r < kRows; ++r)
@@ -209,7 +209,7 @@ TEST(MarkerCleaning, JitterIsMeasuredAndAJitteringMarkerSmoothed) {
 
 TEST(MarkerCleaning, MissingSamplesAreDataAndUnitsScaleTheThresholds) {
     MarkerSet take = smoothTake();
-    for (int f = 50; f < 80; ++f) take.positions.block<1, 3>(f, 3 * 6).setConstant(kMissing);  // a long gap
+    for (int f = 50; f < 80; ++f) take.positions.block<1, 3>(f, 3 * 6).setConstant(kMissing);          // a long gap
     for (int f = 0; f < kFrames; f += 7) take.positions.block<1, 3>(f, 3 * 11).setConstant(kMissing);  // a flickering marker
     MarkerSet inCm = take;
     inCm.positions /= 10.0;

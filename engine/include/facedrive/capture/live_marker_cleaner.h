@@ -49,8 +49,8 @@ private:
     double m_jump, m_still, m_travel;  // thresholds in stream units
     int m_columns, m_k;
     bool m_ready = false;
-    std::vector<int> m_neighbours;  // m_k per row
-    std::vector<int> m_source;      // row i of a cleaned frame is row m_source[i] of what arrives
+    std::vector<int> m_neighbours;        // m_k per row
+    std::vector<int> m_source;            // row i of a cleaned frame is row m_source[i] of what arrives
     Eigen::MatrixX3d m_in, m_rowScratch;  // the frame as it came, and so by label
     Eigen::MatrixX3d m_last, m_previous;  // each row's last believed sample; its last sample
     Eigen::MatrixX3d m_snapshot;          // each row's neighbours when it was last believed
