@@ -78,7 +78,18 @@ if(TARGET facedrive)
     live/osc_frames_test.cpp
     live/osc_weights_test.cpp
   )
+  # A Vulkan layer that loses the device after N submits, in the loader's chain of a whole
+  # process (VK_LAYER_PATH names its folder, VK_INSTANCE_LAYERS enables it).
+  add_library(facedrive_lose_device_layer MODULE support/lose_device_layer.cpp)
+  target_link_libraries(facedrive_lose_device_layer PRIVATE Vulkan::Headers)
+  set_target_properties(facedrive_lose_device_layer PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/layers)
+  file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layers/VkLayer_facedrive_lose_device.json CONTENT
+"{\"file_format_version\": \"1.1.2\", \"layer\": {\"name\": \"VK_LAYER_FACEDRIVE_lose_device\", \"type\": \"GLOBAL\",
+ \"library_path\": \"$<TARGET_FILE:facedrive_lose_device_layer>\", \"api_version\": \"1.3.0\", \"implementation_version\": \"1\",
+ \"description\": \"facedrive's tests: VK_ERROR_DEVICE_LOST after FACEDRIVE_LOSE_DEVICE_AFTER_SUBMITS queue submits\"}}
+")
   target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>"
+                                                    FACEDRIVE_LAYER_DIR="${CMAKE_CURRENT_BINARY_DIR}/layers"
                                                     FACEDRIVE_VERSION_TEXT="${PROJECT_VERSION}"
                                                     FACEDRIVE_GLTF_VALIDATOR="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.mjs"
                                                     FACEDRIVE_BLENDER_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/blender/import_glb.py")
@@ -86,7 +97,7 @@ if(TARGET facedrive)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(LIBLO_TESTS REQUIRED IMPORTED_TARGET liblo)  # the tests build bad bundles with it
   target_link_libraries(facedrive_cli_tests PRIVATE PkgConfig::LIBLO_TESTS)
-  add_dependencies(facedrive_cli_tests facedrive)
+  add_dependencies(facedrive_cli_tests facedrive facedrive_lose_device_layer)
   gtest_discover_tests(facedrive_cli_tests DISCOVERY_TIMEOUT 60)
 endif()
 

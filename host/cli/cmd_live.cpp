@@ -48,6 +48,7 @@ struct LiveArgs {
     std::string rig, mesh, listen, out, sendWeights;
     int frames = 0;       // 0: until stopped
     double timeout = 10;  // seconds without data
+    int maxBacklog = 8;   // datagrams waiting at once that are all applied
     std::string backend = "cpu";
     std::string method;  // empty: the rig's default
     double alpha = -1.0;
@@ -128,7 +129,7 @@ int runLive(const LiveArgs& args) {
     }
     auto capture = plan->live(neutral ? &*neutral : nullptr, args.neutral);
     if (!capture) return reportError(capture.error());
-    live::LiveSession session(std::move(*capture), plan->solver());
+    live::LiveSession session(std::move(*capture), plan->solver(), args.maxBacklog);
     if (args.threads > 0) omp_set_num_threads(args.threads);
     auto backend = standalone::makeEvaluatorBackend(args.backend, rig.tables);
     if (!backend) return reportError(backend.error());
@@ -188,6 +189,8 @@ int runLive(const LiveArgs& args) {
     live::LatencySamples latencies;
     FrameParams lastPose = session.params();  // what the window shows, kept apart from frames the chain rejects
     auto lastData = Clock::now();
+    std::optional<std::string> backendError, windowError;  // a device that failed mid-take, and what it said
+    std::optional<int32_t> cpuFromFrame;                   // the frame number from which the CPU deformed instead
     bool silent = false;
     std::string stopped = "signal";
     while (true) {
@@ -213,33 +216,57 @@ int runLive(const LiveArgs& args) {
         }
         lastData = arrival;
         silent = false;
-        // What already waits behind this datagram is newer: the newest frame of them is applied.
+        // This datagram and what already waits behind it: all in order, or, where more wait
+        // than --max-backlog, the newest frame alone.
         const auto waiting = [&]() -> std::optional<std::span<const uint8_t>> {
             auto more = receiver->receive(0);
             return more && *more ? std::optional<std::span<const uint8_t>>(**more) : std::nullopt;  // an error: the next receive reports it
         };
-        if (session.acceptNewest(**got, waiting) != live::Outcome::Applied) continue;
-        if (auto done = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !done) return reportError(done.error());
-        const auto written = onDevice && onDevice->verticesWritten() ? *onDevice->verticesWritten() : Clock::now();
-        latencies.add(std::chrono::duration<double, std::milli>(written - arrival).count());
-        if (out && recordingError.empty())
-            if (auto recorded = out->write(positions.data()); !recorded) {
-                recordingError = recorded.error().message;
-                if (args.strict) return reportError(recorded.error());
-                reportWarning(recordingError + "; deforming goes on (--strict stops)");
+        session.receive(**got, waiting);
+        bool finished = false;
+        while (const std::optional<live::Outcome> outcome = session.acceptNext()) {
+            if (*outcome != live::Outcome::Applied) continue;
+            if (auto done = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !done) {
+                // The device is gone: this frame and every next one on the CPU, said once; the
+                // recording goes on without a gap.
+                if (!standalone::isDeviceFailure(done.error()) || backendError) return reportError(done.error());
+                backendError = done.error().message, cpuFromFrame = session.lastAppliedNumber();
+                reportWarning("frame " + std::to_string(*cpuFromFrame) + ": " + *backendError + ": deforming on the CPU from this frame on");
+                auto cpu = standalone::makeEvaluatorBackend("cpu", rig.tables);
+                if (!cpu) return reportError(cpu.error());
+                backend = std::move(cpu);
+                onDevice = nullptr;
+                if (auto again = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !again) return reportError(again.error());
             }
-        if (weightsSender) {  // after the vertices: a refused datagram (nobody listening yet) is counted, not fatal
-            if (weightsSender->send(weightsEncoder->encode(session.lastAppliedNumber(), session.params().weights)).ok()) ++weightsSent;
-            else ++weightsUnsent;
+            const auto written = onDevice && onDevice->verticesWritten() ? *onDevice->verticesWritten() : Clock::now();
+            latencies.add(std::chrono::duration<double, std::milli>(written - arrival).count());
+            if (out && recordingError.empty())
+                if (auto recorded = out->write(positions.data()); !recorded) {
+                    recordingError = recorded.error().message;
+                    if (args.strict) return reportError(recorded.error());
+                    reportWarning(recordingError + "; deforming goes on (--strict stops)");
+                }
+            if (weightsSender) {  // after the vertices: a refused datagram (nobody listening yet) is counted, not fatal
+                if (weightsSender->send(weightsEncoder->encode(session.lastAppliedNumber(), session.params().weights)).ok()) ++weightsSent;
+                else ++weightsUnsent;
+            }
+            if (window) {
+                if (auto drawn = window->draw(session.params(), arrival); !drawn) {
+                    if (!standalone::isDeviceFailure(drawn.error())) return reportError(drawn.error());
+                    windowError = drawn.error().message;  // the window's device is gone: deforming and recording go on without it
+                    reportWarning("frame " + std::to_string(session.lastAppliedNumber()) + ": the window's " + *windowError + ": closed; live goes on");
+                    window.reset();
+                } else {
+                    lastPose = session.params();  // same sizes: a copy without allocation
+                }
+            }
+            if (args.frames > 0 && session.counts().applied >= args.frames) {
+                stopped = "frames";
+                finished = true;
+                break;
+            }
         }
-        if (window) {
-            if (auto drawn = window->draw(session.params(), arrival); !drawn) return reportError(drawn.error());
-            lastPose = session.params();  // same sizes: a copy without allocation
-        }
-        if (args.frames > 0 && session.counts().applied >= args.frames) {
-            stopped = "frames";
-            break;
-        }
+        if (finished) break;
     }
     if (out && recordingError.empty())
         if (auto finished = out->finish(); !finished) return reportError(finished.error());
@@ -275,6 +302,9 @@ int runLive(const LiveArgs& args) {
             cleaningModeName(cleaning.mode), cleaned.rejectedSamples, cleaned.frozenSamples, cleaned.swaps, cleaned.unresolvedJumps, cleaned.maxJitterMm);
         if (out)
             std::printf(",\"recorded_frames\":%d,\"recording_error\":%s", out->flushed(), recordingError.empty() ? "null" : jsonString(recordingError).c_str());
+        const auto orNull = [](const std::optional<std::string>& text) { return text ? jsonString(*text) : std::string("null"); };
+        std::printf(",\"backend_error\":%s,\"cpu_from_frame\":%s,\"window_error\":%s", orNull(backendError).c_str(),
+                    cpuFromFrame ? std::to_string(*cpuFromFrame).c_str() : "null", orNull(windowError).c_str());
         std::printf("}\n");
     } else if (chatty) {
         std::cout << "facedrive live: stopped (" << stopped << "): " << c.received << " datagrams, " << c.applied << " frames applied, " << c.dropped
@@ -310,6 +340,11 @@ Command addLiveCommand(CLI::App& parent) {
                     "After each applied frame, send its blendshape weights as OSC to udp://HOST:PORT (/facedrive/frame i, /facedrive/weight sf per shape)");
     app->add_option("--frames", a->frames, "Stop after this many applied frames (0: until stopped)")->check(CLI::NonNegativeNumber);
     app->add_option("--timeout", a->timeout, "Stop after this many seconds without data")->check(CLI::PositiveNumber)->capture_default_str();
+    app->add_option("--max-backlog", a->maxBacklog,
+                    "Frames waiting at once that are all applied, in order; more waiting means live has fallen behind: the newest alone is applied, the "
+                    "rest counted stale")
+        ->check(CLI::Range(1, 256))
+        ->capture_default_str();
     addBackendOption(app, a->backend);
     app->add_option("--threads", a->threads,
                     "CPU threads deforming each frame (default: 1 or the core count, whichever deforms the first frames faster; waking threads for a small "

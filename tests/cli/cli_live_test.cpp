@@ -179,7 +179,7 @@ TEST_F(CliLive, LossAndJitterAreReportedAndTheAppliedFramesEqualAnimates) {
     const int lost = std::stoi(stream.output.substr(stream.output.rfind(", ", at) + 2));
     EXPECT_GT(lost, 0);
     EXPECT_EQ(s["received"], kFrames - lost);
-    EXPECT_EQ(s["applied"].get<int>() + s["dropped"].get<int>() + s["duplicated"].get<int>(), kFrames - lost);
+    EXPECT_EQ(s["applied"].get<int>() + s["dropped"].get<int>() + s["duplicated"].get<int>() + s["stale"].get<int>(), kFrames - lost);
     EXPECT_GT(s["dropped"].get<int>(), 0) << "20 ms of jitter at 120 Hz reorders some frames\n" << stream.output << live.output;
     EXPECT_EQ(s["stopped"], "timeout");
     auto recorded = readPointCache(dir + "/live.pc2");
@@ -192,6 +192,38 @@ TEST_F(CliLive, LossAndJitterAreReportedAndTheAppliedFramesEqualAnimates) {
         ASSERT_LT(k, kFrames) << "applied frame " << j << " is none of animate's frames after " << previous;
         previous = k;
     }
+}
+
+// A device lost mid-take (a layer in the loader's chain that returns VK_ERROR_DEVICE_LOST
+// once 15 queue submits are done, as a hung GPU's driver would): live says so once,
+// deforms on the CPU from that frame on, and the recording holds every frame of the take,
+// before and after the switch, as animate makes them.
+TEST_F(CliLive, ALostDeviceGoesOnOnTheCpuWithoutLosingAFrame) {
+    const std::string layer = std::string("VK_LAYER_PATH=") + FACEDRIVE_LAYER_DIR +
+                              ":/usr/share/vulkan/explicit_layer.d VK_INSTANCE_LAYERS=VK_LAYER_FACEDRIVE_lose_device FACEDRIVE_LOSE_DEVICE_AFTER_SUBMITS=15 ";
+    CliRun live;
+    std::thread background([&] {
+        live = runCommand(layer + FACEDRIVE_CLI_PATH + " live --rig " + dir + "/rig.json --listen " + url + " --out " + dir + "/lost.pc2 --json --frames " +
+                          std::to_string(kFrames) + " --timeout 30 --backend vulkan --max-backlog 64" + kUncleaned + " 2>&1");
+    });
+    ASSERT_TRUE(waitUntilBound(port));
+    const CliRun stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 120");
+    background.join();
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    const auto s = summary(live);
+    EXPECT_EQ(s["applied"], kFrames);
+    ASSERT_TRUE(s["backend_error"].is_string()) << live.output;
+    EXPECT_NE(s["backend_error"].get<std::string>().find("VK_ERROR_DEVICE_LOST"), std::string::npos) << live.output;
+    const int switched = s["cpu_from_frame"];
+    EXPECT_GT(switched, 0);
+    EXPECT_LT(switched, kFrames - 1);
+    const size_t warned = live.output.find("deforming on the CPU from this frame on");
+    EXPECT_NE(warned, std::string::npos) << live.output;
+    EXPECT_EQ(live.output.find("deforming on the CPU", warned + 1), std::string::npos) << "said once\n" << live.output;
+    auto recorded = readPointCache(dir + "/lost.pc2");
+    ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+    ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
+    for (int k = 0; k < kFrames; ++k) EXPECT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k << " (the CPU from " << switched << ")";
 }
 
 // Live cleans by default: a swap undone (and its swap back), a spike left out, both in
@@ -519,7 +551,8 @@ TEST_F(CliLive, AWindowShowsTheFaceAsTheOfflineRendererDrawsIt) {
     std::thread background([&] {
         live = runCommand("xvfb-run -a -n 171 -s '-screen 0 1024x768x24' " + std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir + "/rig.json --listen " +
                           url + " --out " + dir + "/live.pc2 --json --timeout 30 --frames " + std::to_string(frames) +
-                          " --window --window-size 480x480 --window-capture " + dir + "/shown.png");
+                          " --window --window-size 480x480 --window-capture " + dir +
+                          "/shown.png --max-backlog 64");  // the take arrives while the window opens: every frame of it
     });
     EXPECT_TRUE(waitUntilBound(port)) << "live never listened on " << url;
     stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 60");

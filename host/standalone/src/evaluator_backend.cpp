@@ -21,4 +21,9 @@ Result<EvaluatorBackend> makeEvaluatorBackend(const std::string& name, const Rig
     return b;
 }
 
+bool isDeviceFailure(const Error& error) {
+    return error.code == ErrorCode::Device &&
+           (error.vkResult == VK_ERROR_DEVICE_LOST || error.vkResult == VK_ERROR_OUT_OF_DEVICE_MEMORY || error.vkResult == VK_ERROR_OUT_OF_HOST_MEMORY);
+}
+
 }  // namespace fd::standalone

@@ -31,43 +31,37 @@ constexpr int kMaxBurst = 1024;
 
 class LiveSession {
 public:
-    LiveSession(LiveCapture capture, FrameSolver solver) : m_capture(std::move(capture)), m_solver(std::move(solver)) { m_held.reserve(kMaxDatagramBytes); }
+    /// `maxBacklog`: the most datagrams waiting at once that are all applied (see receive()).
+    LiveSession(LiveCapture capture, FrameSolver solver, int maxBacklog = 8);
 
     /// One datagram. Applied: params() holds the frame to deform. Rejected: the chain
     /// refused this frame (lastRejection() says why); the last good pose stays.
     Outcome accept(const uint8_t* data, size_t size);
 
-    /// The newest of the datagrams that wait together (a burst, a sender faster than the
-    /// face): `first`, then what `next()` gives (an empty optional when nothing more
-    /// waits), at most kMaxBurst. The frame with the highest number among them is applied
-    /// as accept() applies it; the others are counted (stale, or late, duplicate and
-    /// malformed as accept() counts them) and never applied, so that a frame is never
-    /// older than what already waits. Allocates nothing per call.
-    template <class Next>
-    Outcome acceptNewest(std::span<const uint8_t> first, Next&& next) {
-        ++m_counts.received;
-        m_held.assign(first.begin(), first.end());
-        bool heldIsFrame = decodeFrame(m_held.data(), m_held.size(), m_scratch).ok();
-        int32_t heldNumber = m_scratch.number;
+    /// Reads `first` and the datagrams already waiting behind it (what `more()` gives, an
+    /// empty optional when nothing more waits; at most kMaxBurst) into the inbox. While no
+    /// more than maxBacklog() wait, all are kept, to be applied in order; beyond that live
+    /// has fallen behind, and only the frame with the highest number among them is kept:
+    /// the others are counted (stale, or late, duplicate and malformed as accept() counts
+    /// them) and never applied. Allocates nothing per call.
+    template <class More>
+    void receive(std::span<const uint8_t> first, More&& more) {
+        m_inboxCount = m_inboxNext = 0;
+        m_behind = false;
+        take(first);
         for (int i = 1; i < kMaxBurst; ++i) {
-            const std::optional<std::span<const uint8_t>> more = next();
-            if (!more) break;
-            ++m_counts.received;
-            if (!decodeFrame(more->data(), more->size(), m_scratch).ok()) {
-                ++m_counts.malformed;
-                continue;
-            }
-            if (heldIsFrame && m_scratch.number <= heldNumber) {
-                countSkipped(m_scratch.number);
-                continue;
-            }
-            if (heldIsFrame) countSkipped(heldNumber);
-            else ++m_counts.malformed;
-            m_held.assign(more->begin(), more->end());
-            heldIsFrame = true, heldNumber = m_scratch.number;
+            const std::optional<std::span<const uint8_t>> next = more();
+            if (!next) break;
+            take(*next);
         }
-        return apply(m_held.data(), m_held.size());
     }
+    /// The inbox's next datagram through accept(); nothing when the inbox is empty.
+    std::optional<Outcome> acceptNext() {
+        if (m_inboxNext >= m_inboxCount) return std::nullopt;
+        const std::vector<uint8_t>& d = m_inbox[m_inboxNext++];
+        return apply(d.data(), d.size());
+    }
+    int maxBacklog() const { return static_cast<int>(m_inbox.size()); }
 
     const FrameParams& params() const { return m_params; }
     const LiveCounts& counts() const { return m_counts; }
@@ -81,6 +75,10 @@ public:
 private:
     /// accept() of a datagram already counted as received.
     Outcome apply(const uint8_t* data, size_t size);
+    /// One datagram of receive()'s, counted as received.
+    void take(std::span<const uint8_t> datagram);
+    /// Behind: `datagram` kept in slot 0 if it is a frame newer than the one there.
+    void keepIfNewest(std::span<const uint8_t> datagram);
     /// A frame numbered `number` that a newer one superseded.
     void countSkipped(int32_t number);
 
@@ -93,8 +91,12 @@ private:
     int32_t m_lastApplied = 0;
     LiveCounts m_counts;
     std::string m_lastRejection;
-    std::vector<uint8_t> m_held;  // the newest datagram of a burst (reserved: a datagram's most)
-    LiveFrame m_scratch;          // a burst's frames, decoded to compare their numbers
+    std::vector<std::vector<uint8_t>> m_inbox;  // maxBacklog datagrams, each reserved for a datagram's most
+    int m_inboxCount = 0, m_inboxNext = 0;
+    bool m_behind = false;  // more waited than maxBacklog: the inbox holds the newest frame alone
+    int32_t m_newest = 0;   // behind: that frame's number
+    bool m_newestIsFrame = false;
+    LiveFrame m_scratch;  // waiting frames, decoded to compare their numbers
 };
 
 }  // namespace fd::live
