@@ -15,6 +15,7 @@
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/toolkit/demo_basis.h>
 #include <facedrive/toolkit/demo_face.h>
+#include <facedrive/toolkit/peak_memory.h>
 #include "bench_faces.h"
 #include "commands.h"
 #include "deformation_options.h"
@@ -25,6 +26,17 @@
 
 namespace fd::cli {
 namespace {
+
+/// `"precompute_s":{...},` of a rig whose precompute ran, else nothing.
+std::string precomputeJson(const std::optional<RigTimings>& t) {
+    if (!t) return "";
+    char text[320];
+    std::snprintf(text, sizeof text,
+                  "\"precompute_s\":{\"geodesics\":%.3f,\"pbw\":%.3f,\"rbf\":%.4f,\"biharmonic\":%.3f,\"biharmonic_assemble\":%.3f,"
+                  "\"biharmonic_factorise\":%.3f,\"biharmonic_solve\":%.3f,\"tables\":%.3f},",
+                  t->geodesics, t->pbw, t->rbf, t->biharmonic, t->biharmonicParts.assemble, t->biharmonicParts.factorise, t->biharmonicParts.solve, t->tables);
+    return text;
+}
 
 struct BenchArgs {
     std::string backend = "all";
@@ -199,8 +211,8 @@ int runBench(const BenchArgs& args) {
     std::vector<std::string> roofline;  // one line per CPU configuration, printed after the table
     std::vector<std::string> solves;    // the blendshape methods' solve, one line per configuration
     if (!args.json) {
-        std::printf("precompute (s): %-28s %9s %8s %11s %10s %8s %8s %10s %8s\n", "mesh", "vertices", "features", "mesh checks", "geodesics", "PBW", "RBF",
-                    "biharmonic", "tables");
+        std::printf("precompute (s): %-28s %9s %8s %11s %10s %8s %8s %10s %26s %8s\n", "mesh", "vertices", "features", "mesh checks", "geodesics", "PBW", "RBF",
+                    "biharmonic", "(assemble factorise solve)", "tables");
         for (const auto& [label, loaded] : rigs) {
             const RigRuntime& rig = loaded.runtime;
             if (!loaded.precompute) {
@@ -213,9 +225,12 @@ int runBench(const BenchArgs& args) {
             const bool valid = checkMesh(rig.mesh).ok();
             const double checks = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const RigTimings& t = *loaded.precompute;
-            std::printf("                %-28s %9d %8d %11.3f %10.3f %8.3f %8.4f %10.3f %8.3f%s\n", label.substr(0, 28).c_str(), rig.mesh.vertexCount(),
-                        rig.featureCount(), checks, t.geodesics, t.pbw, t.rbf, t.biharmonic, t.tables, valid ? "" : " (mesh checks fail)");
+            const BiharmonicTimings& b = t.biharmonicParts;
+            std::printf("                %-28s %9d %8d %11.3f %10.3f %8.3f %8.4f %10.3f  (%8.3f %9.3f %5.3f) %8.3f%s\n", label.substr(0, 28).c_str(),
+                        rig.mesh.vertexCount(), rig.featureCount(), checks, t.geodesics, t.pbw, t.rbf, t.biharmonic, b.assemble, b.factorise, b.solve, t.tables,
+                        valid ? "" : " (mesh checks fail)");
         }
+        std::printf("peak memory so far: %.0f MB\n", toolkit::peakResidentMb());
         std::printf("\n%-7s %-52s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads", "frame_ms_med",
                     "frame_ms_p95", "device_ms", "Mvertices/s");
     }
@@ -257,9 +272,10 @@ int runBench(const BenchArgs& args) {
             if (args.json)
                 std::printf(
                     "{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"vertices\":%d,\"features\":%d,\"threads\":%d,\"frames\":%d,"
-                    "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"rig_load_s\":%.3f%s}\n",
+                    "\"frame_ms_median\":%.4f,\"frame_ms_p95\":%.4f%s,\"vertices_per_second\":%.0f,\"rig_load_s\":%.3f%s,%s\"peak_rss_mb\":%.0f}\n",
                     backend, jsonString(deviceName).c_str(), methodName(method), nv, n, threads, args.frames, host.median, host.p95,
-                    deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, loaded.loadSeconds, fractions);
+                    deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(deviceMs)).c_str() : "", rate * 1e6, loaded.loadSeconds, fractions,
+                    precomputeJson(loaded.precompute).c_str(), toolkit::peakResidentMb());
             else
                 std::printf("%-7s %-52s %-7s %9d %8d %8d %12.3f %12.3f %12s %14.1f\n", backend, deviceName.c_str(), methodName(method), nv, n, threads,
                             host.median, host.p95, deviceMs >= 0 ? std::to_string(deviceMs).substr(0, 8).c_str() : "-", rate);

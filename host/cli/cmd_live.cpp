@@ -1,8 +1,6 @@
 // `facedrive live`: markers in over OSC (facedrive's live protocol), the face deformed as
 // each frame arrives, recorded into a PC2 one sample per applied frame; a report of what
 // came, what was applied and how long it took.
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -26,6 +24,7 @@
 #include <facedrive/preview/preview_colors.h>
 #include <facedrive/preview/preview_image.h>
 #include <facedrive/standalone/gpu_evaluator.h>
+#include <facedrive/toolkit/peak_memory.h>
 #include <facedrive/window/face_window.h>
 #include "backend.h"
 #include "commands.h"
@@ -36,13 +35,6 @@
 
 namespace fd::cli {
 namespace {
-
-/// The process's peak resident memory: what a flood of datagrams must not grow.
-double peakRssMb() {
-    rusage usage{};
-    ::getrusage(RUSAGE_SELF, &usage);
-    return usage.ru_maxrss / 1024.0;  // kilobytes on Linux
-}
 
 struct LiveArgs {
     std::string rig, mesh, listen, out, sendWeights;
@@ -291,7 +283,7 @@ int runLive(const LiveArgs& args) {
             "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
             "\"latency_ms_p99\":%.4f,\"latency_clock\":\"%s\",\"stopped\":\"%s\",\"backend\":%s,\"stale\":%ld,\"peak_rss_mb\":%.1f",
             c.received, c.applied, c.dropped, c.duplicated, c.malformed, c.skippedMessages, session.unknownLabels(), session.heldSamples(), c.waiting,
-            c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str(), c.stale, peakRssMb());
+            c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str(), c.stale, toolkit::peakResidentMb());
         if (window)
             std::printf(
                 ",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",

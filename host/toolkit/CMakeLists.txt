@@ -9,6 +9,7 @@ add_library(facedrive_toolkit STATIC
   src/fidelity.cpp
   src/leave_one_out.cpp
   src/option_words.cpp
+  src/peak_memory.cpp
   src/procedural_mesh.cpp
 )
 add_library(facedrive::toolkit ALIAS facedrive_toolkit)

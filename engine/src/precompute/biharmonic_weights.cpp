@@ -1,6 +1,7 @@
 #include <facedrive/precompute/biharmonic_weights.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -34,7 +35,15 @@ void offerWeight(int* feature, double* weight, int candidate, double value) {
 
 }  // namespace
 
-Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std::vector<int>& featureVertices, const BiharmonicOptions& options) {
+Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std::vector<int>& featureVertices, const BiharmonicOptions& options,
+                                                     BiharmonicTimings* timings) {
+    BiharmonicTimings spent;
+    auto start = std::chrono::steady_clock::now();
+    const auto lap = [&start](double& into) {
+        const auto now = std::chrono::steady_clock::now();
+        into = std::chrono::duration<double>(now - start).count();
+        start = now;
+    };
     const int nv = mesh.vertexCount();
     const Eigen::Index n = static_cast<Eigen::Index>(featureVertices.size());
     if (n == 0) return makeError(ErrorCode::InvalidInput, "biharmonic weights need at least one feature point");
@@ -91,8 +100,10 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
     }
     // E(s) = s^T (Qcc + Qcf Wf) s for the minimiser Wf = -Qff^-1 Qfc.
     Eigen::MatrixXd energy = Qcc;
+    lap(spent.assemble);
     if (nf > 0) {
         auto factor = SparseCholesky::factorise(Qff);
+        lap(spent.factorise);
         if (!factor) return makeError(ErrorCode::Singular, "biharmonic weights: the energy matrix is not positive definite (degenerate triangles?)");
         const Eigen::SparseMatrix<double> Qcf = Qfc.transpose();
         for (Eigen::Index first = 0; first < n; first += kColumnsPerPass) {
@@ -107,6 +118,8 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
         }
     }
     w.m_energy = SubsetSolver(0.5 * (energy + energy.transpose()));  // symmetric up to rounding
+    lap(spent.solve);
+    if (timings) *timings = spent;
     return w;
 }
 

@@ -155,7 +155,7 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     std::optional<BiharmonicWeights> biharmonic;
     if (options.buildBiharmonic) {
         start = Clock::now();
-        auto weights = BiharmonicWeights::compute(surface, vertices, options.biharmonic);
+        auto weights = BiharmonicWeights::compute(surface, vertices, options.biharmonic, &rig.timings.biharmonicParts);
         if (!weights) return weights.error();
         if (points.hasSeams()) weights->spreadToVertices(points);
         runtime.biharmonicEnergy = weights->energy();

@@ -27,13 +27,21 @@ struct BiharmonicOptions {
     double screeningLength = 0.0;
 };
 
+/// Seconds spent in the parts of BiharmonicWeights::compute.
+struct BiharmonicTimings {
+    double assemble = 0;   ///< the energy matrix and its split into free and feature vertices
+    double factorise = 0;  ///< the sparse Cholesky factorisation of the free block
+    double solve = 0;      ///< a weight column per feature, and the features' energy
+};
+
 class BiharmonicWeights {
 public:
     /// Factorises the discrete energy (cotangent Laplacian L, lumped mass M:
     /// L M^-1 L + M / l^4) on the vertices that are not features and solves for one
     /// weight column per feature. Needs at least one feature per connected component
     /// when l is infinite.
-    static Result<BiharmonicWeights> compute(const Mesh& mesh, const std::vector<int>& featureVertices, const BiharmonicOptions& options);
+    static Result<BiharmonicWeights> compute(const Mesh& mesh, const std::vector<int>& featureVertices, const BiharmonicOptions& options,
+                                             BiharmonicTimings* timings = nullptr);
 
     /// #V x K feature indices and weights, row-major; unused slots are feature 0 with weight 0.
     const std::vector<int>& feature() const { return m_feature; }

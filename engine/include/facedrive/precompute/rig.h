@@ -33,6 +33,7 @@ struct RigOptions {
 /// Seconds spent in each precompute stage.
 struct RigTimings {
     double geodesics = 0, pbw = 0, rbf = 0, biharmonic = 0, tables = 0, blendshapes = 0;
+    BiharmonicTimings biharmonicParts;  ///< within `biharmonic`
     double total() const { return geodesics + pbw + rbf + biharmonic + tables + blendshapes; }
 };
 
