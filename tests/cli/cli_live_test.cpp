@@ -538,6 +538,39 @@ double intersectionOverUnion(const std::vector<bool>& a, const std::vector<bool>
     return either ? double(both) / double(either) : 0.0;
 }
 
+// The window's device lost mid-take (the test layer, counting the window's submits alone:
+// the frames are deformed on the CPU): the window closes with a warning, and live goes on
+// deforming and recording every frame.
+TEST_F(CliLive, AWindowWhoseDeviceIsLostClosesAndLiveGoesOn) {
+    if (runCommand("command -v xvfb-run").exitCode != 0) {
+        const char* ci = std::getenv("CI");
+        if (ci && std::string(ci) == "true") FAIL() << "xvfb-run is missing (apt package xvfb)";
+        GTEST_SKIP() << "xvfb-run is not installed (apt package xvfb)";
+    }
+    const std::string layer = std::string("VK_LAYER_PATH=") + FACEDRIVE_LAYER_DIR +
+                              ":/usr/share/vulkan/explicit_layer.d VK_INSTANCE_LAYERS=VK_LAYER_FACEDRIVE_lose_device FACEDRIVE_LOSE_DEVICE_AFTER_SUBMITS=10 ";
+    CliRun live;
+    std::thread background([&] {
+        live = runCommand(layer + "xvfb-run -a -n 172 -s '-screen 0 1024x768x24' " + std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir +
+                          "/rig.json --listen " + url + " --out " + dir + "/live.pc2 --json --timeout 30 --frames " + std::to_string(kFrames) +
+                          " --window --window-size 240x240 --max-backlog 64" + kUncleaned + " 2>&1");
+    });
+    EXPECT_TRUE(waitUntilBound(port)) << "live never listened on " << url;
+    const CliRun stream = runFacedrive("stream " + dir + "/capture.csv --to " + url + " --rate 60");
+    background.join();
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    const auto s = summary(live);
+    EXPECT_EQ(s["applied"], kFrames);
+    ASSERT_TRUE(s["window_error"].is_string()) << live.output;
+    EXPECT_NE(s["window_error"].get<std::string>().find("VK_ERROR_DEVICE_LOST"), std::string::npos) << live.output;
+    EXPECT_TRUE(s["backend_error"].is_null()) << live.output;
+    EXPECT_NE(live.output.find("closed; live goes on"), std::string::npos) << live.output;
+    auto recorded = readPointCache(dir + "/live.pc2");
+    ASSERT_TRUE(recorded.ok()) << recorded.error().message;
+    ASSERT_EQ(recorded->samples.size(), static_cast<size_t>(kFrames));
+    for (int k = 0; k < kFrames; ++k) EXPECT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k;
+}
+
 // --window under Xvfb: the swapchain image read back shows the face, its silhouette that
 // of `render`'s picture of the same pose (frame 10, the mouth wide open), not the rest pose's.
 TEST_F(CliLive, AWindowShowsTheFaceAsTheOfflineRendererDrawsIt) {

@@ -24,6 +24,7 @@ struct FailureInjector {
     int failAt = -1;  ///< -1: never
     int alive = 0;
     int pipelines = 0;                           ///< pipelines compiled
+    int dispatches = 0;                          ///< vkCmdDispatch calls recorded
     VkPipelineCache lastCache = VK_NULL_HANDLE;  ///< the cache the last compile went through
     bool fail() { return calls++ == failAt; }
 } injector;
@@ -87,6 +88,13 @@ VKAPI_ATTR VkResult VKAPI_CALL allocateSets(VkDevice device, const VkDescriptorS
     return real<PFN_vkAllocateDescriptorSets, kAllocateSets>(device)(device, info, out);  // freed with their pool
 }
 
+constexpr char kCmdDispatch[] = "vkCmdDispatch";
+VKAPI_ATTR void VKAPI_CALL cmdDispatch(VkCommandBuffer cmd, uint32_t x, uint32_t y, uint32_t z) {
+    ++injector.dispatches;
+    static const auto fn = reinterpret_cast<PFN_vkCmdDispatch>(realGetDeviceProcAddr(test::vulkanDevice()->device(), kCmdDispatch));
+    fn(cmd, x, y, z);
+}
+
 VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL getDeviceProcAddr(VkDevice device, const char* name) {
     const auto fn = [](auto f) { return reinterpret_cast<PFN_vkVoidFunction>(f); };
     const std::pair<const char*, PFN_vkVoidFunction> interposed[] = {
@@ -107,6 +115,7 @@ VKAPI_ATTR PFN_vkVoidFunction VKAPI_CALL getDeviceProcAddr(VkDevice device, cons
         {kCreatePool, fn(&create<VkDescriptorPoolCreateInfo, VkDescriptorPool, kCreatePool, VK_ERROR_OUT_OF_DEVICE_MEMORY>)},
         {kDestroyPool, fn(&destroy<VkDescriptorPool, kDestroyPool>)},
         {kAllocateSets, fn(&allocateSets)},
+        {kCmdDispatch, fn(&cmdDispatch)},
     };
     for (const auto& [n, f] : interposed)
         if (std::string(name) == n) return f;
@@ -250,6 +259,63 @@ TEST(GpuRigFailure, FailedOutputRegistrationLeavesTheRigUsable) {
         injector.failAt = -1;
         auto registered = (*gpu)->registerOutput({buffer->buffer(), buffer->size()});  // the failure did not use up the one slot
         EXPECT_TRUE(registered.ok()) << registered.error().message;
+    }
+    EXPECT_EQ(injector.alive, 0);
+    test::expectNoValidationMessages();
+}
+
+// The embedder's submit came back VK_ERROR_DEVICE_LOST and it says so: from then on every
+// call of the faces and the batch made against the evaluator refuses (an error with the
+// VkResult; the record calls record nothing), no new one can be made, and destroying them
+// frees every object with the validation layer silent.
+TEST(GpuRigFailure, AfterALostDeviceEveryCallRefusesAndAllIsFreed) {
+    FD_REQUIRE_VULKAN();
+    const Mesh mesh = test::makeCurvedPatch(8);
+    const Rig rig = test::buildRig(mesh, test::scatteredFeatures(mesh, 6));
+    const vk::DeviceContext context = injectedContext();
+    injector = FailureInjector{};
+    {
+        auto chain = makeChain(context, rig.runtime.tables);
+        ASSERT_TRUE(chain.ok()) << chain.error().message;
+        auto buffer = standalone::DeviceBuffer::create(*test::vulkanDevice(), 12ull * mesh.vertexCount(), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                                       VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        ASSERT_TRUE(buffer.ok());
+        auto output = chain->rig->registerOutput({buffer->buffer(), buffer->size()});
+        ASSERT_TRUE(output.ok()) << output.error().message;
+        auto frame = prepareFrame(rig.runtime, rig.runtime.featureRest, DeformationMethod::Hybrid, 0.5);
+        ASSERT_TRUE(frame.ok());
+        ASSERT_TRUE(chain->rig->update(0, *frame).ok());
+        if (chain->batch) ASSERT_TRUE(chain->batch->add(*chain->rig, *output).ok());
+        const auto recordAll = [&](VkCommandBuffer cmd) {  // never submitted
+            VkCommandBufferBeginInfo begin{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+            vkBeginCommandBuffer(cmd, &begin);
+            chain->rig->recordUpload(cmd);
+            chain->rig->record(cmd, 0, *output);
+            if (chain->batch) chain->batch->record(cmd, 0);
+            vkEndCommandBuffer(cmd);
+        };
+        auto before = test::vulkanDevice()->allocateCommandBuffer(), after = test::vulkanDevice()->allocateCommandBuffer();
+        ASSERT_TRUE(before.ok() && after.ok());
+        recordAll(*before);
+        EXPECT_GT(injector.dispatches, 0) << "the count sees the faces' work";
+        injector.dispatches = 0;
+
+        chain->evaluator->markDeviceLost();
+        EXPECT_TRUE(chain->evaluator->deviceLost());
+        const auto expectLost = [](const Error& e, const char* call) {
+            EXPECT_EQ(e.code, ErrorCode::Device) << call;
+            EXPECT_EQ(e.vkResult, VK_ERROR_DEVICE_LOST) << call;
+            EXPECT_NE(e.message.find(call), std::string::npos) << e.message;
+        };
+        expectLost(chain->rig->update(0, *frame).error(), "GpuRig::update");
+        expectLost(chain->rig->registerOutput({buffer->buffer(), buffer->size()}).error(), "GpuRig::registerOutput");
+        expectLost(vk::GpuRig::create(*chain->evaluator, rig.runtime.tables).error(), "GpuRig::create");
+        if (chain->batch) {
+            expectLost(chain->batch->add(*chain->rig, *output).error(), "GpuBatch::add");
+            expectLost(vk::GpuBatch::create(*chain->evaluator).error(), "GpuBatch::create");
+        }
+        recordAll(*after);
+        EXPECT_EQ(injector.dispatches, 0) << "a lost device's faces recorded work";
     }
     EXPECT_EQ(injector.alive, 0);
     test::expectNoValidationMessages();

@@ -17,6 +17,10 @@ constexpr int kSettleFrames = 3;
 
 bool missingRow(const Eigen::MatrixX3d& m, int i) { return std::isnan(m(i, 0)); }
 
+/// Was frame `earlier` `steps` frames before `frame`? (Frame numbers come off the network:
+/// any int32, so the difference is taken in 64 bits.)
+bool before(int32_t earlier, int32_t frame, int steps) { return static_cast<int64_t>(frame) - earlier == steps; }
+
 }  // namespace
 
 LiveMarkerCleaner::LiveMarkerCleaner(int columns, const CleaningOptions& options, double mmPerUnit, const Eigen::MatrixX3d* reference)
@@ -77,7 +81,8 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
     // A row that stays put while its neighbours travel is frozen.
     for (int i = 0; i < m_columns; ++i) {
         m_frozenNow[i] = 0;
-        if (missingRow(markers, i) || missingRow(m_previous, i) || m_previousFrame[i] != frame - 1 || (markers.row(i) - m_previous.row(i)).norm() > m_still) {
+        if (missingRow(markers, i) || missingRow(m_previous, i) || !before(m_previousFrame[i], frame, 1) ||
+            (markers.row(i) - m_previous.row(i)).norm() > m_still) {
             m_frozenRun[i] = 0, m_frozenPath[i] = 0.0;
             continue;
         }
@@ -121,7 +126,7 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
         }
         bool ghost = false;  // on another marker: the tracker gave it that marker's label
         for (int j = 0; j < m_columns && !ghost; ++j) ghost = j != i && !missingRow(markers, j) && (markers.row(i) - m_rowScratch.row(j)).norm() < 0.5 * m_jump;
-        const bool consistent = m_previousFrame[i] == frame - 1 && !missingRow(m_previous, i) &&
+        const bool consistent = before(m_previousFrame[i], frame, 1) && !missingRow(m_previous, i) &&
                                 (markers.row(i) - m_previous.row(i) - neighbourMotion(i, markers, m_previous, false).transpose()).norm() <= m_jump;
         m_settleRun[i] = !ghost && consistent ? m_settleRun[i] + 1 : 0;
         if (++m_rejectRun[i] > m_options.maxFaultFrames || m_settleRun[i] >= kSettleFrames) {
@@ -137,7 +142,8 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
         if (repair && m_frozenNow[i]) markers.row(i).setConstant(kMissing);
         if (!missingRow(m_rowScratch, i)) m_previous.row(i) = m_rowScratch.row(i), m_previousFrame[i] = frame;
         if (missingRow(markers, i)) continue;
-        if (m_lastFrame[i] == frame - 1 && m_beforeLastFrame[i] == frame - 2 && m_thirdLastFrame[i] == frame - 3 && !missingRow(m_thirdLast, i)) {
+        if (before(m_lastFrame[i], frame, 1) && before(m_beforeLastFrame[i], frame, 2) && before(m_thirdLastFrame[i], frame, 3) &&
+            !missingRow(m_thirdLast, i)) {
             m_jitterSum[i] += (markers.row(i) - 3.0 * m_last.row(i) + 3.0 * m_beforeLast.row(i) - m_thirdLast.row(i)).squaredNorm();
             ++m_jitterCount[i];
         }

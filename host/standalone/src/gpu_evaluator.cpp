@@ -64,6 +64,12 @@ void GpuEvaluator::fillOutput(float value) {
     std::fill(out, out + m_output.size() / sizeof(float), value);
 }
 
+Result<void> GpuEvaluator::submit() {
+    auto done = m_device.submitAndWait(m_cmd);
+    if (!done && done.error().vkResult == VK_ERROR_DEVICE_LOST) m_evaluator->markDeviceLost();
+    return done;
+}
+
 Result<void> GpuEvaluator::evaluate(const FrameParams& frame, float* positions, float* normals) {
     if (auto updated = m_rig->update(0, frame); !updated) return updated.error();
     vkResetCommandBuffer(m_cmd, 0);
@@ -74,7 +80,7 @@ Result<void> GpuEvaluator::evaluate(const FrameParams& frame, float* positions, 
     m_rig->record(m_cmd, 0, m_outputId);
     if (m_query) m_query->write(m_cmd, VK_PIPELINE_STAGE_COMPUTE_SHADER_BIT, 0);
     vkEndCommandBuffer(m_cmd);
-    if (auto done = m_device.submitAndWait(m_cmd); !done) return done.error();
+    if (auto done = submit(); !done) return done.error();
     m_written.reset();
     if (m_query) {
         uint64_t ticks = 0;
@@ -108,7 +114,7 @@ Result<void> GpuEvaluator::normalsOf(const float* positions, float* normals) {
     vkBeginCommandBuffer(m_cmd, &begin);
     m_rig->recordNormalsOf(m_cmd, 0, m_outputId, m_positions.buffer());
     vkEndCommandBuffer(m_cmd);
-    if (auto done = m_device.submitAndWait(m_cmd); !done) return done.error();
+    if (auto done = submit(); !done) return done.error();
     const float* out = mappedOutput();
     for (uint32_t v = 0; v < nv; ++v)
         for (int c = 0; c < 3; ++c) normals[3 * v + c] = out[6 * v + 3 + c];

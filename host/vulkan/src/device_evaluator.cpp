@@ -87,6 +87,15 @@ DeviceEvaluator::~DeviceEvaluator() = default;
 DispatchShape DeviceEvaluator::dispatchShape() const { return m_state->shape; }
 bool DeviceEvaluator::supportsBatches() const { return m_state->supportsBatches(); }
 
+void DeviceEvaluator::markDeviceLost() const { m_state->lost = true; }
+bool DeviceEvaluator::deviceLost() const { return m_state->lost; }
+
+Error DeviceEvaluator::State::lostError(const std::string& call) const {
+    Error e = makeError(ErrorCode::Device, call + ": the device was lost (the embedder said so: DeviceEvaluator::markDeviceLost)");
+    e.vkResult = VK_ERROR_DEVICE_LOST;
+    return e;
+}
+
 /// Every pipeline in one vkCreateComputePipelines call (drivers may compile them in parallel).
 Result<void> DeviceEvaluator::State::createPipelines(VkPipelineCache cache) {
     const VkSpecializationMapEntry entries[5] = {{0, offsetof(DeformConstants, verticesPerInvocation), sizeof(uint32_t)},

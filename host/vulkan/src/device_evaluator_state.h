@@ -2,6 +2,9 @@
 /// \file device_evaluator_state.h
 /// What a DeviceEvaluator holds, for the library's faces and batches. Internal.
 
+#include <atomic>
+#include <string>
+
 #include <facedrive/runtime/rbf_kernels.h>
 #include <facedrive/vulkan/device_evaluator.h>
 
@@ -48,6 +51,10 @@ struct DeviceEvaluator::State {
         return deform[deformVariant(methodCode, grbfKernel, compactBiharmonic)];
     }
     bool supportsBatches() const { return batchNormals != VK_NULL_HANDLE; }
+    /// DeviceEvaluator::markDeviceLost: every face and batch refuses work from then on.
+    mutable std::atomic<bool> lost{false};
+    /// The error of a call refused after the device was lost.
+    Error lostError(const std::string& call) const;
 
     Result<void> createPipelines(VkPipelineCache cache);
     ~State();

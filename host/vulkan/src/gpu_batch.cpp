@@ -45,6 +45,7 @@ void setAddress(gpu::FdFaceRecord& record, uint32_t which, VkDeviceAddress addre
 }  // namespace
 
 Result<std::unique_ptr<GpuBatch>> GpuBatch::create(const DeviceEvaluator& evaluator, const GpuBatchLimits& limits) {
+    if (evaluator.deviceLost()) return evaluator.state().lostError("GpuBatch::create");
     if (!evaluator.supportsBatches())
         return makeError(ErrorCode::Unsupported,
                          "GpuBatch: the device has no buffer device addresses (enable Vulkan 1.2's bufferDeviceAddress "
@@ -127,6 +128,7 @@ void GpuBatch::State::layOut() {
 
 Result<void> GpuBatch::add(GpuRig& rig, OutputId output) {
     State& st = *m_state;
+    if (st.evaluator.lost) return st.evaluator.lostError("GpuBatch::add");
     if (&rig.state().evaluator != &st.evaluator) return makeError(ErrorCode::InvalidInput, "GpuBatch::add: the rig was made against another DeviceEvaluator");
     if (output >= rig.outputCount())
         return makeError(ErrorCode::InvalidInput, "GpuBatch::add: output " + std::to_string(output) + " is not registered with the rig");
@@ -181,6 +183,7 @@ bool GpuBatch::remove(const GpuRig& rig, OutputId output) {
 
 void GpuBatch::record(VkCommandBuffer cmd, uint32_t slot) {
     State& st = *m_state;
+    if (st.evaluator.lost) return;
     const Functions& vk = st.evaluator.vk;
     const DispatchShape shape = st.evaluator.shape;
     const uint32_t perDeformGroup = shape.workgroupSize * shape.verticesPerInvocation;

@@ -53,6 +53,7 @@ VkDeviceSize outputEnd(const OutputBinding& o, uint32_t vertexCount) {
 }
 
 Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator, const RigTables& rig, const GpuRigLimits& limits) {
+    if (evaluator.deviceLost()) return evaluator.state().lostError("GpuRig::create");
     if (limits.framesInFlight == 0 || limits.maxOutputs == 0)
         return makeError(ErrorCode::InvalidInput, "GpuRig: framesInFlight and maxOutputs must be at least 1");
     if (rig.featureCount > FD_MAX_FEATURES)
@@ -169,7 +170,7 @@ uint32_t GpuRig::outputCount() const { return static_cast<uint32_t>(m_state->out
 
 void GpuRig::recordUpload(VkCommandBuffer cmd) const {
     const State& st = *m_state;
-    if (!st.staging.buffer) return;
+    if (!st.staging.buffer || st.evaluator.lost) return;
     VkBufferCopy copy{0, 0, st.tables.size};
     st.vk.vkCmdCopyBuffer(cmd, st.staging.buffer, st.tables.buffer, 1, &copy);
     VkBufferMemoryBarrier barrier{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER};
@@ -186,6 +187,7 @@ void GpuRig::releaseUploadBuffers() { destroyBuffer(m_state->vk, m_state->ctx, m
 
 Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
     State& st = *m_state;
+    if (st.evaluator.lost) return st.evaluator.lostError("GpuRig::registerOutput");
     if (st.outputs.size() >= st.limits.maxOutputs)
         return makeError(ErrorCode::InvalidInput,
                          "GpuRig: all " + std::to_string(st.limits.maxOutputs) + " outputs are registered (raise GpuRigLimits::maxOutputs)");
@@ -235,6 +237,7 @@ Result<OutputId> GpuRig::registerOutput(const OutputBinding& output) {
 
 Result<void> GpuRig::update(uint32_t slot, const FrameParams& frame) {
     State& st = *m_state;
+    if (st.evaluator.lost) return st.evaluator.lostError("GpuRig::update");
     const size_t n = st.featureCount;
     if (slot >= st.limits.framesInFlight) return makeError(ErrorCode::InvalidInput, "GpuRig::update: slot " + std::to_string(slot) + " out of range");
     if (frame.displacement.size() != 3 * n || frame.present.size() != n)
@@ -290,6 +293,7 @@ void GpuRig::State::carryLatestInto(uint32_t slot) {
 
 void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
     const State& st = *m_state;
+    if (st.evaluator.lost) return;
     const State::Output& out = st.outputs[id];
     const OutputBinding& o = out.binding;
     const Functions& vk = st.vk;
@@ -333,6 +337,7 @@ void GpuRig::record(VkCommandBuffer cmd, uint32_t slot, OutputId id) const {
 
 void GpuRig::recordNormalsOf(VkCommandBuffer cmd, uint32_t slot, OutputId id, VkBuffer positions) const {
     const State& st = *m_state;
+    if (st.evaluator.lost) return;
     const State::Output& out = st.outputs[id];
     const OutputBinding& o = out.binding;
     const VkBufferCopy copy{0, slot * st.deformedStride, 16ull * st.vertexCount};

@@ -51,6 +51,15 @@ MarkerSet smoothTake() {
 Eigen::RowVector3d sample(const MarkerSet& take, int frame, int marker) { return take.positions.block<1, 3>(frame, 3 * marker); }
 void place(MarkerSet& take, int frame, int marker, const Eigen::RowVector3d& at) { take.positions.block<1, 3>(frame, 3 * marker) = at; }
 
+/// Markers a and b's labels exchanged for `frames` frames from `first`.
+void swapLabels(MarkerSet& take, int a, int b, int first, int frames) {
+    for (int f = first; f < first + frames; ++f) {
+        const Eigen::RowVector3d pa = sample(take, f, a);
+        place(take, f, a, sample(take, f, b));
+        place(take, f, b, pa);
+    }
+}
+
 std::vector<std::pair<int, int>> spansOf(const std::vector<FrameSpan>& spans) {
     std::vector<std::pair<int, int>> out;
     for (const FrameSpan& s : spans) out.emplace_back(s.first, s.last);
@@ -110,17 +119,10 @@ TEST(MarkerCleaning, SpikesOfOneToThreeFramesAreLeftOut) {
 TEST(MarkerCleaning, SwappedLabelsAreExchangedBack) {
     MarkerSet take = smoothTake();
     const MarkerSet clean = take;
-    const auto swap = [&](int a, int b, int first, int frames) {
-        for (int f = first; f < first + frames; ++f) {
-            const Eigen::RowVector3d pa = sample(take, f, a);
-            place(take, f, a, sample(take, f, b));
-            place(take, f, b, pa);
-        }
-    };
-    swap(7, 8, 30, 1);     // neighbours, one frame
-    swap(13, 19, 80, 20);  // neighbours (one row apart)
-    swap(0, 29, 150, 50);  // opposite corners
-    swap(4, 5, 260, 40);   // to the end of the take
+    swapLabels(take, 7, 8, 30, 1);     // neighbours, one frame
+    swapLabels(take, 13, 19, 80, 20);  // neighbours (one row apart)
+    swapLabels(take, 0, 29, 150, 50);  // opposite corners
+    swapLabels(take, 4, 5, 260, 40);   // to the end of the take
     const CleaningReport report = cleanMarkers(take, {}, 1.0);
     ASSERT_EQ(report.swaps.size(), 4u);
     const auto expectSwap = [&](const MarkerSwap& s, int a, int b, int first, int last) {
@@ -254,15 +256,8 @@ MarkerSet cleanedLive(const MarkerSet& take, LiveCleaningCounts* counts = nullpt
 
 TEST(LiveMarkerCleaning, AgreesWithTheWholeTakeWhereNoLookAheadIsNeeded) {
     MarkerSet take = smoothTake();
-    const auto swap = [&](int a, int b, int first, int frames) {
-        for (int f = first; f < first + frames; ++f) {
-            const Eigen::RowVector3d pa = sample(take, f, a);
-            place(take, f, a, sample(take, f, b));
-            place(take, f, b, pa);
-        }
-    };
-    swap(7, 8, 30, 1);
-    swap(0, 29, 150, 50);
+    swapLabels(take, 7, 8, 30, 1);
+    swapLabels(take, 0, 29, 150, 50);
     place(take, 60, 3, sample(take, 60, 3) + Eigen::RowVector3d(0, 30, 0));  // spikes over the jump threshold
     for (int f = 90; f < 92; ++f) place(take, f, 17, sample(take, f, 17) + Eigen::RowVector3d(12, 0, 0));
     for (int f = 100; f < 124; ++f) place(take, f, 9, sample(take, f, 10));  // a ghost on a neighbour
@@ -306,6 +301,21 @@ TEST(LiveMarkerCleaning, TakesASlidMarkerBackAfterItSettles) {
     EXPECT_EQ(counts.unresolvedJumps, 1);
     for (int f = 220; f <= 222; ++f) EXPECT_TRUE(live.missing(f, 20)) << f;
     EXPECT_FALSE(live.missing(223, 20));
+}
+
+TEST(LiveMarkerCleaning, FrameNumbersFromTheNetworkAreAnyInt32) {
+    // Numbers wrap, leap and repeat: the cleaner compares them without overflowing, and a
+    // smooth face stays untouched.
+    const MarkerSet take = smoothTake();
+    LiveMarkerCleaner cleaner(take.markerCount(), {}, 1.0);
+    Eigen::MatrixX3d frame(take.markerCount(), 3);
+    const std::vector<int32_t> numbers = {INT32_MAX - 2, INT32_MAX - 1, INT32_MAX, INT32_MIN, INT32_MIN + 1, 0, 0, -5, INT32_MAX};
+    for (size_t k = 0; k < numbers.size(); ++k) {
+        for (int m = 0; m < take.markerCount(); ++m) frame.row(m) = sample(take, static_cast<int>(k), m);
+        cleaner.apply(frame, numbers[k]);
+        EXPECT_FALSE(frame.hasNaN()) << "frame " << k;
+    }
+    EXPECT_EQ(cleaner.counts().rejectedSamples, 0);
 }
 
 }  // namespace

@@ -47,6 +47,9 @@ public:
 
 private:
     GpuEvaluator(StandaloneDevice& device) : m_device(device) {}
+    /// The device's submit and wait, and a lost device told to the face's evaluator (its
+    /// next calls then refuse at once).
+    Result<void> submit();
     StandaloneDevice& m_device;
     std::unique_ptr<vk::DeviceEvaluator> m_evaluator;
     std::unique_ptr<vk::GpuRig> m_rig;

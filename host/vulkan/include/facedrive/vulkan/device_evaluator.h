@@ -36,6 +36,15 @@ public:
     /// Whether GpuBatch can be made (the device has buffer device addresses enabled).
     bool supportsBatches() const;
 
+    /// The embedder's word that the device is lost (its submit or wait returned
+    /// VK_ERROR_DEVICE_LOST: facedrive never submits, so it cannot see it). From then on
+    /// every GpuRig and GpuBatch made against this evaluator refuses work: the calls that
+    /// return a Result fail (ErrorCode::Device, vkResult VK_ERROR_DEVICE_LOST), the record
+    /// calls record nothing, and new faces and batches cannot be made. Destroying them, and
+    /// the evaluator, stays valid and frees everything. Thread-safe.
+    void markDeviceLost() const;
+    bool deviceLost() const;
+
     ~DeviceEvaluator();
     DeviceEvaluator(const DeviceEvaluator&) = delete;
     DeviceEvaluator& operator=(const DeviceEvaluator&) = delete;
