@@ -48,7 +48,7 @@ struct LiveArgs {
     std::string neutral, labelMap;
     std::string oneEuro;  // MIN_CUTOFF,BETA[,D_CUTOFF]
     double rate = 60;
-    int threads = 0;  // 0: OpenMP's default
+    int threads = 0;  // 0: the evaluator chooses (CpuEvaluator's rule)
     bool json = false, quiet = false, strict = false;
     bool window = false;
     std::string windowSize = "720x720", windowCapture;

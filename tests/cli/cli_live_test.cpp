@@ -40,6 +40,24 @@ constexpr int kFrames = 40;
 // against the whole-take one: tests/engine/capture/marker_cleaning_test.cpp).
 const std::string kUncleaned = " --clean none";
 
+/// The environment that puts the test layer (tests/support/lose_device_layer.cpp) in the
+/// loader's chain of the command it prefixes, losing the device after `submits` submits.
+std::string losingTheDeviceAfter(int submits) {
+    return std::string("VK_LAYER_PATH=") + FACEDRIVE_LAYER_DIR +
+           ":/usr/share/vulkan/explicit_layer.d VK_INSTANCE_LAYERS=VK_LAYER_FACEDRIVE_lose_device FACEDRIVE_LOSE_DEVICE_AFTER_SUBMITS=" +
+           std::to_string(submits) + " ";
+}
+
+/// Skips a test that needs a screen when xvfb-run is missing; on CI that is a failure.
+#define FD_REQUIRE_XVFB()                                                                            \
+    do {                                                                                             \
+        if (runCommand("command -v xvfb-run").exitCode != 0) {                                       \
+            const char* ci = std::getenv("CI");                                                      \
+            if (ci && std::string(ci) == "true") FAIL() << "xvfb-run is missing (apt package xvfb)"; \
+            GTEST_SKIP() << "xvfb-run is not installed (apt package xvfb)";                          \
+        }                                                                                            \
+    } while (false)
+
 /// A free loopback port: bound by the system, then released for `live`.
 uint16_t freePort() {
     auto probe = live::UdpReceiver::bind({"127.0.0.1", 0});
@@ -199,8 +217,7 @@ TEST_F(CliLive, LossAndJitterAreReportedAndTheAppliedFramesEqualAnimates) {
 // deforms on the CPU from that frame on, and the recording holds every frame of the take,
 // before and after the switch, as animate makes them.
 TEST_F(CliLive, ALostDeviceGoesOnOnTheCpuWithoutLosingAFrame) {
-    const std::string layer = std::string("VK_LAYER_PATH=") + FACEDRIVE_LAYER_DIR +
-                              ":/usr/share/vulkan/explicit_layer.d VK_INSTANCE_LAYERS=VK_LAYER_FACEDRIVE_lose_device FACEDRIVE_LOSE_DEVICE_AFTER_SUBMITS=15 ";
+    const std::string layer = losingTheDeviceAfter(15);
     CliRun live;
     std::thread background([&] {
         live = runCommand(layer + FACEDRIVE_CLI_PATH + " live --rig " + dir + "/rig.json --listen " + url + " --out " + dir + "/lost.pc2 --json --frames " +
@@ -542,13 +559,8 @@ double intersectionOverUnion(const std::vector<bool>& a, const std::vector<bool>
 // the frames are deformed on the CPU): the window closes with a warning, and live goes on
 // deforming and recording every frame.
 TEST_F(CliLive, AWindowWhoseDeviceIsLostClosesAndLiveGoesOn) {
-    if (runCommand("command -v xvfb-run").exitCode != 0) {
-        const char* ci = std::getenv("CI");
-        if (ci && std::string(ci) == "true") FAIL() << "xvfb-run is missing (apt package xvfb)";
-        GTEST_SKIP() << "xvfb-run is not installed (apt package xvfb)";
-    }
-    const std::string layer = std::string("VK_LAYER_PATH=") + FACEDRIVE_LAYER_DIR +
-                              ":/usr/share/vulkan/explicit_layer.d VK_INSTANCE_LAYERS=VK_LAYER_FACEDRIVE_lose_device FACEDRIVE_LOSE_DEVICE_AFTER_SUBMITS=10 ";
+    FD_REQUIRE_XVFB();
+    const std::string layer = losingTheDeviceAfter(10);
     CliRun live;
     std::thread background([&] {
         live = runCommand(layer + "xvfb-run -a -n 172 -s '-screen 0 1024x768x24' " + std::string(FACEDRIVE_CLI_PATH) + " live --rig " + dir +
@@ -574,11 +586,7 @@ TEST_F(CliLive, AWindowWhoseDeviceIsLostClosesAndLiveGoesOn) {
 // --window under Xvfb: the swapchain image read back shows the face, its silhouette that
 // of `render`'s picture of the same pose (frame 10, the mouth wide open), not the rest pose's.
 TEST_F(CliLive, AWindowShowsTheFaceAsTheOfflineRendererDrawsIt) {
-    if (runCommand("command -v xvfb-run").exitCode != 0) {
-        const char* ci = std::getenv("CI");
-        if (ci && std::string(ci) == "true") FAIL() << "xvfb-run is missing (apt package xvfb)";
-        GTEST_SKIP() << "xvfb-run is not installed (apt package xvfb)";
-    }
+    FD_REQUIRE_XVFB();
     const int frames = 11;
     CliRun live, stream;
     std::thread background([&] {

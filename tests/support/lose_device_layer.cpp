@@ -43,19 +43,33 @@ long loseAfter() {
 }
 bool lost() { return loseAfter() >= 0 && submits.load() >= loseAfter(); }
 
-Instance instanceOf(const void* dispatchable) {
+template <class Entry>
+Entry entryOf(std::unordered_map<void*, Entry>& map, const void* dispatchable) {
     std::lock_guard<std::mutex> guard(lock);
-    return instances[keyOf(dispatchable)];
+    return map[keyOf(dispatchable)];
 }
-Device deviceOf(const void* dispatchable) {
+Instance instanceOf(const void* dispatchable) { return entryOf(instances, dispatchable); }
+Device deviceOf(const void* dispatchable) { return entryOf(devices, dispatchable); }
+/// The entry of an object being destroyed, no longer in the map.
+template <class Entry>
+Entry removed(std::unordered_map<void*, Entry>& map, const void* dispatchable) {
     std::lock_guard<std::mutex> guard(lock);
-    return devices[keyOf(dispatchable)];
+    const Entry entry = map[keyOf(dispatchable)];
+    map.erase(keyOf(dispatchable));
+    return entry;
+}
+
+/// The loader's link for this layer in a create info's chain (`Info`: the instance's or
+/// the device's layer create info), or null.
+template <class Info>
+Info* layerLink(const void* next, VkStructureType type) {
+    auto* link = static_cast<Info*>(const_cast<void*>(next));
+    while (link && !(link->sType == type && link->function == VK_LAYER_LINK_INFO)) link = static_cast<Info*>(const_cast<void*>(link->pNext));
+    return link;
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL createInstance(const VkInstanceCreateInfo* info, const VkAllocationCallbacks* allocator, VkInstance* out) {
-    auto* link = static_cast<VkLayerInstanceCreateInfo*>(const_cast<void*>(info->pNext));
-    while (link && !(link->sType == VK_STRUCTURE_TYPE_LOADER_INSTANCE_CREATE_INFO && link->function == VK_LAYER_LINK_INFO))
-        link = static_cast<VkLayerInstanceCreateInfo*>(const_cast<void*>(link->pNext));
+    auto* link = layerLink<VkLayerInstanceCreateInfo>(info->pNext, VK_STRUCTURE_TYPE_LOADER_INSTANCE_CREATE_INFO);
     if (!link) return VK_ERROR_INITIALIZATION_FAILED;
     const PFN_vkGetInstanceProcAddr next = link->u.pLayerInfo->pfnNextGetInstanceProcAddr;
     link->u.pLayerInfo = link->u.pLayerInfo->pNext;  // the next layer finds its own link
@@ -68,18 +82,12 @@ VKAPI_ATTR VkResult VKAPI_CALL createInstance(const VkInstanceCreateInfo* info, 
 }
 
 VKAPI_ATTR void VKAPI_CALL destroyInstance(VkInstance instance, const VkAllocationCallbacks* allocator) {
-    const Instance i = instanceOf(instance);
-    {
-        std::lock_guard<std::mutex> guard(lock);
-        instances.erase(keyOf(instance));
-    }
+    const Instance i = removed(instances, instance);
     if (i.destroy) i.destroy(instance, allocator);
 }
 
 VKAPI_ATTR VkResult VKAPI_CALL createDevice(VkPhysicalDevice physical, const VkDeviceCreateInfo* info, const VkAllocationCallbacks* allocator, VkDevice* out) {
-    auto* link = static_cast<VkLayerDeviceCreateInfo*>(const_cast<void*>(info->pNext));
-    while (link && !(link->sType == VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO && link->function == VK_LAYER_LINK_INFO))
-        link = static_cast<VkLayerDeviceCreateInfo*>(const_cast<void*>(link->pNext));
+    auto* link = layerLink<VkLayerDeviceCreateInfo>(info->pNext, VK_STRUCTURE_TYPE_LOADER_DEVICE_CREATE_INFO);
     if (!link) return VK_ERROR_INITIALIZATION_FAILED;
     const PFN_vkGetInstanceProcAddr nextInstance = link->u.pLayerInfo->pfnNextGetInstanceProcAddr;
     const PFN_vkGetDeviceProcAddr next = link->u.pLayerInfo->pfnNextGetDeviceProcAddr;
@@ -100,11 +108,7 @@ VKAPI_ATTR VkResult VKAPI_CALL createDevice(VkPhysicalDevice physical, const VkD
 }
 
 VKAPI_ATTR void VKAPI_CALL destroyDevice(VkDevice device, const VkAllocationCallbacks* allocator) {
-    const Device d = deviceOf(device);
-    {
-        std::lock_guard<std::mutex> guard(lock);
-        devices.erase(keyOf(device));
-    }
+    const Device d = removed(devices, device);
     if (d.destroy) d.destroy(device, allocator);
 }
 

@@ -38,7 +38,7 @@ LiveMarkerCleaner::LiveMarkerCleaner(int columns, const CleaningOptions& options
     nan(m_snapshot, columns * m_k);
     m_lastFrame.assign(columns, 0), m_previousFrame.assign(columns, 0), m_beforeLastFrame.assign(columns, 0), m_thirdLastFrame.assign(columns, 0);
     m_rejectRun.assign(columns, 0), m_frozenRun.assign(columns, 0), m_settleRun.assign(columns, 0);
-    m_frozenPath.assign(columns, 0.0), m_step.assign(columns, 0.0), m_jitterSum.assign(columns, 0.0);
+    m_frozenPath.assign(columns, 0.0), m_jitterSum.assign(columns, 0.0);
     m_jumps.assign(columns, 0), m_frozenNow.assign(columns, 0);
     m_jitterCount.assign(columns, 0);
     if (reference && reference->rows() == columns && !reference->hasNaN()) findNeighbours(*reference);
@@ -97,8 +97,7 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
         if (m_frozenNow[i] || missingRow(markers, i) || missingRow(m_last, i) || static_cast<int64_t>(frame) - m_lastFrame[i] > m_options.maxFaultFrames)
             continue;
         m_median.row(i) = neighbourMotion(i, markers, m_snapshot, true).transpose();
-        m_step[i] = (markers.row(i) - m_last.row(i) - m_median.row(i)).norm();
-        m_jumps[i] = m_step[i] > m_jump;
+        m_jumps[i] = (markers.row(i) - m_last.row(i) - m_median.row(i)).norm() > m_jump;
     }
     // Two rows that jump, and would not with their samples exchanged, swapped labels.
     for (int a = 0; a < m_columns; ++a) {

@@ -57,7 +57,7 @@ private:
     Eigen::MatrixX3d m_median;            // each row's neighbours' motion this frame
     std::vector<int32_t> m_lastFrame, m_previousFrame;
     std::vector<int> m_rejectRun, m_frozenRun, m_settleRun;
-    std::vector<double> m_frozenPath, m_step;
+    std::vector<double> m_frozenPath;
     std::vector<char> m_jumps, m_frozenNow;
     // Jitter (the mean of third differences, the whole-take cleaner's median): each row's
     // believed samples before its last, and the running sums.

@@ -26,7 +26,7 @@ struct LiveCounts {
     long stale = 0;  ///< frames that arrived in a burst behind a newer one: never applied
 };
 
-/// The most datagrams acceptNewest() takes at once: a flood cannot hold the caller longer.
+/// The most datagrams receive() takes at once: a flood cannot hold the caller longer.
 constexpr int kMaxBurst = 1024;
 
 class LiveSession {
