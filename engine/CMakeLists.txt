@@ -17,8 +17,10 @@ add_library(facedrive_engine STATIC
   src/numerics/sparse_cholesky.cpp
   src/mesh/cotan_operators.cpp
   src/mesh/mesh_check.cpp
+  src/mesh/mesh_simplification.cpp
   src/mesh/mesh_topology.cpp
   src/mesh/obj_reader.cpp
+  src/mesh/prolongation.cpp
   src/mesh/seams.cpp
   src/mesh/surface_query.cpp
   src/geodesics/geodesics.cpp

@@ -32,6 +32,7 @@ add_executable(facedrive_engine_tests
   engine/capture/rig_fitting_test.cpp
   engine/capture/rigid_markers_test.cpp
   engine/precompute/biharmonic_weights_test.cpp
+  engine/precompute/multilevel_test.cpp
   engine/precompute/blendshape_rig_test.cpp
   engine/precompute/pbw_weights_test.cpp
   engine/precompute/rbf_system_test.cpp
@@ -46,7 +47,9 @@ add_executable(facedrive_engine_tests
   engine/io/point_cache_test.cpp
   engine/io/rig_file_test.cpp
   engine/mesh/mesh_check_test.cpp
+  engine/mesh/mesh_simplification_test.cpp
   engine/mesh/obj_reader_test.cpp
+  engine/mesh/prolongation_test.cpp
   engine/mesh/seams_test.cpp
   engine/numerics/rigid_alignment_test.cpp
 )
@@ -63,6 +66,7 @@ if(TARGET facedrive)
     cli/cli_animate_test.cpp
     cli/cli_cleaning_test.cpp
     cli/cli_bake_test.cpp
+    cli/cli_progress_test.cpp
     cli/cli_blender_test.cpp
     cli/cli_blendshapes_test.cpp
     cli/cli_bad_input_test.cpp

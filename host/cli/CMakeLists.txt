@@ -23,6 +23,7 @@ add_executable(facedrive
   deformation_options.cpp
   gltf_options.cpp
   machine_rates.cpp
+  precompute_progress.cpp
   rig_input.cpp
   stop_signal.cpp
 )

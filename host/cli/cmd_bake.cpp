@@ -6,6 +6,7 @@
 #include <facedrive/io/rig_baking.h>
 #include "commands.h"
 #include "deformation_options.h"
+#include "precompute_progress.h"
 
 namespace fd::cli {
 namespace {
@@ -18,7 +19,7 @@ struct BakeArgs {
 };
 
 int runBake(const BakeArgs& args) {
-    auto report = bakeRig(args.rig, args.mesh, args.deformation.precompute, args.methods, args.out);
+    auto report = bakeRig(args.rig, args.mesh, args.deformation.precompute, args.methods, args.out, terminalProgress());
     if (!report) return reportError(report.error());
     if (!args.quiet) {
         const RigTimings& t = report->timings;

@@ -15,6 +15,7 @@
 #include <facedrive/standalone/standalone_device.h>
 #include <facedrive/toolkit/demo_basis.h>
 #include <facedrive/toolkit/demo_face.h>
+#include <facedrive/toolkit/motion_difference.h>
 #include <facedrive/toolkit/peak_memory.h>
 #include "bench_faces.h"
 #include "commands.h"
@@ -22,6 +23,7 @@
 #include "frame_work.h"
 #include "json_text.h"
 #include "machine_rates.h"
+#include "precompute_progress.h"
 #include "rig_input.h"
 
 namespace fd::cli {
@@ -30,11 +32,41 @@ namespace {
 /// `"precompute_s":{...},` of a rig whose precompute ran, else nothing.
 std::string precomputeJson(const std::optional<RigTimings>& t) {
     if (!t) return "";
-    char text[320];
-    std::snprintf(text, sizeof text,
-                  "\"precompute_s\":{\"geodesics\":%.3f,\"pbw\":%.3f,\"rbf\":%.4f,\"biharmonic\":%.3f,\"biharmonic_assemble\":%.3f,"
-                  "\"biharmonic_factorise\":%.3f,\"biharmonic_solve\":%.3f,\"tables\":%.3f},",
-                  t->geodesics, t->pbw, t->rbf, t->biharmonic, t->biharmonicParts.assemble, t->biharmonicParts.factorise, t->biharmonicParts.solve, t->tables);
+    char text[400];
+    std::snprintf(
+        text, sizeof text,
+        "\"solved_points\":%d,\"precompute_s\":{\"coarsen\":%.3f,\"geodesics\":%.3f,\"pbw\":%.3f,\"rbf\":%.4f,\"biharmonic\":%.3f,\"biharmonic_assemble\":%.3f,"
+        "\"biharmonic_factorise\":%.3f,\"biharmonic_solve\":%.3f,\"tables\":%.3f},",
+        t->solvedPoints, t->coarsen, t->geodesics, t->pbw, t->rbf, t->biharmonic, t->biharmonicParts.assemble, t->biharmonicParts.factorise,
+        t->biharmonicParts.solve, t->tables);
+    return text;
+}
+
+/// --against-full: the face's motion from `rig` against a rig of the same face solved at
+/// full resolution, on random feature displacements of 2% of the face's size (the
+/// benchmark's frames). One line of text, or of JSON.
+std::string compareWithFull(const Mesh& mesh, const Rig& rig, PrecomputeSettings settings, DeformationMethod method, bool json) {
+    settings.coarseVertices = 0;
+    auto full = Rig::build(mesh, rig.runtime.features, rigOptions(settings, {method, DeformationMethod::Hybrid, DeformationMethod::Pbw}));
+    if (!full) return "against the full solve: " + full.error().message;
+    std::srand(7);
+    std::vector<Eigen::MatrixX3d> targets;
+    const double scale = 0.02 * boundingBoxDiagonal(mesh.vertices);
+    for (int k = 0; k < 8; ++k) targets.push_back(full->runtime.featureRest + scale * Eigen::MatrixX3d::Random(rig.runtime.featureCount(), 3));
+    const auto differs = [&](DeformationMethod m) {
+        return rig.runtime.supports(m) ? toolkit::motionDifference(rig.runtime, full->runtime, targets, m) : -1.0;
+    };
+    const double biharmonic = differs(DeformationMethod::Biharmonic), hybrid = differs(DeformationMethod::Hybrid), pbw = differs(DeformationMethod::Pbw);
+    char text[400];
+    if (json)
+        std::snprintf(text, sizeof text,
+                      "{\"against_full\":{\"vertices\":%d,\"solved_points\":%d,\"full_precompute_s\":%.3f,\"biharmonic\":%.5f,\"hybrid\":%.5f,\"pbw\":%.5f}}",
+                      rig.runtime.mesh.vertexCount(), rig.timings.solvedPoints, full->timings.total(), biharmonic, hybrid, pbw);
+    else
+        std::snprintf(text, sizeof text,
+                      "against the full solve of %d points (precompute %.1f s): solved on %d, the face's motion differs by biharmonic %.5f, hybrid %.5f, pbw "
+                      "%.5f (docs/MULTILEVEL.md; -1: not built)",
+                      rig.runtime.mesh.vertexCount(), full->timings.total(), rig.timings.solvedPoints, biharmonic, hybrid, pbw);
     return text;
 }
 
@@ -44,6 +76,8 @@ struct BenchArgs {
     std::string features = "60";
     std::string method = methodName(kDefaultMethod);  // as animate's, on a rig without blendshapes
     int shapes = 52;                                  // the procedural basis of the blendshape methods
+    int coarseVertices = kDefaultCoarseVertices;
+    bool againstFull = false;  // the simplified solve measured against the full one
     int frames = 50;
     int threads = 0;  // 0: OpenMP's default
     bool noNormals = false;
@@ -184,6 +218,7 @@ int runBench(const BenchArgs& args) {
     if (args.threads > 0) omp_set_num_threads(args.threads);
     const int threads = omp_get_max_threads();
     std::vector<std::pair<std::string, LoadedRig>> rigs;  // (label, rig) per configuration
+    std::vector<std::string> comparisons;                 // --against-full, per configuration
     if (!args.rig.empty()) {
         auto rig = loadRigInput(args.rig, args.mesh, DeformationArgs{}, {method});
         if (!rig) return reportError(rig.error());
@@ -195,9 +230,14 @@ int runBench(const BenchArgs& args) {
                 // Shapes as local as a face's own: on the Face Cap head a shape's table has
                 // entries in 30% of the blocks; bumps of radius 0.1 give about as many.
                 const BlendshapeSet basis = toolkit::makeDemoBasis(face.mesh, args.shapes, 0.1);
-                auto rig = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, n), rigOptions(PrecomputeSettings{}, {method}),
-                                      usesBlendshapes(method) ? &basis : nullptr);
+                PrecomputeSettings settings;
+                settings.coarseVertices = args.coarseVertices;
+                if (auto checked = checkPrecomputeSettings(settings); !checked) return reportError(checked.error());
+                RigOptions options = rigOptions(settings, {method});
+                options.progress = terminalProgress();
+                auto rig = Rig::build(face.mesh, toolkit::spreadFeatures(face.mesh, n), options, usesBlendshapes(method) ? &basis : nullptr);
                 if (!rig) return reportError(rig.error());
+                if (args.againstFull) comparisons.push_back(compareWithFull(face.mesh, *rig, settings, method, args.json));
                 rigs.emplace_back("procedural face", LoadedRig{{}, std::move(rig->runtime), rig->timings, std::nullopt, rig->timings.total()});
             }
     }
@@ -211,8 +251,8 @@ int runBench(const BenchArgs& args) {
     std::vector<std::string> roofline;  // one line per CPU configuration, printed after the table
     std::vector<std::string> solves;    // the blendshape methods' solve, one line per configuration
     if (!args.json) {
-        std::printf("precompute (s): %-28s %9s %8s %11s %10s %8s %8s %10s %26s %8s\n", "mesh", "vertices", "features", "mesh checks", "geodesics", "PBW", "RBF",
-                    "biharmonic", "(assemble factorise solve)", "tables");
+        std::printf("precompute (s): %-28s %9s %8s %11s %9s %9s %10s %8s %8s %10s %26s %8s\n", "mesh", "vertices", "features", "mesh checks", "solved on",
+                    "coarsen", "geodesics", "PBW", "RBF", "biharmonic", "(assemble factorise solve)", "tables");
         for (const auto& [label, loaded] : rigs) {
             const RigRuntime& rig = loaded.runtime;
             if (!loaded.precompute) {
@@ -226,11 +266,12 @@ int runBench(const BenchArgs& args) {
             const double checks = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
             const RigTimings& t = *loaded.precompute;
             const BiharmonicTimings& b = t.biharmonicParts;
-            std::printf("                %-28s %9d %8d %11.3f %10.3f %8.3f %8.4f %10.3f  (%8.3f %9.3f %5.3f) %8.3f%s\n", label.substr(0, 28).c_str(),
-                        rig.mesh.vertexCount(), rig.featureCount(), checks, t.geodesics, t.pbw, t.rbf, t.biharmonic, b.assemble, b.factorise, b.solve, t.tables,
-                        valid ? "" : " (mesh checks fail)");
+            std::printf("                %-28s %9d %8d %11.3f %9d %9.3f %10.3f %8.3f %8.4f %10.3f  (%8.3f %9.3f %5.3f) %8.3f%s\n", label.substr(0, 28).c_str(),
+                        rig.mesh.vertexCount(), rig.featureCount(), checks, t.solvedPoints, t.coarsen, t.geodesics, t.pbw, t.rbf, t.biharmonic, b.assemble,
+                        b.factorise, b.solve, t.tables, valid ? "" : " (mesh checks fail)");
         }
         std::printf("peak memory so far: %.0f MB\n", toolkit::peakResidentMb());
+        for (const std::string& line : comparisons) std::printf("%s\n", line.c_str());
         std::printf("\n%-7s %-52s %-7s %9s %8s %8s %12s %12s %12s %14s\n", "backend", "device", "method", "vertices", "features", "threads", "frame_ms_med",
                     "frame_ms_p95", "device_ms", "Mvertices/s");
     }
@@ -308,6 +349,8 @@ int runBench(const BenchArgs& args) {
         std::printf("\nCPU roofline (work counted from the loops, host/cli/frame_work.h; %% of the machine's measured rates):\n");
         for (const auto& line : roofline) std::printf("%s\n", line.c_str());
     }
+    if (args.json)
+        for (const std::string& line : comparisons) std::printf("%s\n", line.c_str());
     return 0;
 }
 
@@ -325,6 +368,12 @@ Command addBenchCommand(CLI::App& parent) {
     app->add_option("--shapes", a->shapes, "Blendshapes of the procedural faces' basis (the blendshape methods)")
         ->check(CLI::Range(1, 2048))
         ->capture_default_str();
+    app->add_option("--coarse-vertices", a->coarseVertices,
+                    "Solve geodesics and biharmonic weights of larger faces on a simplified copy of this many vertices (0: always at full resolution)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    app->add_flag("--against-full", a->againstFull,
+                  "Also run the precompute at full resolution and say how far the simplified copy's faces move from its (docs/MULTILEVEL.md)");
     app->add_option("--frames", a->frames, "Timed frames per configuration (after 3 warm-up frames)")->check(CLI::Range(1, 100000))->capture_default_str();
     app->add_option("--threads", a->threads, "CPU threads (default: OpenMP's, the core count)")->check(CLI::PositiveNumber);
     addRigInputOptions(app, a->rig, a->mesh, /*optional=*/true);

@@ -28,6 +28,10 @@ void addPrecomputeOptions(CLI::App* app, DeformationArgs& a) {
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str()
         ->each(given("--biharmonic-length"));
+    app->add_option("--coarse-vertices", a.precompute.coarseVertices,
+                    "Solve geodesics and biharmonic weights of a denser surface on a simplified copy of this many vertices (0: always at full resolution)")
+        ->capture_default_str()
+        ->each(given("--coarse-vertices"));
 }
 
 void addDeformationOptions(CLI::App* app, DeformationArgs& a) {

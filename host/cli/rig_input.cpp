@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include <facedrive/core/quoted_text.h>
+#include "precompute_progress.h"
 
 namespace fd::cli {
 
@@ -13,7 +14,9 @@ void addRigInputOptions(CLI::App* app, std::string& rig, std::string& mesh, bool
 }
 
 Result<LoadedRig> loadRigInput(const std::string& rig, const std::string& mesh, const DeformationArgs& args, const std::vector<DeformationMethod>& methods) {
-    auto loaded = loadRig(rig, rigOptions(args.precompute, methods), mesh);
+    RigOptions options = rigOptions(args.precompute, methods);
+    options.progress = terminalProgress();
+    auto loaded = loadRig(rig, options, mesh);
     if (!loaded) return loaded.error();
     if (loaded->bakedWith) {
         if (!args.precomputeGiven.empty())

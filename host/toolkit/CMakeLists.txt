@@ -8,6 +8,7 @@ add_library(facedrive_toolkit STATIC
   src/demo_face.cpp
   src/fidelity.cpp
   src/leave_one_out.cpp
+  src/motion_difference.cpp
   src/option_words.cpp
   src/peak_memory.cpp
   src/procedural_mesh.cpp

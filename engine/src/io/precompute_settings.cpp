@@ -29,6 +29,9 @@ Result<void> checkPrecomputeSettings(const PrecomputeSettings& s) {
     if (auto ok = checkOneOf("grbfKernel", s.grbfKernel, {"multiquadric", "inverse-multiquadric"}); !ok) return ok;
     if (!(s.biharmonicLength >= 0) || !std::isfinite(s.biharmonicLength))
         return makeOptionError(ErrorCode::InvalidInput, "biharmonicLength", "the screening length must be a finite length >= 0 (0: automatic)");
+    if (s.coarseVertices != 0 && s.coarseVertices < kMinimumCoarseVertices)
+        return makeOptionError(ErrorCode::InvalidInput, "coarseVertices",
+                               "a simplified copy needs at least " + std::to_string(kMinimumCoarseVertices) + " vertices (0: always at full resolution)");
     return {};
 }
 
@@ -38,19 +41,23 @@ RigOptions rigOptions(const PrecomputeSettings& s, const std::vector<Deformation
     o.pbw.reading = s.pbwWeights == "sin" ? PbwWeightReading::Sin : PbwWeightReading::Cos;
     o.grbfKernel = s.grbfKernel == "inverse-multiquadric" ? RadialKernel::InverseMultiquadric : RadialKernel::Multiquadric;
     o.biharmonic.screeningLength = s.biharmonicLength;
+    o.coarseVertices = s.coarseVertices;
     o.buildGrbf = uses(methods, DeformationMethod::Grbf);
     o.buildBiharmonic = uses(methods, DeformationMethod::Biharmonic) || uses(methods, DeformationMethod::Blendshapes);  // the blendshapes' residual
     return o;
 }
 
-std::string precomputeText(const PrecomputeSettings& s, const std::vector<DeformationMethod>& methods, std::optional<double> biharmonicLength) {
+std::string precomputeText(const PrecomputeSettings& s, const std::vector<DeformationMethod>& methods, const Rig& rig) {
     std::string text = "geodesics " + s.geodesics + ", pbw-weights " + s.pbwWeights;
     if (uses(methods, DeformationMethod::Grbf)) text += ", grbf-kernel " + s.grbfKernel;
-    if (biharmonicLength) {
+    if (rig.biharmonicScreeningLength) {
         char length[32];
-        std::snprintf(length, sizeof length, "%.6g", *biharmonicLength);
+        std::snprintf(length, sizeof length, "%.6g", *rig.biharmonicScreeningLength);
         text += std::string(", biharmonic-length ") + length + (s.biharmonicLength > 0 ? "" : " (automatic)");
     }
+    text += ", coarse-vertices " + std::to_string(s.coarseVertices);
+    if (rig.timings.solvedPoints < rig.surfacePoints.pointCount())
+        text += " (solved on " + std::to_string(rig.timings.solvedPoints) + " of " + std::to_string(rig.surfacePoints.pointCount()) + " points)";
     text += "; methods";
     for (DeformationMethod m : methods) text += std::string(" ") + methodName(m);
     return text;

@@ -9,7 +9,7 @@
 namespace fd {
 
 Result<BakeReport> bakeRig(const std::string& rigPath, const std::string& meshPath, const PrecomputeSettings& settings, const std::string& methodText,
-                           const std::string& outPath) {
+                           const std::string& outPath, std::function<void(const PrecomputeProgress&)> progress) {
     auto methods = parseMethodList(methodText);
     if (!methods) return methods.error();
     if (auto checked = checkPrecomputeSettings(settings); !checked) return checked.error();
@@ -23,10 +23,12 @@ Result<BakeReport> bakeRig(const std::string& rigPath, const std::string& meshPa
             return makeOptionError(ErrorCode::InvalidInput, "method",
                                    rigPath + " names no blendshapes for method " + methodName(m) + " (its rig file needs a \"blendshapes\" entry)");
     if (file->blendshapesPath.empty()) std::erase_if(*methods, [](DeformationMethod m) { return usesBlendshapes(m); });  // all: those it has
-    auto rig = buildRigFromFile(*file, rigOptions(settings, *methods));
+    RigOptions options = rigOptions(settings, *methods);
+    options.progress = std::move(progress);
+    auto rig = buildRigFromFile(*file, options);
     if (!rig) return rig.error();
     BakeReport report;
-    report.precompute = precomputeText(settings, *methods, rig->biharmonicScreeningLength);
+    report.precompute = precomputeText(settings, *methods, *rig);
     report.timings = rig->timings;
     report.vertices = rig->runtime.mesh.vertexCount();
     report.features = rig->runtime.featureCount();

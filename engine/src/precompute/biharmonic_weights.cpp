@@ -9,6 +9,7 @@
 
 #include <facedrive/mesh/cotan_operators.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/mesh/prolongation.h>
 #include <facedrive/numerics/sparse_cholesky.h>
 #include <facedrive/runtime/rbf_kernels.h>
 
@@ -33,10 +34,33 @@ void offerWeight(int* feature, double* weight, int candidate, double value) {
     if (std::abs(value) > std::abs(weight[smallest])) feature[smallest] = candidate, weight[smallest] = value;
 }
 
+/// The weights of `coarse` (#coarse x n, every feature's column) read at each fine
+/// vertex, the K of largest magnitude kept.
+void prolongWeights(const Eigen::MatrixXd& coarse, const Prolongation& toFiner, std::vector<int>& feature, std::vector<double>& weight) {
+    const int n = static_cast<int>(coarse.cols()), K = std::min(n, kBiharmonicWeightsPerVertex);
+    feature.assign(static_cast<size_t>(toFiner.fineCount()) * kBiharmonicWeightsPerVertex, 0);
+    weight.assign(feature.size(), 0.0);
+#pragma omp parallel
+    {
+        Eigen::RowVectorXd row(n);
+        std::vector<int> order(static_cast<size_t>(n));
+#pragma omp for schedule(static)
+        for (int v = 0; v < toFiner.fineCount(); ++v) {
+            const auto& c = toFiner.corners(v);
+            const auto& w = toFiner.weights(v);
+            row = w[0] * coarse.row(c[0]) + w[1] * coarse.row(c[1]) + w[2] * coarse.row(c[2]);
+            for (int i = 0; i < n; ++i) order[i] = i;
+            std::nth_element(order.begin(), order.begin() + (K - 1), order.end(), [&row](int a, int b) { return std::abs(row[a]) > std::abs(row[b]); });
+            const size_t slot = static_cast<size_t>(v) * kBiharmonicWeightsPerVertex;
+            for (int k = 0; k < K; ++k) feature[slot + k] = order[k], weight[slot + k] = row[order[k]];
+        }
+    }
+}
+
 }  // namespace
 
 Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std::vector<int>& featureVertices, const BiharmonicOptions& options,
-                                                     BiharmonicTimings* timings) {
+                                                     BiharmonicTimings* timings, const Prolongation* toFiner) {
     BiharmonicTimings spent;
     auto start = std::chrono::steady_clock::now();
     const auto lap = [&start](double& into) {
@@ -92,9 +116,17 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
     Qff.setFromTriplets(ff.begin(), ff.end());
     Qfc.setFromTriplets(fc.begin(), fc.end());
 
-    w.m_feature.assign(static_cast<size_t>(nv) * kBiharmonicWeightsPerVertex, 0);
-    w.m_weight.assign(static_cast<size_t>(nv) * kBiharmonicWeightsPerVertex, 0.0);
+    // Every column whole when they are carried to a finer mesh, else the K largest per vertex.
+    Eigen::MatrixXd columnsForFiner = toFiner ? Eigen::MatrixXd::Zero(nv, n) : Eigen::MatrixXd();
+    if (!toFiner) {
+        w.m_feature.assign(static_cast<size_t>(nv) * kBiharmonicWeightsPerVertex, 0);
+        w.m_weight.assign(static_cast<size_t>(nv) * kBiharmonicWeightsPerVertex, 0.0);
+    }
     for (Eigen::Index i = 0; i < n; ++i) {  // a feature vertex follows its feature exactly
+        if (toFiner) {
+            columnsForFiner(featureVertices[i], i) = 1.0;
+            continue;
+        }
         w.m_feature[static_cast<size_t>(featureVertices[i]) * kBiharmonicWeightsPerVertex] = static_cast<int>(i);
         w.m_weight[static_cast<size_t>(featureVertices[i]) * kBiharmonicWeightsPerVertex] = 1.0;
     }
@@ -111,6 +143,10 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
             const Eigen::MatrixXd columns = factor->solve(-Eigen::MatrixXd(Qfc.middleCols(first, width)));
             if (!columns.allFinite()) return makeError(ErrorCode::Singular, "biharmonic weights: the solve produced non-finite weights");
             energy.middleCols(first, width) += Qcf * columns;
+            if (toFiner) {
+                for (Eigen::Index r = 0; r < nf; ++r) columnsForFiner.row(freeVertices[r]).segment(first, width) = columns.row(r);
+                continue;
+            }
             for (Eigen::Index r = 0; r < nf; ++r) {
                 const size_t slot = static_cast<size_t>(freeVertices[r]) * kBiharmonicWeightsPerVertex;
                 for (Eigen::Index c = 0; c < width; ++c) offerWeight(&w.m_feature[slot], &w.m_weight[slot], static_cast<int>(first + c), columns(r, c));
@@ -118,6 +154,7 @@ Result<BiharmonicWeights> BiharmonicWeights::compute(const Mesh& mesh, const std
         }
     }
     w.m_energy = SubsetSolver(0.5 * (energy + energy.transpose()));  // symmetric up to rounding
+    if (toFiner) prolongWeights(columnsForFiner, *toFiner, w.m_feature, w.m_weight);
     lap(spent.solve);
     if (timings) *timings = spent;
     return w;

@@ -2,11 +2,14 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <unordered_map>
 
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/mesh/mesh_check.h>
+#include <facedrive/mesh/mesh_simplification.h>
 #include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/mesh/prolongation.h>
 #include <facedrive/precompute/rbf_system.h>
 
 namespace fd {
@@ -81,7 +84,52 @@ RigTables makeTables(const Rig& rig, const RbfSystem& global, const std::optiona
     return t;
 }
 
+int pointsToSolve(int points, const RigOptions& options) {
+    return options.coarseVertices > 0 && points > options.coarseVertices ? options.coarseVertices : points;
+}
+
+/// The stages' expected seconds here (docs/BENCHMARKS.md), for the fractions of progress.
+struct StageModel {
+    double seconds[7];  // coarsen, geodesics, pbw, rbf, biharmonic, tables, blendshapes
+    StageModel(int points, int solved, int features, const RigOptions& options, bool withBlendshapes) : seconds{} {
+        const double v = points, s = solved, n = features;
+        seconds[0] = solved < points ? 5.8e-6 * v : 0;
+        seconds[1] = 2.1e-5 * s * n / 60;
+        seconds[2] = 0.3e-6 * v;
+        seconds[4] = options.buildBiharmonic ? 6e-5 * s * std::sqrt(s / 1.2e5) : 0;
+        seconds[5] = 0.7e-6 * v;
+        seconds[6] = withBlendshapes ? 1e-6 * v : 0;
+    }
+    double fractionBefore(int stage) const {
+        double before = 0, all = 0;
+        for (int k = 0; k < 7; ++k) (k < stage ? before : all) += seconds[k];
+        return before / (before + all);
+    }
+};
+
+/// The precompute of a dense surface on a simplified copy of it (docs/MULTILEVEL.md).
+struct CoarseLevel {
+    SimplifiedMesh simplified;
+    std::vector<int> features;  ///< the features' points on the copy
+    Prolongation toSurface;
+};
+
+/// None where the copy fails the checks the precompute relies on: the surface is solved whole.
+std::optional<CoarseLevel> coarseLevel(const Mesh& surface, const std::vector<int>& features, int targetVertices) {
+    auto simplified = simplifyMesh(surface, targetVertices, features);
+    if (!simplified || !checkMesh(simplified->mesh)) return std::nullopt;
+    std::vector<int> coarseFeatures;
+    for (int v : features) coarseFeatures.push_back(simplified->coarseVertex[v]);
+    Prolongation toSurface(surface, *simplified);
+    return CoarseLevel{std::move(*simplified), std::move(coarseFeatures), std::move(toSurface)};
+}
+
 }  // namespace
+
+double estimatePrecomputeBytes(int points, int features, const RigOptions& options) {
+    const double solved = pointsToSolve(points, options);
+    return 31.2 * features * static_cast<double>(points) + 3730.0 * solved * std::pow(solved / 1e5, 0.07) + 30e6;
+}
 
 Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options, const BlendshapeSet* blendshapes) {
     if (auto valid = validateFeatures(mesh, features); !valid) return valid.error();
@@ -108,9 +156,26 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
         runtime.featureRest.row(i) = surface.vertices.row(vertices.back());
     }
 
+    const StageModel model(surface.vertexCount(), pointsToSolve(surface.vertexCount(), options), n, options, blendshapes != nullptr);
+    const auto stage = [&](int index, const char* name) {
+        if (options.progress)
+            options.progress({index < 7 ? model.fractionBefore(index) : 1.0, name, surface.vertexCount(), pointsToSolve(surface.vertexCount(), options),
+                              estimatePrecomputeBytes(surface.vertexCount(), n, options)});
+    };
+    stage(0, "simplifying");
     auto start = Clock::now();
-    auto geodesics = computeGeodesics(surface, vertices, options.geodesics);
+    std::optional<CoarseLevel> coarse;
+    if (options.coarseVertices > 0 && surface.vertexCount() > options.coarseVertices) coarse = coarseLevel(surface, vertices, options.coarseVertices);
+    const Mesh& solved = coarse ? coarse->simplified.mesh : surface;
+    const std::vector<int>& solvedFeatures = coarse ? coarse->features : vertices;
+    rig.timings.solvedPoints = solved.vertexCount();
+    rig.timings.coarsen = secondsSince(start);
+
+    stage(1, "geodesics");
+    start = Clock::now();
+    auto geodesics = computeGeodesics(solved, solvedFeatures, options.geodesics);
     if (!geodesics) return geodesics.error();
+    if (coarse) *geodesics = coarse->toSurface.apply(*geodesics);
     runtime.featureGeodesics.resize(n, n);
     for (int i = 0; i < n; ++i) runtime.featureGeodesics.row(i) = geodesics->row(vertices[i]);
     if (points.hasSeams()) {
@@ -121,6 +186,7 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     }
     rig.timings.geodesics = secondsSince(start);
 
+    stage(2, "PBW weights");
     start = Clock::now();
     if (points.hasSeams()) {
         const PbwTable perPoint = computePbwWeights(surface, vertices, geodesicsOnSurface(rig), options.pbw);
@@ -133,6 +199,7 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     }
     rig.timings.pbw = secondsSince(start);
 
+    stage(3, "RBF systems");
     start = Clock::now();
     const Eigen::MatrixXd euclidean = pairwiseDistances(runtime.featureRest);
     auto global = RbfSystem::create(euclidean, nearestNeighborRadii(euclidean), RadialKernel::Multiquadric);
@@ -154,8 +221,10 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
 
     std::optional<BiharmonicWeights> biharmonic;
     if (options.buildBiharmonic) {
+        stage(4, "biharmonic weights");
         start = Clock::now();
-        auto weights = BiharmonicWeights::compute(surface, vertices, options.biharmonic, &rig.timings.biharmonicParts);
+        auto weights =
+            BiharmonicWeights::compute(solved, solvedFeatures, options.biharmonic, &rig.timings.biharmonicParts, coarse ? &coarse->toSurface : nullptr);
         if (!weights) return weights.error();
         if (points.hasSeams()) weights->spreadToVertices(points);
         runtime.biharmonicEnergy = weights->energy();
@@ -164,16 +233,19 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
         rig.timings.biharmonic = secondsSince(start);
     }
 
+    stage(5, "tables");
     start = Clock::now();
     runtime.tables = makeTables(rig, *global, grbf, biharmonic);
     rig.timings.tables = secondsSince(start);
     if (blendshapes) {
+        stage(6, "blendshapes");
         start = Clock::now();
         auto report = addBlendshapes(runtime, points, *blendshapes);
         if (!report) return report.error();
         rig.blendshapes = std::move(*report);
         rig.timings.blendshapes = secondsSince(start);
     }
+    stage(7, "done");
     return rig;
 }
 

@@ -25,7 +25,7 @@ from typing import Dict, List, Mapping, Optional, Sequence, Tuple, Union
 import numpy as np
 
 from . import _facedrive
-from ._facedrive import Error
+from ._facedrive import COARSE_VERTICES, Error
 
 __version__: str = _facedrive.__version__
 Error.__module__ = "facedrive"  # raised as facedrive.Error
@@ -37,7 +37,11 @@ __all__ = [
     "Error", "Mesh", "Capture", "Blendshapes", "PointCache", "Weights", "RigReport", "TransferReport", "BakeReport", "Rig",
     "Animation", "Animator", "Fidelity", "read_mesh", "read_capture", "write_capture", "read_blendshapes",
     "read_point_cache", "read_weights", "rig", "transfer", "bake", "load_rig", "animate", "compare_with_truth", "METHODS",
+    "COARSE_VERTICES",
 ]
+
+#: COARSE_VERTICES: a head of more surface points has its precompute solved on a
+#: simplified copy of this many (the default of bake's and load_rig's coarse_vertices).
 
 #: Every deformation method's name.
 METHODS: Tuple[str, ...] = ("biharmonic", "hybrid", "pbw", "rbf", "grbf", "blendshapes", "blendshapes-only")
@@ -271,11 +275,13 @@ def rig(mesh: PathLike, mocap: PathLike, out: PathLike, *, blendshapes: Optional
 
 def bake(rig: PathLike, out: PathLike, *, mesh: Optional[PathLike] = None, methods: Union[str, Sequence[str]] = "all",
          geodesics: str = "marching", pbw_weights: str = "cos", grbf_kernel: str = "multiquadric",
-         biharmonic_length: float = 0.0) -> BakeReport:
+         biharmonic_length: float = 0.0, coarse_vertices: int = COARSE_VERTICES) -> BakeReport:
     """Runs a rig file's precompute once and writes a baked rig (.fdrig) to `out`, as
-    `facedrive bake` does (the same bytes)."""
+    `facedrive bake` does (the same bytes). `coarse_vertices`: a denser head is solved on
+    a simplified copy of this many vertices (0: always at full resolution)."""
     d = _facedrive.bake(_path(rig), _path(out), mesh=_path(mesh), methods=_joined(methods), geodesics=geodesics,
-                        pbw_weights=pbw_weights, grbf_kernel=grbf_kernel, biharmonic_length=biharmonic_length)
+                        pbw_weights=pbw_weights, grbf_kernel=grbf_kernel, biharmonic_length=biharmonic_length,
+                        coarse_vertices=coarse_vertices)
     return BakeReport(**d)
 
 
@@ -317,13 +323,13 @@ class Rig:
 
 def load_rig(path: PathLike, *, mesh: Optional[PathLike] = None, methods: Union[None, str, Sequence[str]] = None,
              geodesics: str = "marching", pbw_weights: str = "cos", grbf_kernel: str = "multiquadric",
-             biharmonic_length: float = 0.0) -> Rig:
+             biharmonic_length: float = 0.0, coarse_vertices: int = COARSE_VERTICES) -> Rig:
     """A rig file (JSON; its precompute runs now) or a baked rig (.fdrig, loaded as it is).
     `methods`: whose tables to build (default: every method but grbf); `mesh` replaces a
     rig file's mesh, or is checked against a baked rig's."""
     return Rig(_facedrive.load_rig(_path(path), mesh=_path(mesh), methods=_joined(methods), geodesics=geodesics,
                                    pbw_weights=pbw_weights, grbf_kernel=grbf_kernel,
-                                   biharmonic_length=biharmonic_length))
+                                   biharmonic_length=biharmonic_length, coarse_vertices=coarse_vertices))
 
 
 def _rig_handle(rig: Union[Rig, PathLike]) -> "_facedrive.Rig":

@@ -3,6 +3,7 @@
 from typing import Any, Dict, List, Optional, Tuple
 
 __version__: str
+COARSE_VERTICES: int
 
 class Error(RuntimeError): ...
 
@@ -21,9 +22,9 @@ def rig(mesh: str, mocap: str, out: str, blendshapes: str = ..., template: str =
 def transfer(template: str, mesh: str, out: str, template_blendshapes: str = ..., landmarks: List[Tuple[int, int]] = ...,
              reach: float = ...) -> Dict[str, Any]: ...
 def bake(rig: str, out: str, mesh: str = ..., methods: str = ..., geodesics: str = ..., pbw_weights: str = ..., grbf_kernel: str = ...,
-         biharmonic_length: float = ...) -> Dict[str, Any]: ...
+         biharmonic_length: float = ..., coarse_vertices: int = ...) -> Dict[str, Any]: ...
 def load_rig(path: str, mesh: str = ..., methods: str = ..., geodesics: str = ..., pbw_weights: str = ..., grbf_kernel: str = ...,
-             biharmonic_length: float = ...) -> Rig: ...
+             biharmonic_length: float = ..., coarse_vertices: int = ...) -> Rig: ...
 
 class Rig:
     path: str

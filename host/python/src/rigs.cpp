@@ -111,16 +111,18 @@ py::dict transfer(const std::string& templatePath, const std::string& mesh, cons
     return transferDict(unwrap(std::move(report)));
 }
 
-PrecomputeSettings settingsFrom(const std::string& geodesics, const std::string& pbwWeights, const std::string& grbfKernel, double biharmonicLength) {
+PrecomputeSettings settingsFrom(const std::string& geodesics, const std::string& pbwWeights, const std::string& grbfKernel, double biharmonicLength,
+                                int coarseVertices) {
     PrecomputeSettings s;
     s.geodesics = geodesics, s.pbwWeights = pbwWeights, s.grbfKernel = grbfKernel, s.biharmonicLength = biharmonicLength;
+    s.coarseVertices = coarseVertices;
     unwrap(checkPrecomputeSettings(s));
     return s;
 }
 
 py::dict bake(const std::string& rig, const std::string& out, const std::string& mesh, const std::string& methods, const std::string& geodesics,
-              const std::string& pbwWeights, const std::string& grbfKernel, double biharmonicLength) {
-    const PrecomputeSettings settings = settingsFrom(geodesics, pbwWeights, grbfKernel, biharmonicLength);
+              const std::string& pbwWeights, const std::string& grbfKernel, double biharmonicLength, int coarseVertices) {
+    const PrecomputeSettings settings = settingsFrom(geodesics, pbwWeights, grbfKernel, biharmonicLength, coarseVertices);
     Result<BakeReport> report = [&] {
         py::gil_scoped_release release;
         return bakeRig(rig, mesh, settings, methods, out);
@@ -135,8 +137,8 @@ py::dict bake(const std::string& rig, const std::string& out, const std::string&
 }
 
 RigHandle loadRigFrom(const std::string& path, const std::string& mesh, const std::string& methods, const std::string& geodesics, const std::string& pbwWeights,
-                      const std::string& grbfKernel, double biharmonicLength) {
-    const PrecomputeSettings settings = settingsFrom(geodesics, pbwWeights, grbfKernel, biharmonicLength);
+                      const std::string& grbfKernel, double biharmonicLength, int coarseVertices) {
+    const PrecomputeSettings settings = settingsFrom(geodesics, pbwWeights, grbfKernel, biharmonicLength, coarseVertices);
     const std::vector<DeformationMethod> list = methods.empty() ? std::vector<DeformationMethod>{kDefaultMethod} : unwrap(parseMethodList(methods));
     Result<LoadedRig> loaded = [&] {
         py::gil_scoped_release release;
@@ -162,10 +164,10 @@ void bindRigs(py::module_& m) {
           "Carries a template's blendshapes onto a head as `facedrive transfer` does and returns its report");
     m.def("bake", &bake, py::arg("rig"), py::arg("out"), py::arg("mesh") = "", py::arg("methods") = "all", py::arg("geodesics") = "marching",
           py::arg("pbw_weights") = "cos", py::arg("grbf_kernel") = "multiquadric", py::arg("biharmonic_length") = 0.0,
-          "Bakes a rig file as `facedrive bake` does");
+          py::arg("coarse_vertices") = kDefaultCoarseVertices, "Bakes a rig file as `facedrive bake` does");
     m.def("load_rig", &loadRigFrom, py::arg("path"), py::arg("mesh") = "", py::arg("methods") = "", py::arg("geodesics") = "marching",
           py::arg("pbw_weights") = "cos", py::arg("grbf_kernel") = "multiquadric", py::arg("biharmonic_length") = 0.0,
-          "A rig file (its precompute runs now) or a baked rig");
+          py::arg("coarse_vertices") = kDefaultCoarseVertices, "A rig file (its precompute runs now) or a baked rig");
     py::class_<RigHandle>(m, "Rig", "A loaded rig: its mesh, features, basis and precomputed tables")
         .def_property_readonly("path", [](const RigHandle& r) { return r.file().path; })
         .def_property_readonly("units", [](const RigHandle& r) { return r.file().units; })

@@ -25,6 +25,7 @@ std::string optionWords(const std::string& option) {
                                                              {"pbwWeights", "pbw-weights"},
                                                              {"grbfKernel", "grbf-kernel"},
                                                              {"biharmonicLength", "biharmonic-length"},
+                                                             {"coarseVertices", "coarse-vertices"},
                                                              {"templatePath", "template"},
                                                              {"clean", "clean"},
                                                              {"spikeMm", "clean-spike"},

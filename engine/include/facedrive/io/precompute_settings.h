@@ -14,10 +14,11 @@
 namespace fd {
 
 struct PrecomputeSettings {
-    std::string geodesics = "marching";       ///< marching (exact unfolding) or heat
-    std::string pbwWeights = "cos";           ///< cos or sin (the paper's literal reading)
-    std::string grbfKernel = "multiquadric";  ///< multiquadric or inverse-multiquadric
-    double biharmonicLength = 0.0;            ///< screening length in rig units; 0: automatic
+    std::string geodesics = "marching";           ///< marching (exact unfolding) or heat
+    std::string pbwWeights = "cos";               ///< cos or sin (the paper's literal reading)
+    std::string grbfKernel = "multiquadric";      ///< multiquadric or inverse-multiquadric
+    double biharmonicLength = 0.0;                ///< screening length in rig units; 0: automatic
+    int coarseVertices = kDefaultCoarseVertices;  ///< solve denser surfaces on a copy this size; 0: never
 };
 
 /// Checks every setting's value; an error names the field (Error::option).
@@ -27,9 +28,10 @@ Result<void> checkPrecomputeSettings(const PrecomputeSettings& settings);
 /// built when one of `methods` needs them.
 RigOptions rigOptions(const PrecomputeSettings& settings, const std::vector<DeformationMethod>& methods);
 
-/// The settings as a baked rig records them: "geodesics marching, pbw-weights cos,
-/// biharmonic-length 1.2 (automatic); methods hybrid biharmonic".
-std::string precomputeText(const PrecomputeSettings& settings, const std::vector<DeformationMethod>& methods, std::optional<double> biharmonicLength);
+/// The settings as a baked rig records them, with what `rig` made of the automatic ones:
+/// "geodesics marching, pbw-weights cos, biharmonic-length 1.2 (automatic), coarse-vertices
+/// 120000 (solved on 120000 of 995804 points); methods hybrid biharmonic".
+std::string precomputeText(const PrecomputeSettings& settings, const std::vector<DeformationMethod>& methods, const Rig& rig);
 
 /// "all" or method names, comma-separated (option `method` in errors).
 Result<std::vector<DeformationMethod>> parseMethodList(const std::string& text);

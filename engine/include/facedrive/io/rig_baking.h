@@ -21,8 +21,9 @@ struct BakeReport {
 
 /// Bakes the rig file at `rigPath` (its mesh replaced by `meshPath` when given) with the
 /// tables of `methods` ("all", or names comma-separated: parseMethodList; "all" takes
-/// the blendshape methods only where the rig names a basis) into `outPath`, atomically.
+/// the blendshape methods only where the rig names a basis) into `outPath`, atomically;
+/// `progress` as RigOptions::progress.
 Result<BakeReport> bakeRig(const std::string& rigPath, const std::string& meshPath, const PrecomputeSettings& settings, const std::string& methods,
-                           const std::string& outPath);
+                           const std::string& outPath, std::function<void(const PrecomputeProgress&)> progress = {});
 
 }  // namespace fd

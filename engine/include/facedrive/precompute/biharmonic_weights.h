@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include <facedrive/core/result.h>
+#include <facedrive/mesh/prolongation.h>
 #include <facedrive/mesh/seams.h>
 #include <facedrive/runtime/mesh.h>
 #include <facedrive/runtime/rig_tables.h>
@@ -31,7 +32,7 @@ struct BiharmonicOptions {
 struct BiharmonicTimings {
     double assemble = 0;   ///< the energy matrix and its split into free and feature vertices
     double factorise = 0;  ///< the sparse Cholesky factorisation of the free block
-    double solve = 0;      ///< a weight column per feature, and the features' energy
+    double solve = 0;      ///< a weight column per feature, the features' energy, and the carrying to a finer mesh
 };
 
 class BiharmonicWeights {
@@ -39,9 +40,11 @@ public:
     /// Factorises the discrete energy (cotangent Laplacian L, lumped mass M:
     /// L M^-1 L + M / l^4) on the vertices that are not features and solves for one
     /// weight column per feature. Needs at least one feature per connected component
-    /// when l is infinite.
+    /// when l is infinite. With `toFiner`, `mesh` is a simplified mesh and the weights
+    /// are read at the vertices of the fine one it was made from (whose feature vertices
+    /// are coarse vertices, so they keep weight 1 on their feature).
     static Result<BiharmonicWeights> compute(const Mesh& mesh, const std::vector<int>& featureVertices, const BiharmonicOptions& options,
-                                             BiharmonicTimings* timings = nullptr);
+                                             BiharmonicTimings* timings = nullptr, const Prolongation* toFiner = nullptr);
 
     /// #V x K feature indices and weights, row-major; unused slots are feature 0 with weight 0.
     const std::vector<int>& feature() const { return m_feature; }
