@@ -29,6 +29,7 @@ add_library(facedrive_engine STATIC
   src/precompute/biharmonic_weights.cpp
   src/precompute/deformation_transfer.cpp
   src/precompute/blendshape_rig.cpp
+  src/precompute/coarse_level.cpp
   src/precompute/pbw_weights.cpp
   src/precompute/rbf_system.cpp
   src/precompute/rig.cpp

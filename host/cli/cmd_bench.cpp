@@ -42,32 +42,57 @@ std::string precomputeJson(const std::optional<RigTimings>& t) {
     return text;
 }
 
+/// Feature targets of 8 frames: `scale` (2% of the face's size) of independent random
+/// displacements per feature, or of smooth random fields over the face (three plane waves
+/// per axis, a third of its size long), as a face moves.
+std::vector<Eigen::MatrixX3d> benchTargets(const Eigen::MatrixX3d& rest, double diagonal, bool smooth) {
+    std::srand(7);
+    const double scale = 0.02 * diagonal, wavenumber = 2 * 3.14159265358979 / (diagonal / 3);
+    std::vector<Eigen::MatrixX3d> targets;
+    for (int k = 0; k < 8; ++k) {
+        if (!smooth) {
+            targets.push_back(rest + scale * Eigen::MatrixX3d::Random(rest.rows(), 3));
+            continue;
+        }
+        Eigen::MatrixX3d moved = rest;
+        for (int axis = 0; axis < 3; ++axis)
+            for (int wave = 0; wave < 3; ++wave) {
+                const Eigen::Vector3d direction = Eigen::Vector3d::Random().normalized() * wavenumber;
+                const double amplitude = scale * Eigen::Vector2d::Random()(0) / 3, phase = 3.14159265358979 * Eigen::Vector2d::Random()(0);
+                for (Eigen::Index i = 0; i < rest.rows(); ++i) moved(i, axis) += amplitude * std::sin(rest.row(i).dot(direction) + phase);
+            }
+        targets.push_back(moved);
+    }
+    return targets;
+}
+
 /// --against-full: the face's motion from `rig` against a rig of the same face solved at
-/// full resolution, on random feature displacements of 2% of the face's size (the
-/// benchmark's frames). One line of text, or of JSON.
+/// full resolution, on benchTargets of both kinds. One line of text, or of JSON.
 std::string compareWithFull(const Mesh& mesh, const Rig& rig, PrecomputeSettings settings, DeformationMethod method, bool json) {
     settings.coarseVertices = 0;
     auto full = Rig::build(mesh, rig.runtime.features, rigOptions(settings, {method, DeformationMethod::Hybrid, DeformationMethod::Pbw}));
     if (!full) return "against the full solve: " + full.error().message;
-    std::srand(7);
-    std::vector<Eigen::MatrixX3d> targets;
-    const double scale = 0.02 * boundingBoxDiagonal(mesh.vertices);
-    for (int k = 0; k < 8; ++k) targets.push_back(full->runtime.featureRest + scale * Eigen::MatrixX3d::Random(rig.runtime.featureCount(), 3));
-    const auto differs = [&](DeformationMethod m) {
-        return rig.runtime.supports(m) ? toolkit::motionDifference(rig.runtime, full->runtime, targets, m) : -1.0;
-    };
-    const double biharmonic = differs(DeformationMethod::Biharmonic), hybrid = differs(DeformationMethod::Hybrid), pbw = differs(DeformationMethod::Pbw);
-    char text[400];
+    const double diagonal = boundingBoxDiagonal(mesh.vertices);
+    std::string text;
+    for (bool smooth : {false, true}) {
+        const std::vector<Eigen::MatrixX3d> targets = benchTargets(full->runtime.featureRest, diagonal, smooth);
+        const auto differs = [&](DeformationMethod m) {
+            return rig.runtime.supports(m) ? toolkit::motionDifference(rig.runtime, full->runtime, targets, m) : -1.0;
+        };
+        char part[200];
+        std::snprintf(part, sizeof part, json ? "%s\"%s\":{\"biharmonic\":%.5f,\"hybrid\":%.5f,\"pbw\":%.5f}" : "%s%s: biharmonic %.5f, hybrid %.5f, pbw %.5f",
+                      smooth ? (json ? "," : "; ") : "", smooth ? (json ? "smooth" : "smooth fields") : (json ? "random" : "random displacements"),
+                      differs(DeformationMethod::Biharmonic), differs(DeformationMethod::Hybrid), differs(DeformationMethod::Pbw));
+        text += part;
+    }
+    char head[200];
     if (json)
-        std::snprintf(text, sizeof text,
-                      "{\"against_full\":{\"vertices\":%d,\"solved_points\":%d,\"full_precompute_s\":%.3f,\"biharmonic\":%.5f,\"hybrid\":%.5f,\"pbw\":%.5f}}",
-                      rig.runtime.mesh.vertexCount(), rig.timings.solvedPoints, full->timings.total(), biharmonic, hybrid, pbw);
+        std::snprintf(head, sizeof head, "{\"against_full\":{\"vertices\":%d,\"solved_points\":%d,\"full_precompute_s\":%.3f,", rig.runtime.mesh.vertexCount(),
+                      rig.timings.solvedPoints, full->timings.total());
     else
-        std::snprintf(text, sizeof text,
-                      "against the full solve of %d points (precompute %.1f s): solved on %d, the face's motion differs by biharmonic %.5f, hybrid %.5f, pbw "
-                      "%.5f (docs/MULTILEVEL.md; -1: not built)",
-                      rig.runtime.mesh.vertexCount(), full->timings.total(), rig.timings.solvedPoints, biharmonic, hybrid, pbw);
-    return text;
+        std::snprintf(head, sizeof head, "against the full solve of %d points (precompute %.1f s), solved on %d: the face's motion differs by (",
+                      rig.runtime.mesh.vertexCount(), full->timings.total(), rig.timings.solvedPoints);
+    return head + text + (json ? "}}" : ") (docs/MULTILEVEL.md; -1: not built)");
 }
 
 struct BenchArgs {

@@ -1,9 +1,9 @@
 #include "precompute_progress.h"
 
+#include <unistd.h>
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <unistd.h>
 
 namespace fd::cli {
 

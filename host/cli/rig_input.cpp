@@ -14,6 +14,7 @@ void addRigInputOptions(CLI::App* app, std::string& rig, std::string& mesh, bool
 }
 
 Result<LoadedRig> loadRigInput(const std::string& rig, const std::string& mesh, const DeformationArgs& args, const std::vector<DeformationMethod>& methods) {
+    if (auto checked = checkPrecomputeSettings(args.precompute); !checked) return checked.error();
     RigOptions options = rigOptions(args.precompute, methods);
     options.progress = terminalProgress();
     auto loaded = loadRig(rig, options, mesh);
@@ -35,7 +36,9 @@ std::string rigSourceText(const LoadedRig& rig) {
     std::ostringstream out;
     if (rig.precompute) {
         const RigTimings& t = *rig.precompute;
-        out << "precompute: geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s";
+        out << "precompute: ";
+        if (t.coarsen > 0) out << "simplified copy (" << t.solvedPoints << " points) " << t.coarsen << " s, ";
+        out << "geodesics " << t.geodesics << " s, PBW " << t.pbw << " s, RBF " << t.rbf << " s";
         if (t.biharmonic > 0) out << ", biharmonic " << t.biharmonic << " s";
     } else {
         out << "baked rig:  loaded in " << 1e3 * rig.loadSeconds << " ms (" << printable(*rig.bakedWith) << ")";  // the file's text, escaped

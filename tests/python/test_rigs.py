@@ -44,6 +44,16 @@ def test_baked_rig_equals_the_command_lines_and_animates_alike(demo, tmp_path):
     np.testing.assert_array_equal(a, b)
 
 
+def test_a_rig_solved_on_a_simplified_copy_equals_the_command_lines(demo, tmp_path):
+    run_cli("bake", "--rig", demo / "rig.json", "--coarse-vertices", "2000", "--out", tmp_path / "cli.fdrig", "--quiet")
+    report = facedrive.bake(demo / "rig.json", tmp_path / "py.fdrig", coarse_vertices=2000)
+    assert (tmp_path / "py.fdrig").read_bytes() == (tmp_path / "cli.fdrig").read_bytes()
+    assert "coarse-vertices 2000 (solved on 2000 of 5379 points)" in report.precompute
+    assert f"coarse-vertices {facedrive.COARSE_VERTICES};" in facedrive.bake(demo / "rig.json", tmp_path / "whole.fdrig").precompute
+    with pytest.raises(facedrive.Error, match="coarse_vertices: a simplified copy needs at least 1000"):
+        facedrive.load_rig(demo / "rig.json", coarse_vertices=10)
+
+
 def test_grbf_needs_its_tables(demo):
     rig = facedrive.load_rig(demo / "rig.json")
     assert rig.supports("hybrid") and not rig.supports("grbf")

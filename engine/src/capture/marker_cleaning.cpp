@@ -236,10 +236,22 @@ private:
         }
     }
 
-    /// A marker that stays put while its neighbours travel has been lost by the cameras.
+    /// How far m moves over the take for each unit its neighbours' median moves: skin that
+    /// hardly moves with its neighbours (a forehead beside the brows) is not lost when it
+    /// keeps still while they move.
+    double follows(int m) {
+        double own = 0, theirs = 0;
+        for (int k = 1; k < m_frames; ++k)
+            if (present(k - 1, m) && present(k, m)) own += (at(k, m) - at(k - 1, m)).norm(), theirs += neighbourMotion(m, k - 1, k).norm();
+        return theirs > 0 ? std::min(1.0, own / theirs) : 1.0;
+    }
+
+    /// A marker that stays put while its neighbours travel, as far as it usually goes with
+    /// them, has been lost by the cameras.
     void findFrozen() {
         const double still = m_options.frozenMm / m_mm, travel = m_options.frozenMoveMm / m_mm;
-        for (int m = 0; m < m_markers; ++m)
+        for (int m = 0; m < m_markers; ++m) {
+            const double follow = follows(m);
             for (int k = 1; k < m_frames;) {
                 const auto stays = [&](int f) { return present(f - 1, m) && present(f, m) && (at(f, m) - at(f - 1, m)).norm() <= still; };
                 if (!stays(k)) {
@@ -247,11 +259,16 @@ private:
                     continue;
                 }
                 const int first = k;
-                double path = 0.0;
-                for (; k < m_frames && stays(k); ++k) path += neighbourMotion(m, k - 1, k).norm();
-                if (k - first >= m_options.frozenFrames && path >= travel)
+                while (k < m_frames && stays(k)) ++k;
+                // Where it should have gone meanwhile, as far as it goes with its neighbours;
+                // a lost marker catches up with that when it is found again, one that
+                // resumes from where it stayed was still (a synthetic take's skin).
+                const double missed = follow * neighbourMotion(m, first - 1, k - 1).norm();
+                const bool caughtUp = k < m_frames && present(k, m) && relative(m, k - 1, k).norm() >= 0.5 * missed;
+                if (k - first >= m_options.frozenFrames && missed >= travel && caughtUp)
                     for (int f = first; f < k; ++f) drop(f, m, Sample::Frozen);
             }
+        }
     }
 
     /// A jump away from the track that returns within maxFaultFrames: the frames between are
@@ -375,10 +392,19 @@ private:
 
 }  // namespace
 
+CleaningOptions forFrameRate(CleaningOptions options, double rateHz) {
+    if (rateHz > 0 && rateHz < kCleaningRateHz) {
+        const double longer = kCleaningRateHz / rateHz;
+        options.spikeMm *= longer, options.jumpMm *= longer;
+    }
+    return options;
+}
+
 CleaningReport cleanMarkers(MarkerSet& markers, const CleaningOptions& options, double mmPerUnit) {
     CleaningReport report;
     if (options.mode == CleaningMode::None) return report;
-    TakeCleaner cleaner(markers, options, mmPerUnit);
+    const CleaningOptions atItsRate = forFrameRate(options, markers.rateHz);  // the cleaner keeps a reference
+    TakeCleaner cleaner(markers, atItsRate, mmPerUnit);
     report = cleaner.run(markers.labels);
     if (options.mode == CleaningMode::Repair) markers.positions = cleaner.positions();
     return report;

@@ -1,5 +1,6 @@
 #include <facedrive/geodesics/marching_geodesics.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -38,9 +39,20 @@ MarchingGeodesicSolver::MarchingGeodesicSolver(const Mesh& mesh) : m_mesh(mesh) 
 }
 
 void MarchingGeodesicSolver::distancesFrom(int source, double* d) const {
-    const int nv = m_mesh.vertexCount();
-    std::vector<char> done(static_cast<size_t>(nv), 0);
-    for (int v = 0; v < nv; ++v) d[v] = kInfinity;
+    std::vector<char> done(static_cast<size_t>(m_mesh.vertexCount()), 0);
+    std::fill_n(d, m_mesh.vertexCount(), kInfinity);
+    propagate(source, kInfinity, d, done.data());
+}
+
+void MarchingGeodesicSolver::distancesWithin(int source, double radius, double* out) const {
+    std::vector<char> done(static_cast<size_t>(m_mesh.vertexCount()), 0);
+    std::vector<double> d(done.size(), kInfinity);
+    propagate(source, radius, d.data(), done.data());
+    for (size_t v = 0; v < done.size(); ++v)
+        if (done[v]) out[v] = d[v];
+}
+
+void MarchingGeodesicSolver::propagate(int source, double radius, double* d, char* done) const {
     using Entry = std::pair<double, int>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> front;
     d[source] = 0.0;
@@ -50,6 +62,7 @@ void MarchingGeodesicSolver::distancesFrom(int source, double* d) const {
         const auto [dv, v] = front.top();
         front.pop();
         if (done[v] || dv > d[v]) continue;
+        if (dv > radius) break;  // Dijkstra order: every vertex within the radius is final
         done[v] = 1;
         for (int k = m_faceOffsets[v]; k < m_faceOffsets[v + 1]; ++k) {
             const int f = m_faces[k];

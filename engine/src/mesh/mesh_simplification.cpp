@@ -73,7 +73,8 @@ public:
         for (size_t c = 0; c < out.fineVertex.size(); ++c) out.mesh.vertices.row(static_cast<Eigen::Index>(c)) = m_mesh.vertices.row(out.fineVertex[c]);
         std::vector<std::array<int, 3>> kept;
         for (size_t t = 0; t < m_triangles.size(); ++t)
-            if (m_triangleAlive[t]) kept.push_back({out.coarseVertex[m_triangles[t][0]], out.coarseVertex[m_triangles[t][1]], out.coarseVertex[m_triangles[t][2]]});
+            if (m_triangleAlive[t])
+                kept.push_back({out.coarseVertex[m_triangles[t][0]], out.coarseVertex[m_triangles[t][1]], out.coarseVertex[m_triangles[t][2]]});
         out.mesh.triangles.resize(static_cast<Eigen::Index>(kept.size()), 3);
         for (size_t t = 0; t < kept.size(); ++t)
             for (int k = 0; k < 3; ++k) out.mesh.triangles(static_cast<Eigen::Index>(t), k) = kept[t][k];
@@ -125,7 +126,7 @@ private:
         if (m_locked[a]) return false;
         int shared = 0;  // triangles on the edge
         for (int t : m_faces[a]) shared += has(t, b);
-        if (shared == 0) return false;  // no longer an edge
+        if (shared == 0) return false;                                         // no longer an edge
         if (m_border[a] && (shared != 1 || !straightBorder(a))) return false;  // along its border only, and not at a corner
         // The link condition: a and b have no neighbours in common but the edge's opposite corners.
         neighbours(a, m_aroundA);
@@ -140,7 +141,7 @@ private:
             for (int& v : moved)
                 if (v == a) v = b;
             const Eigen::Vector3d before = triangleNormal(m_triangles[t]), after = triangleNormal(moved);
-            if (after.dot(before) < 0.5 * after.norm() * before.norm()) return false;  // turned more than 60 degrees
+            if (after.dot(before) < 0.5 * after.norm() * before.norm()) return false;   // turned more than 60 degrees
             if (quality(moved) < std::min(0.1, quality(m_triangles[t]))) return false;  // a sliver where there was none
         }
         const std::vector<int> around = std::move(m_faces[a]);

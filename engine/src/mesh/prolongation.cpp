@@ -79,7 +79,8 @@ Prolongation::Prolongation(const Mesh& fine, const SimplifiedMesh& coarse) {
                 lastOwner = c;
                 for (int j = coarseFaces.offsets[c]; j < coarseFaces.offsets[c + 1]; ++j) {
                     const int f = coarseFaces.faces[j];
-                    const Eigen::Vector3d a = cm.vertices.row(cm.triangles(f, 0)), b = cm.vertices.row(cm.triangles(f, 1)), d = cm.vertices.row(cm.triangles(f, 2));
+                    const Eigen::Vector3d a = cm.vertices.row(cm.triangles(f, 0)), b = cm.vertices.row(cm.triangles(f, 1)),
+                                          d = cm.vertices.row(cm.triangles(f, 2));
                     const Eigen::Vector3d p = closestOnTriangle(q, a, b, d);
                     if (const double gap = (p - q).squaredNorm(); gap < best) {
                         best = gap;

@@ -11,6 +11,7 @@
 #include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/prolongation.h>
 #include <facedrive/precompute/rbf_system.h>
+#include "coarse_level.h"
 
 namespace fd {
 namespace {
@@ -94,7 +95,7 @@ struct StageModel {
     StageModel(int points, int solved, int features, const RigOptions& options, bool withBlendshapes) : seconds{} {
         const double v = points, s = solved, n = features;
         seconds[0] = solved < points ? 5.8e-6 * v : 0;
-        seconds[1] = 2.1e-5 * s * n / 60;
+        seconds[1] = 2.1e-5 * s * n / 60 + (solved < points ? 5e-6 * v * n / 60 : 0);  // and PBW's at full resolution
         seconds[2] = 0.3e-6 * v;
         seconds[4] = options.buildBiharmonic ? 6e-5 * s * std::sqrt(s / 1.2e5) : 0;
         seconds[5] = 0.7e-6 * v;
@@ -106,23 +107,6 @@ struct StageModel {
         return before / (before + all);
     }
 };
-
-/// The precompute of a dense surface on a simplified copy of it (docs/MULTILEVEL.md).
-struct CoarseLevel {
-    SimplifiedMesh simplified;
-    std::vector<int> features;  ///< the features' points on the copy
-    Prolongation toSurface;
-};
-
-/// None where the copy fails the checks the precompute relies on: the surface is solved whole.
-std::optional<CoarseLevel> coarseLevel(const Mesh& surface, const std::vector<int>& features, int targetVertices) {
-    auto simplified = simplifyMesh(surface, targetVertices, features);
-    if (!simplified || !checkMesh(simplified->mesh)) return std::nullopt;
-    std::vector<int> coarseFeatures;
-    for (int v : features) coarseFeatures.push_back(simplified->coarseVertex[v]);
-    Prolongation toSurface(surface, *simplified);
-    return CoarseLevel{std::move(*simplified), std::move(coarseFeatures), std::move(toSurface)};
-}
 
 }  // namespace
 
@@ -165,7 +149,7 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     stage(0, "simplifying");
     auto start = Clock::now();
     std::optional<CoarseLevel> coarse;
-    if (options.coarseVertices > 0 && surface.vertexCount() > options.coarseVertices) coarse = coarseLevel(surface, vertices, options.coarseVertices);
+    if (options.coarseVertices > 0 && surface.vertexCount() > options.coarseVertices) coarse = makeCoarseLevel(surface, vertices, options.coarseVertices);
     const Mesh& solved = coarse ? coarse->simplified.mesh : surface;
     const std::vector<int>& solvedFeatures = coarse ? coarse->features : vertices;
     rig.timings.solvedPoints = solved.vertexCount();
@@ -175,7 +159,10 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     start = Clock::now();
     auto geodesics = computeGeodesics(solved, solvedFeatures, options.geodesics);
     if (!geodesics) return geodesics.error();
-    if (coarse) *geodesics = coarse->toSurface.apply(*geodesics);
+    if (coarse) {
+        *geodesics = coarse->toSurface.apply(*geodesics);
+        if (options.geodesics.method == GeodesicMethod::Marching) refineGeodesicsWherePbwReads(surface, vertices, *geodesics);
+    }
     runtime.featureGeodesics.resize(n, n);
     for (int i = 0; i < n; ++i) runtime.featureGeodesics.row(i) = geodesics->row(vertices[i]);
     if (points.hasSeams()) {

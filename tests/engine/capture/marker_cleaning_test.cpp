@@ -3,6 +3,7 @@
 // and nothing else is touched; the live cleaner agrees with the whole-take one.
 #include <facedrive/capture/live_marker_cleaner.h>
 #include <facedrive/capture/marker_cleaning.h>
+#include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/missing_samples.h>
 
 #include <gtest/gtest.h>
@@ -182,6 +183,48 @@ TEST(MarkerCleaning, AFrozenMarkerIsFoundOnlyWhileItsNeighboursMove) {
     MarkerSet still = smoothTake();
     for (int k = 1; k < kFrames; ++k) still.positions.row(k) = still.positions.row(0);
     EXPECT_EQ(cleanMarkers(still, {}, 1.0).frozenSamples(), 0);
+}
+
+TEST(MarkerCleaning, SkinThatKeepsStillAndGoesOnFromThereIsNotFrozen) {
+    // A synthetic take (facecap_dev's): no noise, and skin that no expression moves keeps
+    // exactly still while its neighbours move, then moves on from where it was.
+    MarkerSet take = smoothTake();
+    const Eigen::RowVector3d held = sample(take, 60, 14);
+    for (int f = 61; f <= 100; ++f) {
+        const Eigen::RowVector3d offset = sample(take, 101, 14) - held;  // the track after it, moved back to meet it
+        place(take, f, 14, held);
+        if (f == 100)
+            for (int g = 101; g < kFrames; ++g) place(take, g, 14, sample(take, g, 14) - offset);
+    }
+    const CleaningReport report = cleanMarkers(take, {}, 1.0);
+    EXPECT_TRUE(report.markers[14].frozen.empty()) << spansOf(report.markers[14].frozen).size();
+}
+
+TEST(MarkerCleaning, RealTakesWithoutFaultsLoseNothing) {
+    // AnimFace's real 60 Hz capture (cm) and facecap_dev's 30 Hz performance (cm, no noise,
+    // fast ARKit expressions): their markers are where they were.
+    for (const char* file : {"/animface_eyebrows/Eyebrows.csv", "/facecap_dev/markers.csv"}) {
+        auto take = readMocap(std::string(FACEDRIVE_SHARED_DATA) + file);
+        if (!take) GTEST_SKIP() << "no shared data: " << take.error().message;
+        const CleaningReport report = cleanMarkers(*take, {}, 10.0);
+        EXPECT_EQ(report.rejectedSamples() + report.frozenSamples(), 0) << file << ": " << report.summary();
+        EXPECT_TRUE(report.swaps.empty()) << file;
+    }
+}
+
+TEST(MarkerCleaning, ASlowerTakeHasLargerStepsBetweenFramesAndThresholdsToMatch) {
+    const CleaningOptions at30 = forFrameRate({}, 30), at120 = forFrameRate({}, 120), unknown = forFrameRate({}, 0);
+    EXPECT_EQ(at30.jumpMm, 2 * CleaningOptions{}.jumpMm);
+    EXPECT_EQ(at30.spikeMm, 2 * CleaningOptions{}.spikeMm);
+    EXPECT_EQ(at120.jumpMm, CleaningOptions{}.jumpMm);
+    EXPECT_EQ(unknown.spikeMm, CleaningOptions{}.spikeMm);
+    // Every second frame of the smooth take, and a 7 mm step: over 60 Hz's 5 mm, under 30 Hz's 10.
+    MarkerSet take = smoothTake(), slow = take;
+    slow.rateHz = 30;
+    slow.positions.resize(kFrames / 2, take.positions.cols());
+    for (int k = 0; k < kFrames / 2; ++k) slow.positions.row(k) = take.positions.row(2 * k);
+    for (int k = 75; k < kFrames / 2; ++k) place(slow, k, 14, sample(slow, k, 14) + Eigen::RowVector3d(0, 0, 7));
+    EXPECT_TRUE(cleanMarkers(slow, {}, 1.0).jumps.empty());
 }
 
 TEST(MarkerCleaning, JitterIsMeasuredAndAJitteringMarkerSmoothed) {

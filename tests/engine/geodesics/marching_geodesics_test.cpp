@@ -82,6 +82,24 @@ TEST(MarchingGeodesics, OtherComponentIsInfinitelyFar) {
     EXPECT_NEAR(d(a.vertexCount() - 1, 0), std::sqrt(2.0), 1e-12);
 }
 
+TEST(MarchingGeodesics, WithinARadiusTheDistancesAreTheWholeFrontsAndTheRestIsLeftAlone) {
+    const Mesh mesh = test::makeCurvedPatch(40);
+    const MarchingGeodesicSolver solver(mesh);
+    const int source = mesh.vertexCount() / 2 + 7;
+    std::vector<double> whole(static_cast<size_t>(mesh.vertexCount())), within(whole.size(), -1.0);
+    solver.distancesFrom(source, whole.data());
+    solver.distancesWithin(source, 0.5, within.data());
+    int reached = 0;
+    for (int v = 0; v < mesh.vertexCount(); ++v) {
+        if (whole[v] <= 0.5) {
+            ASSERT_EQ(within[v], whole[v]) << "vertex " << v;
+            ++reached;
+        } else ASSERT_EQ(within[v], -1.0) << "vertex " << v << " beyond the radius was written";
+    }
+    EXPECT_GT(reached, 50);
+    EXPECT_LT(reached, mesh.vertexCount() / 2);
+}
+
 TEST(Geodesics, BothMethodsAgreeOnASmoothSurface) {
     const Mesh mesh = toolkit::makeIcosphere(1.0, 4);
     GeodesicOptions heat, marching;

@@ -32,11 +32,11 @@ TEST(Multilevel, ASimplifiedSolveMovesTheFaceAsTheFullOne) {
     EXPECT_EQ(reference.timings.solvedPoints, reference.surfacePoints.pointCount());
     EXPECT_EQ(rig.timings.solvedPoints, 12000);
     // docs/MULTILEVEL.md: within 0.005 of the full solve's motion (the fidelity figures'
-    // tolerance; 0.0021 and 0.0019 measured); PBW's cells have edges, which a small change
-    // of the geodesics moves (0.0038).
+    // tolerance; 0.0021 measured). PBW reads distances solved again at full resolution, so
+    // PBW and the hybrid (PBW and a Euclidean RBF) move as the full solve's.
     EXPECT_LT(motionDifference(face, rig.runtime, reference.runtime, DeformationMethod::Biharmonic), 0.005);
-    EXPECT_LT(motionDifference(face, rig.runtime, reference.runtime, DeformationMethod::Hybrid), 0.005);
-    EXPECT_LT(motionDifference(face, rig.runtime, reference.runtime, DeformationMethod::Pbw), 0.01);
+    EXPECT_LT(motionDifference(face, rig.runtime, reference.runtime, DeformationMethod::Hybrid), 1e-6);
+    EXPECT_LT(motionDifference(face, rig.runtime, reference.runtime, DeformationMethod::Pbw), 1e-6);
     // The features still follow their markers exactly.
     const std::vector<float>& weight = rig.runtime.tables.biharmonicWeight;
     for (int i = 0; i < rig.runtime.featureCount(); ++i) {

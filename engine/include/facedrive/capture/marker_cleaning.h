@@ -40,7 +40,8 @@ struct CleaningOptions {
     /// not repaired (facedrive cannot tell which side of it is wrong).
     int maxFaultFrames = 60;
     /// A marker that moves less than frozenMm per frame for frozenFrames frames or more
-    /// while its neighbours travel frozenMoveMm is frozen.
+    /// while it misses frozenMoveMm of where its neighbours say it should have gone, and
+    /// catches up when found again, is frozen (live: while its neighbours travel frozenMoveMm).
     double frozenMm = 0.005;
     int frozenFrames = 5;
     double frozenMoveMm = 0.2;
@@ -102,6 +103,14 @@ Result<void> checkCleaningOptions(const CleaningOptions& options);
 /// mode, repairs them in place: rejected and frozen samples become missing, swaps are
 /// undone, jittering markers smoothed. Report mode leaves `markers` as it was.
 CleaningReport cleanMarkers(MarkerSet& markers, const CleaningOptions& options, double mmPerUnit);
+
+/// The rate the thresholds were set at (the real takes of docs/CLEANING.md).
+inline constexpr double kCleaningRateHz = 60.0;
+
+/// `options` for a take at `rateHz`: below kCleaningRateHz the face moves further between
+/// frames, so the spike and jump thresholds grow in proportion (a 30 Hz take's are
+/// twice); at or above it, and for an unknown rate (0), they are as given.
+CleaningOptions forFrameRate(CleaningOptions options, double rateHz);
 
 /// Each marker's `count` nearest markers (by their distance in the first frame where both
 /// have a sample), nearest first.

@@ -30,7 +30,16 @@ public:
     /// Distances from one source vertex into `out` (#V).
     void distancesFrom(int source, double* out) const;
 
+    /// Distances from one source up to `radius`: the vertices the front reaches within it
+    /// get theirs in `out` (#V), exactly as distancesFrom's; the others keep what `out`
+    /// held. The work is that of the vertices within the radius.
+    void distancesWithin(int source, double radius, double* out) const;
+
 private:
+    /// The front from `source` over tentative distances `d` (+infinity where unknown),
+    /// finalising vertices in `done` up to `radius`.
+    void propagate(int source, double radius, double* d, char* done) const;
+
     Mesh m_mesh;
     std::vector<int> m_faceOffsets, m_faces;  // CSR: triangles around each vertex
 };

@@ -46,7 +46,8 @@ struct RigOptions {
     BiharmonicOptions biharmonic;
     bool buildBiharmonic = true;  ///< the sparse factorisation that only the biharmonic method needs
     /// A surface of more points than this has its geodesics and biharmonic weights solved
-    /// on a simplified copy of about this many, and carried to every point
+    /// on a simplified copy of about this many, and carried to every point, PBW's
+    /// distances solved again at full resolution where PBW reads them
     /// (docs/MULTILEVEL.md); 0: always at full resolution.
     int coarseVertices = kDefaultCoarseVertices;
     std::function<void(const PrecomputeProgress&)> progress;  ///< called from Rig::build's thread, when set
