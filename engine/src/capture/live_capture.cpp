@@ -7,8 +7,8 @@
 namespace fd {
 
 LiveCapture::LiveCapture(const RigRuntime& rig, LiveCaptureOptions options)
-    : m_rig(rig), m_options(std::move(options)),
-      m_cleaner(static_cast<int>(m_options.columns.size()), m_options.clean, m_options.mmPerUnit, m_options.neutral ? &*m_options.neutral : nullptr) {
+    : m_rig(rig), m_options(std::move(options)), m_cleaner(static_cast<int>(m_options.columns.size()), forFrameRate(m_options.clean, m_options.rateHz),
+                                                           m_options.mmPerUnit, m_options.neutral ? &*m_options.neutral : nullptr) {
     const int columns = static_cast<int>(m_options.columns.size());
     for (int i = 0; i < columns; ++i) m_column.emplace(m_options.columns[i], i);
     m_markers.resize(columns, 3);

@@ -38,7 +38,8 @@ LiveMarkerCleaner::LiveMarkerCleaner(int columns, const CleaningOptions& options
     nan(m_snapshot, columns * m_k);
     m_lastFrame.assign(columns, 0), m_previousFrame.assign(columns, 0), m_beforeLastFrame.assign(columns, 0), m_thirdLastFrame.assign(columns, 0);
     m_rejectRun.assign(columns, 0), m_frozenRun.assign(columns, 0), m_settleRun.assign(columns, 0);
-    m_frozenPath.assign(columns, 0.0), m_jitterSum.assign(columns, 0.0);
+    m_ownPath.assign(columns, 0.0), m_neighbourPath.assign(columns, 0.0), m_jitterSum.assign(columns, 0.0);
+    m_missed = Eigen::MatrixX3d::Zero(columns, 3);
     m_jumps.assign(columns, 0), m_frozenNow.assign(columns, 0);
     m_jitterCount.assign(columns, 0);
     if (reference && reference->rows() == columns && !reference->hasNaN()) findNeighbours(*reference);
@@ -78,17 +79,27 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
     for (int i = 0; i < m_columns; ++i) markers.row(i) = m_in.row(m_source[i]);
     m_rowScratch = markers;  // this frame as it came, rows by label
 
-    // A row that stays put while its neighbours travel is frozen.
+    // A row that stays put while its neighbours travel, as far as it has gone with them so
+    // far (the whole-take rule without its look-ahead), is frozen: still skin that hardly
+    // follows its neighbours (a forehead beside the brows) is not. Live, it cannot wait to
+    // see whether the neighbours come back to where it stayed.
     for (int i = 0; i < m_columns; ++i) {
         m_frozenNow[i] = 0;
-        if (missingRow(markers, i) || missingRow(m_previous, i) || !before(m_previousFrame[i], frame, 1) ||
-            (markers.row(i) - m_previous.row(i)).norm() > m_still) {
-            m_frozenRun[i] = 0, m_frozenPath[i] = 0.0;
+        if (missingRow(markers, i) || missingRow(m_previous, i) || !before(m_previousFrame[i], frame, 1)) {
+            m_frozenRun[i] = 0, m_missed.row(i).setZero();
+            continue;
+        }
+        const Eigen::Vector3d theirs = neighbourMotion(i, m_rowScratch, m_previous, false);
+        const double own = (markers.row(i) - m_previous.row(i)).norm();
+        m_ownPath[i] += own, m_neighbourPath[i] += theirs.norm();
+        const double follows = m_neighbourPath[i] > 0 ? std::min(1.0, m_ownPath[i] / m_neighbourPath[i]) : 1.0;
+        if (own > m_still) {
+            m_frozenRun[i] = 0, m_missed.row(i).setZero();
             continue;
         }
         ++m_frozenRun[i];
-        m_frozenPath[i] += neighbourMotion(i, m_rowScratch, m_previous, false).norm();
-        m_frozenNow[i] = m_frozenRun[i] >= m_options.frozenFrames && m_frozenPath[i] >= m_travel;
+        m_missed.row(i) += theirs.transpose();
+        m_frozenNow[i] = m_frozenRun[i] >= m_options.frozenFrames && follows * m_missed.row(i).norm() >= m_travel;
         m_counts.frozenSamples += m_frozenNow[i];
     }
     // Each row's step from its last believed sample, less its neighbours'.

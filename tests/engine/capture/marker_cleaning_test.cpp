@@ -284,9 +284,9 @@ TEST(MarkerCleaning, OptionsAreChecked) {
 }
 
 /// The take's frames through a live cleaner: rows as a live stream carries them.
-MarkerSet cleanedLive(const MarkerSet& take, LiveCleaningCounts* counts = nullptr) {
+MarkerSet cleanedLive(const MarkerSet& take, LiveCleaningCounts* counts = nullptr, double mmPerUnit = 1.0) {
     MarkerSet out = take;
-    LiveMarkerCleaner cleaner(take.markerCount(), {}, 1.0);
+    LiveMarkerCleaner cleaner(take.markerCount(), forFrameRate({}, take.rateHz), mmPerUnit);
     Eigen::MatrixX3d frame(take.markerCount(), 3);
     for (int k = 0; k < take.frameCount(); ++k) {
         for (int m = 0; m < take.markerCount(); ++m) frame.row(m) = sample(take, k, m);
@@ -318,6 +318,23 @@ TEST(LiveMarkerCleaning, AgreesWithTheWholeTakeWhereNoLookAheadIsNeeded) {
             ASSERT_EQ(live.missing(k, m), offline.missing(k, m)) << "frame " << k << " marker " << m;
             if (!live.missing(k, m)) ASSERT_EQ(sample(live, k, m), sample(offline, k, m)) << "frame " << k << " marker " << m;
         }
+}
+
+TEST(LiveMarkerCleaning, RealTakesWithoutFaultsLoseAlmostNothing) {
+    // AnimFace's real capture loses nothing. facecap_dev's noiseless synthetic skin keeps
+    // exactly still at times while its neighbours go and come back: without look-ahead the
+    // live cleaner calls two such holds frozen (the whole take's cleaner, which sees the
+    // neighbours return, none), under 0.5% of the take's samples.
+    for (const char* file : {"/animface_eyebrows/Eyebrows.csv", "/facecap_dev/markers.csv"}) {
+        auto take = readMocap(std::string(FACEDRIVE_SHARED_DATA) + file);
+        if (!take) GTEST_SKIP() << "no shared data: " << take.error().message;
+        LiveCleaningCounts counts;
+        cleanedLive(*take, &counts, 10.0);
+        const bool synthetic = std::string(file).find("facecap") != std::string::npos;
+        EXPECT_EQ(counts.rejectedSamples, 0) << file;
+        EXPECT_EQ(counts.swaps, 0) << file;
+        EXPECT_LE(counts.frozenSamples, synthetic ? 0.005 * take->frameCount() * take->markerCount() : 0) << file;
+    }
 }
 
 TEST(LiveMarkerCleaning, FindsAFrozenMarkerOnceItHasStayedPutForFrozenFrames) {

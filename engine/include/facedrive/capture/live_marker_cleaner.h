@@ -57,7 +57,10 @@ private:
     Eigen::MatrixX3d m_median;            // each row's neighbours' motion this frame
     std::vector<int32_t> m_lastFrame, m_previousFrame;
     std::vector<int> m_rejectRun, m_frozenRun, m_settleRun;
-    std::vector<double> m_frozenPath;
+    // Frozen: how far each row has moved with its neighbours so far (its own path and
+    // theirs), and their net motion since it last moved.
+    std::vector<double> m_ownPath, m_neighbourPath;
+    Eigen::MatrixX3d m_missed;
     std::vector<char> m_jumps, m_frozenNow;
     // Jitter (the mean of third differences, the whole-take cleaner's median): each row's
     // believed samples before its last, and the running sums.
