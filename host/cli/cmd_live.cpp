@@ -280,10 +280,11 @@ int runLive(const LiveArgs& args) {
     if (args.json) {
         std::printf(
             "{\"received\":%ld,\"applied\":%ld,\"dropped\":%ld,\"duplicated\":%ld,\"malformed\":%ld,\"skipped_messages\":%ld,"
-            "\"unknown_labels\":%ld,\"held_samples\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
+            "\"unknown_labels\":%ld,\"held_samples\":%ld,\"held_pose_frames\":%ld,\"waiting_for_neutral\":%ld,\"rejected\":%ld,\"latency_ms_p50\":%.4f,"
             "\"latency_ms_p99\":%.4f,\"latency_clock\":\"%s\",\"stopped\":\"%s\",\"backend\":%s,\"stale\":%ld,\"peak_rss_mb\":%.1f",
-            c.received, c.applied, c.dropped, c.duplicated, c.malformed, c.skippedMessages, session.unknownLabels(), session.heldSamples(), c.waiting,
-            c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str(), c.stale, toolkit::peakResidentMb());
+            c.received, c.applied, c.dropped, c.duplicated, c.malformed, c.skippedMessages, session.unknownLabels(), session.heldSamples(),
+            session.heldPoseFrames(), c.waiting, c.rejected, p50, p99, latencyClock, stopped.c_str(), jsonString(backend->evaluator->description()).c_str(),
+            c.stale, toolkit::peakResidentMb());
         if (window)
             std::printf(
                 ",\"window_device\":%s,\"window_frames\":%llu,\"window_latency_ms_p50\":%.4f,\"window_latency_ms_p99\":%.4f,\"window_latency_clock\":\"%s\"",

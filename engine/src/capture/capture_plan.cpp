@@ -194,6 +194,10 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
     auto frames = captureToFeatures(rig, capture, *match, chain, captureName);
     if (!frames) return frames.error();
     out.frames = std::move(*frames);
+    if (out.frames.heldPoseFrames > 0)
+        out.notices.push_back({std::to_string(out.frames.heldPoseFrames) +
+                                   " frame(s) with fewer than 3 stabilisation markers (or degenerate ones) kept the head pose of the frame before",
+                               "stabilize"});
     if (out.frames.gaps.missingSamples > 0)
         out.notices.push_back({std::to_string(out.frames.gaps.missingSamples) + " missing samples in gaps longer than " + std::to_string(o.maxGapFrames) +
                                    " frames: those features are left out of those frames",

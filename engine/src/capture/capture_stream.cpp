@@ -41,17 +41,24 @@ Result<CaptureStream> CaptureStream::create(const RigRuntime& rig, const FrameMa
 Result<void> CaptureStream::Stabilizer::apply(const FrameMarkers& markers, int featureCount, Scratch& scratch) const {
     Eigen::MatrixX3d& aligned = scratch.aligned;
     aligned = markers.topRows(featureCount);  // features only from here on
+    scratch.heldPose = false;
     if (rows.empty()) return {};
     scratch.usable.clear();
     for (int i : rows)
         if (!missingRow(markers, i) && (toRestPose || !missingRow(reference, i))) scratch.usable.push_back(i);
     const auto k = static_cast<Eigen::Index>(scratch.usable.size());
-    if (k < 3) return makeError(ErrorCode::InvalidInput, "only " + std::to_string(k) + " of the stabilisation markers present, 3 needed");
-    scratch.from.resize(static_cast<Eigen::Index>(rows.size()), 3), scratch.to.resize(scratch.from.rows(), 3);
-    for (Eigen::Index u = 0; u < k; ++u) scratch.from.row(u) = markers.row(scratch.usable[u]), scratch.to.row(u) = reference.row(scratch.usable[u]);
-    auto pose = kabsch(scratch.from.topRows(k), scratch.to.topRows(k));
-    if (!pose) return prefixed(pose.error(), "stabilisation markers: ");
-    for (Eigen::Index i = 0; i < aligned.rows(); ++i) aligned.row(i) = pose->apply(aligned.row(i));
+    if (k >= 3) {
+        scratch.from.resize(static_cast<Eigen::Index>(rows.size()), 3), scratch.to.resize(scratch.from.rows(), 3);
+        for (Eigen::Index u = 0; u < k; ++u) scratch.from.row(u) = markers.row(scratch.usable[u]), scratch.to.row(u) = reference.row(scratch.usable[u]);
+        auto pose = kabsch(scratch.from.topRows(k), scratch.to.topRows(k));
+        if (pose) scratch.pose = *pose;
+        else if (!scratch.pose) return prefixed(pose.error(), "stabilisation markers: ");
+        scratch.heldPose = !pose;
+    } else {
+        if (!scratch.pose) return makeError(ErrorCode::InvalidInput, "only " + std::to_string(k) + " of the stabilisation markers present, 3 needed");
+        scratch.heldPose = true;
+    }
+    for (Eigen::Index i = 0; i < aligned.rows(); ++i) aligned.row(i) = scratch.pose->apply(aligned.row(i));
     return {};
 }
 

@@ -57,10 +57,15 @@ Result<FeatureFrames> captureToFeatures(const RigRuntime& rig, const MarkerSet& 
     auto stream = CaptureStream::create(rig, frameMarkers(options.neutralFrame), stabilizers, options.retarget,
                                         "the neutral frame " + std::to_string(options.neutralFrame));
     if (!stream) return prefixed(stream.error(), captureName + ": ");
+    // The neutral frame's pose is the one a frame without its own keeps until one has.
+    CaptureStream::Scratch scratch;
+    Eigen::MatrixX3d target;
+    if (auto neutral = stream->apply(frameMarkers(options.neutralFrame), target, scratch); !neutral) return prefixed(neutral.error(), captureName + ": ");
     for (int k = 0; k < frames; ++k) {
-        auto target = stream->apply(frameMarkers(k));
-        if (!target) return prefixed(target.error(), captureName + ": frame " + std::to_string(k) + ": ");
-        out.positions.push_back(std::move(*target));
+        if (auto applied = stream->apply(frameMarkers(k), target, scratch); !applied)
+            return prefixed(applied.error(), captureName + ": frame " + std::to_string(k) + ": ");
+        out.heldPoseFrames += scratch.heldPose;
+        out.positions.push_back(target);
     }
     return out;
 }

@@ -55,6 +55,7 @@ Result<bool> LiveCapture::apply(const MarkerFrame& frame, Eigen::MatrixX3d& targ
     }
     if (auto applied = m_stream->apply(m_markers, target, m_scratch); !applied)
         return prefixed(applied.error(), "frame " + std::to_string(frame.number) + ": ");
+    m_heldPoses += m_scratch.heldPose;
     return true;
 }
 

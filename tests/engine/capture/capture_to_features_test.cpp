@@ -9,6 +9,7 @@
 #include <Eigen/Geometry>
 
 #include <facedrive/capture/gap_filling.h>
+#include <facedrive/capture/live_capture.h>
 #include <facedrive/numerics/rigid_alignment.h>
 #include <facedrive/precompute/rig.h>
 #include <facedrive/toolkit/demo_face.h>
@@ -90,14 +91,63 @@ TEST(CaptureToFeatures, LongGapsMarkTheFeatureMissing) {
     EXPECT_FALSE(isMissing(frames->positions[15].row(20)));
 }
 
-TEST(CaptureToFeatures, TooFewStabilizationMarkersIsAnErrorNamingTheFrame) {
+TEST(CaptureToFeatures, AFrameWithTooFewStabilizationMarkersKeepsThePoseBefore) {
+    // The head moves every frame; frame 7 is frame 6 again with all but 2 stabilisers lost:
+    // with frame 6's pose it is frame 6's face, and frame 8 has its own pose again.
+    DemoSetup d;
+    MarkerSet moved = d.capture;
+    for (int k = 0; k < moved.frameCount(); ++k) {
+        const RigidTransform head{Eigen::AngleAxisd(0.1 * k, Eigen::Vector3d(0.3, 1, 0).normalized()).toRotationMatrix(), Eigen::Vector3d(0.4 * k, 0, 0)};
+        for (int i = 0; i < moved.markerCount(); ++i) moved.positions.block<1, 3>(k, 3 * i) = head.apply(d.capture.positions.block<1, 3>(k, 3 * i));
+    }
+    moved.positions.row(7) = moved.positions.row(6);
+    moved.positions = moved.positions.cast<float>().cast<double>();  // as a live stream carries it
+    const auto o = d.options();
+    for (size_t s = 0; s + 2 < o.stabilizeMarkers.size(); ++s) moved.positions.block<1, 3>(7, 3 * o.stabilizeMarkers[s]).setConstant(kNaN);
+    auto frames = captureToFeatures(d.rig, moved, d.match, o, "gappy.csv");
+    auto still = captureToFeatures(d.rig, d.capture, d.match, o, "still");
+    ASSERT_TRUE(frames.ok() && still.ok()) << (frames ? still.error().message : frames.error().message);
+    EXPECT_EQ(frames->heldPoseFrames, 1);
+    int compared = 0;
+    for (int i = 0; i < d.rig.featureCount(); ++i) {
+        if (isMissing(frames->positions[7].row(i))) continue;
+        EXPECT_LT((frames->positions[7].row(i) - frames->positions[6].row(i)).norm(), 1e-9) << "feature " << i;
+        ++compared;
+    }
+    EXPECT_GT(compared, d.rig.featureCount() / 2);
+    EXPECT_LT((frames->positions[8] - still->positions[8]).cwiseAbs().maxCoeff(), 1e-4);  // float32 input: its rounding, retargeted
+
+    // Live, frame by frame, the same.
+    LiveCaptureOptions live;
+    for (const FeaturePoint& f : d.rig.features) live.columns.push_back(f.name);
+    for (int m : o.stabilizeMarkers) live.stabilizers.push_back(static_cast<int>(std::find(d.match.begin(), d.match.end(), m) - d.match.begin()));
+    live.maxGapFrames = 0;
+    live.clean.mode = CleaningMode::None;
+    LiveCapture capture(d.rig, live);
+    Eigen::MatrixX3d target;
+    for (int k = 0; k < moved.frameCount(); ++k) {
+        MarkerFrame frame{k, {}};
+        for (int m : d.match)
+            frame.markers.push_back(
+                {moved.labels[m], float(moved.positions(k, 3 * m)), float(moved.positions(k, 3 * m + 1)), float(moved.positions(k, 3 * m + 2))});
+        auto applied = capture.apply(frame, target);
+        ASSERT_TRUE(applied.ok() && *applied) << "frame " << k;
+        for (int i = 0; i < d.rig.featureCount(); ++i)
+            if (!isMissing(target.row(i))) EXPECT_LT((target.row(i) - frames->positions[k].row(i)).norm(), 1e-9) << "frame " << k << " feature " << i;
+    }
+    EXPECT_EQ(capture.heldPoseFrames(), 1);
+}
+
+TEST(CaptureToFeatures, ANeutralFrameWithTooFewStabilizationMarkersIsAnError) {
     DemoSetup d;
     MarkerSet gappy = d.capture;
-    const auto o = d.options();
+    auto o = d.options();
+    o.neutralFrame = 7;
     for (size_t s = 0; s + 2 < o.stabilizeMarkers.size(); ++s) gappy.positions.block<1, 3>(7, 3 * o.stabilizeMarkers[s]).setConstant(kNaN);
     auto frames = captureToFeatures(d.rig, gappy, d.match, o, "gappy.csv");
     ASSERT_FALSE(frames.ok());
-    EXPECT_NE(frames.error().message.find("gappy.csv: frame 7: only 2 of the stabilisation markers present"), std::string::npos) << frames.error().message;
+    EXPECT_NE(frames.error().message.find("gappy.csv: the neutral frame 7: only 2 of the stabilisation markers present"), std::string::npos)
+        << frames.error().message;
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 /// a time. captureToFeatures runs a whole capture through it; `facedrive live` runs
 /// each frame as it arrives.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,7 @@
 
 #include <facedrive/capture/retarget.h>
 #include <facedrive/core/result.h>
+#include <facedrive/numerics/rigid_alignment.h>
 #include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
@@ -34,13 +36,17 @@ public:
     /// degenerate.
     Result<Eigen::MatrixX3d> apply(const FrameMarkers& markers) const;
 
-    /// What apply() reuses from frame to frame.
+    /// What apply() reuses from frame to frame, and the head pose it found last.
     struct Scratch {
         Eigen::MatrixX3d aligned, from, to;
         std::vector<int> usable;
         Eigen::MatrixXd kernel;
+        std::optional<RigidTransform> pose;  ///< the last frame's stabilisation
+        bool heldPose = false;               ///< this frame had no pose of its own and kept `pose`
     };
-    /// apply() into `target`: from the second frame on, it allocates nothing.
+    /// apply() into `target`: from the second frame on, it allocates nothing. A frame with
+    /// fewer than 3 stabilisation markers, or degenerate ones, keeps the pose of the last
+    /// frame that had one (`scratch.heldPose`); it fails only when there is none yet.
     Result<void> apply(const FrameMarkers& markers, Eigen::MatrixX3d& target, Scratch& scratch) const;
 
 private:

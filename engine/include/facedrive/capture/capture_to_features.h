@@ -33,6 +33,9 @@ struct CaptureOptions {
 struct FeatureFrames {
     std::vector<Eigen::MatrixX3d> positions;  ///< per frame n x 3, rig units; a feature missing in a frame is a NaN row
     GapReport gaps;
+    /// Frames with fewer than 3 stabilisation markers (after gap filling), or degenerate
+    /// ones, that kept the head pose of the frame before (the neutral frame's at the start).
+    int heldPoseFrames = 0;
     int frameCount() const { return static_cast<int>(positions.size()); }
 };
 
@@ -43,8 +46,8 @@ Result<std::vector<int>> matchMarkersToFeatures(const RigRuntime& rig, const Mar
                                                 std::vector<std::string>* unmatched = nullptr);
 
 /// Runs the whole chain for every frame. Errors name the capture and the frame: a
-/// neutral frame with missing markers (retargeting trains on it), fewer than 3
-/// stabilisation markers in a frame, degenerate stabilisation markers.
+/// neutral frame with missing markers (retargeting trains on it), or with fewer than 3
+/// stabilisation markers or degenerate ones (any other frame keeps the pose before it).
 Result<FeatureFrames> captureToFeatures(const RigRuntime& rig, const MarkerSet& capture, const std::vector<int>& match, const CaptureOptions& options,
                                         const std::string& captureName);
 

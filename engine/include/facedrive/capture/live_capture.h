@@ -49,6 +49,9 @@ public:
 
     long unknownLabels() const { return m_unknownLabels; }
     long heldSamples() const { return m_held; }
+    /// Frames with fewer than 3 stabilisation markers, or degenerate ones, that kept the
+    /// last frame's head pose.
+    long heldPoseFrames() const { return m_heldPoses; }
     LiveCleaningCounts cleaning() const { return m_cleaner.counts(); }
     const LiveCaptureOptions& options() const { return m_options; }
 
@@ -63,7 +66,7 @@ private:
     FrameMarkers m_markers, m_last;       // this frame's and each column's last seen
     CaptureStream::Scratch m_scratch;
     std::vector<int32_t> m_lastSeen;  // frame number of m_last's rows
-    long m_unknownLabels = 0, m_held = 0;
+    long m_unknownLabels = 0, m_held = 0, m_heldPoses = 0;
 };
 
 }  // namespace fd

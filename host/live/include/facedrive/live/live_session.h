@@ -70,6 +70,7 @@ public:
     const std::string& lastRejection() const { return m_lastRejection; }
     long unknownLabels() const { return m_capture.unknownLabels(); }
     long heldSamples() const { return m_capture.heldSamples(); }
+    long heldPoseFrames() const { return m_capture.heldPoseFrames(); }
     LiveCleaningCounts cleaning() const { return m_capture.cleaning(); }
 
 private:
