@@ -79,10 +79,12 @@ std::string compareWithFull(const Mesh& mesh, const Rig& rig, PrecomputeSettings
         const auto differs = [&](DeformationMethod m) {
             return rig.runtime.supports(m) ? toolkit::motionDifference(rig.runtime, full->runtime, targets, m) : -1.0;
         };
-        char part[200];
-        std::snprintf(part, sizeof part, json ? "%s\"%s\":{\"biharmonic\":%.5f,\"hybrid\":%.5f,\"pbw\":%.5f}" : "%s%s: biharmonic %.5f, hybrid %.5f, pbw %.5f",
-                      smooth ? (json ? "," : "; ") : "", smooth ? (json ? "smooth" : "smooth fields") : (json ? "random" : "random displacements"),
-                      differs(DeformationMethod::Biharmonic), differs(DeformationMethod::Hybrid), differs(DeformationMethod::Pbw));
+        char part[240];
+        std::snprintf(
+            part, sizeof part,
+            json ? "%s\"%s\":{\"biharmonic\":%.5f,\"hybrid\":%.5f,\"pbw\":%.5f,\"grbf\":%.5f}" : "%s%s: biharmonic %.5f, hybrid %.5f, pbw %.5f, grbf %.5f",
+            smooth ? (json ? "," : "; ") : "", smooth ? (json ? "smooth" : "smooth fields") : (json ? "random" : "random displacements"),
+            differs(DeformationMethod::Biharmonic), differs(DeformationMethod::Hybrid), differs(DeformationMethod::Pbw), differs(DeformationMethod::Grbf));
         text += part;
     }
     char head[200];

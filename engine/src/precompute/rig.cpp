@@ -85,8 +85,10 @@ RigTables makeTables(const Rig& rig, const RbfSystem& global, const std::optiona
     return t;
 }
 
+/// The copy serves the biharmonic weights and, without GRBF, the geodesics.
 int pointsToSolve(int points, const RigOptions& options) {
-    return options.coarseVertices > 0 && points > options.coarseVertices ? options.coarseVertices : points;
+    const bool copyServes = options.buildBiharmonic || !options.buildGrbf;
+    return copyServes && options.coarseVertices > 0 && points > options.coarseVertices ? options.coarseVertices : points;
 }
 
 /// The stages' expected seconds here (docs/BENCHMARKS.md), for the fractions of progress.
@@ -95,7 +97,8 @@ struct StageModel {
     StageModel(int points, int solved, int features, const RigOptions& options, bool withBlendshapes) : seconds{} {
         const double v = points, s = solved, n = features;
         seconds[0] = solved < points ? 5.8e-6 * v : 0;
-        seconds[1] = 2.1e-5 * s * n / 60 + (solved < points ? 5e-6 * v * n / 60 : 0);  // and PBW's at full resolution
+        seconds[1] =
+            options.buildGrbf || solved == points ? 2.1e-5 * v * n / 60 : 2.1e-5 * s * n / 60 + 5e-6 * v * n / 60;  // the copy's, and PBW's at full resolution
         seconds[2] = 0.3e-6 * v;
         seconds[4] = options.buildBiharmonic ? 6e-5 * s * std::sqrt(s / 1.2e5) : 0;
         seconds[5] = 0.7e-6 * v;
@@ -112,7 +115,8 @@ struct StageModel {
 
 double estimatePrecomputeBytes(int points, int features, const RigOptions& options) {
     const double solved = pointsToSolve(points, options);
-    return 31.2 * features * static_cast<double>(points) + 3730.0 * solved * std::pow(solved / 1e5, 0.07) + 30e6;
+    const double factor = options.buildBiharmonic ? 3730.0 * solved * std::pow(solved / 1e5, 0.07) : 0.0;
+    return 31.2 * features * static_cast<double>(points) + factor + 30e6;
 }
 
 Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& features, const RigOptions& options, const BlendshapeSet* blendshapes) {
@@ -149,7 +153,7 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     stage(0, "simplifying");
     auto start = Clock::now();
     std::optional<CoarseLevel> coarse;
-    if (options.coarseVertices > 0 && surface.vertexCount() > options.coarseVertices) coarse = makeCoarseLevel(surface, vertices, options.coarseVertices);
+    if (const int target = pointsToSolve(surface.vertexCount(), options); target < surface.vertexCount()) coarse = makeCoarseLevel(surface, vertices, target);
     const Mesh& solved = coarse ? coarse->simplified.mesh : surface;
     const std::vector<int>& solvedFeatures = coarse ? coarse->features : vertices;
     rig.timings.solvedPoints = solved.vertexCount();
@@ -157,9 +161,13 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
 
     stage(1, "geodesics");
     start = Clock::now();
-    auto geodesics = computeGeodesics(solved, solvedFeatures, options.geodesics);
+    // GRBF's kernel turns any error of the distances into a large one of the face (carried
+    // from a copy of 60k points, a 100k face's moved by 0.25): with it, they are solved at
+    // full resolution (docs/MULTILEVEL.md).
+    const bool geodesicsOnCopy = coarse && !options.buildGrbf;
+    auto geodesics = geodesicsOnCopy ? computeGeodesics(solved, solvedFeatures, options.geodesics) : computeGeodesics(surface, vertices, options.geodesics);
     if (!geodesics) return geodesics.error();
-    if (coarse) {
+    if (geodesicsOnCopy) {
         *geodesics = coarse->toSurface.apply(*geodesics);
         if (options.geodesics.method == GeodesicMethod::Marching) refineGeodesicsWherePbwReads(surface, vertices, *geodesics);
     }

@@ -27,6 +27,7 @@ TEST(Multilevel, ASimplifiedSolveMovesTheFaceAsTheFullOne) {
     RigOptions full, simplified;
     full.coarseVertices = 0;
     simplified.coarseVertices = 12000;
+    simplified.buildGrbf = false;  // with GRBF the geodesics are solved at full resolution (below)
     const Rig reference = test::buildRig(face.mesh, face.features, full);
     const Rig rig = test::buildRig(face.mesh, face.features, simplified);
     EXPECT_EQ(reference.timings.solvedPoints, reference.surfacePoints.pointCount());
@@ -46,6 +47,13 @@ TEST(Multilevel, ASimplifiedSolveMovesTheFaceAsTheFullOne) {
         EXPECT_EQ(rig.runtime.tables.biharmonicFeature[slot + (largest - (weight.begin() + slot))], i);
         EXPECT_EQ(rig.geodesics(face.features[i].vertex, i), 0.0);
     }
+    // GRBF's kernel turns the copy's small errors of the distances into large ones of the
+    // face: with it, the geodesics are solved at full resolution, the weights still on the copy.
+    simplified.buildGrbf = true;
+    const Rig withGrbf = test::buildRig(face.mesh, face.features, simplified);
+    EXPECT_EQ(withGrbf.timings.solvedPoints, 12000);
+    EXPECT_LT(motionDifference(face, withGrbf.runtime, reference.runtime, DeformationMethod::Grbf), 1e-6);
+    EXPECT_LT(motionDifference(face, withGrbf.runtime, reference.runtime, DeformationMethod::Biharmonic), 0.005);
 }
 
 TEST(Multilevel, AFaceNoDenserThanTheCopyIsSolvedWhole) {

@@ -47,8 +47,9 @@ struct RigOptions {
     bool buildBiharmonic = true;  ///< the sparse factorisation that only the biharmonic method needs
     /// A surface of more points than this has its geodesics and biharmonic weights solved
     /// on a simplified copy of about this many, and carried to every point, PBW's
-    /// distances solved again at full resolution where PBW reads them
-    /// (docs/MULTILEVEL.md); 0: always at full resolution.
+    /// distances solved again at full resolution where PBW reads them; with buildGrbf the
+    /// geodesics are solved at full resolution (docs/MULTILEVEL.md); 0: always at full
+    /// resolution.
     int coarseVertices = kDefaultCoarseVertices;
     std::function<void(const PrecomputeProgress&)> progress;  ///< called from Rig::build's thread, when set
 };
