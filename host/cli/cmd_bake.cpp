@@ -24,9 +24,8 @@ int runBake(const BakeArgs& args) {
     if (!args.quiet) {
         const RigTimings& t = report->timings;
         std::printf(
-            "facedrive bake: %d vertices, %d features, %d blendshapes (%s)\n  precompute: %.3f s (simplified copy %.3f, geodesics %.3f, PBW %.3f, RBF %.4f, "
-            "biharmonic %.3f, "
-            "tables %.3f, blendshapes %.3f)\n"
+            "facedrive bake: %d vertices, %d features, %d blendshapes (%s)\n"
+            "  precompute: %.3f s (simplified copy %.3f, geodesics %.3f, PBW %.3f, RBF %.4f, biharmonic %.3f, tables %.3f, blendshapes %.3f)\n"
             "  wrote %s: %.1f MB in %.3f s\n",
             report->vertices, report->features, report->blendshapes, report->precompute.c_str(), t.total(), t.coarsen, t.geodesics, t.pbw, t.rbf, t.biharmonic,
             t.tables, t.blendshapes, printable(args.out).c_str(), report->bytes / 1e6, report->writeSeconds);

@@ -41,7 +41,7 @@ struct CleaningOptions {
     int maxFaultFrames = 60;
     /// A marker that moves less than frozenMm per frame for frozenFrames frames or more
     /// while it misses frozenMoveMm of where its neighbours say it should have gone, and
-    /// catches up when found again, is frozen (live: while its neighbours travel frozenMoveMm).
+    /// catches up when found again, is frozen (live: without waiting for the catch-up).
     double frozenMm = 0.005;
     int frozenFrames = 5;
     double frozenMoveMm = 0.2;

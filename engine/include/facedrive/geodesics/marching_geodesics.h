@@ -32,7 +32,8 @@ public:
 
     /// Distances from one source up to `radius`: the vertices the front reaches within it
     /// get theirs in `out` (#V), exactly as distancesFrom's; the others keep what `out`
-    /// held. The work is that of the vertices within the radius.
+    /// held. The front's work is that of the vertices within the radius (its buffers are
+    /// still #V).
     void distancesWithin(int source, double radius, double* out) const;
 
 private:
