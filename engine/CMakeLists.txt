@@ -39,6 +39,8 @@ add_library(facedrive_engine STATIC
   src/capture/capture_stream.cpp
   src/capture/capture_to_features.cpp
   src/capture/gap_filling.cpp
+  src/capture/landmark_lifting.cpp
+  src/capture/landmark_track.cpp
   src/capture/live_capture.cpp
   src/capture/live_marker_cleaner.cpp
   src/capture/marker_cleaning.cpp
@@ -49,6 +51,7 @@ add_library(facedrive_engine STATIC
   src/capture/mocap_reader.cpp
   src/capture/mocap_trc.cpp
   src/capture/one_euro_filter.cpp
+  src/capture/pinhole_camera.cpp
   src/capture/plausibility.cpp
   src/capture/retarget.cpp
   src/capture/rig_fitting.cpp

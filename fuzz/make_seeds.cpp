@@ -8,6 +8,7 @@
 #include <string>
 
 #include <cmath>
+#include <facedrive/capture/landmark_track.h>
 #include <facedrive/capture/mocap_csv.h>
 #include <facedrive/capture/mocap_trc.h>
 #include <facedrive/io/point_cache.h>
@@ -52,6 +53,15 @@ int main(int argc, char** argv) {
     const MarkerSet capture = smallCapture();
     save(out / "csv", 0, formatMocapCsv(capture));
     save(out / "trc", 0, formatTrc(capture, "seed.trc"));
+    {  // a tracker's landmarks: three frames, the second without a face
+        LandmarkTrack track;
+        track.labels = faceLandmarkNames();
+        track.width = 640, track.height = 480, track.fovDegrees = 45;
+        track.points = Eigen::MatrixXd::Random(3, 2 * kFaceLandmarkCount).array() * 100 + 300;
+        track.points.row(1).setConstant(std::numeric_limits<double>::quiet_NaN());
+        track.times = {0.0, 1 / 30.0, 2 / 30.0};
+        save(out / "landmarks", 0, formatLandmarkCsv(track));
+    }
 
     const Mesh grid = toolkit::makeSlitGrid(6, 6, 1.0, 1.0, 2);
     save(out / "obj", 0, formatObj(grid.vertices, grid.triangles));

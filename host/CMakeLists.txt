@@ -5,6 +5,7 @@
 #   window      a real window showing the live face through the embeddable runtime (GLFW)
 #   toolkit     what the programs share beyond the library: the demo face, procedural
 #               meshes, fidelity measures, allocator tuning
+#   video       videos as captures: FFmpeg decoding, dlib's landmarks, landmarks found on a head
 #   live        the live path's network side: the OSC frame protocol (liblo), UDP sockets
 #   viewer      the web page of `facedrive view`, three.js embedded at build time
 #   python      the Python module (pybind11) and its package
@@ -16,6 +17,7 @@ if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS OR 
   add_subdirectory(standalone)
   add_subdirectory(preview)
   add_subdirectory(window)
+  add_subdirectory(video)
   add_subdirectory(live)
 endif()
 if(FACEDRIVE_BUILD_TOOLS)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (clang, AddressSanitizer + UndefinedBehaviorSanitizer)
 # in build-fuzz/ and runs each for SECONDS (default 60):
-#   ./scripts/fuzz.sh [SECONDS] [HARNESS ...]     harnesses: c3d trc csv obj rig_json pc2 baked_rig osc_frame
+#   ./scripts/fuzz.sh [SECONDS] [HARNESS ...]     harnesses: c3d trc csv landmarks obj rig_json pc2 baked_rig osc_frame
 # Seeds come from facedrive's own writers (fuzz/make_seeds.cpp) plus, where the sample
 # folder sits beside the clone, real files. Corpora grow in build-fuzz/corpus/<harness>;
 # a crash is saved in build-fuzz/crashes/<harness>/ and fails the run. One summary line
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(c3d trc csv obj rig_json pc2 baked_rig osc_frame)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(c3d trc csv landmarks obj rig_json pc2 baked_rig osc_frame)
 ./scripts/install_deps.sh fuzz
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs facedrive's build dependencies from Debian 12 packages (pybind11 and Debian's
-# python3 with numpy for the Python module) and the web viewer's three.js from npm
+# python3 with numpy for the Python module; dlib with its 68-point face model and FFmpeg's
+# libraries for videos) and the web viewer's three.js from npm
 # (embedded in the binary for `facedrive view`). `install_deps.sh tests` adds what the
 # tests run beside facedrive: the Khronos glTF Validator (npm), headless Chromium (the
 # viewer's test), pytest, matplotlib, venv and setuptools (the Python module's tests, the
 # README's example, the offline pip install), Blender (the glTF import and the add-on's tests), Xvfb (the live
-# window's tests), clang-format (the layout check), gltfpack (a glTF as real tools pack it);
+# window's tests), clang-format (the layout check), gltfpack (a glTF as real tools pack it), ffmpeg (videos encoded for the video tests);
 # `install_deps.sh fuzz` adds clang and its fuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 packages=(
@@ -16,12 +17,13 @@ packages=(
   libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev liblo-dev libglfw3-dev
   libtinygltf-dev libmeshoptimizer-dev
   pybind11-dev python3-dev python3-numpy
+  libdlib-dev libdlib-data libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
 )
 tests=false
 for mode in "$@"; do
   case "$mode" in
     fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
-    tests) tests=true; packages+=(chromium blender python3-pytest python3-matplotlib python3-venv python3-setuptools xvfb xauth clang-format gltfpack) ;;
+    tests) tests=true; packages+=(chromium blender python3-pytest python3-matplotlib python3-venv python3-setuptools xvfb xauth clang-format gltfpack ffmpeg) ;;
     *) echo "usage: install_deps.sh [tests] [fuzz]" >&2; exit 2 ;;
   esac
 done

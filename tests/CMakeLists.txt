@@ -22,6 +22,8 @@ add_executable(facedrive_engine_tests
   engine/runtime/core/atomic_folder_test.cpp
   engine/runtime/core/quoted_text_test.cpp
   engine/capture/capture_to_features_test.cpp
+  engine/capture/landmark_lifting_test.cpp
+  engine/capture/landmark_track_test.cpp
   engine/capture/marker_cleaning_test.cpp
   engine/capture/marker_filters_test.cpp
   engine/capture/mocap_c3d_test.cpp
@@ -76,6 +78,7 @@ if(TARGET facedrive)
     cli/cli_new_user_test.cpp
     cli/cli_render_test.cpp
     cli/cli_transfer_test.cpp
+    cli/cli_video_test.cpp
     cli/cli_runner.cpp
     cli/cli_view_test.cpp
     cli/png_file.cpp

@@ -18,6 +18,7 @@ add_executable(facedrive
   cmd_render.cpp
   cmd_stream.cpp
   cmd_rig.cpp
+  cmd_track.cpp
   cmd_transfer.cpp
   cmd_view.cpp
   deformation_options.cpp
@@ -26,8 +27,9 @@ add_executable(facedrive
   precompute_progress.cpp
   rig_input.cpp
   stop_signal.cpp
+  video_capture.cpp
 )
-target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::live facedrive::toolkit facedrive::standalone facedrive::preview facedrive::window
+target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::live facedrive::toolkit facedrive::standalone facedrive::preview facedrive::window facedrive::video
                                         CLI11::CLI11 OpenMP::OpenMP_CXX)
 target_compile_options(facedrive PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 if(TARGET facedrive_viewer_assets)

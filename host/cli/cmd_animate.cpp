@@ -18,6 +18,7 @@
 #include "gltf_options.h"
 #include "json_text.h"
 #include "rig_input.h"
+#include "video_capture.h"
 
 namespace fd::cli {
 namespace {
@@ -58,8 +59,10 @@ std::string blendshapesText(const PlannedTake& take, const RigRuntime& rig) {
 
 int runAnimate(const AnimateArgs& args) {
     const bool chatty = !args.quiet && !args.json;
-    // The inputs that are quick to read first: a bad capture fails before the precompute.
-    auto capture = readMocap(args.mocap);
+    // The inputs that are quick to read first: a bad capture fails before the precompute
+    // (a video is lifted onto the rig, once it is loaded).
+    const bool video = isVideoCapture(args.mocap);
+    Result<MarkerSet> capture = video ? MarkerSet() : readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
     CapturePlanOptions options = capturePlanOptions(args.deformation);
     if (!args.labelMap.empty()) {
@@ -82,6 +85,11 @@ int runAnimate(const AnimateArgs& args) {
     options.strict = args.strict;
     options.solve.method = method;
     options.solve.alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
+    if (video) {
+        auto lifted = videoCapture(args.mocap, *rig, *rigFile, args.deformation, options, chatty);
+        if (!lifted) return reportError(lifted.error());
+        capture = std::move(lifted->markers);
+    }
     auto plan = CapturePlan::create(*rig, *rigFile, std::move(options));
     if (!plan) return reportError(plan.error());
     auto take = plan->take(std::move(*capture), args.mocap);
@@ -162,7 +170,10 @@ Command addAnimateCommand(CLI::App& parent) {
     auto a = std::make_shared<AnimateArgs>();
     CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 or MDD point cache, a glTF file or OBJ frames");
     addRigInputOptions(app, a->rig, a->mesh);
-    app->add_option("--mocap", a->mocap, "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns)")->required();
+    app->add_option(
+           "--mocap", a->mocap,
+           "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns); or a video (a file or a folder of frames) or landmark file (facedrive track)")
+        ->required();
     app->add_option("--weights-out", a->weightsOut,
                     "A blendshape method's weights per frame as CSV: frame, time_s and a column per shape, named as the basis names them");
     app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")

@@ -18,6 +18,7 @@
 #include "deformation_options.h"
 #include "json_text.h"
 #include "rig_input.h"
+#include "video_capture.h"
 
 namespace fd::cli {
 namespace {
@@ -33,10 +34,11 @@ struct EvalArgs {
 };
 
 /// --leave-one-out: each method's figures for the real markers of a take, no truth.
-int runLeaveOneOut(const EvalArgs& args, const MarkerSet& capture, const LoadedRig& loaded, const std::vector<DeformationMethod>& methods) {
+int runLeaveOneOut(const EvalArgs& args, const MarkerSet& capture, const LoadedRig& loaded, const std::vector<DeformationMethod>& methods,
+                   const CapturePlanOptions& planOptions) {
     if (!args.json) std::printf("%-16s | %-28s | worst markers (RMS, rig units)\n", "method", "left out: unexplained  mean");
     for (DeformationMethod method : methods) {
-        CapturePlanOptions options = capturePlanOptions(args.deformation);
+        CapturePlanOptions options = planOptions;
         options.solve.method = method;
         options.solve.alpha = args.alpha >= 0.0 ? args.alpha : loaded.file.alpha.value_or(0.5);
         auto plan = CapturePlan::create(loaded.runtime, loaded.file, std::move(options));
@@ -64,7 +66,8 @@ int runLeaveOneOut(const EvalArgs& args, const MarkerSet& capture, const LoadedR
 }
 
 int runEval(const EvalArgs& args) {
-    auto capture = readMocap(args.mocap);
+    const bool video = isVideoCapture(args.mocap);  // lifted onto the rig once it is loaded
+    Result<MarkerSet> capture = video ? MarkerSet() : readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
     if (args.leaveOneOut == !args.truth.empty())
         return reportError(
@@ -88,7 +91,13 @@ int runEval(const EvalArgs& args) {
     if (args.method == "all")
         for (DeformationMethod m : {DeformationMethod::Blendshapes, DeformationMethod::BlendshapesOnly})
             if (loaded->runtime.supports(m)) methods.push_back(m);
-    if (args.leaveOneOut) return runLeaveOneOut(args, *capture, *loaded, methods);
+    CapturePlanOptions options = capturePlanOptions(args.deformation);
+    if (video) {
+        auto lifted = videoCapture(args.mocap, loaded->runtime, loaded->file, args.deformation, options, !args.json);
+        if (!lifted) return reportError(lifted.error());
+        capture = std::move(lifted->markers);
+    }
+    if (args.leaveOneOut) return runLeaveOneOut(args, *capture, *loaded, methods, options);
     auto truth = readPointCache(args.truth);
     if (!truth) return reportError(truth.error());
     const RigFile* rigFile = &loaded->file;
@@ -100,7 +109,6 @@ int runEval(const EvalArgs& args) {
         return reportError(makeError(ErrorCode::InvalidInput, args.truth + ": " + std::to_string(truth->samples.size()) + " samples, " + args.mocap + " has " +
                                                                   std::to_string(capture->frameCount()) + " frames"));
     const double alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
-    CapturePlanOptions options = capturePlanOptions(args.deformation);
     options.solve.method = methods.front();
     options.solve.alpha = alpha;
     auto plan = CapturePlan::create(*rig, *rigFile, std::move(options));
@@ -198,7 +206,7 @@ Command addEvalCommand(CLI::App& parent) {
     auto a = std::make_shared<EvalArgs>();
     CLI::App* app = parent.add_subcommand("eval", "Measure each method against a dense ground-truth point cache");
     addRigInputOptions(app, a->rig, a->mesh);
-    app->add_option("--mocap", a->mocap, "Feature trajectories (CSV)")->required();
+    app->add_option("--mocap", a->mocap, "Feature trajectories (CSV), or a video or landmark file (facedrive track)")->required();
     app->add_option("--truth", a->truth, "True dense animation (PC2), one sample per capture frame");
     app->add_flag("--leave-one-out", a->leaveOneOut,
                   "No truth: leave each marker out after the neutral frame in turn and compare its vertex with the method's when it sees it "

@@ -12,9 +12,12 @@
 #include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/standalone/standalone_device.h>
+#include <facedrive/video/face_landmark_detector.h>
+#include <facedrive/video/video_source.h>
 #include "cleaning_options.h"
 #include "commands.h"
 #include "json_text.h"
+#include "video_capture.h"
 
 namespace fd::cli {
 namespace {
@@ -111,6 +114,51 @@ int describePointCache(const std::string& path, bool json) {
     return 0;
 }
 
+/// A video: what FFmpeg says of it, and whether its first frame shows a face.
+int describeVideo(const std::string& path, bool json) {
+    auto source = video::VideoSource::open(path);
+    if (!source) return reportError(source.error());
+    video::VideoFrame frame;
+    auto first = (*source)->next(frame);
+    if (!first) return reportError(first.error());
+    if (!*first) return reportError(makeError(ErrorCode::InvalidInput, quote(path) + ": no frame could be decoded"));
+    auto detector = video::FaceLandmarkDetector::create();
+    if (!detector) return reportError(detector.error());
+    video::GrayImage gray;
+    video::grayOf(frame.rgb.data(), frame.width, frame.height, gray);
+    const size_t faces = (*detector)->findFaces(gray).size();
+    if (json) {
+        std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"video\",\"width\":" << (*source)->width() << ",\"height\":" << (*source)->height()
+                  << ",\"rate_hz\":" << (*source)->rateHz() << ",\"frames_said\":" << (*source)->frameCountHint() << ",\"faces_in_first_frame\":" << faces
+                  << ",\"description\":" << jsonString((*source)->description()) << "}\n";
+        return 0;
+    }
+    std::cout << printable(path) << ": video\n"
+              << "stream:           " << (*source)->description() << '\n'
+              << "frames:           " << (*source)->frameCountHint() << " (as the file says)\n"
+              << "first frame:      " << faces << " face(s) found" << (faces == 0 ? " (the neutral frame is the first with a face)" : "") << '\n';
+    return 0;
+}
+
+/// A landmark file (facedrive track's): its frames, image and how many show no face.
+int describeLandmarks(const std::string& path, bool json) {
+    auto t = readLandmarkCsv(path);
+    if (!t) return reportError(t.error());
+    if (json) {
+        std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"landmarks\",\"points\":" << t->pointCount() << ",\"frames\":" << t->frameCount()
+                  << ",\"width\":" << t->width << ",\"height\":" << t->height << ",\"rate_hz\":" << t->rateHz << ",\"fov_degrees\":" << t->fovDegrees
+                  << ",\"frames_without_face\":" << t->framesWithoutFace() << "}\n";
+        return 0;
+    }
+    std::cout << printable(path) << ": facial landmarks\n"
+              << "points:           " << t->pointCount() << (t->labels == faceLandmarkNames() ? " (iBUG 300-W's 68)" : "") << '\n'
+              << "frames:           " << t->frameCount() << ", " << t->framesWithoutFace() << " without a face\n"
+              << "rate:             " << t->rateHz << " Hz\n"
+              << "image:            " << t->width << "x" << t->height << " pixels"
+              << (t->fovDegrees > 0 ? ", " + std::to_string(t->fovDegrees) + " degrees vertically" : std::string(", field of view not given")) << '\n';
+    return 0;
+}
+
 int runInfo(const InfoArgs& args) {
     const std::string& path = args.path;
     const bool json = args.json;
@@ -118,6 +166,8 @@ int runInfo(const InfoArgs& args) {
     if (path.empty()) return reportError(makeError(ErrorCode::InvalidInput, "info: give a FILE or --vulkan"));
     const std::string ext = std::filesystem::path(path).extension().string();
     if (ext == ".pc2" || ext == ".PC2") return describePointCache(path, json);
+    if (video::isVideoPath(path)) return describeVideo(path, json);
+    if (isVideoCapture(path)) return describeLandmarks(path, json);
     if (ext != ".obj" && ext != ".OBJ") return describeCapture(args);
     auto mesh = loadMesh(path);
     if (!mesh) return reportError(mesh.error());
@@ -136,8 +186,9 @@ int runInfo(const InfoArgs& args) {
 
 Command addInfoCommand(CLI::App& parent) {
     auto a = std::make_shared<InfoArgs>();
-    CLI::App* app = parent.add_subcommand("info", "Describe an input file (mesh, capture and what cleaning finds in it, PC2), or list Vulkan devices");
-    app->add_option("file", a->path, "Mesh (.obj), capture (.c3d, .trc, .csv) or point cache (.pc2)");
+    CLI::App* app =
+        parent.add_subcommand("info", "Describe an input file (mesh, capture and what cleaning finds in it, video, landmarks, PC2), or list Vulkan devices");
+    app->add_option("file", a->path, "Mesh (.obj), capture (.c3d, .trc, .csv), video, landmark file (facedrive track) or point cache (.pc2)");
     app->add_flag("--vulkan", a->vulkan, "List the Vulkan devices (for FACEDRIVE_VULKAN_DEVICE)");
     app->add_flag("--json", a->json, "One JSON object");
     app->add_option("--mocap-units", a->mocapUnits, "Units of the capture (default: the file's, else what its markers' spread says)")

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
@@ -32,7 +33,23 @@ struct RenderArgs {
     double fps = 30.0;
     double maxValue = 0.0;  // 0: the 99th percentile of what is shown
     bool sheet = false;
+    bool noLabels = false;
+    double turnDegrees = 0.0;  // --turn: the head's peak yaw
 };
+
+/// --turn's yaw at frame k of `frames`, radians.
+double headTurn(double degrees, int k, int frames) { return degrees * std::numbers::pi / 180.0 * std::sin(2.0 * std::numbers::pi * k / std::max(1, frames)); }
+
+/// `pose` (#V x 3) turned by `yaw` about the vertical through `centre`.
+std::vector<float> turnedPose(const std::vector<float>& pose, double yaw, const Eigen::Vector3f& centre) {
+    const Eigen::Matrix3f R = Eigen::AngleAxisf(static_cast<float>(yaw), Eigen::Vector3f::UnitY()).toRotationMatrix();
+    std::vector<float> out(pose.size());
+    for (size_t v = 0; v < pose.size() / 3; ++v) {
+        Eigen::Map<Eigen::Vector3f> to(&out[3 * v]);
+        to = R * (Eigen::Map<const Eigen::Vector3f>(&pose[3 * v]) - centre) + centre;
+    }
+    return out;
+}
 
 /// A point cache shown in the pictures, checked against the rig.
 struct Shown {
@@ -136,6 +153,8 @@ int runRender(const RenderArgs& args) {
     }
     if (!(top > 0)) top = 1.0f;  // nothing moves: the zero colour everywhere, legend 0 to 1
 
+    if (args.turnDegrees != 0 && shown.size() > 1) return reportError(makeError(ErrorCode::InvalidInput, "--turn turns one cache, not a comparison"));
+    const Eigen::Vector3f centre = 0.5f * (lower + upper);
     auto device = standalone::StandaloneDevice::create();
     if (!device) return reportError(device.error());
     auto previewer = preview::FramePreviewer::create(**device, *rig, settings, lower, upper);
@@ -148,13 +167,16 @@ int runRender(const RenderArgs& args) {
     for (int k : *frames) {
         std::vector<preview::RgbaImage> panels;
         std::vector<std::string> labels;
+        const std::vector<float> turned = turnedPose(shown[0].cache.samples[k], headTurn(args.turnDegrees, k, available), centre);
         for (const auto& s : shown) {
-            auto panel = (*previewer)->render(s.cache.samples[k], coloring == preview::PreviewColoring::Error ? &truth.samples[k] : nullptr, top);
+            const std::vector<float>& pose = args.turnDegrees != 0 ? turned : s.cache.samples[k];
+            auto panel = (*previewer)->render(pose, coloring == preview::PreviewColoring::Error ? &truth.samples[k] : nullptr, top);
             if (!panel) return reportError(panel.error());
             panels.push_back(std::move(*panel));
             labels.push_back(shown.size() > 1 ? s.label + " - frame " + std::to_string(k) : "frame " + std::to_string(k));
         }
-        preview::RgbaImage picture = preview::sideBySide(panels, labels, preview::kPreviewBackground);
+        preview::RgbaImage picture =
+            args.noLabels && panels.size() == 1 ? std::move(panels[0]) : preview::sideBySide(panels, labels, preview::kPreviewBackground);
         char name[32];
         std::snprintf(name, sizeof name, "frame_%04d.png", k);
         if (auto written = preview::writePng((fs::path(args.out) / name).string(), picture); !written) return reportError(written.error());
@@ -204,6 +226,9 @@ Command addRenderCommand(CLI::App& parent) {
     app->add_option("--method", a->method, "Whose weights --color weights shows: biharmonic, or the PBW weights of the others")
         ->check(CLI::IsMember(methodNames()))
         ->capture_default_str();
+    app->add_flag("--no-labels", a->noLabels, "Frames without their labels (a video for facedrive track)");
+    app->add_option("--turn", a->turnDegrees,
+                    "Turn the head about its vertical axis, DEGREES * sin(2 pi frame / frames): one swing each way over the cache (a video with head motion)");
     app->add_flag("--sheet", a->sheet, "Also write sheet.png: every frame in one contact sheet");
     app->add_option("--video", a->video, "Also encode the frames to this MP4 file with ffmpeg (apt package ffmpeg)");
     app->add_option("--fps", a->fps, "Frame rate of --video")->check(CLI::PositiveNumber)->capture_default_str();

@@ -1,11 +1,16 @@
 // `facedrive rig`: make a rig file from a mesh and a capture's neutral frame.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <memory>
 
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/io/mesh_file.h>
 #include <facedrive/io/rig_making.h>
+#include <facedrive/standalone/standalone_device.h>
+#include <facedrive/video/mesh_landmarks.h>
+#include <facedrive/video/video_source.h>
 #include "commands.h"
 #include "deformation_options.h"
 
@@ -13,7 +18,7 @@ namespace fd::cli {
 namespace {
 
 struct RigArgs {
-    std::string mesh, mocap, out, blendshapes, templatePath;
+    std::string mesh, mocap, video, out, blendshapes, templatePath;
     int frame = 0;
     std::string landmarks;
     std::string units;        // empty: inferred from the head's size
@@ -60,6 +65,35 @@ std::string axisName(const Eigen::Vector3d& v) {
     return text;
 }
 
+/// A rig for videos: the 68 landmarks found on renders of the mesh become its features.
+int runVideoRig(const RigArgs& args, RigRequest request) {
+    if (!args.landmarks.empty())
+        return reportError(makeOptionError(ErrorCode::InvalidInput, "landmarks", "a rig for videos finds its landmarks itself; --landmarks aligns a capture"));
+    auto source = video::VideoSource::open(args.video);
+    if (!source) return reportError(source.error());
+    auto mesh = readMeshFile(args.mesh);
+    if (!mesh) return reportError(mesh.error());
+    auto device = standalone::StandaloneDevice::create();
+    if (!device) return reportError(device.error());
+    auto found = video::findMeshLandmarks(**device, *mesh, {}, args.mesh);
+    if (!found) return reportError(found.error());
+    request.features = found->features;
+    auto made = makeRig(request);
+    if (!made) return reportError(made.error());
+    if (args.quiet) return 0;
+    double spread = 0;
+    for (double s : found->spread) spread = std::max(spread, s);
+    std::printf("facedrive rig: the %zu facial landmarks on %s as features, for %s (%s)\n", found->features.size(), printable(args.mesh).c_str(),
+                printable(args.video).c_str(), (*source)->description().c_str());
+    std::printf("  found:      on %d of %d renders of the head (front and turned), %.3g %s apart at most between them\n", found->viewsWithFace, found->views,
+                spread, made->rig.units.c_str());
+    std::printf("  units:      mesh %s (%s%s)\n", made->rig.units.c_str(), made->unitsHow.c_str(), made->unitsUnsure ? " (give --units)" : "");
+    if (!made->blendshapesPath.empty()) std::printf("  blendshapes: %d from %s\n", made->blendshapes, printable(made->blendshapesPath).c_str());
+    std::printf("  start the take with a neutral face: its first frame with a face is the neutral one (or give --neutral-frame to animate)\n");
+    std::printf("wrote %s\n", printable(args.out).c_str());
+    return 0;
+}
+
 int runRig(const RigArgs& args) {
     auto landmarks = parseLandmarks(args.landmarks);
     if (!landmarks) return reportError(landmarks.error());
@@ -71,6 +105,8 @@ int runRig(const RigArgs& args) {
     request.units = args.units;
     request.captureUnits = args.capture.mocapUnits;
     request.stabilize = capturePlanOptions(args.capture).stabilize;
+    if (!args.video.empty()) return runVideoRig(args, std::move(request));
+    if (args.mocap.empty()) return reportError(makeError(ErrorCode::InvalidInput, "rig needs --mocap (a marker capture) or --video"));
     auto made = makeRig(request);
     if (!made) return reportError(made.error());
     if (args.quiet) return 0;
@@ -128,7 +164,10 @@ Command addRigCommand(CLI::App& parent) {
                     "A template face with blendshapes (a glTF file with morph targets) whose shapes, carried onto the mesh (as `facedrive transfer` "
                     "does), become the rig's basis, written beside it as RIG.shapes.glb")
         ->excludes("--blendshapes");
-    app->add_option("--mocap", a->mocap, "Capture (.c3d, .trc, .csv) whose markers become the features")->required();
+    app->add_option("--mocap", a->mocap, "Capture (.c3d, .trc, .csv) whose markers become the features");
+    app->add_option("--video", a->video,
+                    "A video (or folder of frames) the rig is for: the 68 facial landmarks, found on renders of the mesh, become the features")
+        ->excludes("--mocap");
     app->add_option("--out", a->out, "Rig file to write (.json)")->required();
     app->add_option("--frame", a->frame, "Capture frame (0-based) with the neutral face")->capture_default_str();
     app->add_option("--landmarks", a->landmarks,

@@ -32,6 +32,7 @@ Command addStreamCommand(CLI::App& parent);
 Command addRenderCommand(CLI::App& parent);
 Command addViewCommand(CLI::App& parent);
 Command addTransferCommand(CLI::App& parent);
+Command addTrackCommand(CLI::App& parent);
 
 /// The flag that sets the library option `option` (Error::option, "neutralFrame" ->
 /// "--neutral-frame"); empty for one the command line does not set.

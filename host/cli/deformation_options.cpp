@@ -70,6 +70,12 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--blendshape-solver", a.blendshapeSolver, "Blendshape weights' solver: active-set (exact) or gauss-seidel (projected)")
         ->check(CLI::IsMember({"active-set", "gauss-seidel"}))
         ->capture_default_str();
+    app->add_option("--fov", a.fovDegrees,
+                    "A video's camera: vertical field of view in degrees (default: the landmark file's, else 45, a webcam's; facedrive's renders: 28.65)")
+        ->check(CLI::Range(1.0, 170.0));
+    app->add_option("--jaw-line", a.contour, "A video's jaw-line landmarks: exclude (they slide over the skin as the head turns) or fixed (on their vertices)")
+        ->check(CLI::IsMember({"exclude", "fixed"}))
+        ->capture_default_str();
     app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();

@@ -34,6 +34,8 @@ struct DeformationArgs {
     std::string blendshapeSolver = "active-set";
     double blendshapeStrength = -1.0;          ///< < 0: cross-validated per take
     std::vector<std::string> precomputeGiven;  ///< the precompute options given on the command line
+    double fovDegrees = 0.0;                   ///< a video's camera: vertical field of view (0: the landmark file's, else a webcam's)
+    std::string contour = "exclude";           ///< a video's jaw-line landmarks: exclude or fixed
 };
 
 /// Registers the precompute's options: --geodesics, --pbw-weights, --grbf-kernel,

@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
         fd::cli::addDemoCommand(app),      fd::cli::addAnimateCommand(app), fd::cli::addBakeCommand(app),     fd::cli::addEvalCommand(app),
         fd::cli::addExportCommand(app),    fd::cli::addRenderCommand(app),  fd::cli::addViewCommand(app),     fd::cli::addRigCommand(app),
         fd::cli::addConvertCommand(app),   fd::cli::addStreamCommand(app),  fd::cli::addLiveCommand(app),     fd::cli::addBenchCommand(app),
-        fd::cli::addGeodesicsCommand(app), fd::cli::addInfoCommand(app),    fd::cli::addTransferCommand(app),
+        fd::cli::addGeodesicsCommand(app), fd::cli::addInfoCommand(app),    fd::cli::addTransferCommand(app), fd::cli::addTrackCommand(app),
     };
     try {
         app.parse(argc, argv);

@@ -49,22 +49,27 @@ Result<MadeRig> makeRig(const RigRequest& request) {
         if (!read) return read.error();
         basis = std::move(*read);
     }
-    auto capture = readMocap(request.capturePath);
-    if (!capture) return capture.error();
-    made.captureWarnings = capture->warnings;
-    made.captureMarkers = capture->markerCount();
-    made.captureUnits = decideCaptureUnits(request.captureUnits, *capture, request.frame, units);
-    RigFitOptions options;
-    options.frame = request.frame;
-    made.unitScale = options.unitScale = *metresPerUnit(made.captureUnits.units) / *metresPerUnit(units);
-    options.landmarks = request.landmarks;
-    options.captureUp = capture->upAxis;
-    auto fit = fitMarkersToMesh(*mesh, *capture, options, request.capturePath);
-    if (!fit) return fit.error();
-    made.fit = std::move(*fit);
-    auto stabilization = chooseStabilizers(request.stabilize, {}, *capture, request.capturePath, made.captureUnits.units);
-    if (!stabilization) return stabilization.error();
-    made.stabilization = std::move(*stabilization);
+    if (request.features.empty()) {
+        auto capture = readMocap(request.capturePath);
+        if (!capture) return capture.error();
+        made.captureWarnings = capture->warnings;
+        made.captureMarkers = capture->markerCount();
+        made.captureUnits = decideCaptureUnits(request.captureUnits, *capture, request.frame, units);
+        RigFitOptions options;
+        options.frame = request.frame;
+        made.unitScale = options.unitScale = *metresPerUnit(made.captureUnits.units) / *metresPerUnit(units);
+        options.landmarks = request.landmarks;
+        options.captureUp = capture->upAxis;
+        auto fit = fitMarkersToMesh(*mesh, *capture, options, request.capturePath);
+        if (!fit) return fit.error();
+        made.fit = std::move(*fit);
+        auto stabilization = chooseStabilizers(request.stabilize, {}, *capture, request.capturePath, made.captureUnits.units);
+        if (!stabilization) return stabilization.error();
+        made.stabilization = std::move(*stabilization);
+    } else {
+        made.fit.features = request.features;  // the landmarks: the head stabilises itself (its pose is fitted per frame)
+        made.captureUnits = {units, "the rig's"};
+    }
     // A template's shapes carried onto the mesh, written beside the rig as its basis.
     if (!request.templatePath.empty()) {
         TransferRequest transfer;

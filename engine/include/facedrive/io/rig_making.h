@@ -19,7 +19,10 @@ namespace fd {
 /// What to make a rig from. Errors about a field name it in Error::option.
 struct RigRequest {
     std::string meshPath;     ///< OBJ or glTF (.glb, .gltf)
-    std::string capturePath;  ///< C3D, TRC or CSV
+    std::string capturePath;  ///< C3D, TRC or CSV; not read when `features` are given
+    /// The features, found by other means (a video rig's landmarks, found on renders of the
+    /// mesh: facedrive/video/mesh_landmarks.h): no capture is fitted and nothing stabilised.
+    std::vector<FeaturePoint> features;
     /// The blendshape basis: a glTF file with morph targets or a folder of OBJ shapes;
     /// empty: a glTF mesh's own morph targets, if it has any.
     std::string blendshapesPath;

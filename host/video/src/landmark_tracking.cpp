@@ -1,0 +1,86 @@
+#include <facedrive/video/landmark_tracking.h>
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <optional>
+
+#include <facedrive/core/quoted_text.h>
+
+namespace fd::video {
+namespace {
+
+/// Tracked landmarks that no longer look like a face's: collapsed, grown or shrunk by half
+/// in a frame, or mostly outside the image. Then the detector looks again.
+bool lostTrack(const FaceLandmarks& now, const FaceLandmarks& before, int width, int height) {
+    const auto extent = [](const FaceLandmarks& p) { return (p.colwise().maxCoeff() - p.colwise().minCoeff()).norm(); };
+    const double a = extent(now), b = extent(before);
+    if (!(a > 8.0) || a > 1.5 * b || a < 0.67 * b) return true;
+    const Eigen::RowVector2d centre = now.colwise().mean();
+    return centre.x() < 0 || centre.y() < 0 || centre.x() > width || centre.y() > height;
+}
+
+}  // namespace
+
+Result<LandmarkTrack> trackVideo(const std::string& path, const TrackingOptions& options, TrackingReport* reportOut, const TrackedFrameSink& sink,
+                                 const TrackingProgress& progress) {
+    const auto started = std::chrono::steady_clock::now();
+    auto source = VideoSource::open(path, options.folderRateHz);
+    if (!source) return source.error();
+    auto detector = FaceLandmarkDetector::create(options.modelPath);
+    if (!detector) return detector.error();
+    TrackingReport report;
+    report.description = (*source)->description();
+    LandmarkTrack track;
+    track.labels = faceLandmarkNames();
+    track.width = (*source)->width(), track.height = (*source)->height();
+    track.fovDegrees = options.fovDegrees;
+    std::vector<double> rows;  // frames x 136, grown as frames come
+    VideoFrame frame;
+    GrayImage gray;
+    std::optional<FaceLandmarks> previous;
+    int sinceCheck = 0;
+    for (;;) {
+        auto got = (*source)->next(frame);
+        if (!got) return got.error();
+        if (!*got) break;
+        grayOf(frame.rgb.data(), frame.width, frame.height, gray);
+        std::optional<FaceLandmarks> points;
+        if (previous) {
+            points = (*detector)->landmarks(gray, (*detector)->boxAround(*previous));
+            if (lostTrack(*points, *previous, gray.width, gray.height) ||
+                (++sinceCheck >= options.verifyEvery && !(*detector)->faceNear(gray, (*detector)->boxAround(*points)))) {
+                points.reset();
+                sinceCheck = 0;
+            }
+        }
+        if (!points) {
+            points = (*detector)->detect(gray);
+            ++report.detections, sinceCheck = 0;
+        }
+        previous = points;
+        const size_t at = rows.size();
+        rows.resize(at + 2 * kFaceLandmarkCount, std::numeric_limits<double>::quiet_NaN());
+        if (points)
+            for (int i = 0; i < kFaceLandmarkCount; ++i) rows[at + 2 * i] = (*points)(i, 0), rows[at + 2 * i + 1] = (*points)(i, 1);
+        else ++report.withoutFace;
+        track.times.push_back(frame.time);
+        ++report.frames;
+        if (sink)
+            if (auto shown = sink(frame, points ? &*points : nullptr); !shown) return shown.error();
+        if (progress) progress(report.frames, (*source)->frameCountHint());
+    }
+    report.corruptPackets = (*source)->corruptPackets();
+    if (report.frames == 0) return makeError(ErrorCode::InvalidInput, quote(path) + ": no frame could be decoded");
+    if (report.withoutFace == report.frames)
+        return makeError(ErrorCode::InvalidInput, quote(path) + ": no face found in any of its " + std::to_string(report.frames) +
+                                                      " frames (dlib's detector wants a frontal face at least 80 pixels wide)");
+    track.points = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows.data(), report.frames, 2 * kFaceLandmarkCount);
+    track.rateHz = (*source)->rateHz();
+    if (!(track.rateHz > 0) && track.times.size() >= 2) track.rateHz = (track.times.size() - 1) / (track.times.back() - track.times.front());
+    report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    if (reportOut) *reportOut = report;
+    return track;
+}
+
+}  // namespace fd::video

@@ -1,0 +1,139 @@
+// Videos as captures, end to end on the built-in face: its performance rendered to a video
+// (facedrive render), tracked (facedrive track, dlib), a rig made from the head's renders
+// (rig --video), animated and compared with the performance that made the video; and bad
+// videos refused naming the file.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+
+#include <nlohmann/json.hpp>
+
+#include <facedrive/capture/landmark_track.h>
+#include "cli/cli_runner.h"
+#include "cli/png_file.h"
+
+namespace fd::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kRenderFov = "28.6479";  // facedrive render's camera: 0.5 rad vertically
+
+class CliVideo : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() {
+        dir = new std::string(makeTempDir("video"));
+        if (std::system("command -v ffmpeg > /dev/null 2>&1") != 0) return;  // each test skips
+        const auto demo = runFacedrive("demo --quiet --frames 40 --out " + *dir);
+        ASSERT_EQ(demo.exitCode, 0) << demo.output;
+        const auto render = runFacedrive("render --rig " + *dir + "/rig.json --anim " + *dir + "/demo.pc2 --frames all --size 320x320 --no-labels --out " +
+                                         *dir + "/frames --video " + *dir + "/take.mp4");
+        ASSERT_EQ(render.exitCode, 0) << render.output;
+    }
+    static void TearDownTestSuite() {
+        fs::remove_all(*dir);
+        delete dir;
+    }
+    void SetUp() override {
+        if (!fs::exists(*dir + "/take.mp4")) GTEST_SKIP() << "ffmpeg not installed: no video to track";
+    }
+    static std::string* dir;
+};
+std::string* CliVideo::dir = nullptr;
+
+TEST_F(CliVideo, TrackWritesSixtyEightPointsEveryFrameAndAPreview) {
+    const auto run =
+        runFacedrive("track " + *dir + "/take.mp4 --out " + *dir + "/landmarks.csv --fov " + kRenderFov + " --preview " + *dir + "/sheet.png --json");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const auto summary = nlohmann::json::parse(run.output);
+    EXPECT_EQ(summary["frames"], 40);
+    EXPECT_EQ(summary["without_face"], 0);
+    auto track = readLandmarkCsv(*dir + "/landmarks.csv");
+    ASSERT_TRUE(track.ok()) << track.error().message;
+    EXPECT_EQ(track->labels, faceLandmarkNames());
+    EXPECT_EQ(track->width, 320);
+    EXPECT_EQ(track->height, 320);
+    EXPECT_NEAR(track->fovDegrees, 28.6479, 1e-9);
+    EXPECT_EQ(track->frameCount(), 40);
+    EXPECT_NEAR(track->rateHz, 30.0, 1e-6);
+    EXPECT_EQ(track->framesWithoutFace(), 0);
+    // The face fills the middle of the frame: the nose tip near the centre, the chin below it.
+    const int nose = 30, chin = 8;
+    EXPECT_NEAR(track->points(0, 2 * nose), 160.0, 20.0);
+    EXPECT_GT(track->points(0, 2 * chin + 1), track->points(0, 2 * nose + 1) + 40.0);
+    const Png sheet = readPng(*dir + "/sheet.png");
+    EXPECT_GT(sheet.width, 320);
+}
+
+TEST_F(CliVideo, ARigFromTheHeadsRendersAnimatesFromTheVideoAsFromItsLandmarks) {
+    const auto rig = runFacedrive("rig --mesh " + *dir + "/face.obj --video " + *dir + "/take.mp4 --out " + *dir + "/video_rig.json");
+    ASSERT_EQ(rig.exitCode, 0) << rig.output;
+    EXPECT_NE(rig.output.find("the 68 facial landmarks"), std::string::npos) << rig.output;
+    const auto rigJson = nlohmann::json::parse(readText(*dir + "/video_rig.json"));
+    EXPECT_EQ(rigJson["features"].size(), 68u);
+    EXPECT_TRUE(rigJson["features"].contains("outer_lip_3"));
+
+    const auto fromVideo =
+        runFacedrive("animate --rig " + *dir + "/video_rig.json --mocap " + *dir + "/take.mp4 --fov " + kRenderFov + " --out " + *dir + "/from_video.pc2");
+    ASSERT_EQ(fromVideo.exitCode, 0) << fromVideo.output;
+    const auto track = runFacedrive("track " + *dir + "/take.mp4 --quiet --out " + *dir + "/tracked.csv --fov " + kRenderFov);
+    ASSERT_EQ(track.exitCode, 0) << track.output;
+    const auto fromLandmarks = runFacedrive("animate --rig " + *dir + "/video_rig.json --mocap " + *dir + "/tracked.csv --out " + *dir + "/from_landmarks.pc2");
+    ASSERT_EQ(fromLandmarks.exitCode, 0) << fromLandmarks.output;
+    const std::string a = readText(*dir + "/from_video.pc2"), b = readText(*dir + "/from_landmarks.pc2");
+    EXPECT_GT(a.size(), 40u * 5000 * 12);
+    EXPECT_TRUE(a == b) << "the landmark file is the video's tracking, nothing less";
+
+    // Against the performance that made the video: closer than the face left at rest (measured
+    // 0.91 unexplained: dlib's landmarks on this untextured face err by about as much as it moves).
+    const auto eval = runFacedrive("eval --json --rig " + *dir + "/video_rig.json --mocap " + *dir + "/take.mp4 --fov " + kRenderFov + " --truth " + *dir +
+                                   "/demo.pc2 --method biharmonic");
+    ASSERT_EQ(eval.exitCode, 0) << eval.output;
+    const std::string line = eval.output.substr(eval.output.find('{'));
+    const auto result = nlohmann::json::parse(line.substr(0, line.find('\n')));
+    EXPECT_LT(result["unexplained_motion"].get<double>(), 1.0);
+}
+
+TEST_F(CliVideo, BadVideosFailNamingTheFileWithoutOutput) {
+    writeText(*dir + "/fake.mp4", "this is not a video\n");
+    const std::string cut = *dir + "/cut.mp4";
+    {
+        const std::string whole = readText(*dir + "/take.mp4");
+        writeText(cut, whole.substr(0, whole.size() / 3));
+    }
+    fs::create_directories(*dir + "/empty_folder");
+    const std::vector<std::pair<std::string, std::string>> cases = {
+        {*dir + "/fake.mp4", "not a video FFmpeg can open"},
+        {*dir + "/missing.mp4", "no such file"},
+        {*dir + "/empty_folder", "holds no PNG or JPEG image"},
+    };
+    for (const auto& [video, expected] : cases) {
+        const auto run = runFacedrive("track " + video + " --out " + *dir + "/bad.csv");
+        EXPECT_EQ(run.exitCode, 1) << video << ": " << run.output;
+        EXPECT_NE(run.output.find(expected), std::string::npos) << run.output;
+        EXPECT_NE(run.output.find(fs::path(video).filename().string()), std::string::npos) << run.output;
+        EXPECT_FALSE(fs::exists(*dir + "/bad.csv"));
+    }
+    // A truncated file: the frames before the cut are read or it is refused, never a crash.
+    const auto truncated = runFacedrive("track " + cut + " --out " + *dir + "/cut.csv");
+    EXPECT_TRUE(truncated.exitCode == 0 || truncated.exitCode == 1) << truncated.output;
+    if (truncated.exitCode == 1) EXPECT_NE(truncated.output.find("cut.mp4"), std::string::npos) << truncated.output;
+}
+
+TEST_F(CliVideo, AVideoWithoutAFaceIsAnErrorAndARigWithoutLandmarksSaysHowToMakeOne) {
+    const auto back = runFacedrive("render --rig " + *dir + "/rig.json --anim " + *dir +
+                                   "/demo.pc2 --frames 0,1,2 --size 160x160 --view back --no-labels --out " + *dir + "/back --video " + *dir + "/back.mp4");
+    ASSERT_EQ(back.exitCode, 0) << back.output;
+    const auto noFace = runFacedrive("track " + *dir + "/back.mp4 --out " + *dir + "/none.csv");
+    EXPECT_EQ(noFace.exitCode, 1);
+    EXPECT_NE(noFace.output.find("no face found in any of its 3 frames"), std::string::npos) << noFace.output;
+    EXPECT_FALSE(fs::exists(*dir + "/none.csv"));
+    const auto markerRig = runFacedrive("animate --rig " + *dir + "/rig.json --mocap " + *dir + "/take.mp4 --out " + *dir + "/wrong.pc2");
+    EXPECT_EQ(markerRig.exitCode, 1);
+    EXPECT_NE(markerRig.output.find("facedrive rig --video"), std::string::npos) << markerRig.output;
+    EXPECT_FALSE(fs::exists(*dir + "/wrong.pc2"));
+}
+
+}  // namespace
+}  // namespace fd::test
