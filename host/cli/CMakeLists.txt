@@ -27,7 +27,7 @@ add_executable(facedrive
   precompute_progress.cpp
   rig_input.cpp
   stop_signal.cpp
-  video_capture.cpp
+  video_input.cpp
 )
 target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::live facedrive::toolkit facedrive::standalone facedrive::preview facedrive::window facedrive::video
                                         CLI11::CLI11 OpenMP::OpenMP_CXX)

@@ -18,7 +18,7 @@
 #include "gltf_options.h"
 #include "json_text.h"
 #include "rig_input.h"
-#include "video_capture.h"
+#include "video_input.h"
 
 namespace fd::cli {
 namespace {
@@ -61,7 +61,7 @@ int runAnimate(const AnimateArgs& args) {
     const bool chatty = !args.quiet && !args.json;
     // The inputs that are quick to read first: a bad capture fails before the precompute
     // (a video is lifted onto the rig, once it is loaded).
-    const bool video = isVideoCapture(args.mocap);
+    const bool video = video::isVideoCapture(args.mocap);
     Result<MarkerSet> capture = video ? MarkerSet() : readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
     CapturePlanOptions options = capturePlanOptions(args.deformation);
@@ -86,9 +86,8 @@ int runAnimate(const AnimateArgs& args) {
     options.solve.method = method;
     options.solve.alpha = args.alpha >= 0.0 ? args.alpha : rigFile->alpha.value_or(0.5);
     if (video) {
-        auto lifted = videoCapture(args.mocap, *rig, *rigFile, args.deformation, options, chatty);
-        if (!lifted) return reportError(lifted.error());
-        capture = std::move(lifted->markers);
+        capture = videoMarkers(args.mocap, *rig, *rigFile, args.deformation, options, chatty);
+        if (!capture) return reportError(capture.error());
     }
     auto plan = CapturePlan::create(*rig, *rigFile, std::move(options));
     if (!plan) return reportError(plan.error());

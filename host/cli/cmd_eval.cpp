@@ -18,7 +18,7 @@
 #include "deformation_options.h"
 #include "json_text.h"
 #include "rig_input.h"
-#include "video_capture.h"
+#include "video_input.h"
 
 namespace fd::cli {
 namespace {
@@ -66,7 +66,7 @@ int runLeaveOneOut(const EvalArgs& args, const MarkerSet& capture, const LoadedR
 }
 
 int runEval(const EvalArgs& args) {
-    const bool video = isVideoCapture(args.mocap);  // lifted onto the rig once it is loaded
+    const bool video = video::isVideoCapture(args.mocap);  // lifted onto the rig once it is loaded
     Result<MarkerSet> capture = video ? MarkerSet() : readMocap(args.mocap);
     if (!capture) return reportError(capture.error());
     if (args.leaveOneOut == !args.truth.empty())
@@ -93,9 +93,8 @@ int runEval(const EvalArgs& args) {
             if (loaded->runtime.supports(m)) methods.push_back(m);
     CapturePlanOptions options = capturePlanOptions(args.deformation);
     if (video) {
-        auto lifted = videoCapture(args.mocap, loaded->runtime, loaded->file, args.deformation, options, !args.json);
-        if (!lifted) return reportError(lifted.error());
-        capture = std::move(lifted->markers);
+        capture = videoMarkers(args.mocap, loaded->runtime, loaded->file, args.deformation, options, !args.json);
+        if (!capture) return reportError(capture.error());
     }
     if (args.leaveOneOut) return runLeaveOneOut(args, *capture, *loaded, methods, options);
     auto truth = readPointCache(args.truth);

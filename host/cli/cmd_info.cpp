@@ -17,7 +17,7 @@
 #include "cleaning_options.h"
 #include "commands.h"
 #include "json_text.h"
-#include "video_capture.h"
+#include "video_input.h"
 
 namespace fd::cli {
 namespace {
@@ -167,7 +167,7 @@ int runInfo(const InfoArgs& args) {
     const std::string ext = std::filesystem::path(path).extension().string();
     if (ext == ".pc2" || ext == ".PC2") return describePointCache(path, json);
     if (video::isVideoPath(path)) return describeVideo(path, json);
-    if (isVideoCapture(path)) return describeLandmarks(path, json);
+    if (video::isVideoCapture(path)) return describeLandmarks(path, json);
     if (ext != ".obj" && ext != ".OBJ") return describeCapture(args);
     auto mesh = loadMesh(path);
     if (!mesh) return reportError(mesh.error());

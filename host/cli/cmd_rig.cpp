@@ -6,11 +6,8 @@
 
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
-#include <facedrive/io/mesh_file.h>
 #include <facedrive/io/rig_making.h>
-#include <facedrive/standalone/standalone_device.h>
-#include <facedrive/video/mesh_landmarks.h>
-#include <facedrive/video/video_source.h>
+#include <facedrive/video/video_rig.h>
 #include "commands.h"
 #include "deformation_options.h"
 
@@ -66,29 +63,19 @@ std::string axisName(const Eigen::Vector3d& v) {
 }
 
 /// A rig for videos: the 68 landmarks found on renders of the mesh become its features.
-int runVideoRig(const RigArgs& args, RigRequest request) {
-    if (!args.landmarks.empty())
-        return reportError(makeOptionError(ErrorCode::InvalidInput, "landmarks", "a rig for videos finds its landmarks itself; --landmarks aligns a capture"));
-    auto source = video::VideoSource::open(args.video);
-    if (!source) return reportError(source.error());
-    auto mesh = readMeshFile(args.mesh);
-    if (!mesh) return reportError(mesh.error());
-    auto device = standalone::StandaloneDevice::create();
-    if (!device) return reportError(device.error());
-    auto found = video::findMeshLandmarks(**device, *mesh, {}, args.mesh);
-    if (!found) return reportError(found.error());
-    request.features = found->features;
-    auto made = makeRig(request);
-    if (!made) return reportError(made.error());
+int runVideoRig(const RigArgs& args, const RigRequest& request) {
+    auto rig = video::makeVideoRig(request, args.video);
+    if (!rig) return reportError(rig.error());
     if (args.quiet) return 0;
+    const MadeRig& made = rig->made;
     double spread = 0;
-    for (double s : found->spread) spread = std::max(spread, s);
-    std::printf("facedrive rig: the %zu facial landmarks on %s as features, for %s (%s)\n", found->features.size(), printable(args.mesh).c_str(),
-                printable(args.video).c_str(), (*source)->description().c_str());
-    std::printf("  found:      on %d of %d renders of the head (front and turned), %.3g %s apart at most between them\n", found->viewsWithFace, found->views,
-                spread, made->rig.units.c_str());
-    std::printf("  units:      mesh %s (%s%s)\n", made->rig.units.c_str(), made->unitsHow.c_str(), made->unitsUnsure ? " (give --units)" : "");
-    if (!made->blendshapesPath.empty()) std::printf("  blendshapes: %d from %s\n", made->blendshapes, printable(made->blendshapesPath).c_str());
+    for (double s : rig->landmarks.spread) spread = std::max(spread, s);
+    std::printf("facedrive rig: the %zu facial landmarks on %s as features, for %s (%s)\n", rig->landmarks.features.size(), printable(args.mesh).c_str(),
+                printable(args.video).c_str(), rig->videoDescription.c_str());
+    std::printf("  found:      on %d of %d renders of the head (front and turned), %.3g %s apart at most between them\n", rig->landmarks.viewsWithFace,
+                rig->landmarks.views, spread, made.rig.units.c_str());
+    std::printf("  units:      mesh %s (%s%s)\n", made.rig.units.c_str(), made.unitsHow.c_str(), made.unitsUnsure ? " (give --units)" : "");
+    if (!made.blendshapesPath.empty()) std::printf("  blendshapes: %d from %s\n", made.blendshapes, printable(made.blendshapesPath).c_str());
     std::printf("  start the take with a neutral face: its first frame with a face is the neutral one (or give --neutral-frame to animate)\n");
     std::printf("wrote %s\n", printable(args.out).c_str());
     return 0;
@@ -105,7 +92,7 @@ int runRig(const RigArgs& args) {
     request.units = args.units;
     request.captureUnits = args.capture.mocapUnits;
     request.stabilize = capturePlanOptions(args.capture).stabilize;
-    if (!args.video.empty()) return runVideoRig(args, std::move(request));
+    if (!args.video.empty()) return runVideoRig(args, request);
     if (args.mocap.empty()) return reportError(makeError(ErrorCode::InvalidInput, "rig needs --mocap (a marker capture) or --video"));
     auto made = makeRig(request);
     if (!made) return reportError(made.error());

@@ -14,9 +14,10 @@ pybind11_add_module(_facedrive MODULE
   src/files.cpp
   src/module.cpp
   src/rigs.cpp
+  src/video.cpp
 )
 set(FACEDRIVE_PYTHON ${Python_EXECUTABLE} CACHE INTERNAL "The Python the module is built for (its tests run it)")
-target_link_libraries(_facedrive PRIVATE facedrive::engine facedrive::standalone facedrive::toolkit)
+target_link_libraries(_facedrive PRIVATE facedrive::engine facedrive::standalone facedrive::toolkit facedrive::video)
 target_compile_options(_facedrive PRIVATE -Wall -Wextra)
 set(package_dir ${CMAKE_BINARY_DIR}/python/facedrive)
 set_target_properties(_facedrive PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${package_dir})

@@ -8,6 +8,8 @@ add_library(facedrive_video STATIC
   src/face_landmark_detector.cpp
   src/landmark_tracking.cpp
   src/mesh_landmarks.cpp
+  src/video_capture.cpp
+  src/video_rig.cpp
   src/video_source.cpp
 )
 add_library(facedrive::video ALIAS facedrive_video)

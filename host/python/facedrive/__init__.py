@@ -37,7 +37,7 @@ __all__ = [
     "Error", "Mesh", "Capture", "Blendshapes", "PointCache", "Weights", "RigReport", "TransferReport", "BakeReport", "Rig",
     "Animation", "Animator", "Fidelity", "read_mesh", "read_capture", "write_capture", "read_blendshapes",
     "read_point_cache", "read_weights", "rig", "transfer", "bake", "load_rig", "animate", "compare_with_truth", "METHODS",
-    "COARSE_VERTICES",
+    "COARSE_VERTICES", "Landmarks", "track",
 ]
 
 #: COARSE_VERTICES: a head of more surface points has its precompute solved on a
@@ -76,6 +76,21 @@ class Capture:
     def track(self, label: str) -> np.ndarray:
         """One marker's (frames, 3) track."""
         return self.positions[:, self.labels.index(label), :]
+
+
+@dataclass
+class Landmarks:
+    """A video's 68 facial landmarks (iBUG 300-W order and names), (frames, 68, 2) float64
+    pixels from the top-left corner, NaN where no face was found; each frame's time."""
+    labels: List[str]
+    points: np.ndarray
+    times: List[float]
+    width: int
+    height: int
+    rate_hz: float
+    fov_degrees: float
+    frames_without_face: int
+    seconds: float
 
 
 @dataclass
@@ -126,6 +141,7 @@ class RigReport:
     shapes: int
     silent_shapes: List[str]
     transfer: Optional["TransferReport"] = None
+    views_with_face: int = 0  #: a rig for videos: the renders of the head the landmarks were found on
 
 
 @dataclass
@@ -251,22 +267,24 @@ def transfer(template: PathLike, mesh: PathLike, out: PathLike, *, template_blen
                                                 landmarks=list(landmarks or []), reach=reach or 0.0))
 
 
-def rig(mesh: PathLike, mocap: PathLike, out: PathLike, *, blendshapes: Optional[PathLike] = None,
-        template: Optional[PathLike] = None, frame: int = 0,
+def rig(mesh: PathLike, mocap: Optional[PathLike] = None, out: Optional[PathLike] = None, *,
+        blendshapes: Optional[PathLike] = None, template: Optional[PathLike] = None, frame: int = 0,
         landmarks: Optional[Mapping[str, Union[int, Sequence[float]]]] = None, units: Optional[str] = None,
         mocap_units: Optional[str] = None, stabilize: Union[None, str, Sequence[str]] = None,
-        rigid_tolerance_mm: float = 2.0) -> RigReport:
+        rigid_tolerance_mm: float = 2.0, video: Optional[PathLike] = None) -> RigReport:
     """Makes a rig file (written atomically to `out`) as `facedrive rig` does: the capture's
     frame `frame` aligned to the mesh (searched, or from `landmarks`: label -> vertex or
     (x, y, z) in mesh units), each on-skin marker on its nearest vertex. Units (mm, cm, m)
     are inferred where not given. `stabilize`: "auto" (the most rigid set), "none", or
     labels; None: auto where a rigid set is found. `blendshapes`: a basis; None: a glTF
     mesh's own morph targets; `template`: a template whose shapes are carried onto the mesh
-    (as transfer does) and become its basis, beside the rig as <rig>.shapes.glb."""
+    (as transfer does) and become its basis, beside the rig as <rig>.shapes.glb. `video`
+    instead of `mocap`: a rig for that video, its features the 68 facial landmarks found on
+    renders of the mesh (as `rig --video` does)."""
     d = _facedrive.rig(_path(mesh), _path(mocap), _path(out), blendshapes=_path(blendshapes), template=_path(template), frame=frame,
                        landmarks=dict(landmarks) if isinstance(landmarks, Mapping) else landmarks, units=units or "",
                        mocap_units=mocap_units or "", stabilize=_joined(stabilize),
-                       rigid_tolerance_mm=rigid_tolerance_mm)
+                       rigid_tolerance_mm=rigid_tolerance_mm, video=_path(video))
     d["rotation"] = _array(d["rotation"])
     if d["transfer"] is not None:
         d["transfer"] = _transfer_report(d["transfer"])
@@ -345,14 +363,17 @@ def animate(rig: Union[Rig, PathLike], mocap: PathLike, *, out: Optional[PathLik
             max_displacement: float = 0.25, strict: bool = False, blendshape_strength: Optional[float] = None,
             blendshape_l2: float = 0.01, blendshape_l1: float = 0.002, blendshape_temporal: float = 0.0,
             blendshape_symmetry: float = 0.0, clean: str = "repair", clean_spike: float = 2.0,
-            clean_jump: float = 5.0) -> Animation:
+            clean_jump: float = 5.0, fov: Optional[float] = None, jaw_line: str = "exclude") -> Animation:
     """Animates the whole capture `mocap` on `rig` as `facedrive animate` does, with the
     same options under the same names (`clean`: "repair", "report" or "none"; what it found
     in `cleaning`, docs/CLEANING.md). `out` (optional) is written as the command line
     writes it: .pc2, .mdd, .glb, or a folder of OBJ frames; `weights_out` a blendshape
     method's weights as CSV. `method`: None is the rig's default. `backend`: "cpu" or
     "vulkan" (FACEDRIVE_VULKAN_DEVICE, else the first GPU, else lavapipe), `validation`
-    turning the Vulkan validation layer on (its messages in validation_messages)."""
+    turning the Vulkan validation layer on (its messages in validation_messages). `mocap`
+    may be a video or a landmark file (`track`) on a rig made for videos (`rig(video=...)`):
+    `fov` its camera's vertical field of view in degrees (None: the landmark file's, else
+    45, a webcam's), `jaw_line` "exclude" (default) or "fixed"."""
     d = _facedrive.animate(_rig_handle(rig), _path(mocap), out=_path(out), weights_out=_path(weights_out),
                            method=method or "", alpha=-1.0 if alpha is None else alpha, backend=backend,
                            validation=validation, label_map=dict(label_map or {}), mocap_units=mocap_units or "",
@@ -362,7 +383,7 @@ def animate(rig: Union[Rig, PathLike], mocap: PathLike, *, out: Optional[PathLik
                            strict=strict, blendshape_strength=blendshape_strength, blendshape_l2=blendshape_l2,
                            blendshape_l1=blendshape_l1, blendshape_temporal=blendshape_temporal,
                            blendshape_symmetry=blendshape_symmetry, clean=clean, clean_spike=clean_spike,
-                           clean_jump=clean_jump)
+                           clean_jump=clean_jump, fov=fov or 0.0, jaw_line=jaw_line)
     for key in ("positions", "features"):
         d[key] = _array(d[key])
     if d["weights"] is not None:
@@ -411,3 +432,14 @@ def compare_with_truth(predicted, truth, rest, moving_threshold: float = 0.05) -
         truth = truth.positions
     d = _facedrive.compare_with_truth(np.asarray(predicted), np.asarray(truth), np.asarray(rest), moving_threshold)
     return Fidelity(d["all"], d["moving"], _array(d["vertex_rms"]))
+
+
+def track(video: PathLike, *, out: Optional[PathLike] = None, fov: Optional[float] = None,
+          fps: Optional[float] = None) -> Landmarks:
+    """The 68 facial landmarks of every frame of `video` (a file FFmpeg reads, or a folder of
+    PNG/JPEG frames at `fps`, default 30) as `facedrive track` finds them (dlib), written to
+    `out` as its landmark file when given; a landmark file is read. `fov`: the camera's
+    vertical field of view in degrees, kept with the landmarks."""
+    d = _facedrive.track(_path(video), out=_path(out), fov=fov or 0.0, fps=fps or 0.0)
+    d["points"] = _array(d["points"])
+    return Landmarks(**d)

@@ -10,6 +10,7 @@
 #include <facedrive/io/weight_tracks.h>
 #include <facedrive/standalone/evaluator_backend.h>
 #include <facedrive/toolkit/fidelity.h>
+#include <facedrive/video/video_capture.h>
 #include "bindings.h"
 #include "buffers.h"
 #include "errors.h"
@@ -70,6 +71,8 @@ struct AnimateArgs {
     BlendshapeSolveOptions blendshapes;
     std::string clean = "repair";
     double cleanSpikeMm = CleaningOptions{}.spikeMm, cleanJumpMm = CleaningOptions{}.jumpMm;
+    double fov = 0.0;                 // a video's camera (0: the landmark file's, else a webcam's)
+    std::string jawLine = "exclude";  // a video's jaw-line landmarks: exclude or fixed
 };
 
 /// What cleaning found: the totals and, per marker with a finding, its frame spans.
@@ -135,8 +138,15 @@ py::dict animate(const RigHandle& rig, const std::string& mocap, const AnimateAr
     const int vertices = rig.runtime().mesh.vertexCount();
     {
         py::gil_scoped_release release;
+        std::optional<MarkerSet> lifted;  // a video or landmark file: lifted onto the rig's landmarks first
+        if (video::isVideoCapture(mocap)) {
+            LiftOptions lift;
+            lift.fovDegrees = a.fov, lift.neutralFrame = a.neutralFrame, lift.solve = a.blendshapes;
+            lift.contour = a.jawLine == "fixed" ? ContourLandmarks::Fixed : ContourLandmarks::Exclude;
+            lifted = unwrap(video::videoCapture(mocap, rig.runtime(), rig.file(), lift, options)).lifted.markers;
+        }
         const CapturePlan plan = unwrap(CapturePlan::create(rig.runtime(), rig.file(), std::move(options)));
-        take = unwrap(plan.takeFile(mocap));
+        take = unwrap(lifted ? plan.take(std::move(*lifted), mocap) : plan.takeFile(mocap));
         standalone::EvaluatorBackend backend = backendFor(a.backend, rig, a.validation);
         positions.reserve(static_cast<size_t>(take.frames.frameCount()) * vertices * 3);
         CollectingEvaluator evaluator(*backend.evaluator, positions, static_cast<size_t>(vertices) * 3);
@@ -277,7 +287,7 @@ void bindAnimation(py::module_& m) {
            const std::string& backend, bool validation, const std::map<std::string, std::string>& labelMap, const std::string& mocapUnits, int neutralFrame,
            int smooth, double fps, int maxGap, const std::string& stabilize, double rigidToleranceMm, const std::string& retarget,
            const std::string& retargetRadius, double maxJump, double maxDisplacement, bool strict, std::optional<double> blendshapeStrength, double l2,
-           double l1, double temporal, double symmetry, const std::string& clean, double cleanSpike, double cleanJump) {
+           double l1, double temporal, double symmetry, const std::string& clean, double cleanSpike, double cleanJump, double fov, const std::string& jawLine) {
             AnimateArgs a;
             a.out = out, a.weightsOut = weightsOut, a.method = method, a.alpha = alpha, a.backend = backend, a.validation = validation;
             a.labelMap = labelMap, a.mocapUnits = mocapUnits, a.neutralFrame = neutralFrame, a.smooth = smooth, a.fps = fps, a.maxGap = maxGap;
@@ -285,6 +295,8 @@ void bindAnimation(py::module_& m) {
             a.maxJump = maxJump, a.maxDisplacement = maxDisplacement, a.strict = strict, a.blendshapeStrength = blendshapeStrength;
             a.blendshapes.l2 = l2, a.blendshapes.l1 = l1, a.blendshapes.temporal = temporal, a.blendshapes.symmetry = symmetry;
             a.clean = clean, a.cleanSpikeMm = cleanSpike, a.cleanJumpMm = cleanJump;
+            if (jawLine != "exclude" && jawLine != "fixed") throw FacedriveError("jaw_line: " + jawLine + " is neither exclude nor fixed");
+            a.fov = fov, a.jawLine = jawLine;
             return animate(rig, mocap, a);
         },
         py::arg("rig"), py::arg("mocap"), py::arg("out") = "", py::arg("weights_out") = "", py::arg("method") = "", py::arg("alpha") = -1.0,
@@ -293,8 +305,9 @@ void bindAnimation(py::module_& m) {
         py::arg("rigid_tolerance_mm") = 2.0, py::arg("retarget") = "spatial", py::arg("retarget_radius") = "centre", py::arg("max_jump") = 0.1,
         py::arg("max_displacement") = 0.25, py::arg("strict") = false, py::arg("blendshape_strength") = py::none(), py::arg("blendshape_l2") = 0.01,
         py::arg("blendshape_l1") = 0.002, py::arg("blendshape_temporal") = 0.0, py::arg("blendshape_symmetry") = 0.0, py::arg("clean") = "repair",
-        py::arg("clean_spike") = CleaningOptions{}.spikeMm, py::arg("clean_jump") = CleaningOptions{}.jumpMm,
-        "Animates a whole capture as `facedrive animate` does (and writes `out` and `weights_out` as it does)");
+        py::arg("clean_spike") = CleaningOptions{}.spikeMm, py::arg("clean_jump") = CleaningOptions{}.jumpMm, py::arg("fov") = 0.0,
+        py::arg("jaw_line") = "exclude",
+        "Animates a whole capture (markers, a video or a landmark file) as `facedrive animate` does (and writes `out` and `weights_out` as it does)");
     py::class_<Animator>(m, "Animator", "Frame by frame: feature positions in, vertex positions out")
         .def(py::init<RigHandle, const std::string&, double, const std::string&, bool, double>(), py::arg("rig"), py::arg("method") = "",
              py::arg("alpha") = -1.0, py::arg("backend") = "cpu", py::arg("validation") = false, py::arg("blendshape_strength") = 1.0)

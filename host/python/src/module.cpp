@@ -17,4 +17,5 @@ PYBIND11_MODULE(_facedrive, m) {
     fd::python::bindFiles(m);
     fd::python::bindRigs(m);
     fd::python::bindAnimation(m);
+    fd::python::bindVideo(m);
 }

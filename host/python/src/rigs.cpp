@@ -4,6 +4,7 @@
 #include <facedrive/io/basis_transfer.h>
 #include <facedrive/io/rig_baking.h>
 #include <facedrive/io/rig_making.h>
+#include <facedrive/video/video_rig.h>
 #include "bindings.h"
 #include "buffers.h"
 #include "errors.h"
@@ -54,7 +55,8 @@ py::dict rigReport(const MadeRig& made) {
     const RigFit& fit = made.fit;
     py::list features, offSkin;
     for (size_t i = 0; i < fit.features.size(); ++i)
-        features.append(py::make_tuple(fit.features[i].name, fit.features[i].vertex, fit.residuals[i] / fit.markerSpacing));
+        features.append(py::make_tuple(fit.features[i].name, fit.features[i].vertex,
+                                       i < fit.residuals.size() && fit.markerSpacing > 0 ? fit.residuals[i] / fit.markerSpacing : 0.0));  // landmarks: none
     for (size_t i = 0; i < fit.offSkin.size(); ++i) offSkin.append(py::make_tuple(fit.offSkin[i], fit.offSkinResiduals[i] / fit.markerSpacing));
     py::dict d;
     d["path"] = made.rig.path;
@@ -82,7 +84,8 @@ py::dict rigReport(const MadeRig& made) {
 
 py::dict makeRigFrom(const std::string& mesh, const std::string& mocap, const std::string& out, const std::string& blendshapes, const std::string& templatePath,
                      int frame, const py::object& landmarks, const std::string& units, const std::string& mocapUnits, const std::string& stabilize,
-                     double rigidToleranceMm) {
+                     double rigidToleranceMm, const std::string& video) {
+    if (mocap.empty() == video.empty()) throw FacedriveError("rig: give a capture (mocap) or a video (video), one of them");
     RigRequest request;
     request.meshPath = mesh, request.capturePath = mocap, request.outPath = out, request.blendshapesPath = blendshapes;
     request.templatePath = templatePath;
@@ -91,11 +94,23 @@ py::dict makeRigFrom(const std::string& mesh, const std::string& mocap, const st
     request.units = units;
     request.captureUnits = mocapUnits;
     request.stabilize = parseStabilization(stabilize, rigidToleranceMm * 0.001);
+    if (!video.empty()) {
+        Result<video::MadeVideoRig> made = [&] {
+            py::gil_scoped_release release;
+            return video::makeVideoRig(request, video);
+        }();
+        const video::MadeVideoRig rig = unwrap(std::move(made));
+        py::dict d = rigReport(rig.made);
+        d["views_with_face"] = rig.landmarks.viewsWithFace;
+        return d;
+    }
     Result<MadeRig> made = [&] {
         py::gil_scoped_release release;
         return makeRig(request);
     }();
-    return rigReport(unwrap(std::move(made)));
+    py::dict d = rigReport(unwrap(std::move(made)));
+    d["views_with_face"] = 0;
+    return d;
 }
 
 py::dict transfer(const std::string& templatePath, const std::string& mesh, const std::string& out, const std::string& templateBlendshapes,
@@ -158,7 +173,7 @@ std::vector<std::string> featureNames(const RigHandle& rig) {
 void bindRigs(py::module_& m) {
     m.def("rig", &makeRigFrom, py::arg("mesh"), py::arg("mocap"), py::arg("out"), py::arg("blendshapes") = "", py::arg("template") = "", py::arg("frame") = 0,
           py::arg("landmarks") = py::none(), py::arg("units") = "", py::arg("mocap_units") = "", py::arg("stabilize") = "", py::arg("rigid_tolerance_mm") = 2.0,
-          "Makes a rig file as `facedrive rig` does and returns its report");
+          py::arg("video") = "", "Makes a rig file as `facedrive rig` does (from a capture, or for a video) and returns its report");
     m.def("transfer", &transfer, py::arg("template"), py::arg("mesh"), py::arg("out"), py::arg("template_blendshapes") = "",
           py::arg("landmarks") = std::vector<std::pair<int, int>>{}, py::arg("reach") = 0.0,
           "Carries a template's blendshapes onto a head as `facedrive transfer` does and returns its report");

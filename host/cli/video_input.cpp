@@ -1,0 +1,41 @@
+#include "video_input.h"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdio>
+
+#include <facedrive/core/quoted_text.h>
+#include "commands.h"
+
+namespace fd::cli {
+
+Result<MarkerSet> videoMarkers(const std::string& path, const RigRuntime& rig, const RigFile& rigFile, const DeformationArgs& args, CapturePlanOptions& options,
+                               bool chatty) {
+    video::TrackingProgress progress;
+    const bool terminal = chatty && ::isatty(STDERR_FILENO);
+    if (terminal)
+        progress = [](int done, long total) {
+            if (done % 10 == 0) std::fprintf(stderr, total > 0 ? "\rtracking frame %d / %ld" : "\rtracking frame %d", done, total);
+        };
+    LiftOptions lift;
+    lift.fovDegrees = args.fovDegrees;
+    lift.contour = args.contour == "fixed" ? ContourLandmarks::Fixed : ContourLandmarks::Exclude;
+    lift.neutralFrame = args.neutralFrame;
+    lift.solve = args.blendshapes;  // the same regularisers as the markers' solve
+    auto take = video::videoCapture(path, rig, rigFile, lift, options, progress);
+    if (terminal) std::fprintf(stderr, "\n");
+    if (!take) return take.error();
+    if (const auto& t = take->tracking) {
+        if (chatty)
+            std::fprintf(stderr, "tracked %s (%s): %d frames, %d without a face, in %.2f s (%.1f frames/s)\n", printable(path).c_str(), t->description.c_str(),
+                         t->frames, t->withoutFace, t->seconds, t->frames / std::max(t->seconds, 1e-9));
+        if (t->corruptPackets > 0) reportWarning(path + ": " + std::to_string(t->corruptPackets) + " corrupt packet(s) skipped");
+    }
+    if (take->lifted.framesWithoutFace > 0)
+        reportWarning(path + ": " + std::to_string(take->lifted.framesWithoutFace) + " of " + std::to_string(take->track.frameCount()) +
+                      " frames show no face: their features are missing");
+    return std::move(take->lifted.markers);
+}
+
+}  // namespace fd::cli

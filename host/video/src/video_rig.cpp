@@ -1,0 +1,32 @@
+#include <facedrive/video/video_rig.h>
+
+#include <facedrive/io/mesh_file.h>
+#include <facedrive/standalone/standalone_device.h>
+#include <facedrive/video/video_source.h>
+
+namespace fd::video {
+
+Result<MadeVideoRig> makeVideoRig(RigRequest request, const std::string& videoPath, const MeshLandmarkOptions& options) {
+    if (!request.landmarks.empty())
+        return makeOptionError(ErrorCode::InvalidInput, "landmarks", "a rig for videos finds its landmarks itself; landmarks align a capture");
+    MadeVideoRig rig;
+    {
+        auto source = VideoSource::open(videoPath);
+        if (!source) return source.error();
+        rig.videoDescription = (*source)->description();
+    }
+    auto mesh = readMeshFile(request.meshPath);
+    if (!mesh) return mesh.error();
+    auto device = standalone::StandaloneDevice::create();
+    if (!device) return device.error();
+    auto found = findMeshLandmarks(**device, *mesh, options, request.meshPath);
+    if (!found) return found.error();
+    rig.landmarks = std::move(*found);
+    request.features = rig.landmarks.features;
+    auto made = makeRig(request);
+    if (!made) return made.error();
+    rig.made = std::move(*made);
+    return rig;
+}
+
+}  // namespace fd::video
