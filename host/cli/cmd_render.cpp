@@ -13,6 +13,7 @@
 #include <facedrive/preview/preview_colors.h>
 #include <facedrive/preview/preview_image.h>
 #include <facedrive/preview/video_writer.h>
+#include <facedrive/video/mesh_colors.h>
 #include "commands.h"
 #include "deformation_options.h"
 #include "rig_input.h"
@@ -34,6 +35,7 @@ struct RenderArgs {
     double maxValue = 0.0;  // 0: the 99th percentile of what is shown
     bool sheet = false;
     bool noLabels = false;
+    std::string texture;       // --texture: a colour map through the glTF mesh's UVs
     double turnDegrees = 0.0;  // --turn: the head's peak yaw
 };
 
@@ -132,6 +134,12 @@ int runRender(const RenderArgs& args) {
     settings.width = width, settings.height = height, settings.view = args.view, settings.coloring = coloring;
     settings.units = rigFile->units;
     settings.weightsOf = weightsOf;
+    if (!args.texture.empty()) {
+        if (coloring != preview::PreviewColoring::Skin) return reportError(makeError(ErrorCode::InvalidInput, "--texture colours the skin (--color skin)"));
+        auto colors = video::meshTextureColors(rigFile->meshPath, args.texture, rig->mesh.vertexCount());
+        if (!colors) return reportError(colors.error());
+        settings.skinColors = std::move(*colors);
+    }
     if (coloring == preview::PreviewColoring::Weights && (settings.feature = rig->featureIndex(args.feature)) < 0)
         return reportError(makeError(ErrorCode::InvalidInput, "--feature: " + quote(args.feature) + " is not a feature of the rig"));
 
@@ -226,6 +234,7 @@ Command addRenderCommand(CLI::App& parent) {
     app->add_option("--method", a->method, "Whose weights --color weights shows: biharmonic, or the PBW weights of the others")
         ->check(CLI::IsMember(methodNames()))
         ->capture_default_str();
+    app->add_option("--texture", a->texture, "Colour the skin with this colour map (PNG, JPEG) through the rig's glTF mesh's UVs (TEXCOORD_0)");
     app->add_flag("--no-labels", a->noLabels, "Frames without their labels (a video for facedrive track)");
     app->add_option("--turn", a->turnDegrees,
                     "Turn the head about its vertical axis, DEGREES * sin(2 pi frame / frames): one swing each way over the cache (a video with head motion)");

@@ -6,7 +6,9 @@
 
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
+#include <facedrive/io/mesh_file.h>
 #include <facedrive/io/rig_making.h>
+#include <facedrive/video/mesh_colors.h>
 #include <facedrive/video/video_rig.h>
 #include "commands.h"
 #include "deformation_options.h"
@@ -15,7 +17,7 @@ namespace fd::cli {
 namespace {
 
 struct RigArgs {
-    std::string mesh, mocap, video, out, blendshapes, templatePath;
+    std::string mesh, mocap, video, texture, out, blendshapes, templatePath;
     int frame = 0;
     std::string landmarks;
     std::string units;        // empty: inferred from the head's size
@@ -64,7 +66,15 @@ std::string axisName(const Eigen::Vector3d& v) {
 
 /// A rig for videos: the 68 landmarks found on renders of the mesh become its features.
 int runVideoRig(const RigArgs& args, const RigRequest& request) {
-    auto rig = video::makeVideoRig(request, args.video);
+    video::MeshLandmarkOptions options;
+    if (!args.texture.empty()) {
+        auto mesh = readMeshFile(args.mesh);
+        if (!mesh) return reportError(mesh.error());
+        auto colors = video::meshTextureColors(args.mesh, args.texture, mesh->vertexCount());
+        if (!colors) return reportError(colors.error());
+        options.colors = std::move(*colors);
+    }
+    auto rig = video::makeVideoRig(request, args.video, options);
     if (!rig) return reportError(rig.error());
     if (args.quiet) return 0;
     const MadeRig& made = rig->made;
@@ -155,6 +165,9 @@ Command addRigCommand(CLI::App& parent) {
     app->add_option("--video", a->video,
                     "A video (or folder of frames) the rig is for: the 68 facial landmarks, found on renders of the mesh, become the features")
         ->excludes("--mocap");
+    app->add_option("--texture", a->texture,
+                    "With --video: the head's colour map (PNG, JPEG), seen through a glTF mesh's UVs, on the renders the landmarks are found on")
+        ->needs("--video");
     app->add_option("--out", a->out, "Rig file to write (.json)")->required();
     app->add_option("--frame", a->frame, "Capture frame (0-based) with the neutral face")->capture_default_str();
     app->add_option("--landmarks", a->landmarks,

@@ -70,7 +70,6 @@ int runTrack(const TrackArgs& args) {
     // The preview: the annotated frames into a video, or a dozen of them spread over the take.
     std::unique_ptr<preview::VideoWriter> writer;
     std::vector<preview::RgbaImage> panels;
-    std::vector<std::string> labels;
     long expected = 0;
     video::TrackedFrameSink sink;
     if (!args.preview.empty())
@@ -78,8 +77,8 @@ int runTrack(const TrackArgs& args) {
             if (sheet) {
                 const long step = std::max(1L, expected / kSheetPanels);
                 if (frame.index % step != 0 || static_cast<int>(panels.size()) >= kSheetPanels) return {};
-                panels.push_back(shrunk(annotated(frame, points), std::max(1, frame.width / 320)));
-                labels.push_back("frame " + std::to_string(frame.index));
+                panels.push_back(preview::sideBySide({shrunk(annotated(frame, points), std::max(1, frame.width / 320))},
+                                                     {"frame " + std::to_string(frame.index)}, preview::Rgb(0.1f, 0.1f, 0.1f)));
                 return {};
             }
             if (!writer) {
@@ -115,9 +114,7 @@ int runTrack(const TrackArgs& args) {
     if (writer)
         if (auto done = writer->finish(); !done) return reportError(done.error());
     if (sheet)
-        if (auto written = preview::writePng(
-                args.preview, preview::grid({preview::sideBySide(panels, labels, preview::Rgb(0.1f, 0.1f, 0.1f))}, 1, preview::Rgb(0.1f, 0.1f, 0.1f)));
-            !written)
+        if (auto written = preview::writePng(args.preview, preview::grid(panels, 4, preview::Rgb(0.1f, 0.1f, 0.1f))); !written)
             return reportError(written.error());
     if (auto written = writeLandmarkCsv(*track, args.out); !written) return reportError(written.error());
     if (report.corruptPackets > 0 && !args.quiet) reportWarning(args.video + ": " + std::to_string(report.corruptPackets) + " corrupt packet(s) skipped");

@@ -76,6 +76,7 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--jaw-line", a.contour, "A video's jaw-line landmarks: exclude (they slide over the skin as the head turns) or fixed (on their vertices)")
         ->check(CLI::IsMember({"exclude", "fixed"}))
         ->capture_default_str();
+    app->add_option("--head-out", a.headOut, "A video's head motion from the neutral frame (yaw, pitch, roll, translation per frame) as CSV");
     app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();

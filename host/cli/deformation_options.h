@@ -36,6 +36,7 @@ struct DeformationArgs {
     std::vector<std::string> precomputeGiven;  ///< the precompute options given on the command line
     double fovDegrees = 0.0;                   ///< a video's camera: vertical field of view (0: the landmark file's, else a webcam's)
     std::string contour = "exclude";           ///< a video's jaw-line landmarks: exclude or fixed
+    std::string headOut;                       ///< a video's head motion, as CSV (empty: not written)
 };
 
 /// Registers the precompute's options: --geodesics, --pbw-weights, --grbf-kernel,

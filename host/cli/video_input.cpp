@@ -35,6 +35,8 @@ Result<MarkerSet> videoMarkers(const std::string& path, const RigRuntime& rig, c
     if (take->lifted.framesWithoutFace > 0)
         reportWarning(path + ": " + std::to_string(take->lifted.framesWithoutFace) + " of " + std::to_string(take->track.frameCount()) +
                       " frames show no face: their features are missing");
+    if (!args.headOut.empty())
+        if (auto written = video::writeHeadMotion(*take, args.headOut); !written) return written.error();
     return std::move(take->lifted.markers);
 }
 

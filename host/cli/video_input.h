@@ -12,7 +12,8 @@
 namespace fd::cli {
 
 /// `path`'s capture for the rig, `options` set for it; a progress bar and a line about the
-/// tracking on stderr when `chatty`, a warning for frames without a face.
+/// tracking on stderr when `chatty`, a warning for frames without a face; the head's motion
+/// written to args.headOut when given.
 Result<MarkerSet> videoMarkers(const std::string& path, const RigRuntime& rig, const RigFile& rigFile, const DeformationArgs& args, CapturePlanOptions& options,
                                bool chatty);
 

@@ -10,6 +10,7 @@ add_library(facedrive_preview STATIC
   src/preview_image.cpp
   src/preview_pipeline.cpp
   src/preview_renderer.cpp
+  src/vertex_texture.cpp
   src/video_writer.cpp
 )
 add_library(facedrive::preview ALIAS facedrive_preview)

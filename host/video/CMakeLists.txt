@@ -7,6 +7,7 @@ find_package(dlib REQUIRED)
 add_library(facedrive_video STATIC
   src/face_landmark_detector.cpp
   src/landmark_tracking.cpp
+  src/mesh_colors.cpp
   src/mesh_landmarks.cpp
   src/video_capture.cpp
   src/video_rig.cpp

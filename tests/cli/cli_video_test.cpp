@@ -4,8 +4,11 @@
 // videos refused naming the file.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <numbers>
 
 #include <nlohmann/json.hpp>
 
@@ -93,6 +96,31 @@ TEST_F(CliVideo, ARigFromTheHeadsRendersAnimatesFromTheVideoAsFromItsLandmarks) 
     const std::string line = eval.output.substr(eval.output.find('{'));
     const auto result = nlohmann::json::parse(line.substr(0, line.find('\n')));
     EXPECT_LT(result["unexplained_motion"].get<double>(), 1.0);
+}
+
+TEST_F(CliVideo, TheHeadsTurnComesOutAsItsMotion) {
+    // The performance rendered with the head turning 15 degrees each way (yaw = 15 sin(2 pi k / 40)).
+    const auto turn = runFacedrive("render --rig " + *dir + "/rig.json --anim " + *dir + "/demo.pc2 --frames all --size 320x320 --no-labels --turn 15 --out " +
+                                   *dir + "/turned --video " + *dir + "/turn.mp4");
+    ASSERT_EQ(turn.exitCode, 0) << turn.output;
+    const auto rig = runFacedrive("rig --quiet --mesh " + *dir + "/face.obj --video " + *dir + "/turn.mp4 --out " + *dir + "/turn_rig.json");
+    ASSERT_EQ(rig.exitCode, 0) << rig.output;
+    const auto run = runFacedrive("animate --quiet --rig " + *dir + "/turn_rig.json --mocap " + *dir + "/turn.mp4 --fov " + kRenderFov + " --out " + *dir +
+                                  "/turn.pc2 --head-out " + *dir + "/head.csv");
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    const std::string text = readText(*dir + "/head.csv");
+    ASSERT_EQ(text.substr(0, text.find('\n')), "frame,time_s,yaw_deg,pitch_deg,roll_deg,x,y,z");
+    double squared = 0;
+    int frames = 0;
+    for (size_t at = text.find('\n') + 1; at < text.size(); at = text.find('\n', at) + 1, ++frames) {
+        int k = 0;
+        double time = 0, yaw = 0;
+        ASSERT_EQ(std::sscanf(text.c_str() + at, "%d,%lf,%lf", &k, &time, &yaw), 3) << text.substr(at, 80);
+        const double truth = 15.0 * std::sin(2.0 * std::numbers::pi * k / 40.0);
+        squared += (yaw - truth) * (yaw - truth);
+    }
+    EXPECT_EQ(frames, 40);
+    EXPECT_LT(std::sqrt(squared / frames), 3.0) << "measured 1.8 degrees RMS (dlib's landmarks on the untextured demo face)";
 }
 
 TEST_F(CliVideo, BadVideosFailNamingTheFileWithoutOutput) {

@@ -88,7 +88,8 @@ public:
         return n > 0 ? std::sqrt(sum / n) : kNaN;
     }
 
-    /// Levenberg-Marquardt on the six pose parameters (rotation increments on the left).
+    /// Levenberg-Marquardt on the six pose parameters (rotation increments on the left), on
+    /// the rigid points alone or on every point.
     void fitPose(const Eigen::MatrixX2d& obs, const Eigen::VectorXd& w, bool rigidOnly, Pose& pose) const {
         double lambda = 1e-3, current = error(obs, pose, w, rigidOnly);
         for (int it = 0; it < 30; ++it) {
@@ -190,7 +191,6 @@ Result<LiftedTake> liftLandmarks(const RigRuntime& rig, const LandmarkTrack& tra
                                                       " points are features of the rig; a rig made from a video has them (facedrive rig --video)");
     FrameFitter fitter(rig, camera, features, rigid, options.solve);
     const int K = fitter.shapeCount();
-    const bool rigidOnly = true;  // measured: fitted on every point the pose takes up some of the expression (docs/VIDEO.md)
     const int frames = track.frameCount();
     const auto observed = [&](int k) {
         Eigen::MatrixX2d obs(m, 2);
@@ -222,7 +222,7 @@ Result<LiftedTake> liftLandmarks(const RigRuntime& rig, const LandmarkTrack& tra
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(K);
     const Eigen::MatrixX2d neutralObs = observed(neutral);
     Pose neutralPose = fitter.initialPose(neutralObs);
-    fitter.fitPose(neutralObs, zero, false, neutralPose);
+    fitter.fitPose(neutralObs, zero, false, neutralPose);  // every point: the neutral face has no expression to take up
     {
         Eigen::MatrixX3d offsets = Eigen::MatrixX3d::Zero(m, 3);
         for (int j = 0; j < m; ++j) {
@@ -261,11 +261,11 @@ Result<LiftedTake> liftLandmarks(const RigRuntime& rig, const LandmarkTrack& tra
         for (Pose pose : starts) {
             Eigen::VectorXd wk = previousHadFace ? w : zero;
             for (int it = 0; it < std::max(1, options.iterations); ++it) {
-                fitter.fitPose(obs, wk, rigidOnly, pose);
+                fitter.fitPose(obs, wk, true, pose);  // the rigid points: on all, the pose takes up some of the expression (docs/VIDEO.md)
                 if (K == 0) break;
                 if (auto solved = fitter.fitWeights(obs, pose, wk); !solved) return prefixed(solved.error(), trackName + ": frame " + std::to_string(k) + ": ");
             }
-            if (K > 0) fitter.fitPose(obs, wk, rigidOnly, pose);
+            if (K > 0) fitter.fitPose(obs, wk, true, pose);
             const double e = fitter.error(obs, pose, wk, false);
             if (e < bestError) bestError = e, best = pose, bestW = wk;
         }

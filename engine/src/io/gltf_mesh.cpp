@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <limits>
 #include <map>
 
 #include <Eigen/Geometry>
@@ -231,6 +232,8 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
     out.name = !model.nodes[instance.node].name.empty() ? model.nodes[instance.node].name : source.name;
     size_t targetCount = SIZE_MAX;
     std::vector<Eigen::Vector3d> positions;
+    std::vector<Eigen::Vector2d> uvs;  // NaN for a primitive without TEXCOORD_0
+    bool anyUvs = false;
     std::vector<Eigen::Vector3i> triangles;
     std::vector<std::vector<Eigen::Vector3d>> deltas;
     for (size_t p = 0; p < source.primitives.size(); ++p) {
@@ -243,6 +246,16 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
         if (!position) return position.error();
         const int first = static_cast<int>(positions.size()), count = static_cast<int>(position->rows());
         for (int v = 0; v < count; ++v) positions.push_back(linear * position->row(v).transpose() + offset);
+        if (const auto tc = primitive.attributes.find("TEXCOORD_0"); tc != primitive.attributes.end()) {
+            auto uv = readAccessor(model, tc->second, 2, what + " TEXCOORD_0", path);
+            if (!uv) return uv.error();
+            if (uv->rows() != count)
+                return gltfError(path, what + " TEXCOORD_0 has " + std::to_string(uv->rows()) + " coordinates for " + std::to_string(count) + " vertices");
+            for (int v = 0; v < count; ++v) uvs.push_back(uv->row(v).transpose());
+            anyUvs = true;
+        } else {
+            uvs.resize(positions.size(), Eigen::Vector2d::Constant(std::numeric_limits<double>::quiet_NaN()));
+        }
         if (primitive.indices >= 0) {
             auto indices = readAccessor(model, primitive.indices, 1, what + " indices", path);
             if (!indices) return indices.error();
@@ -283,6 +296,10 @@ Result<GltfMesh> readGltfMesh(const std::string& path) {
     for (size_t v = 0; v < positions.size(); ++v) out.mesh.vertices.row(static_cast<Eigen::Index>(v)) = positions[v].transpose();
     out.mesh.triangles.resize(static_cast<Eigen::Index>(triangles.size()), 3);
     for (size_t t = 0; t < triangles.size(); ++t) out.mesh.triangles.row(static_cast<Eigen::Index>(t)) = triangles[t].transpose();
+    if (anyUvs) {
+        out.uvs.resize(static_cast<Eigen::Index>(uvs.size()), 2);
+        for (size_t v = 0; v < uvs.size(); ++v) out.uvs.row(static_cast<Eigen::Index>(v)) = uvs[v].transpose();
+    }
 
     std::vector<std::string> names;
     if (source.extras.IsObject() && source.extras.Has("targetNames") && source.extras.Get("targetNames").IsArray()) {

@@ -25,8 +25,12 @@ Result<std::unique_ptr<FramePreviewer>> FramePreviewer::create(standalone::Stand
     p->m_normals = std::move(*normals);
     p->m_camera = framedCamera(settings.view, lower, upper, settings.width, settings.height);
     const int nv = rig.mesh.vertexCount();
-    if (settings.coloring == PreviewColoring::Skin)
+    if (settings.coloring == PreviewColoring::Skin && !settings.skinColors.empty()) {
+        if (settings.skinColors.size() != static_cast<size_t>(3 * nv)) return makeError(ErrorCode::InvalidInput, "the skin's colours are not one per vertex");
+        p->m_fixedColors = settings.skinColors;
+    } else if (settings.coloring == PreviewColoring::Skin) {
         for (int v = 0; v < nv; ++v) p->m_fixedColors.insert(p->m_fixedColors.end(), {kSkin.x(), kSkin.y(), kSkin.z()});
+    }
     if (settings.coloring == PreviewColoring::Cells) {
         for (int v = 0; v < nv; ++v) {
             const Rgb c = cellColor(rig.tables.pbwFeature[3 * static_cast<size_t>(v)]);  // PBW's slot 0: the geodesic cell

@@ -54,8 +54,11 @@ Result<MeshLandmarks> findMeshLandmarks(standalone::StandaloneDevice& device, co
     const int nv = mesh.vertexCount();
     const Eigen::Vector3f lower = mesh.vertices.colwise().minCoeff().cast<float>(), upper = mesh.vertices.colwise().maxCoeff().cast<float>();
     const Eigen::Vector3f centre = 0.5f * (lower + upper);
-    std::vector<float> colors;
-    for (int v = 0; v < nv; ++v) colors.insert(colors.end(), {preview::kSkin.x(), preview::kSkin.y(), preview::kSkin.z()});
+    std::vector<float> colors = options.colors;
+    if (colors.size() != static_cast<size_t>(3 * nv)) {
+        colors.clear();
+        for (int v = 0; v < nv; ++v) colors.insert(colors.end(), {preview::kSkin.x(), preview::kSkin.y(), preview::kSkin.z()});
+    }
     auto renderer = preview::PreviewRenderer::create(device, options.size, options.size, mesh.triangles, nv);
     if (!renderer) return renderer.error();
     auto detector = FaceLandmarkDetector::create(options.modelPath);

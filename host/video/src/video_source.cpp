@@ -241,4 +241,17 @@ Result<std::unique_ptr<VideoSource>> VideoSource::open(const std::string& path, 
     return std::unique_ptr<VideoSource>(std::make_unique<FileSource>(std::move(*decoder)));
 }
 
+Result<VideoFrame> readImage(const std::string& path) {
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(path, ec)) return makeError(ErrorCode::IoError, quote(path) + ": no such file");
+    auto decoder = Decoder::open(path);
+    if (!decoder) return decoder.error();
+    VideoFrame frame;
+    int corrupt = 0;
+    auto got = (*decoder)->next(frame, corrupt);
+    if (!got) return got.error();
+    if (!*got) return videoError(path, "the image cannot be decoded");
+    return frame;
+}
+
 }  // namespace fd::video

@@ -33,6 +33,9 @@ struct GltfMesh {
     std::vector<std::string> targetNames;   ///< mesh.extras.targetNames, else "target<k>"
     std::vector<Eigen::MatrixX3d> targets;  ///< per target, #V x 3 position deltas in the scene's space
     std::optional<MorphWeightAnimation> animation;
+    /// #V x 2 TEXCOORD_0 (glTF's: (0, 0) the image's top-left corner), NaN for a primitive
+    /// without; empty when no primitive has them.
+    Eigen::MatrixX2d uvs;
 };
 
 /// Reads the mesh that has morph targets (the largest such, by vertices), else the

@@ -26,6 +26,7 @@ struct PreviewSettings {
     int feature = -1;                              ///< Weights: the feature's index
     DeformationMethod weightsOf = kDefaultMethod;  ///< Weights: whose table (biharmonic, else PBW)
     std::string units;                             ///< for the legend
+    std::vector<float> skinColors;                 ///< Skin: #V x 3 RGB per vertex (a texture's: vertex_texture.h); empty: a neutral skin
 };
 
 class FramePreviewer {

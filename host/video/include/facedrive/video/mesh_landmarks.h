@@ -1,7 +1,7 @@
 #pragma once
 /// \file mesh_landmarks.h
 /// Where the 68 facial landmarks lie on a head, found without picking vertices: its neutral
-/// face rendered by the preview renderer (skin-shaded, from the front and turned a little
+/// face rendered by the preview renderer (skin-shaded or its colour map, from the front and turned a little
 /// each way), dlib's detector and shape predictor run on each render, and each point cast
 /// back along its camera ray onto the surface (docs/VIDEO.md). The jaw line's points come
 /// from the front view alone: turned, the silhouette is another curve of the skin.
@@ -21,6 +21,7 @@ struct MeshLandmarkOptions {
     int size = 640;                                    ///< the renders' pixels a side
     std::vector<double> yawDegrees{0.0, -15.0, 15.0};  ///< the views: turns of the head about its vertical axis (the first is the front)
     std::string modelPath = kDefaultShapePredictor;
+    std::vector<float> colors;  ///< #V x 3 RGB per vertex (a colour map's: mesh_colors.h); empty: a neutral skin
 };
 
 struct MeshLandmarks {

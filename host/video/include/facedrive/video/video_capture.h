@@ -36,4 +36,11 @@ struct VideoTake {
 Result<VideoTake> videoCapture(const std::string& path, const RigRuntime& rig, const RigFile& rigFile, LiftOptions lift, CapturePlanOptions& plan,
                                const TrackingProgress& progress = {});
 
+/// The head's motion from the neutral frame, per frame, as CSV (docs/VIDEO.md):
+/// `frame,time_s,yaw_deg,pitch_deg,roll_deg,x,y,z`: the rotation R_k R_neutral^T in the
+/// camera's axes (+Y up, +X right, +Z towards the camera) as yaw about Y, then pitch about X,
+/// then roll about Z; the translation in rig units; empty fields where no face was seen.
+/// For a renderer's head bone. Written atomically.
+Result<void> writeHeadMotion(const VideoTake& take, const std::string& path);
+
 }  // namespace fd::video

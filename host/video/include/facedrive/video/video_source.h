@@ -61,4 +61,7 @@ protected:
     int m_corrupt = 0;
 };
 
+/// One image (PNG, JPEG, anything FFmpeg decodes) as RGB8: a colour map, a frame.
+Result<VideoFrame> readImage(const std::string& path);
+
 }  // namespace fd::video
