@@ -1,7 +1,7 @@
 # libFuzzer harnesses for every reader (scripts/fuzz.sh builds them with clang into
 # build-fuzz/ and runs them). The engine is built with -fsanitize=fuzzer-no-link so
 # libFuzzer sees its coverage.
-foreach(harness c3d trc csv landmarks obj rig_json pc2 baked_rig)
+foreach(harness c3d trc csv landmarks gltf obj rig_json pc2 baked_rig)
   add_executable(fuzz_${harness} fuzz_${harness}.cpp)
   target_link_libraries(fuzz_${harness} PRIVATE facedrive::engine)
   target_link_options(fuzz_${harness} PRIVATE -fsanitize=fuzzer)

@@ -11,6 +11,7 @@
 #include <facedrive/capture/landmark_track.h>
 #include <facedrive/capture/mocap_csv.h>
 #include <facedrive/capture/mocap_trc.h>
+#include <facedrive/io/gltf_export.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/mesh/obj_reader.h>
 #include <facedrive/precompute/rig.h>
@@ -65,6 +66,15 @@ int main(int argc, char** argv) {
 
     const Mesh grid = toolkit::makeSlitGrid(6, 6, 1.0, 1.0, 2);
     save(out / "obj", 0, formatObj(grid.vertices, grid.triangles));
+    {  // facedrive's own glb: the grid animated over three frames (morph targets, their weights' animation)
+        std::vector<std::vector<float>> frames(3, std::vector<float>(static_cast<size_t>(3 * grid.vertexCount())));
+        for (size_t k = 0; k < frames.size(); ++k)
+            for (int v = 0; v < grid.vertexCount(); ++v)
+                for (int c = 0; c < 3; ++c) frames[k][3 * v + c] = static_cast<float>(grid.vertices(v, c) + (c == 2 ? 0.1 * k * grid.vertices(v, 0) : 0.0));
+        GltfExportOptions options;
+        options.rateHz = 30;
+        if (auto glb = formatGlb(grid, frames, options, "seed"); glb) save(out / "gltf", 0, *glb);
+    }
     save(out / "obj", 1, "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nvt 0 0\nvn 0 0 1\nf 1/1/1 2/1/1 4/1/1 3/1/1\nf -1 -2 -3\n");
 
     RigFile rig;

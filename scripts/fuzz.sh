@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer harnesses (clang, AddressSanitizer + UndefinedBehaviorSanitizer)
 # in build-fuzz/ and runs each for SECONDS (default 60):
-#   ./scripts/fuzz.sh [SECONDS] [HARNESS ...]     harnesses: c3d trc csv landmarks obj rig_json pc2 baked_rig osc_frame
+#   ./scripts/fuzz.sh [SECONDS] [HARNESS ...]     harnesses: c3d trc csv landmarks gltf obj rig_json pc2 baked_rig osc_frame
 # Seeds come from facedrive's own writers (fuzz/make_seeds.cpp) plus, where the sample
 # folder sits beside the clone, real files. Corpora grow in build-fuzz/corpus/<harness>;
 # a crash is saved in build-fuzz/crashes/<harness>/ and fails the run. One summary line
@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-60}
 shift || true
 harnesses=("$@")
-[ ${#harnesses[@]} -gt 0 ] || harnesses=(c3d trc csv landmarks obj rig_json pc2 baked_rig osc_frame)
+[ ${#harnesses[@]} -gt 0 ] || harnesses=(c3d trc csv landmarks gltf obj rig_json pc2 baked_rig osc_frame)
 ./scripts/install_deps.sh fuzz
 flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 cmake -S . -B build-fuzz -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_C_COMPILER=clang-14 -DCMAKE_CXX_COMPILER=clang++-14 \
@@ -28,6 +28,7 @@ if [ -d "$samples" ]; then  # real files from other tools, small enough to mutat
   find "$samples" -name '*.trc' -size -200k -exec cp {} "$seeds/trc/" \; 2>/dev/null || true
   find "$samples" -name '*.obj' -size -200k -exec cp {} "$seeds/obj/" \;
   find "$samples" -name 'rig.json' -exec cp {} "$seeds/rig_json/" \;
+  find "$samples" -name '*.glb' -size -400k -exec cp {} "$seeds/gltf/" \;  # Face Cap as gltfpack wrote it (meshopt, quantized), LeePerrySmith
 fi
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1

@@ -44,6 +44,7 @@ add_executable(facedrive_engine_tests
   engine/io/basis_transfer_test.cpp
   engine/io/blendshape_files_test.cpp
   engine/io/gltf_export_test.cpp
+  engine/io/gltf_mesh_test.cpp
   engine/io/mdd_cache_test.cpp
   engine/io/point_cache_recording_test.cpp
   engine/io/point_cache_test.cpp

@@ -168,28 +168,27 @@ int runAnimate(const AnimateArgs& args) {
 Command addAnimateCommand(CLI::App& parent) {
     auto a = std::make_shared<AnimateArgs>();
     CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture into a PC2 or MDD point cache, a glTF file or OBJ frames");
+    optionGroup(app, help::kInput);
     addRigInputOptions(app, a->rig, a->mesh);
     app->add_option(
            "--mocap", a->mocap,
            "Marker capture: .c3d, .trc or .csv (<label>_X,_Y,_Z columns); or a video (a file or a folder of frames) or landmark file (facedrive track)")
         ->required();
-    app->add_option("--weights-out", a->weightsOut,
-                    "A blendshape method's weights per frame as CSV: frame, time_s and a column per shape, named as the basis names them");
-    app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")
-        ->required();
+    app->add_option("--label-map", a->labelMap, "JSON object renaming capture labels to rig feature names");
+    app->add_option("--smooth", a->smooth, "Centred moving average of the markers over 2N+1 frames (0: off)")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    optionGroup(app, help::kMethod);
     app->add_option("--method", a->method,
                     "Deformation: biharmonic (the default without blendshapes, the best measured interpolation, beyond the paper), hybrid (the paper's "
                     "PBW + RBF blend), pbw, rbf, grbf (baseline); on a rig with blendshapes: blendshapes (the default there: the face's own expressions "
                     "solved to the markers, the rest interpolated), blendshapes-only")
         ->check(CLI::IsMember(methodNames()));
     app->add_option("--alpha", a->alpha, "Blend of hybrid: 1 = pure PBW, 0 = pure RBF (default: the rig's, else 0.5)")->check(CLI::Range(0.0, 1.0));
-    addDeformationOptions(app, a->deformation);
-    app->add_option("--label-map", a->labelMap, "JSON object renaming capture labels to rig feature names");
-    app->add_option("--smooth", a->smooth, "Centred moving average of the markers over 2N+1 frames (0: off)")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
-    app->add_option("--fps", a->fps, "Resample the output to this frame rate (default: the capture's)")->check(CLI::PositiveNumber);
+    app->add_flag("--compact-tables", a->compactTables, "biharmonic: 16-bit weights and indices, half the table (64 bytes per vertex)");
     addBackendOption(app, a->backend);
+    addDeformationOptions(app, a->deformation);
+    optionGroup(app, help::kChecks);
     app->add_option("--max-displacement", a->maxDisplacement, "A frame is implausible when a vertex moves further than this fraction of the face's size")
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
@@ -197,10 +196,16 @@ Command addAnimateCommand(CLI::App& parent) {
         ->check(CLI::PositiveNumber)
         ->capture_default_str();
     app->add_flag("--strict", a->strict, "Implausible frames and marker jumps are errors: nothing is written");
-    app->add_flag("--compact-tables", a->compactTables, "biharmonic: 16-bit weights and indices, half the table (64 bytes per vertex)");
+    optionGroup(app, help::kOutput);
+    app->add_option("--out", a->out, "OUT.pc2 or OUT.mdd (point caches), OUT.glb (glTF with morph targets), or a new folder for frame_0000.obj, ...")
+        ->required();
+    app->add_option("--weights-out", a->weightsOut,
+                    "A blendshape method's weights per frame as CSV: frame, time_s and a column per shape, named as the basis names them");
+    app->add_option("--fps", a->fps, "Resample the output to this frame rate (default: the capture's)")->check(CLI::PositiveNumber);
     addGltfOptions(app, a->gltf);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     app->add_flag("--json", a->json, "Print a JSON summary instead of the report");
+    optionGroup(app, help::kOther);
     return {app, [a] { return runAnimate(*a); }};
 }
 

@@ -23,11 +23,13 @@ int runBake(const BakeArgs& args) {
     if (!report) return reportError(report.error());
     if (!args.quiet) {
         const RigTimings& t = report->timings;
+        char copy[64] = "";  // only what ran: a head solved whole made no copy
+        if (t.coarsen > 0) std::snprintf(copy, sizeof copy, "simplified copy (%d points) %.3f, ", t.solvedPoints, t.coarsen);
         std::printf(
             "facedrive bake: %d vertices, %d features, %d blendshapes (%s)\n"
-            "  precompute: %.3f s (simplified copy %.3f, geodesics %.3f, PBW %.3f, RBF %.4f, biharmonic %.3f, tables %.3f, blendshapes %.3f)\n"
+            "  precompute: %.3f s (%sgeodesics %.3f, PBW %.3f, RBF %.4f, biharmonic %.3f, tables %.3f, blendshapes %.3f)\n"
             "  wrote %s: %.1f MB in %.3f s\n",
-            report->vertices, report->features, report->blendshapes, report->precompute.c_str(), t.total(), t.coarsen, t.geodesics, t.pbw, t.rbf, t.biharmonic,
+            report->vertices, report->features, report->blendshapes, report->precompute.c_str(), t.total(), copy, t.geodesics, t.pbw, t.rbf, t.biharmonic,
             t.tables, t.blendshapes, printable(args.out).c_str(), report->bytes / 1e6, report->writeSeconds);
     }
     return 0;

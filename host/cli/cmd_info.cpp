@@ -1,4 +1,5 @@
 // `facedrive info`: what is in an input file.
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -7,6 +8,7 @@
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/units.h>
+#include <facedrive/io/gltf_mesh.h>
 #include <facedrive/io/point_cache_recording.h>
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/mesh/mesh_topology.h>
@@ -159,6 +161,43 @@ int describeLandmarks(const std::string& path, bool json) {
     return 0;
 }
 
+/// A mesh (OBJ or glTF): its checks, seams and topology, the units its size says, a glTF's
+/// morph targets by name.
+int describeMesh(const std::string& path, bool json) {
+    std::vector<std::string> targets;
+    Result<Mesh> mesh = Mesh();
+    if (isGltfPath(path)) {
+        auto gltf = readGltfMesh(path);
+        if (!gltf) return reportError(gltf.error());
+        mesh = std::move(gltf->mesh);
+        targets = std::move(gltf->targetNames);
+    } else {
+        mesh = loadMesh(path);
+    }
+    if (!mesh) return reportError(mesh.error());
+    const MeshReport r = fd::describeMesh(*mesh);
+    const double diagonal = boundingBoxDiagonal(mesh->vertices);
+    const std::optional<std::string> units = inferFaceUnits(diagonal);
+    if (json) {
+        std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"mesh\",\"vertices\":" << r.vertices << ",\"triangles\":" << r.triangles
+                  << ",\"surface_points\":" << r.surfacePoints << ",\"seam_points\":" << r.seamPoints << ",\"components\":" << r.components
+                  << ",\"components_before_welding\":" << r.componentsAsFile << ",\"boundary_loops\":" << r.boundaryLoops.size()
+                  << ",\"units_inferred\":" << jsonString(units.value_or("")) << ",\"morph_targets\":[";
+        for (size_t i = 0; i < targets.size(); ++i) std::cout << (i ? "," : "") << jsonString(targets[i]);
+        std::cout << "]}\n";
+        return 0;
+    }
+    std::cout << printable(path) << ": triangle mesh\n" << formatMeshReport(r);
+    char size[160];
+    if (units) std::snprintf(size, sizeof size, "%s (inferred: the mesh spans %.3g cm in them)", units->c_str(), diagonal * *metresPerUnit(*units) * 100.0);
+    else std::snprintf(size, sizeof size, "%s (its size is no human head's in any unit; rig --units says)", isGltfPath(path) ? "m, glTF's" : "cm, the default");
+    std::cout << "units:            " << size << '\n';
+    std::cout << "morph targets:    " << targets.size();
+    for (const auto& t : targets) std::cout << ' ' << printable(t);
+    std::cout << '\n';
+    return 0;
+}
+
 int runInfo(const InfoArgs& args) {
     const std::string& path = args.path;
     const bool json = args.json;
@@ -168,18 +207,9 @@ int runInfo(const InfoArgs& args) {
     if (ext == ".pc2" || ext == ".PC2") return describePointCache(path, json);
     if (video::isVideoPath(path)) return describeVideo(path, json);
     if (video::isVideoCapture(path)) return describeLandmarks(path, json);
-    if (ext != ".obj" && ext != ".OBJ") return describeCapture(args);
-    auto mesh = loadMesh(path);
-    if (!mesh) return reportError(mesh.error());
-    const MeshReport r = describeMesh(*mesh);
-    if (json) {
-        std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"mesh\",\"vertices\":" << r.vertices << ",\"triangles\":" << r.triangles
-                  << ",\"surface_points\":" << r.surfacePoints << ",\"seam_points\":" << r.seamPoints << ",\"components\":" << r.components
-                  << ",\"components_before_welding\":" << r.componentsAsFile << ",\"boundary_loops\":" << r.boundaryLoops.size() << "}\n";
-        return 0;
-    }
-    std::cout << path << ": triangle mesh\n" << formatMeshReport(r);
-    return 0;
+    const bool obj = ext == ".obj" || ext == ".OBJ";
+    if (!obj && !isGltfPath(path)) return describeCapture(args);
+    return describeMesh(path, json);
 }
 
 }  // namespace
@@ -188,7 +218,7 @@ Command addInfoCommand(CLI::App& parent) {
     auto a = std::make_shared<InfoArgs>();
     CLI::App* app =
         parent.add_subcommand("info", "Describe an input file (mesh, capture and what cleaning finds in it, video, landmarks, PC2), or list Vulkan devices");
-    app->add_option("file", a->path, "Mesh (.obj), capture (.c3d, .trc, .csv), video, landmark file (facedrive track) or point cache (.pc2)");
+    app->add_option("file", a->path, "Mesh (.obj, .glb, .gltf), capture (.c3d, .trc, .csv), video, landmark file (facedrive track) or point cache (.pc2)");
     app->add_flag("--vulkan", a->vulkan, "List the Vulkan devices (for FACEDRIVE_VULKAN_DEVICE)");
     app->add_flag("--json", a->json, "One JSON object");
     app->add_option("--mocap-units", a->mocapUnits, "Units of the capture (default: the file's, else what its markers' spread says)")

@@ -11,6 +11,7 @@ namespace fd::cli {
 void addPrecomputeOptions(CLI::App* app, DeformationArgs& a) {
     // Each records that it was given: a baked rig's precompute cannot change.
     const auto given = [&a](const char* name) { return [&a, name](const std::string&) { a.precomputeGiven.emplace_back(name); }; };
+    optionGroup(app, help::kPrecompute);
     app->add_option("--geodesics", a.precompute.geodesics, "Geodesic solver: marching (exact unfolding, default) or heat (Crane et al. 2013)")
         ->check(CLI::IsMember({"marching", "heat"}))
         ->capture_default_str()
@@ -32,10 +33,12 @@ void addPrecomputeOptions(CLI::App* app, DeformationArgs& a) {
                     "Solve geodesics and biharmonic weights of a denser surface on a simplified copy of this many vertices (0: always at full resolution)")
         ->capture_default_str()
         ->each(given("--coarse-vertices"));
+    optionGroup(app, help::kOther);
 }
 
 void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     addPrecomputeOptions(app, a);
+    optionGroup(app, help::kInput);
     app->add_option("--retarget", a.retarget, "spatial (RBF + affine), paper (literal M = Phi W), none (capture holds target feature positions)")
         ->check(CLI::IsMember({"spatial", "paper", "none"}))
         ->capture_default_str();
@@ -51,6 +54,10 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
         ->capture_default_str();
     app->add_option("--mocap-units", a.mocapUnits, "Units of the capture (default: the file's for C3D/TRC, else the rig's)")
         ->check(CLI::IsMember({"mm", "cm", "m"}));
+    app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
+        ->check(CLI::NonNegativeNumber)
+        ->capture_default_str();
+    optionGroup(app, help::kBlendshapes);
     app->add_option("--blendshape-l2", a.blendshapes.l2, "Blendshape weights: ridge strength (a fraction of the basis's scale)")
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
@@ -70,6 +77,7 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--blendshape-solver", a.blendshapeSolver, "Blendshape weights' solver: active-set (exact) or gauss-seidel (projected)")
         ->check(CLI::IsMember({"active-set", "gauss-seidel"}))
         ->capture_default_str();
+    optionGroup(app, help::kVideo);
     app->add_option("--fov", a.fovDegrees,
                     "A video's camera: vertical field of view in degrees (default: the landmark file's, else 45, a webcam's; facedrive's renders: 28.65)")
         ->check(CLI::Range(1.0, 170.0));
@@ -77,10 +85,9 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
         ->check(CLI::IsMember({"exclude", "fixed"}))
         ->capture_default_str();
     app->add_option("--head-out", a.headOut, "A video's head motion from the neutral frame (yaw, pitch, roll, translation per frame) as CSV");
-    app->add_option("--max-gap", a.maxGapFrames, "Fill gaps of up to this many frames; longer gaps leave the feature out of those frames")
-        ->check(CLI::NonNegativeNumber)
-        ->capture_default_str();
+    optionGroup(app, help::kCleaning);
     addCleaningOptions(app, a.clean);
+    optionGroup(app, help::kOther);
 }
 
 std::vector<std::string> methodNames() {

@@ -39,12 +39,30 @@ struct DeformationArgs {
     std::string headOut;                       ///< a video's head motion, as CSV (empty: not written)
 };
 
+/// The help's groups of options, as a user looks for them; every command that shares an
+/// option shows it under the same one.
+namespace help {
+inline constexpr const char* kInput = "Input and units";
+inline constexpr const char* kMethod = "Method";
+inline constexpr const char* kBlendshapes = "Blendshapes";
+inline constexpr const char* kCleaning = "Cleaning";
+inline constexpr const char* kVideo = "Videos";
+inline constexpr const char* kChecks = "Guard rails";
+inline constexpr const char* kOutput = "Output";
+inline constexpr const char* kPrecompute = "Precompute (of a rig file; a baked rig keeps its own)";
+inline constexpr const char* kOther = "Options";  ///< CLI11's own
+}  // namespace help
+
+/// Options added to `app` from now on are shown under `group` in its help.
+inline void optionGroup(CLI::App* app, const char* group) { app->option_defaults()->group(group); }
+
 /// Registers the precompute's options: --geodesics, --pbw-weights, --grbf-kernel,
 /// --biharmonic-length.
 void addPrecomputeOptions(CLI::App* app, DeformationArgs& args);
 
 /// Registers the precompute's options and --retarget, --retarget-radius, --neutral-frame,
-/// --stabilize, --max-gap, --mocap-units and the cleaning's on `app`.
+/// --stabilize, --max-gap, --mocap-units, the blendshapes', the videos' and the cleaning's on
+/// `app`, each under its help group; options added after them fall under help::kOther.
 void addDeformationOptions(CLI::App* app, DeformationArgs& args);
 
 /// Every method's name, for --method checks.

@@ -43,6 +43,14 @@ protected:
     std::string dir, out;
 };
 
+TEST_F(CliAnimate, ItsReportSaysOnlyWhatRan) {
+    // The demo face is solved whole: no simplified copy was made, so none is reported.
+    const auto run = runFacedrive("animate --rig " + dir + "/rig.json --mocap " + dir + "/capture.csv --out " + out);
+    ASSERT_EQ(run.exitCode, 0) << run.output;
+    EXPECT_NE(run.output.find("precompute: geodesics"), std::string::npos) << run.output;
+    EXPECT_EQ(run.output.find("simplified copy"), std::string::npos) << run.output;
+}
+
 TEST_F(CliAnimate, DemoOutputLoadsBack) {
     auto mesh = readObj(dir + "/face.obj");
     ASSERT_TRUE(mesh.ok());

@@ -57,20 +57,32 @@ double component(const unsigned char* p, int type, bool normalized) {
 
 /// Reads `count` x `columns` values from buffer view `view` at `offset` (stride: the
 /// view's, else packed).
-Result<void> readView(const tinygltf::Model& model, int view, size_t offset, size_t count, int columns, int type, bool normalized, const std::string& what,
-                      const std::string& path, const std::function<void(size_t row, int column, double value)>& put) {
+/// Whether `count` elements of `columns` components of `type` fit in buffer view `view` at
+/// `offset`: checked before anything is allocated for them.
+Result<void> checkView(const tinygltf::Model& model, int view, size_t offset, size_t count, int columns, int type, const std::string& what,
+                       const std::string& path) {
     const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
     if (size <= 0) return gltfError(path, what + ": component type " + std::to_string(type) + " is not a glTF one");
     if (view < 0 || view >= static_cast<int>(model.bufferViews.size()))
         return gltfError(path, what + ": buffer view " + std::to_string(view) + " does not exist");
     const tinygltf::BufferView& bv = model.bufferViews[view];
     if (bv.buffer < 0 || bv.buffer >= static_cast<int>(model.buffers.size())) return gltfError(path, what + ": its buffer view names no buffer");
+    const size_t available = model.buffers[bv.buffer].data.size();
+    const size_t element = static_cast<size_t>(size) * columns, stride = bv.byteStride ? bv.byteStride : element;
+    if (count > 0 && (bv.byteOffset > available || bv.byteLength > available - bv.byteOffset || offset > bv.byteLength ||
+                      (count - 1) > (bv.byteLength - offset) / stride || (count - 1) * stride + element > bv.byteLength - offset))
+        return gltfError(path, what + ": " + std::to_string(count) + " elements do not fit in buffer view " + std::to_string(view));
+    return {};
+}
+
+Result<void> readView(const tinygltf::Model& model, int view, size_t offset, size_t count, int columns, int type, bool normalized, const std::string& what,
+                      const std::string& path, const std::function<void(size_t row, int column, double value)>& put) {
+    if (auto fits = checkView(model, view, offset, count, columns, type, what, path); !fits) return fits.error();
+    const tinygltf::BufferView& bv = model.bufferViews[view];
     const std::vector<unsigned char>& data = model.buffers[bv.buffer].data;
+    const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
     const size_t element = static_cast<size_t>(size) * columns, stride = bv.byteStride ? bv.byteStride : element;
     const size_t begin = bv.byteOffset + offset;
-    if (count > 0 && (bv.byteOffset > data.size() || bv.byteLength > data.size() - bv.byteOffset || offset > bv.byteLength ||
-                      (count - 1) * stride + element > bv.byteLength - offset))
-        return gltfError(path, what + ": " + std::to_string(count) + " elements do not fit in buffer view " + std::to_string(view));
     for (size_t r = 0; r < count; ++r)
         for (int c = 0; c < columns; ++c) put(r, c, component(&data[begin + r * stride + static_cast<size_t>(c) * size], type, normalized));
     return {};
@@ -84,6 +96,17 @@ Result<Eigen::MatrixXd> readAccessor(const tinygltf::Model& model, int index, in
     const int have = tinygltf::GetNumComponentsInType(static_cast<uint32_t>(a.type));
     if (have != columns)
         return gltfError(path, what + ": accessor " + std::to_string(index) + " has " + std::to_string(have) + " components, not " + std::to_string(columns));
+    // The count against the bytes that could hold it, before the matrix is made: a sparse
+    // accessor without a view is zeros, but no file holds more of them than it has bytes.
+    if (a.bufferView >= 0) {
+        if (auto fits = checkView(model, a.bufferView, a.byteOffset, a.count, columns, a.componentType, what, path); !fits) return fits.error();
+    } else {
+        size_t bytes = 0;
+        for (const tinygltf::Buffer& b : model.buffers) bytes += b.data.size();
+        if (a.count > bytes + 1024)
+            return gltfError(path,
+                             what + ": accessor " + std::to_string(index) + " claims " + std::to_string(a.count) + " elements and no buffer view holds them");
+    }
     Eigen::MatrixXd values = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(a.count), columns);
     const auto put = [&](size_t r, int c, double v) { values(static_cast<Eigen::Index>(r), c) = v; };
     if (a.bufferView >= 0)
@@ -91,6 +114,10 @@ Result<Eigen::MatrixXd> readAccessor(const tinygltf::Model& model, int index, in
             return read.error();
     if (a.sparse.isSparse) {
         const size_t n = static_cast<size_t>(std::max(a.sparse.count, 0));
+        if (auto fits = checkView(model, a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1, a.sparse.indices.componentType,
+                                  what + " (sparse indices)", path);
+            !fits)
+            return fits.error();
         std::vector<size_t> rows(n);
         auto indices = readView(model, a.sparse.indices.bufferView, static_cast<size_t>(a.sparse.indices.byteOffset), n, 1, a.sparse.indices.componentType,
                                 false, what + " (sparse indices)", path, [&](size_t r, int, double v) { rows[r] = static_cast<size_t>(v); });

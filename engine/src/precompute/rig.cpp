@@ -157,7 +157,7 @@ Result<Rig> Rig::build(const Mesh& mesh, const std::vector<FeaturePoint>& featur
     const Mesh& solved = coarse ? coarse->simplified.mesh : surface;
     const std::vector<int>& solvedFeatures = coarse ? coarse->features : vertices;
     rig.timings.solvedPoints = solved.vertexCount();
-    rig.timings.coarsen = secondsSince(start);
+    rig.timings.coarsen = coarse ? secondsSince(start) : 0.0;  // 0: no copy made
 
     stage(1, "geodesics");
     start = Clock::now();

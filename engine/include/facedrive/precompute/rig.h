@@ -63,7 +63,7 @@ double estimatePrecomputeBytes(int points, int features, const RigOptions& optio
 /// Seconds spent in each precompute stage, and the size it solved at.
 struct RigTimings {
     int solvedPoints = 0;  ///< the points geodesics and biharmonic weights were solved on: the surface's, or its simplified copy's
-    double coarsen = 0;    ///< the simplified copy and how its points map to the surface's
+    double coarsen = 0;    ///< the simplified copy and how its points map to the surface's (0 when none was made)
     double geodesics = 0, pbw = 0, rbf = 0, biharmonic = 0, tables = 0, blendshapes = 0;
     BiharmonicTimings biharmonicParts;  ///< within `biharmonic`
     double total() const { return coarsen + geodesics + pbw + rbf + biharmonic + tables + blendshapes; }
