@@ -2,11 +2,16 @@
 // under tests/fuzz_regressions/<harness>/: each must now give its clear error.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 #include <facedrive/capture/mocap_c3d.h>
 #include <facedrive/capture/mocap_csv.h>
 #include <facedrive/core/file_reading.h>
+#include <facedrive/io/gltf_mesh.h>
 #include <facedrive/io/point_cache.h>
 #include <facedrive/io/rig_file.h>
 
@@ -31,6 +36,15 @@ std::string errorOf(const std::string& harness, const std::string& bytes) {
     if (harness == "rig_json") {
         auto r = parseRigFile(bytes, name);
         return r.ok() ? "parsed" : r.error().message;
+    }
+    if (harness == "gltf") {  // the reader takes a path: the bytes in a file whose path the message then starts with
+        const std::string path = (std::filesystem::temp_directory_path() / ("facedrive_fuzz_finding_" + std::to_string(::getpid()) + ".glb")).string();
+        std::ofstream(path, std::ios::binary) << bytes;
+        auto r = readGltfMesh(path);
+        std::filesystem::remove(path);
+        if (r.ok()) return "parsed";
+        std::string message = r.error().message;
+        return message.rfind(path, 0) == 0 ? name + message.substr(path.size()) : message;
     }
     if (harness == "pc2") {
         auto r = parsePointCache(bytes, name);
@@ -59,7 +73,9 @@ INSTANTIATE_TEST_SUITE_P(Fuzz, FuzzFinding,
                              // A number too large for a double: nlohmann's out_of_range escaped as an exception.
                              Finding{"rig_json/crash-830d2ab1c0ba80ee4d91a742d4439992ec3d01cf", "number overflow"},
                              // A feature named "": accepted, and no marker label can match it.
-                             Finding{"rig_json/crash-75b23583c253062074d2fab1b8f0bf413ea0e396", "a feature with an empty name"}),
+                             Finding{"rig_json/crash-75b23583c253062074d2fab1b8f0bf413ea0e396", "a feature with an empty name"},
+                             // A node naming a mesh the file does not have: read past the meshes (UBSan: a null reference).
+                             Finding{"gltf/crash-e24d7da3d8e2d167f439fa3eaa9eac92bf42d1fb", "no mesh with triangles in its scene"}),
                          [](const auto& info) { return "finding_" + std::to_string(info.index); });
 
 TEST(FuzzFinding, Pc2CountsWhoseProductOverflowsAreShortData) {

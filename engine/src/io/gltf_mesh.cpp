@@ -158,7 +158,7 @@ std::map<int, MeshInstance> meshInstances(const tinygltf::Model& model) {
         if (n < 0 || n >= static_cast<int>(model.nodes.size()) || depth > 64) return;  // a cycle is not a tree
         const tinygltf::Node& node = model.nodes[n];
         const Eigen::Matrix4d world = parent * localTransform(node);
-        if (node.mesh >= 0 && !found.count(node.mesh)) found[node.mesh] = {n, world};
+        if (node.mesh >= 0 && node.mesh < static_cast<int>(model.meshes.size()) && !found.count(node.mesh)) found[node.mesh] = {n, world};
         for (int child : node.children) visit(child, world, depth + 1);
     };
     std::vector<int> roots;

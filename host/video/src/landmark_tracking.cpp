@@ -73,8 +73,10 @@ Result<LandmarkTrack> trackVideo(const std::string& path, const TrackingOptions&
     report.corruptPackets = (*source)->corruptPackets();
     if (report.frames == 0) return makeError(ErrorCode::InvalidInput, quote(path) + ": no frame could be decoded");
     if (report.withoutFace == report.frames)
-        return makeError(ErrorCode::InvalidInput, quote(path) + ": no face found in any of its " + std::to_string(report.frames) +
-                                                      " frames (dlib's detector wants a frontal face at least 80 pixels wide)");
+        return makeError(ErrorCode::InvalidInput,
+                         quote(path) + ": no face found in any of its " + std::to_string(report.frames) +
+                             " frames (dlib's detector wants a frontal face at least 80 pixels wide)" +
+                             (report.corruptPackets > 0 ? "; " + std::to_string(report.corruptPackets) + " corrupt packet(s) skipped" : ""));
     track.points = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows.data(), report.frames, 2 * kFaceLandmarkCount);
     track.rateHz = (*source)->rateHz();
     if (!(track.rateHz > 0) && track.times.size() >= 2) track.rateHz = (track.times.size() - 1) / (track.times.back() - track.times.front());

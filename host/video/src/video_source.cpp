@@ -83,12 +83,13 @@ public:
     Result<bool> next(VideoFrame& out, int& corrupt) {
         for (;;) {
             const int received = avcodec_receive_frame(m_codec, m_frame);
-            if (received == 0) return convert(out);
+            if (received == 0) return m_failures = 0, convert(out);
             if (received == AVERROR_EOF) return false;
-            if (received != AVERROR(EAGAIN)) {
-                ++corrupt;  // a frame the decoder gave up on: skipped like a corrupt packet
-                if (m_draining) return false;
-                continue;
+            if (received != AVERROR(EAGAIN)) {  // a frame the decoder gave up on: skipped like a corrupt packet, the next packet read
+                ++corrupt;
+                if (++m_failures > kMaxFailures) return videoError(m_path, "its decoder fails on frame after frame (" + avText(received) + ")");
+            } else {
+                m_failures = 0;
             }
             if (m_draining) return false;
             const int read = av_read_frame(m_format, m_packet);
@@ -142,6 +143,8 @@ private:
     long m_frames = 0;
     std::string m_codecName;
     bool m_draining = false;
+    int m_failures = 0;  // decoding errors in a row
+    static constexpr int kMaxFailures = 1000;
 };
 
 /// A video file: times from its timestamps, counted from the first frame's; a frame
