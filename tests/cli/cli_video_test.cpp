@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <facedrive/capture/landmark_track.h>
+#include <facedrive/mesh/obj_reader.h>
 #include "cli/cli_runner.h"
 #include "cli/png_file.h"
 
@@ -76,6 +77,19 @@ TEST_F(CliVideo, ARigFromTheHeadsRendersAnimatesFromTheVideoAsFromItsLandmarks) 
     const auto rigJson = nlohmann::json::parse(readText(*dir + "/video_rig.json"));
     EXPECT_EQ(rigJson["features"].size(), 68u);
     EXPECT_TRUE(rigJson["features"].contains("outer_lip_3"));
+    // Where they landed on the built-in face (+Y up, +Z out of the face): the nose's tip on its
+    // most forward part, the mouth's corners either side of the middle below it, the eyes'
+    // outer corners wider apart than their inner ones, the chin lowest.
+    auto mesh = loadMesh(*dir + "/face.obj");
+    ASSERT_TRUE(mesh.ok()) << mesh.error().message;
+    const auto at = [&](const char* name) { return Eigen::Vector3d(mesh->vertices.row(rigJson["features"][name].get<int>())); };
+    const double zMin = mesh->vertices.col(2).minCoeff(), zMax = mesh->vertices.col(2).maxCoeff();
+    EXPECT_GT(at("nose_bridge_3").z(), zMax - 0.1 * (zMax - zMin));
+    EXPECT_LT(at("outer_lip_0").x(), 0.0);  // the subject's right mouth corner: -X
+    EXPECT_GT(at("outer_lip_6").x(), 0.0);
+    EXPECT_LT(at("outer_lip_3").y(), at("nose_base_2").y());
+    EXPECT_LT(at("jaw_8").y(), at("outer_lip_9").y());
+    EXPECT_GT(std::abs(at("right_eye_0").x() - at("left_eye_3").x()), std::abs(at("right_eye_3").x() - at("left_eye_0").x()));
 
     const auto fromVideo =
         runFacedrive("animate --rig " + *dir + "/video_rig.json --mocap " + *dir + "/take.mp4 --fov " + kRenderFov + " --out " + *dir + "/from_video.pc2");
