@@ -5,7 +5,9 @@ frame (its markers aligned to the mesh and put on its nearest vertices, units in
 the whole capture is animated by facedrive (the `facedrive` Python module, which Debian's
 Blender imports from the system Python), and the result goes onto the object as a mesh
 cache (a PC2 file beside the .blend, read by a Mesh Cache modifier) or as shape keys (one
-per frame, keyed), with the scene's frame rate set to the capture's.
+per frame, keyed), with the scene's frame rate set to the capture's. A video (MP4, MOV, MKV,
+WebM, AVI) is a capture too: the mesh gets a rig for videos (the 68 facial landmarks found
+on renders of it) and the video is tracked and lifted onto it (facedrive's docs/VIDEO.md).
 
 Install: Edit > Preferences > Add-ons > Install... and pick this file, or
     blender --background --python-expr "import bpy; bpy.ops.preferences.addon_install(filepath='facedrive_addon.py'); bpy.ops.preferences.addon_enable(module='facedrive_addon'); bpy.ops.wm.save_userpref()"
@@ -17,7 +19,7 @@ bl_info = {
     "version": (0, 2, 0),
     "blender": (3, 4, 0),
     "location": "View3D > Object > facedrive: Animate from Capture",
-    "description": "Animates a face mesh from sparse facial motion-capture markers (C3D, TRC, CSV)",
+    "description": "Animates a face mesh from sparse facial motion-capture markers (C3D, TRC, CSV) or a video",
     "category": "Animation",
 }
 
@@ -104,7 +106,10 @@ def animate_object(obj, capture, output, method, backend, scene):
     mesh_path = os.path.join(folder, "face.obj")
     write_obj(obj.data, mesh_path)
     rig_path = os.path.join(folder, "rig.json")
-    report = facedrive.rig(mesh_path, capture, rig_path)
+    if facedrive.is_video(capture):  # its 68 facial landmarks found on renders of the mesh
+        report = facedrive.rig(mesh_path, video=capture, out=rig_path)
+    else:
+        report = facedrive.rig(mesh_path, capture, rig_path)
     rig = facedrive.load_rig(rig_path)
     cache = os.path.join(folder, "face.pc2") if output == "MESH_CACHE" else None
     take = facedrive.animate(rig, capture, out=cache, method=None if method == "DEFAULT" else method.lower().replace("_", "-"),
@@ -122,12 +127,12 @@ def animate_object(obj, capture, output, method, backend, scene):
 
 
 class FACEDRIVE_OT_animate(bpy.types.Operator, ImportHelper):
-    """Rig the active mesh from a capture's neutral frame and animate it from the whole capture"""
+    """Rig the active mesh from a capture's neutral frame (or for a video) and animate it from the whole capture"""
     bl_idname = "facedrive.animate"
     bl_label = "facedrive: Animate from Capture"
     bl_options = {"REGISTER", "UNDO"}
 
-    filter_glob: StringProperty(default="*.c3d;*.trc;*.csv", options={"HIDDEN"})
+    filter_glob: StringProperty(default="*.c3d;*.trc;*.csv;*.mp4;*.mov;*.mkv;*.webm;*.avi;*.m4v", options={"HIDDEN"})
     output: EnumProperty(name="Output", items=[
         ("MESH_CACHE", "Mesh cache", "A PC2 point cache beside the .blend, read by a Mesh Cache modifier"),
         ("SHAPE_KEYS", "Shape keys", "One shape key per frame, keyed (kept in the .blend; heavy for long takes)"),

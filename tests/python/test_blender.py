@@ -18,19 +18,24 @@ ADDON = os.path.join(HERE, "..", "..", "host", "blender", "facedrive_addon.py")
 SCRIPT = os.path.join(HERE, "..", "blender", "run_addon.py")
 
 
-def test_the_addon_animates_the_active_mesh_as_the_command_line_does(demo, tmp_path):
+def run_addon(demo, capture, tmp_path, samples):
+    """The add-on on the demo face from `capture` in Blender's background mode: its report."""
     blender = shutil.which("blender")
     if blender is None:
         if os.environ.get("CI") == "true":
             pytest.fail("blender is not installed (scripts/install_deps.sh tests installs it)")
         pytest.skip("blender is not installed")
-    samples = [0, 13, FRAMES - 1]
     env = {**os.environ, "BLENDER_USER_SCRIPTS": str(tmp_path / "scripts"), "BLENDER_USER_CONFIG": str(tmp_path / "config")}
     done = subprocess.run([blender, "--background", "--factory-startup", "--python-use-system-env", "--python-exit-code", "1", "--python", SCRIPT,
-                           "--", ADDON, str(demo / "face.obj"), str(demo / "capture.csv"), str(tmp_path / "blender.json"),
+                           "--", ADDON, str(demo / "face.obj"), str(capture), str(tmp_path / "blender.json"),
                            ",".join(map(str, samples)), str(tmp_path)], capture_output=True, text=True, timeout=240, env=env)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
-    report = json.load(open(tmp_path / "blender.json"))
+    return json.load(open(tmp_path / "blender.json"))
+
+
+def test_the_addon_animates_the_active_mesh_as_the_command_line_does(demo, tmp_path):
+    samples = [0, 13, FRAMES - 1]
+    report = run_addon(demo, demo / "capture.csv", tmp_path, samples)
     assert report["fps"] / report["fps_base"] == pytest.approx(30.0)
     assert report["frame_end"] - report["frame_start"] + 1 == FRAMES
     assert report["modifiers"] == ["MESH_CACHE"] and report["shape_keys"] == FRAMES + 1  # a basis and a key per frame
@@ -44,3 +49,26 @@ def test_the_addon_animates_the_active_mesh_as_the_command_line_does(demo, tmp_p
             # The add-on's mesh is Blender's float32 copy of face.obj: the same face to 1e-7.
             error = np.abs(np.array(positions) - cli[int(k)]).max()
             assert error < 1e-5 * size, f"{output} frame {k}: {error}"
+
+
+def test_the_addon_animates_the_active_mesh_from_a_video_as_the_command_line_does(demo, tmp_path):
+    if shutil.which("ffmpeg") is None:
+        pytest.skip("ffmpeg not installed: no video")
+    video = tmp_path / "take.mp4"
+    run_cli("render", "--rig", demo / "rig.json", "--anim", demo / "demo.pc2", "--frames", "all", "--size", "320x320", "--no-labels",
+            "--out", tmp_path / "frames", "--video", video)
+    samples = [0, 20, FRAMES - 1]
+    report = run_addon(demo, video, tmp_path, samples)
+    assert report["frame_end"] - report["frame_start"] + 1 == FRAMES
+    # The command line on the mesh the add-on wrote (Blender's float32 copy of the face):
+    # the same landmarks found on it, the same take.
+    mesh = tmp_path / "facedrive_MESH_CACHE" / "face.obj"
+    run_cli("rig", "--mesh", mesh, "--video", video, "--out", tmp_path / "video_rig.json", "--quiet")
+    run_cli("animate", "--rig", tmp_path / "video_rig.json", "--mocap", video, "--out", tmp_path / "cli.pc2", "--quiet")
+    cli = facedrive.read_point_cache(tmp_path / "cli.pc2").positions
+    size = np.ptp(cli[0], axis=0).max()
+    for output, frames in report["positions"].items():
+        for k, positions in frames.items():
+            error = np.abs(np.array(positions) - cli[int(k)]).max()
+            assert error < 1e-5 * size, f"{output} frame {k}: {error}"
+

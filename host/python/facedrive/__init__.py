@@ -37,7 +37,7 @@ __all__ = [
     "Error", "Mesh", "Capture", "Blendshapes", "PointCache", "Weights", "RigReport", "TransferReport", "BakeReport", "Rig",
     "Animation", "Animator", "Fidelity", "read_mesh", "read_capture", "write_capture", "read_blendshapes",
     "read_point_cache", "read_weights", "rig", "transfer", "bake", "load_rig", "animate", "compare_with_truth", "METHODS",
-    "COARSE_VERTICES", "Landmarks", "track",
+    "COARSE_VERTICES", "Landmarks", "track", "is_video",
 ]
 
 #: COARSE_VERTICES: a head of more surface points has its precompute solved on a
@@ -443,3 +443,10 @@ def track(video: PathLike, *, out: Optional[PathLike] = None, fov: Optional[floa
     d = _facedrive.track(_path(video), out=_path(out), fov=fov or 0.0, fps=fps or 0.0)
     d["points"] = _array(d["points"])
     return Landmarks(**d)
+
+
+def is_video(path: PathLike) -> bool:
+    """Whether `path` is a video (a file FFmpeg reads, or a folder of PNG/JPEG frames) or a
+    landmark file, which `rig(video=...)` and `animate` take instead of markers."""
+    return _facedrive.is_video(_path(path))
+

@@ -42,6 +42,7 @@ py::dict track(const std::string& video, const std::string& out, double fov, dou
 void bindVideo(py::module_& m) {
     m.def("track", &track, py::arg("video"), py::arg("out") = "", py::arg("fov") = 0.0, py::arg("fps") = 0.0,
           "A video's 68 facial landmarks per frame (dlib), or a landmark file's, as `facedrive track` writes them");
+    m.def("is_video", &video::isVideoCapture, py::arg("path"), "Whether the path is a video (a file, or a folder of frames) or a landmark file, not markers");
 }
 
 }  // namespace fd::python

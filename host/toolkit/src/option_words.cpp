@@ -29,7 +29,9 @@ std::string optionWords(const std::string& option) {
                                                              {"templatePath", "template"},
                                                              {"clean", "clean"},
                                                              {"spikeMm", "clean-spike"},
-                                                             {"jumpMm", "clean-jump"}};
+                                                             {"jumpMm", "clean-jump"},
+                                                             {"fovDegrees", "fov"},
+                                                             {"texture", "texture"}};
     const auto at = words.find(option);
     return at == words.end() ? "" : at->second;
 }

@@ -122,7 +122,8 @@ Result<MeshLandmarks> findMeshLandmarks(standalone::StandaloneDevice& device, co
         for (const auto& h : hits[i])
             if ((h - hits[i].front()).norm() <= agree) mean += h, ++n;
         mean /= n;
-        for (const auto& h : hits[i]) found.spread[i] = std::max(found.spread[i], (h - mean).norm());
+        for (const auto& h : hits[i])
+            if ((h - hits[i].front()).norm() <= agree) found.spread[i] = std::max(found.spread[i], (h - mean).norm());
         int vertex = -1;
         double best = std::numeric_limits<double>::infinity();
         for (int v = 0; v < nv; ++v) {

@@ -27,7 +27,7 @@ struct MeshLandmarkOptions {
 struct MeshLandmarks {
     std::vector<FeaturePoint> features;  ///< 68, named faceLandmarkNames(), on distinct vertices
     int views = 0, viewsWithFace = 0;
-    /// Per landmark: how far apart the views put it on the surface (mesh units; 0 from one view).
+    /// Per landmark: how far apart the views that agree put it on the surface (mesh units; 0 from one view).
     std::vector<double> spread;
 };
 
