@@ -71,6 +71,7 @@ int runTrack(const TrackArgs& args) {
     std::unique_ptr<preview::VideoWriter> writer;
     std::vector<preview::RgbaImage> panels;
     long expected = 0;
+    double rateHz = 30.0;  // the preview video's: the source's
     video::TrackedFrameSink sink;
     if (!args.preview.empty())
         sink = [&](const video::VideoFrame& frame, const video::FaceLandmarks* points) -> Result<void> {
@@ -82,7 +83,7 @@ int runTrack(const TrackArgs& args) {
                 return {};
             }
             if (!writer) {
-                auto opened = preview::VideoWriter::open(args.preview, frame.width & ~1, frame.height & ~1, 30.0);
+                auto opened = preview::VideoWriter::open(args.preview, frame.width & ~1, frame.height & ~1, rateHz);
                 if (!opened) return opened.error();
                 writer = std::move(*opened);
             }
@@ -106,6 +107,7 @@ int runTrack(const TrackArgs& args) {
         auto source = video::VideoSource::open(args.video, args.fps);
         if (!source) return reportError(source.error());
         expected = (*source)->frameCountHint();
+        if ((*source)->rateHz() > 0) rateHz = (*source)->rateHz();
     }
     video::TrackingReport report;
     auto track = video::trackVideo(args.video, options, &report, sink, progress);

@@ -68,6 +68,16 @@ TEST_F(CliVideo, TrackWritesSixtyEightPointsEveryFrameAndAPreview) {
     EXPECT_GT(track->points(0, 2 * chin + 1), track->points(0, 2 * nose + 1) + 40.0);
     const Png sheet = readPng(*dir + "/sheet.png");
     EXPECT_GT(sheet.width, 320);
+    // The preview as a video: every frame, at the take's rate.
+    const auto mp4 = runFacedrive("track " + *dir + "/take.mp4 --quiet --out " + *dir + "/again.csv --preview " + *dir + "/preview.mp4");
+    ASSERT_EQ(mp4.exitCode, 0) << mp4.output;
+    const auto info = runFacedrive("info --json " + *dir + "/preview.mp4");
+    ASSERT_EQ(info.exitCode, 0) << info.output;
+    const auto video = nlohmann::json::parse(info.output);
+    EXPECT_EQ(video["width"], 320);
+    EXPECT_NEAR(video["rate_hz"].get<double>(), 30.0, 1e-6);
+    EXPECT_EQ(video["frames_said"], 40);
+    EXPECT_EQ(video["faces_in_first_frame"], 1);
 }
 
 TEST_F(CliVideo, ARigFromTheHeadsRendersAnimatesFromTheVideoAsFromItsLandmarks) {
