@@ -33,6 +33,17 @@ def run_addon(demo, capture, tmp_path, samples):
     return json.load(open(tmp_path / "blender.json"))
 
 
+def expect_the_command_lines_frames(report, pc2):
+    """Both objects' evaluated vertices at the sampled frames equal the command line's cache."""
+    cli = facedrive.read_point_cache(pc2).positions
+    size = np.ptp(cli[0], axis=0).max()
+    for output, frames in report["positions"].items():
+        for k, positions in frames.items():
+            # The add-on's mesh is Blender's float32 copy of face.obj: the same face to 1e-7.
+            error = np.abs(np.array(positions) - cli[int(k)]).max()
+            assert error < 1e-5 * size, f"{output} frame {k}: {error}"
+
+
 def test_the_addon_animates_the_active_mesh_as_the_command_line_does(demo, tmp_path):
     samples = [0, 13, FRAMES - 1]
     report = run_addon(demo, demo / "capture.csv", tmp_path, samples)
@@ -42,13 +53,7 @@ def test_the_addon_animates_the_active_mesh_as_the_command_line_does(demo, tmp_p
 
     run_cli("rig", "--mesh", demo / "face.obj", "--mocap", demo / "capture.csv", "--out", tmp_path / "rig.json", "--quiet")
     run_cli("animate", "--rig", tmp_path / "rig.json", "--mocap", demo / "capture.csv", "--out", tmp_path / "cli.pc2", "--quiet")
-    cli = facedrive.read_point_cache(tmp_path / "cli.pc2").positions
-    size = np.ptp(cli[0], axis=0).max()
-    for output, frames in report["positions"].items():
-        for k, positions in frames.items():
-            # The add-on's mesh is Blender's float32 copy of face.obj: the same face to 1e-7.
-            error = np.abs(np.array(positions) - cli[int(k)]).max()
-            assert error < 1e-5 * size, f"{output} frame {k}: {error}"
+    expect_the_command_lines_frames(report, tmp_path / "cli.pc2")
 
 
 def test_the_addon_animates_the_active_mesh_from_a_video_as_the_command_line_does(demo, tmp_path):
@@ -65,10 +70,5 @@ def test_the_addon_animates_the_active_mesh_from_a_video_as_the_command_line_doe
     mesh = tmp_path / "facedrive_MESH_CACHE" / "face.obj"
     run_cli("rig", "--mesh", mesh, "--video", video, "--out", tmp_path / "video_rig.json", "--quiet")
     run_cli("animate", "--rig", tmp_path / "video_rig.json", "--mocap", video, "--out", tmp_path / "cli.pc2", "--quiet")
-    cli = facedrive.read_point_cache(tmp_path / "cli.pc2").positions
-    size = np.ptp(cli[0], axis=0).max()
-    for output, frames in report["positions"].items():
-        for k, positions in frames.items():
-            error = np.abs(np.array(positions) - cli[int(k)]).max()
-            assert error < 1e-5 * size, f"{output} frame {k}: {error}"
+    expect_the_command_lines_frames(report, tmp_path / "cli.pc2")
 
