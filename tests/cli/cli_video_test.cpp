@@ -147,6 +147,40 @@ TEST_F(CliVideo, TheHeadsTurnComesOutAsItsMotion) {
     EXPECT_LT(std::sqrt(squared / frames), 3.0) << "measured 1.8 degrees RMS (dlib's landmarks on the untextured demo face)";
 }
 
+TEST_F(CliVideo, AFolderOfFramesWithATitleCardFirstIsMissingSamplesThenTheFace) {
+    // Three frames of the head in profile (no frontal face: a title card), then the
+    // performance's first 20 frames, as PNG files in name order.
+    const auto back = runFacedrive("render --rig " + *dir + "/rig.json --anim " + *dir +
+                                   "/demo.pc2 --frames 0,1,2 --size 320x320 --view profile --no-labels --out " + *dir + "/card");
+    ASSERT_EQ(back.exitCode, 0) << back.output;
+    const std::string folder = *dir + "/folder";
+    fs::create_directories(folder);
+    for (int k = 0; k < 3; ++k) fs::copy_file(*dir + "/card/frame_000" + std::to_string(k) + ".png", folder + "/a_" + std::to_string(k) + ".png");
+    for (int k = 0; k < 20; ++k) {
+        char name[32];
+        std::snprintf(name, sizeof name, "frame_%04d.png", k);
+        fs::copy_file(*dir + "/frames/" + name, folder + "/b_" + name);
+    }
+    const auto track = runFacedrive("track " + folder + " --fps 25 --json --out " + *dir + "/folder.csv");
+    ASSERT_EQ(track.exitCode, 0) << track.output;
+    const auto summary = nlohmann::json::parse(track.output);
+    EXPECT_EQ(summary["frames"], 23);
+    EXPECT_EQ(summary["without_face"], 3);
+    auto landmarks = readLandmarkCsv(*dir + "/folder.csv");
+    ASSERT_TRUE(landmarks.ok()) << landmarks.error().message;
+    EXPECT_NEAR(landmarks->rateHz, 25.0, 1e-6);
+    EXPECT_TRUE(landmarks->missing(2, 30));
+    EXPECT_FALSE(landmarks->missing(3, 30));
+    // Animated: the neutral frame is the first with a face, the card's frames are said and kept.
+    const auto rig = runFacedrive("rig --quiet --mesh " + *dir + "/face.obj --video " + folder + " --out " + *dir + "/folder_rig.json");
+    ASSERT_EQ(rig.exitCode, 0) << rig.output;
+    const auto animate =
+        runFacedrive("animate --rig " + *dir + "/folder_rig.json --mocap " + folder + " --fov " + kRenderFov + " --out " + *dir + "/folder.pc2");
+    ASSERT_EQ(animate.exitCode, 0) << animate.output;
+    EXPECT_NE(animate.output.find("3 of 23 frames show no face"), std::string::npos) << animate.output;
+    EXPECT_EQ(fs::file_size(*dir + "/folder.pc2"), 32u + 23u * 5379u * 12u);  // every frame, the card's at rest
+}
+
 TEST_F(CliVideo, BadVideosFailNamingTheFileWithoutOutput) {
     writeText(*dir + "/fake.mp4", "this is not a video\n");
     const std::string cut = *dir + "/cut.mp4";
@@ -174,8 +208,9 @@ TEST_F(CliVideo, BadVideosFailNamingTheFileWithoutOutput) {
 }
 
 TEST_F(CliVideo, AVideoWithoutAFaceIsAnErrorAndARigWithoutLandmarksSaysHowToMakeOne) {
+    // In profile the frontal detector sees no face (from the back it sees the inside of the mask).
     const auto back = runFacedrive("render --rig " + *dir + "/rig.json --anim " + *dir +
-                                   "/demo.pc2 --frames 0,1,2 --size 160x160 --view back --no-labels --out " + *dir + "/back --video " + *dir + "/back.mp4");
+                                   "/demo.pc2 --frames 0,1,2 --size 320x320 --view profile --no-labels --out " + *dir + "/back --video " + *dir + "/back.mp4");
     ASSERT_EQ(back.exitCode, 0) << back.output;
     const auto noFace = runFacedrive("track " + *dir + "/back.mp4 --out " + *dir + "/none.csv");
     EXPECT_EQ(noFace.exitCode, 1);
