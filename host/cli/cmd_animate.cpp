@@ -167,7 +167,8 @@ int runAnimate(const AnimateArgs& args) {
 
 Command addAnimateCommand(CLI::App& parent) {
     auto a = std::make_shared<AnimateArgs>();
-    CLI::App* app = parent.add_subcommand("animate", "Animate a rigged face from a marker capture (or a video) into a PC2 or MDD point cache, a glTF file or OBJ frames");
+    CLI::App* app =
+        parent.add_subcommand("animate", "Animate a rigged face from a marker capture (or a video) into a PC2 or MDD point cache, a glTF file or OBJ frames");
     optionGroup(app, help::kInput);
     addRigInputOptions(app, a->rig, a->mesh);
     app->add_option(
