@@ -189,6 +189,7 @@ Command addAnimateCommand(CLI::App& parent) {
     app->add_flag("--compact-tables", a->compactTables, "biharmonic: 16-bit weights and indices, half the table (64 bytes per vertex)");
     addBackendOption(app, a->backend);
     addDeformationOptions(app, a->deformation);
+    addVideoOptions(app, a->deformation);
     optionGroup(app, help::kChecks);
     app->add_option("--max-displacement", a->maxDisplacement, "A frame is implausible when a vertex moves further than this fraction of the face's size")
         ->check(CLI::PositiveNumber)

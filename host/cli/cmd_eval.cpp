@@ -220,6 +220,7 @@ Command addEvalCommand(CLI::App& parent) {
                     "Recorded blendshape weights to compare the solved ones with: a glTF file's animation of its morph targets, or a weights CSV");
     a->deformation.retarget = "none";  // truth and capture share the target space
     addDeformationOptions(app, a->deformation);
+    addVideoOptions(app, a->deformation);
     app->add_option("--moving-threshold", a->movingThreshold, "Displacement above which a vertex counts as moving")->capture_default_str();
     app->add_flag("--json", a->json, "One JSON object per method and line");
     return {app, [a] { return runEval(*a); }};

@@ -10,6 +10,7 @@
 #include <facedrive/core/units.h>
 #include <facedrive/io/gltf_mesh.h>
 #include <facedrive/io/point_cache_recording.h>
+#include <facedrive/io/rig_making.h>
 #include <facedrive/mesh/mesh_check.h>
 #include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
@@ -176,22 +177,18 @@ int describeMesh(const std::string& path, bool json) {
     }
     if (!mesh) return reportError(mesh.error());
     const MeshReport r = fd::describeMesh(*mesh);
-    const double diagonal = boundingBoxDiagonal(mesh->vertices);
-    const std::optional<std::string> units = inferFaceUnits(diagonal);
+    const MeshUnits units = decideMeshUnits("", *mesh, path);
     if (json) {
         std::cout << "{\"file\":" << jsonString(path) << ",\"kind\":\"mesh\",\"vertices\":" << r.vertices << ",\"triangles\":" << r.triangles
                   << ",\"surface_points\":" << r.surfacePoints << ",\"seam_points\":" << r.seamPoints << ",\"components\":" << r.components
                   << ",\"components_before_welding\":" << r.componentsAsFile << ",\"boundary_loops\":" << r.boundaryLoops.size()
-                  << ",\"units_inferred\":" << jsonString(units.value_or("")) << ",\"morph_targets\":[";
+                  << ",\"units\":" << jsonString(units.units) << ",\"units_how\":" << jsonString(units.how) << ",\"morph_targets\":[";
         for (size_t i = 0; i < targets.size(); ++i) std::cout << (i ? "," : "") << jsonString(targets[i]);
         std::cout << "]}\n";
         return 0;
     }
     std::cout << printable(path) << ": triangle mesh\n" << formatMeshReport(r);
-    char size[160];
-    if (units) std::snprintf(size, sizeof size, "%s (inferred: the mesh spans %.3g cm in them)", units->c_str(), diagonal * *metresPerUnit(*units) * 100.0);
-    else std::snprintf(size, sizeof size, "%s (its size is no human head's in any unit; rig --units says)", isGltfPath(path) ? "m, glTF's" : "cm, the default");
-    std::cout << "units:            " << size << '\n';
+    std::cout << "units:            " << units.units << " (" << units.how << (units.unsure ? "; rig --units says" : "") << ")\n";
     std::cout << "morph targets:    " << targets.size();
     for (const auto& t : targets) std::cout << ' ' << printable(t);
     std::cout << '\n';

@@ -175,7 +175,8 @@ int runRender(const RenderArgs& args) {
     for (int k : *frames) {
         std::vector<preview::RgbaImage> panels;
         std::vector<std::string> labels;
-        const std::vector<float> turned = turnedPose(shown[0].cache.samples[k], headTurn(args.turnDegrees, k, available), centre);
+        std::vector<float> turned;  // --turn's pose of the one cache shown
+        if (args.turnDegrees != 0) turned = turnedPose(shown[0].cache.samples[k], headTurn(args.turnDegrees, k, available), centre);
         for (const auto& s : shown) {
             const std::vector<float>& pose = args.turnDegrees != 0 ? turned : s.cache.samples[k];
             auto panel = (*previewer)->render(pose, coloring == preview::PreviewColoring::Error ? &truth.samples[k] : nullptr, top);

@@ -6,9 +6,7 @@
 
 #include <facedrive/core/quoted_text.h>
 #include <facedrive/core/text_parse.h>
-#include <facedrive/io/mesh_file.h>
 #include <facedrive/io/rig_making.h>
-#include <facedrive/video/mesh_colors.h>
 #include <facedrive/video/video_rig.h>
 #include "commands.h"
 #include "deformation_options.h"
@@ -66,15 +64,7 @@ std::string axisName(const Eigen::Vector3d& v) {
 
 /// A rig for videos: the 68 landmarks found on renders of the mesh become its features.
 int runVideoRig(const RigArgs& args, const RigRequest& request) {
-    video::MeshLandmarkOptions options;
-    if (!args.texture.empty()) {
-        auto mesh = readMeshFile(args.mesh);
-        if (!mesh) return reportError(mesh.error());
-        auto colors = video::meshTextureColors(args.mesh, args.texture, mesh->vertexCount());
-        if (!colors) return reportError(colors.error());
-        options.colors = std::move(*colors);
-    }
-    auto rig = video::makeVideoRig(request, args.video, options);
+    auto rig = video::makeVideoRig(request, args.video, args.texture);
     if (!rig) return reportError(rig.error());
     if (args.quiet) return 0;
     const MadeRig& made = rig->made;

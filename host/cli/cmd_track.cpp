@@ -12,6 +12,7 @@
 #include <facedrive/video/landmark_tracking.h>
 #include "commands.h"
 #include "json_text.h"
+#include "video_input.h"
 
 namespace fd::cli {
 namespace {
@@ -96,13 +97,6 @@ int runTrack(const TrackArgs& args) {
             return writer->write(image);
         };
     const bool terminal = chatty && ::isatty(STDERR_FILENO);
-    video::TrackingProgress progress = [&](int done, long total) {
-        expected = total;
-        if (terminal && (done % 10 == 0 || done == total)) {
-            const int width = 30, filled = total > 0 ? static_cast<int>(width * std::min(1.0, done / double(total))) : 0;
-            std::fprintf(stderr, "\rtracking [%s%s] %d / %ld frames", std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done, total);
-        }
-    };
     {  // the frame count for the sheet's spacing, before the first frame
         auto source = video::VideoSource::open(args.video, args.fps);
         if (!source) return reportError(source.error());
@@ -110,7 +104,7 @@ int runTrack(const TrackArgs& args) {
         if ((*source)->rateHz() > 0) rateHz = (*source)->rateHz();
     }
     video::TrackingReport report;
-    auto track = video::trackVideo(args.video, options, &report, sink, progress);
+    auto track = video::trackVideo(args.video, options, &report, sink, terminal ? trackingBar() : video::TrackingProgress());
     if (terminal) std::fprintf(stderr, "\n");
     if (!track) return reportError(track.error());
     if (writer)

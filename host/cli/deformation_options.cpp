@@ -77,6 +77,12 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--blendshape-solver", a.blendshapeSolver, "Blendshape weights' solver: active-set (exact) or gauss-seidel (projected)")
         ->check(CLI::IsMember({"active-set", "gauss-seidel"}))
         ->capture_default_str();
+    optionGroup(app, help::kCleaning);
+    addCleaningOptions(app, a.clean);
+    optionGroup(app, help::kOther);
+}
+
+void addVideoOptions(CLI::App* app, DeformationArgs& a) {
     optionGroup(app, help::kVideo);
     app->add_option("--fov", a.fovDegrees,
                     "A video's camera: vertical field of view in degrees (default: the landmark file's, else 45, a webcam's; facedrive's renders: 28.65)")
@@ -85,8 +91,6 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
         ->check(CLI::IsMember({"exclude", "fixed"}))
         ->capture_default_str();
     app->add_option("--head-out", a.headOut, "A video's head motion from the neutral frame (yaw, pitch, roll, translation per frame) as CSV");
-    optionGroup(app, help::kCleaning);
-    addCleaningOptions(app, a.clean);
     optionGroup(app, help::kOther);
 }
 

@@ -61,9 +61,13 @@ inline void optionGroup(CLI::App* app, const char* group) { app->option_defaults
 void addPrecomputeOptions(CLI::App* app, DeformationArgs& args);
 
 /// Registers the precompute's options and --retarget, --retarget-radius, --neutral-frame,
-/// --stabilize, --max-gap, --mocap-units, the blendshapes', the videos' and the cleaning's on
+/// --stabilize, --max-gap, --mocap-units, the blendshapes' and the cleaning's on
 /// `app`, each under its help group; options added after them fall under help::kOther.
 void addDeformationOptions(CLI::App* app, DeformationArgs& args);
+
+/// Registers a video's options (--fov, --jaw-line, --head-out) under help::kVideo: for the
+/// commands that take a video as a capture.
+void addVideoOptions(CLI::App* app, DeformationArgs& args);
 
 /// Every method's name, for --method checks.
 std::vector<std::string> methodNames();

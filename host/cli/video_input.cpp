@@ -4,26 +4,30 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <string>
 
 #include <facedrive/core/quoted_text.h>
 #include "commands.h"
 
 namespace fd::cli {
 
+video::TrackingProgress trackingBar() {
+    return [](int done, long total) {
+        if (done % 10 != 0 && done != total) return;
+        const int width = 30, filled = total > 0 ? static_cast<int>(width * std::min(1.0, done / double(total))) : 0;
+        std::fprintf(stderr, "\rtracking [%s%s] %d / %ld frames", std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(), done, total);
+    };
+}
+
 Result<MarkerSet> videoMarkers(const std::string& path, const RigRuntime& rig, const RigFile& rigFile, const DeformationArgs& args, CapturePlanOptions& options,
                                bool chatty) {
-    video::TrackingProgress progress;
     const bool terminal = chatty && ::isatty(STDERR_FILENO);
-    if (terminal)
-        progress = [](int done, long total) {
-            if (done % 10 == 0) std::fprintf(stderr, total > 0 ? "\rtracking frame %d / %ld" : "\rtracking frame %d", done, total);
-        };
     LiftOptions lift;
     lift.fovDegrees = args.fovDegrees;
-    lift.contour = args.contour == "fixed" ? ContourLandmarks::Fixed : ContourLandmarks::Exclude;
+    lift.contour = *parseContourLandmarks(args.contour);  // CLI11 has checked the name
     lift.neutralFrame = args.neutralFrame;
     lift.solve = args.blendshapes;  // the same regularisers as the markers' solve
-    auto take = video::videoCapture(path, rig, rigFile, lift, options, progress);
+    auto take = video::videoCapture(path, rig, rigFile, lift, options, terminal ? trackingBar() : video::TrackingProgress());
     if (terminal) std::fprintf(stderr, "\n");
     if (!take) return take.error();
     if (const auto& t = take->tracking) {

@@ -11,6 +11,9 @@
 
 namespace fd::cli {
 
+/// A bar on stderr for a video's tracking, redrawn every 10 frames (end it with a newline).
+video::TrackingProgress trackingBar();
+
 /// `path`'s capture for the rig, `options` set for it; a progress bar and a line about the
 /// tracking on stderr when `chatty`, a warning for frames without a face; the head's motion
 /// written to args.headOut when given.

@@ -5,16 +5,14 @@
 
 #include <Eigen/Cholesky>
 
-#include <facedrive/core/quoted_text.h>
-
 namespace fd {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kMinimumPoints = 6;
 
-/// Points that move little with the expression: the nose and the eyes' corners. Without a
-/// basis the pose is fitted on these alone, so a smile does not turn the head.
+/// Points that move little with the expression: the nose and the eyes' corners. The pose is
+/// fitted on these alone, so a smile does not turn the head.
 bool isRigidLandmark(const std::string& name) {
     return name.rfind("nose_", 0) == 0 || name == "right_eye_0" || name == "right_eye_3" || name == "left_eye_0" || name == "left_eye_3";
 }
@@ -45,7 +43,7 @@ public:
             m_rest.row(j) = rig.featureRest.row(features[j]);
             if (K > 0) m_deltas.middleRows(3 * j, 3) = rig.blendshapes.featureDeltas.middleRows(3 * features[j], 3);
         }
-        m_names = rig.blendshapes.names;
+        m_projected.names = rig.blendshapes.names;
         m_solve.strength = 1.0;
     }
 
@@ -56,6 +54,11 @@ public:
         Eigen::Vector3d p = m_rest.row(j).transpose();
         if (w.size() > 0) p.noalias() += m_deltas.middleRows(3 * j, 3) * w;
         return p;
+    }
+    /// The head-frame point seen at `pixel` at the depth of model point j (posed, weights `w`).
+    Eigen::Vector3d seenAtModelDepth(const Eigen::Vector2d& pixel, int j, const Pose& pose, const Eigen::VectorXd& w) const {
+        const double depth = (pose.R * model(j, w) + pose.t).z();
+        return pose.R.transpose() * (m_camera.backProject(pixel, depth) - pose.t);
     }
 
     /// A frontal guess: the model's spread against the points' gives the depth.
@@ -131,7 +134,6 @@ public:
     /// The weights' bounded, regularised solve on the projection linearised at `w`.
     Result<void> fitWeights(const Eigen::MatrixX2d& obs, const Pose& pose, Eigen::VectorXd& w) {
         const int K = shapeCount(), m = static_cast<int>(obs.rows());
-        m_projected.names = m_names;
         m_projected.featureDeltas.setZero(3 * m, K);
         Eigen::MatrixX3d target = Eigen::MatrixX3d::Constant(m, 3, kNaN);
         for (int j = 0; j < m; ++j) {
@@ -153,12 +155,17 @@ private:
     BlendshapeSolveOptions m_solve;
     Eigen::MatrixX3d m_rest, m_offsets;
     Eigen::MatrixXd m_deltas;
-    std::vector<std::string> m_names;
-    BlendshapeBasis m_projected;
+    BlendshapeBasis m_projected;  // the basis as the camera sees it, at the current pose and weights
     BlendshapeScratch m_scratch;
 };
 
 }  // namespace
+
+std::optional<ContourLandmarks> parseContourLandmarks(const std::string& name) {
+    if (name == "exclude") return ContourLandmarks::Exclude;
+    if (name == "fixed") return ContourLandmarks::Fixed;
+    return std::nullopt;
+}
 
 Result<LiftedTake> liftLandmarks(const RigRuntime& rig, const LandmarkTrack& track, const LiftOptions& options, const std::string& trackName) {
     LiftedTake lifted;
@@ -225,12 +232,9 @@ Result<LiftedTake> liftLandmarks(const RigRuntime& rig, const LandmarkTrack& tra
     fitter.fitPose(neutralObs, zero, false, neutralPose);  // every point: the neutral face has no expression to take up
     {
         Eigen::MatrixX3d offsets = Eigen::MatrixX3d::Zero(m, 3);
-        for (int j = 0; j < m; ++j) {
-            if (std::isnan(neutralObs(j, 0))) continue;
-            const Eigen::Vector3d X = neutralPose.R * fitter.model(j, zero) + neutralPose.t;
-            offsets.row(j) =
-                (neutralPose.R.transpose() * (camera.backProject(neutralObs.row(j).transpose(), X.z()) - neutralPose.t) - fitter.model(j, zero)).transpose();
-        }
+        for (int j = 0; j < m; ++j)
+            if (!std::isnan(neutralObs(j, 0)))
+                offsets.row(j) = (fitter.seenAtModelDepth(neutralObs.row(j).transpose(), j, neutralPose, zero) - fitter.model(j, zero)).transpose();
         fitter.setOffsets(offsets);
     }
 
@@ -275,12 +279,9 @@ Result<LiftedTake> liftLandmarks(const RigRuntime& rig, const LandmarkTrack& tra
         Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
         pose.linear() = best.R, pose.translation() = best.t;
         lifted.poses[static_cast<size_t>(k)] = pose;
-        for (int j = 0; j < m; ++j) {
-            if (std::isnan(obs(j, 0))) continue;
-            const double depth = (best.R * fitter.model(j, w) + best.t).z();
-            const Eigen::Vector3d head = best.R.transpose() * (camera.backProject(obs.row(j).transpose(), depth) - best.t);
-            lifted.markers.positions.block<1, 3>(k, 3 * j) = head.transpose() - fitter.offset(j);  // the rig's landmark moved as the face moved
-        }
+        for (int j = 0; j < m; ++j)  // the rig's landmark moved as the face moved
+            if (!std::isnan(obs(j, 0)))
+                lifted.markers.positions.block<1, 3>(k, 3 * j) = fitter.seenAtModelDepth(obs.row(j).transpose(), j, best, w).transpose() - fitter.offset(j);
     }
     return lifted;
 }

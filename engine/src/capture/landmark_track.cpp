@@ -60,6 +60,12 @@ const std::vector<std::string>& faceLandmarkNames() {
     return names;
 }
 
+double rateOfTimes(const std::vector<double>& times) {
+    if (times.size() < 2) return 0.0;
+    const double rate = static_cast<double>(times.size() - 1) / (times.back() - times.front());
+    return std::isfinite(rate) && rate > 0 ? rate : 0.0;
+}
+
 bool LandmarkTrack::missing(int frame, int point) const { return std::isnan(points(frame, 2 * point)) || std::isnan(points(frame, 2 * point + 1)); }
 
 int LandmarkTrack::framesWithoutFace() const {
@@ -84,7 +90,7 @@ Result<LandmarkTrack> parseLandmarkCsv(const std::string& text, const std::strin
     int line = 1, headerLine = 0;
     std::vector<std::string> header;
     std::vector<int> columnTarget;  // per column: 2 * point + axis, -1 frame, -2 time
-    std::vector<std::vector<double>> rows;
+    std::vector<double> values;     // frames x (2 * points), row by row
     while (std::getline(stream, lineText)) {
         ++line;
         const std::string_view content = trim(lineText);
@@ -149,15 +155,13 @@ Result<LandmarkTrack> parseLandmarkCsv(const std::string& text, const std::strin
         for (int p = 0; p < track.pointCount(); ++p)  // a point with one coordinate missing is missing
             if (std::isnan(row[2 * p]) || std::isnan(row[2 * p + 1])) row[2 * p] = row[2 * p + 1] = std::numeric_limits<double>::quiet_NaN();
         track.times.push_back(time);
-        rows.push_back(std::move(row));
+        values.insert(values.end(), row.begin(), row.end());
     }
     if (header.empty()) return landmarkError(name, line, "no header row");
-    if (rows.empty()) return landmarkError(name, headerLine, "header but no frames");
-    track.points.resize(static_cast<Eigen::Index>(rows.size()), 2 * track.pointCount());
-    for (size_t k = 0; k < rows.size(); ++k)
-        for (size_t c = 0; c < rows[k].size(); ++c) track.points(static_cast<Eigen::Index>(k), static_cast<Eigen::Index>(c)) = rows[k][c];
-    if (track.times.size() >= 2) track.rateHz = static_cast<double>(track.times.size() - 1) / (track.times.back() - track.times.front());
-    if (!std::isfinite(track.rateHz)) track.rateHz = 0.0;
+    if (track.times.empty()) return landmarkError(name, headerLine, "header but no frames");
+    track.points = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+        values.data(), static_cast<Eigen::Index>(track.times.size()), 2 * track.pointCount());
+    track.rateHz = rateOfTimes(track.times);
     return track;
 }
 

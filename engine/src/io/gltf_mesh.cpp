@@ -57,34 +57,38 @@ double component(const unsigned char* p, int type, bool normalized) {
 
 /// Reads `count` x `columns` values from buffer view `view` at `offset` (stride: the
 /// view's, else packed).
-/// Whether `count` elements of `columns` components of `type` fit in buffer view `view` at
-/// `offset`: checked before anything is allocated for them.
-Result<void> checkView(const tinygltf::Model& model, int view, size_t offset, size_t count, int columns, int type, const std::string& what,
-                       const std::string& path) {
+/// Where `count` elements of `columns` components of `type` lie in buffer view `view` at
+/// `offset`: the first byte, the stride and a component's size.
+struct ViewSpan {
+    const unsigned char* first = nullptr;
+    size_t stride = 0;
+    int componentSize = 0;
+};
+
+/// The span of the elements, once they are checked to fit: before anything is allocated for them.
+Result<ViewSpan> checkView(const tinygltf::Model& model, int view, size_t offset, size_t count, int columns, int type, const std::string& what,
+                           const std::string& path) {
     const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
     if (size <= 0) return gltfError(path, what + ": component type " + std::to_string(type) + " is not a glTF one");
     if (view < 0 || view >= static_cast<int>(model.bufferViews.size()))
         return gltfError(path, what + ": buffer view " + std::to_string(view) + " does not exist");
     const tinygltf::BufferView& bv = model.bufferViews[view];
     if (bv.buffer < 0 || bv.buffer >= static_cast<int>(model.buffers.size())) return gltfError(path, what + ": its buffer view names no buffer");
-    const size_t available = model.buffers[bv.buffer].data.size();
+    const std::vector<unsigned char>& data = model.buffers[bv.buffer].data;
+    const size_t available = data.size();
     const size_t element = static_cast<size_t>(size) * columns, stride = bv.byteStride ? bv.byteStride : element;
     if (count > 0 && (bv.byteOffset > available || bv.byteLength > available - bv.byteOffset || offset > bv.byteLength ||
                       (count - 1) > (bv.byteLength - offset) / stride || (count - 1) * stride + element > bv.byteLength - offset))
         return gltfError(path, what + ": " + std::to_string(count) + " elements do not fit in buffer view " + std::to_string(view));
-    return {};
+    return ViewSpan{count > 0 ? data.data() + bv.byteOffset + offset : nullptr, stride, size};
 }
 
 Result<void> readView(const tinygltf::Model& model, int view, size_t offset, size_t count, int columns, int type, bool normalized, const std::string& what,
                       const std::string& path, const std::function<void(size_t row, int column, double value)>& put) {
-    if (auto fits = checkView(model, view, offset, count, columns, type, what, path); !fits) return fits.error();
-    const tinygltf::BufferView& bv = model.bufferViews[view];
-    const std::vector<unsigned char>& data = model.buffers[bv.buffer].data;
-    const int size = tinygltf::GetComponentSizeInBytes(static_cast<uint32_t>(type));
-    const size_t element = static_cast<size_t>(size) * columns, stride = bv.byteStride ? bv.byteStride : element;
-    const size_t begin = bv.byteOffset + offset;
+    auto span = checkView(model, view, offset, count, columns, type, what, path);
+    if (!span) return span.error();
     for (size_t r = 0; r < count; ++r)
-        for (int c = 0; c < columns; ++c) put(r, c, component(&data[begin + r * stride + static_cast<size_t>(c) * size], type, normalized));
+        for (int c = 0; c < columns; ++c) put(r, c, component(span->first + r * span->stride + static_cast<size_t>(c) * span->componentSize, type, normalized));
     return {};
 }
 

@@ -14,6 +14,19 @@
 #include <facedrive/mesh/mesh_topology.h>
 
 namespace fd {
+
+MeshUnits decideMeshUnits(const std::string& given, const Mesh& mesh, const std::string& meshPath) {
+    if (!given.empty()) return {given, "given", false};
+    const double diagonal = boundingBoxDiagonal(mesh.vertices);
+    if (auto inferred = inferFaceUnits(diagonal)) {
+        char how[96];
+        std::snprintf(how, sizeof how, "inferred: the mesh spans %.3g cm", diagonal * *metresPerUnit(*inferred) * 100.0);
+        return {*inferred, how, false};
+    }
+    const bool gltf = isGltfPath(meshPath);
+    return {gltf ? "m" : "cm", std::string(gltf ? "glTF's" : "the default") + "; its size is no human head's in any unit", true};
+}
+
 Result<MadeRig> makeRig(const RigRequest& request) {
     if (request.outPath.empty()) return makeOptionError(ErrorCode::InvalidInput, "outPath", "a rig needs a file to be written to");
     if (!request.units.empty() && !metresPerUnit(request.units))
@@ -21,22 +34,9 @@ Result<MadeRig> makeRig(const RigRequest& request) {
     auto mesh = readMeshFile(request.meshPath);
     if (!mesh) return mesh.error();
     MadeRig made;
-    // The mesh's units: given, else the one in which it is a human head's size, else glTF's
-    // metres or the OBJ default, centimetres.
-    std::string units = request.units;
-    made.unitsHow = "given";
-    if (units.empty()) {
-        const double diagonal = boundingBoxDiagonal(mesh->vertices);
-        if (auto inferred = inferFaceUnits(diagonal)) {
-            char how[96];
-            std::snprintf(how, sizeof how, "inferred: the mesh spans %.3g cm", diagonal * *metresPerUnit(*inferred) * 100.0);
-            units = *inferred, made.unitsHow = how;
-        } else {
-            units = isGltfPath(request.meshPath) ? "m" : "cm";
-            made.unitsHow = std::string(isGltfPath(request.meshPath) ? "glTF's" : "the default") + "; its size is no human head's in any unit";
-            made.unitsUnsure = true;
-        }
-    }
+    const MeshUnits meshUnits = decideMeshUnits(request.units, *mesh, request.meshPath);
+    const std::string& units = meshUnits.units;
+    made.unitsHow = meshUnits.how, made.unitsUnsure = meshUnits.unsure;
     if (!request.templatePath.empty() && !request.blendshapesPath.empty())
         return makeOptionError(ErrorCode::InvalidInput, "templatePath", "a rig takes a basis or a template to make one from, not both");
     // The basis: the one given, else a glTF mesh's own morph targets (a template's comes later).

@@ -71,8 +71,8 @@ struct AnimateArgs {
     BlendshapeSolveOptions blendshapes;
     std::string clean = "repair";
     double cleanSpikeMm = CleaningOptions{}.spikeMm, cleanJumpMm = CleaningOptions{}.jumpMm;
-    double fov = 0.0;                 // a video's camera (0: the landmark file's, else a webcam's)
-    std::string jawLine = "exclude";  // a video's jaw-line landmarks: exclude or fixed
+    double fov = 0.0;                                      // a video's camera (0: the landmark file's, else a webcam's)
+    ContourLandmarks jawLine = ContourLandmarks::Exclude;  // a video's jaw-line landmarks
 };
 
 /// What cleaning found: the totals and, per marker with a finding, its frame spans.
@@ -142,7 +142,7 @@ py::dict animate(const RigHandle& rig, const std::string& mocap, const AnimateAr
         if (video::isVideoCapture(mocap)) {
             LiftOptions lift;
             lift.fovDegrees = a.fov, lift.neutralFrame = a.neutralFrame, lift.solve = a.blendshapes;
-            lift.contour = a.jawLine == "fixed" ? ContourLandmarks::Fixed : ContourLandmarks::Exclude;
+            lift.contour = a.jawLine;
             lifted = unwrap(video::videoCapture(mocap, rig.runtime(), rig.file(), lift, options)).lifted.markers;
         }
         const CapturePlan plan = unwrap(CapturePlan::create(rig.runtime(), rig.file(), std::move(options)));
@@ -295,8 +295,9 @@ void bindAnimation(py::module_& m) {
             a.maxJump = maxJump, a.maxDisplacement = maxDisplacement, a.strict = strict, a.blendshapeStrength = blendshapeStrength;
             a.blendshapes.l2 = l2, a.blendshapes.l1 = l1, a.blendshapes.temporal = temporal, a.blendshapes.symmetry = symmetry;
             a.clean = clean, a.cleanSpikeMm = cleanSpike, a.cleanJumpMm = cleanJump;
-            if (jawLine != "exclude" && jawLine != "fixed") throw FacedriveError("jaw_line: " + jawLine + " is neither exclude nor fixed");
-            a.fov = fov, a.jawLine = jawLine;
+            const auto contour = parseContourLandmarks(jawLine);
+            if (!contour) throw FacedriveError("jaw_line: " + jawLine + " is neither exclude nor fixed");
+            a.fov = fov, a.jawLine = *contour;
             return animate(rig, mocap, a);
         },
         py::arg("rig"), py::arg("mocap"), py::arg("out") = "", py::arg("weights_out") = "", py::arg("method") = "", py::arg("alpha") = -1.0,

@@ -10,7 +10,23 @@
 
 #include <facedrive/core/quoted_text.h>
 
+// dlib's generic image interface for GrayImage: its detector and predictor read facedrive's
+// frames where they are, with no copy (dlib/image_processing/generic_image.h).
+namespace dlib {
+template <>
+struct image_traits<fd::video::GrayImage> {
+    typedef unsigned char pixel_type;
+};
+}  // namespace dlib
+
 namespace fd::video {
+
+long num_rows(const GrayImage& image) { return image.height; }
+long num_columns(const GrayImage& image) { return image.width; }
+const void* image_data(const GrayImage& image) { return image.pixels.data(); }
+void* image_data(GrayImage& image) { return image.pixels.data(); }
+long width_step(const GrayImage& image) { return image.width; }
+
 namespace {
 
 constexpr double kSearchSide = 640.0;  // the detector's cost grows with the pixels; faces stay far above its 80-pixel minimum
@@ -22,17 +38,19 @@ Eigen::Vector4d boundsOf(const FaceLandmarks& p) { return {p.col(0).minCoeff(), 
 struct FaceLandmarkDetector::State {
     dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
     dlib::shape_predictor predictor;
-    dlib::array2d<unsigned char> image, scaled;
+    dlib::array2d<unsigned char> scaled;
     // The last detection's box against its landmarks' bounds: centre offset and size, in
     // units of the bounds' size. dlib's boxes sit about there around its own points.
     Eigen::Vector4d relation{0.0, 0.1, 1.05, 1.05};
 };
 
-void grayOf(const uint8_t* rgb, int width, int height, GrayImage& out) {
+void grayOf(const uint8_t* pixels, int width, int height, GrayImage& out, int channels) {
     out.width = width, out.height = height;
     out.pixels.resize(static_cast<size_t>(width) * height);
-    for (size_t i = 0; i < out.pixels.size(); ++i)
-        out.pixels[i] = static_cast<uint8_t>((77 * rgb[3 * i] + 150 * rgb[3 * i + 1] + 29 * rgb[3 * i + 2] + 128) >> 8);
+    for (size_t i = 0; i < out.pixels.size(); ++i) {
+        const uint8_t* p = pixels + channels * i;
+        out.pixels[i] = static_cast<uint8_t>((77 * p[0] + 150 * p[1] + 29 * p[2] + 128) >> 8);
+    }
 }
 
 FaceLandmarkDetector::FaceLandmarkDetector() : m_state(std::make_unique<State>()) {}
@@ -54,24 +72,16 @@ Result<std::unique_ptr<FaceLandmarkDetector>> FaceLandmarkDetector::create(const
     return d;
 }
 
-namespace {
-void copyInto(const GrayImage& from, dlib::array2d<unsigned char>& to) {
-    to.set_size(from.height, from.width);
-    if (from.width > 0) std::copy(from.pixels.begin(), from.pixels.end(), &to[0][0]);
-}
-}  // namespace
-
 std::vector<FaceBox> FaceLandmarkDetector::findFaces(const GrayImage& image) {
     State& s = *m_state;
-    copyInto(image, s.image);
     const double scale = std::min(1.0, kSearchSide / std::max(image.width, image.height));
     std::vector<dlib::rectangle> found;
     if (scale < 1.0) {
         s.scaled.set_size(std::lround(image.height * scale), std::lround(image.width * scale));
-        dlib::resize_image(s.image, s.scaled);
+        dlib::resize_image(image, s.scaled);
         found = s.detector(s.scaled);
     } else {
-        found = s.detector(s.image);
+        found = s.detector(image);
     }
     std::vector<FaceBox> boxes;
     for (const dlib::rectangle& r : found) boxes.push_back({r.left() / scale, r.top() / scale, (r.right() + 1) / scale, (r.bottom() + 1) / scale});
@@ -87,8 +97,7 @@ bool FaceLandmarkDetector::faceNear(const GrayImage& image, const FaceBox& box) 
     const long x0 = std::max(0L, std::lround(cx - side / 2)), y0 = std::max(0L, std::lround(cy - side / 2));
     const long x1 = std::min<long>(image.width, std::lround(cx + side / 2)), y1 = std::min<long>(image.height, std::lround(cy + side / 2));
     if (x1 - x0 < 16 || y1 - y0 < 16) return false;
-    dlib::array2d<unsigned char> crop(y1 - y0, x1 - x0);
-    for (long y = y0; y < y1; ++y) std::copy_n(&image.pixels[static_cast<size_t>(y) * image.width + x0], x1 - x0, &crop[y - y0][0]);
+    const auto crop = dlib::sub_image(image, dlib::rectangle(x0, y0, x1 - 1, y1 - 1));  // a view, not a copy
     s.scaled.set_size(std::max(1L, std::lround((y1 - y0) * scale)), std::max(1L, std::lround((x1 - x0) * scale)));
     dlib::resize_image(crop, s.scaled);
     for (const dlib::rectangle& r : s.detector(s.scaled)) {
@@ -101,10 +110,8 @@ bool FaceLandmarkDetector::faceNear(const GrayImage& image, const FaceBox& box) 
 }
 
 FaceLandmarks FaceLandmarkDetector::landmarks(const GrayImage& image, const FaceBox& box) {
-    State& s = *m_state;
-    copyInto(image, s.image);
     const dlib::rectangle r(std::lround(box.left), std::lround(box.top), std::lround(box.right) - 1, std::lround(box.bottom) - 1);
-    const dlib::full_object_detection shape = s.predictor(s.image, r);
+    const dlib::full_object_detection shape = m_state->predictor(image, r);
     FaceLandmarks points;
     for (int i = 0; i < kFaceLandmarkCount; ++i) points.row(i) << shape.part(i).x() + 0.5, shape.part(i).y() + 0.5;
     return points;

@@ -78,8 +78,7 @@ Result<LandmarkTrack> trackVideo(const std::string& path, const TrackingOptions&
                              " frames (dlib's detector wants a frontal face at least 80 pixels wide)" +
                              (report.corruptPackets > 0 ? "; " + std::to_string(report.corruptPackets) + " corrupt packet(s) skipped" : ""));
     track.points = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(rows.data(), report.frames, 2 * kFaceLandmarkCount);
-    track.rateHz = (*source)->rateHz();
-    if (!(track.rateHz > 0) && track.times.size() >= 2) track.rateHz = (track.times.size() - 1) / (track.times.back() - track.times.front());
+    track.rateHz = (*source)->rateHz() > 0 ? (*source)->rateHz() : rateOfTimes(track.times);
     report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (reportOut) *reportOut = report;
     return track;

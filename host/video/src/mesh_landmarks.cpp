@@ -81,10 +81,7 @@ Result<MeshLandmarks> findMeshLandmarks(standalone::StandaloneDevice& device, co
         const preview::PreviewCamera camera = preview::framedCamera("front", lower, upper, options.size, options.size);
         auto image = (*renderer)->render(positions.data(), normals.data(), colors.data(), camera, preview::kPreviewBackground);
         if (!image) return image.error();
-        std::vector<uint8_t> rgb(static_cast<size_t>(3) * image->width * image->height);
-        for (size_t i = 0; i < rgb.size() / 3; ++i)
-            for (int c = 0; c < 3; ++c) rgb[3 * i + c] = image->pixels[4 * i + c];
-        grayOf(rgb.data(), image->width, image->height, gray);
+        grayOf(image->pixels.data(), image->width, image->height, gray, 4);
         const std::optional<FaceLandmarks> points = (*detector)->detect(gray);
         if (!points) {
             if (view == 0)

@@ -34,11 +34,7 @@ Result<VideoTake> videoCapture(const std::string& path, const RigRuntime& rig, c
     if (!track) return track.error();
     take.track = std::move(*track);
     if (isVideoPath(path)) take.tracking = report;
-    if (lift.neutralFrame == 0) {  // the default: the first frame, or the first with a face
-        bool face = false;
-        for (int p = 0; p < take.track.pointCount() && !face; ++p) face = !take.track.missing(0, p);
-        if (!face) lift.neutralFrame = -1;
-    }
+    if (lift.neutralFrame == 0) lift.neutralFrame = -1;  // the default, frame 0, is the first with a face where it has none
     auto lifted = liftLandmarks(rig, take.track, lift, path);
     if (!lifted) return lifted.error();
     take.lifted = std::move(*lifted);

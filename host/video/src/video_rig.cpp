@@ -2,11 +2,12 @@
 
 #include <facedrive/io/mesh_file.h>
 #include <facedrive/standalone/standalone_device.h>
+#include <facedrive/video/mesh_colors.h>
 #include <facedrive/video/video_source.h>
 
 namespace fd::video {
 
-Result<MadeVideoRig> makeVideoRig(RigRequest request, const std::string& videoPath, const MeshLandmarkOptions& options) {
+Result<MadeVideoRig> makeVideoRig(RigRequest request, const std::string& videoPath, const std::string& texturePath, MeshLandmarkOptions options) {
     if (!request.landmarks.empty())
         return makeOptionError(ErrorCode::InvalidInput, "landmarks", "a rig for videos finds its landmarks itself; landmarks align a capture");
     MadeVideoRig rig;
@@ -17,6 +18,11 @@ Result<MadeVideoRig> makeVideoRig(RigRequest request, const std::string& videoPa
     }
     auto mesh = readMeshFile(request.meshPath);
     if (!mesh) return mesh.error();
+    if (!texturePath.empty()) {
+        auto colors = meshTextureColors(request.meshPath, texturePath, mesh->vertexCount());
+        if (!colors) return colors.error();
+        options.colors = std::move(*colors);
+    }
     auto device = standalone::StandaloneDevice::create();
     if (!device) return device.error();
     auto found = findMeshLandmarks(**device, *mesh, options, request.meshPath);

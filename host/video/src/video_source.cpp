@@ -193,13 +193,11 @@ public:
     Result<bool> next(VideoFrame& frame) override {
         if (m_index >= static_cast<int>(m_files.size())) return false;
         const std::string& file = m_files[static_cast<size_t>(m_index)];
-        auto decoder = Decoder::open(file);
-        if (!decoder) return decoder.error();
-        if ((*decoder)->width() != m_width || (*decoder)->height() != m_height)
+        auto image = readImage(file);
+        if (!image) return image.error();
+        if (image->width != m_width || image->height != m_height)
             return videoError(file, "its size differs from the folder's first image (" + std::to_string(m_width) + "x" + std::to_string(m_height) + ")");
-        auto got = (*decoder)->next(frame, m_corrupt);
-        if (!got) return got.error();
-        if (!*got) return videoError(file, "the image cannot be decoded");
+        frame = std::move(*image);
         frame.time = m_index / m_rateHz;
         frame.index = m_index++;
         return true;

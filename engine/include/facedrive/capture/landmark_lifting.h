@@ -12,6 +12,7 @@
 /// lifts to the rig's rest landmarks, and the result is a capture already in the rig's space
 /// (for the capture plan: no stabilisation, no retargeting, the rig's units).
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ enum class ContourLandmarks {
     Exclude,  ///< left out: they lie on the silhouette and slide over the skin as the head turns
     Fixed,    ///< treated as fixed vertices like the others
 };
+
+/// "exclude" or "fixed"; nullopt for anything else.
+std::optional<ContourLandmarks> parseContourLandmarks(const std::string& name);
 
 struct LiftOptions {
     /// The camera's vertical field of view, degrees; 0: the track's (its file's fov=), else

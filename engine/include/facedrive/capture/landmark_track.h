@@ -46,6 +46,9 @@ struct LandmarkTrack {
     int framesWithoutFace() const;
 };
 
+/// The mean frame rate of increasing `times` (seconds); 0 with fewer than two.
+double rateOfTimes(const std::vector<double>& times);
+
 /// Parses landmark CSV text; `name` names it in errors (file, line, column and problem:
 /// no or malformed first line, an image size of 0 or over 32768, unknown or duplicate
 /// columns, text or infinite values, wrong field counts, times that go back, no frames).

@@ -55,6 +55,17 @@ struct MadeRig {
     std::optional<TransferReport> transfer;  ///< with a template: how its shapes were carried across
 };
 
+/// The units a mesh is read in, and how they were decided.
+struct MeshUnits {
+    std::string units;    ///< "mm", "cm" or "m"
+    std::string how;      ///< "given", "inferred: the mesh spans 24.1 cm", ...
+    bool unsure = false;  ///< the mesh is no human head's size in any unit
+};
+
+/// `given` when not empty, else the unit in which `mesh` is a human head's size, else glTF's
+/// metres or the OBJ default, centimetres (by `meshPath`'s extension).
+MeshUnits decideMeshUnits(const std::string& given, const Mesh& mesh, const std::string& meshPath);
+
 /// Makes the rig of `request` and writes it atomically to request.outPath.
 Result<MadeRig> makeRig(const RigRequest& request);
 

@@ -27,8 +27,9 @@ struct GrayImage {
     std::vector<uint8_t> pixels;
 };
 
-/// Luma of row-major RGB8 pixels into `out` (its buffer reused).
-void grayOf(const uint8_t* rgb, int width, int height, GrayImage& out);
+/// Luma of row-major 8-bit pixels of `channels` components, red, green and blue first (3:
+/// RGB, 4: RGBA), into `out` (its buffer reused).
+void grayOf(const uint8_t* pixels, int width, int height, GrayImage& out, int channels = 3);
 
 /// 68 x 2: the iBUG 300-W points in faceLandmarkNames() order.
 using FaceLandmarks = Eigen::Matrix<double, kFaceLandmarkCount, 2>;

@@ -30,8 +30,8 @@ struct VideoTake {
     std::optional<TrackingReport> tracking;  ///< a video's tracking (none for a landmark file)
 };
 
-/// `path`'s capture for `rig`: its landmarks lifted (lift.neutralFrame 0 where frame 0 shows
-/// no face: the first frame with one), and `plan` set for it (neutral frame, units, no
+/// `path`'s capture for `rig`: its landmarks lifted (lift.neutralFrame 0, the default, is
+/// the first frame with a face), and `plan` set for it (neutral frame, units, no
 /// stabilisation or retargeting).
 Result<VideoTake> videoCapture(const std::string& path, const RigRuntime& rig, const RigFile& rigFile, LiftOptions lift, CapturePlanOptions& plan,
                                const TrackingProgress& progress = {});

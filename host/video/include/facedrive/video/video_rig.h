@@ -21,7 +21,8 @@ struct MadeVideoRig {
 
 /// Makes and writes the rig of `request` (its capturePath unused) for the video at
 /// `videoPath`, which must open; renders on facedrive's own Vulkan device (lavapipe where
-/// there is no GPU).
-Result<MadeVideoRig> makeVideoRig(RigRequest request, const std::string& videoPath, const MeshLandmarkOptions& options = {});
+/// there is no GPU), the skin coloured by the image at `texturePath` when given
+/// (facedrive/video/mesh_colors.h).
+Result<MadeVideoRig> makeVideoRig(RigRequest request, const std::string& videoPath, const std::string& texturePath = "", MeshLandmarkOptions options = {});
 
 }  // namespace fd::video
