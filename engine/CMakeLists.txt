@@ -45,6 +45,7 @@ add_library(facedrive_engine STATIC
   src/capture/live_marker_cleaner.cpp
   src/capture/marker_cleaning.cpp
   src/capture/marker_filters.cpp
+  src/capture/marker_neighbours.cpp
   src/capture/marker_set.cpp
   src/capture/mocap_c3d.cpp
   src/capture/mocap_csv.cpp

@@ -99,6 +99,7 @@ if(TARGET facedrive)
   target_compile_definitions(facedrive_cli_tests PRIVATE FACEDRIVE_CLI_PATH="$<TARGET_FILE:facedrive>"
                                                     FACEDRIVE_LAYER_DIR="${CMAKE_CURRENT_BINARY_DIR}/layers"
                                                     FACEDRIVE_VERSION_TEXT="${PROJECT_VERSION}"
+                                                    FACEDRIVE_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
                                                     FACEDRIVE_GLTF_VALIDATOR="${CMAKE_CURRENT_SOURCE_DIR}/gltf/validate.mjs"
                                                     FACEDRIVE_BLENDER_SCRIPT="${CMAKE_CURRENT_SOURCE_DIR}/blender/import_glb.py")
   target_link_libraries(facedrive_cli_tests PRIVATE facedrive_test_support facedrive::live GTest::gtest_main PNG::PNG nlohmann_json::nlohmann_json)

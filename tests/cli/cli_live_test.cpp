@@ -156,6 +156,43 @@ TEST_F(CliLive, StreamedWithoutLossTheRecordingEqualsAnimate) {
     for (int k = 0; k < kFrames; ++k) ASSERT_LE(difference(recorded->samples[k], k), tolerance) << "frame " << k;
 }
 
+// A clean, fast take (facecap_dev's: noiseless skin at 30 Hz, a jaw that opens 24 mm in a
+// frame, skin that keeps exactly still while its neighbours move): live with its default
+// cleaning finds nothing and records what animate with its default cleaning writes.
+TEST(CliLiveCleaning, ACleanFastTakeRecordsWhatAnimateWrites) {
+    const std::string data = std::string(FACEDRIVE_SHARED_DATA) + "/facecap_dev";
+    if (!fs::exists(data + "/markers.csv")) GTEST_SKIP() << "no shared data";
+    const std::string dir = makeTempDir("live_clean_fast_take");
+    const std::string rig = " --rig " + data + "/rig.json", take = data + "/markers.csv";
+    const auto animate = runFacedrive("animate" + rig + " --mocap " + take + " --out " + dir + "/animate.pc2 --quiet");
+    ASSERT_EQ(animate.exitCode, 0) << animate.output;
+    const uint16_t port = freePort();
+    ASSERT_NE(port, 0);
+    const std::string url = "udp://127.0.0.1:" + std::to_string(port);
+    CliRun live, stream;
+    std::thread listening(
+        [&] { live = runFacedrive("live" + rig + " --listen " + url + " --out " + dir + "/live.pc2 --json --frames 335 --timeout 60 --rate 30"); });
+    EXPECT_TRUE(waitUntilBound(port)) << "live never listened on " << url;
+    stream = runFacedrive("stream " + take + " --to " + url + " --rate 300");
+    listening.join();
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    ASSERT_EQ(stream.exitCode, 0) << stream.output;
+    const size_t at = live.output.rfind("{\"received\"");
+    ASSERT_NE(at, std::string::npos) << live.output;
+    const auto s = nlohmann::json::parse(live.output.substr(at));
+    EXPECT_EQ(s["applied"], 335);
+    for (const char* count : {"rejected_samples", "frozen_samples", "swaps", "unresolved_jumps"}) EXPECT_EQ(s["cleaning"][count], 0) << count;
+    auto offline = readPointCache(dir + "/animate.pc2"), recorded = readPointCache(dir + "/live.pc2");
+    auto mesh = readObj(data + "/face.obj");
+    ASSERT_TRUE(offline.ok() && recorded.ok() && mesh.ok());
+    ASSERT_EQ(recorded->samples.size(), offline->samples.size());
+    const double tolerance = 1e-5 * boundingBoxDiagonal(mesh->mesh.vertices);
+    for (size_t k = 0; k < offline->samples.size(); ++k)
+        for (size_t i = 0; i < offline->samples[k].size(); ++i)
+            ASSERT_LE(std::abs(recorded->samples[k][i] - offline->samples[k][i]), tolerance) << "frame " << k;
+    fs::remove_all(dir);
+}
+
 // The same on the Vulkan evaluator, against animate on it.
 TEST_F(CliLive, OnVulkanTheRecordingEqualsAnimateOnVulkan) {
     const auto devices = runFacedrive("info --vulkan");

@@ -166,7 +166,8 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
     if (out.captureUnits.how.rfind("inferred", 0) == 0)
         out.notices.push_back({captureName + " gives no units: read in " + out.captureUnits.units + " (" + out.captureUnits.how + ")", "captureUnits"});
     // Cleaning before smoothing: a moving average would spread a spike over its neighbours.
-    out.cleaning = cleanMarkers(capture, o.clean, *metresPerUnit(out.captureUnits.units) * 1000.0);
+    const Eigen::MatrixXd skin = skinDistances(rig, capture.labels);
+    out.cleaning = cleanMarkers(capture, o.clean, *metresPerUnit(out.captureUnits.units) * 1000.0, &skin);
     if (auto notice = out.cleaning.notice(captureName); !notice.empty()) out.notices.push_back({notice, "clean"});
     smoothMarkers(capture, o.smoothFrames);
 

@@ -6,9 +6,21 @@
 
 namespace fd {
 
+namespace {
+
+/// The columns' distances along the rig's skin: its features come first, in its order.
+Eigen::MatrixXd columnSkinDistances(const RigRuntime& rig, const std::vector<std::string>& columns) {
+    std::vector<std::string> labels = columns;
+    for (int i = 0; i < rig.featureCount() && i < static_cast<int>(labels.size()); ++i) labels[i] = rig.features[i].name;
+    return skinDistances(rig, labels);
+}
+
+}  // namespace
+
 LiveCapture::LiveCapture(const RigRuntime& rig, LiveCaptureOptions options)
-    : m_rig(rig), m_options(std::move(options)), m_cleaner(static_cast<int>(m_options.columns.size()), forFrameRate(m_options.clean, m_options.rateHz),
-                                                           m_options.mmPerUnit, m_options.neutral ? &*m_options.neutral : nullptr) {
+    : m_rig(rig), m_options(std::move(options)),
+      m_cleaner(static_cast<int>(m_options.columns.size()), forFrameRate(m_options.clean, m_options.rateHz), m_options.mmPerUnit,
+                m_options.neutral ? &*m_options.neutral : nullptr, columnSkinDistances(rig, m_options.columns)) {
     const int columns = static_cast<int>(m_options.columns.size());
     for (int i = 0; i < columns; ++i) m_column.emplace(m_options.columns[i], i);
     m_markers.resize(columns, 3);

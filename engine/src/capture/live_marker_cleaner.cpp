@@ -5,6 +5,7 @@
 #include <numeric>
 
 #include <facedrive/core/missing_samples.h>
+#include "marker_neighbours.h"
 #include "neighbour_motion.h"
 
 namespace fd {
@@ -23,11 +24,12 @@ bool before(int32_t earlier, int32_t frame, int steps) { return static_cast<int6
 
 }  // namespace
 
-LiveMarkerCleaner::LiveMarkerCleaner(int columns, const CleaningOptions& options, double mmPerUnit, const Eigen::MatrixX3d* reference)
+LiveMarkerCleaner::LiveMarkerCleaner(int columns, const CleaningOptions& options, double mmPerUnit, const Eigen::MatrixX3d* reference, Eigen::MatrixXd skin)
     : m_options(options), m_mmPerUnit(mmPerUnit), m_columns(columns) {
+    if (skin.rows() == columns && skin.cols() == columns) m_skin = std::move(skin);
     m_jump = options.jumpMm / mmPerUnit;
     m_still = options.frozenMm / mmPerUnit;
-    m_travel = options.frozenMoveMm / mmPerUnit;
+    m_travel = std::max(options.frozenMoveMm, options.liveFrozenMoveMm) / mmPerUnit;
     m_k = std::max(0, std::min({options.neighbours, cleaning::kMaxNeighbours, columns - 1}));
     m_neighbours.assign(static_cast<size_t>(columns) * m_k, 0);
     m_source.resize(columns);
@@ -41,19 +43,18 @@ LiveMarkerCleaner::LiveMarkerCleaner(int columns, const CleaningOptions& options
     m_ownPath.assign(columns, 0.0), m_neighbourPath.assign(columns, 0.0), m_jitterSum.assign(columns, 0.0);
     m_missed = Eigen::MatrixX3d::Zero(columns, 3);
     m_jumps.assign(columns, 0), m_frozenNow.assign(columns, 0);
+    m_step.assign(columns, 0.0), m_lastStep.assign(columns, 0.0);
     m_jitterCount.assign(columns, 0);
     if (reference && reference->rows() == columns && !reference->hasNaN()) findNeighbours(*reference);
 }
 
 void LiveMarkerCleaner::findNeighbours(const Eigen::MatrixX3d& reference) {
-    std::vector<std::pair<double, int>> byDistance;
-    for (int i = 0; i < m_columns; ++i) {
-        byDistance.clear();
-        for (int j = 0; j < m_columns; ++j)
-            if (j != i) byDistance.emplace_back((reference.row(i) - reference.row(j)).norm(), j);
-        std::partial_sort(byDistance.begin(), byDistance.begin() + m_k, byDistance.end());
-        for (int j = 0; j < m_k; ++j) m_neighbours[static_cast<size_t>(i) * m_k + j] = byDistance[j].second;
-    }
+    Eigen::MatrixXd distance(m_columns, m_columns);
+    for (int i = 0; i < m_columns; ++i)
+        for (int j = 0; j < m_columns; ++j) distance(i, j) = (reference.row(i) - reference.row(j)).norm();
+    const auto chosen = cleaning::chooseNeighbours(distance, m_skin.size() ? &m_skin : nullptr, m_k);
+    for (int i = 0; i < m_columns; ++i)
+        for (int j = 0; j < m_k; ++j) m_neighbours[static_cast<size_t>(i) * m_k + j] = chosen[i][j];
     m_ready = true;
 }
 
@@ -102,13 +103,16 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
         m_frozenNow[i] = m_frozenRun[i] >= m_options.frozenFrames && follows * m_missed.row(i).norm() >= m_travel;
         m_counts.frozenSamples += m_frozenNow[i];
     }
-    // Each row's step from its last believed sample, less its neighbours'.
+    // Each row's step from its last believed sample, less its neighbours': a jump where it
+    // is larger than the threshold and than kJumpOverMotion times the step before it.
     for (int i = 0; i < m_columns; ++i) {
-        m_jumps[i] = 0;
+        m_jumps[i] = 0, m_step[i] = 0.0;
         if (m_frozenNow[i] || missingRow(markers, i) || missingRow(m_last, i) || static_cast<int64_t>(frame) - m_lastFrame[i] > m_options.maxFaultFrames)
             continue;
         m_median.row(i) = neighbourMotion(i, markers, m_snapshot, true).transpose();
-        m_jumps[i] = (markers.row(i) - m_last.row(i) - m_median.row(i)).norm() > m_jump;
+        const double step = (markers.row(i) - m_last.row(i) - m_median.row(i)).norm();
+        m_jumps[i] = step > m_jump && step > cleaning::kJumpOverMotion * m_lastStep[i];
+        m_step[i] = before(m_lastFrame[i], frame, 1) ? step : 0.0;
     }
     // Two rows that jump, and would not with their samples exchanged, swapped labels.
     for (int a = 0; a < m_columns; ++a) {
@@ -127,6 +131,8 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
         markers.row(a).swap(markers.row(best));
         m_rowScratch.row(a).swap(m_rowScratch.row(best));
         std::swap(m_source[a], m_source[best]);
+        for (int row : {a, best})  // their steps with the labels put right
+            if (m_step[row] > 0) m_step[row] = (markers.row(row) - m_last.row(row) - m_median.row(row)).norm();
     }
     // A row still jumping is left out, unless it has settled on a track of its own.
     for (int i = 0; i < m_columns; ++i) {
@@ -159,6 +165,7 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
         }
         m_thirdLast.row(i) = m_beforeLast.row(i), m_thirdLastFrame[i] = m_beforeLastFrame[i];
         m_beforeLast.row(i) = m_last.row(i), m_beforeLastFrame[i] = m_lastFrame[i];
+        m_lastStep[i] = m_step[i];
         m_last.row(i) = markers.row(i), m_lastFrame[i] = frame;
         m_rejectRun[i] = 0;
         for (int j = 0; j < m_k; ++j) m_snapshot.row(i * m_k + j) = markers.row(m_neighbours[static_cast<size_t>(i) * m_k + j]);

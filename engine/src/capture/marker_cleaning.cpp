@@ -6,6 +6,7 @@
 
 #include <facedrive/core/missing_samples.h>
 #include <facedrive/core/quoted_text.h>
+#include "marker_neighbours.h"
 #include "neighbour_motion.h"
 
 namespace fd {
@@ -97,29 +98,22 @@ Result<void> checkCleaningOptions(const CleaningOptions& o) {
     const auto positive = [](double v) { return v > 0 && std::isfinite(v); };
     if (!positive(o.spikeMm)) return makeOptionError(ErrorCode::InvalidInput, "spikeMm", "the spike threshold is a positive length in mm");
     if (!positive(o.jumpMm)) return makeOptionError(ErrorCode::InvalidInput, "jumpMm", "the jump threshold is a positive length in mm");
-    if (!positive(o.frozenMm) || !positive(o.frozenMoveMm) || !positive(o.jitterMm) || o.frozenFrames < 2 || o.maxFaultFrames < 1 || o.neighbours < 1)
+    if (!positive(o.frozenMm) || !positive(o.frozenMoveMm) || !positive(o.liveFrozenMoveMm) || !positive(o.jitterMm) || o.frozenFrames < 2 ||
+        o.maxFaultFrames < 1 || o.neighbours < 1)
         return makeOptionError(ErrorCode::InvalidInput, "clean", "the cleaning's thresholds are positive (frozen spans 2 frames or more)");
     return {};
 }
 
-std::vector<std::vector<int>> nearestMarkers(const MarkerSet& markers, int count) {
-    const int n = markers.markerCount(), frames = markers.frameCount();
-    std::vector<std::vector<int>> nearest(n);
-    for (int m = 0; m < n; ++m) {
-        std::vector<std::pair<double, int>> byDistance;
-        for (int o = 0; o < n; ++o) {
-            if (o == m) continue;
-            for (int k = 0; k < frames; ++k)
-                if (!markers.missing(k, m) && !markers.missing(k, o)) {
-                    byDistance.emplace_back((markers.positions.block<1, 3>(k, 3 * m) - markers.positions.block<1, 3>(k, 3 * o)).norm(), o);
-                    break;
-                }
-        }
-        const int keep = std::min<int>(count, static_cast<int>(byDistance.size()));
-        std::partial_sort(byDistance.begin(), byDistance.begin() + keep, byDistance.end());
-        for (int i = 0; i < keep; ++i) nearest[m].push_back(byDistance[i].second);
-    }
-    return nearest;
+Eigen::MatrixXd skinDistances(const RigRuntime& rig, const std::vector<std::string>& labels) {
+    const int n = static_cast<int>(labels.size());
+    std::vector<int> feature(n);
+    for (int a = 0; a < n; ++a) feature[a] = rig.featureIndex(labels[a]);
+    const auto& g = rig.featureGeodesics;
+    Eigen::MatrixXd d = Eigen::MatrixXd::Constant(n, n, kMissing);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b)
+            if (feature[a] >= 0 && feature[b] >= 0 && feature[a] < g.rows() && feature[b] < g.cols()) d(a, b) = g(feature[a], feature[b]);
+    return d;
 }
 
 namespace {
@@ -127,10 +121,12 @@ namespace {
 /// One pass over a whole take; thresholds in capture units.
 class TakeCleaner {
 public:
-    TakeCleaner(const MarkerSet& markers, const CleaningOptions& options, double mmPerUnit)
+    TakeCleaner(const MarkerSet& markers, const CleaningOptions& options, double mmPerUnit, const Eigen::MatrixXd* skin)
         : m_options(options), m_mm(mmPerUnit), m_w(markers.positions), m_frames(markers.frameCount()), m_markers(markers.markerCount()),
           m_state(static_cast<size_t>(m_frames) * m_markers, Sample::Kept) {
-        m_nearest = nearestMarkers(markers, std::clamp(options.neighbours, 1, cleaning::kMaxNeighbours));
+        const int count = std::clamp(options.neighbours, 1, cleaning::kMaxNeighbours);
+        const bool onSkin = skin && skin->rows() == m_markers && skin->cols() == m_markers;
+        m_nearest = cleaning::chooseNeighbours(cleaning::takeDistances(markers, cleaning::restDistances(markers), 3 * count), onSkin ? skin : nullptr, count);
         m_spike = options.spikeMm / mmPerUnit;
         m_jump = options.jumpMm / mmPerUnit;
     }
@@ -264,7 +260,7 @@ private:
                 // a lost marker catches up with that when it is found again, one that
                 // resumes from where it stayed was still (a synthetic take's skin).
                 const double missed = follow * neighbourMotion(m, first - 1, k - 1).norm();
-                const bool caughtUp = k < m_frames && present(k, m) && relative(m, k - 1, k).norm() >= 0.5 * missed;
+                const bool caughtUp = k < m_frames && present(k, m) && relative(m, k - 1, k).norm() >= std::max(0.5 * missed, travel);
                 if (k - first >= m_options.frozenFrames && missed >= travel && caughtUp)
                     for (int f = first; f < k; ++f) drop(f, m, Sample::Frozen);
             }
@@ -284,7 +280,7 @@ private:
                     continue;
                 }
                 const double step = relative(m, last, k).norm();
-                if (step <= jumpOf(m)) {
+                if (step <= jumpOf(m) || step <= cleaning::kJumpOverMotion * motionAround(m, last, k)) {
                     last = k;
                     continue;
                 }
@@ -311,6 +307,15 @@ private:
                 last = k;
             }
         }
+    }
+
+    /// m's steps (relative to its neighbours) into `last` and out of `k`, the larger: a fast
+    /// genuine motion takes more than one frame, so it moves those frames too.
+    double motionAround(int m, int last, int k) {
+        double around = 0.0;
+        if (last > 0 && present(last - 1, m)) around = std::max(around, relative(m, last - 1, last).norm());
+        if (k + 1 < m_frames && present(k + 1, m)) around = std::max(around, relative(m, k, k + 1).norm());
+        return around;
     }
 
     /// One to three samples in a row far from the line between the samples around them
@@ -400,11 +405,11 @@ CleaningOptions forFrameRate(CleaningOptions options, double rateHz) {
     return options;
 }
 
-CleaningReport cleanMarkers(MarkerSet& markers, const CleaningOptions& options, double mmPerUnit) {
+CleaningReport cleanMarkers(MarkerSet& markers, const CleaningOptions& options, double mmPerUnit, const Eigen::MatrixXd* skin) {
     CleaningReport report;
     if (options.mode == CleaningMode::None) return report;
     const CleaningOptions atItsRate = forFrameRate(options, markers.rateHz);  // the cleaner keeps a reference
-    TakeCleaner cleaner(markers, atItsRate, mmPerUnit);
+    TakeCleaner cleaner(markers, atItsRate, mmPerUnit, skin);
     report = cleaner.run(markers.labels);
     if (options.mode == CleaningMode::Repair) markers.positions = cleaner.positions();
     return report;

@@ -14,6 +14,12 @@ namespace fd::cleaning {
 /// The most neighbours a marker is compared with (CleaningOptions::neighbours is clamped to it).
 constexpr int kMaxNeighbours = 16;
 
+/// A tracker's fault stands out from the motion around it: a jump is also this many times
+/// larger than the marker's steps (relative to its neighbours) just before it (and, over a
+/// whole take, just after it), as a spike is than the steps around it. A genuine motion,
+/// however fast, takes more than one frame.
+constexpr double kJumpOverMotion = 4.0;
+
 /// Displacements gathered without allocating; median() of what was added.
 class NeighbourMotion {
 public:

@@ -5,10 +5,16 @@
 #include <facedrive/capture/marker_cleaning.h>
 #include <facedrive/capture/mocap_reader.h>
 #include <facedrive/core/missing_samples.h>
+#include <facedrive/geodesics/geodesics.h>
+#include <facedrive/io/point_cache.h>
+#include <facedrive/io/rig_file.h>
+#include <facedrive/mesh/mesh_topology.h>
+#include <facedrive/mesh/obj_reader.h>
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 #include <random>
 
 #include <Eigen/Geometry>
@@ -297,6 +303,85 @@ MarkerSet cleanedLive(const MarkerSet& take, LiveCleaningCounts* counts = nullpt
     return out;
 }
 
+/// facecap_dev's recorded performance as a noiseless capture (cm): the true skin
+/// (truth.pc2, 30 Hz) at the rig's 60 features and at 12 points of the mouth's edge (the
+/// inner lips, which the recording opens by up to 24 mm in a frame), resampled to `rateHz`
+/// at `speed` times the recorded pace (Catmull-Rom between its frames); with the markers'
+/// distances along the skin. nullopt without the shared data.
+struct SkinTake {
+    MarkerSet take;
+    Eigen::MatrixXd skin;
+};
+std::optional<SkinTake> fastSpeech(double rateHz, double speed) {
+    const std::string dir = std::string(FACEDRIVE_SHARED_DATA) + "/facecap_dev/";
+    auto rig = readRigFile(dir + "rig.json");
+    auto mesh = loadMesh(dir + "face.obj");
+    auto truth = readPointCache(dir + "truth.pc2");
+    if (!rig || !mesh || !truth) return std::nullopt;
+    SkinTake out;
+    MarkerSet& take = out.take;
+    std::vector<int> vertices;
+    for (const FeaturePoint& f : rig->features) take.labels.push_back(f.name), vertices.push_back(f.vertex);
+    auto loops = boundaryLoops(*mesh);  // the neck's is the longest, the mouth's next
+    std::sort(loops.begin(), loops.end(), [](const BoundaryLoop& a, const BoundaryLoop& b) { return a.length > b.length; });
+    const std::vector<int>& mouth = loops.at(1).vertices;
+    for (size_t i = 0; i < mouth.size(); i += mouth.size() / 12) take.labels.push_back("LIP" + std::to_string(i)), vertices.push_back(mouth[i]);
+    const int n = static_cast<int>(vertices.size()), recorded = static_cast<int>(truth->samples.size());
+    const auto at = [&](int k, int m) {
+        const std::vector<float>& s = truth->samples[std::clamp(k, 0, recorded - 1)];
+        return Eigen::RowVector3d(s[3 * vertices[m]], s[3 * vertices[m] + 1], s[3 * vertices[m] + 2]);
+    };
+    const int frames = static_cast<int>((recorded - 1) / 30.0 / speed * rateHz) + 1;
+    take.rateHz = rateHz;
+    take.units = "cm";
+    take.positions.resize(frames, 3 * n);
+    for (int k = 0; k < frames; ++k) {
+        const double t = k / rateHz * speed * 30.0;
+        const int i = std::min(static_cast<int>(t), recorded - 2);
+        const double u = t - i;
+        for (int m = 0; m < n; ++m) {
+            const Eigen::RowVector3d p0 = at(i - 1, m), p1 = at(i, m), p2 = at(i + 1, m), p3 = at(i + 2, m);
+            take.positions.block<1, 3>(k, 3 * m) =
+                0.5 * (2 * p1 + (p2 - p0) * u + (2 * p0 - 5 * p1 + 4 * p2 - p3) * u * u + (3 * p1 - p0 - 3 * p2 + p3) * u * u * u);
+        }
+    }
+    auto geodesics = computeGeodesics(*mesh, vertices, {});
+    if (!geodesics) return std::nullopt;
+    out.skin.resize(n, n);
+    for (int a = 0; a < n; ++a)
+        for (int b = 0; b < n; ++b) out.skin(a, b) = (*geodesics)(vertices[a], b);
+    return out;
+}
+
+TEST(MarkerCleaning, FastSpeechIsNoFaultAtAnyRate) {
+    // The lips move up to 31 mm between frames at 24 Hz, 7 mm at 120 Hz, and the other lip,
+    // a few mm away, the other way: a clean take, whatever its rate, whole or live. (Live at
+    // 60 Hz and twice the pace, the jaw shutting from rest by 12 mm in a frame is taken for
+    // a jump: docs/CLEANING.md.)
+    for (auto [rateHz, speed] : {std::pair{24.0, 1.0}, {30.0, 1.0}, {60.0, 1.0}, {120.0, 1.0}, {30.0, 1.5}, {30.0, 2.0}, {60.0, 2.0}, {120.0, 2.0}}) {
+        auto speech = fastSpeech(rateHz, speed);
+        if (!speech) GTEST_SKIP() << "no shared data";
+        const std::string name = std::to_string(int(rateHz)) + " Hz at " + std::to_string(speed) + " times the pace";
+        for (const Eigen::MatrixXd* skin : std::vector<const Eigen::MatrixXd*>{nullptr, &speech->skin}) {
+            MarkerSet take = speech->take;
+            const CleaningReport report = cleanMarkers(take, {}, 10.0, skin);
+            EXPECT_EQ(report.rejectedSamples() + report.frozenSamples(), 0) << name << (skin ? ", along the skin: " : ": ") << report.summary();
+            EXPECT_TRUE(report.swaps.empty() && report.jumps.empty()) << name;
+        }
+        if (speed > 1.5 && rateHz < 120) continue;
+        LiveMarkerCleaner live(speech->take.markerCount(), forFrameRate({}, rateHz), 10.0, nullptr, speech->skin);
+        Eigen::MatrixX3d frame(speech->take.markerCount(), 3);
+        for (int k = 0; k < speech->take.frameCount(); ++k) {
+            for (int m = 0; m < speech->take.markerCount(); ++m) frame.row(m) = sample(speech->take, k, m);
+            live.apply(frame, k);
+        }
+        const LiveCleaningCounts counts = live.counts();
+        EXPECT_EQ(counts.rejectedSamples + counts.frozenSamples + counts.swaps + counts.unresolvedJumps, 0)
+            << name << " live: " << counts.rejectedSamples << " rejected, " << counts.frozenSamples << " frozen, " << counts.swaps << " swaps, "
+            << counts.unresolvedJumps << " unresolved jumps";
+    }
+}
+
 TEST(LiveMarkerCleaning, AgreesWithTheWholeTakeWhereNoLookAheadIsNeeded) {
     MarkerSet take = smoothTake();
     swapLabels(take, 7, 8, 30, 1);
@@ -320,20 +405,18 @@ TEST(LiveMarkerCleaning, AgreesWithTheWholeTakeWhereNoLookAheadIsNeeded) {
         }
 }
 
-TEST(LiveMarkerCleaning, RealTakesWithoutFaultsLoseAlmostNothing) {
-    // AnimFace's real capture loses nothing. facecap_dev's noiseless synthetic skin keeps
-    // exactly still at times while its neighbours go and come back: without look-ahead the
-    // live cleaner calls two such holds frozen (the whole take's cleaner, which sees the
-    // neighbours return, none), under 0.5% of the take's samples.
+TEST(LiveMarkerCleaning, RealTakesWithoutFaultsLoseNothing) {
+    // AnimFace's real capture, and facecap_dev's noiseless synthetic skin, which keeps
+    // exactly still at times while its neighbours go and come back (less than
+    // liveFrozenMoveMm: without look-ahead the live cleaner cannot see them return).
     for (const char* file : {"/animface_eyebrows/Eyebrows.csv", "/facecap_dev/markers.csv"}) {
         auto take = readMocap(std::string(FACEDRIVE_SHARED_DATA) + file);
         if (!take) GTEST_SKIP() << "no shared data: " << take.error().message;
         LiveCleaningCounts counts;
         cleanedLive(*take, &counts, 10.0);
-        const bool synthetic = std::string(file).find("facecap") != std::string::npos;
         EXPECT_EQ(counts.rejectedSamples, 0) << file;
         EXPECT_EQ(counts.swaps, 0) << file;
-        EXPECT_LE(counts.frozenSamples, synthetic ? 0.005 * take->frameCount() * take->markerCount() : 0) << file;
+        EXPECT_EQ(counts.frozenSamples, 0) << file;
     }
 }
 

@@ -26,10 +26,12 @@ struct LiveCleaningCounts {
 
 class LiveMarkerCleaner {
 public:
-    /// `columns` rows per frame, in units of `mmPerUnit` millimetres. `reference`: a frame
-    /// with every row present to find each row's neighbours in (none: the first complete
-    /// frame that arrives).
-    LiveMarkerCleaner(int columns, const CleaningOptions& options, double mmPerUnit, const Eigen::MatrixX3d* reference = nullptr);
+    /// `columns` rows per frame, in units of `mmPerUnit` millimetres. `skin`: the rows'
+    /// distances along the skin (skinDistances; NaN for rows on no feature; empty: none), which choose
+    /// the neighbours of the rows on the rig's features; the other rows take their nearest
+    /// in `reference`, a frame with every row present (none: the first complete frame that
+    /// arrives).
+    LiveMarkerCleaner(int columns, const CleaningOptions& options, double mmPerUnit, const Eigen::MatrixX3d* reference = nullptr, Eigen::MatrixXd skin = {});
 
     /// Cleans one frame in place: rows exchanged where labels swapped, rows not believed
     /// set to NaN. Frames before the neighbours are known pass as they are.
@@ -46,6 +48,7 @@ private:
 
     CleaningOptions m_options;
     double m_mmPerUnit;
+    Eigen::MatrixXd m_skin;            // columns x columns, or empty
     double m_jump, m_still, m_travel;  // thresholds in stream units
     int m_columns, m_k;
     bool m_ready = false;
@@ -62,6 +65,7 @@ private:
     std::vector<double> m_ownPath, m_neighbourPath;
     Eigen::MatrixX3d m_missed;
     std::vector<char> m_jumps, m_frozenNow;
+    std::vector<double> m_step, m_lastStep;  // each row's step this frame, and into its last believed sample (0: none)
     // Jitter (the mean of third differences, the whole-take cleaner's median): each row's
     // believed samples before its last, and the running sums.
     Eigen::MatrixX3d m_beforeLast, m_thirdLast;

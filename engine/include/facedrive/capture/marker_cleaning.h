@@ -3,8 +3,9 @@
 /// Which samples of a capture to believe: spikes, swapped labels, frozen markers and
 /// jitter, decided from the take itself (docs/CLEANING.md). Markers on skin move with
 /// their neighbours, so every test looks at a marker's motion relative to the median
-/// motion of its nearest markers: the head's motion and the face's broad expression
-/// cancel, a tracker's fault does not. A sample that is not believable becomes missing
+/// motion of the markers that move with it (along the skin where a rig is known, else
+/// those whose motion over the take is nearest its own): the head's motion and the face's
+/// expression cancel, a tracker's fault does not. A sample that is not believable becomes missing
 /// (gap filling then fills or leaves it out); a swap is undone. This is the whole-take
 /// version, which may look ahead; facedrive/capture/live_marker_cleaner.h is the causal one.
 
@@ -12,8 +13,11 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include <facedrive/capture/marker_set.h>
 #include <facedrive/core/result.h>
+#include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
 
@@ -45,6 +49,9 @@ struct CleaningOptions {
     double frozenMm = 0.005;
     int frozenFrames = 5;
     double frozenMoveMm = 0.2;
+    /// Live, with no catch-up to confirm it, a marker is frozen once it misses this much:
+    /// noiseless skin that keeps still while its neighbours move (a synthetic take's) is not.
+    double liveFrozenMoveMm = 1.0;
     /// Repair smooths a marker whose jitter (high-frequency RMS) is above this.
     double jitterMm = 0.3;
     int neighbours = 6;  ///< the markers a marker's motion is compared with
@@ -99,10 +106,16 @@ struct CleaningReport {
 /// Checks the options' values; errors name the field.
 Result<void> checkCleaningOptions(const CleaningOptions& options);
 
+/// Distances along `rig`'s skin between the markers `labels` names (labels x labels, the
+/// geodesics between their features; NaN for a label that is no feature of the rig).
+Eigen::MatrixXd skinDistances(const RigRuntime& rig, const std::vector<std::string>& labels);
+
 /// Finds the faults of `markers` (capture units; `mmPerUnit` converts) and, in Repair
 /// mode, repairs them in place: rejected and frozen samples become missing, swaps are
-/// undone, jittering markers smoothed. Report mode leaves `markers` as it was.
-CleaningReport cleanMarkers(MarkerSet& markers, const CleaningOptions& options, double mmPerUnit);
+/// undone, jittering markers smoothed. Report mode leaves `markers` as it was. `skin`
+/// (skinDistances of its labels), where given, chooses the neighbours of the markers on
+/// the rig's features.
+CleaningReport cleanMarkers(MarkerSet& markers, const CleaningOptions& options, double mmPerUnit, const Eigen::MatrixXd* skin = nullptr);
 
 /// The rate the thresholds were set at (the real takes of docs/CLEANING.md).
 inline constexpr double kCleaningRateHz = 60.0;
@@ -111,9 +124,5 @@ inline constexpr double kCleaningRateHz = 60.0;
 /// frames, so the spike and jump thresholds grow in proportion (a 30 Hz take's are
 /// twice); at or above it, and for an unknown rate (0), they are as given.
 CleaningOptions forFrameRate(CleaningOptions options, double rateHz);
-
-/// Each marker's `count` nearest markers (by their distance in the first frame where both
-/// have a sample), nearest first.
-std::vector<std::vector<int>> nearestMarkers(const MarkerSet& markers, int count);
 
 }  // namespace fd
