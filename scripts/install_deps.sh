@@ -17,7 +17,7 @@ packages=(
   libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev liblo-dev libglfw3-dev
   libtinygltf-dev libmeshoptimizer-dev
   pybind11-dev python3-dev python3-numpy
-  libdlib-dev libdlib-data libavformat-dev libavcodec-dev libswscale-dev libavutil-dev
+  libdlib-dev libdlib-data libavformat-dev libavcodec-dev libswscale-dev libavutil-dev libavdevice-dev
 )
 tests=false
 for mode in "$@"; do

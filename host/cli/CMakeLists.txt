@@ -27,6 +27,7 @@ add_executable(facedrive
   precompute_progress.cpp
   rig_input.cpp
   stop_signal.cpp
+  live_video.cpp
   video_input.cpp
 )
 target_link_libraries(facedrive PRIVATE facedrive::engine facedrive::live facedrive::toolkit facedrive::standalone facedrive::preview facedrive::window facedrive::video

@@ -1,6 +1,7 @@
-// `facedrive live`: markers in over OSC (facedrive's live protocol), the face deformed as
-// each frame arrives, recorded into a PC2 one sample per applied frame; a report of what
-// came, what was applied and how long it took.
+// `facedrive live`: markers in over OSC (facedrive's live protocol), or a camera's or a
+// video's frames tracked and lifted (--video), the face deformed as each frame arrives,
+// recorded into a PC2 one sample per applied frame; a report of what came, what was
+// applied and how long it took.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -30,14 +31,18 @@
 #include "commands.h"
 #include "deformation_options.h"
 #include "json_text.h"
+#include "live_video.h"
 #include "rig_input.h"
 #include "stop_signal.h"
 
 namespace fd::cli {
 namespace {
 
+/// --rate's default: a marker tracker's; a video says its own.
+constexpr double kDefaultTrackerRate = 60;
+
 struct LiveArgs {
-    std::string rig, mesh, listen, out, sendWeights;
+    std::string rig, mesh, listen, video, out, sendWeights;
     int frames = 0;       // 0: until stopped
     double timeout = 10;  // seconds without data
     int maxBacklog = 8;   // datagrams waiting at once that are all applied
@@ -47,7 +52,7 @@ struct LiveArgs {
     DeformationArgs deformation;
     std::string neutral, labelMap;
     std::string oneEuro;  // MIN_CUTOFF,BETA[,D_CUTOFF]
-    double rate = 60;
+    double rate = kDefaultTrackerRate;
     int threads = 0;  // 0: the evaluator chooses (CpuEvaluator's rule)
     bool json = false, quiet = false, strict = false;
     bool window = false;
@@ -89,6 +94,8 @@ Result<std::unique_ptr<window::FaceWindow>> openWindow(const LiveArgs& args, con
 }
 
 int runLive(const LiveArgs& args) {
+    if (args.listen.empty() == args.video.empty())
+        return reportError(makeError(ErrorCode::InvalidInput, "live takes markers over OSC (--listen) or a camera or video (--video): one of them"));
     if (!args.windowCapture.empty() && !args.window) return reportError(makeError(ErrorCode::InvalidInput, "--window-capture needs --window"));
     if (!args.windowCapture.empty() && !hasExtension(args.windowCapture, ".png"))
         return reportError(makeError(ErrorCode::InvalidInput, "--window-capture: the window is captured as a .png"));
@@ -109,11 +116,25 @@ int runLive(const LiveArgs& args) {
         options.oneEuro = *filter;
     }
     options.streamRateHz = args.rate;
+    std::optional<LiveVideo> video;    // --video: the frames' lifted landmarks, in the rig's space (as animate takes a video)
+    std::optional<MarkerSet> neutral;  // the neutral frame from a capture of its own
+    if (!args.video.empty()) {
+        auto opened = LiveVideo::open(args.video, rig, args.deformation);
+        if (!opened) return reportError(opened.error());
+        video.emplace(std::move(*opened));
+        options.captureUnits = loaded->file.units;
+        options.stabilize.mode = StabilizationOptions::Mode::None;
+        options.retarget.mode = RetargetMode::None;
+        options.neutralFrame = 0;
+        neutral = restFeatures(rig, loaded->file.units);
+        if (args.rate == kDefaultTrackerRate) options.streamRateHz = video->rateHz();
+    }
     options.solve.method = method;
     options.solve.alpha = args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5);
     auto plan = CapturePlan::create(rig, loaded->file, std::move(options));
     if (!plan) return reportError(plan.error());
-    std::optional<MarkerSet> neutral;  // the neutral frame from a capture of its own
+    if (video && !args.neutral.empty())
+        return reportError(makeError(ErrorCode::InvalidInput, "--neutral: a video's neutral face is its first frame with a face (start neutral)"));
     if (!args.neutral.empty()) {
         auto capture = readMocap(args.neutral);
         if (!capture) return reportError(capture.error());
@@ -125,10 +146,14 @@ int runLive(const LiveArgs& args) {
     if (args.threads > 0) omp_set_num_threads(args.threads);
     auto backend = standalone::makeEvaluatorBackend(args.backend, rig.tables);
     if (!backend) return reportError(backend.error());
-    auto address = live::parseUdpUrl(args.listen, "--listen");
-    if (!address) return reportError(address.error());
-    auto receiver = live::UdpReceiver::bind(*address);
-    if (!receiver) return reportError(receiver.error());
+    std::optional<live::UdpReceiver> receiver;
+    if (!video) {
+        auto address = live::parseUdpUrl(args.listen, "--listen");
+        if (!address) return reportError(address.error());
+        auto bound = live::UdpReceiver::bind(*address);
+        if (!bound) return reportError(bound.error());
+        receiver.emplace(std::move(*bound));
+    }
     std::optional<live::UdpSender> weightsSender;  // --send-weights
     std::optional<live::WeightsEncoder> weightsEncoder;
     if (!args.sendWeights.empty()) {
@@ -170,9 +195,10 @@ int runLive(const LiveArgs& args) {
     watchStopSignals();
     const bool chatty = !args.quiet && !args.json;
     if (!args.quiet)  // on stderr: with --json, stdout holds the summary alone
-        std::cerr << "facedrive live: listening on " << live::udpUrl(receiver->boundAddress()) << ", " << rig.mesh.vertexCount() << " vertices, "
-                  << rig.featureCount() << " features, method " << methodName(method) << ", " << backend->evaluator->description()
-                  << (window ? ", a window on " + window->deviceName() : std::string())
+        std::cerr << "facedrive live: "
+                  << (video ? "reading " + printable(args.video) + " (" + video->description() + ")" : "listening on " + live::udpUrl(receiver->boundAddress()))
+                  << ", " << rig.mesh.vertexCount() << " vertices, " << rig.featureCount() << " features, method " << methodName(method) << ", "
+                  << backend->evaluator->description() << (window ? ", a window on " + window->deviceName() : std::string())
                   << (out ? ", recording to " + printable(args.out) + " (flushed every " + std::to_string(kRecordingFlushMs) + " ms)" : std::string())
                   << std::endl;
 
@@ -185,11 +211,69 @@ int runLive(const LiveArgs& args) {
     std::optional<int32_t> cpuFromFrame;                   // the frame number from which the CPU deformed instead
     bool silent = false;
     std::string stopped = "signal";
+    // What an applied frame is given: its vertices, the recording, the weights, the window.
+    // True when the take is done (--frames).
+    const auto deliver = [&](Clock::time_point arrival) -> Result<bool> {
+        if (auto done = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !done) {
+            // The device is gone: this frame and every next one on the CPU, said once; the
+            // recording goes on without a gap.
+            if (!standalone::isDeviceFailure(done.error()) || backendError) return done.error();
+            backendError = done.error().message, cpuFromFrame = session.lastAppliedNumber();
+            reportWarning("frame " + std::to_string(*cpuFromFrame) + ": " + *backendError + ": deforming on the CPU from this frame on");
+            auto cpu = standalone::makeEvaluatorBackend("cpu", rig.tables);
+            if (!cpu) return cpu.error();
+            backend = std::move(cpu);
+            onDevice = nullptr;
+            if (auto again = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !again) return again.error();
+        }
+        const auto written = onDevice && onDevice->verticesWritten() ? *onDevice->verticesWritten() : Clock::now();
+        latencies.add(std::chrono::duration<double, std::milli>(written - arrival).count());
+        if (out && recordingError.empty())
+            if (auto recorded = out->write(positions.data()); !recorded) {
+                recordingError = recorded.error().message;
+                if (args.strict) return recorded.error();
+                reportWarning(recordingError + "; deforming goes on (--strict stops)");
+            }
+        if (weightsSender) {  // after the vertices: a refused datagram (nobody listening yet) is counted, not fatal
+            if (weightsSender->send(weightsEncoder->encode(session.lastAppliedNumber(), session.params().weights)).ok()) ++weightsSent;
+            else ++weightsUnsent;
+        }
+        if (window) {
+            if (auto drawn = window->draw(session.params(), arrival); !drawn) {
+                if (!standalone::isDeviceFailure(drawn.error())) return drawn.error();
+                windowError = drawn.error().message;  // the window's device is gone: deforming and recording go on without it
+                reportWarning("frame " + std::to_string(session.lastAppliedNumber()) + ": the window's " + *windowError + ": closed; live goes on");
+                window.reset();
+            } else {
+                lastPose = session.params();  // same sizes: a copy without allocation
+            }
+        }
+        if (args.frames > 0 && session.counts().applied >= args.frames) {
+            stopped = "frames";
+            return true;
+        }
+        return false;
+    };
+    MarkerFrame videoFrame;  // --video: reused frame to frame
     while (true) {
         if (stopRequested()) break;
         if (window && window->pollClosed()) {
             stopped = "window closed";
             break;
+        }
+        if (video) {  // each frame as the camera (or the paced file) gives it
+            Clock::time_point arrival;
+            auto got = video->next(videoFrame, arrival);
+            if (!got) return reportError(got.error());
+            if (!*got) {
+                stopped = "end of video";
+                break;
+            }
+            if (session.acceptFrame(videoFrame) != live::Outcome::Applied) continue;
+            auto finished = deliver(arrival);
+            if (!finished) return reportError(finished.error());
+            if (*finished) break;
+            continue;
         }
         auto got = receiver->receive(5);
         if (!got) return reportError(got.error());
@@ -218,45 +302,9 @@ int runLive(const LiveArgs& args) {
         bool finished = false;
         while (const std::optional<live::Outcome> outcome = session.acceptNext()) {
             if (*outcome != live::Outcome::Applied) continue;
-            if (auto done = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !done) {
-                // The device is gone: this frame and every next one on the CPU, said once; the
-                // recording goes on without a gap.
-                if (!standalone::isDeviceFailure(done.error()) || backendError) return reportError(done.error());
-                backendError = done.error().message, cpuFromFrame = session.lastAppliedNumber();
-                reportWarning("frame " + std::to_string(*cpuFromFrame) + ": " + *backendError + ": deforming on the CPU from this frame on");
-                auto cpu = standalone::makeEvaluatorBackend("cpu", rig.tables);
-                if (!cpu) return reportError(cpu.error());
-                backend = std::move(cpu);
-                onDevice = nullptr;
-                if (auto again = backend->evaluator->evaluate(session.params(), positions.data(), nullptr); !again) return reportError(again.error());
-            }
-            const auto written = onDevice && onDevice->verticesWritten() ? *onDevice->verticesWritten() : Clock::now();
-            latencies.add(std::chrono::duration<double, std::milli>(written - arrival).count());
-            if (out && recordingError.empty())
-                if (auto recorded = out->write(positions.data()); !recorded) {
-                    recordingError = recorded.error().message;
-                    if (args.strict) return reportError(recorded.error());
-                    reportWarning(recordingError + "; deforming goes on (--strict stops)");
-                }
-            if (weightsSender) {  // after the vertices: a refused datagram (nobody listening yet) is counted, not fatal
-                if (weightsSender->send(weightsEncoder->encode(session.lastAppliedNumber(), session.params().weights)).ok()) ++weightsSent;
-                else ++weightsUnsent;
-            }
-            if (window) {
-                if (auto drawn = window->draw(session.params(), arrival); !drawn) {
-                    if (!standalone::isDeviceFailure(drawn.error())) return reportError(drawn.error());
-                    windowError = drawn.error().message;  // the window's device is gone: deforming and recording go on without it
-                    reportWarning("frame " + std::to_string(session.lastAppliedNumber()) + ": the window's " + *windowError + ": closed; live goes on");
-                    window.reset();
-                } else {
-                    lastPose = session.params();  // same sizes: a copy without allocation
-                }
-            }
-            if (args.frames > 0 && session.counts().applied >= args.frames) {
-                stopped = "frames";
-                finished = true;
-                break;
-            }
+            auto done = deliver(arrival);
+            if (!done) return reportError(done.error());
+            if ((finished = *done)) break;
         }
         if (finished) break;
     }
@@ -327,7 +375,10 @@ Command addLiveCommand(CLI::App& parent) {
     auto a = std::make_shared<LiveArgs>();
     CLI::App* app = parent.add_subcommand("live", "Deform a face from markers arriving over OSC (UDP) as they come");
     addRigInputOptions(app, a->rig, a->mesh);
-    app->add_option("--listen", a->listen, "Where to listen: udp://HOST:PORT (port 0: any free one, printed)")->required();
+    app->add_option("--listen", a->listen, "Where to listen for markers: udp://HOST:PORT (port 0: any free one, printed)");
+    app->add_option("--video", a->video,
+                    "Or a face from a camera (/dev/videoN, V4L2) or a video file (played at its frame rate), tracked and lifted onto a rig made from a "
+                    "video (rig --video)");
     app->add_option("--out", a->out, "Record OUT.pc2, one sample per applied frame, in the order applied");
     app->add_option("--send-weights", a->sendWeights,
                     "After each applied frame, send its blendshape weights as OSC to udp://HOST:PORT (/facedrive/frame i, /facedrive/weight sf per shape)");
@@ -352,7 +403,11 @@ Command addLiveCommand(CLI::App& parent) {
     app->add_option("--label-map", a->labelMap, "JSON object renaming the tracker's labels to rig feature names");
     app->add_option("--one-euro", a->oneEuro,
                     "Jitter filter on the markers (Casiez et al. 2012): MIN_CUTOFF_HZ,BETA[,DERIVATIVE_CUTOFF_HZ], e.g. 1,0.5 (default: off)");
-    app->add_option("--rate", a->rate, "The tracker's frame rate, for --one-euro's time steps")->check(CLI::PositiveNumber)->capture_default_str();
+    addVideoOptions(app, a->deformation, false);
+    app->add_option("--rate", a->rate,
+                    "The tracker's frame rate: the cleaning's thresholds (a face moves further between frames at a lower rate) and --one-euro's time steps")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
     app->add_flag("--window", a->window,
                   "Show the face in a window (a Vulkan swapchain; needs a display, e.g. xvfb-run), deformed by the GPU runtime into its vertex buffer");
     app->add_option("--window-size", a->windowSize, "WIDTHxHEIGHT of the window")->capture_default_str();

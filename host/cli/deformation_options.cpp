@@ -82,7 +82,7 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
     optionGroup(app, help::kOther);
 }
 
-void addVideoOptions(CLI::App* app, DeformationArgs& a) {
+void addVideoOptions(CLI::App* app, DeformationArgs& a, bool headOut) {
     optionGroup(app, help::kVideo);
     app->add_option("--fov", a.fovDegrees,
                     "A video's camera: vertical field of view in degrees (default: the landmark file's, else 45, a webcam's; facedrive's renders: 28.65)")
@@ -90,7 +90,7 @@ void addVideoOptions(CLI::App* app, DeformationArgs& a) {
     app->add_option("--jaw-line", a.contour, "A video's jaw-line landmarks: exclude (they slide over the skin as the head turns) or fixed (on their vertices)")
         ->check(CLI::IsMember({"exclude", "fixed"}))
         ->capture_default_str();
-    app->add_option("--head-out", a.headOut, "A video's head motion from the neutral frame (yaw, pitch, roll, translation per frame) as CSV");
+    if (headOut) app->add_option("--head-out", a.headOut, "A video's head motion from the neutral frame (yaw, pitch, roll, translation per frame) as CSV");
     optionGroup(app, help::kOther);
 }
 

@@ -65,9 +65,9 @@ void addPrecomputeOptions(CLI::App* app, DeformationArgs& args);
 /// `app`, each under its help group; options added after them fall under help::kOther.
 void addDeformationOptions(CLI::App* app, DeformationArgs& args);
 
-/// Registers a video's options (--fov, --jaw-line, --head-out) under help::kVideo: for the
+/// Registers a video's options (--fov, --jaw-line, and --head-out where `headOut`) under help::kVideo: for the
 /// commands that take a video as a capture.
-void addVideoOptions(CLI::App* app, DeformationArgs& args);
+void addVideoOptions(CLI::App* app, DeformationArgs& args, bool headOut = true);
 
 /// Every method's name, for --method checks.
 std::vector<std::string> methodNames();

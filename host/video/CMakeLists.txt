@@ -2,7 +2,7 @@
 # dlib (its HOG face detector and 68-point shape predictor, the model from Debian's
 # libdlib-data), and the landmarks found on a head by rendering it with the preview renderer.
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil)
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET libavformat libavcodec libswscale libavutil libavdevice)
 find_package(dlib REQUIRED)
 add_library(facedrive_video STATIC
   src/face_landmark_detector.cpp

@@ -4,6 +4,7 @@
 // videos refused naming the file.
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +14,8 @@
 #include <nlohmann/json.hpp>
 
 #include <facedrive/capture/landmark_track.h>
+#include <facedrive/io/point_cache.h>
+#include <facedrive/mesh/mesh_topology.h>
 #include <facedrive/mesh/obj_reader.h>
 #include "cli/cli_runner.h"
 #include "cli/png_file.h"
@@ -120,6 +123,42 @@ TEST_F(CliVideo, ARigFromTheHeadsRendersAnimatesFromTheVideoAsFromItsLandmarks) 
     const std::string line = eval.output.substr(eval.output.find('{'));
     const auto result = nlohmann::json::parse(line.substr(0, line.find('\n')));
     EXPECT_LT(result["unexplained_motion"].get<double>(), 1.0);
+}
+
+// `live --video` on a file: played at its frame rate (as a camera gives frames), each frame
+// tracked and lifted as it comes, and the recording is what animate writes from the video.
+// (Both uncleaned: the whole-take cleaner smooths jittering landmarks, live leaves that to
+// --one-euro; docs/CLEANING.md.)
+TEST_F(CliVideo, LiveFromTheVideoAtItsRateRecordsWhatAnimateWrites) {
+    const auto rig = runFacedrive("rig --quiet --mesh " + *dir + "/face.obj --video " + *dir + "/take.mp4 --out " + *dir + "/live_rig.json");
+    ASSERT_EQ(rig.exitCode, 0) << rig.output;
+    const std::string common = " --rig " + *dir + "/live_rig.json --fov " + kRenderFov + " --clean none --out " + *dir;
+    const auto animate = runFacedrive("animate --quiet --mocap " + *dir + "/take.mp4" + common + "/animate_video.pc2");
+    ASSERT_EQ(animate.exitCode, 0) << animate.output;
+    const auto started = std::chrono::steady_clock::now();
+    const auto live = runFacedrive("live --json --video " + *dir + "/take.mp4" + common + "/live_video.pc2");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    ASSERT_EQ(live.exitCode, 0) << live.output;
+    const auto summary = nlohmann::json::parse(live.output.substr(live.output.rfind("{\"received\"")));
+    EXPECT_EQ(summary["applied"], 40);
+    EXPECT_EQ(summary["stopped"], "end of video");
+    EXPECT_GT(summary["latency_ms_p50"].get<double>(), 0.0);  // from each frame's arrival: tracking, lifting, solving, deforming
+    EXPECT_GE(seconds, 39 / 30.0) << "40 frames at 30 fps are played in no less than 1.3 s";
+    auto offline = readPointCache(*dir + "/animate_video.pc2"), recorded = readPointCache(*dir + "/live_video.pc2");
+    auto mesh = loadMesh(*dir + "/face.obj");
+    ASSERT_TRUE(offline.ok() && recorded.ok() && mesh.ok());
+    ASSERT_EQ(recorded->samples.size(), offline->samples.size());
+    const double tolerance = 1e-5 * boundingBoxDiagonal(mesh->vertices);
+    for (size_t k = 0; k < offline->samples.size(); ++k)
+        for (size_t i = 0; i < offline->samples[k].size(); ++i)
+            ASSERT_LE(std::abs(recorded->samples[k][i] - offline->samples[k][i]), tolerance) << "frame " << k;
+    // A camera that is not there, and a rig without landmarks: errors naming them.
+    const auto noCamera = runFacedrive("live --rig " + *dir + "/live_rig.json --video /dev/video_none --quiet");
+    EXPECT_NE(noCamera.exitCode, 0);
+    EXPECT_NE(noCamera.output.find("/dev/video_none"), std::string::npos) << noCamera.output;
+    const auto markerRig = runFacedrive("live --rig " + *dir + "/rig.json --video " + *dir + "/take.mp4 --quiet");
+    EXPECT_NE(markerRig.exitCode, 0);
+    EXPECT_NE(markerRig.output.find("facedrive rig --video"), std::string::npos) << markerRig.output;
 }
 
 TEST_F(CliVideo, TheHeadsTurnComesOutAsItsMotion) {

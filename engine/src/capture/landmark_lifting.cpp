@@ -2,6 +2,8 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <optional>
 
 #include <Eigen/Cholesky>
 
@@ -167,121 +169,171 @@ std::optional<ContourLandmarks> parseContourLandmarks(const std::string& name) {
     return std::nullopt;
 }
 
-Result<LiftedTake> liftLandmarks(const RigRuntime& rig, const LandmarkTrack& track, const LiftOptions& options, const std::string& trackName) {
-    LiftedTake lifted;
-    lifted.fovDegrees = options.fovDegrees > 0 ? options.fovDegrees : track.fovDegrees > 0 ? track.fovDegrees : kDefaultWebcamFovDegrees;
-    if (!(lifted.fovDegrees > 1.0 && lifted.fovDegrees < 170.0))
-        return makeOptionError(ErrorCode::InvalidInput, "fovDegrees",
-                               "a field of view of " + std::to_string(lifted.fovDegrees) + " degrees is out of range (1 to 170)");
-    if (track.width <= 0 || track.height <= 0) return makeError(ErrorCode::InvalidInput, trackName + ": the landmarks' image size is unknown");
-    const PinholeCamera camera = PinholeCamera::fromFov(lifted.fovDegrees, track.width, track.height);
-    // The track's points that are features of the rig.
-    std::vector<int> points, features;
+/// A lifter's state: FrameFitter is internal to this file.
+struct LandmarkLifter::State {
+    std::vector<int> points;  // the track's point of each lifted feature
     std::vector<bool> rigid;
+    std::optional<FrameFitter> fitter;
+    Pose previous;
+    Eigen::VectorXd w;
+    bool hasNeutral = false, previousHadFace = true;
+    int iterations = 4;
+};
+
+LandmarkLifter::LandmarkLifter() : m_state(std::make_unique<State>()) {}
+LandmarkLifter::LandmarkLifter(LandmarkLifter&&) noexcept = default;
+LandmarkLifter& LandmarkLifter::operator=(LandmarkLifter&&) noexcept = default;
+LandmarkLifter::~LandmarkLifter() = default;
+
+Result<LandmarkLifter> LandmarkLifter::create(const RigRuntime& rig, const std::vector<std::string>& pointLabels, int width, int height, double trackFov,
+                                              const LiftOptions& options, const std::string& trackName) {
+    LandmarkLifter lifter;
+    lifter.m_fov = options.fovDegrees > 0 ? options.fovDegrees : trackFov > 0 ? trackFov : kDefaultWebcamFovDegrees;
+    if (!(lifter.m_fov > 1.0 && lifter.m_fov < 170.0))
+        return makeOptionError(ErrorCode::InvalidInput, "fovDegrees",
+                               "a field of view of " + std::to_string(lifter.m_fov) + " degrees is out of range (1 to 170)");
+    if (width <= 0 || height <= 0) return makeError(ErrorCode::InvalidInput, trackName + ": the landmarks' image size is unknown");
+    State& state = *lifter.m_state;
+    std::vector<int> features;
     std::vector<std::string> excluded;  // contour features of the rig: columns that stay missing
     int rigidCount = 0;
-    for (int p = 0; p < track.pointCount(); ++p) {
-        const std::string& label = track.labels[static_cast<size_t>(p)];
+    for (int p = 0; p < static_cast<int>(pointLabels.size()); ++p) {
+        const std::string& label = pointLabels[static_cast<size_t>(p)];
         const int f = rig.featureIndex(label);
         if (f < 0) continue;
         if (options.contour == ContourLandmarks::Exclude && label.rfind("jaw_", 0) == 0) {
             excluded.push_back(label);
             continue;
         }
-        points.push_back(p), features.push_back(f), rigid.push_back(isRigidLandmark(label));
-        rigidCount += rigid.back() ? 1 : 0;
-        lifted.markers.labels.push_back(label);
+        state.points.push_back(p), features.push_back(f), state.rigid.push_back(isRigidLandmark(label));
+        rigidCount += state.rigid.back() ? 1 : 0;
+        lifter.m_labels.push_back(label);
     }
-    const int m = static_cast<int>(points.size());
+    const int m = static_cast<int>(state.points.size());
     if (m < kMinimumPoints || rigidCount < 4)
-        return makeError(ErrorCode::InvalidInput, trackName + ": only " + std::to_string(m) + " of its " + std::to_string(track.pointCount()) +
+        return makeError(ErrorCode::InvalidInput, trackName + ": only " + std::to_string(m) + " of its " + std::to_string(pointLabels.size()) +
                                                       " points are features of the rig; a rig made from a video has them (facedrive rig --video)");
-    FrameFitter fitter(rig, camera, features, rigid, options.solve);
-    const int K = fitter.shapeCount();
-    const int frames = track.frameCount();
-    const auto observed = [&](int k) {
-        Eigen::MatrixX2d obs(m, 2);
-        for (int j = 0; j < m; ++j) obs.row(j) << track.points(k, 2 * points[j]), track.points(k, 2 * points[j] + 1);
-        return obs;
-    };
-    const auto hasFace = [&](const Eigen::MatrixX2d& obs) {
-        int present = 0, presentRigid = 0;
-        for (int j = 0; j < m; ++j)
-            if (!std::isnan(obs(j, 0))) ++present, presentRigid += rigid[j] ? 1 : 0;
-        return present >= kMinimumPoints && presentRigid >= 4;
-    };
+    lifter.m_lifted = m;
+    lifter.m_labels.insert(lifter.m_labels.end(), excluded.begin(), excluded.end());
+    state.fitter.emplace(rig, PinholeCamera::fromFov(lifter.m_fov, width, height), features, state.rigid, options.solve);
+    state.w = Eigen::VectorXd::Zero(state.fitter->shapeCount());
+    state.iterations = std::max(1, options.iterations);
+    return lifter;
+}
 
-    // The neutral frame: its pose with no expression, and each point's offset from the rig's
-    // landmark in the image plane (who the person is, and the tracker's own bias), kept in
-    // the model so the neutral frame lifts to itself and later frames move from it.
+int LandmarkLifter::shapeCount() const { return m_state->fitter->shapeCount(); }
+bool LandmarkLifter::hasNeutral() const { return m_state->hasNeutral; }
+
+Eigen::MatrixX2d LandmarkLifter::observed(const Eigen::Ref<const Eigen::RowVectorXd>& points) const {
+    Eigen::MatrixX2d obs(m_lifted, 2);
+    for (int j = 0; j < m_lifted; ++j) obs.row(j) << points(2 * m_state->points[j]), points(2 * m_state->points[j] + 1);
+    return obs;
+}
+
+bool LandmarkLifter::hasFace(const Eigen::Ref<const Eigen::RowVectorXd>& points) const {
+    int present = 0, presentRigid = 0;
+    for (int j = 0; j < m_lifted; ++j)
+        if (!std::isnan(points(2 * m_state->points[j]))) ++present, presentRigid += m_state->rigid[j] ? 1 : 0;
+    return present >= kMinimumPoints && presentRigid >= 4;
+}
+
+void LandmarkLifter::setNeutral(const Eigen::Ref<const Eigen::RowVectorXd>& points) {
+    // Its pose with no expression, and each point's offset from the rig's landmark in the
+    // image plane (who the person is, and the tracker's own bias), kept in the model so the
+    // neutral frame lifts to itself and later frames move from it.
+    State& state = *m_state;
+    FrameFitter& fitter = *state.fitter;
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(fitter.shapeCount());
+    const Eigen::MatrixX2d obs = observed(points);
+    Pose pose = fitter.initialPose(obs);
+    fitter.fitPose(obs, zero, false, pose);  // every point: the neutral face has no expression to take up
+    Eigen::MatrixX3d offsets = Eigen::MatrixX3d::Zero(m_lifted, 3);
+    for (int j = 0; j < m_lifted; ++j)
+        if (!std::isnan(obs(j, 0))) offsets.row(j) = (fitter.seenAtModelDepth(obs.row(j).transpose(), j, pose, zero) - fitter.model(j, zero)).transpose();
+    fitter.setOffsets(offsets);
+    state.previous = pose, state.w = zero, state.hasNeutral = true;
+}
+
+Result<bool> LandmarkLifter::lift(const Eigen::Ref<const Eigen::RowVectorXd>& points, LiftedFrame& out) {
+    State& state = *m_state;
+    out.markers.setConstant(m_labels.size(), 3, kNaN);
+    out.pose = Eigen::Isometry3d::Identity();
+    out.pose.translation().setConstant(kNaN);
+    out.reprojectionPx = kNaN;
+    if (!hasFace(points)) {
+        state.previousHadFace = false;
+        return false;
+    }
+    if (!state.hasNeutral) setNeutral(points);
+    FrameFitter& fitter = *state.fitter;
+    const int K = fitter.shapeCount();
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(K);
+    const Eigen::MatrixX2d obs = observed(points);
+    // From the previous frame's pose; after a frame without a face (a cut, the face back in
+    // view) also from a fresh guess, keeping the better.
+    std::vector<Pose> starts{state.previous};
+    if (!state.previousHadFace) starts.push_back(fitter.initialPose(obs));
+    Pose best;
+    Eigen::VectorXd bestW = state.w;
+    double bestError = std::numeric_limits<double>::infinity();
+    for (Pose pose : starts) {
+        Eigen::VectorXd wk = state.previousHadFace ? state.w : zero;
+        for (int it = 0; it < state.iterations; ++it) {
+            fitter.fitPose(obs, wk, true, pose);  // the rigid points: on all, the pose takes up some of the expression (docs/VIDEO.md)
+            if (K == 0) break;
+            if (auto solved = fitter.fitWeights(obs, pose, wk); !solved) return solved.error();
+        }
+        if (K > 0) fitter.fitPose(obs, wk, true, pose);
+        const double e = fitter.error(obs, pose, wk, false);
+        if (e < bestError) bestError = e, best = pose, bestW = wk;
+    }
+    state.previous = best, state.w = bestW, state.previousHadFace = true;
+    out.reprojectionPx = bestError;
+    out.weights = state.w;
+    out.pose.linear() = best.R, out.pose.translation() = best.t;
+    for (int j = 0; j < m_lifted; ++j)  // the rig's landmark moved as the face moved
+        if (!std::isnan(obs(j, 0))) out.markers.row(j) = fitter.seenAtModelDepth(obs.row(j).transpose(), j, best, state.w).transpose() - fitter.offset(j);
+    return true;
+}
+
+Result<LiftedTake> liftLandmarks(const RigRuntime& rig, const LandmarkTrack& track, const LiftOptions& options, const std::string& trackName) {
+    auto created = LandmarkLifter::create(rig, track.labels, track.width, track.height, track.fovDegrees, options, trackName);
+    if (!created) return created.error();
+    LandmarkLifter& lifter = *created;
+    LiftedTake lifted;
+    lifted.fovDegrees = lifter.fovDegrees();
+    const int frames = track.frameCount();
     int neutral = options.neutralFrame;
     if (neutral < 0) {
         for (int k = 0; k < frames && neutral < 0; ++k)
-            if (hasFace(observed(k))) neutral = k;
+            if (lifter.hasFace(track.points.row(k))) neutral = k;
         if (neutral < 0) return makeError(ErrorCode::InvalidInput, trackName + ": no frame has a face");
     } else if (neutral >= frames) {
         return makeOptionError(ErrorCode::InvalidInput, "neutralFrame",
                                "frame " + std::to_string(neutral) + " is past the last of " + trackName + " (" + std::to_string(frames) + " frames)");
-    } else if (!hasFace(observed(neutral))) {
+    } else if (!lifter.hasFace(track.points.row(neutral))) {
         return makeOptionError(ErrorCode::InvalidInput, "neutralFrame", "frame " + std::to_string(neutral) + " of " + trackName + " has no face");
     }
     lifted.neutralFrame = neutral;
-    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(K);
-    const Eigen::MatrixX2d neutralObs = observed(neutral);
-    Pose neutralPose = fitter.initialPose(neutralObs);
-    fitter.fitPose(neutralObs, zero, false, neutralPose);  // every point: the neutral face has no expression to take up
-    {
-        Eigen::MatrixX3d offsets = Eigen::MatrixX3d::Zero(m, 3);
-        for (int j = 0; j < m; ++j)
-            if (!std::isnan(neutralObs(j, 0)))
-                offsets.row(j) = (fitter.seenAtModelDepth(neutralObs.row(j).transpose(), j, neutralPose, zero) - fitter.model(j, zero)).transpose();
-        fitter.setOffsets(offsets);
-    }
-
-    lifted.markers.labels.insert(lifted.markers.labels.end(), excluded.begin(), excluded.end());
+    lifter.setNeutral(track.points.row(neutral));
+    lifted.markers.labels = lifter.labels();
     lifted.markers.positions = Eigen::MatrixXd::Constant(frames, 3 * lifted.markers.markerCount(), kNaN);
     lifted.markers.rateHz = track.rateHz;
-    lifted.weights = Eigen::MatrixXd::Zero(frames, K);
+    lifted.weights = Eigen::MatrixXd::Zero(frames, lifter.shapeCount());
     lifted.reprojectionPx.assign(static_cast<size_t>(frames), kNaN);
-    Eigen::Isometry3d none = Eigen::Isometry3d::Identity();
-    none.translation().setConstant(kNaN);
-    lifted.poses.assign(static_cast<size_t>(frames), none);
-    Pose previous = neutralPose;
-    Eigen::VectorXd w = zero;
-    bool previousHadFace = true;
+    lifted.poses.resize(static_cast<size_t>(frames));
+    LiftedFrame frame;
     for (int k = 0; k < frames; ++k) {
-        const Eigen::MatrixX2d obs = observed(k);
-        if (!hasFace(obs)) {
-            ++lifted.framesWithoutFace, previousHadFace = false;
+        auto got = lifter.lift(track.points.row(k), frame);
+        if (!got) return prefixed(got.error(), trackName + ": frame " + std::to_string(k) + ": ");
+        lifted.poses[static_cast<size_t>(k)] = frame.pose;
+        lifted.reprojectionPx[static_cast<size_t>(k)] = frame.reprojectionPx;
+        if (!*got) {
+            ++lifted.framesWithoutFace;
             continue;
         }
-        // From the previous frame's pose; after a frame without a face (a cut, the face
-        // back in view) also from a fresh guess, keeping the better.
-        std::vector<Pose> starts{previous};
-        if (!previousHadFace) starts.push_back(fitter.initialPose(obs));
-        Pose best;
-        Eigen::VectorXd bestW = w;
-        double bestError = std::numeric_limits<double>::infinity();
-        for (Pose pose : starts) {
-            Eigen::VectorXd wk = previousHadFace ? w : zero;
-            for (int it = 0; it < std::max(1, options.iterations); ++it) {
-                fitter.fitPose(obs, wk, true, pose);  // the rigid points: on all, the pose takes up some of the expression (docs/VIDEO.md)
-                if (K == 0) break;
-                if (auto solved = fitter.fitWeights(obs, pose, wk); !solved) return prefixed(solved.error(), trackName + ": frame " + std::to_string(k) + ": ");
-            }
-            if (K > 0) fitter.fitPose(obs, wk, true, pose);
-            const double e = fitter.error(obs, pose, wk, false);
-            if (e < bestError) bestError = e, best = pose, bestW = wk;
-        }
-        previous = best, w = bestW, previousHadFace = true;
-        lifted.reprojectionPx[static_cast<size_t>(k)] = bestError;
-        lifted.weights.row(k) = w.transpose();
-        Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-        pose.linear() = best.R, pose.translation() = best.t;
-        lifted.poses[static_cast<size_t>(k)] = pose;
-        for (int j = 0; j < m; ++j)  // the rig's landmark moved as the face moved
-            if (!std::isnan(obs(j, 0)))
-                lifted.markers.positions.block<1, 3>(k, 3 * j) = fitter.seenAtModelDepth(obs.row(j).transpose(), j, best, w).transpose() - fitter.offset(j);
+        lifted.weights.row(k) = frame.weights.transpose();
+        for (int j = 0; j < lifted.markers.markerCount(); ++j) lifted.markers.positions.block<1, 3>(k, 3 * j) = frame.markers.row(j);
     }
     return lifted;
 }

@@ -61,15 +61,19 @@ Outcome LiveSession::apply(const uint8_t* data, size_t size) {
         return Outcome::Malformed;
     }
     m_counts.skippedMessages += m_frame.skippedMessages;
-    if (m_anyApplied && m_frame.number < m_lastApplied) {
+    return applyFrame(m_frame);
+}
+
+Outcome LiveSession::applyFrame(const MarkerFrame& frame) {
+    if (m_anyApplied && frame.number < m_lastApplied) {
         ++m_counts.dropped;
         return Outcome::Late;
     }
-    if (m_anyApplied && m_frame.number == m_lastApplied) {
+    if (m_anyApplied && frame.number == m_lastApplied) {
         ++m_counts.duplicated;
         return Outcome::Duplicate;
     }
-    auto target = m_capture.apply(m_frame, m_target);
+    auto target = m_capture.apply(frame, m_target);
     if (target && !*target) {
         ++m_counts.waiting;
         return Outcome::WaitingForNeutral;
@@ -82,7 +86,7 @@ Outcome LiveSession::apply(const uint8_t* data, size_t size) {
     }
     ++m_counts.applied;
     m_anyApplied = true;
-    m_lastApplied = m_frame.number;
+    m_lastApplied = frame.number;
     return Outcome::Applied;
 }
 

@@ -22,13 +22,41 @@ bool lostTrack(const FaceLandmarks& now, const FaceLandmarks& before, int width,
 
 }  // namespace
 
+Result<LandmarkTracker> LandmarkTracker::create(const TrackingOptions& options) {
+    auto detector = FaceLandmarkDetector::create(options.modelPath);
+    if (!detector) return detector.error();
+    LandmarkTracker tracker;
+    tracker.m_detector = std::move(*detector);
+    tracker.m_verifyEvery = options.verifyEvery;
+    return tracker;
+}
+
+std::optional<FaceLandmarks> LandmarkTracker::next(const VideoFrame& frame) {
+    grayOf(frame.rgb.data(), frame.width, frame.height, m_gray);
+    std::optional<FaceLandmarks> points;
+    if (m_previous) {
+        points = m_detector->landmarks(m_gray, m_detector->boxAround(*m_previous));
+        if (lostTrack(*points, *m_previous, m_gray.width, m_gray.height) ||
+            (++m_sinceCheck >= m_verifyEvery && !m_detector->faceNear(m_gray, m_detector->boxAround(*points)))) {
+            points.reset();
+            m_sinceCheck = 0;
+        }
+    }
+    if (!points) {
+        points = m_detector->detect(m_gray);
+        ++m_detections, m_sinceCheck = 0;
+    }
+    m_previous = points;
+    return points;
+}
+
 Result<LandmarkTrack> trackVideo(const std::string& path, const TrackingOptions& options, TrackingReport* reportOut, const TrackedFrameSink& sink,
                                  const TrackingProgress& progress) {
     const auto started = std::chrono::steady_clock::now();
     auto source = VideoSource::open(path, options.folderRateHz);
     if (!source) return source.error();
-    auto detector = FaceLandmarkDetector::create(options.modelPath);
-    if (!detector) return detector.error();
+    auto tracker = LandmarkTracker::create(options);
+    if (!tracker) return tracker.error();
     TrackingReport report;
     report.description = (*source)->description();
     LandmarkTrack track;
@@ -37,28 +65,11 @@ Result<LandmarkTrack> trackVideo(const std::string& path, const TrackingOptions&
     track.fovDegrees = options.fovDegrees;
     std::vector<double> rows;  // frames x 136, grown as frames come
     VideoFrame frame;
-    GrayImage gray;
-    std::optional<FaceLandmarks> previous;
-    int sinceCheck = 0;
     for (;;) {
         auto got = (*source)->next(frame);
         if (!got) return got.error();
         if (!*got) break;
-        grayOf(frame.rgb.data(), frame.width, frame.height, gray);
-        std::optional<FaceLandmarks> points;
-        if (previous) {
-            points = (*detector)->landmarks(gray, (*detector)->boxAround(*previous));
-            if (lostTrack(*points, *previous, gray.width, gray.height) ||
-                (++sinceCheck >= options.verifyEvery && !(*detector)->faceNear(gray, (*detector)->boxAround(*points)))) {
-                points.reset();
-                sinceCheck = 0;
-            }
-        }
-        if (!points) {
-            points = (*detector)->detect(gray);
-            ++report.detections, sinceCheck = 0;
-        }
-        previous = points;
+        const std::optional<FaceLandmarks> points = tracker->next(frame);
         const size_t at = rows.size();
         rows.resize(at + 2 * kFaceLandmarkCount, std::numeric_limits<double>::quiet_NaN());
         if (points)
@@ -70,6 +81,7 @@ Result<LandmarkTrack> trackVideo(const std::string& path, const TrackingOptions&
             if (auto shown = sink(frame, points ? &*points : nullptr); !shown) return shown.error();
         if (progress) progress(report.frames, (*source)->frameCountHint());
     }
+    report.detections = tracker->detections();
     report.corruptPackets = (*source)->corruptPackets();
     if (report.frames == 0) return makeError(ErrorCode::InvalidInput, quote(path) + ": no frame could be decoded");
     if (report.withoutFace == report.frames)

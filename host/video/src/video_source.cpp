@@ -8,6 +8,7 @@
 
 extern "C" {
 #include <libavcodec/avcodec.h>
+#include <libavdevice/avdevice.h>
 #include <libavformat/avformat.h>
 #include <libavutil/log.h>
 #include <libswscale/swscale.h>
@@ -43,8 +44,14 @@ public:
     static Result<std::unique_ptr<Decoder>> open(const std::string& path) {
         av_log_set_level(AV_LOG_QUIET);  // FFmpeg's own messages may quote the file's bytes: ours say what went wrong
         std::unique_ptr<Decoder> d(new Decoder(path));
-        if (int r = avformat_open_input(&d->m_format, path.c_str(), nullptr, nullptr); r < 0)
-            return videoError(path, "not a video FFmpeg can open (" + avText(r) + ")");
+        const AVInputFormat* camera = nullptr;  // a V4L2 device, through libavdevice
+        if (isCameraPath(path)) {
+            avdevice_register_all();
+            camera = av_find_input_format("video4linux2");
+            if (!camera) return videoError(path, "this FFmpeg has no V4L2 input");
+        }
+        if (int r = avformat_open_input(&d->m_format, path.c_str(), camera, nullptr); r < 0)
+            return videoError(path, camera ? "the camera cannot be opened (" + avText(r) + ")" : "not a video FFmpeg can open (" + avText(r) + ")");
         if (int r = avformat_find_stream_info(d->m_format, nullptr); r < 0) return videoError(path, "its streams cannot be read (" + avText(r) + ")");
         const AVCodec* codec = nullptr;
         d->m_stream = av_find_best_stream(d->m_format, AVMEDIA_TYPE_VIDEO, -1, -1, &codec, 0);
@@ -209,6 +216,8 @@ private:
 };
 
 }  // namespace
+
+bool isCameraPath(const std::string& path) { return path.rfind("/dev/video", 0) == 0; }
 
 bool isVideoPath(const std::string& path) {
     std::error_code ec;

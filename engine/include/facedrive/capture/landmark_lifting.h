@@ -12,6 +12,7 @@
 /// lifts to the rig's rest landmarks, and the result is a capture already in the rig's space
 /// (for the capture plan: no stabilisation, no retargeting, the rig's units).
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -58,6 +59,49 @@ struct LiftedTake {
     int neutralFrame = 0;
     int framesWithoutFace = 0;
     double fovDegrees = 0.0;  ///< the field of view used
+};
+
+/// One frame lifted.
+struct LiftedFrame {
+    Eigen::MatrixX3d markers;   ///< the lifter's labels() x 3, rig units (NaN: not seen, or left out)
+    Eigen::Isometry3d pose;     ///< camera <- head (NaN translation: no face)
+    Eigen::VectorXd weights;    ///< the weights solved (empty without a basis)
+    double reprojectionPx = 0;  ///< RMS pixels between the model's landmarks and the tracked ones (NaN: no face)
+};
+
+/// The lifting frame by frame, causally (what `live --video` runs, and liftLandmarks over a
+/// whole track): each frame from the previous one's pose and weights.
+class LandmarkLifter {
+public:
+    /// For a track whose points are named `pointLabels`, in images of `width` x `height`
+    /// (`trackFov`: the track's field of view, 0: not known). Errors as liftLandmarks'.
+    static Result<LandmarkLifter> create(const RigRuntime& rig, const std::vector<std::string>& pointLabels, int width, int height, double trackFov,
+                                         const LiftOptions& options, const std::string& trackName);
+    LandmarkLifter(LandmarkLifter&&) noexcept;
+    LandmarkLifter& operator=(LandmarkLifter&&) noexcept;
+    ~LandmarkLifter();
+
+    /// The lifted features' names: the track's points that are features, then those left out.
+    const std::vector<std::string>& labels() const { return m_labels; }
+    double fovDegrees() const { return m_fov; }
+    int shapeCount() const;
+    /// Whether one frame's points (2 per track point, pixels, NaN where lost) show a face.
+    bool hasFace(const Eigen::Ref<const Eigen::RowVectorXd>& points) const;
+    /// Takes this frame (it has a face) as the neutral one.
+    void setNeutral(const Eigen::Ref<const Eigen::RowVectorXd>& points);
+    bool hasNeutral() const;
+    /// One frame into `out`; false when it shows no face. The first frame with a face is the
+    /// neutral one unless setNeutral chose another.
+    Result<bool> lift(const Eigen::Ref<const Eigen::RowVectorXd>& points, LiftedFrame& out);
+
+private:
+    struct State;
+    LandmarkLifter();
+    Eigen::MatrixX2d observed(const Eigen::Ref<const Eigen::RowVectorXd>& points) const;
+    std::unique_ptr<State> m_state;
+    std::vector<std::string> m_labels;
+    double m_fov = 0.0;
+    int m_lifted = 0;  // the features lifted (the first of m_labels)
 };
 
 /// Lifts `track` onto `rig`, whose features named like the track's points (a rig made from

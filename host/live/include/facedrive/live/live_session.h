@@ -55,6 +55,11 @@ public:
             take(*next);
         }
     }
+    /// A frame already decoded (a video's lifted landmarks): as accept() after decoding.
+    Outcome acceptFrame(const MarkerFrame& frame) {
+        ++m_counts.received;
+        return applyFrame(frame);
+    }
     /// The inbox's next datagram through accept(); nothing when the inbox is empty.
     std::optional<Outcome> acceptNext() {
         if (m_inboxNext >= m_inboxCount) return std::nullopt;
@@ -76,6 +81,8 @@ public:
 private:
     /// accept() of a datagram already counted as received.
     Outcome apply(const uint8_t* data, size_t size);
+    /// A decoded frame, counted as received: late, duplicate, waiting, rejected or applied.
+    Outcome applyFrame(const MarkerFrame& frame);
     /// One datagram of receive()'s, counted as received.
     void take(std::span<const uint8_t> datagram);
     /// Behind: `datagram` kept in slot 0 if it is a frame newer than the one there.

@@ -6,6 +6,8 @@
 /// face gets missing samples, not an error.
 
 #include <functional>
+#include <memory>
+#include <optional>
 #include <string>
 
 #include <facedrive/capture/landmark_track.h>
@@ -32,6 +34,22 @@ struct TrackingReport {
 using TrackedFrameSink = std::function<Result<void>(const VideoFrame&, const FaceLandmarks*)>;
 /// Frames done and the total expected (0: unknown).
 using TrackingProgress = std::function<void(int done, long total)>;
+
+/// The tracking frame by frame (what trackVideo runs, and `live --video`).
+class LandmarkTracker {
+public:
+    static Result<LandmarkTracker> create(const TrackingOptions& options);
+    /// This frame's 68 landmarks; nullopt where it shows no face.
+    std::optional<FaceLandmarks> next(const VideoFrame& frame);
+    int detections() const { return m_detections; }
+
+private:
+    std::unique_ptr<FaceLandmarkDetector> m_detector;
+    int m_verifyEvery = 15;
+    GrayImage m_gray;
+    std::optional<FaceLandmarks> m_previous;
+    int m_sinceCheck = 0, m_detections = 0;
+};
 
 /// Tracks the video (file or folder of images) at `path`. Fails naming it when it cannot be
 /// decoded, has no frames, or no frame has a face.

@@ -31,6 +31,9 @@ struct VideoFrame {
 /// from marker captures.
 bool isVideoPath(const std::string& path);
 
+/// Whether `path` names a V4L2 camera (/dev/videoN), which VideoSource::open reads live.
+bool isCameraPath(const std::string& path);
+
 class VideoSource {
 public:
     /// Opens `path`: fails naming it when it is no video (or an empty folder), has no video
