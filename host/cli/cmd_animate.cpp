@@ -46,13 +46,19 @@ std::string blendshapesText(const PlannedTake& take, const RigRuntime& rig) {
     if (!usesBlendshapes(take.solve.method)) return "";
     std::string text = "  shapes:     " + std::to_string(rig.blendshapes.shapeCount());
     if (take.solve.method == DeformationMethod::BlendshapesOnly) return text + ", their weights alone\n";
-    char line[64];
-    std::snprintf(line, sizeof line, ", strength %g", take.solve.blendshapes.strength);
+    char line[160];
+    std::snprintf(line, sizeof line, ", strength %g, L2 %g, L1 %g", take.solve.blendshapes.strength, take.solve.blendshapes.l2, take.solve.blendshapes.l1);
     text += line;
-    if (take.strength) {
-        text += " (cross-validated: markers left out of " + std::to_string(take.strength->frames) + " frames; RMS error";
-        for (const auto& [strength, error] : take.strength->errors) std::snprintf(line, sizeof line, " %g at %g", error, strength), text += line;
-        text += ")";
+    if (const auto& chosen = take.strength; chosen && !chosen->errors.empty()) {
+        // The chosen pair's error against the defaults' (the strongest prior, the regularisers as given).
+        double error = 0, defaults = 0;
+        for (const auto& c : chosen->errors) {
+            if (c.strength == chosen->strength && c.regularisation == chosen->regularisation) error = c.error;
+            if (c.regularisation == 1.0) defaults = c.error;  // the last at scale 1: the largest strength
+        }
+        std::snprintf(line, sizeof line, " (cross-validated: markers left out of %d frames, RMS error %.4g; %.4g with the regularisers as given at strength 1)",
+                      chosen->frames, error, defaults);
+        text += line;
     }
     return text + "\n";
 }

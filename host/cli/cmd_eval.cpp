@@ -126,16 +126,16 @@ int runEval(const EvalArgs& args) {
         std::vector<std::vector<float>> predicted;
         FrameSolveOptions solve = take->solve;
         solve.method = method;
-        std::optional<BlendStrengthChoice> strength;  // as a take of this method chooses it
-        if (method == DeformationMethod::Blendshapes) {
-            if (plan->options().blendStrength) {
-                solve.blendshapes.strength = *plan->options().blendStrength;
-            } else {
-                auto chosen = chooseBlendStrength(*rig, *frames, solve);
-                if (!chosen) return reportError(chosen.error());
-                solve.blendshapes.strength = chosen->strength;
-                strength = std::move(*chosen);
-            }
+        solve.blendshapes = plan->options().solve.blendshapes;  // as given: the take's choice was for its own method
+        std::optional<BlendStrengthChoice> strength;            // as a take of this method chooses it
+        const std::optional<double> given = plan->options().blendStrength;
+        if (given) solve.blendshapes.strength = *given;
+        const BlendChoiceOptions choose{!given && method == DeformationMethod::Blendshapes, plan->options().chooseRegularisers};
+        if (usesBlendshapes(method) && (choose.strength || choose.regularisers)) {
+            auto chosen = chooseBlendStrength(*rig, *frames, solve, choose);
+            if (!chosen) return reportError(chosen.error());
+            solve = chosen->applied(solve);
+            strength = std::move(*chosen);
         }
         FrameSolver solver(*rig, solve);
         auto stats = evaluateAnimation(solver, evaluator, *frames, [&](const std::vector<float>& p) { predicted.push_back(p); });
@@ -169,7 +169,8 @@ int runEval(const EvalArgs& args) {
                 methodName(method), alphaText, stats->frames, r.all.vertices, r.moving.vertices, r.all.unexplainedMotion, r.all.meanError, r.all.p95Error,
                 r.all.maxError, r.moving.unexplainedMotion, r.moving.meanError, r.moving.p95Error, r.moving.maxError,
                 jsonString(rig->features[order[0]].name).c_str());
-            if (usesBlendshapes(method)) std::printf(",\"blend_strength\":%g", solve.blendshapes.strength);
+            if (usesBlendshapes(method))
+                std::printf(",\"blend_strength\":%g,\"blend_regularisation\":%g", solve.blendshapes.strength, strength ? strength->regularisation : 1.0);
             if (w) {
                 std::printf(",\"weights_rms\":%.6f,\"weights_unexplained\":%.6f,\"weights_rms_per_shape\":{", w->rms, w->unexplained);
                 for (size_t k = 0; k < w->perShape.size(); ++k)

@@ -58,11 +58,17 @@ void addDeformationOptions(CLI::App* app, DeformationArgs& a) {
         ->check(CLI::NonNegativeNumber)
         ->capture_default_str();
     optionGroup(app, help::kBlendshapes);
-    app->add_option("--blendshape-l2", a.blendshapes.l2, "Blendshape weights: ridge strength (a fraction of the basis's scale)")
+    const auto given = [&a](const std::string&) { a.regularisersGiven = true; };
+    app->add_option("--blendshape-l2", a.blendshapes.l2,
+                    "Blendshape weights: ridge strength (a fraction of the basis's scale); default: this times 0, 0.1, 1 or 10, chosen per take by leaving "
+                    "markers out")
         ->check(CLI::NonNegativeNumber)
+        ->each(given)
         ->capture_default_str();
-    app->add_option("--blendshape-l1", a.blendshapes.l1, "Blendshape weights: sparsity strength (shapes the markers do not call for stay at 0)")
+    app->add_option("--blendshape-l1", a.blendshapes.l1,
+                    "Blendshape weights: sparsity strength (shapes the markers do not call for stay at 0); default: chosen per take with --blendshape-l2")
         ->check(CLI::NonNegativeNumber)
+        ->each(given)
         ->capture_default_str();
     app->add_option("--blendshape-temporal", a.blendshapes.temporal, "Blendshape weights: pull towards the previous frame's")
         ->check(CLI::NonNegativeNumber)
@@ -113,6 +119,7 @@ CapturePlanOptions capturePlanOptions(const DeformationArgs& a) {
     o.retarget.radius = *parseRetargetRadius(a.retargetRadius);
     o.solve.blendshapes = a.blendshapes;
     if (a.blendshapeStrength >= 0) o.blendStrength = a.blendshapeStrength;
+    o.chooseRegularisers = !a.regularisersGiven;
     o.solve.blendshapes.solver =
         a.blendshapeSolver == "gauss-seidel" ? BlendshapeSolveOptions::Solver::ProjectedGaussSeidel : BlendshapeSolveOptions::Solver::ActiveSet;
     return o;

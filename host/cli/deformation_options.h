@@ -31,6 +31,7 @@ struct DeformationArgs {
     CleaningArgs clean;
     std::string mocapUnits;              ///< empty: the capture file's units, else the rig's
     BlendshapeSolveOptions blendshapes;  ///< --blendshape-l2, -l1, -temporal, -symmetry
+    bool regularisersGiven = false;      ///< --blendshape-l2 or -l1 given: not cross-validated
     std::string blendshapeSolver = "active-set";
     double blendshapeStrength = -1.0;          ///< < 0: cross-validated per take
     std::vector<std::string> precomputeGiven;  ///< the precompute options given on the command line

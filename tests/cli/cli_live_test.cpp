@@ -158,20 +158,22 @@ TEST_F(CliLive, StreamedWithoutLossTheRecordingEqualsAnimate) {
 
 // A clean, fast take (facecap_dev's: noiseless skin at 30 Hz, a jaw that opens 24 mm in a
 // frame, skin that keeps exactly still while its neighbours move): live with its default
-// cleaning finds nothing and records what animate with its default cleaning writes.
+// cleaning finds nothing and records what animate with its default cleaning writes. (Both
+// unstabilised: animate sees that this head does not move, live cannot know it will not.)
 TEST(CliLiveCleaning, ACleanFastTakeRecordsWhatAnimateWrites) {
     const std::string data = std::string(FACEDRIVE_SHARED_DATA) + "/facecap_dev";
     if (!fs::exists(data + "/markers.csv")) GTEST_SKIP() << "no shared data";
     const std::string dir = makeTempDir("live_clean_fast_take");
     const std::string rig = " --rig " + data + "/rig.json", take = data + "/markers.csv";
-    const auto animate = runFacedrive("animate" + rig + " --mocap " + take + " --out " + dir + "/animate.pc2 --quiet");
+    const auto animate = runFacedrive("animate" + rig + " --mocap " + take + " --out " + dir + "/animate.pc2 --quiet --stabilize none");
     ASSERT_EQ(animate.exitCode, 0) << animate.output;
     const uint16_t port = freePort();
     ASSERT_NE(port, 0);
     const std::string url = "udp://127.0.0.1:" + std::to_string(port);
     CliRun live, stream;
-    std::thread listening(
-        [&] { live = runFacedrive("live" + rig + " --listen " + url + " --out " + dir + "/live.pc2 --json --frames 335 --timeout 60 --rate 30"); });
+    std::thread listening([&] {
+        live = runFacedrive("live" + rig + " --listen " + url + " --out " + dir + "/live.pc2 --json --frames 335 --timeout 60 --rate 30 --stabilize none");
+    });
     EXPECT_TRUE(waitUntilBound(port)) << "live never listened on " << url;
     stream = runFacedrive("stream " + take + " --to " + url + " --rate 300");
     listening.join();
@@ -462,7 +464,8 @@ int collectFrame(const char*, const char*, lo_arg** argv, int, lo_message, void*
 
 // A rig with blendshapes (four poses of animate's own output, as an OBJ folder): live
 // defaults to the blendshapes method, sends every applied frame's weights over OSC, and
-// they, like the recording, equal animate's at the same strength. The markers cross the
+// they, like the recording, equal animate's at the same strength and regularisers (live
+// has no take to choose them by). The markers cross the
 // wire as float32, and four poses of one performance are nearly collinear: the weights
 // move by up to 7e-5 for that (measured), the vertices by less than 1e-5 of the size.
 TEST_F(CliLive, TheWeightsOfEveryFrameAreSentAndEqualAnimates) {
@@ -471,7 +474,7 @@ TEST_F(CliLive, TheWeightsOfEveryFrameAreSentAndEqualAnimates) {
     rig["blendshapes"] = "shapes";
     writeText(dir + "/rig_shapes.json", rig.dump());
     const std::string rigShapes = " --rig " + dir + "/rig_shapes.json";
-    const auto animate = runFacedrive("animate" + rigShapes + " --mocap " + dir + "/capture.csv --blendshape-strength 1 --out " + dir +
+    const auto animate = runFacedrive("animate" + rigShapes + " --mocap " + dir + "/capture.csv --blendshape-strength 1 --blendshape-l2 0.01 --out " + dir +
                                       "/shapes.pc2 --weights-out " + dir + "/weights.csv --json --quiet" + kUncleaned);
     ASSERT_EQ(animate.exitCode, 0) << animate.output;
     EXPECT_NE(animate.output.find("\"method\":\"blendshapes\""), std::string::npos) << animate.output;  // the default with a basis

@@ -49,6 +49,7 @@ CapturePlanOptions planOptions(const toolkit::DemoFace& face, DeformationMethod 
     o.maxGapFrames = 0;
     o.solve = {method, 0.5};
     o.blendStrength = 1.0;  // live's: no cross-validation in the offline take (it would cache the lost marker's set)
+    o.chooseRegularisers = false;
     // The cleaner runs every frame (and must not allocate) but changes nothing: squeezed
     // into 60 frames, the demo blinks in about three, which repair would rightly leave out
     // (each a new set of present features).

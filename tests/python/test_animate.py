@@ -51,7 +51,8 @@ def test_blendshape_weights_equal_the_command_lines(demo, shapes_rig, tmp_path):
 @pytest.mark.parametrize("method", ["biharmonic", "hybrid", "blendshapes-only"])
 def test_frame_by_frame_equals_the_whole_take(demo, shapes_rig, method):
     rig = facedrive.load_rig(shapes_rig)
-    take = facedrive.animate(rig, demo / "capture.csv", method=method, blendshape_strength=1.0)
+    # The Animator solves with the default options: the take too, nothing chosen by the take.
+    take = facedrive.animate(rig, demo / "capture.csv", method=method, blendshape_strength=1.0, blendshape_l2=0.01, blendshape_l1=0.002)
     animator = facedrive.Animator(rig, method=method)
     for k in range(FRAMES):
         np.testing.assert_array_equal(animator.evaluate(take.features[k]), take.positions[k], err_msg=f"frame {k}")

@@ -45,7 +45,7 @@ std::optional<RetargetRadius> parseRetargetRadius(const std::string& name) {
 }
 
 Result<StabilizationChoice> chooseStabilizers(const StabilizationOptions& options, const std::vector<std::string>& rigList, const MarkerSet& capture,
-                                              const std::string& captureName, const std::string& captureUnits) {
+                                              const std::string& captureName, const std::string& captureUnits, int neutralFrame) {
     using Mode = StabilizationOptions::Mode;
     StabilizationChoice choice;
     if (options.mode == Mode::None) {
@@ -82,6 +82,21 @@ Result<StabilizationChoice> chooseStabilizers(const StabilizationOptions& option
         }
     }
     for (int m : choice.markers) choice.labels.push_back(capture.labels[m]);
+    // By default the head is taken out only where the take shows it moving: markers that
+    // are not truly rigid (a synthetic take's skin, a real one's least moving) would
+    // otherwise move the whole face by their expressions.
+    if (options.mode == Mode::RigListElseAuto) {
+        const HeadMotion head = measureHeadMotion(capture, choice.markers, neutralFrame);
+        if (head.frames > 0 && !head.moves()) {
+            const double mm = *metresPerUnit(captureUnits) * 1000;
+            char why[256];
+            std::snprintf(why, sizeof why,
+                          "off: the head does not move in this take (its stabilisation markers, %s, move %.3g mm rigidly at most, %.3g mm with the face)",
+                          choice.how.c_str(), head.rigidMax * mm, head.residualP90 * mm);
+            choice = {};
+            choice.how = why;
+        }
+    }
     return choice;
 }
 
@@ -173,7 +188,7 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
 
     auto match = matchMarkersToFeatures(rig, capture, captureName, &out.unmatched);
     if (!match) return makeOptionError(match.error().code, "labelMap", match.error().message);
-    auto stabilization = chooseStabilizers(o.stabilize, m_rigFile->stabilize, capture, captureName, out.captureUnits.units);
+    auto stabilization = chooseStabilizers(o.stabilize, m_rigFile->stabilize, capture, captureName, out.captureUnits.units, o.neutralFrame);
     if (!stabilization) return stabilization.error();
     out.stabilization = std::move(*stabilization);
     if (!out.stabilization.warning.empty()) out.notices.push_back({out.stabilization.warning + "; not stabilised", "stabilize"});
@@ -219,15 +234,13 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
     }
     out.limits = {o.maxDisplacement * size, o.strict};
     out.solve = o.solve;
-    if (o.solve.method == DeformationMethod::Blendshapes) {
-        if (o.blendStrength) {
-            out.solve.blendshapes.strength = *o.blendStrength;
-        } else {
-            auto chosen = chooseBlendStrength(rig, out.frames, o.solve);
-            if (!chosen) return prefixed(chosen.error(), captureName + ": choosing the blendshapes' strength: ");
-            out.solve.blendshapes.strength = chosen->strength;
-            out.strength = std::move(*chosen);
-        }
+    if (o.blendStrength) out.solve.blendshapes.strength = *o.blendStrength;
+    const BlendChoiceOptions choose{!o.blendStrength && o.solve.method == DeformationMethod::Blendshapes, o.chooseRegularisers};
+    if (usesBlendshapes(o.solve.method) && (choose.strength || choose.regularisers)) {
+        auto chosen = chooseBlendStrength(rig, out.frames, out.solve, choose);
+        if (!chosen) return prefixed(chosen.error(), captureName + ": choosing the blendshapes' strength: ");
+        out.solve = chosen->applied(out.solve);
+        out.strength = std::move(*chosen);
     }
     out.rateHz = capture.rateHz;
     if (o.resampleHz > 0) {

@@ -5,6 +5,8 @@
 #include <cstdio>
 #include <limits>
 
+#include <facedrive/numerics/rigid_alignment.h>
+
 namespace fd {
 namespace {
 
@@ -114,6 +116,40 @@ Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOption
     std::sort(set.markers.begin(), set.markers.end());
     set.spread = search.spreadOf(members);
     return set;
+}
+
+bool HeadMotion::moves() const { return rigidMax > kHeadMotionOverResidual * residualP90; }
+
+HeadMotion measureHeadMotion(const MarkerSet& capture, const std::vector<int>& markers, int reference) {
+    HeadMotion motion;
+    if (reference < 0 || reference >= capture.frameCount()) return motion;
+    std::vector<double> left;
+    std::vector<int> seen;
+    for (int k = 0; k < capture.frameCount(); ++k) {
+        seen.clear();
+        for (int m : markers)
+            if (!capture.missing(k, m) && !capture.missing(reference, m)) seen.push_back(m);
+        if (seen.size() < 3) continue;
+        Eigen::MatrixX3d from(seen.size(), 3), to(seen.size(), 3);
+        for (size_t i = 0; i < seen.size(); ++i)
+            from.row(i) = capture.positions.block<1, 3>(reference, 3 * seen[i]), to.row(i) = capture.positions.block<1, 3>(k, 3 * seen[i]);
+        auto fit = kabsch(from, to);
+        if (!fit) continue;  // degenerate (collinear) in this frame
+        double rigid = 0, rest = 0;
+        for (Eigen::Index i = 0; i < from.rows(); ++i) {
+            const Eigen::RowVector3d placed = fit->apply(from.row(i));
+            rigid += (placed - from.row(i)).squaredNorm(), rest += (to.row(i) - placed).squaredNorm();
+        }
+        motion.rigidMax = std::max(motion.rigidMax, std::sqrt(rigid / from.rows()));
+        left.push_back(std::sqrt(rest / from.rows()));
+    }
+    motion.frames = static_cast<int>(left.size());
+    if (!left.empty()) {
+        const auto at = left.begin() + static_cast<long>(0.9 * static_cast<double>(left.size() - 1));
+        std::nth_element(left.begin(), at, left.end());
+        motion.residualP90 = *at;
+    }
+    return motion;
 }
 
 }  // namespace fd

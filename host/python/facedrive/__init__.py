@@ -361,7 +361,7 @@ def animate(rig: Union[Rig, PathLike], mocap: PathLike, *, out: Optional[PathLik
             max_gap: int = 10, stabilize: Union[None, str, Sequence[str]] = None, rigid_tolerance_mm: float = 2.0,
             retarget: str = "spatial", retarget_radius: str = "centre", max_jump: float = 0.1,
             max_displacement: float = 0.25, strict: bool = False, blendshape_strength: Optional[float] = None,
-            blendshape_l2: float = 0.01, blendshape_l1: float = 0.002, blendshape_temporal: float = 0.0,
+            blendshape_l2: Optional[float] = None, blendshape_l1: Optional[float] = None, blendshape_temporal: float = 0.0,
             blendshape_symmetry: float = 0.0, clean: str = "repair", clean_spike: float = 2.0,
             clean_jump: float = 5.0, fov: Optional[float] = None, jaw_line: str = "exclude") -> Animation:
     """Animates the whole capture `mocap` on `rig` as `facedrive animate` does, with the
@@ -373,7 +373,9 @@ def animate(rig: Union[Rig, PathLike], mocap: PathLike, *, out: Optional[PathLik
     turning the Vulkan validation layer on (its messages in validation_messages). `mocap`
     may be a video or a landmark file (`track`) on a rig made for videos (`rig(video=...)`):
     `fov` its camera's vertical field of view in degrees (None: the landmark file's, else
-    45, a webcam's), `jaw_line` "exclude" (default) or "fixed"."""
+    45, a webcam's), `jaw_line` "exclude" (default) or "fixed". `blendshape_l2` and
+    `blendshape_l1` None (default): the defaults scaled as the take's cross-validation
+    chooses, as the command line does without --blendshape-l2/-l1."""
     d = _facedrive.animate(_rig_handle(rig), _path(mocap), out=_path(out), weights_out=_path(weights_out),
                            method=method or "", alpha=-1.0 if alpha is None else alpha, backend=backend,
                            validation=validation, label_map=dict(label_map or {}), mocap_units=mocap_units or "",

@@ -69,6 +69,7 @@ struct AnimateArgs {
     bool strict = false;
     std::optional<double> blendshapeStrength;
     BlendshapeSolveOptions blendshapes;
+    bool chooseRegularisers = true;  // neither blendshape_l2 nor blendshape_l1 given
     std::string clean = "repair";
     double cleanSpikeMm = CleaningOptions{}.spikeMm, cleanJumpMm = CleaningOptions{}.jumpMm;
     double fov = 0.0;                                      // a video's camera (0: the landmark file's, else a webcam's)
@@ -123,6 +124,7 @@ py::dict animate(const RigHandle& rig, const std::string& mocap, const AnimateAr
     options.solve.alpha = a.alpha >= 0 ? a.alpha : rig.file().alpha.value_or(0.5);
     options.solve.blendshapes = a.blendshapes;
     options.blendStrength = a.blendshapeStrength;
+    options.chooseRegularisers = a.chooseRegularisers;
     const auto cleaning = parseCleaningMode(a.clean);
     if (!cleaning) throw FacedriveError("clean: " + a.clean + " is not a cleaning (repair, report or none)");
     options.clean.mode = *cleaning, options.clean.spikeMm = a.cleanSpikeMm, options.clean.jumpMm = a.cleanJumpMm;
@@ -286,14 +288,17 @@ void bindAnimation(py::module_& m) {
         [](const RigHandle& rig, const std::string& mocap, const std::string& out, const std::string& weightsOut, const std::string& method, double alpha,
            const std::string& backend, bool validation, const std::map<std::string, std::string>& labelMap, const std::string& mocapUnits, int neutralFrame,
            int smooth, double fps, int maxGap, const std::string& stabilize, double rigidToleranceMm, const std::string& retarget,
-           const std::string& retargetRadius, double maxJump, double maxDisplacement, bool strict, std::optional<double> blendshapeStrength, double l2,
-           double l1, double temporal, double symmetry, const std::string& clean, double cleanSpike, double cleanJump, double fov, const std::string& jawLine) {
+           const std::string& retargetRadius, double maxJump, double maxDisplacement, bool strict, std::optional<double> blendshapeStrength,
+           std::optional<double> l2, std::optional<double> l1, double temporal, double symmetry, const std::string& clean, double cleanSpike, double cleanJump,
+           double fov, const std::string& jawLine) {
             AnimateArgs a;
             a.out = out, a.weightsOut = weightsOut, a.method = method, a.alpha = alpha, a.backend = backend, a.validation = validation;
             a.labelMap = labelMap, a.mocapUnits = mocapUnits, a.neutralFrame = neutralFrame, a.smooth = smooth, a.fps = fps, a.maxGap = maxGap;
             a.stabilize = stabilize, a.rigidToleranceMm = rigidToleranceMm, a.retarget = retarget, a.retargetRadius = retargetRadius;
             a.maxJump = maxJump, a.maxDisplacement = maxDisplacement, a.strict = strict, a.blendshapeStrength = blendshapeStrength;
-            a.blendshapes.l2 = l2, a.blendshapes.l1 = l1, a.blendshapes.temporal = temporal, a.blendshapes.symmetry = symmetry;
+            a.chooseRegularisers = !l2 && !l1;
+            a.blendshapes.l2 = l2.value_or(a.blendshapes.l2), a.blendshapes.l1 = l1.value_or(a.blendshapes.l1);
+            a.blendshapes.temporal = temporal, a.blendshapes.symmetry = symmetry;
             a.clean = clean, a.cleanSpikeMm = cleanSpike, a.cleanJumpMm = cleanJump;
             const auto contour = parseContourLandmarks(jawLine);
             if (!contour) throw FacedriveError("jaw_line: " + jawLine + " is neither exclude nor fixed");
@@ -304,8 +309,8 @@ void bindAnimation(py::module_& m) {
         py::arg("backend") = "cpu", py::arg("validation") = false, py::arg("label_map") = std::map<std::string, std::string>{}, py::arg("mocap_units") = "",
         py::arg("neutral_frame") = 0, py::arg("smooth") = 0, py::arg("fps") = 0.0, py::arg("max_gap") = 10, py::arg("stabilize") = "",
         py::arg("rigid_tolerance_mm") = 2.0, py::arg("retarget") = "spatial", py::arg("retarget_radius") = "centre", py::arg("max_jump") = 0.1,
-        py::arg("max_displacement") = 0.25, py::arg("strict") = false, py::arg("blendshape_strength") = py::none(), py::arg("blendshape_l2") = 0.01,
-        py::arg("blendshape_l1") = 0.002, py::arg("blendshape_temporal") = 0.0, py::arg("blendshape_symmetry") = 0.0, py::arg("clean") = "repair",
+        py::arg("max_displacement") = 0.25, py::arg("strict") = false, py::arg("blendshape_strength") = py::none(), py::arg("blendshape_l2") = py::none(),
+        py::arg("blendshape_l1") = py::none(), py::arg("blendshape_temporal") = 0.0, py::arg("blendshape_symmetry") = 0.0, py::arg("clean") = "repair",
         py::arg("clean_spike") = CleaningOptions{}.spikeMm, py::arg("clean_jump") = CleaningOptions{}.jumpMm, py::arg("fov") = 0.0,
         py::arg("jaw_line") = "exclude",
         "Animates a whole capture (markers, a video or a landmark file) as `facedrive animate` does (and writes `out` and `weights_out` as it does)");

@@ -1,6 +1,10 @@
 // Finding the markers that move with the skull.
 #include <facedrive/capture/rigid_markers.h>
 
+#include <facedrive/capture/capture_plan.h>
+#include <facedrive/capture/mocap_reader.h>
+#include <facedrive/io/rig_file.h>
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -45,6 +49,40 @@ TEST(RigidMarkers, NoRigidTripleIsAnErrorThatSaysWhatToDo) {
     ASSERT_FALSE(set.ok());
     EXPECT_NE(set.error().message.find("drift.csv: no three markers keep their distances within 1"), std::string::npos) << set.error().message;
     EXPECT_EQ(set.error().option, "stabilize");  // the option to change: the command line says --stabilize
+}
+
+// The head's motion against what the stabilisation markers do on their own: facecap_dev's
+// performance head-local (its rig's four stabilisers move with the face, 0.29 mm at most)
+// and the same performance with the recorded head motion (11 degrees, 3.6 cm).
+TEST(HeadMotion, AStillHeadDoesNotMoveAndAMovingOneDoes) {
+    const std::string dir = std::string(FACEDRIVE_SHARED_DATA) + "/facecap_dev/";
+    auto still = readMocap(dir + "markers.csv"), posed = readMocap(dir + "markers_posed.csv");
+    auto rig = readRigFile(dir + "rig.json");
+    if (!still || !posed || !rig) GTEST_SKIP() << "no shared data";
+    const auto columns = [&](const MarkerSet& take) {
+        std::vector<int> out;
+        for (const auto& label : rig->stabilize) out.push_back(take.markerIndex(label));
+        return out;
+    };
+    const HeadMotion stillHead = measureHeadMotion(*still, columns(*still), 0), movingHead = measureHeadMotion(*posed, columns(*posed), 0);
+    EXPECT_EQ(stillHead.frames, still->frameCount());
+    EXPECT_FALSE(stillHead.moves()) << stillHead.rigidMax << " rigidly, " << stillHead.residualP90 << " apart";
+    EXPECT_TRUE(movingHead.moves()) << movingHead.rigidMax << " rigidly, " << movingHead.residualP90 << " apart";
+    EXPECT_NEAR(movingHead.residualP90, stillHead.residualP90, 1e-3);  // the same expressions, whatever the head does
+    // So by default the still take is left as captured, the moving one stabilised; named
+    // markers are the user's call.
+    auto choice = chooseStabilizers({}, rig->stabilize, *still, "markers.csv", "cm");
+    ASSERT_TRUE(choice.ok());
+    EXPECT_TRUE(choice->markers.empty()) << choice->text();
+    EXPECT_NE(choice->how.find("the head does not move"), std::string::npos) << choice->how;
+    choice = chooseStabilizers({}, rig->stabilize, *posed, "markers_posed.csv", "cm");
+    ASSERT_TRUE(choice.ok());
+    EXPECT_EQ(choice->markers.size(), 4u);
+    StabilizationOptions named;
+    named.mode = StabilizationOptions::Mode::Labels, named.labels = rig->stabilize;
+    choice = chooseStabilizers(named, {}, *still, "markers.csv", "cm");
+    ASSERT_TRUE(choice.ok());
+    EXPECT_EQ(choice->markers.size(), 4u);
 }
 
 }  // namespace

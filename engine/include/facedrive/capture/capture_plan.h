@@ -48,9 +48,11 @@ struct StabilizationChoice {
 };
 
 /// Chooses the stabilisation markers of `capture` (whose units are `captureUnits`): fails
-/// on a label that is not a marker of it, and when an explicit Auto finds no rigid set.
+/// on a label that is not a marker of it, and when an explicit Auto finds no rigid set. By
+/// default (RigListElseAuto) none where the chosen markers show no head motion beyond their
+/// own (facedrive/capture/rigid_markers.h, HeadMotion), measured from `neutralFrame`.
 Result<StabilizationChoice> chooseStabilizers(const StabilizationOptions& options, const std::vector<std::string>& rigList, const MarkerSet& capture,
-                                              const std::string& captureName, const std::string& captureUnits);
+                                              const std::string& captureName, const std::string& captureUnits, int neutralFrame = 0);
 
 /// The units a capture is read in, and how they were decided.
 struct CaptureUnits {
@@ -90,6 +92,10 @@ struct CapturePlanOptions {
     /// take chooses it by cross-validation (facedrive/capture/blend_strength.h), a live
     /// stream takes 1.
     std::optional<double> blendStrength;
+    /// The blendshape methods: scale the solve's L2 and L1 terms by the factor the take's
+    /// cross-validation chooses (0 for markers that determine the weights exactly); false:
+    /// as given.
+    bool chooseRegularisers = true;
 };
 
 /// A note for the user about the take, and the option that would change it (may be empty).
@@ -111,7 +117,7 @@ struct PlannedTake {
     PlausibilityLimits limits;                    ///< for evaluating the frames (maxDisplacement in rig units, strict)
     std::vector<CaptureNotice> notices;           ///< the reader's warnings, unmatched markers, long gaps, jumps, stabilisation
     FrameSolveOptions solve;                      ///< the solve this take's frames take (the plan's, its blend strength decided)
-    std::optional<BlendStrengthChoice> strength;  ///< blendshapes: how the strength was cross-validated
+    std::optional<BlendStrengthChoice> strength;  ///< the blendshape methods: how the strength and the regularisers were cross-validated
 };
 
 /// A rig, its file's contents and a CapturePlanOptions: what any capture of this rig goes

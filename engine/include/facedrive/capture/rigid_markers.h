@@ -33,4 +33,23 @@ struct RigidSet {
 /// the capture, the smallest spread of any three markers and the tolerance.
 Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOptions& options, const std::string& captureName);
 
+/// How the stabilisation markers move over a take: as one rigid body (the head) and apart
+/// from it (the face's expression, noise). Each frame's rigid fit to `reference`'s positions
+/// of them: how far it moves them (RMS), and how far they are from where it puts them.
+struct HeadMotion {
+    double rigidMax = 0.0;     ///< the largest rigid motion of any frame, capture units
+    double residualP90 = 0.0;  ///< the 90th percentile over frames of what is left
+    int frames = 0;            ///< frames with at least 3 of the markers
+    /// Whether the head moves beyond what the markers' own motion explains: the rigid
+    /// motion somewhere exceeds kHeadMotionOverResidual times what is left (a fit to markers
+    /// that only express moves them about as much as it leaves).
+    bool moves() const;
+};
+
+/// The rigid motion must exceed what is left of the markers' motion by this much.
+inline constexpr double kHeadMotionOverResidual = 3.0;
+
+/// Measures `markers` of `capture` against their positions in frame `reference`.
+HeadMotion measureHeadMotion(const MarkerSet& capture, const std::vector<int>& markers, int reference);
+
 }  // namespace fd
