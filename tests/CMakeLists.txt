@@ -22,6 +22,7 @@ add_executable(facedrive_engine_tests
   engine/runtime/core/atomic_folder_test.cpp
   engine/runtime/core/quoted_text_test.cpp
   engine/capture/blend_strength_test.cpp
+  engine/capture/capture_stream_test.cpp
   engine/capture/capture_to_features_test.cpp
   engine/capture/landmark_lifting_test.cpp
   engine/capture/landmark_track_test.cpp

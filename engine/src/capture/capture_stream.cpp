@@ -11,6 +11,18 @@ namespace {
 
 bool missingRow(const FrameMarkers& markers, int row) { return markers.row(row).hasNaN(); }
 
+/// The expression a pose is refined with: the shapes' closest fit, unregularised (a
+/// regulariser's pull on the weights would tilt the head).
+/// A refined pose is kept where the shapes leave at most this fraction (RMS) of the
+/// features' motion in the head's frame.
+constexpr double kExplainedBeyond = 0.1;
+
+const BlendshapeSolveOptions kExpressionFit = [] {
+    BlendshapeSolveOptions o;
+    o.l2 = o.l1 = 0.0;
+    return o;
+}();
+
 }  // namespace
 
 Result<CaptureStream> CaptureStream::create(const RigRuntime& rig, const FrameMarkers& neutral, const std::vector<int>& stabilizers,
@@ -24,6 +36,7 @@ Result<CaptureStream> CaptureStream::create(const RigRuntime& rig, const FrameMa
     // The rig's rest pose is the reference only when every stabiliser has one.
     stabilizer.toRestPose = toRest && std::all_of(stabilizers.begin(), stabilizers.end(), [&](int i) { return i < n; });
     if (stabilizer.toRestPose) stabilizer.reference.topRows(n) = rig.featureRest;
+    if (stabilizer.toRestPose && !rig.blendshapes.empty()) stabilizer.basis = &rig.blendshapes, stabilizer.rest = &rig.featureRest;
     Scratch scratch;
     if (auto aligned = stabilizer.apply(neutral, n, scratch); !aligned) return prefixed(aligned.error(), neutralName + ": ");
     if (!toRest)
@@ -54,11 +67,48 @@ Result<void> CaptureStream::Stabilizer::apply(const FrameMarkers& markers, int f
         if (pose) scratch.pose = *pose;
         else if (!scratch.pose) return prefixed(pose.error(), "stabilisation markers: ");
         scratch.heldPose = !pose;
+        if (pose && basis)
+            if (auto refined = refine(markers, featureCount, scratch); !refined) return refined.error();
     } else {
         if (!scratch.pose) return makeError(ErrorCode::InvalidInput, "only " + std::to_string(k) + " of the stabilisation markers present, 3 needed");
         scratch.heldPose = true;
     }
     for (Eigen::Index i = 0; i < aligned.rows(); ++i) aligned.row(i) = scratch.pose->apply(aligned.row(i));
+    return {};
+}
+
+Result<void> CaptureStream::Stabilizer::refine(const FrameMarkers& markers, int featureCount, Scratch& scratch) const {
+    const auto k = static_cast<Eigen::Index>(scratch.usable.size());
+    const RigidTransform unrefined = *scratch.pose;
+    double motion = 0, left = 0;  // of the present features, under the last pose tried
+    for (int round = 0; round <= kPoseRefinements; ++round) {
+        // The expression the features show in the head's frame under this pose ...
+        scratch.expressed = markers.topRows(featureCount);
+        motion = 0;
+        for (Eigen::Index i = 0; i < scratch.expressed.rows(); ++i)
+            if (!missingRow(markers, static_cast<int>(i))) {
+                scratch.expressed.row(i) = scratch.pose->apply(markers.row(i)) - rest->row(i);
+                motion += scratch.expressed.row(i).squaredNorm();
+            }
+        if (auto solved = solveBlendshapeWeights(*basis, scratch.expressed, kExpressionFit, scratch.noWeights, scratch.weights, scratch.blend); !solved)
+            return solved.error();
+        if (round == kPoseRefinements) break;
+        // ... and the pose that puts the stabilisers where that expression has them.
+        for (Eigen::Index u = 0; u < k; ++u) {
+            const int i = scratch.usable[u];
+            scratch.to.row(u) = reference.row(i) + (basis->featureDeltas.middleRows(3 * i, 3) * scratch.weights).transpose();
+        }
+        auto pose = kabsch(scratch.from.topRows(k), scratch.to.topRows(k));
+        if (!pose) break;  // keep the last
+        scratch.pose = *pose;
+    }
+    // Kept only where the shapes then explain the frame: a basis that cannot would lean the
+    // head to take up what it misses.
+    left = 0;
+    for (Eigen::Index i = 0; i < scratch.expressed.rows(); ++i)
+        if (!missingRow(markers, static_cast<int>(i)))
+            left += (scratch.expressed.row(i).transpose() - basis->featureDeltas.middleRows(3 * i, 3) * scratch.weights).squaredNorm();
+    if (!(left <= kExplainedBeyond * kExplainedBeyond * motion)) scratch.pose = unrefined;
     return {};
 }
 

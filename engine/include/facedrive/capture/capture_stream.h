@@ -14,6 +14,7 @@
 #include <facedrive/capture/retarget.h>
 #include <facedrive/core/result.h>
 #include <facedrive/numerics/rigid_alignment.h>
+#include <facedrive/runtime/blendshape_solve.h>
 #include <facedrive/runtime/rig_runtime.h>
 
 namespace fd {
@@ -43,6 +44,10 @@ public:
         Eigen::MatrixXd kernel;
         std::optional<RigidTransform> pose;  ///< the last frame's stabilisation
         bool heldPose = false;               ///< this frame had no pose of its own and kept `pose`
+        // The pose's refinement by the face's own shapes.
+        Eigen::MatrixX3d expressed;
+        Eigen::VectorXd weights, noWeights;
+        BlendshapeScratch blend;
     };
     /// apply() into `target`: from the second frame on, it allocates nothing. A frame with
     /// fewer than 3 stabilisation markers, or degenerate ones, keeps the pose of the last
@@ -55,10 +60,18 @@ private:
         std::vector<int> rows;    // of the stabilisation markers
         FrameMarkers reference;   // what they are aligned to
         bool toRestPose = false;  // the reference is the rig's rest pose
+        /// With the rig's rest pose as the reference, the face's own shapes (or none): the
+        /// stabilisers are aligned to where they put them with this frame's expression, not
+        /// to their rest, so that their own motion with the face moves no pose.
+        const BlendshapeBasis* basis = nullptr;
+        const Eigen::MatrixX3d* rest = nullptr;
         /// The frame's features, aligned, into scratch.aligned; fails on fewer than 3 usable
         /// or degenerate markers.
         Result<void> apply(const FrameMarkers& markers, int featureCount, Scratch& scratch) const;
+        /// The pose in scratch refined by the basis: kPoseRefinements alternations.
+        Result<void> refine(const FrameMarkers& markers, int featureCount, Scratch& scratch) const;
     };
+    static constexpr int kPoseRefinements = 6;
     CaptureStream(const RigRuntime& rig, Stabilizer stabilizer, Retargeter retargeter, Eigen::MatrixX3d neutral)
         : m_rig(&rig), m_stabilizer(std::move(stabilizer)), m_retargeter(std::move(retargeter)), m_neutral(std::move(neutral)) {}
     const RigRuntime* m_rig;
