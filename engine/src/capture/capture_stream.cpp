@@ -11,12 +11,12 @@ namespace {
 
 bool missingRow(const FrameMarkers& markers, int row) { return markers.row(row).hasNaN(); }
 
-/// The expression a pose is refined with: the shapes' closest fit, unregularised (a
-/// regulariser's pull on the weights would tilt the head).
 /// A refined pose is kept where the shapes leave at most this fraction (RMS) of the
 /// features' motion in the head's frame.
 constexpr double kExplainedBeyond = 0.1;
 
+/// The expression a pose is refined with: the shapes' closest fit, unregularised (a
+/// regulariser's pull on the weights would tilt the head).
 const BlendshapeSolveOptions kExpressionFit = [] {
     BlendshapeSolveOptions o;
     o.l2 = o.l1 = 0.0;
@@ -80,7 +80,7 @@ Result<void> CaptureStream::Stabilizer::apply(const FrameMarkers& markers, int f
 Result<void> CaptureStream::Stabilizer::refine(const FrameMarkers& markers, int featureCount, Scratch& scratch) const {
     const auto k = static_cast<Eigen::Index>(scratch.usable.size());
     const RigidTransform unrefined = *scratch.pose;
-    double motion = 0, left = 0;  // of the present features, under the last pose tried
+    double motion = 0;  // of the present features in the head's frame, under the last pose tried
     for (int round = 0; round <= kPoseRefinements; ++round) {
         // The expression the features show in the head's frame under this pose ...
         scratch.expressed = markers.topRows(featureCount);
@@ -96,7 +96,7 @@ Result<void> CaptureStream::Stabilizer::refine(const FrameMarkers& markers, int 
         // ... and the pose that puts the stabilisers where that expression has them.
         for (Eigen::Index u = 0; u < k; ++u) {
             const int i = scratch.usable[u];
-            scratch.to.row(u) = reference.row(i) + (basis->featureDeltas.middleRows(3 * i, 3) * scratch.weights).transpose();
+            scratch.to.row(u) = reference.row(i) + (basis->featureDeltas.middleRows<3>(3 * i) * scratch.weights).transpose();
         }
         auto pose = kabsch(scratch.from.topRows(k), scratch.to.topRows(k));
         if (!pose) break;  // keep the last
@@ -104,10 +104,10 @@ Result<void> CaptureStream::Stabilizer::refine(const FrameMarkers& markers, int 
     }
     // Kept only where the shapes then explain the frame: a basis that cannot would lean the
     // head to take up what it misses.
-    left = 0;
+    double left = 0;
     for (Eigen::Index i = 0; i < scratch.expressed.rows(); ++i)
         if (!missingRow(markers, static_cast<int>(i)))
-            left += (scratch.expressed.row(i).transpose() - basis->featureDeltas.middleRows(3 * i, 3) * scratch.weights).squaredNorm();
+            left += (scratch.expressed.row(i).transpose() - basis->featureDeltas.middleRows<3>(3 * i) * scratch.weights).squaredNorm();
     if (!(left <= kExplainedBeyond * kExplainedBeyond * motion)) scratch.pose = unrefined;
     return {};
 }
