@@ -48,6 +48,9 @@ CapturePlanOptions planOptions(const toolkit::DemoFace& face, DeformationMethod 
     o.stabilize.labels = face.stabilize;
     o.maxGapFrames = 0;
     o.solve = {method, 0.5};
+    // With the face's shapes, the markers as they are: the head's pose is then refined by
+    // the shapes each frame (CaptureStream), a path that must not allocate either.
+    if (method == DeformationMethod::Blendshapes) o.retarget.mode = RetargetMode::None;
     o.blendStrength = 1.0;  // live's: no cross-validation in the offline take (it would cache the lost marker's set)
     o.chooseRegularisers = false;
     // The cleaner runs every frame (and must not allocate) but changes nothing: squeezed
