@@ -28,7 +28,7 @@ import tempfile
 
 import bpy
 import numpy as np
-from bpy.props import EnumProperty, StringProperty
+from bpy.props import EnumProperty, FloatProperty, StringProperty
 from bpy_extras.io_utils import ImportHelper
 
 # facedrive works Y-up (glTF, three.js, Maya, OBJ as Blender writes it); Blender is Z-up.
@@ -98,22 +98,24 @@ def add_shape_keys(obj, positions, first_frame):
             key.keyframe_insert("value", frame=f)
 
 
-def animate_object(obj, capture, output, method, backend, scene):
-    """Rigs and animates `obj` from the capture file; returns (frames, the report's line)."""
+def animate_object(obj, capture, output, method, backend, scene, fov=45.0):
+    """Rigs and animates `obj` from the capture file (a video's camera `fov` degrees
+    vertically); returns (frames, the report's line)."""
     import facedrive  # the system Python's, or one the user installed into Blender's
 
     folder = work_folder(obj)
     mesh_path = os.path.join(folder, "face.obj")
     write_obj(obj.data, mesh_path)
     rig_path = os.path.join(folder, "rig.json")
-    if facedrive.is_video(capture):  # its 68 facial landmarks found on renders of the mesh
+    video = facedrive.is_video(capture)
+    if video:  # its 68 facial landmarks found on renders of the mesh
         report = facedrive.rig(mesh_path, video=capture, out=rig_path)
     else:
         report = facedrive.rig(mesh_path, capture, rig_path)
     rig = facedrive.load_rig(rig_path)
     cache = os.path.join(folder, "face.pc2") if output == "MESH_CACHE" else None
     take = facedrive.animate(rig, capture, out=cache, method=None if method == "DEFAULT" else method.lower().replace("_", "-"),
-                             backend=backend.lower())
+                             backend=backend.lower(), fov=fov if video else None)
     if take.rate_hz:
         set_scene_rate(scene, take.rate_hz)
     scene.frame_end = scene.frame_start + len(take.positions) - 1
@@ -143,6 +145,8 @@ class FACEDRIVE_OT_animate(bpy.types.Operator, ImportHelper):
         ("BLENDSHAPES", "Blendshapes", ""), ("BLENDSHAPES_ONLY", "Blendshapes only", ""),
     ], default="DEFAULT")
     backend: EnumProperty(name="Evaluator", items=[("CPU", "CPU", ""), ("VULKAN", "Vulkan", "")], default="CPU")
+    fov: FloatProperty(name="Field of view", description="A video's camera: its vertical field of view in degrees (a webcam's 45; "
+                       "facedrive's renders 28.65)", default=45.0, min=1.0, max=170.0)
 
     @classmethod
     def poll(cls, context):
@@ -155,7 +159,7 @@ class FACEDRIVE_OT_animate(bpy.types.Operator, ImportHelper):
             self.report({"ERROR"}, f"facedrive: the Python module is not installed where Blender's Python finds it ({e})")
             return {"CANCELLED"}
         try:
-            _, line = animate_object(context.active_object, self.filepath, self.output, self.method, self.backend, context.scene)
+            _, line = animate_object(context.active_object, self.filepath, self.output, self.method, self.backend, context.scene, self.fov)
         except facedrive.Error as e:
             self.report({"ERROR"}, f"facedrive: {e}")
             return {"CANCELLED"}

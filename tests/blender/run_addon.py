@@ -3,7 +3,7 @@
 # add-on's operator, and writes as JSON the scene's rate and frame range and both objects'
 # evaluated vertices (facedrive's Y-up axes) at the requested capture frames.
 #   blender --background --factory-startup --python-use-system-env --python-exit-code 1 \
-#       --python run_addon.py -- ADDON.py FACE.obj CAPTURE OUT.json 0,10,20 WORK_DIR
+#       --python run_addon.py -- ADDON.py FACE.obj CAPTURE OUT.json 0,10,20 WORK_DIR [FOV]
 import json
 import os
 import sys
@@ -11,7 +11,9 @@ import sys
 import bpy
 import numpy as np
 
-addon, face, capture, out, frames, work = sys.argv[sys.argv.index("--") + 1:][:6]
+args = sys.argv[sys.argv.index("--") + 1:]
+addon, face, capture, out, frames, work = args[:6]
+fov = float(args[6]) if len(args) > 6 else 45.0  # a video's camera, as the panel's field sets it
 frames = [int(k) for k in frames.split(",")]
 bpy.ops.wm.read_factory_settings(use_empty=True)
 bpy.ops.preferences.addon_install(filepath=addon)
@@ -31,7 +33,7 @@ for output in ("MESH_CACHE", "SHAPE_KEYS"):
 bpy.ops.wm.save_as_mainfile(filepath=os.path.join(work, "scene.blend"))  # the add-on works beside it
 for output, obj in objects.items():
     bpy.context.view_layer.objects.active = obj
-    result = bpy.ops.facedrive.animate(filepath=capture, output=output)
+    result = bpy.ops.facedrive.animate(filepath=capture, output=output, fov=fov)
     assert result == {"FINISHED"}, (output, result)
 
 report = {"fps": scene.render.fps, "fps_base": scene.render.fps_base, "frame_start": scene.frame_start, "frame_end": scene.frame_end,

@@ -18,8 +18,9 @@ ADDON = os.path.join(HERE, "..", "..", "host", "blender", "facedrive_addon.py")
 SCRIPT = os.path.join(HERE, "..", "blender", "run_addon.py")
 
 
-def run_addon(demo, capture, tmp_path, samples):
-    """The add-on on the demo face from `capture` in Blender's background mode: its report."""
+def run_addon(demo, capture, tmp_path, samples, fov=45.0):
+    """The add-on on the demo face from `capture` (a video's camera `fov` degrees) in
+    Blender's background mode: its report."""
     blender = shutil.which("blender")
     if blender is None:
         if os.environ.get("CI") == "true":
@@ -28,7 +29,7 @@ def run_addon(demo, capture, tmp_path, samples):
     env = {**os.environ, "BLENDER_USER_SCRIPTS": str(tmp_path / "scripts"), "BLENDER_USER_CONFIG": str(tmp_path / "config")}
     done = subprocess.run([blender, "--background", "--factory-startup", "--python-use-system-env", "--python-exit-code", "1", "--python", SCRIPT,
                            "--", ADDON, str(demo / "face.obj"), str(capture), str(tmp_path / "blender.json"),
-                           ",".join(map(str, samples)), str(tmp_path)], capture_output=True, text=True, timeout=240, env=env)
+                           ",".join(map(str, samples)), str(tmp_path), str(fov)], capture_output=True, text=True, timeout=240, env=env)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     return json.load(open(tmp_path / "blender.json"))
 
@@ -63,12 +64,17 @@ def test_the_addon_animates_the_active_mesh_from_a_video_as_the_command_line_doe
     run_cli("render", "--rig", demo / "rig.json", "--anim", demo / "demo.pc2", "--frames", "all", "--size", "320x320", "--no-labels",
             "--out", tmp_path / "frames", "--video", video)
     samples = [0, 20, FRAMES - 1]
-    report = run_addon(demo, video, tmp_path, samples)
+    report = run_addon(demo, video, tmp_path, samples, fov=28.6479)  # facedrive's render camera, set in the panel
     assert report["frame_end"] - report["frame_start"] + 1 == FRAMES
     # The command line on the mesh the add-on wrote (Blender's float32 copy of the face):
     # the same landmarks found on it, the same take.
     mesh = tmp_path / "facedrive_MESH_CACHE" / "face.obj"
     run_cli("rig", "--mesh", mesh, "--video", video, "--out", tmp_path / "video_rig.json", "--quiet")
-    run_cli("animate", "--rig", tmp_path / "video_rig.json", "--mocap", video, "--out", tmp_path / "cli.pc2", "--quiet")
+    run_cli("animate", "--rig", tmp_path / "video_rig.json", "--mocap", video, "--fov", "28.6479", "--out", tmp_path / "cli.pc2", "--quiet")
     expect_the_command_lines_frames(report, tmp_path / "cli.pc2")
+    # The field is the camera: at a webcam's 45 degrees the same video lifts to another face.
+    run_cli("animate", "--rig", tmp_path / "video_rig.json", "--mocap", video, "--out", tmp_path / "webcam.pc2", "--quiet")
+    webcam = facedrive.read_point_cache(tmp_path / "webcam.pc2").positions
+    cli = facedrive.read_point_cache(tmp_path / "cli.pc2").positions
+    assert np.abs(webcam - cli).max() > 1e-3 * np.ptp(cli[0], axis=0).max()
 
