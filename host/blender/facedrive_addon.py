@@ -24,6 +24,7 @@ bl_info = {
 }
 
 import os
+import re
 import tempfile
 
 import bpy
@@ -98,21 +99,100 @@ def add_shape_keys(obj, positions, first_frame):
             key.keyframe_insert("value", frame=f)
 
 
-def animate_object(obj, capture, output, method, backend, scene, fov=45.0):
+def own_shape_keys(obj):
+    """The object's shape keys other than the reference one (its Basis)."""
+    keys = obj.data.shape_keys
+    return [] if keys is None else [k for k in keys.key_blocks if k != keys.reference_key]
+
+
+def write_shape_keys(obj, folder):
+    """Each shape key as an OBJ of the mesh with its positions (facedrive's folder basis);
+    returns the file stems in order and the keys' positions (Y-up), (K, V, 3)."""
+    os.makedirs(folder, exist_ok=True)
+    stems, shapes = [], []
+    triangles = None
+    for key in own_shape_keys(obj):
+        co = np.empty(len(key.data) * 3, dtype=np.float32)
+        key.data.foreach_get("co", co)
+        stem = re.sub(r"[^A-Za-z0-9_.-]", "_", key.name) or "key"
+        while stem in stems:  # names that clean to the same file
+            stem += "_"
+        stems.append(stem)
+        points = to_facedrive(co.reshape(-1, 3).astype(np.float64))
+        shapes.append(points)
+        if triangles is None:
+            obj.data.calc_loop_triangles()
+            triangles = np.empty(len(obj.data.loop_triangles) * 3, dtype=np.int32)
+            obj.data.loop_triangles.foreach_get("vertices", triangles)
+        with open(os.path.join(folder, stem + ".obj"), "w") as f:
+            f.writelines(f"v {x!r} {y!r} {z!r}\n" for x, y, z in points)
+            f.writelines(f"f {a} {b} {c}\n" for a, b, c in triangles.reshape(-1, 3) + 1)
+    return stems, np.array(shapes)
+
+
+def add_transferred_keys(obj, folder):
+    """The shapes `facedrive.transfer` wrote to `folder` (an OBJ each) as the object's own,
+    named shape keys."""
+    import facedrive
+
+    if obj.data.shape_keys is None:
+        obj.shape_key_add(name="Basis", from_mix=False)
+    for name in sorted(os.listdir(folder)):
+        stem, extension = os.path.splitext(name)
+        if extension.lower() != ".obj":
+            continue
+        key = obj.shape_key_add(name=stem, from_mix=False)
+        key.data.foreach_set("co", to_blender(facedrive.read_mesh(os.path.join(folder, name)).vertices).astype(np.float32).ravel())
+
+
+def key_values(obj, names_by_stem, stems, weights, first_frame):
+    """Each of the object's shape keys keyed to its weight on every frame."""
+    keys = obj.data.shape_keys
+    keys.animation_data_create()
+    action = keys.animation_data.action or bpy.data.actions.new(obj.name + "_facedrive")
+    keys.animation_data.action = action
+    frames = first_frame + np.arange(len(weights), dtype=np.float32)
+    for column, stem in enumerate(stems):
+        path = f'key_blocks["{bpy.utils.escape_identifier(names_by_stem[stem])}"].value'
+        curve = action.fcurves.find(path) or action.fcurves.new(path)
+        curve.keyframe_points.clear()
+        curve.keyframe_points.add(len(weights))
+        curve.keyframe_points.foreach_set("co", np.stack([frames, weights[:, column].astype(np.float32)], axis=1).ravel())
+        for point in curve.keyframe_points:
+            point.interpolation = "LINEAR"
+        curve.update()
+
+
+def animate_object(obj, capture, output, method, backend, scene, fov=45.0, template=""):
     """Rigs and animates `obj` from the capture file (a video's camera `fov` degrees
-    vertically); returns (frames, the report's line)."""
+    vertically; a head without shape keys of its own given `template`'s, carried across);
+    returns (frames, the report's line)."""
     import facedrive  # the system Python's, or one the user installed into Blender's
 
     folder = work_folder(obj)
     mesh_path = os.path.join(folder, "face.obj")
     write_obj(obj.data, mesh_path)
     rig_path = os.path.join(folder, "rig.json")
+    own = output in ("OWN_KEYS", "OWN_KEYS_ONLY")
+    if own and not own_shape_keys(obj):
+        if not template:
+            raise facedrive.Error(f"{obj.name} has no shape keys of its own to drive: give a Template (a head with shapes, "
+                                  "e.g. a .glb with morph targets) to carry onto it, or choose another output")
+        transferred = os.path.join(folder, "transferred")
+        facedrive.transfer(bpy.path.abspath(template), mesh_path, transferred)  # a folder of OBJ shapes, named
+        add_transferred_keys(obj, transferred)
+    shapes = os.path.join(folder, "shapes") if own else None
+    if own:  # the object's own shape keys are the rig's basis
+        stems, deltas = write_shape_keys(obj, shapes)
+        names = {stem: key.name for stem, key in zip(stems, own_shape_keys(obj))}
     video = facedrive.is_video(capture)
     if video:  # its 68 facial landmarks found on renders of the mesh
-        report = facedrive.rig(mesh_path, video=capture, out=rig_path)
+        report = facedrive.rig(mesh_path, video=capture, out=rig_path, blendshapes=shapes)
     else:
-        report = facedrive.rig(mesh_path, capture, rig_path)
+        report = facedrive.rig(mesh_path, capture, rig_path, blendshapes=shapes)
     rig = facedrive.load_rig(rig_path)
+    if own:
+        method = "BLENDSHAPES_ONLY" if output == "OWN_KEYS_ONLY" else "BLENDSHAPES"
     cache = os.path.join(folder, "face.pc2") if output == "MESH_CACHE" else None
     take = facedrive.animate(rig, capture, out=cache, method=None if method == "DEFAULT" else method.lower().replace("_", "-"),
                              backend=backend.lower(), fov=fov if video else None)
@@ -121,6 +201,14 @@ def animate_object(obj, capture, output, method, backend, scene, fov=45.0):
     scene.frame_end = scene.frame_start + len(take.positions) - 1
     if output == "MESH_CACHE":
         add_mesh_cache(obj, cache, scene.frame_start)
+    elif own:
+        order = [rig.shape_names.index(stem) for stem in stems]  # the rig's basis order to the keys'
+        weights = take.weights[:, order]
+        key_values(obj, names, stems, weights, scene.frame_start)
+        if output == "OWN_KEYS":  # what the shapes leave (the face through every marker): a corrective key per frame
+            rest = facedrive.read_mesh(mesh_path).vertices
+            shaped = rest + np.einsum("fk,kvc->fvc", weights.astype(np.float64), deltas - rest)
+            add_shape_keys(obj, to_blender(rest + (take.positions - shaped)), scene.frame_start)
     else:
         add_shape_keys(obj, to_blender(take.positions), scene.frame_start)
     line = (f"facedrive: {len(take.positions)} frames, {len(report.features)} features, method {take.method}, "
@@ -138,6 +226,9 @@ class FACEDRIVE_OT_animate(bpy.types.Operator, ImportHelper):
     output: EnumProperty(name="Output", items=[
         ("MESH_CACHE", "Mesh cache", "A PC2 point cache beside the .blend, read by a Mesh Cache modifier"),
         ("SHAPE_KEYS", "Shape keys", "One shape key per frame, keyed (kept in the .blend; heavy for long takes)"),
+        ("OWN_KEYS", "Its own shape keys", "The object's shape keys are the basis and are keyed per frame; what they leave "
+         "(the face passing through every marker) in one corrective shape key per frame"),
+        ("OWN_KEYS_ONLY", "Its own shape keys only", "The object's shape keys keyed per frame, nothing else (blendshapes-only)"),
     ], default="MESH_CACHE")
     method: EnumProperty(name="Method", items=[
         ("DEFAULT", "Default", "The face's own expressions where the rig has them, else biharmonic"),
@@ -145,6 +236,9 @@ class FACEDRIVE_OT_animate(bpy.types.Operator, ImportHelper):
         ("BLENDSHAPES", "Blendshapes", ""), ("BLENDSHAPES_ONLY", "Blendshapes only", ""),
     ], default="DEFAULT")
     backend: EnumProperty(name="Evaluator", items=[("CPU", "CPU", ""), ("VULKAN", "Vulkan", "")], default="CPU")
+    template: StringProperty(name="Template", subtype="FILE_PATH",
+                             description="For a head without shape keys: a head with shapes (a .glb with morph targets) whose "
+                             "shapes facedrive transfer carries onto it as real, named shape keys")
     fov: FloatProperty(name="Field of view", description="A video's camera: its vertical field of view in degrees (a webcam's 45; "
                        "facedrive's renders 28.65)", default=45.0, min=1.0, max=170.0)
 
@@ -159,7 +253,8 @@ class FACEDRIVE_OT_animate(bpy.types.Operator, ImportHelper):
             self.report({"ERROR"}, f"facedrive: the Python module is not installed where Blender's Python finds it ({e})")
             return {"CANCELLED"}
         try:
-            _, line = animate_object(context.active_object, self.filepath, self.output, self.method, self.backend, context.scene, self.fov)
+            _, line = animate_object(context.active_object, self.filepath, self.output, self.method, self.backend, context.scene, self.fov,
+                                     self.template)
         except facedrive.Error as e:
             self.report({"ERROR"}, f"facedrive: {e}")
             return {"CANCELLED"}

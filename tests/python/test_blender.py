@@ -4,6 +4,7 @@
 # `facedrive animate` makes of the same mesh and capture.
 import json
 import os
+import re
 import shutil
 import subprocess
 
@@ -11,7 +12,7 @@ import numpy as np
 import pytest
 
 import facedrive
-from conftest import FRAMES, run_cli
+from conftest import FRAMES, POSES, run_cli
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ADDON = os.path.join(HERE, "..", "..", "host", "blender", "facedrive_addon.py")
@@ -78,3 +79,49 @@ def test_the_addon_animates_the_active_mesh_from_a_video_as_the_command_line_doe
     cli = facedrive.read_point_cache(tmp_path / "cli.pc2").positions
     assert np.abs(webcam - cli).max() > 1e-3 * np.ptp(cli[0], axis=0).max()
 
+
+
+def test_the_addon_drives_the_heads_own_shape_keys_as_the_command_line_solves_them(demo, tmp_path):
+    """A head with its own shape keys: their values keyed per frame equal animate's
+    weights, and the evaluated mesh (with a corrective key per frame for what they leave,
+    or the keys alone) the command line's face. A head without keys gets a template's
+    (the demo's four poses in a .glb, carried across by facedrive transfer) as named keys."""
+    blender = shutil.which("blender")
+    if blender is None:
+        if os.environ.get("CI") == "true":
+            pytest.fail("blender is not installed (scripts/install_deps.sh tests installs it)")
+        pytest.skip("blender is not installed")
+    samples = [0, 13, FRAMES - 1]
+    script = os.path.join(HERE, "..", "blender", "drive_own_keys.py")
+    template = tmp_path / "template.glb"
+    facedrive.transfer(demo / "face.obj", demo / "face.obj", template, template_blendshapes=demo / "shapes")
+    env = {**os.environ, "BLENDER_USER_SCRIPTS": str(tmp_path / "scripts"), "BLENDER_USER_CONFIG": str(tmp_path / "config")}
+    done = subprocess.run([blender, "--background", "--factory-startup", "--python-use-system-env", "--python-exit-code", "1", "--python", script,
+                           "--", ADDON, str(demo / "face.obj"), str(demo / "shapes"), str(template), str(demo / "capture.csv"), str(tmp_path / "keys.json"),
+                           ",".join(map(str, samples)), str(tmp_path)], capture_output=True, text=True, timeout=240, env=env)
+    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    report = json.load(open(tmp_path / "keys.json"))
+    for output, method in (("OWN_KEYS", "blendshapes"), ("OWN_KEYS_ONLY", "blendshapes-only"), ("TRANSFERRED", "blendshapes")):
+        entry = report["objects"][output]
+        own = entry["keys"][:len(POSES)]
+        assert own == [(pose if output == "TRANSFERRED" else f"shape {pose}") for pose in POSES]
+        # With what the keys leave: one corrective key per frame after them.
+        assert len(entry["keys"]) == len(POSES) + (0 if output == "OWN_KEYS_ONLY" else FRAMES)
+        assert entry["modifiers"] == []
+        # The command line on what the add-on wrote (the mesh and its keys as a folder basis).
+        folder = tmp_path / f"facedrive_{output}"
+        run_cli("rig", "--mesh", folder / "face.obj", "--mocap", demo / "capture.csv", "--blendshapes", folder / "shapes", "--out",
+                tmp_path / f"{output}.json", "--quiet")
+        run_cli("animate", "--rig", tmp_path / f"{output}.json", "--mocap", demo / "capture.csv", "--method", method, "--out",
+                tmp_path / f"{output}.pc2", "--weights-out", tmp_path / f"{output}.csv", "--quiet")
+        weights = facedrive.read_weights(tmp_path / f"{output}.csv")
+        cli = facedrive.read_point_cache(tmp_path / f"{output}.pc2").positions
+        size = np.ptp(cli[0], axis=0).max()
+        for k in samples:
+            # Each key by the file the add-on wrote it to (its name made a file name).
+            keyed = {re.sub(r"[^A-Za-z0-9_.-]", "_", name): value for name, value in zip(own, entry["values"][str(k)])}
+            assert sorted(keyed) == sorted(weights.names)
+            for column, name in enumerate(weights.names):
+                assert keyed[name] == pytest.approx(weights.weights[k][column], abs=1e-6), (output, k, name)
+            error = np.abs(np.array(entry["positions"][str(k)]) - cli[k]).max()
+            assert error < 1e-5 * size, f"{output} frame {k}: {error}"

@@ -1,0 +1,64 @@
+# Installs and enables the facedrive add-on in a factory-fresh Blender, makes a mesh object
+# of FACE.obj with a shape key per OBJ of SHAPES (as an artist's head carries its own), and
+# drives its own keys with the add-on's operator twice: with what they leave in corrective
+# keys (OWN_KEYS) and the keys alone (OWN_KEYS_ONLY); and a third object without keys
+# (TRANSFERRED), given TEMPLATE's shapes by the operator's transfer, then driven as OWN_KEYS.
+# Writes as JSON, per object, the keys' values and the evaluated vertices (facedrive's Y-up
+# axes) at the requested capture frames.
+#   blender --background --factory-startup --python-use-system-env --python-exit-code 1 \
+#       --python drive_own_keys.py -- ADDON.py FACE.obj SHAPES TEMPLATE.glb CAPTURE OUT.json 0,10,20 WORK_DIR
+import json
+import os
+import sys
+
+import bpy
+import numpy as np
+
+addon, face, shapes, template, capture, out, frames, work = sys.argv[sys.argv.index("--") + 1:][:8]
+frames = [int(k) for k in frames.split(",")]
+bpy.ops.wm.read_factory_settings(use_empty=True)
+bpy.ops.preferences.addon_install(filepath=addon)
+bpy.ops.preferences.addon_enable(module="facedrive_addon")
+import facedrive  # noqa: E402  (the system Python's, as the add-on imports it)
+import facedrive_addon  # noqa: E402
+
+mesh = facedrive.read_mesh(face)
+scene = bpy.context.scene
+objects = {}
+for output in ("OWN_KEYS", "OWN_KEYS_ONLY", "TRANSFERRED"):
+    data = bpy.data.meshes.new(output)
+    data.from_pydata(facedrive_addon.to_blender(mesh.vertices).tolist(), [], mesh.triangles.tolist())
+    obj = bpy.data.objects.new(output, data)
+    scene.collection.objects.link(obj)
+    objects[output] = obj
+    if output == "TRANSFERRED":
+        continue
+    obj.shape_key_add(name="Basis", from_mix=False)
+    for name in sorted(os.listdir(shapes)):
+        key = obj.shape_key_add(name="shape " + os.path.splitext(name)[0], from_mix=False)  # a name no file may carry
+        key.data.foreach_set("co", facedrive_addon.to_blender(facedrive.read_mesh(os.path.join(shapes, name)).vertices).astype(np.float32).ravel())
+bpy.ops.wm.save_as_mainfile(filepath=os.path.join(work, "scene.blend"))  # the add-on works beside it
+for output, obj in objects.items():
+    bpy.context.view_layer.objects.active = obj
+    if output == "TRANSFERRED":
+        result = bpy.ops.facedrive.animate(filepath=capture, output="OWN_KEYS", template=template)
+    else:
+        result = bpy.ops.facedrive.animate(filepath=capture, output=output)
+    assert result == {"FINISHED"}, (output, result)
+
+report = {"frame_start": scene.frame_start, "frame_end": scene.frame_end, "objects": {}}
+for output, obj in objects.items():
+    keys = [k for k in obj.data.shape_keys.key_blocks if k != obj.data.shape_keys.reference_key]
+    entry = {"modifiers": [(m.type, getattr(m, "deform_mode", "")) for m in obj.modifiers], "keys": [k.name for k in keys], "values": {}, "positions": {}}
+    for k in frames:
+        scene.frame_set(scene.frame_start + k)
+        entry["values"][str(k)] = [key.value for key in keys]
+        evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
+        data = evaluated.to_mesh()
+        co = np.empty(len(data.vertices) * 3, dtype=np.float32)
+        data.vertices.foreach_get("co", co)
+        evaluated.to_mesh_clear()
+        entry["positions"][str(k)] = facedrive_addon.to_facedrive(co.reshape(-1, 3).astype(np.float64)).tolist()
+    report["objects"][output] = entry
+with open(out, "w") as f:
+    json.dump(report, f)
