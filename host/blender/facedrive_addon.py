@@ -258,6 +258,9 @@ class FACEDRIVE_OT_animate(bpy.types.Operator, ImportHelper):
         except facedrive.Error as e:
             self.report({"ERROR"}, f"facedrive: {e}")
             return {"CANCELLED"}
+        except (OSError, ValueError) as e:  # a folder that cannot be written, a file that is not what it says
+            self.report({"ERROR"}, f"facedrive: {type(e).__name__}: {e}")
+            return {"CANCELLED"}
         self.report({"INFO"}, line)
         return {"FINISHED"}
 

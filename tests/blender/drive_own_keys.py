@@ -46,7 +46,19 @@ for output, obj in objects.items():
         result = bpy.ops.facedrive.animate(filepath=capture, output=output)
     assert result == {"FINISHED"}, (output, result)
 
-report = {"frame_start": scene.frame_start, "frame_end": scene.frame_end, "objects": {}}
+# Asked to drive keys it does not have, with no template: refused in the UI, nothing added.
+data = bpy.data.meshes.new("NO_KEYS")
+data.from_pydata(facedrive_addon.to_blender(mesh.vertices).tolist(), [], mesh.triangles.tolist())
+bare = bpy.data.objects.new("NO_KEYS", data)
+scene.collection.objects.link(bare)
+bpy.context.view_layer.objects.active = bare
+try:  # an operator that reports an error raises it to a script (the UI shows it in the status bar)
+    bpy.ops.facedrive.animate(filepath=capture, output="OWN_KEYS")
+    refused = ""
+except RuntimeError as e:
+    refused = str(e)
+report = {"frame_start": scene.frame_start, "frame_end": scene.frame_end, "objects": {},
+          "refused": refused, "bare_keys": bare.data.shape_keys is not None}
 for output, obj in objects.items():
     keys = [k for k in obj.data.shape_keys.key_blocks if k != obj.data.shape_keys.reference_key]
     entry = {"modifiers": [(m.type, getattr(m, "deform_mode", "")) for m in obj.modifiers], "keys": [k.name for k in keys], "values": {}, "positions": {}}

@@ -101,6 +101,9 @@ def test_the_addon_drives_the_heads_own_shape_keys_as_the_command_line_solves_th
                            ",".join(map(str, samples)), str(tmp_path)], capture_output=True, text=True, timeout=240, env=env)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
     report = json.load(open(tmp_path / "keys.json"))
+    assert report["refused"].startswith("Error: facedrive: NO_KEYS has no shape keys of its own to drive: give a Template")
+    assert not report["bare_keys"]  # nothing added
+    assert "Traceback" not in done.stdout + done.stderr
     for output, method in (("OWN_KEYS", "blendshapes"), ("OWN_KEYS_ONLY", "blendshapes-only"), ("TRANSFERRED", "blendshapes")):
         entry = report["objects"][output]
         own = entry["keys"][:len(POSES)]
