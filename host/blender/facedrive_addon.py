@@ -25,6 +25,7 @@ bl_info = {
 
 import os
 import re
+import shutil
 import tempfile
 
 import bpy
@@ -44,18 +45,25 @@ def to_blender(points):
     return np.stack([points[..., 0], -points[..., 2], points[..., 1]], axis=-1)
 
 
-def write_obj(mesh, path):
-    """The mesh's vertices (Y-up, Blender's order) and its triangles as OBJ."""
-    vertices = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
-    mesh.vertices.foreach_get("co", vertices)
+def write_obj(mesh, path, points=None):
+    """The mesh's vertices (Y-up, Blender's order; or `points`, facedrive's axes) and its
+    triangles as OBJ."""
+    if points is None:
+        vertices = np.empty(len(mesh.vertices) * 3, dtype=np.float32)
+        mesh.vertices.foreach_get("co", vertices)
+        points = to_facedrive(vertices.reshape(-1, 3).astype(np.float64))
     mesh.calc_loop_triangles()
     triangles = np.empty(len(mesh.loop_triangles) * 3, dtype=np.int32)
     mesh.loop_triangles.foreach_get("vertices", triangles)
     with open(path, "w") as f:
-        for x, y, z in to_facedrive(vertices.reshape(-1, 3).astype(np.float64)):
-            f.write(f"v {x!r} {y!r} {z!r}\n")
-        for a, b, c in triangles.reshape(-1, 3) + 1:
-            f.write(f"f {a} {b} {c}\n")
+        f.writelines(f"v {x!r} {y!r} {z!r}\n" for x, y, z in points)
+        f.writelines(f"f {a} {b} {c}\n" for a, b, c in triangles.reshape(-1, 3) + 1)
+
+
+def empty_folder(path):
+    """`path` as a new, empty folder (what an earlier run left there is gone)."""
+    shutil.rmtree(path, ignore_errors=True)
+    os.makedirs(path)
 
 
 def work_folder(obj):
@@ -87,10 +95,18 @@ def add_mesh_cache(obj, pc2, first_frame):
     return modifier
 
 
+def is_frame_key(key):
+    """One of the keys add_shape_keys made (facedrive_0000, ...)."""
+    return re.fullmatch(r"facedrive_\d{4}", key.name) is not None
+
+
 def add_shape_keys(obj, positions, first_frame):
-    """One shape key per frame, at 1 on its frame and 0 on the frames beside it."""
+    """One shape key per frame, at 1 on its frame and 0 on the frames beside it (an earlier
+    run's replaced)."""
     if obj.data.shape_keys is None:
         obj.shape_key_add(name="Basis", from_mix=False)
+    for key in [k for k in obj.data.shape_keys.key_blocks if is_frame_key(k)]:
+        obj.shape_key_remove(key)
     for k, frame in enumerate(positions):
         key = obj.shape_key_add(name=f"facedrive_{k:04d}", from_mix=False)
         key.data.foreach_set("co", frame.astype(np.float32).ravel())
@@ -100,17 +116,16 @@ def add_shape_keys(obj, positions, first_frame):
 
 
 def own_shape_keys(obj):
-    """The object's shape keys other than the reference one (its Basis)."""
+    """The object's shape keys other than its Basis and the per-frame keys facedrive made."""
     keys = obj.data.shape_keys
-    return [] if keys is None else [k for k in keys.key_blocks if k != keys.reference_key]
+    return [] if keys is None else [k for k in keys.key_blocks if k != keys.reference_key and not is_frame_key(k)]
 
 
 def write_shape_keys(obj, folder):
     """Each shape key as an OBJ of the mesh with its positions (facedrive's folder basis);
     returns the file stems in order and the keys' positions (Y-up), (K, V, 3)."""
-    os.makedirs(folder, exist_ok=True)
+    empty_folder(folder)
     stems, shapes = [], []
-    triangles = None
     for key in own_shape_keys(obj):
         co = np.empty(len(key.data) * 3, dtype=np.float32)
         key.data.foreach_get("co", co)
@@ -118,15 +133,8 @@ def write_shape_keys(obj, folder):
         while stem in stems:  # names that clean to the same file
             stem += "_"
         stems.append(stem)
-        points = to_facedrive(co.reshape(-1, 3).astype(np.float64))
-        shapes.append(points)
-        if triangles is None:
-            obj.data.calc_loop_triangles()
-            triangles = np.empty(len(obj.data.loop_triangles) * 3, dtype=np.int32)
-            obj.data.loop_triangles.foreach_get("vertices", triangles)
-        with open(os.path.join(folder, stem + ".obj"), "w") as f:
-            f.writelines(f"v {x!r} {y!r} {z!r}\n" for x, y, z in points)
-            f.writelines(f"f {a} {b} {c}\n" for a, b, c in triangles.reshape(-1, 3) + 1)
+        shapes.append(to_facedrive(co.reshape(-1, 3).astype(np.float64)))
+        write_obj(obj.data, os.path.join(folder, stem + ".obj"), shapes[-1])
     return stems, np.array(shapes)
 
 
@@ -179,11 +187,12 @@ def animate_object(obj, capture, output, method, backend, scene, fov=45.0, templ
             raise facedrive.Error(f"{obj.name} has no shape keys of its own to drive: give a Template (a head with shapes, "
                                   "e.g. a .glb with morph targets) to carry onto it, or choose another output")
         transferred = os.path.join(folder, "transferred")
+        shutil.rmtree(transferred, ignore_errors=True)
         facedrive.transfer(bpy.path.abspath(template), mesh_path, transferred)  # a folder of OBJ shapes, named
         add_transferred_keys(obj, transferred)
     shapes = os.path.join(folder, "shapes") if own else None
     if own:  # the object's own shape keys are the rig's basis
-        stems, deltas = write_shape_keys(obj, shapes)
+        stems, keyed_positions = write_shape_keys(obj, shapes)
         names = {stem: key.name for stem, key in zip(stems, own_shape_keys(obj))}
     video = facedrive.is_video(capture)
     if video:  # its 68 facial landmarks found on renders of the mesh
@@ -207,7 +216,7 @@ def animate_object(obj, capture, output, method, backend, scene, fov=45.0, templ
         key_values(obj, names, stems, weights, scene.frame_start)
         if output == "OWN_KEYS":  # what the shapes leave (the face through every marker): a corrective key per frame
             rest = facedrive.read_mesh(mesh_path).vertices
-            shaped = rest + np.einsum("fk,kvc->fvc", weights.astype(np.float64), deltas - rest)
+            shaped = rest + np.einsum("fk,kvc->fvc", weights.astype(np.float64), keyed_positions - rest)
             add_shape_keys(obj, to_blender(rest + (take.positions - shaped)), scene.frame_start)
     else:
         add_shape_keys(obj, to_blender(take.positions), scene.frame_start)
