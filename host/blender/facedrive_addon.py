@@ -5,9 +5,11 @@ frame (its markers aligned to the mesh and put on its nearest vertices, units in
 the whole capture is animated by facedrive (the `facedrive` Python module, which Debian's
 Blender imports from the system Python), and the result goes onto the object as a mesh
 cache (a PC2 file beside the .blend, read by a Mesh Cache modifier) or as shape keys (one
-per frame, keyed), with the scene's frame rate set to the capture's. A video (MP4, MOV, MKV,
-WebM, AVI) is a capture too: the mesh gets a rig for videos (the 68 facial landmarks found
-on renders of it) and the video is tracked and lifted onto it (facedrive's docs/VIDEO.md).
+per frame, keyed), with the scene's frame rate set to the capture's; or the head's own
+shape keys become the basis and are keyed per frame (a head without any given a
+template's, carried across). A video (MP4, MOV, MKV, WebM, AVI) is a capture too: the mesh
+gets a rig for videos (the 68 facial landmarks found on renders of it) and the video is
+tracked and lifted onto it (facedrive's docs/VIDEO.md).
 
 Install: Edit > Preferences > Add-ons > Install... and pick this file, or
     blender --background --python-expr "import bpy; bpy.ops.preferences.addon_install(filepath='facedrive_addon.py'); bpy.ops.preferences.addon_enable(module='facedrive_addon'); bpy.ops.wm.save_userpref()"
@@ -138,11 +140,9 @@ def write_shape_keys(obj, folder):
     return stems, np.array(shapes)
 
 
-def add_transferred_keys(obj, folder):
+def add_transferred_keys(facedrive, obj, folder):
     """The shapes `facedrive.transfer` wrote to `folder` (an OBJ each) as the object's own,
     named shape keys."""
-    import facedrive
-
     if obj.data.shape_keys is None:
         obj.shape_key_add(name="Basis", from_mix=False)
     for name in sorted(os.listdir(folder)):
@@ -189,7 +189,7 @@ def animate_object(obj, capture, output, method, backend, scene, fov=45.0, templ
         transferred = os.path.join(folder, "transferred")
         shutil.rmtree(transferred, ignore_errors=True)
         facedrive.transfer(bpy.path.abspath(template), mesh_path, transferred)  # a folder of OBJ shapes, named
-        add_transferred_keys(obj, transferred)
+        add_transferred_keys(facedrive, obj, transferred)
     shapes = os.path.join(folder, "shapes") if own else None
     if own:  # the object's own shape keys are the rig's basis
         stems, keyed_positions = write_shape_keys(obj, shapes)

@@ -50,14 +50,16 @@ std::string blendshapesText(const PlannedTake& take, const RigRuntime& rig) {
     std::snprintf(line, sizeof line, ", strength %g, L2 %g, L1 %g", take.solve.blendshapes.strength, take.solve.blendshapes.l2, take.solve.blendshapes.l1);
     text += line;
     if (const auto& chosen = take.strength; chosen && !chosen->errors.empty()) {
-        // The chosen pair's error against the defaults' (the strongest prior, the regularisers as given).
-        double error = 0, defaults = 0;
+        // The chosen pair's error against the defaults' (the regularisers as given, the largest strength tried).
+        double error = 0;
+        const BlendStrengthChoice::Candidate* defaults = nullptr;
         for (const auto& c : chosen->errors) {
             if (c.strength == chosen->strength && c.regularisation == chosen->regularisation) error = c.error;
-            if (c.regularisation == 1.0) defaults = c.error;  // the last at scale 1: the largest strength
+            if (c.regularisation == 1.0) defaults = &c;  // the last at scale 1
         }
-        std::snprintf(line, sizeof line, " (cross-validated: markers left out of %d frames, RMS error %.4g; %.4g with the regularisers as given at strength 1)",
-                      chosen->frames, error, defaults);
+        std::snprintf(line, sizeof line,
+                      " (cross-validated: markers left out of %d frames, RMS error %.4g; %.4g with the regularisers as given at strength %g)", chosen->frames,
+                      error, defaults ? defaults->error : 0.0, defaults ? defaults->strength : 0.0);
         text += line;
     }
     return text + "\n";

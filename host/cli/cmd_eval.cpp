@@ -124,19 +124,12 @@ int runEval(const EvalArgs& args) {
     CpuEvaluator evaluator(rig->tables);
     for (DeformationMethod method : methods) {
         std::vector<std::vector<float>> predicted;
-        FrameSolveOptions solve = take->solve;
-        solve.method = method;
-        solve.blendshapes = plan->options().solve.blendshapes;  // as given: the take's choice was for its own method
-        std::optional<BlendStrengthChoice> strength;            // as a take of this method chooses it
-        const std::optional<double> given = plan->options().blendStrength;
-        if (given) solve.blendshapes.strength = *given;
-        const BlendChoiceOptions choose{!given && method == DeformationMethod::Blendshapes, plan->options().chooseRegularisers};
-        if (usesBlendshapes(method) && (choose.strength || choose.regularisers)) {
-            auto chosen = chooseBlendStrength(*rig, *frames, solve, choose);
-            if (!chosen) return reportError(chosen.error());
-            solve = chosen->applied(solve);
-            strength = std::move(*chosen);
-        }
+        // As a take of this method chooses it (the take's own method: already chosen).
+        const bool takes = method == take->solve.method;
+        std::optional<BlendStrengthChoice> strength = takes ? take->strength : std::nullopt;
+        auto chosen = takes ? Result<FrameSolveOptions>(take->solve) : plan->solveFor(method, *frames, &strength);
+        if (!chosen) return reportError(chosen.error());
+        const FrameSolveOptions solve = *chosen;
         FrameSolver solver(*rig, solve);
         auto stats = evaluateAnimation(solver, evaluator, *frames, [&](const std::vector<float>& p) { predicted.push_back(p); });
         if (!stats) return reportError(stats.error());

@@ -26,6 +26,7 @@
 #include <facedrive/preview/preview_image.h>
 #include <facedrive/standalone/gpu_evaluator.h>
 #include <facedrive/toolkit/peak_memory.h>
+#include <facedrive/video/video_capture.h>
 #include <facedrive/window/face_window.h>
 #include "backend.h"
 #include "commands.h"
@@ -38,9 +39,6 @@
 namespace fd::cli {
 namespace {
 
-/// --rate's default: a marker tracker's; a video says its own.
-constexpr double kDefaultTrackerRate = 60;
-
 struct LiveArgs {
     std::string rig, mesh, listen, video, out, sendWeights;
     int frames = 0;       // 0: until stopped
@@ -52,8 +50,8 @@ struct LiveArgs {
     DeformationArgs deformation;
     std::string neutral, labelMap;
     std::string oneEuro;  // MIN_CUTOFF,BETA[,D_CUTOFF]
-    double rate = kDefaultTrackerRate;
-    int threads = 0;  // 0: the evaluator chooses (CpuEvaluator's rule)
+    double rate = 0;      // 0: a marker tracker's 60, or the video's own
+    int threads = 0;      // 0: the evaluator chooses (CpuEvaluator's rule)
     bool json = false, quiet = false, strict = false;
     bool window = false;
     std::string windowSize = "720x720", windowCapture;
@@ -115,19 +113,16 @@ int runLive(const LiveArgs& args) {
         if (!filter) return reportError(filter.error());
         options.oneEuro = *filter;
     }
-    options.streamRateHz = args.rate;
+    options.streamRateHz = args.rate > 0 ? args.rate : 60;
     std::optional<LiveVideo> video;    // --video: the frames' lifted landmarks, in the rig's space (as animate takes a video)
     std::optional<MarkerSet> neutral;  // the neutral frame from a capture of its own
     if (!args.video.empty()) {
         auto opened = LiveVideo::open(args.video, rig, args.deformation);
         if (!opened) return reportError(opened.error());
         video.emplace(std::move(*opened));
-        options.captureUnits = loaded->file.units;
-        options.stabilize.mode = StabilizationOptions::Mode::None;
-        options.retarget.mode = RetargetMode::None;
-        options.neutralFrame = 0;
+        video::planForVideo(options, loaded->file);
         neutral = restFeatures(rig, loaded->file.units);
-        if (args.rate == kDefaultTrackerRate) options.streamRateHz = video->rateHz();
+        if (!(args.rate > 0)) options.streamRateHz = video->rateHz();
     }
     options.solve.method = method;
     options.solve.alpha = args.alpha >= 0.0 ? args.alpha : loaded->file.alpha.value_or(0.5);
@@ -405,9 +400,9 @@ Command addLiveCommand(CLI::App& parent) {
                     "Jitter filter on the markers (Casiez et al. 2012): MIN_CUTOFF_HZ,BETA[,DERIVATIVE_CUTOFF_HZ], e.g. 1,0.5 (default: off)");
     addVideoOptions(app, a->deformation, false);
     app->add_option("--rate", a->rate,
-                    "The tracker's frame rate: the cleaning's thresholds (a face moves further between frames at a lower rate) and --one-euro's time steps")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
+                    "The tracker's frame rate: the cleaning's thresholds (a face moves further between frames at a lower rate) and --one-euro's time steps "
+                    "(default 60; with --video, the video's)")
+        ->check(CLI::PositiveNumber);
     app->add_flag("--window", a->window,
                   "Show the face in a window (a Vulkan swapchain; needs a display, e.g. xvfb-run), deformed by the GPU runtime into its vertex buffer");
     app->add_option("--window-size", a->windowSize, "WIDTHxHEIGHT of the window")->capture_default_str();

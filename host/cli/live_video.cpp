@@ -4,6 +4,8 @@
 #include <limits>
 #include <thread>
 
+#include "video_input.h"
+
 namespace fd::cli {
 
 Result<LiveVideo> LiveVideo::open(const std::string& path, const RigRuntime& rig, const DeformationArgs& args) {
@@ -15,11 +17,8 @@ Result<LiveVideo> LiveVideo::open(const std::string& path, const RigRuntime& rig
     auto tracker = video::LandmarkTracker::create({});
     if (!tracker) return tracker.error();
     live.m_tracker = std::make_unique<video::LandmarkTracker>(std::move(*tracker));
-    LiftOptions lift;
-    lift.fovDegrees = args.fovDegrees;
-    lift.contour = *parseContourLandmarks(args.contour);  // CLI11 has checked the name
-    lift.solve = args.blendshapes;
-    auto lifter = LandmarkLifter::create(rig, faceLandmarkNames(), live.m_source->width(), live.m_source->height(), 0.0, lift, path);
+    // The first frame with a face is the neutral one: live cannot wait for a later one.
+    auto lifter = LandmarkLifter::create(rig, faceLandmarkNames(), live.m_source->width(), live.m_source->height(), 0.0, liftOptions(args), path);
     if (!lifter) return lifter.error();
     live.m_lifter = std::make_unique<LandmarkLifter>(std::move(*lifter));
     live.m_paced = !video::isCameraPath(path);
@@ -40,7 +39,6 @@ Result<bool> LiveVideo::next(MarkerFrame& out, Clock::time_point& arrival) {
         for (int i = 0; i < kFaceLandmarkCount; ++i) m_points(2 * i) = (*face)(i, 0), m_points(2 * i + 1) = (*face)(i, 1);
     auto lifted = m_lifter->lift(m_points, m_lifted);
     if (!lifted) return prefixed(lifted.error(), m_path + ": frame " + std::to_string(m_frame.index) + ": ");
-    m_withoutFace += *lifted ? 0 : 1;
     out.number = m_frame.index;
     out.markers.clear();
     const auto& labels = m_lifter->labels();

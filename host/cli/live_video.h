@@ -31,7 +31,6 @@ public:
 
     double rateHz() const { return m_rateHz; }
     const std::string& description() const { return m_source->description(); }
-    int framesWithoutFace() const { return m_withoutFace; }
 
 private:
     std::string m_path;
@@ -44,7 +43,6 @@ private:
     video::VideoFrame m_frame;
     Eigen::RowVectorXd m_points;
     LiftedFrame m_lifted;
-    int m_withoutFace = 0;
 };
 
 /// The neutral face of a rig driven from a video: its rest features (the lifting puts the

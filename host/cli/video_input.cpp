@@ -11,6 +11,15 @@
 
 namespace fd::cli {
 
+LiftOptions liftOptions(const DeformationArgs& args) {
+    LiftOptions lift;
+    lift.fovDegrees = args.fovDegrees;
+    lift.contour = *parseContourLandmarks(args.contour);  // CLI11 has checked the name
+    lift.neutralFrame = args.neutralFrame;
+    lift.solve = args.blendshapes;  // the same regularisers as the markers' solve
+    return lift;
+}
+
 video::TrackingProgress trackingBar() {
     return [](int done, long total) {
         if (done % 10 != 0 && done != total) return;
@@ -22,12 +31,7 @@ video::TrackingProgress trackingBar() {
 Result<MarkerSet> videoMarkers(const std::string& path, const RigRuntime& rig, const RigFile& rigFile, const DeformationArgs& args, CapturePlanOptions& options,
                                bool chatty) {
     const bool terminal = chatty && ::isatty(STDERR_FILENO);
-    LiftOptions lift;
-    lift.fovDegrees = args.fovDegrees;
-    lift.contour = *parseContourLandmarks(args.contour);  // CLI11 has checked the name
-    lift.neutralFrame = args.neutralFrame;
-    lift.solve = args.blendshapes;  // the same regularisers as the markers' solve
-    auto take = video::videoCapture(path, rig, rigFile, lift, options, terminal ? trackingBar() : video::TrackingProgress());
+    auto take = video::videoCapture(path, rig, rigFile, liftOptions(args), options, terminal ? trackingBar() : video::TrackingProgress());
     if (terminal) std::fprintf(stderr, "\n");
     if (!take) return take.error();
     if (const auto& t = take->tracking) {

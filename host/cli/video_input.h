@@ -11,6 +11,10 @@
 
 namespace fd::cli {
 
+/// The lifting's options from the command line's (--fov, --jaw-line, --neutral-frame, the
+/// blendshape solve's regularisers).
+LiftOptions liftOptions(const DeformationArgs& args);
+
 /// A bar on stderr for a video's tracking, redrawn every 10 frames (end it with a newline).
 video::TrackingProgress trackingBar();
 

@@ -14,23 +14,17 @@ import sys
 import bpy
 import numpy as np
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import addon_scene  # noqa: E402
+
 addon, face, shapes, template, capture, out, frames, work = sys.argv[sys.argv.index("--") + 1:][:8]
 frames = [int(k) for k in frames.split(",")]
-bpy.ops.wm.read_factory_settings(use_empty=True)
-bpy.ops.preferences.addon_install(filepath=addon)
-bpy.ops.preferences.addon_enable(module="facedrive_addon")
-import facedrive  # noqa: E402  (the system Python's, as the add-on imports it)
-import facedrive_addon  # noqa: E402
-
+facedrive, facedrive_addon = addon_scene.start(addon)
 mesh = facedrive.read_mesh(face)
 scene = bpy.context.scene
 objects = {}
 for output in ("OWN_KEYS", "OWN_KEYS_ONLY", "TRANSFERRED"):
-    data = bpy.data.meshes.new(output)
-    data.from_pydata(facedrive_addon.to_blender(mesh.vertices).tolist(), [], mesh.triangles.tolist())
-    obj = bpy.data.objects.new(output, data)
-    scene.collection.objects.link(obj)
-    objects[output] = obj
+    obj = objects[output] = addon_scene.face_object(facedrive_addon, mesh, output)
     if output == "TRANSFERRED":
         continue
     obj.shape_key_add(name="Basis", from_mix=False)
@@ -47,10 +41,7 @@ for output, obj in objects.items():
     assert result == {"FINISHED"}, (output, result)
 
 # Asked to drive keys it does not have, with no template: refused in the UI, nothing added.
-data = bpy.data.meshes.new("NO_KEYS")
-data.from_pydata(facedrive_addon.to_blender(mesh.vertices).tolist(), [], mesh.triangles.tolist())
-bare = bpy.data.objects.new("NO_KEYS", data)
-scene.collection.objects.link(bare)
+bare = addon_scene.face_object(facedrive_addon, mesh, "NO_KEYS")
 bpy.context.view_layer.objects.active = bare
 try:  # an operator that reports an error raises it to a script (the UI shows it in the status bar)
     bpy.ops.facedrive.animate(filepath=capture, output="OWN_KEYS")
@@ -61,16 +52,11 @@ report = {"frame_start": scene.frame_start, "frame_end": scene.frame_end, "objec
           "refused": refused, "bare_keys": bare.data.shape_keys is not None}
 for output, obj in objects.items():
     keys = [k for k in obj.data.shape_keys.key_blocks if k != obj.data.shape_keys.reference_key]
-    entry = {"modifiers": [(m.type, getattr(m, "deform_mode", "")) for m in obj.modifiers], "keys": [k.name for k in keys], "values": {}, "positions": {}}
+    entry = {"modifiers": [m.type for m in obj.modifiers], "keys": [k.name for k in keys], "values": {}, "positions": {}}
     for k in frames:
         scene.frame_set(scene.frame_start + k)
         entry["values"][str(k)] = [key.value for key in keys]
-        evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
-        data = evaluated.to_mesh()
-        co = np.empty(len(data.vertices) * 3, dtype=np.float32)
-        data.vertices.foreach_get("co", co)
-        evaluated.to_mesh_clear()
-        entry["positions"][str(k)] = facedrive_addon.to_facedrive(co.reshape(-1, 3).astype(np.float64)).tolist()
+        entry["positions"][str(k)] = addon_scene.evaluated_positions(facedrive_addon, obj).tolist()
     report["objects"][output] = entry
 with open(out, "w") as f:
     json.dump(report, f)

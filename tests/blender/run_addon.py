@@ -9,27 +9,18 @@ import os
 import sys
 
 import bpy
-import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import addon_scene  # noqa: E402
 
 args = sys.argv[sys.argv.index("--") + 1:]
 addon, face, capture, out, frames, work = args[:6]
 fov = float(args[6]) if len(args) > 6 else 45.0  # a video's camera, as the panel's field sets it
 frames = [int(k) for k in frames.split(",")]
-bpy.ops.wm.read_factory_settings(use_empty=True)
-bpy.ops.preferences.addon_install(filepath=addon)
-bpy.ops.preferences.addon_enable(module="facedrive_addon")
-import facedrive  # noqa: E402  (the system Python's, as the add-on imports it)
-import facedrive_addon  # noqa: E402
-
+facedrive, facedrive_addon = addon_scene.start(addon)
 mesh = facedrive.read_mesh(face)
 scene = bpy.context.scene
-objects = {}
-for output in ("MESH_CACHE", "SHAPE_KEYS"):
-    data = bpy.data.meshes.new(output)
-    data.from_pydata(facedrive_addon.to_blender(mesh.vertices).tolist(), [], mesh.triangles.tolist())
-    obj = bpy.data.objects.new(output, data)
-    scene.collection.objects.link(obj)
-    objects[output] = obj
+objects = {output: addon_scene.face_object(facedrive_addon, mesh, output) for output in ("MESH_CACHE", "SHAPE_KEYS")}
 bpy.ops.wm.save_as_mainfile(filepath=os.path.join(work, "scene.blend"))  # the add-on works beside it
 for output, obj in objects.items():
     bpy.context.view_layer.objects.active = obj
@@ -43,11 +34,6 @@ for output, obj in objects.items():
     report["positions"][output] = {}
     for k in frames:
         scene.frame_set(scene.frame_start + k)
-        evaluated = obj.evaluated_get(bpy.context.evaluated_depsgraph_get())
-        data = evaluated.to_mesh()
-        co = np.empty(len(data.vertices) * 3, dtype=np.float32)
-        data.vertices.foreach_get("co", co)
-        evaluated.to_mesh_clear()
-        report["positions"][output][str(k)] = facedrive_addon.to_facedrive(co.reshape(-1, 3).astype(np.float64)).tolist()
+        report["positions"][output][str(k)] = addon_scene.evaluated_positions(facedrive_addon, obj).tolist()
 with open(out, "w") as f:
     json.dump(report, f)

@@ -16,22 +16,28 @@ from conftest import FRAMES, POSES, run_cli
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ADDON = os.path.join(HERE, "..", "..", "host", "blender", "facedrive_addon.py")
-SCRIPT = os.path.join(HERE, "..", "blender", "run_addon.py")
+SCRIPTS = os.path.join(HERE, "..", "blender")
 
 
-def run_addon(demo, capture, tmp_path, samples, fov=45.0):
-    """The add-on on the demo face from `capture` (a video's camera `fov` degrees) in
-    Blender's background mode: its report."""
+def run_blender(script, args, tmp_path):
+    """tests/blender/`script` with `args` after ADDON in Blender's background mode, its user
+    folders in `tmp_path`: the finished process (stdout and stderr as text)."""
     blender = shutil.which("blender")
     if blender is None:
         if os.environ.get("CI") == "true":
             pytest.fail("blender is not installed (scripts/install_deps.sh tests installs it)")
         pytest.skip("blender is not installed")
     env = {**os.environ, "BLENDER_USER_SCRIPTS": str(tmp_path / "scripts"), "BLENDER_USER_CONFIG": str(tmp_path / "config")}
-    done = subprocess.run([blender, "--background", "--factory-startup", "--python-use-system-env", "--python-exit-code", "1", "--python", SCRIPT,
-                           "--", ADDON, str(demo / "face.obj"), str(capture), str(tmp_path / "blender.json"),
-                           ",".join(map(str, samples)), str(tmp_path), str(fov)], capture_output=True, text=True, timeout=240, env=env)
+    done = subprocess.run([blender, "--background", "--factory-startup", "--python-use-system-env", "--python-exit-code", "1", "--python",
+                           os.path.join(SCRIPTS, script), "--", ADDON, *map(str, args)], capture_output=True, text=True, timeout=240, env=env)
     assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    return done
+
+
+def run_addon(demo, capture, tmp_path, samples, fov=45.0):
+    """The add-on on the demo face from `capture` (a video's camera `fov` degrees) in
+    Blender's background mode: its report."""
+    run_blender("run_addon.py", [demo / "face.obj", capture, tmp_path / "blender.json", ",".join(map(str, samples)), tmp_path, fov], tmp_path)
     return json.load(open(tmp_path / "blender.json"))
 
 
@@ -80,26 +86,16 @@ def test_the_addon_animates_the_active_mesh_from_a_video_as_the_command_line_doe
     assert np.abs(webcam - cli).max() > 1e-3 * np.ptp(cli[0], axis=0).max()
 
 
-
 def test_the_addon_drives_the_heads_own_shape_keys_as_the_command_line_solves_them(demo, tmp_path):
     """A head with its own shape keys: their values keyed per frame equal animate's
     weights, and the evaluated mesh (with a corrective key per frame for what they leave,
     or the keys alone) the command line's face. A head without keys gets a template's
     (the demo's four poses in a .glb, carried across by facedrive transfer) as named keys."""
-    blender = shutil.which("blender")
-    if blender is None:
-        if os.environ.get("CI") == "true":
-            pytest.fail("blender is not installed (scripts/install_deps.sh tests installs it)")
-        pytest.skip("blender is not installed")
     samples = [0, 13, FRAMES - 1]
-    script = os.path.join(HERE, "..", "blender", "drive_own_keys.py")
     template = tmp_path / "template.glb"
     facedrive.transfer(demo / "face.obj", demo / "face.obj", template, template_blendshapes=demo / "shapes")
-    env = {**os.environ, "BLENDER_USER_SCRIPTS": str(tmp_path / "scripts"), "BLENDER_USER_CONFIG": str(tmp_path / "config")}
-    done = subprocess.run([blender, "--background", "--factory-startup", "--python-use-system-env", "--python-exit-code", "1", "--python", script,
-                           "--", ADDON, str(demo / "face.obj"), str(demo / "shapes"), str(template), str(demo / "capture.csv"), str(tmp_path / "keys.json"),
-                           ",".join(map(str, samples)), str(tmp_path)], capture_output=True, text=True, timeout=240, env=env)
-    assert done.returncode == 0, done.stdout[-3000:] + done.stderr[-3000:]
+    done = run_blender("drive_own_keys.py", [demo / "face.obj", demo / "shapes", template, demo / "capture.csv", tmp_path / "keys.json",
+                                             ",".join(map(str, samples)), tmp_path], tmp_path)
     report = json.load(open(tmp_path / "keys.json"))
     assert report["refused"].startswith("Error: facedrive: NO_KEYS has no shape keys of its own to drive: give a Template")
     assert not report["bare_keys"]  # nothing added

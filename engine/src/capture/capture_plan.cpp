@@ -92,7 +92,7 @@ Result<StabilizationChoice> chooseStabilizers(const StabilizationOptions& option
             char why[256];
             std::snprintf(why, sizeof why,
                           "off: the head does not move in this take (its stabilisation markers, %s, move %.3g mm rigidly at most, %.3g mm with the face)",
-                          choice.how.c_str(), head.rigidMax * mm, head.residualP90 * mm);
+                          choice.how.c_str(), head.rigidMax * mm, head.residualMedian * mm);
             choice = {};
             choice.how = why;
         }
@@ -233,21 +233,28 @@ Result<PlannedTake> CapturePlan::take(MarkerSet capture, const std::string& capt
         out.notices.push_back({captureName + ": " + text, "maxJump"});
     }
     out.limits = {o.maxDisplacement * size, o.strict};
-    out.solve = o.solve;
-    if (o.blendStrength) out.solve.blendshapes.strength = *o.blendStrength;
-    const BlendChoiceOptions choose{!o.blendStrength && o.solve.method == DeformationMethod::Blendshapes, o.chooseRegularisers};
-    if (usesBlendshapes(o.solve.method) && (choose.strength || choose.regularisers)) {
-        auto chosen = chooseBlendStrength(rig, out.frames, out.solve, choose);
-        if (!chosen) return prefixed(chosen.error(), captureName + ": choosing the blendshapes' strength: ");
-        out.solve = chosen->applied(out.solve);
-        out.strength = std::move(*chosen);
-    }
+    auto solve = solveFor(o.solve.method, out.frames, &out.strength);
+    if (!solve) return prefixed(solve.error(), captureName + ": choosing the blendshapes' strength: ");
+    out.solve = *solve;
     out.rateHz = capture.rateHz;
     if (o.resampleHz > 0) {
         out.frames = resampleFeatureFrames(out.frames, capture.rateHz, o.resampleHz);
         out.rateHz = o.resampleHz;
     }
     return out;
+}
+
+Result<FrameSolveOptions> CapturePlan::solveFor(DeformationMethod method, const FeatureFrames& frames, std::optional<BlendStrengthChoice>* chosen) const {
+    const CapturePlanOptions& o = m_options;
+    FrameSolveOptions solve = o.solve;
+    solve.method = method;
+    if (o.blendStrength) solve.blendshapes.strength = *o.blendStrength;
+    const BlendChoiceOptions choose{!o.blendStrength && method == DeformationMethod::Blendshapes, o.chooseRegularisers};
+    if (!usesBlendshapes(method) || !(choose.strength || choose.regularisers)) return solve;
+    auto choice = chooseBlendStrength(*m_rig, frames, solve, choose);
+    if (!choice) return choice.error();
+    if (chosen) *chosen = *choice;
+    return choice->applied(solve);
 }
 
 Result<LiveCapture> CapturePlan::live(const MarkerSet* neutralCapture, const std::string& neutralName) const {

@@ -17,6 +17,8 @@ constexpr double kExplainedBeyond = 0.1;
 
 /// The expression a pose is refined with: the shapes' closest fit, unregularised (a
 /// regulariser's pull on the weights would tilt the head).
+const Eigen::VectorXd kNoPrevious;  // each frame's fit on its own
+
 const BlendshapeSolveOptions kExpressionFit = [] {
     BlendshapeSolveOptions o;
     o.l2 = o.l1 = 0.0;
@@ -90,7 +92,7 @@ Result<void> CaptureStream::Stabilizer::refine(const FrameMarkers& markers, int 
                 scratch.expressed.row(i) = scratch.pose->apply(markers.row(i)) - rest->row(i);
                 motion += scratch.expressed.row(i).squaredNorm();
             }
-        if (auto solved = solveBlendshapeWeights(*basis, scratch.expressed, kExpressionFit, scratch.noWeights, scratch.weights, scratch.blend); !solved)
+        if (auto solved = solveBlendshapeWeights(*basis, scratch.expressed, kExpressionFit, kNoPrevious, scratch.weights, scratch.blend); !solved)
             return solved.error();
         if (round == kPoseRefinements) break;
         // ... and the pose that puts the stabilisers where that expression has them.

@@ -104,14 +104,14 @@ void LiveMarkerCleaner::apply(Eigen::MatrixX3d& markers, int32_t frame) {
         m_counts.frozenSamples += m_frozenNow[i];
     }
     // Each row's step from its last believed sample, less its neighbours': a jump where it
-    // is larger than the threshold and than kJumpOverMotion times the step before it.
+    // is larger than the threshold and than kFaultOverMotion times the step before it.
     for (int i = 0; i < m_columns; ++i) {
         m_jumps[i] = 0, m_step[i] = 0.0;
         if (m_frozenNow[i] || missingRow(markers, i) || missingRow(m_last, i) || static_cast<int64_t>(frame) - m_lastFrame[i] > m_options.maxFaultFrames)
             continue;
         m_median.row(i) = neighbourMotion(i, markers, m_snapshot, true).transpose();
         const double step = (markers.row(i) - m_last.row(i) - m_median.row(i)).norm();
-        m_jumps[i] = step > m_jump && step > cleaning::kJumpOverMotion * m_lastStep[i];
+        m_jumps[i] = step > m_jump && step > cleaning::kFaultOverMotion * m_lastStep[i];
         m_step[i] = before(m_lastFrame[i], frame, 1) ? step : 0.0;
     }
     // Two rows that jump, and would not with their samples exchanged, swapped labels.

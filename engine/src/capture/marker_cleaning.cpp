@@ -126,7 +126,8 @@ public:
           m_state(static_cast<size_t>(m_frames) * m_markers, Sample::Kept) {
         const int count = std::clamp(options.neighbours, 1, cleaning::kMaxNeighbours);
         const bool onSkin = skin && skin->rows() == m_markers && skin->cols() == m_markers;
-        m_nearest = cleaning::chooseNeighbours(cleaning::takeDistances(markers, cleaning::restDistances(markers), 3 * count), onSkin ? skin : nullptr, count);
+        m_nearest =
+            cleaning::chooseNeighbours(cleaning::stayingNearDistances(markers, cleaning::restDistances(markers), 3 * count), onSkin ? skin : nullptr, count);
         m_spike = options.spikeMm / mmPerUnit;
         m_jump = options.jumpMm / mmPerUnit;
     }
@@ -280,7 +281,7 @@ private:
                     continue;
                 }
                 const double step = relative(m, last, k).norm();
-                if (step <= jumpOf(m) || step <= cleaning::kJumpOverMotion * motionAround(m, last, k)) {
+                if (step <= jumpOf(m) || step <= cleaning::kFaultOverMotion * motionAround(m, last, k)) {
                     last = k;
                     continue;
                 }
@@ -309,12 +310,12 @@ private:
         }
     }
 
-    /// m's steps (relative to its neighbours) into `last` and out of `k`, the larger: a fast
-    /// genuine motion takes more than one frame, so it moves those frames too.
-    double motionAround(int m, int last, int k) {
+    /// m's steps (relative to its neighbours) into frame `first` and out of frame `last`,
+    /// the larger: a fast genuine motion takes more than one frame, so it moves those too.
+    double motionAround(int m, int first, int last) {
         double around = 0.0;
-        if (last > 0 && present(last - 1, m)) around = std::max(around, relative(m, last - 1, last).norm());
-        if (k + 1 < m_frames && present(k + 1, m)) around = std::max(around, relative(m, k, k + 1).norm());
+        if (first > 0 && present(first - 1, m)) around = std::max(around, relative(m, first - 1, first).norm());
+        if (last + 1 < m_frames && present(last + 1, m)) around = std::max(around, relative(m, last, last + 1).norm());
         return around;
     }
 
@@ -335,10 +336,7 @@ private:
                     double off = INFINITY;
                     for (int f = k; f < b; ++f) off = std::min(off, (relative(m, a, f) - across * double(f - a) / double(b - a)).norm());
                     if (off <= spikeOf(m) || across.norm() >= off) continue;
-                    double around = 0.0;  // the steps into the first anchor and out of the last
-                    if (a > 0 && present(a - 1, m)) around = std::max(around, relative(m, a - 1, a).norm());
-                    if (b + 1 < m_frames && present(b + 1, m)) around = std::max(around, relative(m, b, b + 1).norm());
-                    if (off > 4.0 * around)
+                    if (off > cleaning::kFaultOverMotion * motionAround(m, a, b))  // the steps into the first anchor and out of the last
                         for (int f = k; f < b; ++f) drop(f, m, Sample::Rejected);
                 }
     }

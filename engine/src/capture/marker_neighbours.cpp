@@ -47,7 +47,7 @@ Eigen::MatrixXd restDistances(const MarkerSet& take) {
     return d;
 }
 
-Eigen::MatrixXd takeDistances(const MarkerSet& take, const Eigen::MatrixXd& rest, int candidates) {
+Eigen::MatrixXd stayingNearDistances(const MarkerSet& take, const Eigen::MatrixXd& rest, int candidates) {
     const int n = take.markerCount(), frames = take.frameCount();
     Eigen::MatrixXd d = Eigen::MatrixXd::Constant(n, n, INFINITY);
     std::vector<double> apart;

@@ -18,7 +18,7 @@ constexpr int kMaxNeighbours = 16;
 /// larger than the marker's steps (relative to its neighbours) just before it (and, over a
 /// whole take, just after it), as a spike is than the steps around it. A genuine motion,
 /// however fast, takes more than one frame.
-constexpr double kJumpOverMotion = 4.0;
+constexpr double kFaultOverMotion = 4.0;
 
 /// Displacements gathered without allocating; median() of what was added.
 class NeighbourMotion {

@@ -118,7 +118,7 @@ Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOption
     return set;
 }
 
-bool HeadMotion::moves() const { return rigidMax > kHeadMotionOverResidual * residualP90; }
+bool HeadMotion::moves() const { return rigidMax > kHeadMotionOverResidual * residualMedian; }
 
 HeadMotion measureHeadMotion(const MarkerSet& capture, const std::vector<int>& markers, int reference) {
     HeadMotion motion;
@@ -145,9 +145,9 @@ HeadMotion measureHeadMotion(const MarkerSet& capture, const std::vector<int>& m
     }
     motion.frames = static_cast<int>(left.size());
     if (!left.empty()) {
-        const auto at = left.begin() + static_cast<long>(0.9 * static_cast<double>(left.size() - 1));
+        const auto at = left.begin() + static_cast<long>(left.size() / 2);
         std::nth_element(left.begin(), at, left.end());
-        motion.residualP90 = *at;
+        motion.residualMedian = *at;
     }
     return motion;
 }

@@ -44,7 +44,7 @@ def animate(rig: Rig, mocap: str, out: str = ..., weights_out: str = ..., method
             validation: bool = ..., label_map: Dict[str, str] = ..., mocap_units: str = ..., neutral_frame: int = ..., smooth: int = ...,
             fps: float = ..., max_gap: int = ..., stabilize: str = ..., rigid_tolerance_mm: float = ..., retarget: str = ...,
             retarget_radius: str = ..., max_jump: float = ..., max_displacement: float = ..., strict: bool = ...,
-            blendshape_strength: Optional[float] = ..., blendshape_l2: float = ..., blendshape_l1: float = ...,
+            blendshape_strength: Optional[float] = ..., blendshape_l2: Optional[float] = ..., blendshape_l1: Optional[float] = ...,
             blendshape_temporal: float = ..., blendshape_symmetry: float = ..., clean: str = ..., clean_spike: float = ...,
             clean_jump: float = ..., fov: float = ..., jaw_line: str = ...) -> Dict[str, Any]: ...
 def track(video: str, out: str = ..., fov: float = ..., fps: float = ...) -> Dict[str, Any]: ...

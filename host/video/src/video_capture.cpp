@@ -39,11 +39,16 @@ Result<VideoTake> videoCapture(const std::string& path, const RigRuntime& rig, c
     if (!lifted) return lifted.error();
     take.lifted = std::move(*lifted);
     take.lifted.markers.units = rigFile.units;
+    planForVideo(plan, rigFile);
     plan.neutralFrame = take.lifted.neutralFrame;
+    return take;
+}
+
+void planForVideo(CapturePlanOptions& plan, const RigFile& rigFile) {
     plan.captureUnits = rigFile.units;
     plan.stabilize.mode = StabilizationOptions::Mode::None;
     plan.retarget.mode = RetargetMode::None;
-    return take;
+    plan.neutralFrame = 0;
 }
 
 Result<void> writeHeadMotion(const VideoTake& take, const std::string& path) {

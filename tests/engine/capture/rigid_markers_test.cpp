@@ -66,9 +66,9 @@ TEST(HeadMotion, AStillHeadDoesNotMoveAndAMovingOneDoes) {
     };
     const HeadMotion stillHead = measureHeadMotion(*still, columns(*still), 0), movingHead = measureHeadMotion(*posed, columns(*posed), 0);
     EXPECT_EQ(stillHead.frames, still->frameCount());
-    EXPECT_FALSE(stillHead.moves()) << stillHead.rigidMax << " rigidly, " << stillHead.residualP90 << " apart";
-    EXPECT_TRUE(movingHead.moves()) << movingHead.rigidMax << " rigidly, " << movingHead.residualP90 << " apart";
-    EXPECT_NEAR(movingHead.residualP90, stillHead.residualP90, 1e-3);  // the same expressions, whatever the head does
+    EXPECT_FALSE(stillHead.moves()) << stillHead.rigidMax << " rigidly, " << stillHead.residualMedian << " apart";
+    EXPECT_TRUE(movingHead.moves()) << movingHead.rigidMax << " rigidly, " << movingHead.residualMedian << " apart";
+    EXPECT_NEAR(movingHead.residualMedian, stillHead.residualMedian, 1e-3);  // the same expressions, whatever the head does
     // So by default the still take is left as captured, the moving one stabilised; named
     // markers are the user's call.
     auto choice = chooseStabilizers({}, rig->stabilize, *still, "markers.csv", "cm");

@@ -134,6 +134,10 @@ public:
     Result<PlannedTake> take(MarkerSet capture, const std::string& captureName) const;
     /// take() of the capture file at `path` (C3D, TRC, CSV), its reader's warnings noticed.
     Result<PlannedTake> takeFile(const std::string& path) const;
+    /// The solve a take's `frames` get with `method` (the plan's options otherwise): the
+    /// blendshape methods' strength and regularisers as given, or cross-validated on them;
+    /// `chosen` (optional) gets how. take() runs it for the plan's method.
+    Result<FrameSolveOptions> solveFor(DeformationMethod method, const FeatureFrames& frames, std::optional<BlendStrengthChoice>* chosen = nullptr) const;
 
     /// A live stream's chain: the columns by the tracker's labels (the label map undone),
     /// units, gaps, the filter. The neutral frame is the first complete frame received, or

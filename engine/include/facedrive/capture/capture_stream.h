@@ -46,7 +46,7 @@ public:
         bool heldPose = false;               ///< this frame had no pose of its own and kept `pose`
         // The pose's refinement by the face's own shapes.
         Eigen::MatrixX3d expressed;
-        Eigen::VectorXd weights, noWeights;
+        Eigen::VectorXd weights;
         BlendshapeScratch blend;
     };
     /// apply() into `target`: from the second frame on, it allocates nothing. A frame with

@@ -38,7 +38,7 @@ Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOption
 /// of them: how far it moves them (RMS), and how far they are from where it puts them.
 struct HeadMotion {
     double rigidMax = 0.0;     ///< the largest rigid motion of any frame, capture units
-    double residualP90 = 0.0;  ///< the 90th percentile over frames of what is left
+    double residualMedian = 0.0;  ///< the median over frames of what is left (faults in fewer than half the frames do not count)
     int frames = 0;            ///< frames with at least 3 of the markers
     /// Whether the head moves beyond what the markers' own motion explains: the rigid
     /// motion somewhere exceeds kHeadMotionOverResidual times what is left (a fit to markers

@@ -24,6 +24,10 @@ bool isVideoCapture(const std::string& path);
 Result<LandmarkTrack> readLandmarks(const std::string& path, const TrackingOptions& tracking = {}, TrackingReport* report = nullptr,
                                     const TrackingProgress& progress = {});
 
+/// What a capture lifted from a video needs of the plan: it is already in the rig's space
+/// (its units, no stabilisation, no retargeting), its neutral frame (0) the rig's rest.
+void planForVideo(CapturePlanOptions& plan, const RigFile& rigFile);
+
 struct VideoTake {
     LiftedTake lifted;                       ///< the features, poses and weights per frame
     LandmarkTrack track;                     ///< what was tracked or read
