@@ -37,9 +37,9 @@ Result<RigidSet> findRigidMarkers(const MarkerSet& capture, const RigidSetOption
 /// from it (the face's expression, noise). Each frame's rigid fit to `reference`'s positions
 /// of them: how far it moves them (RMS), and how far they are from where it puts them.
 struct HeadMotion {
-    double rigidMax = 0.0;     ///< the largest rigid motion of any frame, capture units
+    double rigidMax = 0.0;        ///< the largest rigid motion of any frame, capture units
     double residualMedian = 0.0;  ///< the median over frames of what is left (faults in fewer than half the frames do not count)
-    int frames = 0;            ///< frames with at least 3 of the markers
+    int frames = 0;               ///< frames with at least 3 of the markers
     /// Whether the head moves beyond what the markers' own motion explains: the rigid
     /// motion somewhere exceeds kHeadMotionOverResidual times what is left (a fit to markers
     /// that only express moves them about as much as it leaves).
