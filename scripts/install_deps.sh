@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs facedrive's build dependencies from Debian 12 packages (pybind11 and Debian's
-# python3 with numpy for the Python module; dlib with its 68-point face model and FFmpeg's
+# python3 with numpy for the Python module, Dask for `facedrive batch`; dlib with its 68-point face model and FFmpeg's
 # libraries for videos) and the web viewer's three.js from npm
 # (embedded in the binary for `facedrive view`). `install_deps.sh tests` adds what the
 # tests run beside facedrive: the Khronos glTF Validator (npm), headless Chromium (the
@@ -16,7 +16,7 @@ packages=(
   mesa-vulkan-drivers vulkan-validationlayers
   libgtest-dev nlohmann-json3-dev libcli11-dev libpng-dev zlib1g-dev liblo-dev libglfw3-dev
   libtinygltf-dev libmeshoptimizer-dev
-  pybind11-dev python3-dev python3-numpy
+  pybind11-dev python3-dev python3-numpy python3-dask python3-distributed
   libdlib-dev libdlib-data libavformat-dev libavcodec-dev libswscale-dev libavutil-dev libavdevice-dev
 )
 tests=false

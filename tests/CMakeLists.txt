@@ -115,9 +115,14 @@ endif()
 # The Python module (host/python): pytest over the build tree's package, compared with the
 # command line; the README's example among them.
 if(TARGET _facedrive AND TARGET facedrive)
-  add_test(NAME python_module COMMAND ${FACEDRIVE_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
-  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT
+  set(python_test_environment
     "PYTHONPATH=${PROJECT_BINARY_DIR}/python;FACEDRIVE_CLI=$<TARGET_FILE:facedrive>;FACEDRIVE_README=${PROJECT_SOURCE_DIR}/README.md;FACEDRIVE_BUILD_DIR=${PROJECT_BINARY_DIR};MPLBACKEND=Agg")
+  add_test(NAME python_module COMMAND ${FACEDRIVE_PYTHON} -m pytest -q -p no:cacheprovider --ignore=${CMAKE_CURRENT_SOURCE_DIR}/python/test_batch.py
+                                      ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python_module PROPERTIES TIMEOUT 300 ENVIRONMENT "${python_test_environment}")
+  # Batches on a Dask LocalCluster (worker processes), beside the module's other tests.
+  add_test(NAME python_batch COMMAND ${FACEDRIVE_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python/test_batch.py)
+  set_tests_properties(python_batch PROPERTIES TIMEOUT 180 ENVIRONMENT "${python_test_environment}")
 endif()
 
 # Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
@@ -229,6 +234,12 @@ if(TARGET facedrive)
       COMMAND ${FACEDRIVE_PYTHON} -c "import sys, facedrive; assert facedrive.__file__.startswith(sys.argv[1]), facedrive.__file__; print(facedrive.load_rig(sys.argv[2]))"
               ${python_prefix} ${package_rig}/face.fdrig)
     set_tests_properties(package_python PROPERTIES FIXTURES_REQUIRED "installed_package;baked_package_rig" ENVIRONMENT "PYTHONPATH=${python_prefix}")
+    # The installed `facedrive batch` finds the installed package by itself (no PYTHONPATH).
+    add_test(NAME package_batch
+      COMMAND ${CMAKE_CURRENT_BINARY_DIR}/package_prefix/${CMAKE_INSTALL_BINDIR}/facedrive batch ${package_rig}/capture.csv --rig ${package_rig}/face.fdrig
+              --out ${CMAKE_CURRENT_BINARY_DIR}/package_batch --workers 1 --quiet)
+    set_tests_properties(package_batch PROPERTIES FIXTURES_REQUIRED "installed_package;baked_package_rig" ENVIRONMENT "PYTHONPATH="
+                                                  PASS_REGULAR_EXPRESSION "\"done\": 1|\"skipped\": 1" TIMEOUT 120)
   endif()
   # The same consumer with add_subdirectory of the source tree (its own build of what it links).
   add_test(NAME subdirectory_consumer

@@ -7,6 +7,7 @@ add_executable(facedrive
   cleaning_options.cpp
   cmd_animate.cpp
   cmd_bake.cpp
+  cmd_batch.cpp
   cmd_bench.cpp
   cmd_convert.cpp
   cmd_demo.cpp

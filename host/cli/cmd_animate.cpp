@@ -39,6 +39,7 @@ struct AnimateArgs {
     GltfExportOptions gltf;  // --targets, --max-targets, --no-normal-targets (.glb); rate and units set when run
     bool quiet = false;
     bool json = false;
+    bool checkOptions = false;  // parse and check the options, read nothing (facedrive batch, before its takes)
 };
 
 /// The blendshape solve's line of the report: the shapes, the prior's strength and how it was chosen.
@@ -66,6 +67,7 @@ std::string blendshapesText(const PlannedTake& take, const RigRuntime& rig) {
 }
 
 int runAnimate(const AnimateArgs& args) {
+    if (args.checkOptions) return 0;
     const bool chatty = !args.quiet && !args.json;
     // The inputs that are quick to read first: a bad capture fails before the precompute
     // (a video is lifted onto the rig, once it is loaded).
@@ -215,6 +217,7 @@ Command addAnimateCommand(CLI::App& parent) {
     addGltfOptions(app, a->gltf);
     app->add_flag("--quiet", a->quiet, "Print nothing but errors");
     app->add_flag("--json", a->json, "Print a JSON summary instead of the report");
+    app->add_flag("--check-options", a->checkOptions)->group("");  // hidden: facedrive batch checks its animate options once
     optionGroup(app, help::kOther);
     return {app, [a] { return runAnimate(*a); }};
 }

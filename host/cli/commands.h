@@ -19,6 +19,7 @@ struct Command {
 
 Command addAnimateCommand(CLI::App& parent);
 Command addBakeCommand(CLI::App& parent);
+Command addBatchCommand(CLI::App& parent);
 Command addBenchCommand(CLI::App& parent);
 Command addConvertCommand(CLI::App& parent);
 Command addDemoCommand(CLI::App& parent);

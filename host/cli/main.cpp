@@ -45,6 +45,7 @@ int main(int argc, char** argv) {
         fd::cli::addExportCommand(app),    fd::cli::addRenderCommand(app),  fd::cli::addViewCommand(app),     fd::cli::addRigCommand(app),
         fd::cli::addConvertCommand(app),   fd::cli::addStreamCommand(app),  fd::cli::addLiveCommand(app),     fd::cli::addBenchCommand(app),
         fd::cli::addGeodesicsCommand(app), fd::cli::addInfoCommand(app),    fd::cli::addTransferCommand(app), fd::cli::addTrackCommand(app),
+        fd::cli::addBatchCommand(app),
     };
     try {
         app.parse(argc, argv);

@@ -3,8 +3,9 @@
 The engine of the `facedrive` command line, from Python: read meshes, captures and
 blendshape bases; make, bake and load rigs; animate a whole capture into a
 ``(frames, vertices, 3)`` float32 array (and any file the command line writes) or frame
-by frame; compare with dense truth. Arrays come back as numpy views of facedrive's own
-memory (no copies); arrays go in through the buffer protocol.
+by frame; compare with dense truth; animate a library of takes on Dask (`batch`).
+Arrays come back as numpy views of facedrive's own memory (no copies); arrays go in
+through the buffer protocol.
 
     import facedrive
     report = facedrive.rig("face.obj", "take.c3d", "rig.json")
@@ -26,6 +27,7 @@ import numpy as np
 
 from . import _facedrive
 from ._facedrive import COARSE_VERTICES, Error
+from ._batch import BatchSummary, batch
 
 __version__: str = _facedrive.__version__
 Error.__module__ = "facedrive"  # raised as facedrive.Error
@@ -37,7 +39,7 @@ __all__ = [
     "Error", "Mesh", "Capture", "Blendshapes", "PointCache", "Weights", "RigReport", "TransferReport", "BakeReport", "Rig",
     "Animation", "Animator", "Fidelity", "read_mesh", "read_capture", "write_capture", "read_blendshapes",
     "read_point_cache", "read_weights", "rig", "transfer", "bake", "load_rig", "animate", "compare_with_truth", "METHODS",
-    "COARSE_VERTICES", "Landmarks", "track", "is_video",
+    "COARSE_VERTICES", "Landmarks", "track", "is_video", "batch", "BatchSummary",
 ]
 
 #: COARSE_VERTICES: a head of more surface points has its precompute solved on a
