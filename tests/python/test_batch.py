@@ -94,7 +94,7 @@ def test_a_worker_killed_mid_take_has_its_take_run_again(library, tmp_path):
     with distributed.LocalCluster(n_workers=2, threads_per_worker=1, dashboard_address=None) as cluster, distributed.Client(cluster) as client:
         result = {}
         runner = threading.Thread(target=lambda: result.update(summary=facedrive.batch(
-            takes, library / "face.fdrig", out, client=client, animate_args=["--fps", "120"])))
+            takes, library / "face.fdrig", out, client=client, options={"fps": 120})))
         runner.start()
         deadline = time.monotonic() + 60
         while runner.is_alive() and not killed and time.monotonic() < deadline:
