@@ -18,12 +18,16 @@ option(FACEDRIVE_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL
 option(FACEDRIVE_BUILD_TOOLS "Build the facedrive command line and the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(FACEDRIVE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
 option(FACEDRIVE_BUILD_PYTHON "Build the Python module (pybind11; host/python)" ${PROJECT_IS_TOP_LEVEL})
+option(FACEDRIVE_BUILD_C "Build the C interface, libfacedrive.so (facedrive.h; host/c)" ON)
 option(FACEDRIVE_USE_CHOLMOD "Use SuiteSparse CHOLMOD instead of Eigen for sparse factorisations (measured slower here)" OFF)
 
-if(FACEDRIVE_BUILD_PYTHON)
-  # The module links the static libraries into a shared object. Debian's python3 (the one
-  # Blender embeds) unless told otherwise: the first python3 on a PATH may be another.
+if(FACEDRIVE_BUILD_PYTHON OR FACEDRIVE_BUILD_C)
+  # The Python module and the C interface link the static libraries into shared objects.
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+if(FACEDRIVE_BUILD_PYTHON)
+  # Debian's python3 (the one Blender embeds) unless told otherwise: the first python3 on
+  # a PATH may be another.
   set(PYBIND11_FINDPYTHON ON)
   if(NOT Python_EXECUTABLE AND EXISTS /usr/bin/python3)
     set(Python_EXECUTABLE /usr/bin/python3)
@@ -54,10 +58,14 @@ if(FACEDRIVE_BUILD_TESTS)
   add_subdirectory(tests)
 endif()
 
-# The CMake package: find_package(facedrive 0.2) gives facedrive::runtime, facedrive::engine and facedrive::vulkan.
+# The CMake package: find_package(facedrive 0.2) gives facedrive::runtime, facedrive::engine,
+# facedrive::vulkan and facedrive::c.
 include(CMakePackageConfigHelpers)
 set(FACEDRIVE_CMAKE_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/facedrive)
 install(EXPORT facedriveTargets NAMESPACE facedrive:: DESTINATION ${FACEDRIVE_CMAKE_DIR})
+if(FACEDRIVE_BUILD_C)
+  install(EXPORT facedriveCTargets NAMESPACE facedrive:: DESTINATION ${FACEDRIVE_CMAKE_DIR})
+endif()
 configure_package_config_file(cmake/facedriveConfig.cmake.in ${PROJECT_BINARY_DIR}/facedriveConfig.cmake
   INSTALL_DESTINATION ${FACEDRIVE_CMAKE_DIR})
 write_basic_package_version_file(${PROJECT_BINARY_DIR}/facedriveConfigVersion.cmake COMPATIBILITY SameMinorVersion)

@@ -1,5 +1,6 @@
 # Everything that talks to a device or a person, above the CPU engine:
 #   vulkan      facedrive::vulkan, the embeddable compute runtime (installed)
+#   c           facedrive::c, the C interface (facedrive.h, libfacedrive.so; installed)
 #   standalone  facedrive's own instance and device through volk, and an Evaluator on it
 #   preview     the preview shading, and the headless renderer (a graphics pipeline to PNG)
 #   window      a real window showing the live face through the embeddable runtime (GLFW)
@@ -12,6 +13,9 @@
 #   blender     the Blender add-on (Python, over the module)
 #   cli         the facedrive command line
 add_subdirectory(vulkan)
+if(FACEDRIVE_BUILD_C)
+  add_subdirectory(c)
+endif()
 if(FACEDRIVE_BUILD_TOOLS OR FACEDRIVE_BUILD_TESTS OR FACEDRIVE_BUILD_FUZZERS OR FACEDRIVE_BUILD_PYTHON)
   add_subdirectory(toolkit)
   add_subdirectory(standalone)

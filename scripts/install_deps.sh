@@ -6,7 +6,8 @@
 # tests run beside facedrive: the Khronos glTF Validator (npm), headless Chromium (the
 # viewer's test), pytest, matplotlib, venv and setuptools (the Python module's tests, the
 # README's example, the offline pip install), Blender (the glTF import and the add-on's tests), Xvfb (the live
-# window's tests), clang-format (the layout check), gltfpack (a glTF as real tools pack it), ffmpeg (videos encoded for the video tests);
+# window's tests), clang-format (the layout check), gltfpack (a glTF as real tools pack it), ffmpeg (videos encoded for the video tests),
+# Mono (the C interface called from C#);
 # `install_deps.sh fuzz` adds clang and its fuzzer runtime for scripts/fuzz.sh.
 set -euo pipefail
 packages=(
@@ -23,7 +24,7 @@ tests=false
 for mode in "$@"; do
   case "$mode" in
     fuzz) packages+=(clang-14 libclang-rt-14-dev libomp-14-dev) ;;
-    tests) tests=true; packages+=(chromium blender python3-pytest python3-matplotlib python3-venv python3-setuptools xvfb xauth clang-format gltfpack ffmpeg) ;;
+    tests) tests=true; packages+=(chromium blender python3-pytest python3-matplotlib python3-venv python3-setuptools xvfb xauth clang-format gltfpack ffmpeg mono-mcs mono-runtime) ;;
     *) echo "usage: install_deps.sh [tests] [fuzz]" >&2; exit 2 ;;
   esac
 done

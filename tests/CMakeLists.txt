@@ -199,6 +199,13 @@ if(CLANG_FORMAT)
   add_test(NAME layout_clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/format.sh --check)
 endif()
 
+# The C interface's library exports what its header declares and nothing else.
+if(TARGET facedrive_c)
+  add_test(NAME layout_c_exports
+    COMMAND ${CMAKE_COMMAND} -DLIBRARY=$<TARGET_FILE:facedrive_c> -DHEADER=${PROJECT_SOURCE_DIR}/host/c/include/facedrive.h -DNM=${CMAKE_NM}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/layout/check_c_exports.cmake)
+endif()
+
 # What an embedder of baked rigs includes reads none of the precompute's headers.
 get_target_property(eigen_includes Eigen3::Eigen INTERFACE_INCLUDE_DIRECTORIES)
 set(runtime_includes ${PROJECT_SOURCE_DIR}/engine/runtime/include ${PROJECT_BINARY_DIR}/generated/include ${PROJECT_SOURCE_DIR}/host/vulkan/include
@@ -240,6 +247,15 @@ if(TARGET facedrive)
               --out ${CMAKE_CURRENT_BINARY_DIR}/package_batch --workers 1 --quiet)
     set_tests_properties(package_batch PROPERTIES FIXTURES_REQUIRED "installed_package;baked_package_rig" ENVIRONMENT "PYTHONPATH="
                                                   PASS_REGULAR_EXPRESSION "\"done\": 1|\"skipped\": 1" TIMEOUT 120)
+  endif()
+  # The C interface from a C11 program built against the installed package.
+  if(TARGET facedrive_c)
+    add_test(NAME package_c_consumer
+      COMMAND ${CMAKE_CTEST_COMMAND} --build-and-test ${CMAKE_CURRENT_SOURCE_DIR}/c_interface ${CMAKE_CURRENT_BINARY_DIR}/package_c_consumer
+              --build-generator ${CMAKE_GENERATOR}
+              --build-options -DCMAKE_PREFIX_PATH=${CMAKE_CURRENT_BINARY_DIR}/package_prefix -DCMAKE_BUILD_TYPE=Release
+              --test-command facedrive_c_consumer ${package_rig}/face.fdrig)
+    set_tests_properties(package_c_consumer PROPERTIES FIXTURES_REQUIRED "installed_package;baked_package_rig" TIMEOUT 300)
   endif()
   # The same consumer with add_subdirectory of the source tree (its own build of what it links).
   add_test(NAME subdirectory_consumer
