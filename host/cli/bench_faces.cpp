@@ -1,8 +1,9 @@
 // `facedrive bench --faces N`: N procedural faces (one rig, each face its own device tables,
 // frame parameters and motion) per frame. CPU: each face evaluated on its own against the
 // batch (fd::evaluateBatchOnCpu), beside one face alone for the per-vertex rate. Vulkan
-// (facedrive/standalone/gpu_benchmarks.h): faces recorded one by one (GpuRig::record)
-// against one GpuBatch, each with the time it took to create the N faces on the device.
+// (facedrive/standalone/gpu_benchmarks.h): faces recorded one by one (GpuRig::record, each its own tables)
+// against one GpuBatch (the faces sharing one set of tables), each with the time it took to create
+// the N faces on the device and where it went.
 #include "bench_faces.h"
 
 #include <algorithm>
@@ -36,6 +37,7 @@ struct Row {
     std::string backend, device, mode;
     int faces = 0;
     double createMs = -1, frameMs = 0, prepareMs = 0, deviceMs = -1;
+    double evaluatorMs = 0, facesMs = 0, batchMs = 0, uploadMs = 0;  // where createMs went (Vulkan)
 };
 
 /// Per face and frame, the feature positions: the rest moved at random.
@@ -97,7 +99,8 @@ Result<std::vector<Row>> benchVulkan(standalone::StandaloneDevice& device, const
         auto t = standalone::benchmarkGpuFaces(
             device, rig, faces, batched, normals, [&](int k) { return motion.requests(rig, k % frames, method); }, frames, kWarmup);
         if (!t) return t.error();
-        rows.push_back({"vulkan", name, batched ? "batched" : "separate", faces, t->createMs, median(t->host), median(t->prepare), median(t->device)});
+        rows.push_back({"vulkan", name, batched ? "batched" : "separate", faces, t->createMs, median(t->host), median(t->prepare), median(t->device),
+                        t->evaluatorMs, t->facesMs, t->batchMs, t->uploadMs});
     }
     return rows;
 }
@@ -142,14 +145,23 @@ int runFacesBench(const FacesBenchArgs& args) {
             if (!gpu) return reportError(gpu.error());
             rows.insert(rows.end(), gpu->begin(), gpu->end());
         }
+        std::string createParts;
         for (const Row& r : rows) {
+            char parts[200];
+            std::snprintf(parts, sizeof parts, "evaluator %.1f, faces %.1f, batch %.1f, upload %.1f", r.evaluatorMs, r.facesMs, r.batchMs, r.uploadMs);
+            if (r.createMs >= 0) createParts += "  create, " + r.mode + ": " + parts + " ms\n";
             const double perVertex = 1e6 * (r.frameMs - r.prepareMs) / (static_cast<double>(r.faces) * rig.mesh.vertexCount());
             if (args.json)
                 std::printf(
                     "{\"backend\":\"%s\",\"device\":%s,\"method\":\"%s\",\"faces\":%d,\"mode\":\"%s\",\"vertices\":%d,\"features\":%d,\"frames\":%d,"
                     "\"frame_ms_median\":%.4f,\"prepare_ms_median\":%.4f%s%s,\"ns_per_vertex\":%.3f}\n",
                     r.backend.c_str(), jsonString(r.device).c_str(), methodName(method), r.faces, r.mode.c_str(), rig.mesh.vertexCount(), rig.featureCount(),
-                    args.frames, r.frameMs, r.prepareMs, r.createMs >= 0 ? (",\"create_ms\":" + std::to_string(r.createMs)).c_str() : "",
+                    args.frames, r.frameMs, r.prepareMs,
+                    r.createMs >= 0 ? (",\"create_ms\":" + std::to_string(r.createMs) + ",\"create_evaluator_ms\":" + std::to_string(r.evaluatorMs) +
+                                       ",\"create_faces_ms\":" + std::to_string(r.facesMs) + ",\"create_batch_ms\":" + std::to_string(r.batchMs) +
+                                       ",\"create_upload_ms\":" + std::to_string(r.uploadMs))
+                                          .c_str()
+                                    : "",
                     r.deviceMs >= 0 ? (",\"device_ms_median\":" + std::to_string(r.deviceMs)).c_str() : "", perVertex);
             else
                 std::printf("%-7s %-40s %-9s %6d %10s %10.3f %10.3f %10s %12.3f\n", r.backend.c_str(), r.device.substr(0, 40).c_str(), r.mode.c_str(), r.faces,
@@ -157,6 +169,7 @@ int runFacesBench(const FacesBenchArgs& args) {
                             r.deviceMs >= 0 ? std::to_string(r.deviceMs).substr(0, 8).c_str() : "-", perVertex);
             std::fflush(stdout);
         }
+        if (!args.json) std::printf("%s", createParts.c_str());
     }
     return 0;
 }

@@ -153,8 +153,13 @@ static int vulkanChecks(fd_rig* rig, fd_solver* solver, uint32_t vertices, const
     CHECK(fd_vk_face_create(fdDevice, rig, 2, &face) == FD_OK, "%s", fd_last_error());
     if (!face) return 1;
 
+    /* A second face sharing the first one's tables, writing the second half of the buffer. */
+    fd_vk_face* twin = NULL;
+    CHECK(fd_vk_face_create_sharing(face, 2, &twin) == FD_OK, "%s", fd_last_error());
+    if (!twin) return 1;
+
     /* Interleaved position and normal, host-visible so that this program reads it back. */
-    const VkDeviceSize size = sizeof(float) * 6 * vertices;
+    const VkDeviceSize size = sizeof(float) * 12 * vertices;
     VkBufferCreateInfo bci = {VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
                               NULL,
                               0,
@@ -180,6 +185,10 @@ static int vulkanChecks(fd_rig* rig, fd_solver* solver, uint32_t vertices, const
     CHECK(fd_vk_face_add_output(face, &output, &unused) != FD_OK && strlen(fd_vk_face_error(face)) > 0, "an offset not a multiple of 4");
     CHECK(fd_vk_face_update(face, 2, solver) == FD_INVALID_ARGUMENT, "slot 2 of 2");
     CHECK(fd_vk_face_update(face, 0, solver) == FD_OK, "%s", fd_vk_face_error(face));
+    fd_vk_output twinOutput = {buffer, size, sizeof(float) * 6 * vertices, 6, 0, 3, VK_PIPELINE_STAGE_HOST_BIT, VK_ACCESS_HOST_READ_BIT};
+    uint32_t twinId = 0;
+    CHECK(fd_vk_face_add_output(twin, &twinOutput, &twinId) == FD_OK, "%s", fd_vk_face_error(twin));
+    CHECK(fd_vk_face_update(twin, 1, solver) == FD_OK, "%s", fd_vk_face_error(twin));
 
     VkCommandPoolCreateInfo pci = {VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO, NULL, 0, family};
     VkCommandPool pool;
@@ -190,28 +199,33 @@ static int vulkanChecks(fd_rig* rig, fd_solver* solver, uint32_t vertices, const
     VkCommandBufferBeginInfo begin = {VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO, NULL, VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT, NULL};
     VK_CHECK(vkBeginCommandBuffer(cmd, &begin));
     fd_vk_face_record_upload(face, cmd);
+    fd_vk_face_record_upload(twin, cmd); /* records nothing: its tables are the first face's */
     fd_vk_face_record(face, cmd, 0, id);
+    fd_vk_face_record(twin, cmd, 1, twinId);
     VK_CHECK(vkEndCommandBuffer(cmd));
     VkSubmitInfo submit = {VK_STRUCTURE_TYPE_SUBMIT_INFO, NULL, 0, NULL, NULL, 1, &cmd, 0, NULL};
     VK_CHECK(vkQueueSubmit(queue, 1, &submit, VK_NULL_HANDLE));
     VK_CHECK(vkQueueWaitIdle(queue));
     fd_vk_face_release_upload(face);
+    fd_vk_face_release_upload(twin);
 
     float* mapped;
     VK_CHECK(vkMapMemory(device, memory, 0, size, 0, (void**)&mapped));
     /* Positions bit for bit (lavapipe's arithmetic is IEEE's, as the CPU's); normals to float rounding. */
     int differ = 0;
     double normalError = 0;
-    for (uint32_t j = 0; j < vertices; ++j) {
-        differ += memcmp(mapped + 6 * j, cpuPositions + 3 * j, 12) != 0;
-        for (int k = 0; k < 3; ++k) normalError = fmax(normalError, fabs(mapped[6 * j + 3 + k] - cpuNormals[3 * j + k]));
+    for (uint32_t j = 0; j < 2 * vertices; ++j) { /* the first face's vertices, then its twin's */
+        const uint32_t v = j % vertices;
+        differ += memcmp(mapped + 6 * j, cpuPositions + 3 * v, 12) != 0;
+        for (int k = 0; k < 3; ++k) normalError = fmax(normalError, fabs(mapped[6 * j + 3 + k] - cpuNormals[3 * v + k]));
     }
-    CHECK(differ == 0, "%d of %u vertices' positions differ between Vulkan and the CPU", differ, vertices);
+    CHECK(differ == 0, "%d of %u vertices' positions differ between Vulkan and the CPU", differ, 2 * vertices);
     CHECK(normalError < 1e-5, "normals differ by %g between Vulkan and the CPU", normalError);
     vkUnmapMemory(device, memory);
 
-    fd_vk_device_free(fdDevice); /* before its face: the face keeps it alive */
-    fd_vk_face_free(face);
+    fd_vk_device_free(fdDevice); /* before its faces: they keep it alive */
+    fd_vk_face_free(face);       /* before its twin: the tables live on with it */
+    fd_vk_face_free(twin);
     vkDestroyCommandPool(device, pool, NULL);
     vkDestroyBuffer(device, buffer, NULL);
     vkFreeMemory(device, memory, NULL);

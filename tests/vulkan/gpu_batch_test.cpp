@@ -176,6 +176,63 @@ TEST(GpuBatch, FacesWithoutParametersAreLeftOut) {
     expectNoValidationMessages();
 }
 
+// A crowd of one head: faces made with createSharingTables read the first face's tables
+// (one upload), each with its own pose, in a batch and on their own, equal to the CPU;
+// the first face destroyed before the others leaves them working.
+TEST(GpuBatch, FacesSharingOneRigsTablesEachHaveTheirOwnPose) {
+    FD_REQUIRE_BATCHES();
+    const toolkit::DemoFace head = toolkit::makeDemoFace(24);
+    const BlendshapeSet shapes = test::smoothBasis(head.mesh, 4);
+    const RigRuntime rig = test::buildRuntime(head.mesh, head.features, {}, &shapes);
+    constexpr int kFaces = 4;
+    test::Renderer renderer(*vulkanDevice());
+    const size_t perFace = 6ull * rig.mesh.vertexCount(), floats = kFaces * perFace;
+    float* vertices = renderer.makeVertexBuffer(4 * floats);
+    auto batch = vk::GpuBatch::create(vulkanEvaluator(), {1, 8});
+    ASSERT_TRUE(batch.ok()) << batch.error().message;
+    std::vector<std::unique_ptr<vk::GpuRig>> gpus;
+    std::vector<vk::OutputId> outputs;
+    for (int f = 0; f < kFaces; ++f) {
+        auto gpu = f == 0 ? vk::GpuRig::create(vulkanEvaluator(), rig.tables, {1, 2}) : vk::GpuRig::createSharingTables(*gpus[0], {1, 2});
+        ASSERT_TRUE(gpu.ok()) << gpu.error().message;
+        auto output = (*gpu)->registerOutput({renderer.vertexBuffer(), 4 * floats, 4 * f * perFace, 6, 0, 3});
+        ASSERT_TRUE(output.ok()) << output.error().message;
+        ASSERT_TRUE((*batch)->add(**gpu, *output).ok());
+        gpus.push_back(std::move(*gpu));
+        outputs.push_back(*output);
+    }
+    renderer.submit([&](VkCommandBuffer cmd) {
+        for (auto& g : gpus) g->recordUpload(cmd);  // the shared faces record nothing
+    });
+    for (auto& g : gpus) g->releaseUploadBuffers();
+    const DeformationMethod methods[kFaces] = {DeformationMethod::Hybrid, DeformationMethod::Blendshapes, DeformationMethod::Biharmonic,
+                                               DeformationMethod::Pbw};
+    std::vector<FrameParams> frames;
+    for (int f = 0; f < kFaces; ++f) {
+        frames.push_back(randomFrame(rig, methods[f], 40 + f));
+        ASSERT_TRUE(gpus[f]->update(0, frames[f]).ok());
+    }
+    renderer.submit([&](VkCommandBuffer cmd) { (*batch)->record(cmd, 0); });
+    for (int f = 0; f < kFaces; ++f) {
+        SCOPED_TRACE("face " + std::to_string(f) + " in the batch");
+        expectMatchesCpu(rig, frames[f], vertices + f * perFace, vertices + f * perFace + 3, 6, 0);
+    }
+    // The first face gone, the others record on their own from the tables it made.
+    ASSERT_TRUE((*batch)->remove(*gpus[0], outputs[0]));
+    batch->reset();
+    gpus[0].reset();
+    std::fill(vertices, vertices + floats, -7.25f);
+    renderer.submit([&](VkCommandBuffer cmd) {
+        for (int f = 1; f < kFaces; ++f) gpus[f]->record(cmd, 0, outputs[f]);
+    });
+    for (int f = 1; f < kFaces; ++f) {
+        SCOPED_TRACE("face " + std::to_string(f) + " alone, the first face destroyed");
+        expectMatchesCpu(rig, frames[f], vertices + f * perFace, vertices + f * perFace + 3, 6, 0);
+    }
+    gpus.clear();
+    expectNoValidationMessages();
+}
+
 TEST(GpuBatch, RefusesOverlapsFullBatchesAndMismatchedRigs) {
     FD_REQUIRE_BATCHES();
     const Mesh patch = test::makeCurvedPatch(8);

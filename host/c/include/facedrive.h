@@ -158,6 +158,10 @@ typedef struct fd_vk_output {
 
 /* A rig's tables on the device with a ring of `frames_in_flight` parameter slots (0: 2). */
 FD_API fd_status fd_vk_face_create(fd_vk_device* device, fd_rig* rig, uint32_t frames_in_flight, fd_vk_face** face);
+/* Another face of `first`'s rig (a crowd of one head): it shares first's tables on the
+ * device (uploaded by first's record_upload; its own records nothing), with its own ring,
+ * outputs and pose. Creating it copies nothing to the device. */
+FD_API fd_status fd_vk_face_create_sharing(fd_vk_face* first, uint32_t frames_in_flight, fd_vk_face** face);
 FD_API void fd_vk_face_free(fd_vk_face* face);
 FD_API const char* fd_vk_face_error(const fd_vk_face* face);
 /* Records the one-time upload of the rig's tables; submit it before the first record. */

@@ -49,6 +49,20 @@ fd_status fd_vk_face_create(fd_vk_device* device, fd_rig* rig, uint32_t frames_i
     });
 }
 
+fd_status fd_vk_face_create_sharing(fd_vk_face* first, uint32_t frames_in_flight, fd_vk_face** face) {
+    if (!face) return fail(nullptr, FD_INVALID_ARGUMENT, "fd_vk_face_create_sharing: face is NULL");
+    *face = nullptr;
+    if (!first) return fail(nullptr, FD_INVALID_ARGUMENT, "fd_vk_face_create_sharing: first is NULL");
+    return guarded(nullptr, [&] {
+        fd::vk::GpuRigLimits limits;
+        if (frames_in_flight > 0) limits.framesInFlight = frames_in_flight;
+        auto gpu = fd::vk::GpuRig::createSharingTables(*first->gpu, limits);
+        if (!gpu) return fail(nullptr, gpu.error());
+        *face = new fd_vk_face{first->evaluator, first->rig, std::move(*gpu), {}};
+        return FD_OK;
+    });
+}
+
 void fd_vk_face_free(fd_vk_face* face) { delete face; }
 const char* fd_vk_face_error(const fd_vk_face* face) { return face ? face->error.c_str() : "fd_vk_face_error: face is NULL"; }
 

@@ -88,10 +88,12 @@ Result<GpuFrameTimes> benchmarkGpuFaces(StandaloneDevice& device, const RigRunti
     const auto t0 = Clock::now();
     auto evaluator = vk::DeviceEvaluator::create(device.context());
     if (!evaluator) return evaluator.error();
+    times.evaluatorMs = msSince(t0);
     std::vector<std::unique_ptr<vk::GpuRig>> rigs;  // before the batch: destroyed after it
     std::vector<vk::OutputId> outputs;
     std::unique_ptr<vk::GpuBatch> batch;
     const uint32_t n = static_cast<uint32_t>(faces);
+    auto mark = Clock::now();
     if (batched) {
         auto made = vk::GpuBatch::create(
             **evaluator, {1, n, n * static_cast<uint32_t>(rig.mesh.vertexCount()), n * static_cast<uint32_t>(rig.tables.vertexFans.ring.size())});
@@ -102,16 +104,23 @@ Result<GpuFrameTimes> benchmarkGpuFaces(StandaloneDevice& device, const RigRunti
     auto vertices = DeviceBuffer::create(device, perFace * faces, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, 0,
                                          VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!vertices) return vertices.error();
+    times.batchMs = msSince(mark);
     for (int f = 0; f < faces; ++f) {
-        auto gpu = vk::GpuRig::create(**evaluator, rig.tables, {1, 1});
+        mark = Clock::now();
+        // A batch is a crowd of this one head: its faces share the first one's tables.
+        auto gpu = batched && f > 0 ? vk::GpuRig::createSharingTables(*rigs[0], {1, 1}) : vk::GpuRig::create(**evaluator, rig.tables, {1, 1});
         if (!gpu) return gpu.error();
         auto output = (*gpu)->registerOutput({vertices->buffer(), vertices->size(), perFace * f, 6, 0, normals ? 3 : -1});
         if (!output) return output.error();
+        times.facesMs += msSince(mark);
+        mark = Clock::now();
         if (batch)
             if (auto added = batch->add(**gpu, *output); !added) return added.error();
+        times.batchMs += msSince(mark);
         rigs.push_back(std::move(*gpu));
         outputs.push_back(*output);
     }
+    mark = Clock::now();
     if (auto done = runOnce(device, *cmd,
                             [&](VkCommandBuffer c) {
                                 for (auto& gpu : rigs) gpu->recordUpload(c);
@@ -119,6 +128,7 @@ Result<GpuFrameTimes> benchmarkGpuFaces(StandaloneDevice& device, const RigRunti
         !done)
         return done.error();
     for (auto& gpu : rigs) gpu->releaseUploadBuffers();
+    times.uploadMs = msSince(mark);
     times.createMs = msSince(t0);
     times.shape = (*evaluator)->dispatchShape();
 

@@ -113,30 +113,10 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
                                VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
     if (!device) return device.error();
     g->tables = *device;
-
-    // Frame ring: per slot the frame block and the kernel block (both uniform).
-    const VkDeviceSize uniformAlign = std::max<VkDeviceSize>(16, deviceLimits.minUniformBufferOffsetAlignment);
-    g->frameStride = alignUp(FD_FRAME_BLOCK_FLOATS * 4, uniformAlign);
-    auto frames = createBuffer(vk, context, g->frameStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                               VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    if (!frames) return frames.error();
-    g->frames = *frames;
-    std::memset(g->frames.mapped, 0, g->frames.size);
-    g->kernelStride = alignUp(FD_KERNEL_BLOCK_FLOATS * 4, uniformAlign);
-    auto kernels = createBuffer(vk, context, g->kernelStride * limits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
-    if (!kernels) return kernels.error();
-    g->kernels = *kernels;
-    std::memset(g->kernels.mapped, 0, g->kernels.size);
-    g->deformedStride = alignUp(16ull * rig.vertexCount, align);
-    auto deformed = createBuffer(vk, context, g->deformedStride * limits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                 0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    if (!deformed) return deformed.error();
-    g->deformed = *deformed;
-    g->frameScratch.resize(static_cast<size_t>(rig.featureCount) * 8);
-    g->kernelScratch.assign(FD_KERNEL_BLOCK_FLOATS, 0.0f);
-    g->slotMethod.assign(limits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
-    g->slotUpdate.assign(limits.framesInFlight, 0);
+    g->tablesOwner = std::shared_ptr<GpuBuffer>(new GpuBuffer(*device), [&vk, &context](GpuBuffer* b) {
+        destroyBuffer(vk, context, *b);
+        delete b;
+    });
     g->globalCenters.resize(static_cast<size_t>(rig.featureCount) * 4);
     for (int j = 0; j < rig.featureCount; ++j) {
         for (int c = 0; c < 3; ++c) g->globalCenters[4 * j + c] = rig.featureRest[3 * j + c];
@@ -146,17 +126,65 @@ Result<std::unique_ptr<GpuRig>> GpuRig::create(const DeviceEvaluator& evaluator,
     g->hasGrbf = !rig.grbfDistance.empty();
     g->hasBiharmonic = !rig.biharmonicWeight.empty() || compact;
     g->shapeCount = static_cast<uint32_t>(rig.blendshapes.shapeCount);
+    if (auto ring = g->createFrameRing(limits); !ring) return ring.error();
+    return rigOnDevice;
+}
 
-    const uint32_t sets = limits.framesInFlight * limits.maxOutputs;
+Result<std::unique_ptr<GpuRig>> GpuRig::createSharingTables(const GpuRig& first, const GpuRigLimits& limits) {
+    const State& f = first.state();
+    if (f.evaluator.lost) return f.evaluator.lostError("GpuRig::createSharingTables");
+    if (limits.framesInFlight == 0 || limits.maxOutputs == 0)
+        return makeError(ErrorCode::InvalidInput, "GpuRig: framesInFlight and maxOutputs must be at least 1");
+    std::unique_ptr<GpuRig> rigOnDevice(new GpuRig(f.device));
+    State* g = rigOnDevice->m_state.get();
+    g->limits = limits;
+    g->vertexCount = f.vertexCount, g->featureCount = f.featureCount, g->fanRingEntries = f.fanRingEntries;
+    g->grbfKernel = f.grbfKernel;
+    g->tables = f.tables, g->tablesOwner = f.tablesOwner;  // no staging: the first face's upload fills them
+    std::copy(std::begin(f.ranges), std::end(f.ranges), std::begin(g->ranges));
+    g->globalCenters = f.globalCenters, g->grbfRadiusSquared = f.grbfRadiusSquared;
+    g->hasGrbf = f.hasGrbf, g->hasBiharmonic = f.hasBiharmonic, g->compactBiharmonic = f.compactBiharmonic;
+    g->shapeCount = f.shapeCount, g->biharmonicScale = f.biharmonicScale;
+    if (auto ring = g->createFrameRing(limits); !ring) return ring.error();
+    return rigOnDevice;
+}
+
+Result<void> GpuRig::State::createFrameRing(const GpuRigLimits& ringLimits) {
+    const VkPhysicalDeviceLimits& deviceLimits = evaluator.limits;
+    const VkDeviceSize align = std::max<VkDeviceSize>(16, deviceLimits.minStorageBufferOffsetAlignment);
+    // Per slot the frame block and the kernel block (both uniform).
+    const VkDeviceSize uniformAlign = std::max<VkDeviceSize>(16, deviceLimits.minUniformBufferOffsetAlignment);
+    frameStride = alignUp(FD_FRAME_BLOCK_FLOATS * 4, uniformAlign);
+    auto frameRing = createBuffer(vk, ctx, frameStride * ringLimits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                  VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!frameRing) return frameRing.error();
+    frames = *frameRing;
+    std::memset(frames.mapped, 0, frames.size);
+    kernelStride = alignUp(FD_KERNEL_BLOCK_FLOATS * 4, uniformAlign);
+    auto kernelRing = createBuffer(vk, ctx, kernelStride * ringLimits.framesInFlight, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                   VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT);
+    if (!kernelRing) return kernelRing.error();
+    kernels = *kernelRing;
+    std::memset(kernels.mapped, 0, kernels.size);
+    deformedStride = alignUp(16ull * vertexCount, align);
+    auto deformedRing = createBuffer(vk, ctx, deformedStride * ringLimits.framesInFlight, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                     0, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+    if (!deformedRing) return deformedRing.error();
+    deformed = *deformedRing;
+    frameScratch.resize(static_cast<size_t>(featureCount) * 8);
+    kernelScratch.assign(FD_KERNEL_BLOCK_FLOATS, 0.0f);
+    slotMethod.assign(ringLimits.framesInFlight, {FD_METHOD_HYBRID, 0.5f});
+    slotUpdate.assign(ringLimits.framesInFlight, 0);
+
+    const uint32_t sets = ringLimits.framesInFlight * ringLimits.maxOutputs;
     const VkDescriptorPoolSize poolSizes[2] = {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, sets * (FD_BINDING_COUNT - 2)},  // all but the frame and kernel blocks
                                                {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, sets * 2}};
     VkDescriptorPoolCreateInfo poolInfo{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
     poolInfo.maxSets = sets;
     poolInfo.poolSizeCount = 2;
     poolInfo.pPoolSizes = poolSizes;
-    if (VkResult r = vk.vkCreateDescriptorPool(context.device, &poolInfo, context.allocator, &g->pool); r != VK_SUCCESS)
-        return vulkanError("vkCreateDescriptorPool", r);
-    return rigOnDevice;
+    if (VkResult r = vk.vkCreateDescriptorPool(ctx.device, &poolInfo, ctx.allocator, &pool); r != VK_SUCCESS) return vulkanError("vkCreateDescriptorPool", r);
+    return {};
 }
 
 GpuRig::GpuRig(const DeviceEvaluator& evaluator) : m_state(std::make_unique<State>(evaluator)) {}
@@ -368,8 +396,7 @@ GpuRig::State::~State() {
     destroyBuffer(vk, ctx, frames);
     destroyBuffer(vk, ctx, kernels);
     destroyBuffer(vk, ctx, deformed);
-    destroyBuffer(vk, ctx, tables);
-    destroyBuffer(vk, ctx, staging);
+    destroyBuffer(vk, ctx, staging);  // `tables`: by tablesOwner, with the last face sharing them
 }
 
 }  // namespace fd::vk

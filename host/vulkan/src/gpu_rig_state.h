@@ -3,6 +3,7 @@
 /// What a GpuRig holds: its tables on the device, its frame ring and its outputs. A
 /// GpuBatch reads it to record the face with others. Internal.
 
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -17,7 +18,7 @@ namespace fd::vk {
 constexpr int GpuTableCount = 11;
 
 struct GpuRig::State {
-    State(const DeviceEvaluator& e) : evaluator(e.state()), vk(evaluator.vk), ctx(evaluator.ctx) {}
+    State(const DeviceEvaluator& e) : device(e), evaluator(e.state()), vk(evaluator.vk), ctx(evaluator.ctx) {}
 
     struct Range {
         VkDeviceSize offset = 0, size = 0;
@@ -28,6 +29,7 @@ struct GpuRig::State {
         std::vector<VkDescriptorSet> sets;  // per slot
     };
 
+    const DeviceEvaluator& device;
     const DeviceEvaluator::State& evaluator;
     const Functions& vk;
     const DeviceContext& ctx;
@@ -35,11 +37,12 @@ struct GpuRig::State {
     uint32_t vertexCount = 0, featureCount = 0, fanRingEntries = 0;
     RadialKernel grbfKernel = RadialKernel::Multiquadric;
     GpuBuffer tables, staging, frames, kernels, deformed;
-    Range ranges[GpuTableCount];       // the rig tables inside `tables`, by binding
-    VkDeviceSize frameStride = 0;      // bytes per slot in `frames` (uniform)
-    VkDeviceSize kernelStride = 0;     // bytes per slot in `kernels` (uniform)
-    VkDeviceSize deformedStride = 0;   // bytes per slot in `deformed` (storage, device-local)
-    std::vector<float> globalCenters;  // n x 4: m_j, r_j^2 of the global multiquadric
+    std::shared_ptr<GpuBuffer> tablesOwner;  // frees `tables` with the last face sharing them (createSharingTables)
+    Range ranges[GpuTableCount];             // the rig tables inside `tables`, by binding
+    VkDeviceSize frameStride = 0;            // bytes per slot in `frames` (uniform)
+    VkDeviceSize kernelStride = 0;           // bytes per slot in `kernels` (uniform)
+    VkDeviceSize deformedStride = 0;         // bytes per slot in `deformed` (storage, device-local)
+    std::vector<float> globalCenters;        // n x 4: m_j, r_j^2 of the global multiquadric
     std::vector<float> grbfRadiusSquared;
     bool hasGrbf = false, hasBiharmonic = false, compactBiharmonic = false;
     uint32_t shapeCount = 0;       // blendshapes
@@ -52,6 +55,8 @@ struct GpuRig::State {
     std::vector<uint64_t> slotUpdate;                    // per slot: the update it holds (0: none)
     uint32_t latestSlot = 0;
 
+    /// The face's own part: its frame ring, deformed positions and descriptor pool.
+    Result<void> createFrameRing(const GpuRigLimits& limits);
     /// Makes slot `slot` hold the latest parameters (a batch records every face each frame,
     /// updated or not). Only after a first update().
     void carryLatestInto(uint32_t slot);

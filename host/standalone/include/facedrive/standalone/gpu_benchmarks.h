@@ -20,7 +20,10 @@ struct GpuFrameTimes {
     std::vector<double> host;     ///< update (and prepare, for faces), record, submit, wait
     std::vector<double> prepare;  ///< prepareFrames (faces only)
     double createMs = 0.0;        ///< faces: from the evaluator's creation to the tables uploaded
-    vk::DispatchShape shape;      ///< what the device chose
+    /// Where createMs went: the evaluator (its pipelines), the faces (GpuRig::create and
+    /// registerOutput), the batch (GpuBatch::create and add), the upload (record, submit, wait, release).
+    double evaluatorMs = 0.0, facesMs = 0.0, batchMs = 0.0, uploadMs = 0.0;
+    vk::DispatchShape shape;  ///< what the device chose
 };
 
 /// One face of `rig` writing positions (and normals) into a device-local buffer, frame k
@@ -28,9 +31,10 @@ struct GpuFrameTimes {
 Result<GpuFrameTimes> benchmarkGpuRig(StandaloneDevice& device, const RigTables& rig, const std::vector<FrameParams>& frames, bool normals, int frameCount,
                                       int warmup);
 
-/// `faces` faces of one rig, each with its own tables and output in one vertex buffer;
-/// every frame's parameters from `requests(k)` (prepareFrames, timed), then recorded
-/// face by face (GpuRig::record) or as one batch (GpuBatch).
+/// `faces` faces of one rig, each with its own output in one vertex buffer; every frame's
+/// parameters from `requests(k)` (prepareFrames, timed), then recorded face by face
+/// (GpuRig::record; each face with its own tables) or as one batch (GpuBatch; a crowd of
+/// one head, its faces sharing the first one's tables: GpuRig::createSharingTables).
 Result<GpuFrameTimes> benchmarkGpuFaces(StandaloneDevice& device, const RigRuntime& rig, int faces, bool batched, bool normals,
                                         const std::function<std::vector<FrameRequest>(int frame)>& requests, int frameCount, int warmup);
 

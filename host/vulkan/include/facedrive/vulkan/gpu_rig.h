@@ -48,6 +48,12 @@ public:
     /// nothing. `evaluator` must outlive the rig. On failure returns an error and leaves
     /// nothing allocated.
     static Result<std::unique_ptr<GpuRig>> create(const DeviceEvaluator& evaluator, const RigTables& rig, const GpuRigLimits& limits = {});
+    /// Another face of `first`'s rig (a crowd of one head): it shares first's tables on the
+    /// device, uploaded once by first's recordUpload (its own records nothing), and has its
+    /// own frame ring, outputs and descriptor sets; creating it allocates a few small
+    /// buffers and copies nothing to the device. The tables live while any face sharing
+    /// them does, so `first` may go before it.
+    static Result<std::unique_ptr<GpuRig>> createSharingTables(const GpuRig& first, const GpuRigLimits& limits = {});
 
     /// Contract: records the one-time copy of the rig tables (transfer, then a barrier
     /// to compute reads and to a batch's copies) into `cmd`; call once, before the first
