@@ -11,6 +11,7 @@
 #   viewer      the web page of `facedrive view`, three.js embedded at build time
 #   python      the Python module (pybind11) and its package
 #   blender     the Blender add-on (Python, over the module)
+#   qt          facedrive-qt: the face inside Qt Quick's own Vulkan frame (where Qt 6 is found)
 #   cli         the facedrive command line
 add_subdirectory(vulkan)
 if(FACEDRIVE_BUILD_C)
@@ -27,6 +28,7 @@ endif()
 if(FACEDRIVE_BUILD_TOOLS)
   add_subdirectory(viewer)
   add_subdirectory(cli)
+  add_subdirectory(qt)
 endif()
 if(FACEDRIVE_BUILD_PYTHON)
   add_subdirectory(python)

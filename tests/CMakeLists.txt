@@ -125,6 +125,12 @@ if(TARGET _facedrive AND TARGET facedrive)
   set_tests_properties(python_batch PROPERTIES TIMEOUT 180 ENVIRONMENT "${python_test_environment}")
 endif()
 
+# facedrive inside Qt Quick's Vulkan frame (host/qt), under Xvfb with the validation layer.
+if(TARGET facedrive_qt AND TARGET facedrive)
+  add_test(NAME qt_host COMMAND ${FACEDRIVE_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/qt)
+  set_tests_properties(qt_host PROPERTIES TIMEOUT 300 ENVIRONMENT "FACEDRIVE_CLI=$<TARGET_FILE:facedrive>;FACEDRIVE_QT=$<TARGET_FILE:facedrive_qt>;MPLBACKEND=Agg")
+endif()
+
 # Vulkan tests: one device for the binary, validation layer on (lavapipe in CI).
 add_executable(facedrive_vulkan_tests
   vulkan/device_clock_test.cpp

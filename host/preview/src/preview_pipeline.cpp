@@ -24,7 +24,13 @@ struct PushConstants {
 Result<std::unique_ptr<PreviewPipeline>> PreviewPipeline::create(VkDevice device, VkFormat colorFormat, VkImageLayout finalColorLayout) {
     std::unique_ptr<PreviewPipeline> p(new PreviewPipeline(device));
     if (auto made = p->createRenderPass(colorFormat, finalColorLayout); !made) return made.error();
-    if (auto made = p->createPipeline(); !made) return made.error();
+    if (auto made = p->createPipeline(p->m_renderPass, VK_SAMPLE_COUNT_1_BIT); !made) return made.error();
+    return p;
+}
+
+Result<std::unique_ptr<PreviewPipeline>> PreviewPipeline::createFor(VkDevice device, VkRenderPass renderPass, VkSampleCountFlagBits samples) {
+    std::unique_ptr<PreviewPipeline> p(new PreviewPipeline(device));
+    if (auto made = p->createPipeline(renderPass, samples); !made) return made.error();
     return p;
 }
 
@@ -75,7 +81,7 @@ Result<void> PreviewPipeline::createRenderPass(VkFormat colorFormat, VkImageLayo
     return {};
 }
 
-Result<void> PreviewPipeline::createPipeline() {
+Result<void> PreviewPipeline::createPipeline(VkRenderPass renderPass, VkSampleCountFlagBits samples) {
     VkShaderModule modules[2] = {VK_NULL_HANDLE, VK_NULL_HANDLE};
     const std::pair<const uint32_t*, size_t> code[2] = {{fd_spirv_preview_vert, sizeof fd_spirv_preview_vert},
                                                         {fd_spirv_preview_frag, sizeof fd_spirv_preview_frag}};
@@ -120,7 +126,7 @@ Result<void> PreviewPipeline::createPipeline() {
         raster.frontFace = VK_FRONT_FACE_COUNTER_CLOCKWISE;
         raster.lineWidth = 1.0f;
         VkPipelineMultisampleStateCreateInfo multisample{VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO};
-        multisample.rasterizationSamples = VK_SAMPLE_COUNT_1_BIT;
+        multisample.rasterizationSamples = samples;
         VkPipelineDepthStencilStateCreateInfo depth{VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO};
         depth.depthTestEnable = depth.depthWriteEnable = VK_TRUE;
         depth.depthCompareOp = VK_COMPARE_OP_LESS;
@@ -141,7 +147,7 @@ Result<void> PreviewPipeline::createPipeline() {
         info.pColorBlendState = &blend;
         info.pDynamicState = &dynamicState;
         info.layout = m_layout;
-        info.renderPass = m_renderPass;
+        info.renderPass = renderPass;
         if (VkResult r = vkCreateGraphicsPipelines(m_device, VK_NULL_HANDLE, 1, &info, nullptr, &m_pipeline); r != VK_SUCCESS)
             result = vk::vulkanError("vkCreateGraphicsPipelines", r);
     }
@@ -151,10 +157,6 @@ Result<void> PreviewPipeline::createPipeline() {
 
 void PreviewPipeline::record(VkCommandBuffer cmd, VkFramebuffer framebuffer, VkExtent2D extent, VkBuffer vertices, VkBuffer indices, uint32_t indexCount,
                              const PreviewCamera& camera, const Eigen::Vector3f& background) const {
-    PushConstants push{};
-    std::memcpy(push.viewProjection, camera.viewProjection.data(), sizeof push.viewProjection);  // Eigen is column-major too
-    for (int c = 0; c < 3; ++c) push.eye[c] = camera.eye[c], push.light[c] = camera.lightDirection[c];
-    push.light[3] = camera.ambient;
     VkClearValue clears[2];
     clears[0].color = {{background.x(), background.y(), background.z(), 1.0f}};
     clears[1].depthStencil = {1.0f, 0};
@@ -165,17 +167,25 @@ void PreviewPipeline::record(VkCommandBuffer cmd, VkFramebuffer framebuffer, VkE
     pass.clearValueCount = 2;
     pass.pClearValues = clears;
     vkCmdBeginRenderPass(cmd, &pass, VK_SUBPASS_CONTENTS_INLINE);
+    recordDraw(cmd, {{0, 0}, extent}, vertices, indices, indexCount, camera);
+    vkCmdEndRenderPass(cmd);
+}
+
+void PreviewPipeline::recordDraw(VkCommandBuffer cmd, VkRect2D area, VkBuffer vertices, VkBuffer indices, uint32_t indexCount,
+                                 const PreviewCamera& camera) const {
+    PushConstants push{};
+    std::memcpy(push.viewProjection, camera.viewProjection.data(), sizeof push.viewProjection);  // Eigen is column-major too
+    for (int c = 0; c < 3; ++c) push.eye[c] = camera.eye[c], push.light[c] = camera.lightDirection[c];
+    push.light[3] = camera.ambient;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, m_pipeline);
-    const VkViewport viewport{0, 0, float(extent.width), float(extent.height), 0, 1};
-    const VkRect2D scissor{{0, 0}, extent};
+    const VkViewport viewport{float(area.offset.x), float(area.offset.y), float(area.extent.width), float(area.extent.height), 0, 1};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
-    vkCmdSetScissor(cmd, 0, 1, &scissor);
+    vkCmdSetScissor(cmd, 0, 1, &area);
     const VkDeviceSize offset = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(cmd, indices, 0, VK_INDEX_TYPE_UINT32);
     vkCmdPushConstants(cmd, m_layout, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof push, &push);
     vkCmdDrawIndexed(cmd, indexCount, 1, 0, 0, 0);
-    vkCmdEndRenderPass(cmd);
 }
 
 PreviewPipeline::~PreviewPipeline() {

@@ -28,6 +28,10 @@ public:
     /// a kPreviewDepthFormat depth attachment; the pipeline (viewport and scissor dynamic).
     static Result<std::unique_ptr<PreviewPipeline>> create(VkDevice device, VkFormat colorFormat, VkImageLayout finalColorLayout);
 
+    /// The pipeline alone, for subpass 0 of a render pass the caller owns (a renderer's
+    /// frame: Qt Quick's), with a colour and a depth attachment and `samples` samples;
+    /// recordDraw draws into it. renderPass() is then null.
+    static Result<std::unique_ptr<PreviewPipeline>> createFor(VkDevice device, VkRenderPass renderPass, VkSampleCountFlagBits samples);
     VkRenderPass renderPass() const { return m_renderPass; }
 
     /// Records the render pass into `cmd` on `framebuffer` (made for renderPass()):
@@ -35,6 +39,9 @@ public:
     /// `camera`.
     void record(VkCommandBuffer cmd, VkFramebuffer framebuffer, VkExtent2D extent, VkBuffer vertices, VkBuffer indices, uint32_t indexCount,
                 const PreviewCamera& camera, const Eigen::Vector3f& background) const;
+    /// Inside a render pass already begun: draws `indexCount` indices of `vertices` into
+    /// `area` (viewport and scissor) as seen by `camera`. Clears nothing.
+    void recordDraw(VkCommandBuffer cmd, VkRect2D area, VkBuffer vertices, VkBuffer indices, uint32_t indexCount, const PreviewCamera& camera) const;
 
     ~PreviewPipeline();
     PreviewPipeline(const PreviewPipeline&) = delete;
@@ -43,7 +50,7 @@ public:
 private:
     explicit PreviewPipeline(VkDevice device) : m_device(device) {}
     Result<void> createRenderPass(VkFormat colorFormat, VkImageLayout finalColorLayout);
-    Result<void> createPipeline();
+    Result<void> createPipeline(VkRenderPass renderPass, VkSampleCountFlagBits samples);
     VkDevice m_device;
     VkRenderPass m_renderPass = VK_NULL_HANDLE;
     VkPipelineLayout m_layout = VK_NULL_HANDLE;

@@ -1,0 +1,94 @@
+#pragma once
+/// \file face_view.h
+/// The QML item `FaceView`: a take's face drawn under the Qt Quick scene, in Qt's own
+/// Vulkan frame. The GUI thread owns the take and its properties (the frame shown, the
+/// method); while Qt synchronises (the GUI thread blocked) the frame is solved, and on Qt's
+/// render thread the face's renderer records the deformation before Qt's render pass and
+/// the draw inside it.
+#include <QQuickItem>
+#include <QQuickWindow>
+#include <QStringList>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+
+#include <facedrive/preview/preview_renderer.h>
+#include <facedrive/runtime/frame_params.h>
+
+#include "take_player.h"
+
+namespace fd::qt {
+
+class FaceRenderer;
+
+/// Counts of the frames drawn: a test reads them at exit.
+struct FaceViewCounts {
+    long framesDrawn = 0;
+    long steadyFrames = 0;       ///< drawn after the renderer was made and the upload freed
+    long steadyAllocations = 0;  ///< heap allocations in facedrive's calls during those frames
+    int shownFrame = -1;         ///< the take's frame in the last drawn image
+    std::string error;           ///< the first failure, if any
+};
+
+class FaceView : public QQuickItem {
+    Q_OBJECT
+    Q_PROPERTY(int frame READ frame WRITE setFrame NOTIFY frameChanged)
+    Q_PROPERTY(int frameCount READ frameCount NOTIFY takeChanged)
+    Q_PROPERTY(double rateHz READ rateHz NOTIFY takeChanged)
+    Q_PROPERTY(QString method READ method WRITE setMethod NOTIFY methodChanged)
+    Q_PROPERTY(QStringList methods READ methods NOTIFY takeChanged)
+    Q_PROPERTY(QString error READ error NOTIFY errorChanged)
+
+public:
+    FaceView();
+    ~FaceView() override;
+
+    /// The take it shows; it must outlive the view.
+    void setTake(TakePlayer* take);
+    int frame() const { return m_frame; }
+    void setFrame(int frame);
+    int frameCount() const { return m_take ? m_take->frameCount() : 0; }
+    double rateHz() const { return m_take && m_take->rateHz() > 0 ? m_take->rateHz() : 30.0; }
+    QString method() const { return m_take ? QString::fromStdString(m_take->method()) : QString(); }
+    void setMethod(const QString& method);
+    QStringList methods() const;
+    QString error() const { return m_error; }
+    /// Read on the GUI thread once the render thread has stopped (or between frames).
+    FaceViewCounts counts() const;
+
+signals:
+    void frameChanged();
+    void methodChanged();
+    void takeChanged();
+    void errorChanged();
+    /// A frame was drawn (emitted on the render thread).
+    void frameDrawn(int takeFrame);
+
+private slots:
+    void attach(QQuickWindow* window);
+    void synchronise();
+    void beforeRenderPass();
+    void insideRenderPass();
+    void releaseRenderer();
+
+private:
+    void releaseResources() override;
+    void fail(const std::string& message);
+
+    TakePlayer* m_take = nullptr;
+    int m_frame = 0;
+    QString m_error;
+    bool m_dirty = true;  // the frame or the method changed since the last solve
+    // The render thread's side, touched by the GUI thread only during synchronise().
+    std::unique_ptr<FaceRenderer> m_renderer;
+    FrameParams m_params;
+    preview::PreviewCamera m_camera;
+    VkRect2D m_area{};
+    int m_solvedFrame = -1;
+    std::atomic<bool> m_failed{false};  // a failure stops the face's drawing
+    mutable std::mutex m_countsMutex;
+    FaceViewCounts m_counts;
+};
+
+}  // namespace fd::qt
