@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs facedrive's build dependencies from Debian 12 packages (pybind11 and Debian's
 # python3 with numpy for the Python module, Dask for `facedrive batch`; dlib with its 68-point face model and FFmpeg's
-# libraries for videos) and the web viewer's three.js from npm
+# libraries for videos; Qt 6 Quick for facedrive-qt) and the web viewer's three.js from npm
 # (embedded in the binary for `facedrive view`). `install_deps.sh tests` adds what the
 # tests run beside facedrive: the Khronos glTF Validator (npm), headless Chromium (the
 # viewer's test), pytest, matplotlib, venv and setuptools (the Python module's tests, the
@@ -19,6 +19,8 @@ packages=(
   libtinygltf-dev libmeshoptimizer-dev
   pybind11-dev python3-dev python3-numpy python3-dask python3-distributed
   libdlib-dev libdlib-data libavformat-dev libavcodec-dev libswscale-dev libavutil-dev libavdevice-dev
+  qt6-base-dev qt6-declarative-dev qml6-module-qtquick qml6-module-qtquick-controls qml6-module-qtquick-layouts
+  qml6-module-qtquick-templates qml6-module-qtquick-window qml6-module-qtqml-workerscript
 )
 tests=false
 for mode in "$@"; do

@@ -126,7 +126,7 @@ if(TARGET _facedrive AND TARGET facedrive)
 endif()
 
 # facedrive inside Qt Quick's Vulkan frame (host/qt), under Xvfb with the validation layer.
-if(TARGET facedrive_qt AND TARGET facedrive)
+if(TARGET facedrive_qt AND TARGET facedrive AND FACEDRIVE_PYTHON)
   add_test(NAME qt_host COMMAND ${FACEDRIVE_PYTHON} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/qt)
   set_tests_properties(qt_host PROPERTIES TIMEOUT 300 ENVIRONMENT "FACEDRIVE_CLI=$<TARGET_FILE:facedrive>;FACEDRIVE_QT=$<TARGET_FILE:facedrive_qt>;MPLBACKEND=Agg")
 endif()

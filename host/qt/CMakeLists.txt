@@ -13,12 +13,13 @@ add_executable(facedrive_qt
   src/driver_boundary.cpp
   src/face_renderer.cpp
   src/face_view.cpp
+  src/live_source.cpp
   src/main.cpp
   src/take_player.cpp
   facedrive_qt.qrc
 )
 set_target_properties(facedrive_qt PROPERTIES OUTPUT_NAME facedrive-qt RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}  # build/facedrive-qt
                                               ENABLE_EXPORTS ON)  # its malloc counts the libraries' allocations too
-target_link_libraries(facedrive_qt PRIVATE facedrive::engine facedrive::vulkan facedrive::preview Qt6::Gui Qt6::Quick)
+target_link_libraries(facedrive_qt PRIVATE facedrive::engine facedrive::vulkan facedrive::preview facedrive::live Qt6::Gui Qt6::Quick)
 target_compile_options(facedrive_qt PRIVATE -Wall -Wextra -Wno-missing-field-initializers)
 install(TARGETS facedrive_qt RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,12 +3,16 @@
 # The window's image as Qt grabs it equals facedrive's own headless render of the same frame
 # (`facedrive animate` then `facedrive render`) wherever the Qt Quick UI does not cover it;
 # a take played for seconds allocates nothing in facedrive's calls; no validation message,
-# no object left at exit (the layer reports those when Qt destroys its device).
+# no object left at exit (the layer reports those when Qt destroys its device); markers live
+# over OSC on the loopback drive it too.
 # ctest: qt_host (FACEDRIVE_CLI, FACEDRIVE_QT).
 import json
 import os
 import shutil
+import socket
 import subprocess
+import threading
+import time
 
 import matplotlib.image
 import numpy as np
@@ -61,4 +65,19 @@ def test_a_take_played_for_seconds_allocates_nothing_in_facedrives_calls(face):
     assert summary["allocation_counter_counts"], "the allocation counter counted nothing it was shown"
     assert summary["steady_frames"] >= 20, summary  # 30 Hz for 3 s, less what lavapipe under Xvfb drops
     assert summary["facedrive_allocations_in_steady_frames"] == 0, summary
+    assert summary["validation_messages"] == 0, summary
+
+
+def test_markers_live_over_osc_drive_the_face_in_qts_frame(face):
+    """`facedrive stream` sends the demo take over UDP on the loopback while the window listens."""
+    with socket.socket(socket.AF_INET, socket.SOCK_DGRAM) as s:
+        s.bind(("127.0.0.1", 0))
+        port = s.getsockname()[1]
+    url = f"udp://127.0.0.1:{port}"
+    sender = threading.Thread(target=lambda: (time.sleep(2.0), run(CLI, "stream", face / "capture.csv", "--to", url, "--rate", 30)))
+    sender.start()
+    summary = qt("--rig", face / "face.fdrig", "--listen", url, "--seconds", 5)
+    sender.join()
+    assert summary["live_frames_applied"] >= 20, summary
+    assert summary["steady_frames"] >= 20 and summary["facedrive_allocations_in_steady_frames"] == 0, summary
     assert summary["validation_messages"] == 0, summary

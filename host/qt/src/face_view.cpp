@@ -35,9 +35,8 @@ T resource(QQuickWindow* window, QSGRendererInterface::Resource which) {
 FaceView::FaceView() { connect(this, &QQuickItem::windowChanged, this, &FaceView::attach); }
 FaceView::~FaceView() = default;
 
-void FaceView::setTake(TakePlayer* take) {
-    m_take = take;
-    m_dirty = true;
+void FaceView::setSource(PoseSource* source) {
+    m_source = source;
     emit takeChanged();
     emit methodChanged();
 }
@@ -51,20 +50,19 @@ void FaceView::setFrame(int frame) {
 }
 
 void FaceView::setMethod(const QString& method) {
-    if (!m_take || method == this->method()) return;
-    if (auto used = m_take->useMethod(method.toStdString()); !used) {
+    if (!m_source || method == this->method()) return;
+    if (auto used = m_source->useMethod(method.toStdString()); !used) {
         fail(used.error().message);
         return;
     }
-    m_dirty = true;
     emit methodChanged();
     if (window()) window()->update();
 }
 
 QStringList FaceView::methods() const {
     QStringList names;
-    if (m_take)
-        for (const std::string& m : m_take->methods()) names << QString::fromStdString(m);
+    if (m_source)
+        for (const std::string& m : m_source->methods()) names << QString::fromStdString(m);
     return names;
 }
 
@@ -86,28 +84,27 @@ void FaceView::attach(QQuickWindow* window) {
 
 void FaceView::synchronise() {
     // The render thread, the GUI thread blocked: the item's state is read and the frame solved here.
-    if (!m_take || !window()) return;
+    if (!m_source || !window()) return;
     const qreal dpr = window()->effectiveDevicePixelRatio();
     const QPointF origin = mapToScene(QPointF(0, 0)) * dpr;
     const int w = std::max(1, static_cast<int>(width() * dpr)), h = std::max(1, static_cast<int>(height() * dpr));
     if (static_cast<int>(m_area.extent.width) != w || static_cast<int>(m_area.extent.height) != h) {
-        const RigRuntime& rig = m_take->rig();
+        const RigRuntime& rig = m_source->rig();
         const Eigen::Vector3f lower = rig.mesh.vertices.colwise().minCoeff().cast<float>(), upper = rig.mesh.vertices.colwise().maxCoeff().cast<float>();
         m_camera = preview::framedCamera("front", lower, upper, w, h);
     }
     m_area = {{static_cast<int32_t>(origin.x()), static_cast<int32_t>(origin.y())}, {static_cast<uint32_t>(w), static_cast<uint32_t>(h)}};
-    if (m_dirty || m_solvedFrame != m_frame) {
-        std::optional<CountAllocations> counting;
-        if (m_counts.steadyFrames > 0) counting.emplace();
-        if (auto solved = m_take->solve(m_frame, m_params); !solved) return fail(solved.error().message);
-        m_solvedFrame = m_frame;
-        m_dirty = false;
-    }
+    std::optional<CountAllocations> counting;
+    if (m_counts.steadyFrames > 0) counting.emplace();
+    auto posed = m_source->pose(m_frame, m_params);
+    counting.reset();
+    if (!posed) return fail(posed.error().message);
+    if (*posed) m_solvedFrame = m_frame;
 }
 
 void FaceView::beforeRenderPass() {
     QQuickWindow* win = window();
-    if (!m_take || !win || m_solvedFrame < 0 || m_failed) return;
+    if (!m_source || !win || m_solvedFrame < 0 || m_failed) return;
     if (win->rendererInterface()->graphicsApi() != QSGRendererInterface::Vulkan)
         return fail("Qt Quick is not rendering with Vulkan (run with QSG_RHI_BACKEND=vulkan)");
     const QQuickWindow::GraphicsStateInfo& state = win->graphicsStateInfo();
@@ -123,7 +120,7 @@ void FaceView::beforeRenderPass() {
         vulkan.renderPass = resource<VkRenderPass>(win, QSGRendererInterface::RenderPassResource);
         vulkan.samples = static_cast<VkSampleCountFlagBits>(std::max(1, win->format().samples()));
         vulkan.framesInFlight = static_cast<uint32_t>(std::max(1, state.framesInFlight));
-        auto made = FaceRenderer::create(vulkan, m_take->rig());
+        auto made = FaceRenderer::create(vulkan, m_source->rig());
         if (!made) return fail(made.error().message);
         m_renderer = std::move(*made);
         wrapVolkRecordingCalls();

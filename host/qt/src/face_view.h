@@ -16,7 +16,7 @@
 #include <facedrive/preview/preview_renderer.h>
 #include <facedrive/runtime/frame_params.h>
 
-#include "take_player.h"
+#include "pose_source.h"
 
 namespace fd::qt {
 
@@ -44,13 +44,13 @@ public:
     FaceView();
     ~FaceView() override;
 
-    /// The take it shows; it must outlive the view.
-    void setTake(TakePlayer* take);
+    /// Where its poses come from; it must outlive the view.
+    void setSource(PoseSource* source);
     int frame() const { return m_frame; }
     void setFrame(int frame);
-    int frameCount() const { return m_take ? m_take->frameCount() : 0; }
-    double rateHz() const { return m_take && m_take->rateHz() > 0 ? m_take->rateHz() : 30.0; }
-    QString method() const { return m_take ? QString::fromStdString(m_take->method()) : QString(); }
+    int frameCount() const { return m_source ? m_source->frameCount() : 0; }
+    double rateHz() const { return m_source ? m_source->rateHz() : 30.0; }
+    QString method() const { return m_source ? QString::fromStdString(m_source->method()) : QString(); }
     void setMethod(const QString& method);
     QStringList methods() const;
     QString error() const { return m_error; }
@@ -76,10 +76,9 @@ private:
     void releaseResources() override;
     void fail(const std::string& message);
 
-    TakePlayer* m_take = nullptr;
+    PoseSource* m_source = nullptr;
     int m_frame = 0;
     QString m_error;
-    bool m_dirty = true;  // the frame or the method changed since the last solve
     // The render thread's side, touched by the GUI thread only during synchronise().
     std::unique_ptr<FaceRenderer> m_renderer;
     FrameParams m_params;

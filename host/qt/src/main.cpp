@@ -1,9 +1,10 @@
-// facedrive-qt: a take's face in a Qt Quick window that renders through Vulkan. Qt owns the
-// instance, the device, the queue, the command buffers and the render pass; facedrive
-// borrows them (face_view.h, face_renderer.h). With --grab it shows one frame, saves
-// the window's image as Qt grabs it and exits; with --seconds it plays for that long. A
-// JSON summary at exit: frames drawn, facedrive's allocations in the steady frames (and
-// that the counter counts), the validation layer's messages.
+// facedrive-qt: a take's face (from a file, or live over OSC) in a Qt Quick window that
+// renders through Vulkan. Qt owns the instance, the device, the queue, the command buffers
+// and the render pass; facedrive borrows them (face_view.h, face_renderer.h). With --grab
+// it shows one frame, saves the window's image as Qt grabs it and exits; with --seconds it
+// plays for that long. A JSON summary at exit: frames drawn, facedrive's allocations in the
+// steady frames (and that the counter counts), the validation layer's messages, the live
+// frames applied.
 #include <QCommandLineParser>
 #include <QGuiApplication>
 #include <QQmlEngine>
@@ -21,6 +22,7 @@
 
 #include "allocation_count.h"
 #include "face_view.h"
+#include "live_source.h"
 #include "take_player.h"
 
 namespace {
@@ -48,21 +50,33 @@ int main(int argc, char** argv) {
     cli.addHelpOption();
     const QCommandLineOption rigOption("rig", "The rig (a baked .fdrig, or a rig file).", "RIG");
     const QCommandLineOption mocapOption("mocap", "The capture to play (.c3d, .trc, .csv).", "CAPTURE");
+    const QCommandLineOption listenOption("listen", "Instead of --mocap: markers live over OSC/UDP (facedrive stream, a tracker).", "udp://HOST:PORT");
     const QCommandLineOption methodOption("method", "The method to start with (default: the rig's).", "METHOD");
     const QCommandLineOption sizeOption("size", "The window's size in pixels (default 720x720).", "WxH", "720x720");
     const QCommandLineOption frameOption("frame", "Start paused at this frame.", "N");
     const QCommandLineOption grabOption("grab", "Show --frame, save the window as Qt grabs it (PNG) and exit.", "PNG");
     const QCommandLineOption secondsOption("seconds", "Play for this long, then exit.", "S");
     const QCommandLineOption validationOption("validation", "The Vulkan validation layer on; its messages are counted in the summary.");
-    cli.addOptions({rigOption, mocapOption, methodOption, sizeOption, frameOption, grabOption, secondsOption, validationOption});
+    cli.addOptions({rigOption, mocapOption, listenOption, methodOption, sizeOption, frameOption, grabOption, secondsOption, validationOption});
     cli.process(app);
-    if (!cli.isSet(rigOption) || !cli.isSet(mocapOption)) return fail("--rig and --mocap are required (--help)");
+    if (!cli.isSet(rigOption) || cli.isSet(mocapOption) == cli.isSet(listenOption)) return fail("--rig, and --mocap or --listen, are required (--help)");
     const QStringList size = cli.value(sizeOption).split('x');
     const int width = size.value(0).toInt(), height = size.value(1).toInt();
     if (size.size() != 2 || width < 16 || height < 16) return fail("--size: '" + cli.value(sizeOption).toStdString() + "' is not WxH of at least 16x16");
 
-    auto take = fd::qt::TakePlayer::open(cli.value(rigOption).toStdString(), cli.value(mocapOption).toStdString(), cli.value(methodOption).toStdString());
-    if (!take) return fail(take.error().message);
+    const std::string rig = cli.value(rigOption).toStdString(), method = cli.value(methodOption).toStdString();
+    std::unique_ptr<fd::qt::PoseSource> source;
+    fd::qt::LiveSource* live = nullptr;
+    if (cli.isSet(listenOption)) {
+        auto opened = fd::qt::LiveSource::open(rig, cli.value(listenOption).toStdString(), method);
+        if (!opened) return fail(opened.error().message);
+        live = opened->get();
+        source = std::move(*opened);
+    } else {
+        auto opened = fd::qt::TakePlayer::open(rig, cli.value(mocapOption).toStdString(), method);
+        if (!opened) return fail(opened.error().message);
+        source = std::move(*opened);
+    }
 
     QVulkanInstance vulkan;
     vulkan.setApiVersion(QVersionNumber(1, 2));  // facedrive's shaders are SPIR-V 1.3 (Vulkan 1.1); Qt's own calls need 1.1 too
@@ -86,7 +100,7 @@ int main(int argc, char** argv) {
 
     QQuickWindow::setGraphicsApi(QSGRendererInterface::Vulkan);
     qmlRegisterType<fd::qt::FaceView>("Facedrive", 1, 0, "FaceView");
-    long framesDrawn = 0, steadyFrames = 0, allocations = 0;
+    long framesDrawn = 0, steadyFrames = 0, allocations = 0, liveApplied = -1;
     int status = 0;
     {
         QQuickView view;
@@ -96,7 +110,12 @@ int main(int argc, char** argv) {
         view.setSource(QUrl("qrc:/facedrive/Main.qml"));
         if (view.status() != QQuickView::Ready) return fail("Main.qml did not load");
         auto* face = view.rootObject()->findChild<fd::qt::FaceView*>("face");
-        face->setTake(take->get());
+        face->setSource(source.get());
+        QTimer frames;  // live: a frame every 1/120 s shows what has arrived (Qt draws on demand)
+        if (live) {
+            QObject::connect(&frames, &QTimer::timeout, &view, &QQuickWindow::update);
+            frames.start(8);
+        }
         if (cli.isSet(frameOption)) {
             view.rootObject()->setProperty("playing", false);
             face->setFrame(cli.value(frameOption).toInt());
@@ -127,10 +146,12 @@ int main(int argc, char** argv) {
         const fd::qt::FaceViewCounts counts = face->counts();
         if (!counts.error.empty()) status = fail(counts.error);
         framesDrawn = counts.framesDrawn, steadyFrames = counts.steadyFrames, allocations = counts.steadyAllocations - static_cast<long>(baseline);
+        if (live) liveApplied = live->counts().applied;
     }  // the window, its scene graph and Qt's device go here: the layer reports what was left alive
     std::printf(
         "{\"frames_drawn\":%ld,\"steady_frames\":%ld,\"facedrive_allocations_in_steady_frames\":%ld,\"allocation_counter_counts\":%s,"
-        "\"validation_messages\":%zu}\n",
-        framesDrawn, steadyFrames, allocations, counterCounts ? "true" : "false", validationMessages.size());
+        "\"validation_messages\":%zu%s}\n",
+        framesDrawn, steadyFrames, allocations, counterCounts ? "true" : "false", validationMessages.size(),
+        liveApplied >= 0 ? (",\"live_frames_applied\":" + std::to_string(liveApplied)).c_str() : "");
     return status != 0 ? status : (validationMessages.empty() ? 0 : 1);
 }

@@ -37,15 +37,19 @@ Result<void> TakePlayer::useMethod(const std::string& method) {
     if (!solve) return solve.error();
     m_solver.emplace(rig(), *solve);
     m_lastFrame = -2;
+    m_changed = true;
     m_method = methodName(*m);
     return {};
 }
 
-Result<void> TakePlayer::solve(int frame, FrameParams& params) {
+Result<bool> TakePlayer::pose(int frame, FrameParams& params) {
     const int k = std::clamp(frame, 0, frameCount() - 1);
+    if (k == m_lastFrame && !m_changed) return false;
     if (k != m_lastFrame + 1) m_solver->reset();  // a jump (scrubbing, a loop): no warm start from an unrelated frame
     m_lastFrame = k;
-    return m_solver->solve(m_take.frames.positions[static_cast<size_t>(k)], params);
+    m_changed = false;
+    if (auto solved = m_solver->solve(m_take.frames.positions[static_cast<size_t>(k)], params); !solved) return solved.error();
+    return true;
 }
 
 std::vector<std::string> TakePlayer::methods() const {

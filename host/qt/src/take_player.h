@@ -10,9 +10,11 @@
 #include <facedrive/capture/capture_plan.h>
 #include <facedrive/io/rig_loading.h>
 
+#include "pose_source.h"
+
 namespace fd::qt {
 
-class TakePlayer {
+class TakePlayer final : public PoseSource {
 public:
     /// Loads the rig (a baked rig, or a rig file whose precompute runs now) and plans the
     /// capture at `mocapPath` through it; `method` empty: the rig's default.
@@ -20,17 +22,16 @@ public:
 
     /// The method's solve for the take's frames (the blendshape prior's strength chosen as
     /// animate chooses it); allocates, so call it when the user switches, not per frame.
-    Result<void> useMethod(const std::string& method);
-    /// Frame `frame`'s parameters into `params` (its buffers reused). Frames in order are
-    /// solved as animate solves the take; after a jump the solve starts afresh.
-    Result<void> solve(int frame, FrameParams& params);
+    Result<void> useMethod(const std::string& method) override;
+    /// Frame `frame` solved (when it or the method changed). Frames in order are solved
+    /// as animate solves the take; after a jump the solve starts afresh.
+    Result<bool> pose(int frame, FrameParams& params) override;
 
-    const RigRuntime& rig() const { return m_rig.runtime; }
-    int frameCount() const { return m_take.frames.frameCount(); }
-    double rateHz() const { return m_take.rateHz; }
-    const std::string& method() const { return m_method; }
-    /// The methods this rig can run, by name.
-    std::vector<std::string> methods() const;
+    const RigRuntime& rig() const override { return m_rig.runtime; }
+    int frameCount() const override { return m_take.frames.frameCount(); }
+    double rateHz() const override { return m_take.rateHz > 0 ? m_take.rateHz : 30.0; }
+    const std::string& method() const override { return m_method; }
+    std::vector<std::string> methods() const override;
 
 private:
     TakePlayer() = default;
@@ -39,7 +40,8 @@ private:
     PlannedTake m_take;
     std::optional<FrameSolver> m_solver;
     std::string m_method;
-    int m_lastFrame = -2;  // the frame solved last: the next one is warm-started from it
+    int m_lastFrame = -2;   // the frame solved last: the next one is warm-started from it
+    bool m_changed = true;  // the method changed since the last pose
 };
 
 }  // namespace fd::qt
