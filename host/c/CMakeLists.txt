@@ -18,7 +18,7 @@ target_include_directories(facedrive_c PUBLIC
 target_compile_definitions(facedrive_c PRIVATE FD_BUILDING_C_API)
 # Its users see the C header and the Vulkan headers' types, nothing of C++.
 target_link_libraries(facedrive_c PUBLIC Vulkan::Headers PRIVATE facedrive::engine facedrive::vulkan)
-target_link_options(facedrive_c PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map" "LINKER:--no-undefined")
+target_link_options(facedrive_c PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/exports.map")
 target_compile_options(facedrive_c PRIVATE -Wall -Wextra)
 
 install(TARGETS facedrive_c EXPORT facedriveCTargets LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -51,9 +51,14 @@ void FaceView::setFrame(int frame) {
 
 void FaceView::setMethod(const QString& method) {
     if (!m_source || method == this->method()) return;
-    if (auto used = m_source->useMethod(method.toStdString()); !used) {
-        fail(used.error().message);
+    if (auto used = m_source->useMethod(method.toStdString()); !used) {  // the face goes on with the method it had
+        m_error = QString::fromStdString(used.error().message);
+        emit errorChanged();
         return;
+    }
+    if (!m_error.isEmpty() && !m_failed) {
+        m_error.clear();
+        emit errorChanged();
     }
     emit methodChanged();
     if (window()) window()->update();
@@ -84,7 +89,7 @@ void FaceView::attach(QQuickWindow* window) {
 
 void FaceView::synchronise() {
     // The render thread, the GUI thread blocked: the item's state is read and the frame solved here.
-    if (!m_source || !window()) return;
+    if (!m_source || !window() || m_failed) return;
     const qreal dpr = window()->effectiveDevicePixelRatio();
     const QPointF origin = mapToScene(QPointF(0, 0)) * dpr;
     const int w = std::max(1, static_cast<int>(width() * dpr)), h = std::max(1, static_cast<int>(height() * dpr));

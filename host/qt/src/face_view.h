@@ -74,6 +74,7 @@ private slots:
 
 private:
     void releaseResources() override;
+    /// A failure on the render thread: reported (error(), counts()) and the face no longer drawn.
     void fail(const std::string& message);
 
     PoseSource* m_source = nullptr;
