@@ -19,6 +19,7 @@ option(FACEDRIVE_BUILD_TOOLS "Build the facedrive command line and the benchmark
 option(FACEDRIVE_BUILD_FUZZERS "Build the libFuzzer harnesses (clang; scripts/fuzz.sh)" OFF)
 option(FACEDRIVE_BUILD_PYTHON "Build the Python module (pybind11; host/python)" ${PROJECT_IS_TOP_LEVEL})
 option(FACEDRIVE_BUILD_C "Build the C interface, libfacedrive.so (facedrive.h; host/c)" ON)
+option(FACEDRIVE_BUILD_QT "Build facedrive-qt where Qt 6 Quick is found (host/qt; with the tools)" ON)
 option(FACEDRIVE_USE_CHOLMOD "Use SuiteSparse CHOLMOD instead of Eigen for sparse factorisations (measured slower here)" OFF)
 
 if(FACEDRIVE_BUILD_PYTHON OR FACEDRIVE_BUILD_C)

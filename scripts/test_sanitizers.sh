@@ -6,7 +6,8 @@ cd "$(dirname "$0")/.."
 ./scripts/install_deps.sh tests
 flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
 cmake -S . -B build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DFACEDRIVE_BUILD_PYTHON=OFF  # an ASan module cannot load into Debian's python
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DFACEDRIVE_BUILD_PYTHON=OFF \
+  -DFACEDRIVE_BUILD_QT=OFF  # an ASan module cannot load into Debian's python; Qt's own leaks would drown facedrive-qt's test
 cmake --build build-sanitize -j "$(nproc)"
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 # The Vulkan loader unloads the driver at vkDestroyInstance; memory lavapipe still holds

@@ -28,6 +28,7 @@ uint64_t countedAllocations() { return counted.load(); }
 
 }  // namespace fd::qt
 
+#if !defined(__SANITIZE_ADDRESS__)  // AddressSanitizer's own malloc stays in charge: nothing is counted then
 extern "C" {
 void* malloc(std::size_t size) {
     fd::qt::note();
@@ -42,3 +43,4 @@ void* realloc(void* p, std::size_t size) {
     return __libc_realloc(p, size);
 }
 }
+#endif
