@@ -139,3 +139,25 @@ def test_batch_runs_on_a_cluster_started_with_dasks_own_commands(library, tmp_pa
         for server in reversed(servers):
             server.terminate()
             server.wait(30)
+
+
+def test_a_terminal_gets_a_progress_bar(library, tmp_path):
+    """On a terminal (a pty here) the batch draws its bar on stderr as takes complete."""
+    import pty
+    pid, fd = pty.fork()
+    if pid == 0:
+        cli = os.environ["FACEDRIVE_CLI"]
+        os.execv(cli, [cli, "batch", str(library / "takes" / "actor2"), "--rig", str(library / "face.fdrig"), "--out", str(tmp_path / "out"),
+                       "--workers", "1"])
+    text = b""
+    while True:
+        try:
+            chunk = os.read(fd, 4096)
+        except OSError:  # the child closed the terminal
+            break
+        if not chunk:
+            break
+        text += chunk
+    _, status = os.waitpid(pid, 0)
+    assert os.waitstatus_to_exitcode(status) == 0, text
+    assert b"] 1/1 takes, 0 failed" in text, text
