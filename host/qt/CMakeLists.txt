@@ -15,6 +15,7 @@ add_executable(facedrive_qt
   src/face_view.cpp
   src/live_source.cpp
   src/main.cpp
+  src/pose_source.cpp
   src/take_player.cpp
   facedrive_qt.qrc
 )

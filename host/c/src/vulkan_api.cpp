@@ -5,6 +5,14 @@
 using fd::c::fail;
 using fd::c::guarded;
 
+namespace {
+fd::vk::GpuRigLimits limitsOf(uint32_t framesInFlight) {
+    fd::vk::GpuRigLimits limits;
+    if (framesInFlight > 0) limits.framesInFlight = framesInFlight;
+    return limits;
+}
+}  // namespace
+
 extern "C" {
 
 fd_status fd_vk_device_create(const fd_vk_context* context, fd_vk_device** device) {
@@ -40,9 +48,7 @@ fd_status fd_vk_face_create(fd_vk_device* device, fd_rig* rig, uint32_t frames_i
     *face = nullptr;
     if (!device || !rig) return fail(nullptr, FD_INVALID_ARGUMENT, "fd_vk_face_create: device or rig is NULL");
     return guarded(nullptr, [&] {
-        fd::vk::GpuRigLimits limits;
-        if (frames_in_flight > 0) limits.framesInFlight = frames_in_flight;
-        auto gpu = fd::vk::GpuRig::create(*device->evaluator, rig->rig->runtime.tables, limits);
+        auto gpu = fd::vk::GpuRig::create(*device->evaluator, rig->rig->runtime.tables, limitsOf(frames_in_flight));
         if (!gpu) return fail(nullptr, gpu.error());
         *face = new fd_vk_face{device->evaluator, rig->rig, std::move(*gpu), {}};
         return FD_OK;
@@ -54,9 +60,7 @@ fd_status fd_vk_face_create_sharing(fd_vk_face* first, uint32_t frames_in_flight
     *face = nullptr;
     if (!first) return fail(nullptr, FD_INVALID_ARGUMENT, "fd_vk_face_create_sharing: first is NULL");
     return guarded(nullptr, [&] {
-        fd::vk::GpuRigLimits limits;
-        if (frames_in_flight > 0) limits.framesInFlight = frames_in_flight;
-        auto gpu = fd::vk::GpuRig::createSharingTables(*first->gpu, limits);
+        auto gpu = fd::vk::GpuRig::createSharingTables(*first->gpu, limitsOf(frames_in_flight));
         if (!gpu) return fail(nullptr, gpu.error());
         *face = new fd_vk_face{first->evaluator, first->rig, std::move(*gpu), {}};
         return FD_OK;

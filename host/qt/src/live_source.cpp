@@ -1,19 +1,12 @@
 #include "live_source.h"
 
-#include <facedrive/io/precompute_settings.h>
-
 namespace fd::qt {
 
 Result<std::unique_ptr<LiveSource>> LiveSource::open(const std::string& rigPath, const std::string& url, const std::string& method) {
     std::unique_ptr<LiveSource> s(new LiveSource());
     auto address = live::parseUdpUrl(url, "listen");
     if (!address) return address.error();
-    std::vector<DeformationMethod> methods;  // every table but GRBF's (a dense baseline)
-    for (DeformationMethod m : kAllMethods)
-        if (m != DeformationMethod::Grbf) methods.push_back(m);
-    auto loaded = loadRig(rigPath, rigOptions(PrecomputeSettings{}, methods));
-    if (!loaded) return loaded.error();
-    s->m_rig = std::move(*loaded);
+    if (auto loaded = s->loadRig(rigPath); !loaded) return loaded.error();
     if (auto used = s->useMethod(method.empty() ? methodName(s->m_rig.runtime.defaultMethod()) : method); !used) return used.error();
     auto receiver = live::UdpReceiver::bind(*address);
     if (!receiver) return receiver.error();
@@ -21,18 +14,9 @@ Result<std::unique_ptr<LiveSource>> LiveSource::open(const std::string& rigPath,
     return s;
 }
 
-std::vector<std::string> LiveSource::methods() const {
-    std::vector<std::string> names;
-    for (DeformationMethod m : kAllMethods)
-        if (rig().supports(m) && !(usesBlendshapes(m) && rig().blendshapes.empty())) names.push_back(methodName(m));
-    return names;
-}
-
 Result<void> LiveSource::useMethod(const std::string& method) {
-    const auto m = parseMethod(method);
-    if (!m) return makeError(ErrorCode::InvalidInput, "'" + method + "' is not a method");
-    if (!rig().supports(*m) || (usesBlendshapes(*m) && rig().blendshapes.empty()))
-        return makeError(ErrorCode::Unsupported, std::string("the rig cannot run ") + methodName(*m));
+    const auto m = runnable(method);
+    if (!m) return m.error();
     CapturePlanOptions options;
     options.solve.method = *m;
     options.solve.alpha = m_rig.file.alpha.value_or(0.5);

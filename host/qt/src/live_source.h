@@ -22,11 +22,9 @@ public:
     /// Loads the rig and listens on `url` (udp://HOST:PORT); `method` empty: the rig's default.
     static Result<std::unique_ptr<LiveSource>> open(const std::string& rigPath, const std::string& url, const std::string& method);
 
-    const RigRuntime& rig() const override { return m_rig.runtime; }
     int frameCount() const override { return 0; }
     double rateHz() const override { return 60.0; }
     const std::string& method() const override { return m_method; }
-    std::vector<std::string> methods() const override;
     /// A new session for the method: the neutral face is taken again from the next complete frame.
     Result<void> useMethod(const std::string& method) override;
     /// Every datagram waiting, in order; the newest applied frame's pose.
@@ -35,7 +33,6 @@ public:
 
 private:
     LiveSource() = default;
-    LoadedRig m_rig;
     std::optional<CapturePlan> m_plan;  // the session's chain and solve were made from it
     std::optional<live::UdpReceiver> m_receiver;
     std::optional<live::LiveSession> m_session;

@@ -2,18 +2,11 @@
 
 #include <algorithm>
 
-#include <facedrive/io/precompute_settings.h>
-
 namespace fd::qt {
 
 Result<std::unique_ptr<TakePlayer>> TakePlayer::open(const std::string& rigPath, const std::string& mocapPath, const std::string& method) {
     std::unique_ptr<TakePlayer> p(new TakePlayer());
-    std::vector<DeformationMethod> methods;  // every table but GRBF's (a dense baseline)
-    for (DeformationMethod m : kAllMethods)
-        if (m != DeformationMethod::Grbf) methods.push_back(m);
-    auto loaded = loadRig(rigPath, rigOptions(PrecomputeSettings{}, methods));
-    if (!loaded) return loaded.error();
-    p->m_rig = std::move(*loaded);
+    if (auto loaded = p->loadRig(rigPath); !loaded) return loaded.error();
     CapturePlanOptions options;
     options.solve.method = p->m_rig.runtime.defaultMethod();
     options.solve.alpha = p->m_rig.file.alpha.value_or(0.5);
@@ -29,10 +22,8 @@ Result<std::unique_ptr<TakePlayer>> TakePlayer::open(const std::string& rigPath,
 }
 
 Result<void> TakePlayer::useMethod(const std::string& method) {
-    const auto m = parseMethod(method);
-    if (!m) return makeError(ErrorCode::InvalidInput, "'" + method + "' is not a method");
-    if (!rig().supports(*m) || (usesBlendshapes(*m) && rig().blendshapes.empty()))
-        return makeError(ErrorCode::Unsupported, std::string("the rig cannot run ") + methodName(*m));
+    const auto m = runnable(method);
+    if (!m) return m.error();
     auto solve = m_plan->solveFor(*m, m_take.frames);
     if (!solve) return solve.error();
     m_solver.emplace(rig(), *solve);
@@ -50,13 +41,6 @@ Result<bool> TakePlayer::pose(int frame, FrameParams& params) {
     m_changed = false;
     if (auto solved = m_solver->solve(m_take.frames.positions[static_cast<size_t>(k)], params); !solved) return solved.error();
     return true;
-}
-
-std::vector<std::string> TakePlayer::methods() const {
-    std::vector<std::string> names;
-    for (DeformationMethod m : kAllMethods)
-        if (rig().supports(m) && !(usesBlendshapes(m) && rig().blendshapes.empty())) names.push_back(methodName(m));
-    return names;
 }
 
 }  // namespace fd::qt

@@ -27,15 +27,12 @@ public:
     /// as animate solves the take; after a jump the solve starts afresh.
     Result<bool> pose(int frame, FrameParams& params) override;
 
-    const RigRuntime& rig() const override { return m_rig.runtime; }
     int frameCount() const override { return m_take.frames.frameCount(); }
     double rateHz() const override { return m_take.rateHz > 0 ? m_take.rateHz : 30.0; }
     const std::string& method() const override { return m_method; }
-    std::vector<std::string> methods() const override;
 
 private:
     TakePlayer() = default;
-    LoadedRig m_rig;
     std::optional<CapturePlan> m_plan;
     PlannedTake m_take;
     std::optional<FrameSolver> m_solver;
