@@ -13,16 +13,11 @@ Result<std::unique_ptr<FaceRenderer>> FaceRenderer::create(const BorrowedVulkan&
     // The draw's Vulkan calls go through volk, loaded from the renderer's own instance and
     // device; facedrive's runtime loads its own table from getInstanceProcAddr.
     if (VkResult r = volkInitialize(); r != VK_SUCCESS) return vk::vulkanError("volkInitialize", r);
-    volkLoadInstanceOnly(vulkan.instance);
-    volkLoadDevice(vulkan.device);
+    volkLoadInstanceOnly(vulkan.context.instance);
+    volkLoadDevice(vulkan.context.device);
     std::unique_ptr<FaceRenderer> f(new FaceRenderer());
     f->m_vulkan = vulkan;
-    vk::DeviceContext ctx;
-    ctx.instance = vulkan.instance;
-    ctx.physicalDevice = vulkan.physicalDevice;
-    ctx.device = vulkan.device;
-    ctx.getInstanceProcAddr = vulkan.getInstanceProcAddr;
-    auto evaluator = vk::DeviceEvaluator::create(ctx);
+    auto evaluator = vk::DeviceEvaluator::create(vulkan.context);
     if (!evaluator) return evaluator.error();
     f->m_evaluator = std::move(*evaluator);
     auto gpu = vk::GpuRig::create(*f->m_evaluator, rig.tables, {vulkan.framesInFlight, 1});
@@ -55,7 +50,7 @@ Result<std::unique_ptr<FaceRenderer>> FaceRenderer::create(const BorrowedVulkan&
     auto output = f->m_gpu->registerOutput(binding);  // the consumer: vertex input, the default
     if (!output) return output.error();
     f->m_output = *output;
-    auto pipeline = preview::PreviewPipeline::createFor(vulkan.device, vulkan.renderPass, vulkan.samples);
+    auto pipeline = preview::PreviewPipeline::createFor(vulkan.context.device, vulkan.renderPass, vulkan.samples);
     if (!pipeline) return pipeline.error();
     f->m_pipeline = std::move(*pipeline);
     return f;
@@ -93,11 +88,11 @@ Result<FaceRenderer::HostBuffer> FaceRenderer::makeBuffer(VkDeviceSize size, VkB
     info.size = size;
     info.usage = usage;
     info.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
-    if (VkResult r = vkCreateBuffer(m_vulkan.device, &info, nullptr, &b.buffer); r != VK_SUCCESS) return vk::vulkanError("vkCreateBuffer", r);
+    if (VkResult r = vkCreateBuffer(m_vulkan.context.device, &info, nullptr, &b.buffer); r != VK_SUCCESS) return vk::vulkanError("vkCreateBuffer", r);
     VkMemoryRequirements req;
-    vkGetBufferMemoryRequirements(m_vulkan.device, b.buffer, &req);
+    vkGetBufferMemoryRequirements(m_vulkan.context.device, b.buffer, &req);
     VkPhysicalDeviceMemoryProperties props;
-    vkGetPhysicalDeviceMemoryProperties(m_vulkan.physicalDevice, &props);
+    vkGetPhysicalDeviceMemoryProperties(m_vulkan.context.physicalDevice, &props);
     const VkMemoryPropertyFlags want = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
     uint32_t type = UINT32_MAX;
     for (uint32_t i = 0; i < props.memoryTypeCount && type == UINT32_MAX; ++i)
@@ -105,9 +100,9 @@ Result<FaceRenderer::HostBuffer> FaceRenderer::makeBuffer(VkDeviceSize size, VkB
     VkMemoryAllocateInfo alloc{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     alloc.allocationSize = req.size;
     alloc.memoryTypeIndex = type;
-    VkResult r = type == UINT32_MAX ? VK_ERROR_FEATURE_NOT_PRESENT : vkAllocateMemory(m_vulkan.device, &alloc, nullptr, &b.memory);
-    if (r == VK_SUCCESS) r = vkBindBufferMemory(m_vulkan.device, b.buffer, b.memory, 0);
-    if (r == VK_SUCCESS) r = vkMapMemory(m_vulkan.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped);
+    VkResult r = type == UINT32_MAX ? VK_ERROR_FEATURE_NOT_PRESENT : vkAllocateMemory(m_vulkan.context.device, &alloc, nullptr, &b.memory);
+    if (r == VK_SUCCESS) r = vkBindBufferMemory(m_vulkan.context.device, b.buffer, b.memory, 0);
+    if (r == VK_SUCCESS) r = vkMapMemory(m_vulkan.context.device, b.memory, 0, VK_WHOLE_SIZE, 0, &b.mapped);
     if (r != VK_SUCCESS) {
         destroy(b);
         return vk::vulkanError("a host-visible buffer", r);
@@ -116,14 +111,14 @@ Result<FaceRenderer::HostBuffer> FaceRenderer::makeBuffer(VkDeviceSize size, VkB
 }
 
 void FaceRenderer::destroy(HostBuffer& b) {
-    if (b.buffer) vkDestroyBuffer(m_vulkan.device, b.buffer, nullptr);
-    if (b.memory) vkFreeMemory(m_vulkan.device, b.memory, nullptr);
+    if (b.buffer) vkDestroyBuffer(m_vulkan.context.device, b.buffer, nullptr);
+    if (b.memory) vkFreeMemory(m_vulkan.context.device, b.memory, nullptr);
     b = {};
 }
 
 FaceRenderer::~FaceRenderer() {
-    if (!m_vulkan.device) return;
-    vkDeviceWaitIdle(m_vulkan.device);  // the frames in flight may still read the buffers
+    if (!m_vulkan.context.device) return;
+    vkDeviceWaitIdle(m_vulkan.context.device);  // the frames in flight may still read the buffers
     m_pipeline.reset();
     m_gpu.reset();
     m_evaluator.reset();

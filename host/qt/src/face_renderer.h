@@ -17,12 +17,9 @@
 
 namespace fd::qt {
 
-/// What the renderer lends.
+/// What the renderer lends: its device (as facedrive's runtime takes it) and its frame's render pass.
 struct BorrowedVulkan {
-    VkInstance instance = VK_NULL_HANDLE;
-    VkPhysicalDevice physicalDevice = VK_NULL_HANDLE;
-    VkDevice device = VK_NULL_HANDLE;
-    PFN_vkGetInstanceProcAddr getInstanceProcAddr = nullptr;
+    vk::DeviceContext context;
     VkRenderPass renderPass = VK_NULL_HANDLE;  ///< the frame's, whose subpass 0 the face is drawn in
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     uint32_t framesInFlight = 2;

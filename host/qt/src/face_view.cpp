@@ -116,12 +116,12 @@ void FaceView::beforeRenderPass() {
     if (!m_renderer) {
         auto* instance = static_cast<QVulkanInstance*>(win->rendererInterface()->getResource(win, QSGRendererInterface::VulkanInstanceResource));
         BorrowedVulkan vulkan;
-        vulkan.instance = instance->vkInstance();
+        vulkan.context.instance = instance->vkInstance();
         // Through the driver boundary: what the driver allocates while recording is not counted as facedrive's.
-        vulkan.getInstanceProcAddr =
+        vulkan.context.getInstanceProcAddr =
             boundaryGetInstanceProcAddr(reinterpret_cast<PFN_vkGetInstanceProcAddr>(instance->getInstanceProcAddr("vkGetInstanceProcAddr")));
-        vulkan.physicalDevice = resource<VkPhysicalDevice>(win, QSGRendererInterface::PhysicalDeviceResource);
-        vulkan.device = resource<VkDevice>(win, QSGRendererInterface::DeviceResource);
+        vulkan.context.physicalDevice = resource<VkPhysicalDevice>(win, QSGRendererInterface::PhysicalDeviceResource);
+        vulkan.context.device = resource<VkDevice>(win, QSGRendererInterface::DeviceResource);
         vulkan.renderPass = resource<VkRenderPass>(win, QSGRendererInterface::RenderPassResource);
         vulkan.samples = static_cast<VkSampleCountFlagBits>(std::max(1, win->format().samples()));
         vulkan.framesInFlight = static_cast<uint32_t>(std::max(1, state.framesInFlight));
