@@ -59,6 +59,7 @@ def test_batch_writes_what_animate_writes_and_skips_complete_takes(library, tmp_
         assert (out / cache).read_bytes() == one_by_one(library, library / "takes" / take, tmp_path / "alone.pc2", "--method", "hybrid"), take
         report = json.loads((out / cache).with_suffix(".report.json").read_text())
         assert report["method"] == "hybrid" and report["out"] == str(out / cache)
+        assert report["evaluator_threads"] == max(1, (os.cpu_count() or 1) // 2), "two takes at once share the cores"
     assert not (out / ".staging").exists() and not list(out.glob("**/*.partial"))
 
     # Run again: the complete takes are skipped, the bad one tried (and reported) again.

@@ -78,13 +78,14 @@ def _move_into_place(staged: str, final: str) -> None:
 
 
 def run_take(rig: bytes, rig_sha256: str, cli: str, take: str, out_dir: str, outputs: Dict[str, str],
-             animate_args: List[str], threads_by_worker: Dict[str, int]) -> dict:
+             animate_args: List[str], threads_by_host: Dict[str, int]) -> dict:
     """Animates `take` into `outputs` ({"out": relative path, "weights_out": ...} under
     `out_dir`); returns what the manifest records. A take that animate refuses comes back
     as {"error": ...}; it is not raised, so that Dask does not retry a bad file."""
     from distributed import get_worker
+    from distributed.comm import get_address_host
 
-    threads = threads_by_worker.get(get_worker().address, 1)
+    threads = threads_by_host.get(get_address_host(get_worker().address), 1)
     started = time.monotonic()
     os.makedirs(os.path.join(out_dir, STAGING), exist_ok=True)
     stage = tempfile.mkdtemp(prefix="take-", dir=os.path.join(out_dir, STAGING))
