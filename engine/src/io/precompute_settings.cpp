@@ -35,6 +35,13 @@ Result<void> checkPrecomputeSettings(const PrecomputeSettings& s) {
     return {};
 }
 
+std::vector<DeformationMethod> everyMethodButGrbf() {
+    std::vector<DeformationMethod> methods;
+    for (DeformationMethod m : kAllMethods)
+        if (m != DeformationMethod::Grbf) methods.push_back(m);
+    return methods;
+}
+
 RigOptions rigOptions(const PrecomputeSettings& s, const std::vector<DeformationMethod>& methods) {
     RigOptions o;
     o.geodesics.method = s.geodesics == "heat" ? GeodesicMethod::Heat : GeodesicMethod::Marching;

@@ -13,11 +13,7 @@ fd_status fd_rig_load(const char* path, fd_rig** rig) {
     *rig = nullptr;
     if (!path) return fail(nullptr, FD_INVALID_ARGUMENT, "fd_rig_load: path is NULL");
     return guarded(nullptr, [&] {
-        // Every method's tables but GRBF's (a dense #V x n table only that baseline reads).
-        std::vector<fd::DeformationMethod> methods;
-        for (fd::DeformationMethod m : fd::kAllMethods)
-            if (m != fd::DeformationMethod::Grbf) methods.push_back(m);
-        auto loaded = fd::loadRig(path, fd::rigOptions(fd::PrecomputeSettings{}, methods));
+        auto loaded = fd::loadRig(path, fd::rigOptions(fd::PrecomputeSettings{}, fd::everyMethodButGrbf()));
         if (!loaded) return fail(nullptr, loaded.error());
         *rig = new fd_rig{std::make_shared<const fd::LoadedRig>(std::move(*loaded)), {}};
         return FD_OK;

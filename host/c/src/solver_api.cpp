@@ -26,10 +26,8 @@ fd_status fd_solver_create(fd_rig* rig, const char* method, double alpha, fd_sol
             }
             options.method = *parsed;
         }
-        if (!runtime.supports(options.method))
+        if (!runtime.supports(options.method))  // a blendshape method on a rig without shapes among them
             return fail(nullptr, FD_UNSUPPORTED, std::string("fd_solver_create: the rig has no tables for ") + fd::methodName(options.method));
-        if (fd::usesBlendshapes(options.method) && runtime.blendshapes.empty())
-            return fail(nullptr, FD_UNSUPPORTED, std::string("fd_solver_create: ") + fd::methodName(options.method) + " needs a rig with blendshapes");
         if (!(alpha <= 1.0)) return fail(nullptr, FD_INVALID_ARGUMENT, "fd_solver_create: alpha must be at most 1 (below 0: the rig's, else 0.5)");
         options.alpha = alpha < 0 ? rig->rig->file.alpha.value_or(0.5) : alpha;
         *solver = new fd_solver{rig->rig, fd::FrameSolver(runtime, options), fd::CpuEvaluator(runtime.tables), {}, false, {}};

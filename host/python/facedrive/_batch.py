@@ -79,9 +79,9 @@ def _facedrive_cli(cli: Optional[PathLike]) -> str:
 
 
 def _check_options(cli: str, rig: str, take: Take, args: List[str]) -> None:
-    """animate's own parser checks the options once, before any take runs."""
-    out = "check." + (take.outputs["out"].rsplit(".", 1)[-1] if "." in take.outputs["out"] else "pc2")
-    command = [cli, "animate", "--rig", rig, "--mocap", take.path, "--out", out, "--check-options", *args]
+    """animate's own parser checks the options once, before any take runs (it reads and
+    writes nothing then)."""
+    command = [cli, "animate", "--rig", rig, "--mocap", take.path, "--out", take.outputs["out"], "--check-options", *args]
     done = subprocess.run(command, capture_output=True, text=True, errors="replace", stdin=subprocess.DEVNULL)
     if done.returncode != 0:
         raise ValueError("animate's options: " + _printable((done.stderr or done.stdout).strip()))

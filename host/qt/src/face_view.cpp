@@ -73,9 +73,7 @@ QStringList FaceView::methods() const {
 
 FaceViewCounts FaceView::counts() const {
     std::lock_guard<std::mutex> lock(m_countsMutex);
-    FaceViewCounts c = m_counts;
-    c.steadyAllocations = static_cast<long>(countedAllocations());
-    return c;
+    return m_counts;
 }
 
 void FaceView::attach(QQuickWindow* window) {
@@ -160,7 +158,6 @@ void FaceView::insideRenderPass() {
     ++m_counts.framesDrawn;
     // Steady: the renderer made and the upload's staging freed (after the frames in flight).
     if (m_counts.framesDrawn > win->graphicsStateInfo().framesInFlight + 1) ++m_counts.steadyFrames;
-    m_counts.shownFrame = m_solvedFrame;
     emit frameDrawn(m_solvedFrame);
 }
 

@@ -25,10 +25,8 @@ class FaceRenderer;
 /// Counts of the frames drawn: a test reads them at exit.
 struct FaceViewCounts {
     long framesDrawn = 0;
-    long steadyFrames = 0;       ///< drawn after the renderer was made and the upload freed
-    long steadyAllocations = 0;  ///< heap allocations in facedrive's calls during those frames
-    int shownFrame = -1;         ///< the take's frame in the last drawn image
-    std::string error;           ///< the first failure, if any
+    long steadyFrames = 0;  ///< drawn after the renderer was made and the upload freed (their allocations are counted)
+    std::string error;      ///< the first failure, if any
 };
 
 class FaceView : public QQuickItem {

@@ -145,7 +145,7 @@ int main(int argc, char** argv) {
         if (int code = app.exec(); code != 0 && status == 0) status = code;
         const fd::qt::FaceViewCounts counts = face->counts();
         if (!counts.error.empty()) status = fail(counts.error);
-        framesDrawn = counts.framesDrawn, steadyFrames = counts.steadyFrames, allocations = counts.steadyAllocations - static_cast<long>(baseline);
+        framesDrawn = counts.framesDrawn, steadyFrames = counts.steadyFrames, allocations = static_cast<long>(fd::qt::countedAllocations() - baseline);
         if (live) liveApplied = live->counts().applied;
     }  // the window, its scene graph and Qt's device go here: the layer reports what was left alive
     std::printf(

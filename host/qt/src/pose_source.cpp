@@ -5,10 +5,7 @@
 namespace fd::qt {
 
 Result<void> PoseSource::loadRig(const std::string& path) {
-    std::vector<DeformationMethod> methods;
-    for (DeformationMethod m : kAllMethods)
-        if (m != DeformationMethod::Grbf) methods.push_back(m);
-    auto loaded = fd::loadRig(path, rigOptions(PrecomputeSettings{}, methods));
+    auto loaded = fd::loadRig(path, rigOptions(PrecomputeSettings{}, everyMethodButGrbf()));
     if (!loaded) return loaded.error();
     m_rig = std::move(*loaded);
     return {};
@@ -24,8 +21,7 @@ std::vector<std::string> PoseSource::methods() const {
 Result<DeformationMethod> PoseSource::runnable(const std::string& name) const {
     const auto m = parseMethod(name);
     if (!m) return makeError(ErrorCode::InvalidInput, "'" + name + "' is not a method");
-    if (!rig().supports(*m) || (usesBlendshapes(*m) && rig().blendshapes.empty()))
-        return makeError(ErrorCode::Unsupported, std::string("the rig cannot run ") + methodName(*m));
+    if (!rig().supports(*m)) return makeError(ErrorCode::Unsupported, std::string("the rig cannot run ") + methodName(*m));
     return *m;
 }
 

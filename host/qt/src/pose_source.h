@@ -30,7 +30,7 @@ public:
     virtual Result<bool> pose(int frame, FrameParams& params) = 0;
 
 protected:
-    /// Loads the rig with every method's tables but GRBF's (a dense baseline).
+    /// Loads the rig with every method's tables but GRBF's (everyMethodButGrbf).
     Result<void> loadRig(const std::string& path);
     /// The method named `name`, if this rig can run it.
     Result<DeformationMethod> runnable(const std::string& name) const;

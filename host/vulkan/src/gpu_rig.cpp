@@ -138,13 +138,7 @@ Result<std::unique_ptr<GpuRig>> GpuRig::createSharingTables(const GpuRig& first,
     std::unique_ptr<GpuRig> rigOnDevice(new GpuRig(f.device));
     State* g = rigOnDevice->m_state.get();
     g->limits = limits;
-    g->vertexCount = f.vertexCount, g->featureCount = f.featureCount, g->fanRingEntries = f.fanRingEntries;
-    g->grbfKernel = f.grbfKernel;
-    g->tables = f.tables, g->tablesOwner = f.tablesOwner;  // no staging: the first face's upload fills them
-    std::copy(std::begin(f.ranges), std::end(f.ranges), std::begin(g->ranges));
-    g->globalCenters = f.globalCenters, g->grbfRadiusSquared = f.grbfRadiusSquared;
-    g->hasGrbf = f.hasGrbf, g->hasBiharmonic = f.hasBiharmonic, g->compactBiharmonic = f.compactBiharmonic;
-    g->shapeCount = f.shapeCount, g->biharmonicScale = f.biharmonicScale;
+    static_cast<GpuRigTables&>(*g) = f;  // no staging: the first face's upload fills the tables
     if (auto ring = g->createFrameRing(limits); !ring) return ring.error();
     return rigOnDevice;
 }

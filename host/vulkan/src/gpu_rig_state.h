@@ -17,12 +17,27 @@ namespace fd::vk {
 /// The rig's tables on the device (FD_TABLE_BINDING_COUNT, checked in gpu_rig.cpp).
 constexpr int GpuTableCount = 11;
 
-struct GpuRig::State {
-    State(const DeviceEvaluator& e) : device(e), evaluator(e.state()), vk(evaluator.vk), ctx(evaluator.ctx) {}
-
+/// What a face knows of its rig's tables on the device: all that faces sharing the tables
+/// (GpuRig::createSharingTables) have in common, copied as a whole.
+struct GpuRigTables {
     struct Range {
         VkDeviceSize offset = 0, size = 0;
     };
+    uint32_t vertexCount = 0, featureCount = 0, fanRingEntries = 0;
+    RadialKernel grbfKernel = RadialKernel::Multiquadric;
+    GpuBuffer tables;
+    std::shared_ptr<GpuBuffer> tablesOwner;  // frees `tables` with the last face sharing them
+    Range ranges[GpuTableCount];             // the rig tables inside `tables`, by binding
+    std::vector<float> globalCenters;        // n x 4: m_j, r_j^2 of the global multiquadric
+    std::vector<float> grbfRadiusSquared;
+    bool hasGrbf = false, hasBiharmonic = false, compactBiharmonic = false;
+    uint32_t shapeCount = 0;       // blendshapes
+    float biharmonicScale = 0.0f;  // one step of the compact weights
+};
+
+struct GpuRig::State : GpuRigTables {
+    State(const DeviceEvaluator& e) : device(e), evaluator(e.state()), vk(evaluator.vk), ctx(evaluator.ctx) {}
+
     struct Output {
         OutputBinding binding;
         uint32_t baseFloats = 0;
@@ -34,19 +49,10 @@ struct GpuRig::State {
     const Functions& vk;
     const DeviceContext& ctx;
     GpuRigLimits limits;
-    uint32_t vertexCount = 0, featureCount = 0, fanRingEntries = 0;
-    RadialKernel grbfKernel = RadialKernel::Multiquadric;
-    GpuBuffer tables, staging, frames, kernels, deformed;
-    std::shared_ptr<GpuBuffer> tablesOwner;  // frees `tables` with the last face sharing them (createSharingTables)
-    Range ranges[GpuTableCount];             // the rig tables inside `tables`, by binding
-    VkDeviceSize frameStride = 0;            // bytes per slot in `frames` (uniform)
-    VkDeviceSize kernelStride = 0;           // bytes per slot in `kernels` (uniform)
-    VkDeviceSize deformedStride = 0;         // bytes per slot in `deformed` (storage, device-local)
-    std::vector<float> globalCenters;        // n x 4: m_j, r_j^2 of the global multiquadric
-    std::vector<float> grbfRadiusSquared;
-    bool hasGrbf = false, hasBiharmonic = false, compactBiharmonic = false;
-    uint32_t shapeCount = 0;       // blendshapes
-    float biharmonicScale = 0.0f;  // one step of the compact weights
+    GpuBuffer staging, frames, kernels, deformed;  // the face's own (staging: the tables' upload)
+    VkDeviceSize frameStride = 0;                  // bytes per slot in `frames` (uniform)
+    VkDeviceSize kernelStride = 0;                 // bytes per slot in `kernels` (uniform)
+    VkDeviceSize deformedStride = 0;               // bytes per slot in `deformed` (storage, device-local)
     VkDescriptorPool pool = VK_NULL_HANDLE;
     std::vector<Output> outputs;
     std::vector<float> frameScratch, kernelScratch;      // reused by update()

@@ -33,6 +33,10 @@ RigOptions rigOptions(const PrecomputeSettings& settings, const std::vector<Defo
 /// 120000 (solved on 120000 of 995804 points); methods hybrid biharmonic".
 std::string precomputeText(const PrecomputeSettings& settings, const std::vector<DeformationMethod>& methods, const Rig& rig);
 
+/// Every method but GRBF (whose dense #V x n table only that baseline reads): what an
+/// embedder's load builds when nobody says (the C interface, facedrive-qt).
+std::vector<DeformationMethod> everyMethodButGrbf();
+
 /// "all" or method names, comma-separated (option `method` in errors).
 Result<std::vector<DeformationMethod>> parseMethodList(const std::string& text);
 
